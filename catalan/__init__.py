@@ -13,6 +13,7 @@ statistics and drawings.
 
 from catalan._version import __version__
 from catalan.arrays import ArrayTooLarge, enumerate_array, get_memory_limit, set_memory_limit
+from catalan.biased_sampler import LukasiewiczState, sample_lukasiewicz
 from catalan.bijections import (
     BIJECTIONS,
     Bijection,
@@ -57,7 +58,6 @@ from catalan.families import (
 )
 from catalan.gray import UnknownOrder, iter_binary_tree_rotations, iter_dyck_gray
 from catalan.numbers import ballot_number, catalan_number, narayana_number
-from catalan.paper_sampler import LukasiewiczState, sample_lukasiewicz
 from catalan.ranking import rank, rank_array, unrank, unrank_array
 from catalan.registry import (
     FAMILIES,

@@ -25,9 +25,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from catalan._checks import check_size
-from catalan.families._base import CatalanObject
+from catalan.families import CatalanObject, family_class
 from catalan.numbers import catalan_number
-from catalan.ranking import _check_array_size, _check_layout
+from catalan.ranking import check_array_size, check_layout
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -179,11 +179,9 @@ def enumerate_array(family: str | type[CatalanObject], n: int, *, layout: str = 
     >>> enumerate_array("parentheses", 2, layout="bits").tolist()
     [[1, 1, 0, 0], [1, 0, 1, 0]]
     """
-    from catalan.registry import family_class
-
     cls = family_class(family)
-    n = _check_array_size(n)
-    _check_layout(layout)
+    n = check_array_size(n)
+    check_layout(layout)
     count = catalan_number(n)
     _check_fits(n, count, layout)
     packed = _packed_words(n)

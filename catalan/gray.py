@@ -48,8 +48,8 @@ from catalan.families import (
     LatticePath,
     Parentheses,
     Triangulation,
+    family_class,
 )
-from catalan.families.binary_tree import _binary_root
 
 __all__ = ["ORDERS", "UnknownOrder", "iter_binary_tree_rotations", "iter_dyck_gray", "iterate_gray"]
 
@@ -264,20 +264,18 @@ def iterate_gray(family: str | type[CatalanObject], n: int) -> Iterator[CatalanO
     >>> [str(p) for p in iterate_gray("parentheses", 2)]
     ['(())', '()()']
     """
-    from catalan.registry import family_class
-
     cls = family_class(family)
     n = check_size(n, "n")
     if cls is DyckPath:
-        make = DyckPath._trusted  # type: ignore[attr-defined]
+        make = DyckPath._from_trusted
         return _coolcat(n, [1] * n + [0] * n, 1, 0, lambda b: make(tuple(b)))
     if cls is Parentheses or cls is LatticePath:
         up, down = (b"(", b")") if cls is Parentheses else (b"N", b"E")
-        make = cls._trusted  # type: ignore[attr-defined]
+        make = cls._from_trusted
         buf = bytearray(up * n + down * n)
         return _coolcat(n, buf, up[0], down[0], lambda b: make(b.decode("ascii")))
     if cls is BinaryTree:
-        return map(_binary_root, iter_binary_tree_rotations(n))
+        return map(BinaryTree._from_trusted, iter_binary_tree_rotations(n))
     if cls is Triangulation:
         return map(Triangulation.from_dual_code, iter_binary_tree_rotations(n))
     return map(cls._from_dyck_word, _coolcat(n, [1] * n + [0] * n, 1, 0, tuple))

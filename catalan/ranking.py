@@ -26,8 +26,8 @@ import numpy as np
 
 from catalan._checks import check_index_arg, check_size
 from catalan._lexwords import lex_words
-from catalan.families._base import CatalanObject
-from catalan.families.words import _viable_height
+from catalan.families import CatalanObject, InvalidDyckPath, family_class
+from catalan.families.words import viable_height
 from catalan.numbers import catalan_number
 
 if TYPE_CHECKING:
@@ -247,8 +247,6 @@ def unrank(family: str | type[CatalanObject], n: int, index: int) -> CatalanObje
     ...
     IndexError: index 5 is out of range for binary_tree of size 3: valid indices are 0 to 4 (or -5 to -1 from the end)
     """
-    from catalan.registry import family_class
-
     cls = family_class(family)
     n = check_size(n, "n")
     total = catalan_number(n)
@@ -289,7 +287,7 @@ def dyck_words_from(n: int, index: int, *, reverse: bool = False) -> Iterator[tu
     # The lexicographic engine of the families, restarted at the unranked word; the reversed
     # order is the lexicographic order of the reversed alphabet (up before down).
     moves = _up_first if reverse else _down_first
-    return lex_words(2 * n, 0, moves, _viable_height, first=_unrank_word(n, index))
+    return lex_words(2 * n, 0, moves, viable_height, first=_unrank_word(n, index))
 
 
 def iterate_range(family: str | type[CatalanObject], n: int, start: int | None = None,
@@ -304,8 +302,6 @@ def iterate_range(family: str | type[CatalanObject], n: int, start: int | None =
     >>> [str(t) for t in iterate_range("binary_tree", 3, 1, 3)]
     ['[.,[[.,.],.]]', '[[.,.],[.,.]]']
     """
-    from catalan.registry import family_class
-
     cls = family_class(family)
     n = check_size(n, "n")
     for name, value in (("start", start), ("stop", stop)):
@@ -341,7 +337,8 @@ def _uint64_table() -> NDArray[np.uint64]:
     return _ARRAY_TABLE
 
 
-def _check_array_size(n: object) -> int:
+def check_array_size(n: object) -> int:
+    """``n`` checked by :func:`~catalan._checks.check_size` and ``n <= ARRAY_MAX_SIZE`` (shared with :mod:`catalan.arrays`)."""
     n = check_size(n, "n")
     if n > ARRAY_MAX_SIZE:
         msg = (f"n = {n} is too large for uint64 ranks and packed words (2n steps do not fit in "
@@ -422,11 +419,8 @@ def rank_array(family: str | type[CatalanObject], n: int, words: ArrayLike) -> N
     >>> rank_array("parentheses", 2, [[1, 0, 1, 0], [1, 1, 0, 0]]).tolist()
     [1, 0]
     """
-    from catalan.families import InvalidDyckPath
-    from catalan.registry import family_class
-
     cls = family_class(family)
-    n = _check_array_size(n)
+    n = check_array_size(n)
     bits = _as_bits(words, n)
     k = bits.shape[0]
     table = _uint64_table()
@@ -483,11 +477,9 @@ def unrank_array(family: str | type[CatalanObject], n: int, ranks: ArrayLike, *,
     >>> unrank_array("dyck_path", 2, [1], layout="bits").tolist()
     [[1, 1, 0, 0]]
     """
-    from catalan.registry import family_class
-
     cls = family_class(family)
-    n = _check_array_size(n)
-    _check_layout(layout)
+    n = check_array_size(n)
+    check_layout(layout)
     total = catalan_number(n)
     raw = np.asarray(ranks)
     if raw.dtype.kind not in "ui" and raw.size:
@@ -524,7 +516,8 @@ def unrank_array(family: str | type[CatalanObject], n: int, ranks: ArrayLike, *,
 LAYOUTS = ("packed", "bits")
 
 
-def _check_layout(layout: object) -> None:
+def check_layout(layout: object) -> None:
+    """Refuse a ``layout`` that is not one of :data:`LAYOUTS` (shared with :mod:`catalan.arrays`)."""
     if layout not in LAYOUTS:
         msg = f"unknown layout {layout!r}; choose one of {', '.join(LAYOUTS)}"
         raise ValueError(msg)

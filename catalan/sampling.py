@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan._checks import check_optional_size, check_size
-from catalan.families._base import CatalanObject
+from catalan.families import CatalanObject, family_class
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -141,8 +141,6 @@ def sample(family: str | type[CatalanObject], n: int, *, rng: Any = None,
     >>> sample("dyck_path", 4, rng=7, size=3) == sample("dyck_path", 4, rng=7, size=3)
     True
     """
-    from catalan.registry import family_class
-
     cls = family_class(family)
     n = check_size(n, "n")
     count = check_optional_size(size)

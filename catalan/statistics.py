@@ -55,9 +55,9 @@ from catalan.families import (
     OrderedTree,
     Triangulation,
     YoungTableau,
+    family_class,
 )
 from catalan.families._preorder import tree_links
-from catalan.registry import family_class
 
 __all__ = [
     "CARRIED",

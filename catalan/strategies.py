@@ -22,8 +22,7 @@ except ImportError as exc:  # pragma: no cover - exercised in a subprocess test
            "pip install 'catalan-paths[test]'")
     raise ImportError(msg) from exc
 
-from catalan.families import CatalanObject
-from catalan.registry import FAMILIES, family_class
+from catalan.families import FAMILIES, CatalanObject, family_class
 
 __all__ = [
     "binary_trees",

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan._checks import check_size
-from catalan.paper_sampler import check_alpha
+from catalan.biased_sampler import check_alpha
 from planning.geometry import COLLISIONS, PathOptionError, _choose
 from planning.paths import PathResult, _frame, sample_and_check
 

@@ -1,6 +1,6 @@
 r"""Tree-sampled lattice paths on grids: Parque's Algorithm 1, vectorised over a batch of paths.
 
-Each path is drawn by the sampler of :mod:`catalan.paper_sampler` (one vectorised numpy step
+Each path is drawn by the sampler of :mod:`catalan.biased_sampler` (one vectorised numpy step
 per column for the whole batch, also for a vector of alphas), placed in the :class:`Frame` of the
 map (geometry, families and collision models are defined in :mod:`planning.geometry`), and
 checked for collisions, all paths at once.
@@ -19,7 +19,7 @@ in bijection by the cycle lemma (Dvoretzky and Motzkin, 1947): each of the
 :math:`\binom{2N-2}{N-1}` sequences of ``N`` climbs summing to ``N - 1`` has exactly one
 rotation that is a Lukasiewicz word, and its ``N`` rotations are distinct. So the monotone
 support is the set of rotations of the word support: every monotone path for ``alpha = 0``;
-for ``alpha > 0`` the words have :math:`t_1 = 1` (see :mod:`catalan.paper_sampler`), so only
+for ``alpha > 0`` the words have :math:`t_1 = 1` (see :mod:`catalan.biased_sampler`), so only
 rotations of those. Alpha keeps its
 meaning: a rotation of a word that hugs the diagonal still hugs it (one flat step moves),
 and a rotation of an L-shaped word is an axis-parallel Z or L. For non-square frames the
@@ -42,7 +42,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan._checks import check_size
-from catalan.paper_sampler import _factor_table, check_alpha, climb_block
+from catalan.biased_sampler import check_alpha, climb_block, factor_table
 from planning.geometry import COLLISIONS, Frame, _choose
 
 if TYPE_CHECKING:
@@ -336,10 +336,10 @@ def draw_climbs(frame: Frame, alphas: np.ndarray, r: np.ndarray,
     """The climbs ``(a + 1, m)`` (float, integer valued) for the uniforms ``r`` (module docstring).
 
     ``r`` has ``a + 1`` rows (``a + 2`` for the monotone family) and is overwritten. ``on_row``
-    is passed to :func:`catalan.paper_sampler.climb_block` (diagonal family only).
+    is passed to :func:`catalan.biased_sampler.climb_block` (diagonal family only).
     """
     n = frame.n_entries
-    table, index = _factor_table(n, n, alphas)
+    table, index = factor_table(n, n, alphas)
     words = climb_block(r[:n], frame.targets(), frame.b, table, index, on_row)
     if frame.family == "monotone" and n > 1:
         shift = np.minimum(np.floor(r[n] * n), n - 1).astype(np.int64)
@@ -386,7 +386,7 @@ def _plain_block(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str
     """
     n, m = frame.n_entries, r.shape[1]
     a, b = frame.a, frame.b
-    table, index = _factor_table(n, n, alphas)
+    table, index = factor_table(n, n, alphas)
     targets = frame.targets().tolist()
     seglen = np.sqrt(1.0 + np.arange(b + 1, dtype=np.float64) ** 2).tolist()
     flat = frame.transition_bytes(collision)  # the whole table as bytes, if it is cached

@@ -23,10 +23,10 @@ from catalan.bijections._graph import (
     Bijection,
     InvalidRoute,
     UnknownBijection,
-    _freeze_builtins,
     bijection_graph,
     convert,
     draw_bijection_graph,
+    freeze_builtin_bijections,
     register_bijection,
     route,
     unregister_bijection,
@@ -60,4 +60,4 @@ __all__ = [
     "words",
 ]
 
-_freeze_builtins()
+freeze_builtin_bijections()

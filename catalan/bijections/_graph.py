@@ -15,8 +15,8 @@ from itertools import pairwise
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
-from catalan.families import CatalanObject
-from catalan.registry import FAMILIES, family_class
+from catalan.families import FAMILIES, CatalanObject, family_class
+from catalan.families._registry import add_unregister_guard
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -30,6 +30,8 @@ __all__ = [
     "bijection_graph",
     "convert",
     "draw_bijection_graph",
+    "freeze_builtin_bijections",
+    "get_bijection",
     "register_bijection",
     "unregister_bijection",
 ]
@@ -168,7 +170,7 @@ def unregister_bijection(name: str) -> Bijection:
     ValueError
         For a built-in bijection.
     """
-    bijection = _bijection(name)
+    bijection = get_bijection(name)
     if name in _BUILTIN:
         msg = f"{name!r} is a built-in bijection and cannot be unregistered"
         raise ValueError(msg)
@@ -180,13 +182,32 @@ def unregister_bijection(name: str) -> Bijection:
 _BUILTIN: frozenset[str] = frozenset()
 
 
-def _freeze_builtins() -> None:
-    """Record the bijections registered at import time as built in (called once)."""
+def freeze_builtin_bijections() -> None:
+    """Record the bijections registered so far as built in (called once, by :mod:`catalan.bijections`)."""
     global _BUILTIN
     _BUILTIN = frozenset(_BIJECTIONS)
 
 
-def _bijection(name: str) -> Bijection:
+def _users(family: str) -> str | None:
+    """Why ``family`` cannot be unregistered: the bijections that still use it (or None)."""
+    users = [b.name for b in _BIJECTIONS.values() if family in (b.source, b.target)]
+    if not users:
+        return None
+    return (f"the family {family!r} is still used by the bijection(s) {', '.join(users)}; "
+            "unregister them first")
+
+
+add_unregister_guard(_users)
+
+
+def get_bijection(name: str) -> Bijection:
+    """The registered bijection called ``name``.
+
+    Raises
+    ------
+    UnknownBijection
+        If no bijection has that name (the message lists them).
+    """
     try:
         return _BIJECTIONS[name]
     except KeyError:

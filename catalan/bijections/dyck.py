@@ -25,7 +25,7 @@ __all__ = [
     "young_tableau_to_dyck_path",
 ]
 
-_dyck = DyckPath._trusted  # type: ignore[attr-defined]
+_dyck = DyckPath._from_trusted
 
 
 def dyck_path_to_noncrossing_matching(path: DyckPath) -> NoncrossingMatching:

@@ -12,8 +12,6 @@ from collections.abc import Sequence
 from catalan.bijections._graph import Bijection, register_bijection
 from catalan.families import BinaryTree, DyckPath, LukasiewiczWord, OrderedTree, Triangulation
 from catalan.families._preorder import subtree_ends
-from catalan.families.binary_tree import _binary_root
-from catalan.families.ordered_tree import _ordered_root
 
 __all__ = [
     "binary_tree_to_dyck_path_1L0R",
@@ -33,8 +31,10 @@ __all__ = [
     "triangulation_to_binary_tree",
 ]
 
-_dyck = DyckPath._trusted  # type: ignore[attr-defined]
-_luka = LukasiewiczWord._trusted  # type: ignore[attr-defined]
+_dyck = DyckPath._from_trusted
+_luka = LukasiewiczWord._from_trusted
+_ordered_tree = OrderedTree._from_trusted
+_binary_tree = BinaryTree._from_trusted
 
 
 # -- ordered trees and Dyck paths: the contour ---------------------------------------------------
@@ -107,7 +107,7 @@ def dyck_path_to_ordered_tree(path: DyckPath) -> OrderedTree:
     >>> str(dyck_path_to_ordered_tree(DyckPath.parse("110010")))
     '[[[]][]]'
     """
-    return _ordered_root(contour_word_to_degrees(path.steps))
+    return _ordered_tree(contour_word_to_degrees(path.steps))
 
 
 # -- ordered trees and Lukasiewicz words ---------------------------------------------------------
@@ -129,7 +129,7 @@ def lukasiewicz_word_to_ordered_tree(word: LukasiewiczWord) -> OrderedTree:
     >>> str(lukasiewicz_word_to_ordered_tree(LukasiewiczWord((2, 1, 0, 0))))
     '[[[]][]]'
     """
-    return _ordered_root(word.degrees)
+    return _ordered_tree(word.degrees)
 
 
 # -- ordered trees and binary trees: the rotation correspondence ---------------------------------
@@ -147,7 +147,7 @@ def ordered_tree_to_binary_tree(tree: OrderedTree) -> BinaryTree:
     >>> str(ordered_tree_to_binary_tree(OrderedTree.parse("[[[]][]]")))
     '[[.,.],[.,.]]'
     """
-    return _binary_root((*contour_word(tree.preorder_degrees()), 0))
+    return _binary_tree((*contour_word(tree.preorder_degrees()), 0))
 
 
 def binary_tree_to_ordered_tree(tree: BinaryTree) -> OrderedTree:
@@ -156,7 +156,7 @@ def binary_tree_to_ordered_tree(tree: BinaryTree) -> OrderedTree:
     >>> str(binary_tree_to_ordered_tree(BinaryTree.parse("[[.,.],[.,.]]")))
     '[[[]][]]'
     """
-    return _ordered_root(contour_word_to_degrees(tree.code()[:-1]))
+    return _ordered_tree(contour_word_to_degrees(tree.code()[:-1]))
 
 
 # -- binary trees and Dyck paths: 1L0R and 1R0L ---------------------------------------------------
@@ -224,7 +224,7 @@ def dyck_path_to_binary_tree_1R0L(path: DyckPath) -> BinaryTree:
     >>> str(dyck_path_to_binary_tree_1R0L(DyckPath.parse("1010")))
     '[[.,.],.]'
     """
-    return _binary_root(mirror_code((*path.steps, 0)))
+    return _binary_tree(mirror_code((*path.steps, 0)))
 
 
 # -- triangulations and binary trees: the dual tree ----------------------------------------------
@@ -241,7 +241,7 @@ def triangulation_to_binary_tree(triangulation: Triangulation) -> BinaryTree:
     >>> str(triangulation_to_binary_tree(Triangulation.parse("5-gon: 0-2 0-3")))
     '[[[.,.],.],.]'
     """
-    return _binary_root(triangulation.dual_code())
+    return _binary_tree(triangulation.dual_code())
 
 
 def binary_tree_to_triangulation(tree: BinaryTree) -> Triangulation:

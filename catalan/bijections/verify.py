@@ -15,8 +15,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 from catalan._checks import check_size
-from catalan.bijections._graph import BIJECTIONS, Bijection, _bijection
-from catalan.registry import family_class
+from catalan.bijections._graph import BIJECTIONS, Bijection, get_bijection
+from catalan.families import family_class
 
 __all__ = ["BijectionCheck", "Counterexample", "VerificationError", "VerificationReport", "verify"]
 
@@ -191,7 +191,7 @@ def verify(max_n: int, bijections: Iterable[str | Bijection] | None = None, *,
     """
     max_n = check_size(max_n, "max_n")
     chosen = list(BIJECTIONS.values()) if bijections is None else [
-        b if isinstance(b, Bijection) else _bijection(b) for b in bijections
+        b if isinstance(b, Bijection) else get_bijection(b) for b in bijections
     ]
     checks = []
     for b in chosen:

@@ -18,10 +18,10 @@ __all__ = [
     "parentheses_to_dyck_path",
 ]
 
-_dyck = DyckPath._trusted  # type: ignore[attr-defined]
-_paren = Parentheses._trusted  # type: ignore[attr-defined]
-_lattice = LatticePath._trusted  # type: ignore[attr-defined]
-_luka = LukasiewiczWord._trusted  # type: ignore[attr-defined]
+_dyck = DyckPath._from_trusted
+_paren = Parentheses._from_trusted
+_lattice = LatticePath._from_trusted
+_luka = LukasiewiczWord._from_trusted
 _TO_PAREN = str.maketrans("10", "()")
 _TO_NE = str.maketrans("10", "NE")
 

@@ -1,6 +1,20 @@
-"""The Catalan family classes, one module per kind of object."""
+"""The Catalan family classes, one module per kind of object, and the registry of families.
+
+The registry (:data:`FAMILIES`, :func:`register_family`, :func:`family_class`) sits here, below
+everything that accepts a family by name; the built-in families are registered below in the
+order that :data:`FAMILIES` lists them. A new family is one module defining a
+:class:`CatalanObject` subclass plus its registration (``@register_family`` on the class): see
+the tutorial "Extending".
+"""
 
 from catalan.families._base import CatalanObject
+from catalan.families._registry import (
+    FAMILIES,
+    family_class,
+    freeze_builtin_families,
+    register_family,
+    unregister_family,
+)
 from catalan.families.binary_tree import BinaryTree, InvalidBinaryTree
 from catalan.families.noncrossing import (
     InvalidNoncrossingMatching,
@@ -27,6 +41,7 @@ from catalan.families.words import (
 )
 
 __all__ = [
+    "FAMILIES",
     "AvoidingPermutation",
     "BinaryTree",
     "CatalanObject",
@@ -50,4 +65,14 @@ __all__ = [
     "Parentheses",
     "Triangulation",
     "YoungTableau",
+    "family_class",
+    "register_family",
+    "unregister_family",
 ]
+
+for _cls in (DyckPath, Parentheses, LatticePath, OrderedTree, BinaryTree, Triangulation,
+             LukasiewiczWord, NoncrossingPartition, NoncrossingMatching, AvoidingPermutation,
+             YoungTableau):
+    register_family(_cls)
+del _cls
+freeze_builtin_families()

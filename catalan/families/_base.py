@@ -27,13 +27,38 @@ class CatalanObject:
 
     Subclasses set the class attributes :attr:`family` (the registry name) and :attr:`Invalid`
     (the family's :class:`ValueError` subclass) and implement ``_code``, ``size``, ``__str__``,
-    ``parse`` and ``iterate``.
+    ``parse`` and ``iterate``, and the Dyck-word hooks ``_dyck_word`` / ``_from_dyck_word``.
+
+    **The trusted constructor.** The public constructors validate their input. Code whose output
+    is valid by construction (enumeration, bijections, samplers) builds objects with
+    ``cls._from_trusted(code)`` instead: the object whose :meth:`_code` is ``code``, without
+    validation, so that ``type(x)._from_trusted(x._code()) == x`` for every object ``x``. It is
+    internal to :mod:`catalan` (the underscore marks it so; it is never a public way to build an
+    invalid object) and it is the one such convention of every family. A family whose code is
+    stored as it is in one slot names that slot in :attr:`_code_slot`, and the class gets a
+    one-call factory (:func:`trusted_factory`) as ``_from_trusted``; any other family overrides
+    ``_from_trusted`` (a classmethod).
     """
 
     __slots__ = ()
 
     family: ClassVar[str]
     Invalid: ClassVar[type[InvalidObject]]
+
+    #: The slot that stores the code as is, or None (see "The trusted constructor" above).
+    _code_slot: ClassVar[str | None] = None
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        if cls._code_slot is not None and "_from_trusted" not in cls.__dict__:
+            cls._from_trusted = staticmethod(trusted_factory(cls, cls._code_slot))  # type: ignore[method-assign]
+
+    @classmethod
+    def _from_trusted(cls: type[T], code: Any) -> T:  # pragma: no cover - abstract
+        """The object whose code is ``code``, built without validation (internal)."""
+        msg = (f"{cls.__name__} declares no trusted constructor: set _code_slot or override "
+               "_from_trusted")
+        raise NotImplementedError(msg)
 
     # -- the code: identity and order -------------------------------------------------------
     def _code(self) -> Any:  # pragma: no cover - abstract

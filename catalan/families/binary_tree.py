@@ -102,12 +102,17 @@ class BinaryTree(CatalanObject):
 
     _code = code
 
+    @classmethod
+    def _from_trusted(cls, code: tuple[int, ...]) -> BinaryTree:
+        """A whole tree from its extended preorder code, without validation (internal)."""
+        return _binary(code, 0, len(code), None)
+
     def _dyck_word(self) -> tuple[int, ...]:
         return self.code()[:-1]
 
     @classmethod
     def _from_dyck_word(cls, steps: tuple[int, ...]) -> BinaryTree:
-        return _binary_root((*steps, 0))
+        return BinaryTree._from_trusted((*steps, 0))
 
     @classmethod
     def from_code(cls, code: tuple[int, ...] | list[int]) -> BinaryTree:
@@ -130,7 +135,7 @@ class BinaryTree(CatalanObject):
             msg = f"the code {values!r} ends with {max(pending, 1)} empty subtree(s) missing"
             raise InvalidBinaryTree(msg)
         bits = tuple(int(b) for b in values)
-        return _binary_root(bits)
+        return BinaryTree._from_trusted(bits)
 
     @property
     def size(self) -> int:
@@ -219,7 +224,7 @@ class BinaryTree(CatalanObject):
             msg = f"{text!r} ends early: expected {wanted}"
             raise InvalidBinaryTree(msg)
         code = tuple(bits)
-        return _binary_root(code)
+        return BinaryTree._from_trusted(code)
 
     @classmethod
     def iterate(cls, n: int) -> Iterator[BinaryTree]:
@@ -291,16 +296,11 @@ class BinaryTree(CatalanObject):
             stack.append(slot.get("right"))
             stack.append(slot.get("left"))
         code = tuple(bits)
-        return _binary_root(code)
+        return BinaryTree._from_trusted(code)
 
 
 _binary = trusted_factory(BinaryTree, "_bits", "_lo", "_hi", "_ctx")
 _EMPTY = _binary((0,), 0, 1, None)
-
-
-def _binary_root(code: tuple[int, ...]) -> BinaryTree:
-    """A whole tree from its extended preorder code (trusted)."""
-    return _binary(code, 0, len(code), None)
 
 
 _BUILD = batch_factory(BinaryTree, "_bits", _lo=0, _hi=len, _ctx=None)

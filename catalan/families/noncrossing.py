@@ -20,7 +20,7 @@ from collections.abc import Iterable, Iterator, Sequence
 from catalan._checks import is_integer, is_natural_token
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
-from catalan.families.words import _balanced_words
+from catalan.families.words import balanced_words
 
 __all__ = [
     "InvalidNoncrossingMatching",
@@ -249,6 +249,8 @@ class NoncrossingPartition(CatalanObject):
         steps = tuple(steps)
         return _partition(dyck_to_partition_blocks(steps), steps)
 
+    _from_trusted = _from_dyck_word  # the code is the Dyck word itself
+
     @property
     def size(self) -> int:
         """n: the number of elements partitioned."""
@@ -307,7 +309,7 @@ class NoncrossingPartition(CatalanObject):
     def iterate(cls, n: int) -> Iterator[NoncrossingPartition]:
         """Yield every noncrossing partition of 1..n in canonical order (lexicographic Dyck words)."""
         n = cls._check_n(n)
-        return map(cls._from_dyck_word, _balanced_words(n, (0,), -1, (1,), ()))
+        return map(cls._from_dyck_word, balanced_words(n, (0,), -1, (1,), ()))
 
 
 _partition = trusted_factory(NoncrossingPartition, "blocks", "_word")
@@ -408,6 +410,8 @@ class NoncrossingMatching(CatalanObject):
         steps = tuple(steps)
         return _matching(dyck_to_matching_arcs(steps), steps)
 
+    _from_trusted = _from_dyck_word  # the code is the Dyck word itself
+
     @property
     def size(self) -> int:
         """n: the number of arcs (the points are 1..2n)."""
@@ -456,7 +460,7 @@ class NoncrossingMatching(CatalanObject):
     def iterate(cls, n: int) -> Iterator[NoncrossingMatching]:
         """Yield every noncrossing matching of 1..2n in canonical order (lexicographic Dyck words)."""
         n = cls._check_n(n)
-        return map(cls._from_dyck_word, _balanced_words(n, (0,), -1, (1,), ()))
+        return map(cls._from_dyck_word, balanced_words(n, (0,), -1, (1,), ()))
 
 
 _matching = trusted_factory(NoncrossingMatching, "arcs", "_word")

@@ -80,6 +80,7 @@ class OrderedTree(CatalanObject):
     # A whole tree sets only ``_deg``; a subtree view also sets ``_span = (lo, hi)``, its range
     # in the shared tuple, and every tree may cache ``_ctx`` (the shared subtree ends).
     __slots__ = ("_ctx", "_deg", "_span")
+    _code_slot = "_deg"  # a whole tree from its preorder degrees
     family = "ordered_tree"
     Invalid = InvalidOrderedTree
     _deg: tuple[int, ...]
@@ -117,7 +118,7 @@ class OrderedTree(CatalanObject):
         """
         values = tuple(degrees)
         code = check_lukasiewicz(values, InvalidOrderedTree, f"the preorder degrees {values!r}")
-        return _ordered_root(code)
+        return OrderedTree._from_trusted(code)
 
     def _code(self) -> tuple[int, ...]:
         return self.preorder_degrees()
@@ -127,7 +128,7 @@ class OrderedTree(CatalanObject):
 
     @classmethod
     def _from_dyck_word(cls, steps: tuple[int, ...]) -> OrderedTree:
-        return _ordered_root(dyck_to_lukasiewicz(steps))
+        return OrderedTree._from_trusted(dyck_to_lukasiewicz(steps))
 
     def preorder_degrees(self) -> tuple[int, ...]:
         """The number of children of each node in preorder: n + 1 entries summing to n, last 0."""
@@ -238,7 +239,7 @@ class OrderedTree(CatalanObject):
             msg = f"{len(stack)} unclosed '[' at the end of {text!r}"
             raise InvalidOrderedTree(msg)
         code = tuple(degrees)
-        return _ordered_root(code)
+        return OrderedTree._from_trusted(code)
 
     @classmethod
     def iterate(cls, n: int) -> Iterator[OrderedTree]:
@@ -298,10 +299,9 @@ class OrderedTree(CatalanObject):
             degrees.append(len(kids))
             stack.extend(reversed(kids))
         code = tuple(degrees)
-        return _ordered_root(code)
+        return OrderedTree._from_trusted(code)
 
 
-_ordered_root = trusted_factory(OrderedTree, "_deg")  # a whole tree from its degrees
 _view = trusted_factory(OrderedTree, "_deg", "_span", "_ctx")
 
 
@@ -341,6 +341,7 @@ class LukasiewiczWord(CatalanObject):
     """
 
     __slots__ = ("degrees",)
+    _code_slot = "degrees"
     family = "lukasiewicz_word"
     Invalid = InvalidLukasiewiczWord
     degrees: tuple[int, ...]
@@ -357,7 +358,7 @@ class LukasiewiczWord(CatalanObject):
 
     @classmethod
     def _from_dyck_word(cls, steps: tuple[int, ...]) -> LukasiewiczWord:
-        return cls._trusted(dyck_to_lukasiewicz(steps))  # type: ignore[attr-defined]
+        return cls._from_trusted(dyck_to_lukasiewicz(steps))
 
     @property
     def size(self) -> int:
@@ -394,6 +395,5 @@ class LukasiewiczWord(CatalanObject):
         return _BUILD_WORDS(lukasiewicz_blocks(n))
 
 
-LukasiewiczWord._trusted = staticmethod(trusted_factory(LukasiewiczWord, "degrees"))  # type: ignore[attr-defined]
 _BUILD_TREES = batch_factory(OrderedTree, "_deg")
 _BUILD_WORDS = batch_factory(LukasiewiczWord, "degrees")

@@ -7,7 +7,7 @@ from collections.abc import Iterable, Iterator, Sequence
 from catalan._checks import is_integer, is_natural_token
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
-from catalan.families.words import _balanced_words
+from catalan.families.words import balanced_words
 
 __all__ = [
     "AvoidingPermutation",
@@ -156,6 +156,8 @@ class AvoidingPermutation(CatalanObject):
         steps = tuple(steps)
         return _permutation(stack_word_to_values(steps), steps)
 
+    _from_trusted = _from_dyck_word  # the code is the Dyck word itself
+
     @property
     def size(self) -> int:
         """n: the length of the permutation."""
@@ -187,7 +189,7 @@ class AvoidingPermutation(CatalanObject):
     def iterate(cls, n: int) -> Iterator[AvoidingPermutation]:
         """Yield every 231-avoiding permutation of 1..n in canonical order (lexicographic stack words)."""
         n = cls._check_n(n)
-        return map(cls._from_dyck_word, _balanced_words(n, (0,), -1, (1,), ()))
+        return map(cls._from_dyck_word, balanced_words(n, (0,), -1, (1,), ()))
 
 
 _permutation = trusted_factory(AvoidingPermutation, "values", "_word")

@@ -7,8 +7,8 @@ from collections.abc import Iterable, Iterator, Sequence
 
 from catalan._checks import is_integer, is_natural_token
 from catalan.errors import InvalidObject
-from catalan.families._base import CatalanObject, trusted_factory
-from catalan.families.words import _balanced_words
+from catalan.families._base import CatalanObject
+from catalan.families.words import balanced_words
 
 __all__ = ["InvalidYoungTableau", "YoungTableau"]
 
@@ -67,6 +67,7 @@ class YoungTableau(CatalanObject):
     """
 
     __slots__ = ("rows",)
+    _code_slot = "rows"
     family = "young_tableau"
     Invalid = InvalidYoungTableau
     rows: tuple[tuple[int, ...], tuple[int, ...]]
@@ -125,7 +126,7 @@ class YoungTableau(CatalanObject):
 
     @classmethod
     def _from_dyck_word(cls, steps: tuple[int, ...]) -> YoungTableau:
-        return _tableau(_rows_from_word(steps))
+        return YoungTableau._from_trusted(_rows_from_word(steps))
 
     @property
     def size(self) -> int:
@@ -171,7 +172,6 @@ class YoungTableau(CatalanObject):
         """Yield every standard tableau of shape (n, n), lexicographically by rows."""
         n = cls._check_n(n)
         # Dyck words in decreasing lexicographic order (1 before 0) give increasing top rows.
-        return map(cls._from_dyck_word, _balanced_words(n, (1,), 1, (0,), ()))
+        return map(cls._from_dyck_word, balanced_words(n, (1,), 1, (0,), ()))
 
 
-_tableau = trusted_factory(YoungTableau, "rows")

@@ -123,6 +123,11 @@ class Triangulation(CatalanObject):
     def _from_dyck_word(cls, steps: tuple[int, ...]) -> Triangulation:
         return cls.from_dual_code((*steps, 0))
 
+    @classmethod
+    def _from_trusted(cls, code: tuple[int, ...]) -> Triangulation:
+        """The triangulation of a dual tree code, without validation (internal)."""
+        return cls.from_dual_code(code)
+
     def dual_code(self) -> tuple[int, ...]:
         """The extended preorder code of the dual binary tree (see the class notes)."""
         return self._tree

@@ -12,7 +12,7 @@ from itertools import chain
 from catalan._checks import is_integer
 from catalan._lexwords import lex_blocks
 from catalan.errors import InvalidObject
-from catalan.families._base import CatalanObject, batch_factory, trusted_factory
+from catalan.families._base import CatalanObject, batch_factory
 
 __all__ = [
     "DyckPath",
@@ -26,7 +26,7 @@ __all__ = [
 _set = object.__setattr__
 
 
-def _viable_height(height: int, remaining: int) -> bool:
+def viable_height(height: int, remaining: int) -> bool:
     """A walk at ``height`` can return to 0 in exactly ``remaining`` unit steps."""
     return 0 <= height <= remaining and (remaining - height) % 2 == 0
 
@@ -36,11 +36,19 @@ def _balanced_blocks(n: int, first: object, first_step: int, second: object, emp
     def moves(h: int, _r: int) -> tuple:
         return ((first, h + first_step), (second, h - first_step))
 
-    return lex_blocks(2 * n, 0, moves, _viable_height, empty=empty)
+    return lex_blocks(2 * n, 0, moves, viable_height, empty=empty)
 
 
-def _balanced_words(n: int, first: object, first_step: int, second: object, empty: object) -> Iterator:
-    """The words of :func:`_balanced_blocks`, one by one."""
+def balanced_words(n: int, first: object, first_step: int, second: object, empty: object) -> Iterator:
+    """The balanced words of size ``n`` over two letters in lexicographic order, one by one.
+
+    ``first`` is the smaller letter and moves the height by ``first_step`` (+1 or -1), ``second``
+    the other way; each word is the concatenation of its letters starting from ``empty``. The
+    Dyck words are ``balanced_words(n, (0,), -1, (1,), ())``.
+
+    >>> list(balanced_words(2, "(", 1, ")", ""))
+    ['(())', '()()']
+    """
     return chain.from_iterable(_balanced_blocks(n, first, first_step, second, empty))
 
 
@@ -90,6 +98,7 @@ class DyckPath(CatalanObject):
     """
 
     __slots__ = ("steps",)
+    _code_slot = "steps"
     family = "dyck_path"
     Invalid = InvalidDyckPath
     steps: tuple[int, ...]
@@ -128,7 +137,7 @@ class DyckPath(CatalanObject):
 
     @classmethod
     def _from_dyck_word(cls, steps: tuple[int, ...]) -> DyckPath:
-        return cls._trusted(tuple(steps))  # type: ignore[attr-defined]
+        return cls._from_trusted(tuple(steps))
 
     def heights(self) -> tuple[int, ...]:
         """The heights after 0, 1, ..., 2n steps (2n + 1 values, first and last 0)."""
@@ -200,6 +209,7 @@ class Parentheses(CatalanObject):
     """
 
     __slots__ = ("text",)
+    _code_slot = "text"
     family = "parentheses"
     Invalid = InvalidParentheses
     text: str
@@ -235,7 +245,7 @@ class Parentheses(CatalanObject):
 
     @classmethod
     def _from_dyck_word(cls, steps: tuple[int, ...]) -> Parentheses:
-        return cls._trusted("".join("(" if s else ")" for s in steps))  # type: ignore[attr-defined]
+        return cls._from_trusted("".join("(" if s else ")" for s in steps))
 
     @property
     def size(self) -> int:
@@ -290,6 +300,7 @@ class LatticePath(CatalanObject):
     """
 
     __slots__ = ("steps",)
+    _code_slot = "steps"
     family = "lattice_path"
     Invalid = InvalidLatticePath
     steps: str
@@ -324,7 +335,7 @@ class LatticePath(CatalanObject):
 
     @classmethod
     def _from_dyck_word(cls, steps: tuple[int, ...]) -> LatticePath:
-        return cls._trusted("".join("N" if s else "E" for s in steps))  # type: ignore[attr-defined]
+        return cls._from_trusted("".join("N" if s else "E" for s in steps))
 
     @property
     def size(self) -> int:
@@ -360,11 +371,7 @@ class LatticePath(CatalanObject):
         n = cls._check_n(n)
         return _BUILD_LATTICEPATH(_balanced_blocks(n, "E", -1, "N", ""))
 
-DyckPath._trusted = staticmethod(trusted_factory(DyckPath, "steps"))  # type: ignore[attr-defined]
 
-Parentheses._trusted = staticmethod(trusted_factory(Parentheses, "text"))  # type: ignore[attr-defined]
-
-LatticePath._trusted = staticmethod(trusted_factory(LatticePath, "steps"))  # type: ignore[attr-defined]
 _BUILD_DYCKPATH = batch_factory(DyckPath, "steps")
 _BUILD_PARENTHESES = batch_factory(Parentheses, "text")
 _BUILD_LATTICEPATH = batch_factory(LatticePath, "steps")

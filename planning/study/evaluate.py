@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from catalan.paper_sampler import check_alpha
+from catalan.biased_sampler import check_alpha
 from planning.geometry import COLLISIONS, _choose
 from planning.objective import RANDOM_MODES, _path_major
 from planning.paths import _frame, sample_and_check

@@ -112,7 +112,7 @@ def _broken(name, forward, inverse, source="dyck_path", target="parentheses"):
     return Bijection(name, source, target, forward, inverse)
 
 
-_paren = catalan.Parentheses._trusted
+_paren = catalan.Parentheses._from_trusted
 _to_paren = BIJECTIONS["parentheses"].forward
 _from_paren = BIJECTIONS["parentheses"].inverse
 
@@ -153,15 +153,12 @@ def test_verify_reports_missed_target():
         def iterate(cls, n):
             return (p for p in catalan.DyckPath.iterate(n) if p.steps[:2] != (1, 1))
 
-    import catalan.registry as registry
+    import catalan.families._registry as registry
 
     bijection = Bijection("half", "dyck_path", "parentheses", _to_paren, _from_paren)
-    original = registry._FAMILIES["dyck_path"]
-    registry._FAMILIES["dyck_path"] = Half
-    try:
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setitem(registry._FAMILIES, "dyck_path", Half)
         report = catalan.verify(3, [bijection])
-    finally:
-        registry._FAMILIES["dyck_path"] = original
     ce = report.failures[0].counterexample
     assert (ce.n, ce.check) == (2, "onto") and str(ce.obj) == "(())"
 

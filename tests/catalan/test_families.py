@@ -60,6 +60,16 @@ def test_validation_reconstructs_enumerated(name):
 
 
 @pytest.mark.parametrize("name", NAMES)
+def test_trusted_constructor_inverts_the_code(name):
+    """The one trusted-constructor convention: ``cls._from_trusted(obj._code()) == obj``."""
+    cls = FAMILIES[name]
+    for n in range(7):
+        for o in catalan.iterate(name, n):
+            rebuilt = cls._from_trusted(o._code())
+            assert type(rebuilt) is cls and rebuilt == o and str(rebuilt) == str(o)
+
+
+@pytest.mark.parametrize("name", NAMES)
 def test_immutable_and_copyable(name):
     obj = list(catalan.iterate(name, 3))[2]
     attr = next(a for a in ("steps", "text", "degrees", "diagonals", "_deg", "_bits", "blocks",

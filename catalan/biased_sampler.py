@@ -1,0 +1,493 @@
+r"""Parque's biased sampler of Lukasiewicz words (ordered trees): step-wise and in batches.
+
+(This module was called ``catalan.paper_sampler``, after the paper; that name remains an alias
+for one release.)
+
+The sampler of V. Parque, "Learning Obstacle-Avoiding Lattice Paths using Swarm Heuristics:
+Exploring the Bijection to Ordered Trees" (equations 5-12 and Algorithm 1) builds the preorder
+child counts :math:`t_1, \dots, t_n` of an ordered tree with ``n`` nodes from left to right:
+
+.. math::
+
+    S_i = \sum_{j < i} (t_j - 1), \qquad
+    U_i = (n - 1) - \sum_{j < i} t_j, \qquad
+    L_i = \min\bigl(1 - \operatorname{sgn}(S_i),\ U_i\bigr),
+
+    \lambda_i = r_i \Bigl(\frac{i - 1}{n}\Bigr)^{\alpha}, \qquad
+    t_i = \bigl\lfloor L_i + \lambda_i (U_i - L_i) + \tfrac12 \bigr\rfloor,
+
+with :math:`r_i` uniform on :math:`[0, 1)` and rounding half up.
+
+**The** :math:`L_n` **correction.** The paper states :math:`L_i = 1 - \operatorname{sgn}(S_i)` and
+claims :math:`L_n = U_n = 0`. By induction :math:`S_i \ge 0`, :math:`U_i \ge 0` and
+:math:`S_i + U_i = n - i` for every ``i`` (each step keeps :math:`t_i \in [L_i, U_i]`, and when
+:math:`S_i = 0` with ``i < n`` the invariant gives :math:`U_i = n - i \ge 1`, so
+:math:`t_i \ge 1` is possible). At ``i = n`` this forces :math:`S_n = U_n = 0`, so the paper's own
+formula gives :math:`L_n = 1 > U_n = 0`: an empty range. The only ``i`` with
+:math:`1 - \operatorname{sgn}(S_i) > U_i` is ``i = n`` (it needs :math:`S_i = 0 = U_i`, hence
+``i = n``), so clamping, :math:`L_i = \min(1 - \operatorname{sgn}(S_i), U_i)`, changes nothing
+else and forces :math:`t_n = 0`. Every output is then a Lukasiewicz word: the entries sum to
+``n - 1`` and every proper prefix sum of :math:`t_j - 1` is :math:`S_{i+1} \ge 0`.
+
+**Support (what the sampler can reach).** Every Lukasiewicz word satisfies
+:math:`L_i \le t_i \le U_i`, so the bounds exclude nothing. But the factor
+:math:`((i - 1)/n)^\alpha` is 0 at ``i = 1`` for every :math:`\alpha > 0`, so then
+:math:`t_1 = L_1 = 1` always (for ``n >= 2``): the root has exactly one child, and only
+:math:`C_{n-2}` of the :math:`C_{n-1}` words can occur. For a fixed :math:`\alpha > 0` the
+support is smaller still (entry ``i`` can exceed :math:`L_i` by at most
+:math:`\lfloor ((i-1)/n)^\alpha (U_i - L_i) + \frac12 \rfloor`, less one when this is an integer);
+the union over all :math:`\alpha > 0` is exactly the words with :math:`t_1 = 1`. Only
+:math:`\alpha = 0` (where :math:`0^0 = 1`, so :math:`\lambda_i = r_i`) reaches all
+:math:`C_{n-1}` words. The distribution is biased, never uniform for ``n >= 4``; use the
+uniform samplers of the families for uniform words.
+
+**Random stream.** The words are drawn in blocks of up to 16384 (``_BLOCK_WORDS``); for a
+block of ``m`` words the sampler draws ``r = rng.random((n, m))`` and uses ``r[i - 1, b]`` for
+entry ``i`` of word ``b`` of the block (entry-major, so that each vectorised step reads one
+contiguous row). A single word (``size=None``) uses ``rng.random(n)``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from catalan._checks import check_optional_size, check_size
+from catalan.families.ordered_tree import LukasiewiczWord
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+__all__ = ["LukasiewiczState", "sample_lukasiewicz"]
+
+#: Words drawn per block of the batch sampler: large enough that numpy's per-call overhead is
+#: small, small enough that the per-entry vectors stay in cache.
+_BLOCK_WORDS = 16384
+
+
+def check_alpha(alpha: Any, name: str = "alpha") -> np.ndarray:
+    """Return ``alpha`` as a float64 array of values in ``[0, inf]``, or raise naming the value."""
+    try:
+        if isinstance(alpha, (str, bytes)) or np.asarray(alpha).dtype.kind in "USO":
+            raise TypeError
+        arr = np.asarray(alpha, dtype=np.float64)
+    except (TypeError, ValueError):
+        msg = f"{name} must be a non-negative real number or an array of them; got {alpha!r}"
+        raise TypeError(msg) from None
+    if isinstance(alpha, (bool, np.bool_)) or np.asarray(alpha).dtype == np.bool_:
+        msg = f"{name} must be a non-negative real number, not a boolean; got {alpha!r}"
+        raise TypeError(msg)
+    bad = np.isnan(arr) | (arr < 0)
+    if bad.any():
+        where = np.argwhere(np.atleast_1d(bad))[0]
+        value = np.atleast_1d(arr)[tuple(where)]
+        pos = "" if arr.ndim == 0 else f" at index {tuple(int(w) for w in where)}"
+        msg = f"{name} must be >= 0 (inf allowed, NaN not); got {float(value)!r}{pos}"
+        raise ValueError(msg)
+    return arr
+
+
+def _check_nodes(n_nodes: Any) -> int:
+    n = check_size(n_nodes, "n_nodes")
+    if n < 1:
+        msg = f"n_nodes must be at least 1 (a tree has a root); got {n}"
+        raise ValueError(msg)
+    return n
+
+
+@dataclass(frozen=True, slots=True)
+class LukasiewiczState:
+    r"""The state of the step-wise sampler before entry ``position`` of a word of ``n_nodes``.
+
+    Immutable: :meth:`advance` returns the next state. ``excess`` is :math:`S_i` and
+    ``remaining`` is :math:`U_i` of the module docstring; :meth:`bounds` gives the range
+    :math:`[L_i, U_i]` of the next entry and :meth:`draw` the paper's biased choice in it.
+
+    Parameters
+    ----------
+    n_nodes : int
+        Number of nodes ``n >= 1`` (the word has ``n`` entries).
+    position : int, optional
+        The 1-based index ``i`` of the next entry; ``n + 1`` once the word is complete.
+    excess : int, optional
+        :math:`S_i = \sum_{j<i} (t_j - 1)`.
+    remaining : int, optional
+        :math:`U_i = (n - 1) - \sum_{j<i} t_j`; default ``n - 1`` (the start state).
+
+    Raises
+    ------
+    ValueError
+        If the fields are not a reachable state (they must satisfy
+        ``excess + remaining == n - position`` with both non-negative, or be the complete
+        state ``position = n + 1``, ``excess = -1``, ``remaining = 0``).
+
+    Notes
+    -----
+    Each method costs O(1); a word costs O(n) steps. Reference: Parque, equations 5-12.
+
+    Examples
+    --------
+    >>> state = LukasiewiczState.start(4)
+    >>> state.bounds()
+    (1, 3)
+    >>> state = state.advance(2)
+    >>> state.position, state.excess, state.remaining, state.bounds()
+    (2, 1, 1, (0, 1))
+    >>> for t in (0, 1, 0):
+    ...     state = state.advance(t)
+    >>> state.done
+    True
+    >>> state.advance(0)
+    Traceback (most recent call last):
+    ...
+    ValueError: the word of 4 nodes is complete; no entry 5 to advance
+    """
+
+    n_nodes: int
+    position: int = 1
+    excess: int = 0
+    remaining: int | None = None
+
+    def __post_init__(self) -> None:
+        n = _check_nodes(self.n_nodes)
+        remaining = n - 1 if self.remaining is None else self.remaining
+        if self.position == n + 1:
+            valid = self.excess == -1 and remaining == 0
+        else:
+            valid = (1 <= self.position <= n and self.excess >= 0 and remaining >= 0
+                     and self.excess + remaining == n - self.position)
+        if not valid:
+            msg = (
+                f"not a sampler state for {n} nodes: position={self.position}, "
+                f"excess={self.excess}, remaining={remaining} (need excess + remaining == "
+                f"n_nodes - position, both >= 0, or the complete state position=n_nodes+1, "
+                f"excess=-1, remaining=0)"
+            )
+            raise ValueError(msg)
+        object.__setattr__(self, "remaining", remaining)
+
+    @classmethod
+    def start(cls, n_nodes: int) -> LukasiewiczState:
+        """The state before the first entry: ``position=1, excess=0, remaining=n_nodes-1``.
+
+        Examples
+        --------
+        >>> LukasiewiczState.start(3)
+        LukasiewiczState(n_nodes=3, position=1, excess=0, remaining=2)
+        """
+        return cls(n_nodes)
+
+    @property
+    def done(self) -> bool:
+        """Whether all ``n_nodes`` entries have been chosen.
+
+        Examples
+        --------
+        >>> LukasiewiczState.start(1).advance(0).done
+        True
+        """
+        return self.position > self.n_nodes
+
+    def bounds(self) -> tuple[int, int]:
+        r"""The bounds ``(L_i, U_i)`` of the next entry, with the clamped :math:`L_i`.
+
+        Here :math:`L_i = \min(1 - \mathrm{sgn}\,S_i, U_i)`. Every entry in the range keeps the word
+        completable, and every Lukasiewicz word with this prefix continues with an entry in it.
+
+        Examples
+        --------
+        >>> LukasiewiczState(3, position=3, excess=0, remaining=0).bounds()  # i = n: t_n = 0
+        (0, 0)
+        """
+        if self.done:
+            msg = f"the word of {self.n_nodes} nodes is complete; it has no entry {self.position}"
+            raise ValueError(msg)
+        upper = int(self.remaining)  # type: ignore[arg-type]
+        lower = min(1 if self.excess == 0 else 0, upper)
+        return lower, upper
+
+    def factor(self, alpha: float) -> float:
+        r"""The paper's :math:`((i - 1)/n)^\alpha` for the next entry ``i`` (``0 ** 0 == 1``).
+
+        Examples
+        --------
+        >>> LukasiewiczState.start(4).advance(1).factor(2.0)
+        0.0625
+        """
+        return ((self.position - 1) / self.n_nodes) ** float(alpha)
+
+    def draw(self, r: float, alpha: float) -> int:
+        r"""The paper's entry :math:`\lfloor L + r ((i-1)/n)^\alpha (U - L) + 1/2 \rfloor`.
+
+        Parameters
+        ----------
+        r : float
+            A number in ``[0, 1)``.
+        alpha : float
+            The curvature preference, ``>= 0``.
+
+        Examples
+        --------
+        >>> state = LukasiewiczState.start(5).advance(1)
+        >>> state.draw(0.0, 1.0), state.draw(0.99, 0.0), state.draw(0.99, 1.0)
+        (1, 3, 1)
+        """
+        if isinstance(r, bool) or not isinstance(r, (int, float, np.floating, np.integer)):
+            msg = f"r must be a real number in [0, 1); got {r!r}"
+            raise TypeError(msg)
+        if not 0.0 <= r < 1.0:
+            msg = f"r must be in [0, 1); got {r!r}"
+            raise ValueError(msg)
+        lower, upper = self.bounds()
+        if not (type(alpha) is float and alpha >= 0.0):  # the common case needs no numpy
+            alpha = float(check_alpha(alpha))
+        lam = r * self.factor(alpha)
+        return math.floor(lower + lam * (upper - lower) + 0.5)
+
+    def advance(self, t: int) -> LukasiewiczState:
+        """The state after choosing entry ``t`` for the current position.
+
+        Raises
+        ------
+        ValueError
+            If the word is complete or ``t`` is outside :meth:`bounds`.
+
+        Examples
+        --------
+        >>> LukasiewiczState.start(3).advance(0)
+        Traceback (most recent call last):
+        ...
+        ValueError: entry 1 must be in [1, 2]; got 0
+        """
+        if self.done:
+            msg = (f"the word of {self.n_nodes} nodes is complete; "
+                   f"no entry {self.position} to advance")
+            raise ValueError(msg)
+        if isinstance(t, (bool, np.bool_)) or not isinstance(t, (int, np.integer)):
+            msg = f"entry {self.position} must be an integer; got {t!r}"
+            raise TypeError(msg)
+        t = int(t)
+        lower, upper = self.bounds()
+        if not lower <= t <= upper:
+            msg = f"entry {self.position} must be in [{lower}, {upper}]; got {t!r}"
+            raise ValueError(msg)
+        return LukasiewiczState(
+            self.n_nodes, self.position + 1, self.excess + t - 1,
+            int(self.remaining) - t,  # type: ignore[arg-type]
+        )
+
+
+def factor_table(n_entries: int, denominator: int, alpha: np.ndarray) -> tuple[np.ndarray, Any]:
+    """Return ``(table, index)``: ``table[i, m] = (i / denominator) ** unique_alpha[m]``.
+
+    ``index`` maps each word of the batch to its column (``None`` when all share one alpha).
+    """
+    base = np.arange(n_entries, dtype=np.float64) / denominator
+    flat = alpha.ravel()
+    if flat.size and np.all(flat == flat[0]):
+        return np.power(base, flat[0])[:, None], None
+    uniq, index = np.unique(flat, return_inverse=True)
+    return np.power(base[:, None], uniq[None, :]), index.ravel()
+
+
+def climb_block(
+    r: np.ndarray, targets: np.ndarray, total: int, table: np.ndarray, index: Any,
+    on_row: Callable[[int, np.ndarray], bool] | None = None,
+) -> np.ndarray:
+    r"""Run the paper's equations for a block of words: one numpy step per entry for all words.
+
+    Generalised bounds (planning uses them for rectangles): with :math:`Y_{i-1}` the sum of the
+    earlier entries, :math:`U_i = \mathrm{total} - Y_{i-1}` and
+    :math:`L_i = \min(\max(0, D_i - Y_{i-1}), U_i)` for the targets :math:`D_i` (a lower bound
+    on :math:`Y_i`). The paper's case is ``total = n - 1`` and :math:`D_i = i`, where
+    :math:`\max(0, i - Y_{i-1}) = 1 - \mathrm{sgn}(S_i)`.
+
+    Parameters
+    ----------
+    r : ndarray, shape (n, k)
+        The uniform numbers, entry-major: ``r[i, b]`` is used for entry ``i`` of word ``b``.
+        Overwritten.
+    targets : ndarray of int, shape (n,)
+    total : int
+    table, index
+        From :func:`factor_table`.
+    on_row : callable, optional
+        Called as ``on_row(i, row)`` once entry ``i`` (0-based) of every word is in ``row``;
+        returning false stops the loop (the later rows are then left as uniforms). Planning
+        uses it to check collisions column by column and stop once every path has collided.
+
+    Returns
+    -------
+    ndarray of float64, shape (n, k)
+        The entries (integer valued), written into ``r``.
+    """
+    n, k = r.shape
+    if total == n - 1 and np.array_equal(targets, lukasiewicz_targets(n)):
+        return _paper_block(r, table, index, on_row)
+    y = np.zeros(k)
+    upper = np.empty(k)
+    lower = np.empty(k)
+    fac = np.empty(k) if index is not None else None
+    for i in range(n):
+        row = r[i]
+        np.subtract(total, y, out=upper)
+        np.subtract(targets[i], y, out=lower)
+        np.maximum(lower, 0.0, out=lower)
+        np.minimum(lower, upper, out=lower)
+        np.subtract(upper, lower, out=upper)  # the span U - L
+        if index is None:
+            np.multiply(row, table[i, 0], out=row)
+        else:
+            np.take(table[i], index, out=fac)
+            np.multiply(row, fac, out=row)
+        np.multiply(row, upper, out=row)
+        np.add(lower, row, out=row)
+        np.add(row, 0.5, out=row)
+        np.floor(row, out=row)
+        np.add(y, row, out=y)
+        if on_row is not None and not on_row(i, row):
+            break
+    return r
+
+
+def _paper_block(r: np.ndarray, table: np.ndarray, index: Any,
+                 on_row: Callable[[int, np.ndarray], bool] | None = None) -> np.ndarray:
+    """:func:`climb_block` for the paper's case, using ``S_i = Y_{i-1} - (i - 1)``.
+
+    Same floating-point operations in the same order as the general loop (so the same
+    results); ``L_i = 1`` exactly when ``Y_{i-1} = i - 1`` for ``i < n``, and ``t_n = 0``.
+    """
+    n, k = r.shape
+    y = np.zeros(k)
+    span = np.empty(k)
+    low = np.empty(k, dtype=bool)
+    fac = np.empty(k) if index is not None else None
+    for i in range(n - 1):
+        row = r[i]
+        np.equal(y, i, out=low)
+        np.subtract(n - 1, y, out=span)
+        np.subtract(span, low, out=span)
+        if index is None:
+            np.multiply(row, table[i, 0], out=row)
+        else:
+            np.take(table[i], index, out=fac)
+            np.multiply(row, fac, out=row)
+        np.multiply(row, span, out=row)
+        np.add(row, low, out=row)
+        np.add(row, 0.5, out=row)
+        np.floor(row, out=row)
+        np.add(y, row, out=y)
+        if on_row is not None and not on_row(i, row):
+            return r
+    r[n - 1] = 0.0
+    if on_row is not None:
+        on_row(n - 1, r[n - 1])
+    return r
+
+
+def lukasiewicz_targets(n_nodes: int) -> np.ndarray:
+    """The targets ``D_i = i`` of the paper's case (see :func:`climb_block`)."""
+    return np.arange(1, n_nodes + 1, dtype=np.float64)
+
+
+def sample_lukasiewicz(
+    n_nodes: int,
+    alpha: float | ArrayLike,
+    *,
+    rng: np.random.Generator | int | None = None,
+    size: int | None = None,
+) -> Any:
+    r"""Draw Lukasiewicz words of ``n_nodes`` entries with Parque's alpha-biased sampler.
+
+    See the module docstring for the equations, the :math:`L_n` correction (which makes
+    :math:`t_n = 0` always) and the support. Small ``alpha`` makes early entries large (in the
+    lattice-path picture: climb first, an L-shaped path); large ``alpha`` keeps the entries at
+    their lower bounds (the path hugs the diagonal).
+
+    Parameters
+    ----------
+    n_nodes : int
+        Number of nodes ``n >= 1`` of the tree; the word has ``n`` entries summing to ``n - 1``.
+    alpha : float or array_like of float
+        Curvature preference in ``[0, inf]``. With ``size`` given, an array is broadcast to
+        shape ``(size,)``: one alpha per word.
+    rng : numpy.random.Generator or int or None, optional
+        Passed to :func:`numpy.random.default_rng`; see the module docstring for the order in
+        which the batch uses its numbers.
+    size : int or None, optional
+        ``None`` for one word, else the number of words.
+
+    Returns
+    -------
+    LukasiewiczWord or ndarray
+        For ``size=None`` a :class:`~catalan.LukasiewiczWord`; otherwise an int64 array of
+        shape ``(size, n_nodes)``, one word per row (stored column-major, as the sampler
+        works entry by entry; ``numpy.ascontiguousarray`` gives row-major order).
+
+    Raises
+    ------
+    TypeError
+        If ``n_nodes`` or ``size`` is not an integer, or ``alpha`` is not a real number.
+    ValueError
+        If ``n_nodes < 1``, ``size < 0``, ``alpha`` is negative or NaN, or an ``alpha`` array
+        does not broadcast to ``(size,)`` (or is not a scalar when ``size`` is ``None``).
+
+    Notes
+    -----
+    Runtime complexity: O(n) per word. The batch form runs one vectorised numpy step per entry
+    for a block of up to 16384 words at once: about 2 million words per second at ``n = 50``
+    with one alpha, about 0.65 million with a different alpha for every word (the factors
+    :math:`((i-1)/n)^\alpha` then cost ``n`` powers per distinct alpha); see
+    ``benchmarks/bench_sampler.py``. A single word costs about 10 microseconds per entry.
+
+    Examples
+    --------
+    >>> word = sample_lukasiewicz(8, 1.0, rng=7)
+    >>> word.degrees, sum(word.degrees)
+    ((1, 2, 1, 0, 1, 2, 0, 0), 7)
+    >>> words = sample_lukasiewicz(8, [0.0, 100.0], rng=7, size=2)
+    >>> words.shape, words[1].tolist()
+    ((2, 8), [1, 1, 1, 1, 1, 1, 1, 0])
+    >>> bool((sample_lukasiewicz(50, 0.5, rng=1, size=1000)[:, -1] == 0).all())
+    True
+    >>> sample_lukasiewicz(0, 1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: n_nodes must be at least 1 (a tree has a root); got 0
+    """
+    n = _check_nodes(n_nodes)
+    k = check_optional_size(size)
+    alphas = check_alpha(alpha)
+    if k is None:
+        if alphas.ndim != 0:
+            msg = f"with size=None alpha must be a scalar; got an array of shape {alphas.shape}"
+            raise ValueError(msg)
+        words = _sample_batch(n, alphas.reshape(1), 1, np.random.default_rng(rng))
+        return _as_word(words[0])
+    try:
+        alphas = np.broadcast_to(alphas, (k,))
+    except ValueError:
+        msg = f"alpha of shape {alphas.shape} does not broadcast to size ({k},)"
+        raise ValueError(msg) from None
+    return _sample_batch(n, alphas, k, np.random.default_rng(rng))
+
+
+def _sample_batch(n: int, alphas: np.ndarray, k: int, gen: np.random.Generator) -> np.ndarray:
+    out = np.empty((n, k), dtype=np.int64)  # entry-major, returned as the (k, n) view out.T
+    targets = lukasiewicz_targets(n)
+    for start in range(0, k, _BLOCK_WORDS):
+        stop = min(k, start + _BLOCK_WORDS)
+        r = gen.random((n, stop - start))
+        table, index = factor_table(n, n, alphas[start:stop])
+        climb_block(r, targets, n - 1, table, index)
+        out[:, start:stop] = r
+    return out.T
+
+
+def _as_word(degrees: np.ndarray) -> Any:
+    """Wrap one word as a :class:`~catalan.LukasiewiczWord` (a 1-D array without that class)."""
+    return LukasiewiczWord._from_trusted(tuple(degrees.tolist()))  # valid by construction
