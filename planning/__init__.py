@@ -17,11 +17,12 @@ from catalan._version import __version__
 from planning.astar import GridPathResult, shortest_grid_path
 from planning.benchmark_maps import benchmark_map_descriptions, benchmark_maps
 from planning.drawing import draw_map
+from planning.errors import InvalidCell, MapError, MapFormatError, PathOptionError
 
 # Sampled paths, the objective and the exact baselines
 from planning.exact import count_paths, optimal_path, sample_feasible
-from planning.geometry import Frame, PathOptionError
-from planning.grid import GridMap, MapError, MapFormatError
+from planning.geometry import Frame
+from planning.grid import GridMap
 from planning.mapio import Scenario, read_scenarios
 from planning.objective import PathObjective
 
@@ -64,6 +65,7 @@ __all__ = [
     "Frame",
     "GridMap",
     "GridPathResult",
+    "InvalidCell",
     "MapError",
     "MapFormatError",
     "OptimizeResult",

@@ -20,7 +20,8 @@ from itertools import pairwise
 import networkx as nx
 import numpy as np
 
-from planning.grid import GridMap, MapError, parse_cell
+from planning._checks import check_free_cell
+from planning.grid import GridMap
 
 __all__ = ["GridPathResult", "shortest_grid_path"]
 
@@ -91,14 +92,7 @@ def grid_graph(blocked: np.ndarray) -> nx.Graph:
 
 
 def _cell(grid: GridMap, what: str, cell: Cell | None, default: Cell) -> Cell:
-    if cell is None:
-        return default
-    x, y = parse_cell(what, cell)
-    if not grid.is_free(x, y):
-        state = "blocked" if 0 <= x < grid.width and 0 <= y < grid.height else "outside the map"
-        msg = f"{what} {(x, y)} is {state}; choose a free cell of the {grid.width} x {grid.height} map"
-        raise MapError(msg)
-    return (x, y)
+    return default if cell is None else check_free_cell(what, cell, grid.blocked)
 
 
 def shortest_grid_path(
@@ -127,7 +121,7 @@ def shortest_grid_path(
 
     Raises
     ------
-    MapError
+    InvalidCell
         If an overriding start or goal is blocked or outside the map.
 
     Notes

@@ -44,7 +44,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from planning.grid import parse_cell
+from planning._checks import check_choice, check_free_cell
+from planning.errors import PathOptionError
 
 if TYPE_CHECKING:
     from planning.grid import GridMap
@@ -63,15 +64,8 @@ SIDES = ("above", "below")
 FAMILIES = ("diagonal", "monotone")
 
 
-class PathOptionError(ValueError):
-    """An unknown side, collision model or family, or a bad start/goal for a path query."""
-
-
-def _choose(what: str, value: object, choices: tuple[str, ...]) -> str:
-    if not isinstance(value, str) or value not in choices:
-        msg = f"unknown {what} {value!r}; choose one of {', '.join(repr(c) for c in choices)}"
-        raise PathOptionError(msg)
-    return value
+#: Old name of :func:`planning._checks.check_choice`, kept for code written against it.
+_choose = check_choice
 
 
 def swept_extents(rise: np.ndarray, collision: str) -> tuple[np.ndarray, np.ndarray]:
@@ -96,7 +90,7 @@ def swept_extents(rise: np.ndarray, collision: str) -> tuple[np.ndarray, np.ndar
         return rise, zero
     if collision == "node":
         return zero - 1, zero  # -1: nothing to check in column x - 1
-    _choose("collision model", collision, COLLISIONS)
+    check_choice("collision model", collision, COLLISIONS)
     raise AssertionError  # pragma: no cover
 
 
@@ -157,10 +151,10 @@ class Frame:
         PathOptionError
             For an unknown side or family, or a start/goal outside the map or blocked.
         """
-        side = _choose("side", side, SIDES)
-        family = _choose("family", family, FAMILIES)
-        start = grid.start if start is None else _cell(grid, "start", start)
-        goal = grid.goal if goal is None else _cell(grid, "goal", goal)
+        side = check_choice("side", side, SIDES)
+        family = check_choice("family", family, FAMILIES)
+        start = grid.start if start is None else check_free_cell("start", start, grid.blocked)
+        goal = grid.goal if goal is None else check_free_cell("goal", goal, grid.blocked)
         (sx, sy), (gx, gy) = start, goal
         box = grid.blocked[min(sy, gy) : max(sy, gy) + 1, min(sx, gx) : max(sx, gx) + 1]
         if gx < sx:
@@ -273,14 +267,6 @@ class Frame:
         if collision == "node":
             return np.ones(y.shape, dtype=bool)
         return self.up_free[self.a, y] > self.b - y
-
-
-def _cell(grid: GridMap, what: str, cell: tuple[int, int]) -> tuple[int, int]:
-    x, y = parse_cell(what, cell, PathOptionError)
-    if not grid.is_free(x, y):
-        msg = f"{what} {(x, y)} is outside the map or blocked (map {grid.width} x {grid.height})"
-        raise PathOptionError(msg)
-    return x, y
 
 
 def _free_runs(blocked: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -20,36 +20,24 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from planning._checks import check_free_cell
+from planning._checks import parse_cell as parse_cell  # re-export (old import path)
+from planning.errors import InvalidCell, MapError, MapFormatError
+from planning.mapio import (
+    format_movingai,
+    format_text,
+    parse_movingai,
+    parse_text,
+    read_image,
+    write_image,
+)
+
 if TYPE_CHECKING:
     from os import PathLike
 
     from numpy.typing import ArrayLike
 
-__all__ = ["GridMap", "MapError", "MapFormatError"]
-
-
-class MapError(ValueError):
-    """Bad map data: an array that is not a 2-D boolean grid, or a bad start or goal cell.
-
-    Examples
-    --------
-    >>> GridMap.from_array([[0, 1], [0, 0]], goal=(1, 0))
-    Traceback (most recent call last):
-    ...
-    planning.grid.MapError: goal (1, 0) is a blocked cell
-    """
-
-
-class MapFormatError(MapError):
-    """A malformed map or scenario file; the message names the file, line and column.
-
-    Examples
-    --------
-    >>> GridMap.from_text("..\\n.x", source="tiny.txt")
-    Traceback (most recent call last):
-    ...
-    planning.grid.MapFormatError: tiny.txt, line 2, column 2: unknown character 'x'; ...
-    """
+__all__ = ["GridMap", "InvalidCell", "MapError", "MapFormatError"]
 
 
 def _validate_blocked(array: ArrayLike) -> np.ndarray:
@@ -85,46 +73,6 @@ def _validate_blocked(array: ArrayLike) -> np.ndarray:
     # A view of a read-only base cannot be made writeable again (``setflags(write=True)``
     # raises), so shared maps (the cached benchmark maps, frames) stay intact.
     return base.view()
-
-
-def parse_cell(what: str, cell: Any, error: type[ValueError] = MapError) -> tuple[int, int]:
-    """Return ``cell`` as a pair of Python ints, refusing strings, booleans and non-integers.
-
-    >>> parse_cell("start", (3, 4.0))
-    (3, 4)
-    >>> parse_cell("goal", (0.5, 1))
-    Traceback (most recent call last):
-    ...
-    planning.grid.MapError: goal must be a pair of integers (x, y); got (0.5, 1)
-    """
-    try:
-        if isinstance(cell, (str, bytes)) or len(cell) != 2:
-            raise TypeError
-        x, y = cell
-        if isinstance(x, (bool, np.bool_)) or isinstance(y, (bool, np.bool_)):
-            raise TypeError
-        if int(x) != x or int(y) != y:
-            raise TypeError
-        return int(x), int(y)
-    except (TypeError, ValueError, OverflowError):
-        msg = f"{what} must be a pair of integers (x, y); got {cell!r}"
-        raise error(msg) from None
-
-
-def _validate_cell(what: str, cell: Any, blocked: np.ndarray) -> tuple[int, int]:
-    """Return ``cell`` as a tuple of two Python ints inside the map and free."""
-    x, y = parse_cell(what, cell)
-    height, width = blocked.shape
-    if not (0 <= x < width and 0 <= y < height):
-        msg = (
-            f"{what} {(x, y)} is outside the map; x must be in 0..{width - 1} "
-            f"and y in 0..{height - 1}"
-        )
-        raise MapError(msg)
-    if blocked[y, x]:
-        msg = f"{what} {(x, y)} is a blocked cell"
-        raise MapError(msg)
-    return x, y
 
 
 @dataclass(frozen=True, eq=False, slots=True)
@@ -181,8 +129,8 @@ class GridMap:
         height, width = blocked.shape
         start = (0, 0) if self.start is None else self.start
         goal = (width - 1, height - 1) if self.goal is None else self.goal
-        start = _validate_cell("start", start, blocked)
-        goal = _validate_cell("goal", goal, blocked)
+        start = check_free_cell("start", start, blocked)
+        goal = check_free_cell("goal", goal, blocked)
         if goal[0] < start[0] or goal[1] < start[1]:
             msg = (
                 f"goal {goal} is not up-right of start {start}; need goal x >= start x and "
@@ -237,7 +185,7 @@ class GridMap:
         >>> GridMap.from_array([[0, 2]])
         Traceback (most recent call last):
         ...
-        planning.grid.MapError: a map must hold booleans or 0/1 numbers; got 2 at row y=0, ...
+        planning.errors.MapError: a map must hold booleans or 0/1 numbers; got 2 at row y=0, ...
         """
         return cls(array, start, goal, name)
 
@@ -368,8 +316,6 @@ class GridMap:
         .#.
         ...
         """
-        from planning.mapio import parse_text
-
         return cls(parse_text(text, source=source), start, goal, name)
 
     def to_text(self) -> str:
@@ -383,8 +329,6 @@ class GridMap:
         #.
         ..
         """
-        from planning.mapio import format_text
-
         return format_text(self.blocked)
 
     @classmethod
@@ -440,8 +384,6 @@ class GridMap:
         >>> GridMap.from_movingai(folder / "tiny.map", goal=(1, 0))
         GridMap(width=3, height=2, start=(0, 0), goal=(1, 0), blocked=1, name='tiny')
         """
-        from planning.mapio import parse_movingai
-
         path = Path(path)
         text = path.read_text(encoding="ascii", errors="replace")
         blocked = parse_movingai(text, source=str(path))
@@ -461,8 +403,6 @@ class GridMap:
         >>> GridMap.from_movingai(target).shape
         (1, 1)
         """
-        from planning.mapio import format_movingai
-
         Path(path).write_text(format_movingai(self.blocked), encoding="ascii")
 
     @classmethod
@@ -512,8 +452,6 @@ class GridMap:
         >>> GridMap.from_image(target) == GridMap(grid.blocked, name="tiny")
         True
         """
-        from planning.mapio import read_image
-
         path = Path(path)
         blocked = read_image(path, threshold=threshold)
         return cls(blocked, start, goal, path.stem if name is None else name)
@@ -531,6 +469,4 @@ class GridMap:
         >>> GridMap.from_image(target, start=(1, 0)).blocked
         array([[ True, False]])
         """
-        from planning.mapio import write_image
-
         write_image(self.blocked, Path(path))

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from planning.grid import MapError, MapFormatError
+from planning.errors import MapError, MapFormatError
 
 if TYPE_CHECKING:
     from os import PathLike
@@ -146,7 +146,7 @@ def parse_movingai(text: str, *, source: str = "<movingai>") -> np.ndarray:
     >>> parse_movingai("type octile\\nheight 1\\nwidth 3\\nmap\\n.T.\\nxyz\\n", source="m.map")
     Traceback (most recent call last):
     ...
-    planning.grid.MapFormatError: m.map, line 6, column 1: trailing content after the 1 map ...
+    planning.errors.MapFormatError: m.map, line 6, column 1: trailing content after the 1 map ...
     """
     lines = [line.rstrip() for line in text.splitlines()]
     if not lines or not lines[0]:

@@ -20,10 +20,10 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from planning.errors import InvalidBounds
 from planning.exact import optimal_path
 from planning.objective import PathObjective
 from planning.optimizers import get_optimizer, minimize
-from planning.optimizers.errors import InvalidBounds
 
 if TYPE_CHECKING:
     from planning.grid import GridMap
@@ -55,7 +55,7 @@ def _check_alpha_bounds(bounds: Any) -> tuple[float, float]:
     >>> _check_alpha_bounds((-1, 1))
     Traceback (most recent call last):
     ...
-    planning.optimizers.errors.InvalidBounds: bounds must satisfy 0 <= low < high < inf (alpha ...
+    planning.errors.InvalidBounds: bounds must satisfy 0 <= low < high < inf (alpha ...
     """
     try:
         lo, hi = (float(v) for v in bounds)

@@ -15,6 +15,13 @@ Examples
 300
 """
 
+from planning.errors import (
+    AskTellError,
+    InvalidBounds,
+    InvalidOption,
+    OptimizerError,
+    UnknownMethod,
+)
 from planning.optimizers._base import Optimizer, spawn_generators
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds, repair
 from planning.optimizers._minimize import minimize, minimize_many
@@ -25,13 +32,6 @@ from planning.optimizers.debest import DEBest
 from planning.optimizers.derand import DERand
 from planning.optimizers.desim import DESim
 from planning.optimizers.dps import DPS
-from planning.optimizers.errors import (
-    AskTellError,
-    InvalidBounds,
-    InvalidOption,
-    OptimizerError,
-    UnknownMethod,
-)
 from planning.optimizers.pso import PSO
 from planning.optimizers.psofer import PSOFER
 from planning.optimizers.psosp import PSOSP

@@ -24,10 +24,11 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
+from planning._checks import check_choice, check_count
+from planning.errors import AskTellError, InvalidOption
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds
 from planning.optimizers._presets import PRESETS
 from planning.optimizers._result import OptimizeResult
-from planning.optimizers.errors import AskTellError, InvalidOption
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -57,13 +58,6 @@ def spawn_generators(rng: Any, runs: int | None) -> list[np.random.Generator]:
         return list(rng.spawn(runs))
     seq = rng if isinstance(rng, np.random.SeedSequence) else np.random.SeedSequence(rng)
     return [np.random.default_rng(child) for child in seq.spawn(runs)]
-
-
-def _positive_int(name: str, value: Any, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
-        msg = f"{name} must be an integer >= {minimum}, got {value!r}"
-        raise InvalidOption(msg)
-    return int(value)
 
 
 class Optimizer:
@@ -137,10 +131,10 @@ class Optimizer:
         self._low, self._high = parse_bounds(bounds)
         self._width = self._high - self._low
         self._dim = self._low.size
-        self._popsize = _positive_int("popsize", popsize, self.min_popsize)
-        self._budget = None if budget is None else _positive_int("budget", budget, 1)
+        self._popsize = check_count("popsize", popsize, self.min_popsize, InvalidOption)
+        self._budget = None if budget is None else check_count("budget", budget, 1, InvalidOption)
         self._batched = runs is not None
-        self._runs = 1 if runs is None else _positive_int("runs", runs, 1)
+        self._runs = 1 if runs is None else check_count("runs", runs, 1, InvalidOption)
         self._rngs = spawn_generators(rng, runs)
         self._options = self._resolve_options(preset, options)
         self._configure()
@@ -196,11 +190,7 @@ class Optimizer:
 
     @staticmethod
     def _choice(options: Mapping[str, Any], key: str, choices: tuple[str, ...]) -> str:
-        value = options[key]
-        if value not in choices:
-            msg = f"{key} must be one of {', '.join(map(repr, choices))}, got {value!r}"
-            raise InvalidOption(msg)
-        return value
+        return check_choice(key, options[key], choices, InvalidOption)
 
     @staticmethod
     def _number(

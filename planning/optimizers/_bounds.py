@@ -9,7 +9,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from planning.optimizers.errors import InvalidBounds, InvalidOption
+from planning._checks import check_choice
+from planning.errors import InvalidBounds, InvalidOption
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -131,6 +132,6 @@ def repair(
             raise InvalidOption(msg)
         out = np.where(outside, low + uniform * (high - low), trial)
     else:
-        msg = f"unknown bound handling {rule!r}; choose one of {', '.join(BOUND_HANDLING)}"
-        raise InvalidOption(msg)
+        check_choice("bound handling", rule, BOUND_HANDLING, InvalidOption)
+        raise AssertionError  # pragma: no cover - check_choice raised
     return np.clip(out, low, high), outside

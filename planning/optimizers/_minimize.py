@@ -7,10 +7,10 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from planning.errors import AskTellError
 from planning.optimizers._base import Optimizer
 from planning.optimizers._registry import get_optimizer
 from planning.optimizers._result import OptimizeResult
-from planning.optimizers.errors import AskTellError
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike

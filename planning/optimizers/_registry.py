@@ -4,12 +4,12 @@ from __future__ import annotations
 
 from types import MappingProxyType
 
+from planning.errors import UnknownMethod
 from planning.optimizers._base import Optimizer
 from planning.optimizers.debest import DEBest
 from planning.optimizers.derand import DERand
 from planning.optimizers.desim import DESim
 from planning.optimizers.dps import DPS
-from planning.optimizers.errors import UnknownMethod
 from planning.optimizers.pso import PSO
 from planning.optimizers.psofer import PSOFER
 from planning.optimizers.psosp import PSOSP

@@ -6,7 +6,8 @@ from types import MappingProxyType
 
 import numpy as np
 
-from planning.optimizers._base import _positive_int
+from planning._checks import check_count
+from planning.errors import InvalidOption
 from planning.optimizers._swarm import ConstrictedSwarm
 
 __all__ = ["PSOSP", "species_seeds"]
@@ -122,7 +123,7 @@ class PSOSP(ConstrictedSwarm):
         if opts["pmax"] is None:
             self._pmax = self._popsize
         else:
-            self._pmax = min(_positive_int("pmax", opts["pmax"], 1), self._popsize)
+            self._pmax = min(check_count("pmax", opts["pmax"], 1, InvalidOption), self._popsize)
         self._reset: np.ndarray | None = None
 
     def _propose(self, idx: np.ndarray) -> np.ndarray:

@@ -6,7 +6,8 @@ from types import MappingProxyType
 
 import numpy as np
 
-from planning.optimizers._base import _positive_int
+from planning._checks import check_count
+from planning.errors import InvalidOption
 from planning.optimizers._de import DEBase
 from planning.optimizers._sampling import distinct_indices, roulette, truncated_normal
 
@@ -100,7 +101,7 @@ class SaDE(DEBase):
     def _configure(self) -> None:
         super()._configure()
         opts = self._options
-        self._lp = _positive_int("learning_period", opts["learning_period"], 1)
+        self._lp = check_count("learning_period", opts["learning_period"], 1, InvalidOption)
         self._f_mean = self._number(opts, "f_mean")
         self._f_sd = self._number(opts, "f_sd", 0.0)
         self._cr_init = self._number(opts, "cr_init", 0.0, 1.0)

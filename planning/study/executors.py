@@ -19,7 +19,7 @@ from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from typing import Any
 
-from planning.study.errors import StudyError
+from planning.errors import StudyError
 
 __all__ = ["as_executor", "run_tasks"]
 

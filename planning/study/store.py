@@ -33,7 +33,7 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
-from planning.study.errors import StoreError
+from planning.errors import StoreError
 
 __all__ = [
     "CELLS",

@@ -22,16 +22,16 @@ from typing import Any
 import numpy as np
 
 from catalan._version import __version__
+from planning._checks import check_choice, check_count
 from planning.benchmark_maps import benchmark_maps
-from planning.geometry import COLLISIONS, FAMILIES, SIDES, PathOptionError, _choose
+from planning.errors import ConfigMismatch, InvalidBounds, OptimizerError, StoreError, StudyError
+from planning.geometry import COLLISIONS, FAMILIES, SIDES
 from planning.grid import GridMap
 from planning.objective import RANDOM_MODES
 from planning.optimizers import OPTIMIZERS, PRESETS, get_optimizer
-from planning.optimizers.errors import InvalidBounds, OptimizerError
 from planning.paths import PathResult, _frame
 from planning.plan import ALPHA_BOUNDS, _check_alpha_bounds
 from planning.study import store
-from planning.study.errors import ConfigMismatch, StoreError, StudyError
 from planning.study.executors import run_tasks
 from planning.study.runner import expand_history, run_task
 
@@ -48,18 +48,11 @@ def _map_digest(grid: GridMap) -> str:
 
 
 def _positive(name: str, value: Any, minimum: int = 1) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
-        msg = f"{name} must be an integer >= {minimum}; got {value!r}"
-        raise StudyError(msg)
-    return int(value)
+    return check_count(name, value, minimum, StudyError)
 
 
 def _choice(name: str, value: Any, choices: Sequence[str]) -> str:
-    """:func:`planning.geometry._choose`, raising a :class:`StudyError`."""
-    try:
-        return _choose(name, value, tuple(choices))
-    except PathOptionError as exc:
-        raise StudyError(str(exc)) from None
+    return check_choice(name, value, choices, StudyError)
 
 
 def _resolve_maps(maps: Any) -> dict[str, GridMap]:

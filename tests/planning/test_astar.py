@@ -115,7 +115,7 @@ def test_no_corner_cutting() -> None:
 @pytest.mark.parametrize(
     "kwargs, pattern",
     [
-        ({"start": (1, 0)}, r"start \(1, 0\) is blocked"),
+        ({"start": (1, 0)}, r"start \(1, 0\) is a blocked cell"),
         ({"goal": (5, 0)}, r"goal \(5, 0\) is outside the map"),
     ],
 )

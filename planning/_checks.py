@@ -1,0 +1,122 @@
+"""The argument checks shared by the modules of :mod:`planning` (one definition each).
+
+Internal to the package but a declared API: every module checks a choice, a count or a cell
+with these, so the messages read the same everywhere. Each check takes the exception class to
+raise, so a study reports a :class:`~planning.errors.StudyError` and an optimizer an
+:class:`~planning.errors.InvalidOption` with the same wording.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+import numpy as np
+
+from planning.errors import InvalidCell, PathOptionError
+
+__all__ = ["check_choice", "check_count", "check_free_cell", "parse_cell"]
+
+
+def check_choice(what: str, value: Any, choices: Iterable[str],
+                 error: type[Exception] = PathOptionError) -> str:
+    """Return ``value`` if it is one of the strings ``choices``, else raise ``error``.
+
+    The message quotes the value and lists the choices in their given order.
+
+    Examples
+    --------
+    >>> check_choice("side", "above", ("above", "below"))
+    'above'
+    >>> check_choice("side", 3, ("above", "below"))
+    Traceback (most recent call last):
+    ...
+    planning.errors.PathOptionError: unknown side 3; choose one of 'above', 'below'
+    """
+    choices = tuple(choices)
+    if not isinstance(value, str) or value not in choices:
+        msg = f"unknown {what} {value!r}; choose one of {', '.join(repr(c) for c in choices)}"
+        raise error(msg)
+    return value
+
+
+def check_count(what: str, value: Any, minimum: int = 1,
+                error: type[Exception] = ValueError) -> int:
+    """Return ``value`` as an ``int`` if it is an integer (not a bool) ``>= minimum``.
+
+    Examples
+    --------
+    >>> check_count("runs", 3)
+    3
+    >>> check_count("runs", 2.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: runs must be an integer >= 1; got 2.0
+    """
+    if (isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer))
+            or value < minimum):
+        msg = f"{what} must be an integer >= {minimum}; got {value!r}"
+        raise error(msg)
+    return int(value)
+
+
+def parse_cell(what: str, cell: Any, error: type[Exception] = InvalidCell) -> tuple[int, int]:
+    """Return ``cell`` as a pair of Python ints, refusing strings, booleans and non-integers.
+
+    Examples
+    --------
+    >>> parse_cell("start", (3, 4.0))
+    (3, 4)
+    >>> parse_cell("goal", (0.5, 1))
+    Traceback (most recent call last):
+    ...
+    planning.errors.InvalidCell: goal must be a pair of integers (x, y); got (0.5, 1)
+    """
+    try:
+        if isinstance(cell, (str, bytes)) or len(cell) != 2:
+            raise TypeError
+        x, y = cell
+        if isinstance(x, (bool, np.bool_)) or isinstance(y, (bool, np.bool_)):
+            raise TypeError
+        if int(x) != x or int(y) != y:
+            raise TypeError
+        return int(x), int(y)
+    except (TypeError, ValueError, OverflowError):
+        msg = f"{what} must be a pair of integers (x, y); got {cell!r}"
+        raise error(msg) from None
+
+
+def check_free_cell(what: str, cell: Any, blocked: np.ndarray) -> tuple[int, int]:
+    """Return ``cell`` as ``(x, y)`` ints if it is a free cell of ``blocked[y, x]``.
+
+    The one "is this cell free" check of the package (maps, path queries, grid search).
+
+    Raises
+    ------
+    InvalidCell
+        If ``cell`` is not a pair of integers, lies outside the map or is blocked.
+
+    Examples
+    --------
+    >>> blocked = np.array([[False, True]])
+    >>> check_free_cell("start", (0, 0), blocked)
+    (0, 0)
+    >>> check_free_cell("goal", (1, 0), blocked)
+    Traceback (most recent call last):
+    ...
+    planning.errors.InvalidCell: goal (1, 0) is a blocked cell
+    >>> check_free_cell("goal", (2, 0), blocked)
+    Traceback (most recent call last):
+    ...
+    planning.errors.InvalidCell: goal (2, 0) is outside the map; x must be in 0..1 and y in 0..0
+    """
+    x, y = parse_cell(what, cell)
+    height, width = blocked.shape
+    if not (0 <= x < width and 0 <= y < height):
+        msg = (f"{what} {(x, y)} is outside the map; x must be in 0..{width - 1} "
+               f"and y in 0..{height - 1}")
+        raise InvalidCell(msg)
+    if blocked[y, x]:
+        msg = f"{what} {(x, y)} is a blocked cell"
+        raise InvalidCell(msg)
+    return x, y

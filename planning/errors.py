@@ -1,0 +1,153 @@
+"""Every exception of :mod:`planning`, at the bottom of the package (it imports nothing).
+
+Bad input is a :class:`ValueError` subclass per concern: a bad map (:class:`MapError`, a
+malformed file :class:`MapFormatError`, a bad start or goal cell :class:`InvalidCell`), a bad path
+query option (:class:`PathOptionError`), a bad optimizer method, option or bounds
+(:class:`OptimizerError` and its subclasses), a bad study configuration or store
+(:class:`StudyError` and its subclasses). Misuse of the ask/tell protocol is an
+:class:`AskTellError`. The modules that raise them re-export them under their old names
+(``planning.grid.MapError``, ``planning.optimizers.errors.InvalidOption``, ...).
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "AskTellError",
+    "ConfigMismatch",
+    "InvalidBounds",
+    "InvalidCell",
+    "InvalidOption",
+    "MapError",
+    "MapFormatError",
+    "OptimizerError",
+    "PathOptionError",
+    "StoreError",
+    "StudyError",
+    "UnknownMethod",
+]
+
+
+# -- maps and path queries --------------------------------------------------------------------
+class MapError(ValueError):
+    """Bad map data: an array that is not a 2-D boolean grid, or a bad start or goal cell.
+
+    Examples
+    --------
+    >>> from planning import GridMap
+    >>> GridMap.from_array([[0, 2]])
+    Traceback (most recent call last):
+    ...
+    planning.errors.MapError: a map must hold booleans or 0/1 numbers; got 2 at row y=0, ...
+    """
+
+
+class MapFormatError(MapError):
+    """A malformed map or scenario file; the message names the file, line and column.
+
+    Examples
+    --------
+    >>> from planning import GridMap
+    >>> GridMap.from_text("..\\n.x", source="tiny.txt")
+    Traceback (most recent call last):
+    ...
+    planning.errors.MapFormatError: tiny.txt, line 2, column 2: unknown character 'x'; ...
+    """
+
+
+class PathOptionError(ValueError):
+    """An unknown side, collision model, path shape or random mode, or a bad path option."""
+
+
+class InvalidCell(MapError, PathOptionError):
+    """A start or goal that is not a pair of integers, lies outside the map or is blocked.
+
+    Both a :class:`MapError` (raised while building a map) and a :class:`PathOptionError`
+    (raised for the cells of a path query), so either ``except`` clause catches it.
+
+    Examples
+    --------
+    >>> from planning import GridMap
+    >>> GridMap.from_array([[0, 1], [0, 0]], goal=(1, 0))
+    Traceback (most recent call last):
+    ...
+    planning.errors.InvalidCell: goal (1, 0) is a blocked cell
+    """
+
+
+# -- optimizers -------------------------------------------------------------------------------
+class OptimizerError(ValueError):
+    """Base class of the bad-input errors of :mod:`planning.optimizers`."""
+
+
+class UnknownMethod(OptimizerError):
+    """A method name that is not registered in :data:`planning.OPTIMIZERS`.
+
+    Examples
+    --------
+    >>> from planning.optimizers import get_optimizer
+    >>> get_optimizer("nelder-mead")
+    Traceback (most recent call last):
+    ...
+    planning.errors.UnknownMethod: unknown method 'nelder-mead'; choose one of ...
+    """
+
+
+class InvalidOption(OptimizerError):
+    """An option the optimizer does not have, a value out of range, a bad preset or budget.
+
+    Examples
+    --------
+    >>> from planning.optimizers import PSO
+    >>> PSO([(0, 1)], inertia=0.5)
+    Traceback (most recent call last):
+    ...
+    planning.errors.InvalidOption: unknown option 'inertia' for method 'pso'; ...
+    """
+
+
+class InvalidBounds(OptimizerError):
+    """Bounds that are not finite ``(low, high)`` pairs with ``low < high``.
+
+    Examples
+    --------
+    >>> from planning.optimizers import PSO
+    >>> PSO([(1, 0)])
+    Traceback (most recent call last):
+    ...
+    planning.errors.InvalidBounds: bound 0 is (1.0, 0.0); low must be below high
+    """
+
+
+class AskTellError(RuntimeError):
+    """The ask/tell protocol was not followed (tell without ask, wrong shapes, budget used).
+
+    Examples
+    --------
+    >>> from planning.optimizers import PSO
+    >>> PSO([(0, 1)]).tell([[0.5]], [1.0])
+    Traceback (most recent call last):
+    ...
+    planning.errors.AskTellError: tell() without a pending ask()
+    """
+
+
+# -- studies ----------------------------------------------------------------------------------
+class StudyError(ValueError):
+    """A bad study configuration: unknown map or method, bad runs, budget, seed or option.
+
+    Examples
+    --------
+    >>> from planning.study import Study
+    >>> Study(maps=["map99"])
+    Traceback (most recent call last):
+    ...
+    planning.errors.StudyError: unknown benchmark map 'map99'; choose map01 .. map20 or pass GridMap objects
+    """
+
+
+class ConfigMismatch(StudyError):
+    """An output folder holds a study with another configuration; the message names the keys."""
+
+
+class StoreError(StudyError):
+    """An output folder whose files cannot be read as a study (not a kill's truncated line)."""
