@@ -2,20 +2,29 @@
 
 Usage::
 
-    catalan-plan solve MAP [--method M] [--budget B] [--seed S] [--collision C] [-o PNG]
+    catalan-plan solve MAP [--start X,Y] [--goal X,Y] [--method M] [--budget B] [--seed S]
+                           [--collision C] [-o PNG]
+    catalan-plan solve MAP --scen FILE [--index K | --all] [...]
     catalan-plan study [--maps ...] [--methods ...] [--runs R] [--budget B] [--seed S]
                        [--collision C] [--workers N | --scheduler ADDRESS] [--resume] -o DIR
     catalan-plan report DIR
     catalan-plan maps -o DIR
 
 ``MAP`` is a benchmark name (``map01`` .. ``map20``) or a file: ``.map`` (Moving AI), ``.png``
-(dark pixels blocked) or ``.txt`` (``#`` blocked). Progress bars appear on a terminal only.
-Every error is one line on stderr and exit status 2.
+(dark pixels blocked) or ``.txt`` (``#`` blocked). ``--start``/``--goal`` take cells ``X,Y`` in
+the maps' convention: ``y = 0`` is the *bottom* row (default: the map's corners, the paper's
+set-up). ``--scen`` reads the queries of a Moving AI scenario file instead, in that file's own
+convention (``y = 0`` the top row, converted); ``--index K`` (default 0) picks problem ``K``
+of the file counted from 0, ``--all`` solves every problem. Progress bars appear on a terminal
+only. Exit status: 0 when a collision-free path was found (for ``--all``: for every problem), 1
+when the run found none (the reason is printed and the picture shows the attempted path), 2 for
+bad input or usage, with one line on stderr.
 """
 
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from pathlib import Path
 from typing import Any, NoReturn
@@ -55,6 +64,51 @@ def _load_map(spec: str) -> Any:
                                       source=str(path))
 
 
+_CELL = re.compile(r"^\s*(-?\d+)\s*,\s*(-?\d+)\s*$")
+
+
+def _cell_arg(option: str, text: str | None) -> tuple[int, int] | None:
+    """``"X,Y"`` as a pair of ints (None stays None); anything else is a usage error."""
+    if text is None:
+        return None
+    match = _CELL.match(text)
+    if match is None:
+        msg = (f"{option} {text!r} is not a cell; expected X,Y (two integers, y = 0 the "
+               f"bottom row), e.g. {option} 3,4")
+        raise _Fail(msg)
+    return int(match.group(1)), int(match.group(2))
+
+
+def _scenario_queries(args: argparse.Namespace, grid: Any) -> list[tuple[int, Any]]:
+    """The ``(index, Scenario)`` pairs that ``--scen``, ``--index`` and ``--all`` select."""
+    from planning.mapio import read_scenarios
+
+    if args.start is not None or args.goal is not None:
+        msg = "--scen gives the start and goal; drop --start/--goal"
+        raise _Fail(msg)
+    path = Path(args.scen)
+    if not path.is_file():
+        msg = f"scenario file {args.scen!r} does not exist"
+        raise _Fail(msg)
+    scenarios = read_scenarios(path)
+    if not scenarios:
+        msg = f"scenario file {args.scen!r} holds no problems"
+        raise _Fail(msg)
+    for k, s in enumerate(scenarios):
+        if (s.width, s.height) != (grid.width, grid.height):
+            msg = (f"{args.scen}: problem {k} is for a {s.width} x {s.height} map ({s.map}); "
+                   f"{args.map} is {grid.width} x {grid.height}")
+            raise _Fail(msg)
+    if args.all:
+        return list(enumerate(scenarios))
+    index = 0 if args.index is None else args.index
+    if not 0 <= index < len(scenarios):
+        msg = (f"--index {index} is out of range: {args.scen} has {len(scenarios)} problems "
+               f"(0..{len(scenarios) - 1})")
+        raise _Fail(msg)
+    return [(index, scenarios[index])]
+
+
 def _names(values: list[str] | None) -> list[str] | None:
     if not values:
         return None
@@ -71,6 +125,15 @@ def _parser() -> _Parser:
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     solve = sub.add_parser("solve", help="optimise alpha on one map")
     solve.add_argument("map", help="benchmark name (map01..map20) or a .map/.png/.txt file")
+    solve.add_argument("--start", help="start cell X,Y (y = 0 the bottom row; default the "
+                       "map's bottom-left corner)")
+    solve.add_argument("--goal", help="goal cell X,Y (y = 0 the bottom row; default the map's "
+                       "top-right corner)")
+    solve.add_argument("--scen", help="a Moving AI .scen file: solve its problems (the file's "
+                       "top-left origin is converted)")
+    pick = solve.add_mutually_exclusive_group()
+    pick.add_argument("--index", type=int, help="with --scen: the problem, from 0 (default 0)")
+    pick.add_argument("--all", action="store_true", help="with --scen: every problem")
     solve.add_argument("--method", default="sade", choices=list(OPTIMIZERS))
     solve.add_argument("--budget", type=int, default=1000)
     solve.add_argument("--seed", type=int, default=0)
@@ -104,13 +167,48 @@ def _solve(args: argparse.Namespace) -> int:
     import planning
 
     grid = _load_map(args.map)
-    res = planning.plan(grid, method=args.method, budget=args.budget, rng=args.seed,
-                        collision=args.collision)
+    if args.scen is None:
+        if args.index is not None or args.all:
+            msg = "--index and --all need --scen FILE"
+            raise _Fail(msg)
+        queries = [(None, (_cell_arg("--start", args.start), _cell_arg("--goal", args.goal)))]
+    else:
+        queries = [(k, (s.start, s.goal)) for k, s in _scenario_queries(args, grid)]
+    if args.all and args.output:
+        msg = "-o draws one query; drop --all or -o"
+        raise _Fail(msg)
+    solved = 0
+    for k, (start, goal) in queries:
+        res = planning.plan(grid, start=start, goal=goal, method=args.method,
+                            budget=args.budget, rng=args.seed, collision=args.collision)
+        solved += res.feasible
+        if args.all:
+            text = (f"length {res.length:.4f}" if res.feasible else
+                    f"no collision-free path ({res.reason})")
+            print(f"problem {k}: start {start} goal {goal}: {text}")
+            continue
+        _report_solve(args, grid, res, k)
+    if args.all:
+        print(f"{solved} of {len(queries)} problems solved with a collision-free path")
+        return 0 if solved == len(queries) else 1
+    return 0 if solved else 1
+
+
+def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | None) -> None:
+    """Print one solved query (and draw it with ``-o``)."""
+    import planning
+
     opt = res.optimum
-    print(f"map {grid.name or args.map} ({grid.width} x {grid.height}), method {res.method}, "
-          f"{res.nfev} evaluations, seed {args.seed}, {args.collision} collision model")
-    print(f"best alpha {res.alpha:.6g}: " + (f"collision-free path of length {res.length:.4f}"
-          if res.feasible else f"no collision-free path found ({res.path.reason})"))
+    nodes = res.nodes
+    where = "" if not nodes else f" from {nodes[0]} to {res.path.goal}"
+    problem = "" if index is None else f", problem {index} of {args.scen}"
+    print(f"map {grid.name or args.map} ({grid.width} x {grid.height}){problem}{where}, "
+          f"method {res.method}, {res.nfev} evaluations, seed {args.seed}, {args.collision} "
+          f"collision model")
+    if res.feasible:
+        print(f"best alpha {res.alpha:.6g}: collision-free path of length {res.length:.4f}")
+    else:
+        print(f"no collision-free path found: {res.reason}")
     if opt is not None and opt.feasible:
         gap = f", gap {res.gap:.2%}" if res.feasible else ""
         print(f"exact optimum {opt.length:.4f}{gap}")
@@ -123,13 +221,15 @@ def _solve(args: argparse.Namespace) -> int:
         ax = fig.subplots()
         if opt is not None and opt.feasible:
             planning.draw_map(grid, opt, ax=ax, alpha=0.9, color="tab:red", linewidth=1.2)
-        planning.draw_map(grid, res.path if res.feasible else None, ax=ax, alpha=1.0,
-                          linewidth=2.0, title=f"{grid.name}: {res.method}, alpha "
-                          f"{res.alpha:.3g}, length {res.length:.2f} (red: optimum)")
+        state = (f"length {res.length:.2f}" if res.feasible
+                 else "no collision-free path (attempt drawn)")
+        endpoints = {} if not nodes else {"start": nodes[0], "goal": res.path.goal}
+        planning.draw_map(grid, res.path if nodes else None, ax=ax, alpha=1.0,
+                          linewidth=2.0, **endpoints, title=f"{grid.name}: {res.method}, {state} "
+                          f"(red: optimum)")
         Path(args.output).parent.mkdir(parents=True, exist_ok=True)
         fig.savefig(args.output, dpi=110)
         print(f"picture written to {Path(args.output).resolve()}")
-    return 0
 
 
 def _study(args: argparse.Namespace) -> int:

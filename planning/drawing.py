@@ -81,6 +81,8 @@ def draw_map(
     cells: Iterable[tuple[int, int]] | None = None,
     cell_color: Any = "tab:orange",
     endpoints: bool = True,
+    start: tuple[int, int] | None = None,
+    goal: tuple[int, int] | None = None,
     title: str | None = None,
 ) -> Axes:
     """Draw a map (blocked cells dark, ``y = 0`` at the bottom), its start and goal, and paths.
@@ -113,6 +115,9 @@ def draw_map(
         Colour of the shaded cells.
     endpoints : bool, optional
         Mark the start (circle) and the goal (star).
+    start, goal : tuple of int, optional
+        The query's cells to mark; default those of a path batch's frame, else the map's
+        default query.
     title : str, optional
         Axes title; default the map's name.
 
@@ -172,7 +177,9 @@ def draw_map(
         LineCollection(lines, colors=[to_rgba(color, alpha)], linewidths=linewidth, zorder=2)
     )
     if endpoints:
-        start, goal = _endpoints(grid, paths)
+        default_start, default_goal = _endpoints(grid, paths)
+        start = default_start if start is None else start
+        goal = default_goal if goal is None else goal
         ax.plot(*start, marker="o", color="tab:green", markersize=7, zorder=3, linestyle="")
         ax.plot(*goal, marker="*", color="tab:red", markersize=11, zorder=3, linestyle="")
     ax.set_xlim(extent[0], extent[1])

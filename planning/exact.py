@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from planning.geometry import COLLISIONS, Frame, _choose
+from planning.geometry import COLLISIONS, FAMILIES, SIDES, Frame, _choose, check_query
 from planning.paths import PathResult, _frame
 
 if TYPE_CHECKING:
@@ -81,12 +81,13 @@ def optimal_path(
     -------
     PathResult
         ``feasible=False``, ``length=inf`` and a ``reason`` when no path of the family avoids
-        the obstacles; this is a normal result, not an exception.
+        the obstacles, or when the start or goal is outside the map or blocked; this is a
+        normal result, not an exception.
 
     Raises
     ------
     PathOptionError
-        For an unknown option or a bad start/goal.
+        For an unknown option or a start/goal that is not a pair of integers.
 
     Notes
     -----
@@ -118,6 +119,12 @@ def optimal_path(
     >>> optimal_path(blocked, side="below").reason
     'no feasible path: no collision-free path of the diagonal family below the diagonal ...'
     """
+    start, goal, problem = check_query(grid, start, goal)
+    if problem is not None:
+        _choose("collision model", collision, COLLISIONS)
+        _choose("side", side, SIDES)
+        _choose("family", family, FAMILIES)
+        return PathResult((), (), float("inf"), False, f"no feasible path: {problem}", goal)
     frame, collision, min_h = _setup(grid, side, collision, family, start, goal)
     a, b = frame.a, frame.b
     cost = np.full(b + 1, np.inf)

@@ -40,11 +40,11 @@ The final vertical climb checks column ``a`` rows :math:`[Y_a, b]` under ``"stai
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from planning.grid import parse_cell
+from planning.grid import cell_problem, parse_cell
 
 if TYPE_CHECKING:
     from planning.grid import GridMap
@@ -55,6 +55,7 @@ __all__ = [
     "SIDES",
     "Frame",
     "PathOptionError",
+    "check_query",
     "swept_extents",
 ]
 
@@ -159,8 +160,8 @@ class Frame:
         """
         side = _choose("side", side, SIDES)
         family = _choose("family", family, FAMILIES)
-        start = grid.start if start is None else _cell(grid, "start", start)
-        goal = grid.goal if goal is None else _cell(grid, "goal", goal)
+        start = _cell(grid, "start", grid.start if start is None else start)
+        goal = _cell(grid, "goal", grid.goal if goal is None else goal)
         (sx, sy), (gx, gy) = start, goal
         box = grid.blocked[min(sy, gy) : max(sy, gy) + 1, min(sx, gx) : max(sx, gx) + 1]
         if gx < sx:
@@ -275,11 +276,38 @@ class Frame:
         return self.up_free[self.a, y] > self.b - y
 
 
+def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
+                                                               tuple[int, int], str | None]:
+    """Parse ``start`` and ``goal`` (default: the map's query); say why they cannot be used.
+
+    Returns ``(start, goal, problem)``; ``problem`` is None, or a sentence saying which cell is
+    outside the map or blocked (a normal outcome, reported as ``feasible=False``).
+
+    Raises
+    ------
+    PathOptionError
+        If a cell is not a pair of integers (bad syntax is an error, not an outcome).
+
+    Examples
+    --------
+    >>> from planning.grid import GridMap
+    >>> grid = GridMap.from_text("..\\n#.")
+    >>> check_query(grid, None, None)
+    ((0, 0), (1, 1), 'start (0, 0) is a blocked cell')
+    >>> check_query(grid, (1, 0), (0, 1))
+    ((1, 0), (0, 1), None)
+    """
+    s = grid.start if start is None else parse_cell("start", start, PathOptionError)
+    g = grid.goal if goal is None else parse_cell("goal", goal, PathOptionError)
+    problem = cell_problem("start", s, grid.blocked) or cell_problem("goal", g, grid.blocked)
+    return s, g, problem
+
+
 def _cell(grid: GridMap, what: str, cell: tuple[int, int]) -> tuple[int, int]:
     x, y = parse_cell(what, cell, PathOptionError)
-    if not grid.is_free(x, y):
-        msg = f"{what} {(x, y)} is outside the map or blocked (map {grid.width} x {grid.height})"
-        raise PathOptionError(msg)
+    problem = cell_problem(what, (x, y), grid.blocked)
+    if problem is not None:
+        raise PathOptionError(problem)
     return x, y
 
 

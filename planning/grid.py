@@ -5,8 +5,11 @@ Conventions (they are part of the API, see the "Planning on grids" docs page):
 - ``blocked[y, x]`` is a boolean array of shape ``(H, W)``; ``y = 0`` is the *bottom* row and
   ``x = 0`` the left column, so ``(x, y)`` reads like a point in the plane.
 - Cell ``(x, y)`` is the closed unit square centred on the integer point ``(x, y)``.
-- ``start`` and ``goal`` are ``(x, y)`` cells; the goal is up-right of the start
-  (``gx >= sx`` and ``gy >= sy``); both must be free.
+- A map loads whatever its file holds (blocked corners included). Start and goal belong to the
+  *query*: every planner takes ``start=`` and ``goal=``. A map also carries a default query,
+  ``start`` and ``goal`` (the paper's set-up: bottom-left to top-right corner unless given),
+  which the planners use when called without cells. Default corners are not checked (they may
+  be blocked: the planner then reports it); cells given explicitly must be free.
 
 Loaders of top-down formats (text, images, Moving AI ``.map`` files) flip the rows, so that the
 first line of a file is the top row ``y = H - 1``.
@@ -33,7 +36,7 @@ class MapError(ValueError):
 
     Examples
     --------
-    >>> GridMap.from_array([[0, 1], [0, 0]], goal=(1, 0))
+    >>> GridMap.from_array([[0, 1], [0, 0]], goal=(1, 0))  # an explicit cell must be free
     Traceback (most recent call last):
     ...
     planning.grid.MapError: goal (1, 0) is a blocked cell
@@ -111,25 +114,37 @@ def parse_cell(what: str, cell: Any, error: type[ValueError] = MapError) -> tupl
         raise error(msg) from None
 
 
+def cell_problem(what: str, cell: tuple[int, int], blocked: np.ndarray) -> str | None:
+    """Why the parsed cell ``(x, y)`` cannot be a start or goal (outside, blocked), or None.
+
+    >>> cell_problem("goal", (3, 0), np.zeros((2, 2), dtype=bool))
+    'goal (3, 0) is outside the map; x must be in 0..1 and y in 0..1'
+    >>> blocked = np.array([[True, False], [False, False]])  # cell (0, 0) blocked
+    >>> cell_problem("start", (0, 0), blocked), cell_problem("goal", (1, 0), blocked)
+    ('start (0, 0) is a blocked cell', None)
+    """
+    x, y = cell
+    height, width = blocked.shape
+    if not (0 <= x < width and 0 <= y < height):
+        return (f"{what} {(x, y)} is outside the map; x must be in 0..{width - 1} "
+                f"and y in 0..{height - 1}")
+    if blocked[y, x]:
+        return f"{what} {(x, y)} is a blocked cell"
+    return None
+
+
 def _validate_cell(what: str, cell: Any, blocked: np.ndarray) -> tuple[int, int]:
     """Return ``cell`` as a tuple of two Python ints inside the map and free."""
     x, y = parse_cell(what, cell)
-    height, width = blocked.shape
-    if not (0 <= x < width and 0 <= y < height):
-        msg = (
-            f"{what} {(x, y)} is outside the map; x must be in 0..{width - 1} "
-            f"and y in 0..{height - 1}"
-        )
-        raise MapError(msg)
-    if blocked[y, x]:
-        msg = f"{what} {(x, y)} is a blocked cell"
-        raise MapError(msg)
+    problem = cell_problem(what, (x, y), blocked)
+    if problem is not None:
+        raise MapError(problem)
     return x, y
 
 
 @dataclass(frozen=True, eq=False, slots=True)
 class GridMap:
-    """An occupancy grid with a start and a goal cell; immutable, validated, hashable.
+    """An occupancy grid with a default query (start and goal cell); immutable, validated, hashable.
 
     Parameters
     ----------
@@ -137,18 +152,19 @@ class GridMap:
         ``blocked[y, x]`` is true for an obstacle cell; row ``y = 0`` is the bottom row.
         Booleans or the numbers 0 and 1 are accepted; the map keeps a read-only boolean copy.
     start : tuple of int, optional
-        The start cell ``(x, y)``; default ``(0, 0)``, the bottom-left cell.
+        The default query's start cell ``(x, y)``; default ``(0, 0)``, the bottom-left cell
+        (not checked: it may be blocked). Planners take their own ``start=``.
     goal : tuple of int, optional
-        The goal cell ``(x, y)``; default ``(W - 1, H - 1)``, the top-right cell. It must be
-        up-right of the start: ``gx >= sx`` and ``gy >= sy``.
+        The default query's goal cell ``(x, y)``; default ``(W - 1, H - 1)``, the top-right
+        cell (not checked). Any position relative to the start.
     name : str, optional
         A label, used in plots and messages.
 
     Raises
     ------
     MapError
-        If the array is not 2-D, is empty or holds values other than booleans or 0/1, or if the
-        start or goal is outside the map, blocked, or the goal is not up-right of the start.
+        If the array is not 2-D, is empty or holds values other than booleans or 0/1, or if a
+        start or goal given explicitly is not a pair of integers, outside the map or blocked.
 
     Notes
     -----
@@ -179,16 +195,9 @@ class GridMap:
     def __post_init__(self) -> None:
         blocked = _validate_blocked(self.blocked)
         height, width = blocked.shape
-        start = (0, 0) if self.start is None else self.start
-        goal = (width - 1, height - 1) if self.goal is None else self.goal
-        start = _validate_cell("start", start, blocked)
-        goal = _validate_cell("goal", goal, blocked)
-        if goal[0] < start[0] or goal[1] < start[1]:
-            msg = (
-                f"goal {goal} is not up-right of start {start}; need goal x >= start x and "
-                f"goal y >= start y (reflect the map for other quadrants)"
-            )
-            raise MapError(msg)
+        start = (0, 0) if self.start is None else _validate_cell("start", self.start, blocked)
+        goal = ((width - 1, height - 1) if self.goal is None
+                else _validate_cell("goal", self.goal, blocked))
         if not isinstance(self.name, str):
             msg = f"name must be a str; got {self.name!r}"
             raise MapError(msg)
@@ -423,7 +432,8 @@ class GridMap:
             For a missing or wrong header, wrong number or length of rows, unknown characters
             or trailing non-blank lines, naming the file, line and column.
         MapError
-            For a bad start or goal (for instance a blocked corner, as in several game maps).
+            For a bad start or goal given explicitly (blocked corners of game maps are fine: the
+        default query is not checked).
 
         Examples
         --------

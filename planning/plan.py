@@ -21,13 +21,14 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from planning.exact import optimal_path
+from planning.geometry import check_query
 from planning.objective import PathObjective
 from planning.optimizers import get_optimizer, minimize
 from planning.optimizers.errors import InvalidBounds
+from planning.paths import PathResult
 
 if TYPE_CHECKING:
     from planning.grid import GridMap
-    from planning.paths import PathResult
 
 __all__ = ["ALPHA_BOUNDS", "PlanResult", "as_seed_sequence", "objective_seed", "plan"]
 
@@ -148,6 +149,16 @@ class PlanResult:
         return bool(self.path.feasible)
 
     @property
+    def reason(self) -> str:
+        """``"ok"``, or why no collision-free path was found (a bad start or goal, a collision)."""
+        return self.path.reason
+
+    @property
+    def nodes(self) -> tuple[tuple[int, int], ...]:
+        """The lattice points of the best path from start to goal, in map cells (its polyline)."""
+        return self.path.polyline
+
+    @property
     def length(self) -> float:
         """The best path's length, i.e. its score (``inf`` when it is not collision free).
 
@@ -175,9 +186,17 @@ class PlanResult:
         return int(hits[0]) + 1 if hits.size else None
 
 
+def _failed(method: str, goal: tuple[int, int], reason: str) -> PlanResult:
+    """The result of a query refused before any evaluation (e.g. a blocked start)."""
+    path = PathResult((), (), math.inf, False, reason, goal)
+    return PlanResult(path, math.nan, math.inf, math.inf, np.empty(0), None, method, 0)
+
+
 def plan(
     grid: GridMap,
     *,
+    start: tuple[int, int] | None = None,
+    goal: tuple[int, int] | None = None,
     method: str = "sade",
     budget: int = 1000,
     rng: Any = None,
@@ -201,6 +220,10 @@ def plan(
     Parameters
     ----------
     grid : GridMap
+    start, goal : tuple of int, optional
+        The query's cells ``(x, y)`` (y up, any relative position); default the map's own
+        query (the paper's set-up: corner to corner). A cell outside the map or blocked gives
+        a result with ``feasible=False`` and a :attr:`PlanResult.reason`, not an exception.
     method : str, optional
         A name of :data:`planning.OPTIMIZERS` (default ``"sade"``).
     budget : int, optional
@@ -256,15 +279,19 @@ def plan(
     cls = get_optimizer(method)
     box = _check_alpha_bounds(bounds)
     seq = as_seed_sequence(rng)
+    start, goal, problem = check_query(grid, start, goal)
+    if problem is not None:
+        return _failed(cls.name, goal, f"no path: {problem}")
     objective = PathObjective(grid, side=side, collision=collision, family=family,
-                              random=random, n_samples=n_samples, rng=objective_seed(seq))
+                              random=random, n_samples=n_samples, rng=objective_seed(seq),
+                              start=start, goal=goal)
     res = minimize(objective, [box], method=cls, budget=budget, popsize=popsize,
                    rng=seq, vectorized=True, preset=preset, **options)
     best = objective.best_path
     if best is None:  # pragma: no cover - minimize evaluates at least once
         msg = "no evaluation was made"
         raise RuntimeError(msg)
-    optimum = (optimal_path(grid, side=side, collision=collision, family=family)
-               if exact else None)
+    optimum = (optimal_path(grid, side=side, collision=collision, family=family,
+                            start=start, goal=goal) if exact else None)
     return PlanResult(best, float(objective.best_alpha), float(res.fun), objective.penalty,
                       res.history, optimum, cls.name, int(res.nfev))

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import heapq
 import math
+import os
 from itertools import pairwise
 from pathlib import Path
 
@@ -12,7 +13,9 @@ import pytest
 
 from planning import GridMap, GridPathResult, MapError, benchmark_maps, shortest_grid_path
 
-SHARED = Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "movingai"
+#: The shared Moving AI maps; ``CATALAN_MOVINGAI_DIR`` points elsewhere (e.g. from a worktree).
+SHARED = Path(os.environ.get("CATALAN_MOVINGAI_DIR",
+                           Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "movingai"))
 SQRT2 = math.sqrt(2.0)
 
 

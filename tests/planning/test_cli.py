@@ -15,7 +15,7 @@ def test_solve_benchmark_and_files(tmp_path, capsys):
     assert main(["solve", "map03", "--method", "derand", "--budget", "200", "--seed", "3",
                  "-o", str(png)]) == 0
     out = capsys.readouterr().out
-    assert "map map03 (50 x 50), method derand, 200 evaluations" in out
+    assert "map map03 (50 x 50) from (0, 0) to (49, 49), method derand, 200 evaluations" in out
     assert "exact optimum 72.9652" in out and png.stat().st_size > 1000
     grid = benchmark_maps()["map07"]
     (tmp_path / "m.txt").write_text(grid.to_text())
@@ -81,3 +81,59 @@ def test_bad_map_file_and_existing_study(tmp_path, capsys):
     assert main(["study", *TINY, "--budget", "70", "--resume", "-o", str(out)]) == 2
     err = capsys.readouterr().err
     assert "differing keys: budget" in err and len(err.splitlines()) == 1
+
+
+def _scen(tmp_path, rows, width=4, height=3):
+    lines = ["version 1"] + [f"0\tm.map\t{width}\t{height}\t{sx}\t{sy}\t{gx}\t{gy}\t1.0"
+                             for sx, sy, gx, gy in rows]
+    path = tmp_path / "m.scen"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def test_solve_start_goal_and_scenarios(tmp_path, capsys):
+    grid = GridMap.from_text("....\n.##.\n....")
+    grid.to_movingai(tmp_path / "m.map")
+    m = str(tmp_path / "m.map")
+    assert main(["solve", m, "--start", "0,0", "--goal", "3,0", "--budget", "30"]) == 0
+    assert "from (0, 0) to (3, 0)" in capsys.readouterr().out
+    # the scenario file's origin is the top-left: its (0, 2) is our (0, 0), its (0, 0) our (0, 2)
+    scen = _scen(tmp_path, [(0, 2, 0, 0), (0, 2, 3, 2)])
+    assert main(["solve", m, "--scen", str(scen), "--index", "1", "--budget", "30"]) == 0
+    assert "problem 1 of" in (out := capsys.readouterr().out) and "to (3, 0)" in out
+    assert main(["solve", m, "--scen", str(scen), "--all", "--budget", "30"]) == 0
+    assert "2 of 2 problems solved" in capsys.readouterr().out
+
+
+def test_solve_without_a_path_exits_1_and_draws(tmp_path, capsys):
+    GridMap.from_text("..#\n.#.\n#..").to_movingai(tmp_path / "m.map")  # blocked corners
+    png = tmp_path / "attempt.png"
+    assert main(["solve", str(tmp_path / "m.map"), "--budget", "20", "-o", str(png)]) == 1
+    out = capsys.readouterr().out
+    assert "no collision-free path found: no path: start (0, 0) is a blocked cell" in out
+    assert png.stat().st_size > 1000
+    assert main(["solve", str(tmp_path / "m.map"), "--start", "1,0", "--goal", "9,9",
+                 "--budget", "20"]) == 1
+    assert "goal (9, 9) is outside the map" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("extra, fragment", [
+    (["--start", "3;4"], "--start '3;4' is not a cell; expected X,Y"),
+    (["--goal", "1,2,3"], "--goal '1,2,3' is not a cell"),
+    (["--index", "1"], "--index and --all need --scen FILE"),
+    (["--scen", "m.scen", "--index", "2"], "--index 2 is out of range: m.scen has 2 problems"),
+    (["--scen", "m.scen", "--start", "0,0"], "--scen gives the start and goal"),
+    (["--scen", "small.scen"], "problem 0 is for a 3 x 3 map (m.map); m.map is 4 x 3"),
+    (["--scen", "m.scen", "--all", "-o", "x.png"], "-o draws one query"),
+    (["--scen", "missing.scen"], "scenario file 'missing.scen' does not exist"),
+    (["--scen", "m.scen", "--index", "0", "--all"], "not allowed with argument"),
+])
+def test_solve_bad_queries_exit_2(extra, fragment, tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    GridMap.from_text("....\n.##.\n....").to_movingai(tmp_path / "m.map")
+    _scen(tmp_path, [(0, 2, 3, 0), (0, 2, 3, 2)])
+    (tmp_path / "small.scen").write_text("version 1\n0\tm.map\t3\t3\t0\t0\t1\t1\t1.4\n")
+    assert main(["solve", "m.map", *extra]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and len(captured.err.splitlines()) == 1
+    assert fragment in captured.err

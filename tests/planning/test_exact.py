@@ -168,4 +168,15 @@ def test_unknown_options_raise():
     with pytest.raises(PathOptionError, match="family 'any'"):
         sample_feasible(grid, family="any")
     with pytest.raises(PathOptionError, match=r"goal \(5, 5\)"):
-        optimal_path(grid, goal=(5, 5))
+        count_paths(grid, goal=(5, 5))
+    with pytest.raises(PathOptionError, match=r"goal must be a pair"):
+        optimal_path(grid, goal=(5, 5.5))
+
+
+def test_bad_cells_are_an_outcome_of_optimal_path():
+    grid = GridMap.from_text("...\n.#.\n#..")  # the default start (0, 0) is blocked
+    res = optimal_path(grid)
+    assert not res.feasible and res.reason == "no feasible path: start (0, 0) is a blocked cell"
+    res = optimal_path(grid, start=(1, 0), goal=(7, 0))
+    assert not res.feasible and "goal (7, 0) is outside the map" in res.reason
+    assert optimal_path(grid, start=(1, 0), family="monotone").feasible

@@ -86,6 +86,14 @@ def test_bad_arrays(array: np.ndarray, fragment: str) -> None:
         GridMap.from_array(array)
 
 
+def test_any_relative_position_and_unchecked_default_corners() -> None:
+    array = np.zeros((3, 3), dtype=bool)
+    array[0, 0] = array[2, 2] = True
+    grid = GridMap.from_array(array)  # both default corners blocked: the map still loads
+    assert (grid.start, grid.goal) == ((0, 0), (2, 2))
+    assert GridMap.from_array(array, start=(2, 1), goal=(0, 2)).goal == (0, 2)
+
+
 @pytest.mark.parametrize(
     "kwargs, fragment",
     [
@@ -93,8 +101,6 @@ def test_bad_arrays(array: np.ndarray, fragment: str) -> None:
         ({"goal": (1, 0)}, r"goal \(1, 0\) is a blocked cell"),
         ({"start": (3, 0)}, r"start \(3, 0\) is outside the map; x must be in 0..2"),
         ({"goal": (0, -1)}, r"goal \(0, -1\) is outside"),
-        ({"start": (2, 1), "goal": (0, 2)}, r"goal \(0, 2\) is not up-right of start \(2, 1\)"),
-        ({"start": (0, 2), "goal": (2, 1)}, r"not up-right"),
         ({"start": (0,)}, r"start must be a pair of integers"),
         ({"goal": (1.5, 2)}, r"goal must be a pair of integers"),
         ({"goal": "ab"}, r"goal must be a pair"),

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import os
 import re
 from pathlib import Path
 
@@ -14,7 +15,9 @@ from hypothesis.extra.numpy import arrays
 
 from planning import GridMap, MapError, MapFormatError, Scenario, read_scenarios
 
-SHARED = Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "movingai"
+#: The shared Moving AI maps; ``CATALAN_MOVINGAI_DIR`` points elsewhere (e.g. from a worktree).
+SHARED = Path(os.environ.get("CATALAN_MOVINGAI_DIR",
+                           Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "movingai"))
 
 
 def _small_maps() -> list[np.ndarray]:
@@ -166,11 +169,13 @@ def test_movingai_errors(text: str, pattern: str, tmp_path: Path) -> None:
         GridMap.from_movingai(path)
 
 
-def test_movingai_blocked_corner_needs_explicit_cells(tmp_path: Path) -> None:
+def test_movingai_blocked_corner_loads(tmp_path: Path) -> None:
     path = _write(tmp_path, "type octile\nheight 2\nwidth 2\nmap\n..\n@.\n")
-    with pytest.raises(MapError, match=r"start \(0, 0\) is a blocked cell"):
-        GridMap.from_movingai(path)
+    grid = GridMap.from_movingai(path)  # the default query's start is blocked: still a map
+    assert grid.start == (0, 0) and grid.blocked[0, 0]
     assert GridMap.from_movingai(path, start=(1, 0)).start == (1, 0)
+    with pytest.raises(MapError, match=r"start \(0, 0\) is a blocked cell"):
+        GridMap.from_movingai(path, start=(0, 0))  # an explicit cell must be free
 
 
 # -- images ------------------------------------------------------------------------------------
@@ -305,6 +310,8 @@ def test_real_movingai_maps(shared: Path, tmp_path: Path) -> None:
         assert [c in "@OTW" for c in first_row] == grid.blocked[-1].tolist()
         grid.to_movingai(tmp_path / path.name)
         assert GridMap.from_movingai(tmp_path / path.name, start=start, goal=goal) == grid
+    for path in paths:  # every map loads as it is, blocked corners included
+        assert GridMap.from_movingai(path).shape == _header_shape(path)
     empty = GridMap.from_movingai(shared / "empty-32-32.map")
     assert empty.shape == (32, 32) and not empty.blocked.any()
 

@@ -6,7 +6,15 @@ import sys
 import numpy as np
 import pytest
 
-from planning import GridMap, PathObjective, benchmark_maps, minimize, optimal_path, plan
+from planning import (
+    GridMap,
+    PathObjective,
+    PathOptionError,
+    benchmark_maps,
+    minimize,
+    optimal_path,
+    plan,
+)
 from planning.optimizers import OPTIMIZERS, InvalidBounds, UnknownMethod
 from planning.plan import ALPHA_BOUNDS, as_seed_sequence, objective_seed
 
@@ -97,3 +105,26 @@ def test_bad_alpha_bounds_raise_before_any_run(bounds, monkeypatch):
     monkeypatch.setattr(module, "PathObjective", no_run)
     with pytest.raises(InvalidBounds, match=r"bounds must (satisfy 0 <= low < high|be two)"):
         plan(grid, method="pso", budget=20, rng=0, bounds=bounds)
+
+
+def test_start_and_goal_are_query_arguments():
+    grid = GridMap.from_text("....\n.##.\n#...")  # the default start (0, 0) is blocked
+    res = plan(grid, budget=20, rng=0)
+    assert not res.feasible and res.nfev == 0 and res.nodes == ()
+    assert res.reason == "no path: start (0, 0) is a blocked cell"
+    res = plan(grid, start=(1, 0), goal=(3, 0), budget=20, rng=0)
+    assert res.feasible and res.nodes[0] == (1, 0) and res.nodes[-1] == (3, 0)
+    assert res.optimum.feasible and res.optimum.nodes[0] == (1, 0)
+    for start, goal, fragment in [((1, 0), (5, 0), "goal (5, 0) is outside the map"),
+                                  ((1, 1), (3, 0), "start (1, 1) is a blocked cell")]:
+        res = plan(grid, start=start, goal=goal, budget=20, rng=0)
+        assert not res.feasible and fragment in res.reason
+    with pytest.raises(PathOptionError, match="start must be a pair of integers"):
+        plan(grid, start=(1.5, 0), budget=20)
+
+
+def test_default_query_is_unchanged_by_explicit_corners():
+    grid = benchmark_maps()["map05"]
+    a = plan(grid, method="pso", budget=100, rng=4)
+    b = plan(grid, method="pso", budget=100, rng=4, start=(0, 0), goal=(49, 49))
+    assert a.value == b.value and a.path == b.path and (a.history == b.history).all()
