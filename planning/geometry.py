@@ -44,7 +44,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from planning.grid import cell_problem, parse_cell
+from planning._checks import cell_problem, check_choice, check_free_cell, parse_cell
+from planning.errors import PathOptionError
 
 if TYPE_CHECKING:
     from planning.grid import GridMap
@@ -64,15 +65,8 @@ SIDES = ("above", "below")
 FAMILIES = ("diagonal", "monotone")
 
 
-class PathOptionError(ValueError):
-    """An unknown side, collision model or family, or a bad start/goal for a path query."""
-
-
-def _choose(what: str, value: object, choices: tuple[str, ...]) -> str:
-    if not isinstance(value, str) or value not in choices:
-        msg = f"unknown {what} {value!r}; choose one of {', '.join(repr(c) for c in choices)}"
-        raise PathOptionError(msg)
-    return value
+#: Old name of :func:`planning._checks.check_choice`, kept for code written against it.
+_choose = check_choice
 
 
 def swept_extents(rise: np.ndarray, collision: str) -> tuple[np.ndarray, np.ndarray]:
@@ -97,7 +91,7 @@ def swept_extents(rise: np.ndarray, collision: str) -> tuple[np.ndarray, np.ndar
         return rise, zero
     if collision == "node":
         return zero - 1, zero  # -1: nothing to check in column x - 1
-    _choose("collision model", collision, COLLISIONS)
+    check_choice("collision model", collision, COLLISIONS)
     raise AssertionError  # pragma: no cover
 
 
@@ -158,10 +152,10 @@ class Frame:
         PathOptionError
             For an unknown side or family, or a start/goal outside the map or blocked.
         """
-        side = _choose("side", side, SIDES)
-        family = _choose("family", family, FAMILIES)
-        start = _cell(grid, "start", grid.start if start is None else start)
-        goal = _cell(grid, "goal", grid.goal if goal is None else goal)
+        side = check_choice("side", side, SIDES)
+        family = check_choice("family", family, FAMILIES)
+        start = check_free_cell("start", grid.start if start is None else start, grid.blocked)
+        goal = check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked)
         (sx, sy), (gx, gy) = start, goal
         box = grid.blocked[min(sy, gy) : max(sy, gy) + 1, min(sx, gx) : max(sx, gx) + 1]
         if gx < sx:
@@ -301,14 +295,6 @@ def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
     g = grid.goal if goal is None else parse_cell("goal", goal, PathOptionError)
     problem = cell_problem("start", s, grid.blocked) or cell_problem("goal", g, grid.blocked)
     return s, g, problem
-
-
-def _cell(grid: GridMap, what: str, cell: tuple[int, int]) -> tuple[int, int]:
-    x, y = parse_cell(what, cell, PathOptionError)
-    problem = cell_problem(what, (x, y), grid.blocked)
-    if problem is not None:
-        raise PathOptionError(problem)
-    return x, y
 
 
 def _free_runs(blocked: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

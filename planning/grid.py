@@ -23,36 +23,24 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from planning._checks import check_free_cell
+from planning._checks import parse_cell as parse_cell  # re-export (old import path)
+from planning.errors import InvalidCell, MapError, MapFormatError
+from planning.mapio import (
+    format_movingai,
+    format_text,
+    parse_movingai,
+    parse_text,
+    read_image,
+    write_image,
+)
+
 if TYPE_CHECKING:
     from os import PathLike
 
     from numpy.typing import ArrayLike
 
-__all__ = ["GridMap", "MapError", "MapFormatError"]
-
-
-class MapError(ValueError):
-    """Bad map data: an array that is not a 2-D boolean grid, or a bad start or goal cell.
-
-    Examples
-    --------
-    >>> GridMap.from_array([[0, 1], [0, 0]], goal=(1, 0))  # an explicit cell must be free
-    Traceback (most recent call last):
-    ...
-    planning.grid.MapError: goal (1, 0) is a blocked cell
-    """
-
-
-class MapFormatError(MapError):
-    """A malformed map or scenario file; the message names the file, line and column.
-
-    Examples
-    --------
-    >>> GridMap.from_text("..\\n.x", source="tiny.txt")
-    Traceback (most recent call last):
-    ...
-    planning.grid.MapFormatError: tiny.txt, line 2, column 2: unknown character 'x'; ...
-    """
+__all__ = ["GridMap", "InvalidCell", "MapError", "MapFormatError"]
 
 
 def _validate_blocked(array: ArrayLike) -> np.ndarray:
@@ -88,58 +76,6 @@ def _validate_blocked(array: ArrayLike) -> np.ndarray:
     # A view of a read-only base cannot be made writeable again (``setflags(write=True)``
     # raises), so shared maps (the cached benchmark maps, frames) stay intact.
     return base.view()
-
-
-def parse_cell(what: str, cell: Any, error: type[ValueError] = MapError) -> tuple[int, int]:
-    """Return ``cell`` as a pair of Python ints, refusing strings, booleans and non-integers.
-
-    >>> parse_cell("start", (3, 4.0))
-    (3, 4)
-    >>> parse_cell("goal", (0.5, 1))
-    Traceback (most recent call last):
-    ...
-    planning.grid.MapError: goal must be a pair of integers (x, y); got (0.5, 1)
-    """
-    try:
-        if isinstance(cell, (str, bytes)) or len(cell) != 2:
-            raise TypeError
-        x, y = cell
-        if isinstance(x, (bool, np.bool_)) or isinstance(y, (bool, np.bool_)):
-            raise TypeError
-        if int(x) != x or int(y) != y:
-            raise TypeError
-        return int(x), int(y)
-    except (TypeError, ValueError, OverflowError):
-        msg = f"{what} must be a pair of integers (x, y); got {cell!r}"
-        raise error(msg) from None
-
-
-def cell_problem(what: str, cell: tuple[int, int], blocked: np.ndarray) -> str | None:
-    """Why the parsed cell ``(x, y)`` cannot be a start or goal (outside, blocked), or None.
-
-    >>> cell_problem("goal", (3, 0), np.zeros((2, 2), dtype=bool))
-    'goal (3, 0) is outside the map; x must be in 0..1 and y in 0..1'
-    >>> blocked = np.array([[True, False], [False, False]])  # cell (0, 0) blocked
-    >>> cell_problem("start", (0, 0), blocked), cell_problem("goal", (1, 0), blocked)
-    ('start (0, 0) is a blocked cell', None)
-    """
-    x, y = cell
-    height, width = blocked.shape
-    if not (0 <= x < width and 0 <= y < height):
-        return (f"{what} {(x, y)} is outside the map; x must be in 0..{width - 1} "
-                f"and y in 0..{height - 1}")
-    if blocked[y, x]:
-        return f"{what} {(x, y)} is a blocked cell"
-    return None
-
-
-def _validate_cell(what: str, cell: Any, blocked: np.ndarray) -> tuple[int, int]:
-    """Return ``cell`` as a tuple of two Python ints inside the map and free."""
-    x, y = parse_cell(what, cell)
-    problem = cell_problem(what, (x, y), blocked)
-    if problem is not None:
-        raise MapError(problem)
-    return x, y
 
 
 @dataclass(frozen=True, eq=False, slots=True)
@@ -195,9 +131,9 @@ class GridMap:
     def __post_init__(self) -> None:
         blocked = _validate_blocked(self.blocked)
         height, width = blocked.shape
-        start = (0, 0) if self.start is None else _validate_cell("start", self.start, blocked)
+        start = (0, 0) if self.start is None else check_free_cell("start", self.start, blocked)
         goal = ((width - 1, height - 1) if self.goal is None
-                else _validate_cell("goal", self.goal, blocked))
+                else check_free_cell("goal", self.goal, blocked))
         if not isinstance(self.name, str):
             msg = f"name must be a str; got {self.name!r}"
             raise MapError(msg)
@@ -246,7 +182,7 @@ class GridMap:
         >>> GridMap.from_array([[0, 2]])
         Traceback (most recent call last):
         ...
-        planning.grid.MapError: a map must hold booleans or 0/1 numbers; got 2 at row y=0, ...
+        planning.errors.MapError: a map must hold booleans or 0/1 numbers; got 2 at row y=0, ...
         """
         return cls(array, start, goal, name)
 
@@ -377,8 +313,6 @@ class GridMap:
         .#.
         ...
         """
-        from planning.mapio import parse_text
-
         return cls(parse_text(text, source=source), start, goal, name)
 
     def to_text(self) -> str:
@@ -392,8 +326,6 @@ class GridMap:
         #.
         ..
         """
-        from planning.mapio import format_text
-
         return format_text(self.blocked)
 
     @classmethod
@@ -450,8 +382,6 @@ class GridMap:
         >>> GridMap.from_movingai(folder / "tiny.map", goal=(1, 0))
         GridMap(width=3, height=2, start=(0, 0), goal=(1, 0), blocked=1, name='tiny')
         """
-        from planning.mapio import parse_movingai
-
         path = Path(path)
         text = path.read_text(encoding="ascii", errors="replace")
         blocked = parse_movingai(text, source=str(path))
@@ -471,8 +401,6 @@ class GridMap:
         >>> GridMap.from_movingai(target).shape
         (1, 1)
         """
-        from planning.mapio import format_movingai
-
         Path(path).write_text(format_movingai(self.blocked), encoding="ascii")
 
     @classmethod
@@ -522,8 +450,6 @@ class GridMap:
         >>> GridMap.from_image(target) == GridMap(grid.blocked, name="tiny")
         True
         """
-        from planning.mapio import read_image
-
         path = Path(path)
         blocked = read_image(path, threshold=threshold)
         return cls(blocked, start, goal, path.stem if name is None else name)
@@ -541,6 +467,4 @@ class GridMap:
         >>> GridMap.from_image(target, start=(1, 0)).blocked
         array([[ True, False]])
         """
-        from planning.mapio import write_image
-
         write_image(self.blocked, Path(path))
