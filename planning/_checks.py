@@ -15,7 +15,7 @@ import numpy as np
 
 from planning.errors import InvalidCell, PathOptionError
 
-__all__ = ["check_choice", "check_count", "check_free_cell", "parse_cell"]
+__all__ = ["cell_problem", "check_choice", "check_count", "check_free_cell", "parse_cell"]
 
 
 def check_choice(what: str, value: Any, choices: Iterable[str],
@@ -111,12 +111,30 @@ def check_free_cell(what: str, cell: Any, blocked: np.ndarray) -> tuple[int, int
     planning.errors.InvalidCell: goal (2, 0) is outside the map; x must be in 0..1 and y in 0..0
     """
     x, y = parse_cell(what, cell)
+    problem = cell_problem(what, (x, y), blocked)
+    if problem is not None:
+        raise InvalidCell(problem)
+    return x, y
+
+
+def cell_problem(what: str, cell: tuple[int, int], blocked: np.ndarray) -> str | None:
+    """Why the parsed cell ``(x, y)`` cannot be a start or goal (outside, blocked), or None.
+
+    The sentence :func:`check_free_cell` raises; planners report it as ``feasible=False``.
+
+    Examples
+    --------
+    >>> cell_problem("goal", (3, 0), np.zeros((2, 2), dtype=bool))
+    'goal (3, 0) is outside the map; x must be in 0..1 and y in 0..1'
+    >>> blocked = np.array([[True, False], [False, False]])  # cell (0, 0) blocked
+    >>> cell_problem("start", (0, 0), blocked), cell_problem("goal", (1, 0), blocked)
+    ('start (0, 0) is a blocked cell', None)
+    """
+    x, y = cell
     height, width = blocked.shape
     if not (0 <= x < width and 0 <= y < height):
-        msg = (f"{what} {(x, y)} is outside the map; x must be in 0..{width - 1} "
-               f"and y in 0..{height - 1}")
-        raise InvalidCell(msg)
+        return (f"{what} {(x, y)} is outside the map; x must be in 0..{width - 1} "
+                f"and y in 0..{height - 1}")
     if blocked[y, x]:
-        msg = f"{what} {(x, y)} is a blocked cell"
-        raise InvalidCell(msg)
-    return x, y
+        return f"{what} {(x, y)} is a blocked cell"
+    return None

@@ -5,8 +5,11 @@ Conventions (they are part of the API, see the "Planning on grids" docs page):
 - ``blocked[y, x]`` is a boolean array of shape ``(H, W)``; ``y = 0`` is the *bottom* row and
   ``x = 0`` the left column, so ``(x, y)`` reads like a point in the plane.
 - Cell ``(x, y)`` is the closed unit square centred on the integer point ``(x, y)``.
-- ``start`` and ``goal`` are ``(x, y)`` cells; the goal is up-right of the start
-  (``gx >= sx`` and ``gy >= sy``); both must be free.
+- A map loads whatever its file holds (blocked corners included). Start and goal belong to the
+  *query*: every planner takes ``start=`` and ``goal=``. A map also carries a default query,
+  ``start`` and ``goal`` (the paper's set-up: bottom-left to top-right corner unless given),
+  which the planners use when called without cells. Default corners are not checked (they may
+  be blocked: the planner then reports it); cells given explicitly must be free.
 
 Loaders of top-down formats (text, images, Moving AI ``.map`` files) flip the rows, so that the
 first line of a file is the top row ``y = H - 1``.
@@ -77,7 +80,7 @@ def _validate_blocked(array: ArrayLike) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False, slots=True)
 class GridMap:
-    """An occupancy grid with a start and a goal cell; immutable, validated, hashable.
+    """An occupancy grid with a default query (start and goal cell); immutable, validated, hashable.
 
     Parameters
     ----------
@@ -85,18 +88,19 @@ class GridMap:
         ``blocked[y, x]`` is true for an obstacle cell; row ``y = 0`` is the bottom row.
         Booleans or the numbers 0 and 1 are accepted; the map keeps a read-only boolean copy.
     start : tuple of int, optional
-        The start cell ``(x, y)``; default ``(0, 0)``, the bottom-left cell.
+        The default query's start cell ``(x, y)``; default ``(0, 0)``, the bottom-left cell
+        (not checked: it may be blocked). Planners take their own ``start=``.
     goal : tuple of int, optional
-        The goal cell ``(x, y)``; default ``(W - 1, H - 1)``, the top-right cell. It must be
-        up-right of the start: ``gx >= sx`` and ``gy >= sy``.
+        The default query's goal cell ``(x, y)``; default ``(W - 1, H - 1)``, the top-right
+        cell (not checked). Any position relative to the start.
     name : str, optional
         A label, used in plots and messages.
 
     Raises
     ------
     MapError
-        If the array is not 2-D, is empty or holds values other than booleans or 0/1, or if the
-        start or goal is outside the map, blocked, or the goal is not up-right of the start.
+        If the array is not 2-D, is empty or holds values other than booleans or 0/1, or if a
+        start or goal given explicitly is not a pair of integers, outside the map or blocked.
 
     Notes
     -----
@@ -127,16 +131,9 @@ class GridMap:
     def __post_init__(self) -> None:
         blocked = _validate_blocked(self.blocked)
         height, width = blocked.shape
-        start = (0, 0) if self.start is None else self.start
-        goal = (width - 1, height - 1) if self.goal is None else self.goal
-        start = check_free_cell("start", start, blocked)
-        goal = check_free_cell("goal", goal, blocked)
-        if goal[0] < start[0] or goal[1] < start[1]:
-            msg = (
-                f"goal {goal} is not up-right of start {start}; need goal x >= start x and "
-                f"goal y >= start y (reflect the map for other quadrants)"
-            )
-            raise MapError(msg)
+        start = (0, 0) if self.start is None else check_free_cell("start", self.start, blocked)
+        goal = ((width - 1, height - 1) if self.goal is None
+                else check_free_cell("goal", self.goal, blocked))
         if not isinstance(self.name, str):
             msg = f"name must be a str; got {self.name!r}"
             raise MapError(msg)
@@ -367,7 +364,8 @@ class GridMap:
             For a missing or wrong header, wrong number or length of rows, unknown characters
             or trailing non-blank lines, naming the file, line and column.
         MapError
-            For a bad start or goal (for instance a blocked corner, as in several game maps).
+            For a bad start or goal given explicitly (blocked corners of game maps are fine: the
+        default query is not checked).
 
         Examples
         --------
