@@ -90,10 +90,14 @@ def _parser() -> _Parser:
     where.add_argument("--scheduler", help="address of a Dask scheduler (extra 'dask')")
     study.add_argument("--resume", action="store_true", help="continue the study in DIR")
     study.add_argument("--no-report", action="store_true", help="skip figures and report.md")
+    study.add_argument("--svg", action="store_true", help="also write the figures as SVG")
     study.add_argument("-o", "--output", required=True, help="output folder")
 
     report = sub.add_parser("report", help="write the figures and report.md of a study folder")
     report.add_argument("folder")
+    report.add_argument("--svg", action="store_true", help="also write the figures as SVG")
+    report.add_argument("--workers", type=int, default=2,
+                        help="processes drawing the figures (default 2)")
 
     maps = sub.add_parser("maps", help="write the 20 benchmark maps (.map, .png) and a figure")
     maps.add_argument("-o", "--output", required=True, help="output folder")
@@ -157,7 +161,8 @@ def _study(args: argparse.Namespace) -> int:
     print(success_table(result))
     print(f"\n{len(result.cells)} cells stored in {Path(args.output).resolve()}")
     if not args.no_report:
-        path = write_report(result)
+        path = write_report(result, formats=("png", "svg") if args.svg else ("png",),
+                            workers=args.workers or 1)
         print(f"report written to {path.resolve()}")
     return 0
 
@@ -165,7 +170,11 @@ def _study(args: argparse.Namespace) -> int:
 def _report(args: argparse.Namespace) -> int:
     from planning.study import load_study, write_report
 
-    path = write_report(load_study(args.folder))
+    if args.workers < 1:
+        msg = f"--workers must be at least 1; got {args.workers}"
+        raise _Fail(msg)
+    path = write_report(load_study(args.folder),
+                        formats=("png", "svg") if args.svg else ("png",), workers=args.workers)
     print(f"report written to {path.resolve()}")
     return 0
 

@@ -3,7 +3,7 @@
 ``python -m planning.demo --output DIR`` runs :mod:`catalan.tour` into ``DIR/catalan``, then
 the study of the paper on all 20 maps and all 10 methods with fewer runs and evaluations
 (5 runs of 500 evaluations instead of 20 of 1000) on two worker processes into
-``DIR/study``, writes its report (``DIR/study/report.md`` with every figure as PNG and SVG),
+``DIR/study``, writes its report (``DIR/study/report.md`` with every figure as PNG, drawn by the workers),
 prints the success table and says where everything went. Running it again reuses the stored
 cells (``resume=True``). The full study is ``catalan-plan study -o DIR --workers 2``.
 """
@@ -60,8 +60,8 @@ def main(argv: list[str] | None = None) -> int:
     print("Success ratio (share of runs with a collision-free best path):\n")
     print(success_table(result))
     start = time.perf_counter()
-    report = write_report(result)
-    print(f"\nreport with all figures (PNG and SVG) written in {time.perf_counter() - start:.1f} s")
+    report = write_report(result, workers=args.workers)
+    print(f"\nreport with all figures (PNG) written in {time.perf_counter() - start:.1f} s")
     print(f"  report:  {report.resolve()}")
     print(f"  figures: {(folder / 'figures').resolve()}")
     print(f"  cells:   {(folder / store.CELLS).resolve()}")

@@ -36,7 +36,10 @@ def test_study_report_and_resume(tmp_path, capsys):
     assert "8 cells stored" in capsys.readouterr().out
     assert main(["report", str(out)]) == 0
     assert "report written to" in capsys.readouterr().out
-    assert (out / "report.md").exists() and (out / "figures" / "gap.svg").exists()
+    assert (out / "report.md").exists() and (out / "figures" / "gap.png").exists()
+    assert not (out / "figures" / "gap.svg").exists()
+    assert main(["report", "--svg", "--workers", "1", str(out)]) == 0
+    assert (out / "figures" / "gap.svg").exists()
     assert json.loads((out / "manifest.json").read_text())["config"]["runs"] == 2
 
 

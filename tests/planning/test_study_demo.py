@@ -18,6 +18,6 @@ def test_demo_writes_everything_and_reuses_cells(tmp_path, capsys, monkeypatch):
     assert (tmp_path / "catalan" / "families.png").exists()
     report = (tmp_path / "study" / "report.md").read_text()
     assert "figures/convergence_lower.png" in report
-    assert len(list((tmp_path / "study" / "figures").glob("*.svg"))) == 8
+    assert len(list((tmp_path / "study" / "figures").glob("*.png"))) == 8
     assert main(["--output", str(tmp_path), "--workers", "1"]) == 0
     assert "(20 stored cells reused)" in capsys.readouterr().out
