@@ -40,11 +40,12 @@ The final vertical climb checks column ``a`` rows :math:`[Y_a, b]` under ``"stai
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from planning.grid import parse_cell
+from planning._checks import cell_problem, check_choice, check_free_cell, parse_cell
+from planning.errors import PathOptionError
 
 if TYPE_CHECKING:
     from planning.grid import GridMap
@@ -55,6 +56,7 @@ __all__ = [
     "SIDES",
     "Frame",
     "PathOptionError",
+    "check_query",
     "swept_extents",
 ]
 
@@ -63,15 +65,8 @@ SIDES = ("above", "below")
 FAMILIES = ("diagonal", "monotone")
 
 
-class PathOptionError(ValueError):
-    """An unknown side, collision model or family, or a bad start/goal for a path query."""
-
-
-def _choose(what: str, value: object, choices: tuple[str, ...]) -> str:
-    if not isinstance(value, str) or value not in choices:
-        msg = f"unknown {what} {value!r}; choose one of {', '.join(repr(c) for c in choices)}"
-        raise PathOptionError(msg)
-    return value
+#: Old name of :func:`planning._checks.check_choice`, kept for code written against it.
+_choose = check_choice
 
 
 def swept_extents(rise: np.ndarray, collision: str) -> tuple[np.ndarray, np.ndarray]:
@@ -96,7 +91,7 @@ def swept_extents(rise: np.ndarray, collision: str) -> tuple[np.ndarray, np.ndar
         return rise, zero
     if collision == "node":
         return zero - 1, zero  # -1: nothing to check in column x - 1
-    _choose("collision model", collision, COLLISIONS)
+    check_choice("collision model", collision, COLLISIONS)
     raise AssertionError  # pragma: no cover
 
 
@@ -157,10 +152,10 @@ class Frame:
         PathOptionError
             For an unknown side or family, or a start/goal outside the map or blocked.
         """
-        side = _choose("side", side, SIDES)
-        family = _choose("family", family, FAMILIES)
-        start = grid.start if start is None else _cell(grid, "start", start)
-        goal = grid.goal if goal is None else _cell(grid, "goal", goal)
+        side = check_choice("side", side, SIDES)
+        family = check_choice("family", family, FAMILIES)
+        start = check_free_cell("start", grid.start if start is None else start, grid.blocked)
+        goal = check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked)
         (sx, sy), (gx, gy) = start, goal
         box = grid.blocked[min(sy, gy) : max(sy, gy) + 1, min(sx, gx) : max(sx, gx) + 1]
         if gx < sx:
@@ -275,12 +270,31 @@ class Frame:
         return self.up_free[self.a, y] > self.b - y
 
 
-def _cell(grid: GridMap, what: str, cell: tuple[int, int]) -> tuple[int, int]:
-    x, y = parse_cell(what, cell, PathOptionError)
-    if not grid.is_free(x, y):
-        msg = f"{what} {(x, y)} is outside the map or blocked (map {grid.width} x {grid.height})"
-        raise PathOptionError(msg)
-    return x, y
+def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
+                                                               tuple[int, int], str | None]:
+    """Parse ``start`` and ``goal`` (default: the map's query); say why they cannot be used.
+
+    Returns ``(start, goal, problem)``; ``problem`` is None, or a sentence saying which cell is
+    outside the map or blocked (a normal outcome, reported as ``feasible=False``).
+
+    Raises
+    ------
+    PathOptionError
+        If a cell is not a pair of integers (bad syntax is an error, not an outcome).
+
+    Examples
+    --------
+    >>> from planning.grid import GridMap
+    >>> grid = GridMap.from_text("..\\n#.")
+    >>> check_query(grid, None, None)
+    ((0, 0), (1, 1), 'start (0, 0) is a blocked cell')
+    >>> check_query(grid, (1, 0), (0, 1))
+    ((1, 0), (0, 1), None)
+    """
+    s = grid.start if start is None else parse_cell("start", start, PathOptionError)
+    g = grid.goal if goal is None else parse_cell("goal", goal, PathOptionError)
+    problem = cell_problem("start", s, grid.blocked) or cell_problem("goal", g, grid.blocked)
+    return s, g, problem
 
 
 def _free_runs(blocked: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
