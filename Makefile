@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 PIP    := $(BIN)/python -m pip install --quiet --disable-pip-version-check
 OUT    ?= demo-output
 
-.PHONY: demo test docs bench clean
+.PHONY: demo lint test docs bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -34,6 +34,9 @@ $(BENCH_VENV)/.stamp: pyproject.toml | $(BENCH_VENV)/bin/python
 
 demo: $(VENV)/.stamp-base
 	$(BIN)/python -m planning.demo --output $(OUT)
+
+lint: $(VENV)/.stamp-test
+	$(BIN)/python -m ruff check .
 
 test: $(VENV)/.stamp-test
 	MPLBACKEND=Agg $(BIN)/python -m pytest
