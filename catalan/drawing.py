@@ -2,7 +2,8 @@
 
 :func:`draw` picks the picture that suits the family: a mountain for Dyck paths, nested arcs for
 parentheses, a grid with its diagonal for lattice paths and Lukasiewicz words, layered node-link
-diagrams for trees, a polygon with its diagonals for triangulations.
+diagrams for trees, a polygon with its diagonals for triangulations; a family without a picture of
+its own (one you registered) is drawn as the mountain of its Dyck word.
 """
 
 from __future__ import annotations
@@ -62,7 +63,13 @@ def draw(obj: CatalanObject, ax: Axes | None = None, **style: Any) -> Axes:
     Raises
     ------
     TypeError
-        If no drawing is registered for the object's type.
+        If ``obj`` is not an object of a Catalan family, or a style option is unknown.
+
+    Notes
+    -----
+    A family with no drawing of its own (one added with :func:`catalan.register_family`) is
+    drawn as the mountain of its Dyck word (the family's ``_dyck_word``), so every family can be
+    drawn; :func:`register_drawer` gives it a picture of its own.
 
     Examples
     --------
@@ -75,9 +82,12 @@ def draw(obj: CatalanObject, ax: Axes | None = None, **style: Any) -> Axes:
     """
     func = _DRAWERS.get(type(obj))
     if func is None:
-        msg = (f"no drawing for {type(obj).__name__}; drawable types: "
-               f"{', '.join(sorted(c.__name__ for c in _DRAWERS))}")
-        raise TypeError(msg)
+        if not isinstance(obj, CatalanObject):
+            msg = (f"no drawing for {type(obj).__name__}; draw takes an object of a Catalan "
+                   f"family (with a picture of its own: "
+                   f"{', '.join(sorted(c.__name__ for c in _DRAWERS))})")
+            raise TypeError(msg)
+        func = _draw_by_dyck_word
     color = style.pop("color", _COLOR)
     title = style.pop("title", True)
     if style:
@@ -116,6 +126,11 @@ def _draw_dyck(obj: DyckPath, ax: Axes, *, color: str) -> None:
     ax.set_xlim(-0.5, len(heights) - 0.5)
     ax.set_ylim(-0.5, top + 0.5)
     _tidy(ax)
+
+
+def _draw_by_dyck_word(obj: CatalanObject, ax: Axes, *, color: str) -> None:
+    """Any family: the mountain of the Dyck word of its order isomorphism."""
+    _draw_dyck(DyckPath._from_trusted(tuple(obj._dyck_word())), ax, color=color)
 
 
 @register_drawer(Parentheses)

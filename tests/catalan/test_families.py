@@ -1,4 +1,8 @@
-"""The family protocol, checked exhaustively for small sizes and by hypothesis for large ones."""
+"""The family protocol, checked exhaustively for small sizes and by hypothesis for large ones.
+
+The family lists come from the registry: every registered family, plus the toy family of
+``conftest.py`` (registered for the test, then removed), so a new family is checked by adding it.
+"""
 
 import copy
 import pickle
@@ -12,10 +16,23 @@ from catalan import FAMILIES
 from catalan.strategies import for_family
 
 NAMES = sorted(FAMILIES)
+TOY = "ab_word"  # the toy family of conftest.py, registered by its toy_family fixture
 MAX_N = 10
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.fixture(params=[*NAMES, TOY])
+def name(request):
+    """Each registered family's name, and the toy family's (registered for the test)."""
+    if request.param == TOY:
+        request.getfixturevalue("toy_family")
+    return request.param
+
+
+def _namespace(cls):
+    """Where ``repr`` of a ``cls`` object evaluates: catalan's names and the class itself."""
+    return {**vars(catalan), cls.__name__: cls}
+
+
 def test_iterate_exhaustive(name):
     cls = FAMILIES[name]
     for n in range(MAX_N + 1):
@@ -28,19 +45,21 @@ def test_iterate_exhaustive(name):
                 text = str(o)
                 assert cls.parse(text) == o
                 assert catalan.parse(name, text) == o
-                assert eval(repr(o), vars(catalan)) == o
+                assert eval(repr(o), _namespace(cls)) == o
                 assert hash(cls.parse(text)) == hash(o)
 
 
-@pytest.mark.parametrize("name", NAMES)
 def test_iterate_accepts_class(name):
     cls = FAMILIES[name]
     assert list(catalan.iterate(cls, 4)) == list(catalan.iterate(name, 4))
 
 
-@pytest.mark.parametrize("name", NAMES)
 def test_validation_reconstructs_enumerated(name):
-    """Rebuilding each object through its public validating constructor gives it back."""
+    """Rebuilding each object through its public validating constructors gives it back.
+
+    ``parse(str(o))`` for every family, and the constructor from the data attributes where the
+    family has one.
+    """
     rebuild = {
         "dyck_path": lambda o: catalan.DyckPath(o.steps),
         "parentheses": lambda o: catalan.Parentheses(o.text),
@@ -53,13 +72,14 @@ def test_validation_reconstructs_enumerated(name):
         "noncrossing_matching": lambda o: catalan.NoncrossingMatching(o.arcs),
         "avoiding_permutation": lambda o: catalan.AvoidingPermutation(o.values),
         "young_tableau": lambda o: catalan.YoungTableau(o.rows),
-    }[name]
+    }.get(name)
     for n in range(8):
         for o in catalan.iterate(name, n):
-            assert rebuild(o) == o
+            assert type(o).parse(str(o)) == o
+            if rebuild is not None:
+                assert rebuild(o) == o
 
 
-@pytest.mark.parametrize("name", NAMES)
 def test_trusted_constructor_inverts_the_code(name):
     """The one trusted-constructor convention: ``cls._from_trusted(obj._code()) == obj``."""
     cls = FAMILIES[name]
@@ -69,11 +89,9 @@ def test_trusted_constructor_inverts_the_code(name):
             assert type(rebuilt) is cls and rebuilt == o and str(rebuilt) == str(o)
 
 
-@pytest.mark.parametrize("name", NAMES)
 def test_immutable_and_copyable(name):
     obj = list(catalan.iterate(name, 3))[2]
-    attr = next(a for a in ("steps", "text", "degrees", "diagonals", "_deg", "_bits", "blocks",
-                            "arcs", "values", "rows") if hasattr(obj, a))
+    attr = next(a for a in type(obj).__slots__ if hasattr(obj, a))
     with pytest.raises(AttributeError, match="immutable"):
         setattr(obj, attr, None)
     with pytest.raises(AttributeError, match="immutable"):
@@ -82,22 +100,20 @@ def test_immutable_and_copyable(name):
     assert pickle.loads(pickle.dumps(obj)) == obj
 
 
-@pytest.mark.parametrize("name", NAMES)
 def test_no_cross_family_equality(name):
     obj = next(iter(catalan.iterate(name, 2)))
-    others = [next(iter(catalan.iterate(m, 2))) for m in NAMES if m != name]
+    others = [next(iter(catalan.iterate(m, 2))) for m in FAMILIES if m != name]
     assert all(obj != o for o in others)
     with pytest.raises(TypeError):
         _ = obj < others[0]
 
 
-@pytest.mark.parametrize("name", NAMES)
 def test_text_round_trip_large(name):
     @given(for_family(name, max_size=200))
     def check(obj):
         cls = type(obj)
         assert cls.parse(str(obj)) == obj
-        assert eval(repr(obj), vars(catalan)) == obj
+        assert eval(repr(obj), _namespace(cls)) == obj
 
     check()
 
@@ -108,7 +124,6 @@ def _deep(name, n):
     return FAMILIES[name]._from_dyck_word(word)
 
 
-@pytest.mark.parametrize("name", NAMES)
 def test_size_1e5_without_recursion(name):
     n = 100_000
     for word in ((1,) * n + (0,) * n, (1, 0) * n):
@@ -171,7 +186,6 @@ def test_each_family_has_its_error_class():
     assert all(issubclass(c, catalan.InvalidObject) for c in classes)
 
 
-@pytest.mark.parametrize("name", NAMES)
 def test_parse_requires_str(name):
     with pytest.raises(TypeError, match="expects a str"):
         catalan.parse(name, 12)
@@ -237,11 +251,11 @@ def test_lattice_points_stay_above_diagonal():
         assert all(y >= x for x, y in pts)
 
 
-def test_dyck_hooks_are_order_isomorphisms():
-    for name, cls in FAMILIES.items():
-        for n in range(8):
-            objs = list(cls.iterate(n))
-            words = [o._dyck_word() for o in objs]
-            dyck = [d.steps for d in catalan.DyckPath.iterate(n)]
-            assert words == (dyck if cls._dyck_order == 1 else dyck[::-1]), name
-            assert [cls._from_dyck_word(w) for w in words] == objs
+def test_dyck_hooks_are_order_isomorphisms(name):
+    cls = FAMILIES[name]
+    for n in range(8):
+        objs = list(cls.iterate(n))
+        words = [o._dyck_word() for o in objs]
+        dyck = [d.steps for d in catalan.DyckPath.iterate(n)]
+        assert words == (dyck if cls._dyck_order == 1 else dyck[::-1]), name
+        assert [cls._from_dyck_word(w) for w in words] == objs
