@@ -13,10 +13,38 @@ child counts :math:`t_1, \dots, t_n` of an ordered tree with ``n`` nodes from le
     U_i = (n - 1) - \sum_{j < i} t_j, \qquad
     L_i = \min\bigl(1 - \operatorname{sgn}(S_i),\ U_i\bigr),
 
-    \lambda_i = r_i \Bigl(\frac{i - 1}{n}\Bigr)^{\alpha}, \qquad
+    \lambda_i = r_i \Bigl(\frac{i - o}{n}\Bigr)^{\alpha}, \qquad
     t_i = \bigl\lfloor L_i + \lambda_i (U_i - L_i) + \tfrac12 \bigr\rfloor,
 
-with :math:`r_i` uniform on :math:`[0, 1)` and rounding half up.
+with :math:`r_i` uniform on :math:`[0, 1)`, rounding half up, and the *offset* ``o``.
+
+**Two readings of the index** (``offset=``). Equation 13 of the paper writes
+:math:`\lambda = r (x_i / n)^\alpha` with :math:`x_i` "the x-coordinate of the ``i``-th node"
+for ``i = 1 .. n``; with the node convention :math:`P_i = (i, Y_i)` used for the lattice path
+this is :math:`x_i = i`, ``offset=0``: :math:`\lambda_1 = r_1 (1/n)^\alpha > 0`, so the first
+entry is free for every alpha and, as :math:`\alpha \to 0^+`, the support grows to all
+:math:`C_{n-1}` words. Algorithm 1 instead starts with :math:`\lambda = 0` and computes the
+:math:`\lambda` of the next call from the current ``x``, i.e. entry ``i`` uses
+:math:`(i - 1)/n`: ``offset=1``, the default (the reading every published number of this
+project was computed with), under which :math:`t_1 = 1` for every :math:`\alpha > 0`.
+
+*Alpha = 0.* With ``offset=1`` the first factor is :math:`0^0`, which numpy (and Python)
+evaluate as 1, so at exactly :math:`\alpha = 0` the first entry is drawn freely
+(:math:`\lambda_1 = r_1`): this follows neither Algorithm 1 (its first call has
+:math:`\lambda = 0`, so :math:`t_1 = 1` always) nor the limit :math:`\alpha \to 0^+`
+(:math:`t_1 = 1`). It is kept because the default must reproduce the published study bit for
+bit, and that study depends on it: the swarms clip at the box edge alpha = 0, where this
+convention gives the L-shaped paths that are almost always collision free. With
+``offset=0`` no :math:`0^0` arises: :math:`\lambda_i = r_i` at :math:`\alpha = 0` is the
+limit :math:`\alpha \to 0^+`, and :math:`\lambda` is continuous in alpha.
+
+*The global n.* Algorithm 1 decrements ``n`` at every call (``n <- n - 1``) and uses that
+``n`` both as its stopping counter and inside :math:`\lambda = r (x / n)^\alpha`. Read
+literally, ``x + n`` stays constant, so :math:`x / n > 1` after half the entries, then
+:math:`\lambda > 1` for large alpha and :math:`t_i` would leave :math:`[L_i, U_i]` (the word
+would not be a tree). We use equation 13's global ``n`` (the number of nodes) in every
+:math:`\lambda`, which keeps :math:`\lambda \in [0, 1)` and every output a Lukasiewicz word;
+the shrinking ``n`` is read as the recursion counter only.
 
 **The** :math:`L_n` **correction.** The paper states :math:`L_i = 1 - \operatorname{sgn}(S_i)` and
 claims :math:`L_n = U_n = 0`. By induction :math:`S_i \ge 0`, :math:`U_i \ge 0` and
@@ -29,7 +57,7 @@ formula gives :math:`L_n = 1 > U_n = 0`: an empty range. The only ``i`` with
 else and forces :math:`t_n = 0`. Every output is then a Lukasiewicz word: the entries sum to
 ``n - 1`` and every proper prefix sum of :math:`t_j - 1` is :math:`S_{i+1} \ge 0`.
 
-**Support (what the sampler can reach).** Every Lukasiewicz word satisfies
+**Support (what the sampler can reach, offset=1).** Every Lukasiewicz word satisfies
 :math:`L_i \le t_i \le U_i`, so the bounds exclude nothing. But the factor
 :math:`((i - 1)/n)^\alpha` is 0 at ``i = 1`` for every :math:`\alpha > 0`, so then
 :math:`t_1 = L_1 = 1` always (for ``n >= 2``): the root has exactly one child, and only
@@ -38,8 +66,11 @@ support is smaller still (entry ``i`` can exceed :math:`L_i` by at most
 :math:`\lfloor ((i-1)/n)^\alpha (U_i - L_i) + \frac12 \rfloor`, less one when this is an integer);
 the union over all :math:`\alpha > 0` is exactly the words with :math:`t_1 = 1`. Only
 :math:`\alpha = 0` (where :math:`0^0 = 1`, so :math:`\lambda_i = r_i`) reaches all
-:math:`C_{n-1}` words. The distribution is biased, never uniform for ``n >= 4``; use the
-uniform samplers of the families for uniform words.
+:math:`C_{n-1}` words. With ``offset=0`` the factor :math:`(i/n)^\alpha` is positive for
+every entry, entry ``i`` can exceed :math:`L_i` by up to about
+:math:`(i/n)^\alpha (U_i - L_i) + \frac12`, and the union over :math:`\alpha > 0` is every
+word. The distribution is biased, never uniform for ``n >= 4``; use the uniform samplers of
+the families for uniform words.
 
 **Random stream.** The words are drawn in blocks of up to 16384 (``_BLOCK_WORDS``); for a
 block of ``m`` words the sampler draws ``r = rng.random((n, m))`` and uses ``r[i - 1, b]`` for
@@ -62,7 +93,11 @@ from catalan.families.ordered_tree import LukasiewiczWord
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
-__all__ = ["LukasiewiczState", "sample_lukasiewicz"]
+__all__ = ["OFFSETS", "LukasiewiczState", "check_offset", "sample_lukasiewicz"]
+
+#: The two readings of the sampler's index (module docstring): ``1`` uses ``(i - 1)/n``
+#: (Algorithm 1, the default), ``0`` uses ``i/n`` (equation 13 with ``x_i = i``).
+OFFSETS = (0, 1)
 
 #: Words drawn per block of the batch sampler: large enough that numpy's per-call overhead is
 #: small, small enough that the per-entry vectors stay in cache.
@@ -89,6 +124,27 @@ def check_alpha(alpha: Any, name: str = "alpha") -> np.ndarray:
         msg = f"{name} must be >= 0 (inf allowed, NaN not); got {float(value)!r}{pos}"
         raise ValueError(msg)
     return arr
+
+
+def check_offset(offset: Any) -> int:
+    """Return ``offset`` as an int of :data:`OFFSETS`, or raise naming the value.
+
+    Examples
+    --------
+    >>> check_offset(0), check_offset(1)
+    (0, 1)
+    >>> check_offset(2)
+    Traceback (most recent call last):
+    ...
+    ValueError: offset must be 0 (equation 13: x_i = i) or 1 (Algorithm 1: i - 1); got 2
+    """
+    if isinstance(offset, (bool, np.bool_)) or not isinstance(offset, (int, np.integer)):
+        msg = f"offset must be the integer 0 or 1; got {offset!r}"
+        raise TypeError(msg)
+    if int(offset) not in OFFSETS:
+        msg = f"offset must be 0 (equation 13: x_i = i) or 1 (Algorithm 1: i - 1); got {offset!r}"
+        raise ValueError(msg)
+    return int(offset)
 
 
 def _check_nodes(n_nodes: Any) -> int:
@@ -210,18 +266,22 @@ class LukasiewiczState:
         lower = min(1 if self.excess == 0 else 0, upper)
         return lower, upper
 
-    def factor(self, alpha: float) -> float:
-        r"""The paper's :math:`((i - 1)/n)^\alpha` for the next entry ``i`` (``0 ** 0 == 1``).
+    def factor(self, alpha: float, offset: int = 1) -> float:
+        r"""The paper's :math:`((i - o)/n)^\alpha` for the next entry ``i`` (``0 ** 0 == 1``).
+
+        ``offset`` ``o`` is 1 (Algorithm 1, default) or 0 (equation 13); module docstring.
 
         Examples
         --------
         >>> LukasiewiczState.start(4).advance(1).factor(2.0)
         0.0625
+        >>> LukasiewiczState.start(4).advance(1).factor(2.0, offset=0)
+        0.25
         """
-        return ((self.position - 1) / self.n_nodes) ** float(alpha)
+        return ((self.position - check_offset(offset)) / self.n_nodes) ** float(alpha)
 
-    def draw(self, r: float, alpha: float) -> int:
-        r"""The paper's entry :math:`\lfloor L + r ((i-1)/n)^\alpha (U - L) + 1/2 \rfloor`.
+    def draw(self, r: float, alpha: float, offset: int = 1) -> int:
+        r"""The paper's entry :math:`\lfloor L + r ((i-o)/n)^\alpha (U - L) + 1/2 \rfloor`.
 
         Parameters
         ----------
@@ -229,12 +289,17 @@ class LukasiewiczState:
             A number in ``[0, 1)``.
         alpha : float
             The curvature preference, ``>= 0``.
+        offset : {1, 0}, optional
+            The reading of the index (module docstring); default 1.
 
         Examples
         --------
         >>> state = LukasiewiczState.start(5).advance(1)
         >>> state.draw(0.0, 1.0), state.draw(0.99, 0.0), state.draw(0.99, 1.0)
         (1, 3, 1)
+        >>> start = LukasiewiczState.start(4)
+        >>> start.draw(0.99, 0.5), start.draw(0.99, 0.5, offset=0)  # 1 + 0.99 * 0.5 * 2
+        (1, 2)
         """
         if isinstance(r, bool) or not isinstance(r, (int, float, np.floating, np.integer)):
             msg = f"r must be a real number in [0, 1); got {r!r}"
@@ -245,7 +310,7 @@ class LukasiewiczState:
         lower, upper = self.bounds()
         if not (type(alpha) is float and alpha >= 0.0):  # the common case needs no numpy
             alpha = float(check_alpha(alpha))
-        lam = r * self.factor(alpha)
+        lam = r * self.factor(alpha, offset)
         return math.floor(lower + lam * (upper - lower) + 0.5)
 
     def advance(self, t: int) -> LukasiewiczState:
@@ -281,12 +346,15 @@ class LukasiewiczState:
         )
 
 
-def factor_table(n_entries: int, denominator: int, alpha: np.ndarray) -> tuple[np.ndarray, Any]:
-    """Return ``(table, index)``: ``table[i, m] = (i / denominator) ** unique_alpha[m]``.
+def factor_table(n_entries: int, denominator: int, alpha: np.ndarray,
+                 offset: int = 1) -> tuple[np.ndarray, Any]:
+    """Return ``(table, index)``: ``table[i, m] = ((i + 1 - offset) / denominator) ** unique_alpha[m]``.
 
-    ``index`` maps each word of the batch to its column (``None`` when all share one alpha).
+    Row ``i`` (0-based) is entry ``i + 1``; ``offset`` 1 gives the default ``(i - 1)/n`` of
+    the 1-based entry, 0 gives ``i/n``. ``index`` maps each word of the batch to its column
+    (``None`` when all share one alpha).
     """
-    base = np.arange(n_entries, dtype=np.float64) / denominator
+    base = (np.arange(n_entries, dtype=np.float64) + (1 - offset)) / denominator
     flat = alpha.ravel()
     if flat.size and np.all(flat == flat[0]):
         return np.power(base, flat[0])[:, None], None
@@ -400,6 +468,7 @@ def sample_lukasiewicz(
     *,
     rng: np.random.Generator | int | None = None,
     size: int | None = None,
+    offset: int = 1,
 ) -> Any:
     r"""Draw Lukasiewicz words of ``n_nodes`` entries with Parque's alpha-biased sampler.
 
@@ -420,6 +489,10 @@ def sample_lukasiewicz(
         which the batch uses its numbers.
     size : int or None, optional
         ``None`` for one word, else the number of words.
+    offset : {1, 0}, optional
+        The reading of the index: 1 (default, Algorithm 1) uses :math:`((i - 1)/n)^\alpha`,
+        0 (equation 13 with :math:`x_i = i`) uses :math:`(i/n)^\alpha`; see the module
+        docstring for why they differ and for alpha = 0.
 
     Returns
     -------
@@ -454,6 +527,9 @@ def sample_lukasiewicz(
     ((2, 8), [1, 1, 1, 1, 1, 1, 1, 0])
     >>> bool((sample_lukasiewicz(50, 0.5, rng=1, size=1000)[:, -1] == 0).all())
     True
+    >>> first = sample_lukasiewicz(8, 0.5, rng=1, size=1000, offset=0)[:, 0]
+    >>> sorted(set(first.tolist()))  # with offset=1 the first entry would always be 1
+    [1, 2, 3]
     >>> sample_lukasiewicz(0, 1.0)
     Traceback (most recent call last):
     ...
@@ -462,27 +538,29 @@ def sample_lukasiewicz(
     n = _check_nodes(n_nodes)
     k = check_optional_size(size)
     alphas = check_alpha(alpha)
+    offset = check_offset(offset)
     if k is None:
         if alphas.ndim != 0:
             msg = f"with size=None alpha must be a scalar; got an array of shape {alphas.shape}"
             raise ValueError(msg)
-        words = _sample_batch(n, alphas.reshape(1), 1, np.random.default_rng(rng))
+        words = _sample_batch(n, alphas.reshape(1), 1, np.random.default_rng(rng), offset)
         return _as_word(words[0])
     try:
         alphas = np.broadcast_to(alphas, (k,))
     except ValueError:
         msg = f"alpha of shape {alphas.shape} does not broadcast to size ({k},)"
         raise ValueError(msg) from None
-    return _sample_batch(n, alphas, k, np.random.default_rng(rng))
+    return _sample_batch(n, alphas, k, np.random.default_rng(rng), offset)
 
 
-def _sample_batch(n: int, alphas: np.ndarray, k: int, gen: np.random.Generator) -> np.ndarray:
+def _sample_batch(n: int, alphas: np.ndarray, k: int, gen: np.random.Generator,
+                  offset: int = 1) -> np.ndarray:
     out = np.empty((n, k), dtype=np.int64)  # entry-major, returned as the (k, n) view out.T
     targets = lukasiewicz_targets(n)
     for start in range(0, k, _BLOCK_WORDS):
         stop = min(k, start + _BLOCK_WORDS)
         r = gen.random((n, stop - start))
-        table, index = factor_table(n, n, alphas[start:stop])
+        table, index = factor_table(n, n, alphas[start:stop], offset)
         climb_block(r, targets, n - 1, table, index)
         out[:, start:stop] = r
     return out.T

@@ -225,3 +225,76 @@ def test_paper_sampler_is_a_deprecated_alias(monkeypatch):
     with pytest.warns(DeprecationWarning, match=r"renamed catalan\.biased_sampler"):
         old = importlib.import_module("catalan.paper_sampler")
     assert old.__all__ and all(getattr(old, name) is getattr(new, name) for name in old.__all__)
+
+
+# -- the two readings of the index: offset=1 ((i - 1)/n, default) and offset=0 (i/n) ----------
+
+def plain_sampler_offset(n, alpha, r, offset):
+    s, u, word = 0, n - 1, []
+    for i in range(1, n + 1):
+        lower = min(1 - (1 if s > 0 else 0), u)
+        lam = r[i - 1] * ((i - offset) / n) ** alpha
+        t = math.floor(lower + lam * (u - lower) + 0.5)
+        word.append(t)
+        u -= t
+        s += t - 1
+    return word
+
+
+def test_offsets_by_hand():
+    # n = 4, alpha = 0.5, r_1 = 0.99: entry 1 has L = 1, U = 3.
+    # offset 1: factor (0/4)^0.5 = 0, t_1 = floor(1 + 0 + 0.5) = 1
+    # offset 0: factor (1/4)^0.5 = 0.5, t_1 = floor(1 + 0.99 * 0.5 * 2 + 0.5) = floor(2.49) = 2,
+    #   then S = 1, U = 1, L = 0: entry 2 factor (2/4)^0.5, lam = 0.99 * 0.7071 = 0.700,
+    #   t_2 = floor(0 + 0.700 * 1 + 0.5) = 1; entry 3: S = 1, U = 0 -> 0; entry 4 -> 0.
+    r = [0.99, 0.99, 0.99, 0.99]
+    assert plain_sampler_offset(4, 0.5, r, 1) == [1, 1, 1, 0]
+    assert plain_sampler_offset(4, 0.5, r, 0) == [2, 1, 0, 0]
+    state = LukasiewiczState.start(4)
+    assert state.draw(0.99, 0.5) == 1 and state.draw(0.99, 0.5, offset=0) == 2
+    assert state.factor(0.5, offset=0) == 0.5 and state.factor(0.5) == 0.0
+    # alpha = 0: 0 ** 0 == 1 under offset 1, so both readings give lam = r
+    assert state.factor(0.0) == state.factor(0.0, offset=0) == 1.0
+
+
+@pytest.mark.parametrize("n", [1, 2, 7, 30])
+@pytest.mark.parametrize("offset", [0, 1])
+def test_batch_matches_plain_equations_for_both_offsets(n, offset):
+    alphas = np.linspace(0.0, 4.0, 64)
+    words = sample_lukasiewicz(n, alphas, rng=9, size=64, offset=offset)
+    r = np.random.default_rng(9).random((n, 64))
+    for j, alpha in enumerate(alphas):
+        assert words[j].tolist() == plain_sampler_offset(n, alpha, r[:, j], offset)
+        state, stepped = LukasiewiczState.start(n), []
+        for i in range(n):
+            stepped.append(state.draw(r[i, j], alpha, offset=offset))
+            state = state.advance(stepped[-1])
+        assert stepped == words[j].tolist()
+    if offset == 1:
+        assert np.array_equal(words, sample_lukasiewicz(n, alphas, rng=9, size=64))
+
+
+@given(n=st.integers(1, 200), alpha=st.one_of(st.floats(0, 60), st.just(math.inf)),
+       seed=st.integers(0, 2**32 - 1))
+def test_offset_zero_outputs_valid_words(n, alpha, seed):
+    words = sample_lukasiewicz(n, alpha, rng=seed, size=20, offset=0)
+    assert all(is_lukasiewicz(w) for w in words.tolist())
+
+
+def test_offset_zero_support_grows_to_every_word():
+    n = 6
+    words = sample_lukasiewicz(n, 1e-3, rng=4, size=40000, offset=0)
+    assert {tuple(w) for w in words.tolist()} == all_words(n)  # t_1 is free: all C_5 = 42
+    assert len(all_words(n)) == catalan_number(n - 1)
+    big = sample_lukasiewicz(n, 3.0, rng=4, size=5000, offset=0)
+    assert (big[:, 0] == 1).all()  # (1/6)^3 * 4 < 0.5: the first entry stays at L_1
+
+
+@pytest.mark.parametrize(("offset", "error"), [(2, ValueError), (-1, ValueError),
+                                               (0.0, TypeError), (True, TypeError),
+                                               ("1", TypeError)])
+def test_bad_offset(offset, error):
+    with pytest.raises(error, match="offset"):
+        sample_lukasiewicz(5, 1.0, offset=offset)
+    with pytest.raises(error, match="offset"):
+        LukasiewiczState.start(5).draw(0.5, 1.0, offset=offset)
