@@ -83,3 +83,78 @@ sphinx_gallery_conf = {
     "abort_on_example_error": True,
     "show_memory": False,
 }
+
+
+# -- tables derived from the registries -------------------------------------------------------
+# The pages list the families and the bijections with directives that read catalan's registries
+# when the site is built, so a registered addition appears without editing a page.
+
+from docutils import nodes  # noqa: E402
+from docutils.parsers.rst import Directive  # noqa: E402
+from docutils.statemachine import StringList  # noqa: E402
+
+
+def _text(value: str) -> str:
+    """Plain text for a table cell: reST markup characters escaped."""
+    for char in "\\*`_|":
+        value = value.replace(char, "\\" + char)
+    return value
+
+
+class _RegistryTable(Directive):
+    """A ``list-table`` whose rows come from a registry (subclasses give the rows)."""
+
+    header: tuple[str, ...] = ()
+    widths = ""
+
+    def rows(self) -> list[tuple[str, ...]]:
+        raise NotImplementedError
+
+    def run(self) -> list[nodes.Node]:
+        lines = [".. list-table::", "   :header-rows: 1"]
+        if self.widths:
+            lines.append(f"   :widths: {self.widths}")
+        lines.append("")
+        for row in [self.header, *self.rows()]:
+            lines.append(f"   * - {row[0]}")
+            lines.extend(f"     - {cell}" for cell in row[1:])
+        container = nodes.container()
+        self.state.nested_parse(StringList(lines, source="registry"), self.content_offset,
+                                container)
+        return container.children
+
+
+def _class(cls: type) -> str:
+    """A link to a class of :mod:`catalan`'s namespace; the plain name of any other class."""
+    if getattr(catalan, cls.__name__, None) is cls:
+        return f":class:`~catalan.{cls.__name__}`"
+    return f"``{cls.__name__}``"
+
+
+class FamilyTable(_RegistryTable):
+    """``.. family-table::``: every registered family (:data:`catalan.FAMILIES`), in order."""
+
+    header = ("name", "class", "what it is", "text form (size 3, rank 3)")
+
+    def rows(self) -> list[tuple[str, ...]]:
+        return [(f"``{name}``", _class(cls),
+                 (cls.__doc__ or "").strip().splitlines()[0],
+                 f"``{catalan.unrank(name, 3, 3)}``")
+                for name, cls in catalan.FAMILIES.items()]
+
+
+class BijectionTable(_RegistryTable):
+    """``.. bijection-table::``: every registered bijection (:data:`catalan.BIJECTIONS`)."""
+
+    header = ("name", "families (forward)", "convention", "reference", "default / cost")
+    widths = "12 22 34 26 6"
+
+    def rows(self) -> list[tuple[str, ...]]:
+        return [(f"``{b.name}``", f"``{b.source}`` → ``{b.target}``", _text(b.convention),
+                 _text(b.reference), f"{'yes' if b.default else 'no'} / {b.cost:g}")
+                for b in catalan.BIJECTIONS.values()]
+
+
+def setup(app: object) -> None:
+    app.add_directive("family-table", FamilyTable)  # type: ignore[attr-defined]
+    app.add_directive("bijection-table", BijectionTable)  # type: ignore[attr-defined]

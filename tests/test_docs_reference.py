@@ -27,3 +27,11 @@ def test_every_public_name_is_in_the_reference(package, page):
 def test_the_reference_lists_only_public_names(package, page):
     extra = sorted(_listed(page) - set(package.__all__) - {"strategies"})
     assert not extra, f"not public in {package.__name__}: {', '.join(extra)}"
+
+
+def test_readme_family_table_is_the_registry():
+    """README's table of families (Markdown, not built by Sphinx) lists each registered family once."""
+    readme = (REFERENCE.parent.parent / "README.md").read_text()
+    rows = re.findall(r"^\| `([a-z_]+)` \| `([A-Za-z]+)` \|", readme, flags=re.MULTILINE)
+    expected = [(name, cls.__name__) for name, cls in catalan.FAMILIES.items()]
+    assert sorted(rows) == sorted(expected), "README's family table differs from catalan.FAMILIES"

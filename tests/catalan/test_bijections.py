@@ -392,11 +392,8 @@ def test_docs_page_lists_every_bijection_and_claim():
     from pathlib import Path
 
     page = (Path(__file__).resolve().parents[2] / "docs" / "bijections.rst").read_text()
-    rows = page.split("   * - ")
-    for b in BIJECTIONS.values():
-        (row,) = [r.split("\n\n")[0] for r in rows if r.startswith(f"``{b.name}``\n")]
-        assert f"     - ``{b.source}`` → ``{b.target}``" in row, b.name
-        assert row.rstrip().endswith(("yes" if b.default else "no") + f" / {b.cost:g}"), b.name
+    # the table of bijections is built from BIJECTIONS by this directive (docs/conf.py)
+    assert "\n.. bijection-table::\n" in page
     for c in catalan.CARRIED:
         b = BIJECTIONS[c.bijection]
         assert any(line.startswith(f"``{c.bijection}``") and f"{b.source}.{c.source_stat} " in line
