@@ -24,6 +24,7 @@ bad input or usage, with one line on stderr.
 from __future__ import annotations
 
 import argparse
+import math
 import re
 import sys
 from pathlib import Path
@@ -135,7 +136,10 @@ def _parser() -> _Parser:
     pick.add_argument("--index", type=int, help="with --scen: the problem, from 0 (default 0)")
     pick.add_argument("--all", action="store_true", help="with --scen: every problem")
     solve.add_argument("--method", default="sade", choices=list(OPTIMIZERS))
-    solve.add_argument("--budget", type=int, default=1000)
+    solve.add_argument("--budget", type=int, help="evaluations (default 1000 for --legs 1, "
+                       "100 for a route)")
+    solve.add_argument("--legs", default="auto", help="'auto' (default): a route of legs "
+                       "joined at waypoints from the map; 1: the paper's single path; N: N legs")
     solve.add_argument("--seed", type=int, default=0)
     solve.add_argument("--collision", default="segment", choices=list(COLLISIONS))
     solve.add_argument("-o", "--output", help="write a picture of the path (PNG)")
@@ -177,10 +181,20 @@ def _solve(args: argparse.Namespace) -> int:
     if args.all and args.output:
         msg = "-o draws one query; drop --all or -o"
         raise _Fail(msg)
+    legs: Any = args.legs
+    if legs != "auto":
+        if not legs.isdigit() or int(legs) < 1:
+            msg = f"--legs {legs!r} is not 'auto' or a number of legs >= 1"
+            raise _Fail(msg)
+        legs = int(legs)
+    if args.budget is not None and args.budget < 1:
+        msg = f"--budget must be at least 1; got {args.budget}"
+        raise _Fail(msg)
     solved = 0
     for k, (start, goal) in queries:
         res = planning.plan(grid, start=start, goal=goal, method=args.method,
-                            budget=args.budget, rng=args.seed, collision=args.collision)
+                            budget=args.budget, rng=args.seed, collision=args.collision,
+                            legs=legs, references=("grid",))
         solved += res.feasible
         if args.all:
             text = (f"length {res.length:.4f}" if res.feasible else
@@ -205,10 +219,15 @@ def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | No
     print(f"map {grid.name or args.map} ({grid.width} x {grid.height}){problem}{where}, "
           f"method {res.method}, {res.nfev} evaluations, seed {args.seed}, {args.collision} "
           f"collision model")
+    shape = (f"a route of {len(res.legs)} leg{'s' if len(res.legs) != 1 else ''}"
+             if res.legs else f"best alpha {res.alpha:.6g}")
     if res.feasible:
-        print(f"best alpha {res.alpha:.6g}: collision-free path of length {res.length:.4f}")
+        print(f"{shape}: collision-free path of length {res.length:.4f}")
     else:
         print(f"no collision-free path found: {res.reason}")
+    grid_length = res.references.get("grid")
+    if grid_length is not None and math.isfinite(grid_length) and res.feasible:
+        print(f"8-connected optimum {grid_length:.4f} (ratio {res.length / grid_length:.4f})")
     if opt is not None and opt.feasible:
         gap = f", gap {res.gap:.2%}" if res.feasible else ""
         print(f"exact optimum {opt.length:.4f}{gap}")

@@ -15,17 +15,23 @@ is exactly ``plan(grid, rng=seq)`` for the cell's sequence (:mod:`planning.study
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from itertools import pairwise
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from planning.errors import InvalidBounds
+from planning._checks import check_choice
+from planning.astar import shortest_grid_path
+from planning.errors import InvalidBounds, PathOptionError
 from planning.exact import optimal_path
-from planning.geometry import check_query
+from planning.geometry import COLLISIONS, check_query
+from planning.legs import Leg
 from planning.objective import PathObjective
 from planning.optimizers import get_optimizer, minimize
 from planning.paths import PathResult
+from planning.routes import RouteObjective, route_waypoints
 
 if TYPE_CHECKING:
     from planning.grid import GridMap
@@ -120,9 +126,15 @@ class PlanResult:
     history : ndarray, shape (nfev,)
         ``history[k]``: the best score among the first ``k + 1`` evaluations.
     optimum : PathResult or None
-        The exact shortest path of the family (None when not computed).
+        The exact shortest path of the family (None when not computed); for a route, the
+        exact shortest path of each leg's family between the route's waypoints, joined.
     method : str
     nfev : int
+    legs : tuple of Leg
+        The legs of a route (empty for the paper's single path).
+    references : mapping of str to float
+        Reference lengths computed on request (``references=`` of :func:`plan`), e.g.
+        ``"grid"``: the shortest 8-connected walk without corner cutting.
 
     Examples
     --------
@@ -142,6 +154,8 @@ class PlanResult:
     optimum: PathResult | None
     method: str
     nfev: int
+    legs: tuple[Leg, ...] = ()
+    references: Mapping[str, float] = field(default_factory=dict)
 
     @property
     def feasible(self) -> bool:
@@ -198,7 +212,7 @@ def plan(
     start: tuple[int, int] | None = None,
     goal: tuple[int, int] | None = None,
     method: str = "sade",
-    budget: int = 1000,
+    budget: int | None = None,
     rng: Any = None,
     popsize: int = 10,
     bounds: tuple[float, float] = ALPHA_BOUNDS,
@@ -209,6 +223,8 @@ def plan(
     random: str = "fresh",
     n_samples: int = 1,
     exact: bool = True,
+    legs: Any = None,
+    references: Sequence[str] = (),
     **options: Any,
 ) -> PlanResult:
     """Optimise alpha on ``grid`` with ``method`` and ``budget`` evaluations; return the best path.
@@ -227,7 +243,8 @@ def plan(
     method : str, optional
         A name of :data:`planning.OPTIMIZERS` (default ``"sade"``).
     budget : int, optional
-        Objective evaluations (default 1000, the paper's).
+        Objective evaluations: default 1000 (the paper's) for a single path, 100 for a route
+        (whose first evaluation is its collision-free seed, see :mod:`planning.routes`).
     rng : int, SeedSequence, Generator or None, optional
         The seed (module docstring: how it is split between optimizer and objective).
     popsize : int, optional
@@ -240,7 +257,19 @@ def plan(
         Options of :class:`planning.PathObjective` (defaults: the paper's set-up with the
         ``"segment"`` collision model).
     exact : bool, optional
-        Compute the exact optimum for :attr:`PlanResult.gap` (a few milliseconds on 50 x 50).
+        Compute the exact optimum for :attr:`PlanResult.gap` (a few milliseconds on 50 x 50;
+        for a route, of each leg's family between the route's waypoints).
+    legs : None, 1, "auto", int or sequence of (int, int), optional
+        ``1``: the paper's single path of the ``family`` on the ``side`` of the diagonal from
+        start to goal, alpha tuned (default when neither ``start`` nor ``goal`` is given, so
+        the paper's set-up is unchanged). ``"auto"`` (default when a start or goal is given):
+        a route of legs from the string-pulled coarse route, every leg's alpha, rotation and
+        inner waypoints tuned (:mod:`planning.routes`); collision free whenever an
+        8-connected walk reaches the goal. A number of legs ``>= 2``, or the inner waypoints
+        themselves, give such a route without that guarantee.
+    references : sequence of str, optional
+        Reference lengths for :attr:`PlanResult.references`: ``"grid"``, the shortest
+        8-connected walk without corner cutting (:func:`planning.shortest_grid_path`).
     **options
         Options of the optimizer (its class's ``all_defaults()``).
 
@@ -279,9 +308,19 @@ def plan(
     cls = get_optimizer(method)
     box = _check_alpha_bounds(bounds)
     seq = as_seed_sequence(rng)
+    if legs is None:
+        legs = 1 if start is None and goal is None else "auto"
+    paper = type(legs) is int and legs == 1
+    if budget is None:
+        budget = 1000 if paper else 100
+    wanted = _check_references(references)
     start, goal, problem = check_query(grid, start, goal)
     if problem is not None:
         return _failed(cls.name, goal, f"no path: {problem}")
+    if not paper:
+        return _plan_route(grid, start, goal, legs, cls, budget=budget, popsize=popsize,
+                           seq=seq, preset=preset, collision=collision, exact=exact,
+                           references=wanted, options=options)
     objective = PathObjective(grid, side=side, collision=collision, family=family,
                               random=random, n_samples=n_samples, rng=objective_seed(seq),
                               start=start, goal=goal)
@@ -293,5 +332,77 @@ def plan(
         raise RuntimeError(msg)
     optimum = (optimal_path(grid, side=side, collision=collision, family=family,
                             start=start, goal=goal) if exact else None)
+    refs = {}
+    if "grid" in wanted:
+        refs["grid"] = shortest_grid_path(grid, start=start, goal=goal).length
     return PlanResult(best, float(objective.best_alpha), float(res.fun), objective.penalty,
-                      res.history, optimum, cls.name, int(res.nfev))
+                      res.history, optimum, cls.name, int(res.nfev), references=refs)
+
+
+REFERENCES = ("grid",)
+
+
+def _check_references(references: Any) -> tuple[str, ...]:
+    if isinstance(references, str):
+        references = (references,)
+    names = tuple(references)
+    for name in names:
+        if name not in REFERENCES:
+            msg = (f"unknown reference {name!r}; choose among "
+                   f"{', '.join(repr(r) for r in REFERENCES)}")
+            raise PathOptionError(msg)
+    return names
+
+
+def _join(pieces: Sequence[Sequence[tuple[int, int]]]) -> tuple[tuple[int, int], ...]:
+    """The polylines ``pieces`` joined end to start (the shared waypoints once)."""
+    out: list[tuple[int, int]] = []
+    for nodes in pieces:
+        out.extend(nodes if not out else nodes[1:])
+    return tuple(out)
+
+
+def _plan_route(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], legs: Any,
+                cls: Any, *, budget: int, popsize: int, seq: np.random.SeedSequence,
+                preset: str | None, collision: str, exact: bool, references: Sequence[str],
+                options: dict) -> PlanResult:
+    """:func:`plan` for a route of legs (:mod:`planning.routes`)."""
+    collision = check_choice("collision model", collision, COLLISIONS)
+    waypoints, walk, reason = route_waypoints(grid, start, goal, legs, collision)
+    refs = {}
+    if "grid" in references:
+        refs["grid"] = (math.inf if walk is None else
+                        float(sum(math.dist(p, q) for p, q in pairwise(walk))))
+    if waypoints is None:
+        failed = _failed(cls.name, goal, f"no path: {reason}")
+        return PlanResult(failed.path, math.nan, math.inf, math.inf, np.empty(0), None,
+                          cls.name, 0, references=refs)
+    if start == goal:
+        leg = Leg(start, goal, (0,))
+        path = PathResult((), (start,), 0.0, True, "ok", goal)
+        return PlanResult(path, math.nan, 0.0, 1.0, np.zeros(1), path if exact else None,
+                          cls.name, 1, (leg,), refs)
+    objective = RouteObjective(grid, waypoints, collision=collision, rng=objective_seed(seq))
+    history = objective(objective.seed[None, :])
+    if budget > 1:
+        res = minimize(objective, objective.bounds, method=cls, budget=budget - 1,
+                       popsize=popsize, rng=seq, vectorized=True, preset=preset, **options)
+        history = np.minimum.accumulate(np.concatenate([history, res.history]))
+    best = objective.best_legs
+    feasible = objective.best_value < objective.penalty
+    value = objective.best_value
+    why = "ok" if feasible else (f"collides: {int(value - objective.penalty)} colliding "
+                                 f"segments or blocked waypoints")
+    path = PathResult((), _join([leg.nodes for leg in best]),
+                      float(sum(leg.length for leg in best)), feasible, why, goal)
+    optimum = None
+    if exact:
+        parts = [optimal_path(grid, side=leg.side, family="monotone", collision=collision,
+                              start=leg.start, goal=leg.goal) for leg in best]
+        ok = all(p.feasible for p in parts)
+        optimum = PathResult((), _join([p.polyline for p in parts]) if ok else (),
+                             float(sum(p.length for p in parts)) if ok else math.inf, ok,
+                             "ok" if ok else next(p.reason for p in parts if not p.feasible),
+                             goal)
+    return PlanResult(path, math.nan, value, objective.penalty, history, optimum, cls.name,
+                      int(history.size), best, refs)

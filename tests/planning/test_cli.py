@@ -13,10 +13,14 @@ TINY = ["--maps", "map11,map03", "--methods", "sade", "pso", "--runs", "2", "--b
 def test_solve_benchmark_and_files(tmp_path, capsys):
     png = tmp_path / "out" / "path.png"
     assert main(["solve", "map03", "--method", "derand", "--budget", "200", "--seed", "3",
-                 "-o", str(png)]) == 0
+                 "--legs", "1", "-o", str(png)]) == 0
     out = capsys.readouterr().out
     assert "map map03 (50 x 50) from (0, 0) to (49, 49), method derand, 200 evaluations" in out
     assert "exact optimum 72.9652" in out and png.stat().st_size > 1000
+    assert main(["solve", "map11", "--method", "sade", "-o", str(png)]) == 0  # the README's
+    out = capsys.readouterr().out
+    assert "a route of" in out and "collision-free path of length" in out
+    assert "8-connected optimum 73.3970" in out
     grid = benchmark_maps()["map07"]
     (tmp_path / "m.txt").write_text(grid.to_text())
     grid.to_movingai(tmp_path / "m.map")
@@ -53,6 +57,7 @@ def test_maps(tmp_path, capsys):
     ["solve", "map01", "--method", "nope"],
     ["solve", "map01", "--budget", "zero"],
     ["solve", "map01", "--budget", "0"],
+    ["solve", "map01", "--legs", "two"],
     ["study", "--runs", "0", "-o", "x"],
     ["study", "--methods", "sade", "nope", "-o", "x"],
     ["study", "--workers", "2", "--scheduler", "tcp://x:1", "-o", "x"],

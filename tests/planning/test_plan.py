@@ -126,5 +126,5 @@ def test_start_and_goal_are_query_arguments():
 def test_default_query_is_unchanged_by_explicit_corners():
     grid = benchmark_maps()["map05"]
     a = plan(grid, method="pso", budget=100, rng=4)
-    b = plan(grid, method="pso", budget=100, rng=4, start=(0, 0), goal=(49, 49))
+    b = plan(grid, method="pso", budget=100, rng=4, start=(0, 0), goal=(49, 49), legs=1)
     assert a.value == b.value and a.path == b.path and (a.history == b.history).all()
