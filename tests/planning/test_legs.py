@@ -113,7 +113,7 @@ def test_legs_free_matches_sample_paths(seed, collision):
     free = np.argwhere(~grid.blocked)[:, ::-1]
     for _ in range(6):
         start, goal = (tuple(int(v) for v in free[i]) for i in rng.integers(0, len(free), 2))
-        below, a, b, _, _ = leg_frames([start], [goal])
+        below, _a, _b, _, _ = leg_frames([start], [goal])
         side = "below" if below[0] else "above"
         batch = sample_paths(grid, rng.choice([0.0, 1.0, 20.0]), size=20, rng=seed,
                              side=side, family="monotone", start=start, goal=goal,

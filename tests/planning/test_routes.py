@@ -1,6 +1,7 @@
 """Routes that turn: the collision-free guarantee, start/goal validation, legs and references."""
 
 import importlib.util
+import itertools
 import math
 import os
 from pathlib import Path
@@ -27,7 +28,7 @@ def _check_route(grid, res, start, goal):
     nodes = res.nodes
     assert nodes[0] == start and nodes[-1] == goal
     assert oracle.polyline_free(grid.blocked, nodes)
-    assert res.length == pytest.approx(sum(math.dist(p, q) for p, q in zip(nodes, nodes[1:])))
+    assert res.length == pytest.approx(sum(math.dist(p, q) for p, q in itertools.pairwise(nodes)))
     joined = [res.legs[0].start] + [leg.goal for leg in res.legs]
     assert joined[0] == start and joined[-1] == goal
     for leg, nxt in zip(res.legs, res.legs[1:]):
