@@ -5,11 +5,12 @@ map of city blocks (fixed seed). Figures are milliseconds per call, medians of r
 
 - Reading: :meth:`planning.GridMap.from_movingai` against a plain-Python parser of the same
   format (a list of lists of booleans, then one array), both from the file.
-- A*: :func:`planning.shortest_grid_path` (networkx A*, graph built on every call), and the
-  networkx A* search alone on a prebuilt graph, against :func:`scipy.sparse.csgraph.dijkstra`
-  from the start on the same 8-connected graph (built once with numpy, outside the timing:
-  the baseline's figure is the search alone), after checking that the two lengths agree. The
-  A* path is a reference computed once per map, so networkx's convenience is kept.
+- Grid search: :func:`planning.shortest_grid_path` (the 8-connected optimum, its graph cached
+  per map), and the same with the graph built on every call (:class:`planning.astar.GridGraph`),
+  against :func:`scipy.sparse.csgraph.dijkstra` from the start on the same 8-connected graph
+  built here independently (outside the timing: the baseline's figure is the search alone),
+  after checking that the two lengths agree. Ours stops early when the goal is near, the
+  baseline labels the whole map.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _timing import median_time, report
 
 from planning import GridMap, shortest_grid_path
-from planning.astar import grid_graph
+from planning.astar import GridGraph
 
 SHARED = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "movingai"
 
@@ -101,20 +102,16 @@ def main() -> None:
     expected = float(dijkstra(graph, indices=source)[target])
     result = shortest_grid_path(grid)
     assert math.isclose(result.length, expected, rel_tol=1e-9), (result.length, expected)
-    print(f"A* length {result.length:.4f} = scipy Dijkstra length {expected:.4f}")
-    import networkx as nx
+    print(f"shortest_grid_path length {result.length:.4f} = scipy Dijkstra length {expected:.4f}")
 
-    base = median_time(lambda: dijkstra(graph, indices=source), repeat=5) * 1e3
-    ours = median_time(lambda: shortest_grid_path(grid), repeat=5) * 1e3
+    base = median_time(lambda: dijkstra(graph, indices=source), repeat=7) * 1e3
+    ours = median_time(lambda: shortest_grid_path(grid), repeat=7) * 1e3
+    report("shortest_grid_path, graph cached (ms)", ours, base, unit="ms",
+           higher_is_better=False, baseline_name="scipy Dijkstra")
+    ours = median_time(lambda: GridGraph.of(grid.blocked).search(grid.start, grid.goal),
+                       repeat=7) * 1e3
     report("shortest_grid_path, graph built per call (ms)", ours, base, unit="ms",
            higher_is_better=False, baseline_name="scipy Dijkstra")
-    g = grid_graph(grid.blocked)
-    ours = median_time(
-        lambda: nx.astar_path(g, grid.start, grid.goal, heuristic=math.dist, weight="weight"),
-        repeat=5,
-    ) * 1e3
-    report("networkx A* search alone (ms)", ours, base, unit="ms", higher_is_better=False,
-           baseline_name="scipy Dijkstra")
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ programming, ten swarm optimizers behind one ask/tell interface, and the study r
 from catalan._version import __version__
 
 # Maps, files and drawing
+from planning.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
 from planning.astar import GridPathResult, shortest_grid_path
 from planning.benchmark_maps import benchmark_map_descriptions, benchmark_maps
 from planning.drawing import draw_map
@@ -58,6 +59,8 @@ __all__ = [
     "PSOFER",
     "PSOSP",
     "RBDE",
+    "AnyAngleResult",
+    "CoarseRoute",
     "DEBest",
     "DERand",
     "DESim",
@@ -79,8 +82,10 @@ __all__ = [
     "StudyResult",
     "UMSSaDE",
     "__version__",
+    "anyangle_reference",
     "benchmark_map_descriptions",
     "benchmark_maps",
+    "coarse_route",
     "count_paths",
     "draw_map",
     "load_study",

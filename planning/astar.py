@@ -1,30 +1,40 @@
-"""8-connected shortest grid paths by A* (networkx): a reference that ignores monotonicity.
+"""8-connected shortest grid paths on :mod:`scipy.sparse.csgraph`: a reference that ignores monotonicity.
 
 The lattice paths of :mod:`planning` only move up and right; an 8-connected path may move in any
 direction, so its length bounds every monotone grid walk from below. Moves: the four orthogonal
 neighbours (cost 1) and the four diagonal ones (cost sqrt 2), a diagonal move only when both
 orthogonal cells it passes between are free (no corner cutting, the convention of the Moving AI
-benchmarks, whose published optimal lengths it reproduces).
+benchmarks, whose published optimal lengths it reproduces). This is exactly the rule that a
+move is a segment free under the ``segment`` collision model (:mod:`planning.sight`): the
+closed squares a diagonal step meets are its two end cells and its two side cells.
 
-Reference: P. E. Hart, N. J. Nilsson, B. Raphael, "A Formal Basis for the Heuristic
-Determination of Minimum Cost Paths", IEEE Transactions on Systems Science and Cybernetics
-4(2):100-107, 1968.
+The graph of the free cells is built with numpy as a CSR matrix (:class:`GridGraph`, cached per
+map) and searched by :func:`scipy.sparse.csgraph.dijkstra` from the start, first within a
+distance limit (an upper bound guess from the octile distance), widened to the whole map only
+when the goal lies beyond it. The module keeps its historical name (it used networkx's A*).
+
+Reference: E. W. Dijkstra, "A note on two problems in connexion with graphs", Numerische
+Mathematik 1:269-271, 1959; N. Sturtevant, "Benchmarks for Grid-Based Pathfinding", IEEE
+Transactions on Computational Intelligence and AI in Games 4(2):144-148, 2012 (the octile
+moves without corner cutting).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from itertools import pairwise
+from functools import lru_cache
 
-import networkx as nx
 import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
 
 from planning.grid import GridMap, MapError, parse_cell
 
-__all__ = ["GridPathResult", "shortest_grid_path"]
+__all__ = ["GridGraph", "GridPathResult", "grid_graph", "octile_distance", "shortest_grid_path"]
 
 Cell = tuple[int, int]
+SQRT2 = math.sqrt(2.0)
 
 
 @dataclass(frozen=True, slots=True)
@@ -54,40 +64,125 @@ class GridPathResult:
     reason: str = ""
 
 
-def grid_graph(blocked: np.ndarray) -> nx.Graph:
-    """The 8-connected graph of the free cells, nodes ``(x, y)``, edges weighted 1 or sqrt 2.
-
-    A diagonal edge joins two cells only when both cells beside it are free (no corner cutting).
-    Cost: O(H W) time and memory.
+def octile_distance(a: Cell, b: Cell) -> float:
+    """The 8-connected length between two cells on an empty map: ``max + (sqrt 2 - 1) min``.
 
     Examples
     --------
-    >>> g = grid_graph(np.array([[False, True], [False, False]]))
-    >>> sorted(g.edges(data="weight"))
-    [((0, 0), (0, 1), 1.0), ((0, 1), (1, 1), 1.0)]
+    >>> round(octile_distance((0, 0), (3, 1)), 4)
+    3.4142
     """
-    free = ~np.asarray(blocked, dtype=bool)
-    graph = nx.Graph()
-    ys, xs = np.nonzero(free)
-    graph.add_nodes_from(zip(xs.tolist(), ys.tolist(), strict=True))
-    # right, up, up-right, up-left; the other four directions are the same undirected edges
-    right = free[:, :-1] & free[:, 1:]
-    up = free[:-1, :] & free[1:, :]
-    square = free[:-1, :-1] & free[:-1, 1:] & free[1:, :-1] & free[1:, 1:]
-    for mask, (dx, dy), weight in (
-        (right, (1, 0), 1.0),
-        (up, (0, 1), 1.0),
-        (square, (1, 1), math.sqrt(2.0)),
-    ):
-        ys, xs = np.nonzero(mask)
-        graph.add_weighted_edges_from(
-            ((x, y), (x + dx, y + dy), weight) for x, y in zip(xs.tolist(), ys.tolist(), strict=True)
+    dx, dy = abs(a[0] - b[0]), abs(a[1] - b[1])
+    return max(dx, dy) + (SQRT2 - 1.0) * min(dx, dy)
+
+
+@dataclass(frozen=True, eq=False)
+class GridGraph:
+    """The 8-connected graph of a map's free cells, as a symmetric scipy CSR matrix.
+
+    Node ``i`` is the cell ``cells[i]`` (free cells in row-major order ``y``, then ``x``);
+    ``index[y, x]`` is the node of a free cell and -1 for a blocked one. Edges weigh 1
+    (orthogonal) or sqrt 2 (diagonal, both side cells free).
+
+    Attributes
+    ----------
+    blocked : ndarray of bool, shape (H, W)
+    index : ndarray of int, shape (H, W)
+    cells : ndarray of int, shape (n, 2)
+        ``(x, y)`` per node.
+    matrix : scipy.sparse.csr_matrix, shape (n, n)
+
+    Examples
+    --------
+    >>> g = GridGraph.of(np.array([[False, True], [False, False]]))
+    >>> g.matrix.nnz, g.cells.tolist()
+    (4, [[0, 0], [0, 1], [1, 1]])
+    >>> g.search((0, 0), (1, 1)).path
+    ((0, 0), (0, 1), (1, 1))
+    """
+
+    blocked: np.ndarray
+    index: np.ndarray
+    cells: np.ndarray
+    matrix: csr_matrix
+
+    @classmethod
+    def of(cls, blocked: np.ndarray) -> GridGraph:
+        """Build the graph of ``blocked[y, x]``. Cost: O(H W) time and memory (numpy)."""
+        blocked = np.asarray(blocked, dtype=bool)
+        free = ~blocked
+        index = np.full(blocked.shape, -1, dtype=np.int64)
+        ys, xs = np.nonzero(free)
+        index[ys, xs] = np.arange(ys.size)
+        square = free[:-1, :-1] & free[:-1, 1:] & free[1:, :-1] & free[1:, 1:]
+        pairs = (  # (mask, first cell's index, second cell's index, weight)
+            (free[:, :-1] & free[:, 1:], index[:, :-1], index[:, 1:], 1.0),
+            (free[:-1, :] & free[1:, :], index[:-1, :], index[1:, :], 1.0),
+            (square, index[:-1, :-1], index[1:, 1:], SQRT2),
+            (square, index[:-1, 1:], index[1:, :-1], SQRT2),
         )
-    ys, xs = np.nonzero(square)  # the up-left diagonal of each free 2 x 2 square
-    graph.add_weighted_edges_from(
-        ((x + 1, y), (x, y + 1), math.sqrt(2.0)) for x, y in zip(xs.tolist(), ys.tolist(), strict=True)
-    )
-    return graph
+        rows, cols, weights = [], [], []
+        for mask, a, b, weight in pairs:
+            u, v = a[mask], b[mask]
+            rows += [u, v]
+            cols += [v, u]
+            weights.append(np.full(2 * u.size, weight))
+        n = ys.size
+        matrix = csr_matrix(
+            (np.concatenate(weights), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)
+        )
+        cells = np.stack([xs, ys], axis=1)
+        for array in (index, cells):
+            array.setflags(write=False)
+        return cls(blocked, index, cells, matrix)
+
+    def search(self, start: Cell, goal: Cell) -> GridPathResult:
+        """The shortest 8-connected path from the free cell ``start`` to the free cell ``goal``.
+
+        Notes
+        -----
+        One :func:`scipy.sparse.csgraph.dijkstra` run from the start limited to
+        ``1.5 * octile + 8``, and a second, unlimited one only when the goal lies beyond; each
+        costs at most O(n log n) for ``n`` free cells.
+        """
+        source = int(self.index[start[1], start[0]])
+        target = int(self.index[goal[1], goal[0]])
+        dist = pred = None
+        for limit in (1.5 * octile_distance(start, goal) + 8.0, np.inf):
+            dist, pred = dijkstra(self.matrix, directed=True, indices=source,
+                                  return_predecessors=True, limit=limit)
+            if np.isfinite(dist[target]):
+                break
+        else:
+            reason = f"the goal {tuple(goal)} is not reachable from the start {tuple(start)}"
+            return GridPathResult((), math.inf, False, reason)
+        nodes = [target]
+        while nodes[-1] != source:
+            nodes.append(int(pred[nodes[-1]]))
+        cells = self.cells[nodes[::-1]]
+        steps = np.abs(np.diff(cells, axis=0)).sum(axis=1)
+        length = float(np.count_nonzero(steps == 1) + SQRT2 * np.count_nonzero(steps == 2))
+        return GridPathResult(tuple(map(tuple, cells.tolist())), length, True, "")
+
+
+@lru_cache(maxsize=8)
+def _graph_of(shape: tuple[int, int], data: bytes) -> GridGraph:
+    return GridGraph.of(np.frombuffer(data, dtype=bool).reshape(shape))
+
+
+def grid_graph(blocked: np.ndarray) -> GridGraph:
+    """The :class:`GridGraph` of ``blocked[y, x]``, cached for the last few maps seen.
+
+    The cache is keyed by the map's contents, so an equal map reuses the graph.
+
+    Examples
+    --------
+    >>> blocked = np.zeros((2, 3), dtype=bool)
+    >>> grid_graph(blocked) is grid_graph(blocked.copy())
+    True
+    """
+    blocked = np.ascontiguousarray(blocked, dtype=bool)
+    return _graph_of(blocked.shape, blocked.tobytes())
 
 
 def _cell(grid: GridMap, what: str, cell: Cell | None, default: Cell) -> Cell:
@@ -104,14 +199,16 @@ def _cell(grid: GridMap, what: str, cell: Cell | None, default: Cell) -> Cell:
 def shortest_grid_path(
     grid: GridMap, *, start: Cell | None = None, goal: Cell | None = None
 ) -> GridPathResult:
-    """The shortest 8-connected path without corner cutting, by A* with the Euclidean heuristic.
+    """The shortest 8-connected path without corner cutting (moves 1 and sqrt 2).
 
-    Equivalent to :func:`networkx.astar_path` on :func:`grid_graph` with
-    ``heuristic=math.dist``. It ignores monotonicity, so its length bounds from below the
-    length of every up-right 8-connected path of free cells. The lattice paths of
+    Equivalent to :func:`networkx.astar_path` on the 8-connected graph of the free cells (the
+    tests compare the two), computed by :func:`scipy.sparse.csgraph.dijkstra` on the cached
+    :func:`grid_graph`. Among several shortest paths any one may be returned. It ignores
+    monotonicity, so its length bounds from below the length of every up-right 8-connected
+    path of free cells. The lattice paths of
     :mod:`planning` are scored by their Euclidean polyline length instead, and a step of rise
     ``t`` costs ``sqrt(1 + t**2)``, less than any grid walk for it (2.236 against 1 + sqrt 2 for
-    ``t = 2``): for those scores the A* length is a reference, not a strict bound.
+    ``t = 2``): for those scores the 8-connected length is a reference, not a strict bound.
 
     Parameters
     ----------
@@ -132,8 +229,8 @@ def shortest_grid_path(
 
     Notes
     -----
-    Building the graph costs O(H W); A* then explores at most every free cell,
-    O(H W log(H W)).
+    Building the graph costs O(H W) (once per map, cached); Dijkstra then explores at most
+    every free cell, O(H W log(H W)).
 
     Examples
     --------
@@ -152,13 +249,4 @@ def shortest_grid_path(
     """
     source = _cell(grid, "start", start, grid.start)
     target = _cell(grid, "goal", goal, grid.goal)
-    graph = grid_graph(grid.blocked)
-    try:
-        cells = nx.astar_path(graph, source, target, heuristic=math.dist, weight="weight")
-    except nx.NetworkXNoPath:
-        reason = f"the goal {target} is not reachable from the start {source}"
-        return GridPathResult((), math.inf, False, reason)
-    length = 0.0
-    for a, b in pairwise(cells):
-        length += graph.edges[a, b]["weight"]
-    return GridPathResult(tuple(cells), length, True, "")
+    return grid_graph(grid.blocked).search(source, target)

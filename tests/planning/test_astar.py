@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import heapq
+import importlib.util
 import math
+import os
 from itertools import pairwise
 from pathlib import Path
 
@@ -11,8 +13,21 @@ import numpy as np
 import pytest
 
 from planning import GridMap, GridPathResult, MapError, benchmark_maps, shortest_grid_path
+from planning.astar import GridGraph, grid_graph, octile_distance
 
-SHARED = Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "movingai"
+SHARED = Path(os.environ.get(
+    "MOVINGAI_DIR", Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "movingai"))
+
+
+def _load(name: str):
+    spec = importlib.util.spec_from_file_location(name, Path(__file__).with_name(f"{name}.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+_nxgrid = _load("_nxgrid")
+_pathcheck = _load("_pathcheck")
 SQRT2 = math.sqrt(2.0)
 
 
@@ -132,15 +147,57 @@ def test_benchmark_maps_reachable() -> None:
         assert 49 * SQRT2 - 1e-9 <= result.length <= 98
 
 
+@pytest.mark.parametrize("seed", range(40))
+def test_against_networkx_astar(seed: int) -> None:
+    """The csgraph search finds the lengths of the former networkx A*, any start and goal."""
+    rng = np.random.default_rng(1000 + seed)
+    h, w = (int(v) for v in rng.integers(1, 14, size=2))
+    blocked = rng.random((h, w)) < rng.uniform(0.0, 0.45)
+    free = np.argwhere(~blocked)
+    if free.size == 0:
+        return
+    grid = GridMap.from_array(blocked, start=tuple(free[0][::-1]), goal=tuple(free[0][::-1]))
+    for _ in range(5):
+        a, b = (tuple(int(v) for v in free[rng.integers(len(free))][::-1]) for _ in range(2))
+        result = shortest_grid_path(grid, start=a, goal=b)
+        cells, expected = _nxgrid.nx_shortest(blocked, a, b)
+        assert result.feasible == bool(cells)
+        assert result.length == pytest.approx(expected, rel=1e-12)
+        if result.feasible:
+            check_path(grid, result, a, b)
+            # every move is a free segment under the segment model (the independent oracle)
+            _pathcheck.check_path(blocked, result.path, a, b)
+
+
+def test_graph_cached_and_read_only() -> None:
+    blocked = np.random.default_rng(5).random((6, 7)) < 0.3
+    graph = grid_graph(blocked)
+    assert graph is grid_graph(blocked.copy()) and graph is not GridGraph.of(blocked)
+    assert not graph.index.flags.writeable and not graph.cells.flags.writeable
+    for y, x in np.argwhere(~blocked):
+        assert tuple(graph.cells[graph.index[y, x]]) == (x, y)
+    assert (graph.index[blocked] == -1).all()
+
+
+def test_search_beyond_the_first_limit() -> None:
+    """A goal farther than the first distance limit (a long detour) is still found."""
+    blocked = np.zeros((41, 41), dtype=bool)
+    blocked[1:, 20] = True  # a wall with a gap at the bottom only
+    grid = GridMap.from_array(blocked, start=(19, 40), goal=(21, 40))
+    result = shortest_grid_path(grid)
+    assert result.length > 1.5 * octile_distance((19, 40), (21, 40)) + 8
+    assert result.length == pytest.approx(_nxgrid.nx_shortest(blocked, (19, 40), (21, 40))[1])
+
+
 def test_real_scenarios_optimal_lengths() -> None:
+    """Every fourth problem of ost003d-random-1.scen: the published optimum, to 1e-6."""
     if not SHARED.is_dir():
         pytest.skip(f"optional Moving AI data not found at {SHARED} (absent in a fresh clone)")
     from planning import read_scenarios
 
     scenarios = read_scenarios(SHARED / "ost003d-random-1.scen")
     grid = GridMap.from_movingai(SHARED / "ost003d.map", start=(100, 100), goal=(100, 100))
-    # the published optima: 8-connected, diagonal cost sqrt 2, no corner cutting
-    for s in scenarios[::100]:
+    assert len(scenarios) == 1000
+    for s in scenarios[::4]:
         result = shortest_grid_path(grid, start=s.start, goal=s.goal)
-        assert result.feasible
         assert result.length == pytest.approx(s.optimal_length, abs=1e-6)
