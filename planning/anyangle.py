@@ -187,22 +187,31 @@ class VisibilityGraph:
                           shape=(n, n))
         return both.tocsr()
 
-    def _sight_from(self, point: np.ndarray) -> np.ndarray:
-        """Corners in clear sight of ``point`` (doubled) on a tangent line."""
-        d = self.corners - point
-        keep = np.flatnonzero(self._tangent(np.arange(len(self.corners)), d))
+    def _sight_from(self, point: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+        """The ``candidates`` corners in clear sight of ``point`` (doubled) on a tangent line."""
+        d = self.corners[candidates] - point
+        keep = candidates[self._tangent(candidates, d)]
         seen = self.sight.clear(point, self.corners[keep])
         return keep[seen]
 
-    def shortest(self, start: Cell, goal: Cell) -> AnyAngleResult:
-        """The shortest clear curve between the centres of two free cells (module docstring)."""
+    def shortest(self, start: Cell, goal: Cell, *, upper: float = math.inf) -> AnyAngleResult:
+        """The shortest clear curve between the centres of two free cells (module docstring).
+
+        ``upper``, an upper bound on its length (such as the 8-connected optimum), only
+        speeds the search up: corners ``c`` with ``|s - c| + |c - g| > upper`` cannot be on
+        the curve and are skipped.
+        """
         s = 2 * np.asarray(start, dtype=np.int64)
         g = 2 * np.asarray(goal, dtype=np.int64)
         if bool(self.sight.clear(s, g)[0]):
             points = (tuple(map(float, start)), tuple(map(float, goal)))
             return AnyAngleResult(points, math.dist(start, goal), True, "")
         n = len(self.corners)
-        from_s, from_g = self._sight_from(s), self._sight_from(g)
+        candidates = np.arange(n)
+        if math.isfinite(upper):
+            through = (np.hypot(*(self.corners - s).T) + np.hypot(*(self.corners - g).T)) / 2.0
+            candidates = np.flatnonzero(through <= upper * (1 + 1e-9) + 1e-9)
+        from_s, from_g = self._sight_from(s, candidates), self._sight_from(g, candidates)
         ws = np.hypot(*(self.corners[from_s] - s).T) / 2.0
         wg = np.hypot(*(self.corners[from_g] - g).T) / 2.0
         base = self.matrix.tocoo()
@@ -211,7 +220,9 @@ class VisibilityGraph:
         weights = [base.data, ws, ws, wg, wg]
         graph = csr_matrix((np.concatenate(weights), (np.concatenate(rows), np.concatenate(cols))),
                            shape=(n + 2, n + 2))
-        dist, pred = dijkstra(graph, directed=True, indices=n, return_predecessors=True)
+        limit = upper * (1 + 1e-9) + 1e-9 if math.isfinite(upper) else np.inf
+        dist, pred = dijkstra(graph, directed=True, indices=n, return_predecessors=True,
+                              limit=limit)
         if not np.isfinite(dist[n + 1]):
             reason = f"the goal {tuple(goal)} is not reachable from the start {tuple(start)}"
             return AnyAngleResult((), math.inf, False, reason)
@@ -220,8 +231,8 @@ class VisibilityGraph:
             nodes.append(int(pred[nodes[-1]]))
         inner = [tuple((self.corners[k] / 2.0).tolist()) for k in nodes[-2:0:-1]]
         points = (tuple(map(float, start)), *inner, tuple(map(float, goal)))
-        length = float(sum(math.dist(a, b) for a, b in pairwise(points)))
-        return AnyAngleResult(points, length, True, "")
+        return AnyAngleResult(points, float(sum(math.dist(a, b) for a, b in pairwise(points))),
+                              True, "")
 
 
 @lru_cache(maxsize=8)
@@ -272,7 +283,8 @@ def anyangle_reference(
     Notes
     -----
     The visibility graph of the map is built once and cached (see
-    :class:`VisibilityGraph` for the costs).
+    :class:`VisibilityGraph` for the costs). The 8-connected optimum, found first, bounds the
+    search: only corners inside its ellipse around start and goal are tried.
 
     Examples
     --------
@@ -289,7 +301,10 @@ def anyangle_reference(
     """
     source = _cell(grid, "start", start, grid.start)
     target = _cell(grid, "goal", goal, grid.goal)
-    return visibility_graph(grid.blocked).shortest(source, target)
+    bound = grid_graph(grid.blocked).search(source, target)
+    if not bound.feasible:  # the same components: a clear curve exists iff a grid path does
+        return AnyAngleResult((), math.inf, False, bound.reason)
+    return visibility_graph(grid.blocked).shortest(source, target, upper=bound.length)
 
 
 def coarse_route(
