@@ -1,7 +1,7 @@
 """Planning on Moving AI maps: success, length and time per query, against python-pathfinding.
 
 Queries: every problem of ``ost003d-random-1.scen`` (1000, in the file's top-left convention,
-converted), and on each other shared map (``../shared/data/movingai``, or ``$MOVINGAI_DIR``)
+converted), and on each other shared map (``../shared/data/movingai``, or ``$CATALAN_MOVINGAI_DIR``)
 ``--queries`` generated solvable queries (default 100; start uniform over the free cells, goal
 uniform over the other cells of the start's 8-connected component; seeded by
 ``SeedSequence(2026).spawn``).
@@ -52,7 +52,7 @@ from planning.astar import grid_graph
 from planning.sight import SightMap
 
 SHARED = Path(os.environ.get(
-    "MOVINGAI_DIR", Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "movingai"))
+    "CATALAN_MOVINGAI_DIR", Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "movingai"))
 SCENARIO = "ost003d-random-1.scen"
 SEED = 2026
 
@@ -248,7 +248,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--queries", type=int, default=None, help="generated queries per other map")
     args = parser.parse_args([] if argv is None else argv)
     if not (SHARED / SCENARIO).is_file():
-        print(f"skipped: the Moving AI data is not at {SHARED} (set MOVINGAI_DIR)")
+        print(f"skipped: the Moving AI data is not at {SHARED} (set CATALAN_MOVINGAI_DIR)")
         return
     began = time.perf_counter()
     count = args.queries if args.queries is not None else (20 if args.quick else 100)
@@ -270,7 +270,7 @@ def main(argv: list[str] | None = None) -> None:
     per_map = []
     for group, group_jobs in groups:
         parts = [run_group([job], names) for job in group_jobs]
-        rows = {name: {key: sum((part[name][key] for part in parts), [])
+        rows = {name: {key: [v for part in parts for v in part[name][key]]
                        for key in parts[0][name]} for name in names}
         lines += table_rows(group, rows, names)
         mismatches = sum(part["_mismatches"] for part in parts)

@@ -49,7 +49,8 @@ import numpy as np
 from scipy.sparse import coo_matrix, csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from planning.astar import GridPathResult, _cell, grid_graph
+from planning._checks import check_free_cell
+from planning.astar import GridPathResult, grid_graph
 from planning.grid import GridMap
 from planning.sight import SightMap
 
@@ -268,7 +269,7 @@ def anyangle_reference(
     grid : GridMap
         The map.
     start, goal : tuple of int, optional
-        Free cells (default: the map's own).
+        Free cells, in any relative position (default: the map's default query).
 
     Returns
     -------
@@ -277,8 +278,8 @@ def anyangle_reference(
 
     Raises
     ------
-    MapError
-        If a start or goal is blocked or outside the map.
+    InvalidCell
+        If the start or goal (given or the map's default) is blocked or outside the map.
 
     Notes
     -----
@@ -299,8 +300,8 @@ def anyangle_reference(
     >>> round(result.length, 4)
     3.4142
     """
-    source = _cell(grid, "start", start, grid.start)
-    target = _cell(grid, "goal", goal, grid.goal)
+    source = check_free_cell("start", grid.start if start is None else start, grid.blocked)
+    target = check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked)
     bound = grid_graph(grid.blocked).search(source, target)
     if not bound.feasible:  # the same components: a clear curve exists iff a grid path does
         return AnyAngleResult((), math.inf, False, bound.reason)
@@ -322,7 +323,7 @@ def coarse_route(
     grid : GridMap
         The map.
     start, goal : tuple of int, optional
-        Free cells (default: the map's own).
+        Free cells, in any relative position (default: the map's default query).
 
     Returns
     -------
@@ -331,8 +332,8 @@ def coarse_route(
 
     Raises
     ------
-    MapError
-        If a start or goal is blocked or outside the map.
+    InvalidCell
+        If the start or goal (given or the map's default) is blocked or outside the map.
 
     Notes
     -----
@@ -351,7 +352,8 @@ def coarse_route(
     (((0, 1), (0, 2), (4, 2), (4, 1)), 6.0, 6.0)
     """
     path = grid_graph(grid.blocked).search(
-        _cell(grid, "start", start, grid.start), _cell(grid, "goal", goal, grid.goal)
+        check_free_cell("start", grid.start if start is None else start, grid.blocked),
+        check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked),
     )
     if not path.feasible:
         return CoarseRoute((), math.inf, path, False, path.reason)

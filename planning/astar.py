@@ -29,7 +29,8 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from planning.grid import GridMap, MapError, parse_cell
+from planning._checks import check_free_cell
+from planning.grid import GridMap
 
 __all__ = ["GridGraph", "GridPathResult", "grid_graph", "octile_distance", "shortest_grid_path"]
 
@@ -185,17 +186,6 @@ def grid_graph(blocked: np.ndarray) -> GridGraph:
     return _graph_of(blocked.shape, blocked.tobytes())
 
 
-def _cell(grid: GridMap, what: str, cell: Cell | None, default: Cell) -> Cell:
-    if cell is None:
-        return default
-    x, y = parse_cell(what, cell)
-    if not grid.is_free(x, y):
-        state = "blocked" if 0 <= x < grid.width and 0 <= y < grid.height else "outside the map"
-        msg = f"{what} {(x, y)} is {state}; choose a free cell of the {grid.width} x {grid.height} map"
-        raise MapError(msg)
-    return (x, y)
-
-
 def shortest_grid_path(
     grid: GridMap, *, start: Cell | None = None, goal: Cell | None = None
 ) -> GridPathResult:
@@ -215,7 +205,7 @@ def shortest_grid_path(
     grid : GridMap
         The map.
     start, goal : tuple of int, optional
-        Override the map's cells; any free cells, in any relative position.
+        Free cells, in any relative position (default: the map's default query).
 
     Returns
     -------
@@ -224,8 +214,8 @@ def shortest_grid_path(
 
     Raises
     ------
-    MapError
-        If an overriding start or goal is blocked or outside the map.
+    InvalidCell
+        If the start or goal (given or the map's default) is blocked or outside the map.
 
     Notes
     -----
@@ -247,6 +237,6 @@ def shortest_grid_path(
     >>> shortest_grid_path(GridMap.from_text("#.\\n.#")).reason
     'the goal (1, 1) is not reachable from the start (0, 0)'
     """
-    source = _cell(grid, "start", start, grid.start)
-    target = _cell(grid, "goal", goal, grid.goal)
+    source = check_free_cell("start", grid.start if start is None else start, grid.blocked)
+    target = check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked)
     return grid_graph(grid.blocked).search(source, target)

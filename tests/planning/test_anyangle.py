@@ -22,7 +22,7 @@ from planning.anyangle import (
 from planning.sight import SightMap
 
 SHARED = Path(os.environ.get(
-    "MOVINGAI_DIR", Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "movingai"))
+    "CATALAN_MOVINGAI_DIR", Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "movingai"))
 
 
 def _load(name: str):
