@@ -18,13 +18,19 @@ from planning.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, c
 from planning.astar import GridPathResult, shortest_grid_path
 from planning.benchmark_maps import benchmark_map_descriptions, benchmark_maps
 from planning.drawing import draw_map
-from planning.errors import InvalidCell, MapError, MapFormatError, PathOptionError
+from planning.errors import (
+    InvalidCell,
+    MapError,
+    MapFormatError,
+    PathOptionError,
+    ScenarioError,
+)
 
 # Sampled paths, the objective and the exact baselines
 from planning.exact import count_paths, optimal_path, sample_feasible
 from planning.geometry import Frame
 from planning.grid import GridMap
-from planning.mapio import Scenario, read_scenarios
+from planning.mapio import Scenario, check_scenario_sizes, read_scenarios, scenario_at
 from planning.objective import PathObjective
 
 # Optimizers
@@ -80,6 +86,7 @@ __all__ = [
     "PlanResult",
     "SaDE",
     "Scenario",
+    "ScenarioError",
     "Study",
     "StudyResult",
     "UMSSaDE",
@@ -87,6 +94,7 @@ __all__ = [
     "anyangle_reference",
     "benchmark_map_descriptions",
     "benchmark_maps",
+    "check_scenario_sizes",
     "coarse_route",
     "count_paths",
     "draw_map",
@@ -98,5 +106,6 @@ __all__ = [
     "read_scenarios",
     "sample_feasible",
     "sample_paths",
+    "scenario_at",
     "shortest_grid_path",
 ]

@@ -337,8 +337,9 @@ def coarse_route(
 
     Notes
     -----
-    One grid search, then one vectorised sight test per waypoint over the rest of the path:
-    O(w L m) for ``w`` waypoints, a path of ``L`` cells and segments spanning ``m`` columns.
+    One grid search, then vectorised sight tests from each waypoint over doubling windows of
+    the path ahead, up to the first cell out of sight: O(L m) for a path of ``L`` cells and
+    segments spanning ``m`` columns.
 
     Examples
     --------
@@ -359,12 +360,18 @@ def coarse_route(
         return CoarseRoute((), math.inf, path, False, path.reason)
     cells = np.asarray(path.path, dtype=np.int64)
     sight = SightMap(grid.blocked)
+    last = len(cells) - 1
     at = 0
     chosen = [0]
-    while at < len(cells) - 1:
-        seen = sight.free(cells[at], cells[at + 1 :])
-        blind = np.flatnonzero(~seen)
-        at = at + (int(blind[0]) if blind.size else len(cells) - 1 - at)
+    while at < last:
+        lo, window = at + 1, 16  # look ahead in doubling windows until a cell is out of sight
+        while True:
+            hi = min(lo + window, last + 1)
+            blind = np.flatnonzero(~sight.free(cells[at], cells[lo:hi]))
+            if blind.size or hi > last:
+                break
+            lo, window = hi, 2 * window
+        at = lo + int(blind[0]) - 1 if blind.size else last
         chosen.append(at)
     waypoints = tuple(map(tuple, cells[chosen].tolist()))
     length = float(sum(math.dist(a, b) for a, b in pairwise(waypoints)))

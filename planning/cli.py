@@ -81,7 +81,7 @@ def _cell_arg(option: str, text: str | None) -> tuple[int, int] | None:
 
 def _scenario_queries(args: argparse.Namespace, grid: Any) -> list[tuple[int, Any]]:
     """The ``(index, Scenario)`` pairs that ``--scen``, ``--index`` and ``--all`` select."""
-    from planning.mapio import read_scenarios
+    from planning.mapio import check_scenario_sizes, read_scenarios
 
     if args.start is not None or args.goal is not None:
         msg = "--scen gives the start and goal; drop --start/--goal"
@@ -94,11 +94,7 @@ def _scenario_queries(args: argparse.Namespace, grid: Any) -> list[tuple[int, An
     if not scenarios:
         msg = f"scenario file {args.scen!r} holds no problems"
         raise _Fail(msg)
-    for k, s in enumerate(scenarios):
-        if (s.width, s.height) != (grid.width, grid.height):
-            msg = (f"{args.scen}: problem {k} is for a {s.width} x {s.height} map ({s.map}); "
-                   f"{args.map} is {grid.width} x {grid.height}")
-            raise _Fail(msg)
+    check_scenario_sizes(scenarios, grid.width, grid.height, source=args.scen, map_name=args.map)
     if args.all:
         return list(enumerate(scenarios))
     index = 0 if args.index is None else args.index

@@ -1,7 +1,8 @@
 """Every exception of :mod:`planning`, at the bottom of the package (it imports nothing).
 
 Bad input is a :class:`ValueError` subclass per concern: a bad map (:class:`MapError`, a
-malformed file :class:`MapFormatError`, a bad start or goal cell :class:`InvalidCell`), a bad path
+malformed file :class:`MapFormatError`, a scenario that does not fit its map
+:class:`ScenarioError`, a bad start or goal cell :class:`InvalidCell`), a bad path
 query option (:class:`PathOptionError`), a bad optimizer method, option or bounds
 (:class:`OptimizerError` and its subclasses), a bad study configuration or store
 (:class:`StudyError` and its subclasses). Misuse of the ask/tell protocol is an
@@ -21,6 +22,7 @@ __all__ = [
     "MapFormatError",
     "OptimizerError",
     "PathOptionError",
+    "ScenarioError",
     "StoreError",
     "StudyError",
     "UnknownMethod",
@@ -51,6 +53,19 @@ class MapFormatError(MapError):
     Traceback (most recent call last):
     ...
     planning.errors.MapFormatError: tiny.txt, line 2, column 2: unknown character 'x'; ...
+    """
+
+
+class ScenarioError(MapError):
+    """A scenario problem that does not fit its map, or a problem index out of range.
+
+    Examples
+    --------
+    >>> from planning.mapio import Scenario, scenario_at
+    >>> scenario_at([Scenario(0, "m.map", 4, 3, 0, 2, 3, 0, 3.4)], 1, source="m.scen")
+    Traceback (most recent call last):
+    ...
+    planning.errors.ScenarioError: problem 1 is out of range: m.scen has 1 problems (0..0)
     """
 
 

@@ -17,12 +17,13 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from planning.errors import MapError, MapFormatError
+from planning.errors import MapError, MapFormatError, ScenarioError
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
     from os import PathLike
 
-__all__ = ["Scenario", "read_scenarios"]
+__all__ = ["Scenario", "check_scenario_sizes", "read_scenarios", "scenario_at"]
 
 #: ASCII text maps: character -> blocked.
 TEXT_CHARACTERS: dict[str, bool] = {".": False, "#": True, "@": True}
@@ -401,3 +402,56 @@ def read_scenarios(path: str | PathLike[str]) -> list[Scenario]:
                 raise _fail(source, index, fields[k][0], msg)
         scenarios.append(scenario)
     return scenarios
+
+
+def scenario_at(scenarios: Sequence[Scenario], index: int, *,
+                source: str = "the scenario file") -> Scenario:
+    """Problem ``index`` (from 0) of ``scenarios``; a typed error naming the valid range.
+
+    Equivalent to ``scenarios[index]`` for ``0 <= index < len(scenarios)`` (no negative
+    indices: a scenario file's problems are numbered from 0).
+
+    Raises
+    ------
+    ScenarioError
+        If ``index`` is not an integer in ``0..len(scenarios) - 1``.
+
+    Examples
+    --------
+    >>> s = Scenario(0, "m.map", 4, 3, 0, 2, 3, 0, 3.41421356)
+    >>> scenario_at([s], 0) is s
+    True
+    """
+    n = len(scenarios)
+    if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or not 0 <= index < n:
+        valid = f"0..{n - 1}" if n else "none"
+        msg = f"problem {index!r} is out of range: {source} has {n} problems ({valid})"
+        raise ScenarioError(msg)
+    return scenarios[int(index)]
+
+
+def check_scenario_sizes(scenarios: Sequence[Scenario], width: int, height: int, *,
+                         source: str = "the scenario file", map_name: str = "the map") -> None:
+    """Check that every problem is stated for a ``width x height`` map (the map it runs on).
+
+    A scenario file names the size of its map on every line; a problem for another size
+    would put its start and goal in the wrong cells after the row flip.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the first problem (from 0) whose size differs, and both sizes.
+
+    Examples
+    --------
+    >>> s = Scenario(0, "m.map", 3, 3, 0, 2, 2, 0, 2.83)
+    >>> check_scenario_sizes([s], 4, 3, source="m.scen", map_name="other.map")
+    Traceback (most recent call last):
+    ...
+    planning.errors.ScenarioError: m.scen: problem 0 is for a 3 x 3 map (m.map); other.map is 4 x 3
+    """
+    for k, s in enumerate(scenarios):
+        if (s.width, s.height) != (width, height):
+            msg = (f"{source}: problem {k} is for a {s.width} x {s.height} map ({s.map}); "
+                   f"{map_name} is {width} x {height}")
+            raise ScenarioError(msg)

@@ -323,3 +323,22 @@ def test_real_scenarios(shared: Path) -> None:
     for s in scenarios:
         assert s.map == "ost003d.map" and (s.width, s.height) == (grid.width, grid.height)
         assert grid.is_free(*s.start) and grid.is_free(*s.goal)
+
+
+def test_scenario_at_and_sizes() -> None:
+    from planning import ScenarioError, check_scenario_sizes, scenario_at
+
+    problems = [Scenario(0, "m.map", 4, 3, 0, 2, 3, 0, 3.41421356),
+                Scenario(0, "m.map", 4, 3, 1, 2, 3, 1, 2.41421356)]
+    assert scenario_at(problems, 1) is problems[1]
+    assert scenario_at(problems, np.int64(0)) is problems[0]
+    for bad in (2, -1, True, 1.0, "0"):
+        with pytest.raises(ScenarioError, match=r"out of range: m.scen has 2 problems \(0..1\)"):
+            scenario_at(problems, bad, source="m.scen")
+    with pytest.raises(ScenarioError, match=r"has 0 problems \(none\)"):
+        scenario_at([], 0)
+    check_scenario_sizes(problems, 4, 3)
+    with pytest.raises(ScenarioError, match=r"s.scen: problem 0 is for a 4 x 3 map \(m.map\); "
+                                            r"big.map is 5 x 3"):
+        check_scenario_sizes(problems, 5, 3, source="s.scen", map_name="big.map")
+    assert issubclass(ScenarioError, MapError) and issubclass(ScenarioError, ValueError)
