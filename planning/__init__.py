@@ -14,16 +14,23 @@ programming, ten swarm optimizers behind one ask/tell interface, and the study r
 from catalan._version import __version__
 
 # Maps, files and drawing
+from planning.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
 from planning.astar import GridPathResult, shortest_grid_path
 from planning.benchmark_maps import benchmark_map_descriptions, benchmark_maps
 from planning.drawing import draw_map
-from planning.errors import InvalidCell, MapError, MapFormatError, PathOptionError
+from planning.errors import (
+    InvalidCell,
+    MapError,
+    MapFormatError,
+    PathOptionError,
+    ScenarioError,
+)
 
 # Sampled paths, the objective and the exact baselines
 from planning.exact import count_paths, optimal_path, sample_feasible
 from planning.geometry import Frame
 from planning.grid import GridMap
-from planning.mapio import Scenario, read_scenarios
+from planning.mapio import Scenario, check_scenario_sizes, read_scenarios, scenario_at
 from planning.objective import PathObjective
 
 # Optimizers
@@ -59,6 +66,8 @@ __all__ = [
     "PSOFER",
     "PSOSP",
     "RBDE",
+    "AnyAngleResult",
+    "CoarseRoute",
     "DEBest",
     "DERand",
     "DESim",
@@ -77,12 +86,16 @@ __all__ = [
     "PlanResult",
     "SaDE",
     "Scenario",
+    "ScenarioError",
     "Study",
     "StudyResult",
     "UMSSaDE",
     "__version__",
+    "anyangle_reference",
     "benchmark_map_descriptions",
     "benchmark_maps",
+    "check_scenario_sizes",
+    "coarse_route",
     "count_paths",
     "draw_map",
     "load_study",
@@ -93,5 +106,6 @@ __all__ = [
     "read_scenarios",
     "sample_feasible",
     "sample_paths",
+    "scenario_at",
     "shortest_grid_path",
 ]
