@@ -15,8 +15,9 @@ Methods, all run on the same queries in the same process, one query at a time in
   scipy.sparse.csgraph (graph cached per map; built once outside the timing).
 - ``coarse route``: :func:`planning.coarse_route`, the 8-connected optimum pulled taut into
   straight legs between cells.
-- ``plan``: :func:`planning.plan` with its defaults, when it takes ``start=`` and ``goal=``
-  (the turning-route planner); otherwise the row says it is missing.
+- ``plan``: :func:`planning.plan` with its defaults and a seeded ``rng`` per query (from
+  ``SeedSequence``), when it takes ``start=`` and ``goal=``; otherwise the row says it is
+  missing.
 - ``any-angle ref.``: :func:`planning.anyangle_reference`, the exact shortest curve that meets
   no blocked cell (a visibility graph; built once per map outside the timing). It is the lower
   bound of every collision-free path, not a path of cell centres.
@@ -28,8 +29,10 @@ file's published length on ost003d, ours elsewhere, checked against pathfinding'
 any-angle reference (median, worst) and time per query (median ms, and the median over queries
 of the time ratio to pathfinding on the same query; > 1 means faster than pathfinding).
 
-``python benchmarks/bench_movingai.py [--quick] [--queries N] [--rst]``: ``--quick`` runs every
-tenth scenario and 20 queries per other map.
+``python benchmarks/bench_movingai.py [--quick] [--queries N] [--plan-every K]``: ``--quick``
+runs every tenth scenario and 20 queries per other map; ``--plan-every K`` runs the planner on
+every K-th query only (the others on all). The full run takes about 15 minutes on the loaded
+2-core machine, most of it in ``plan`` and pathfinding; ``--quick`` about 2.
 """
 
 from __future__ import annotations
@@ -142,9 +145,11 @@ def methods_for(grid: GridMap) -> dict:
         return list(result.points) if result.feasible else None
 
     plan = _planner()
+    root = np.random.SeedSequence([SEED, grid.width, grid.height])
 
     def planned(start, goal):
-        result = plan(grid, start=start, goal=goal)
+        (seed,) = root.spawn(1)  # the next child: one independent stream per query, in order
+        result = plan(grid, start=start, goal=goal, rng=np.random.default_rng(seed))
         return [tuple(p) for p in np.asarray(result.nodes).tolist()] if result.feasible else None
 
     out = {"pathfinding A*": pf if pf.available else None, "grid optimum": grid_optimum,
@@ -167,18 +172,18 @@ def path_ok(sight: SightMap, points, start, goal, *, limit_model: bool) -> bool:
     return bool((cells == array).all() and sight.free(cells[:-1], cells[1:]).all())
 
 
-def run_group(jobs, names) -> dict:
+def run_group(jobs, names, plan_every: int = 1) -> dict:
     """Run every method on every ``(grid, queries)`` job; per-method lists of measurements."""
     rows = {name: {"ok": [], "opt": [], "ref": [], "time": [], "speedup": []} for name in names}
     mismatches = 0
     for grid, queries in jobs:
         methods = methods_for(grid)
         sight = SightMap(grid.blocked)
-        for start, goal, published in queries:
+        for k, (start, goal, published) in enumerate(queries):
             times, lengths = {}, {}
             for name in names:
                 method = methods[name]
-                if method is None:
+                if method is None or (name == "plan" and k % plan_every):
                     continue
                 t0 = time.perf_counter()
                 points = method(start, goal)
@@ -246,6 +251,8 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="a tenth of the scenarios, 20 queries per map")
     parser.add_argument("--queries", type=int, default=None, help="generated queries per other map")
+    parser.add_argument("--plan-every", type=int, default=1, metavar="K",
+                        help="run plan() on every K-th query only (it is the slow one)")
     args = parser.parse_args([] if argv is None else argv)
     if not (SHARED / SCENARIO).is_file():
         print(f"skipped: the Moving AI data is not at {SHARED} (set CATALAN_MOVINGAI_DIR)")
@@ -269,7 +276,7 @@ def main(argv: list[str] | None = None) -> None:
     lines = []
     per_map = []
     for group, group_jobs in groups:
-        parts = [run_group([job], names) for job in group_jobs]
+        parts = [run_group([job], names, args.plan_every) for job in group_jobs]
         rows = {name: {key: [v for part in parts for v in part[name][key]]
                        for key in parts[0][name]} for name in names}
         lines += table_rows(group, rows, names)
