@@ -12,7 +12,7 @@ statistics and drawings.
 """
 
 from catalan._version import __version__
-from catalan.arrays import ArrayTooLarge, enumerate_array, get_memory_limit, set_memory_limit
+from catalan.arrays import ArrayTooLarge, enumerate_array
 from catalan.bijections import (
     BIJECTIONS,
     Bijection,
@@ -29,7 +29,7 @@ from catalan.bijections import (
     verify,
 )
 from catalan.drawing import draw
-from catalan.errors import InvalidObject, UnknownFamily
+from catalan.errors import InvalidObject, TooLarge, UnknownFamily, WrongFamily
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -56,6 +56,7 @@ from catalan.families import (
     YoungTableau,
 )
 from catalan.gray import UnknownOrder, iter_binary_tree_rotations, iter_dyck_gray
+from catalan.limits import get_memory_limit, set_memory_limit
 from catalan.numbers import ballot_number, catalan_number, narayana_number
 from catalan.paper_sampler import LukasiewiczState, sample_lukasiewicz
 from catalan.ranking import rank, rank_array, unrank, unrank_array
@@ -102,6 +103,7 @@ __all__ = [
     "NoncrossingPartition",
     "OrderedTree",
     "Parentheses",
+    "TooLarge",
     "Triangulation",
     "UnknownBijection",
     "UnknownFamily",
@@ -109,6 +111,7 @@ __all__ = [
     "UnknownStatistic",
     "VerificationError",
     "VerificationReport",
+    "WrongFamily",
     "YoungTableau",
     "__version__",
     "ballot_number",

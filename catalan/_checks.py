@@ -5,7 +5,14 @@ from __future__ import annotations
 import numbers
 import operator
 
-__all__ = ["check_index_arg", "check_optional_size", "check_size", "is_integer", "is_natural_token"]
+__all__ = ["MAX_TOKEN_DIGITS", "check_index_arg", "check_optional_size", "check_size", "is_integer",
+           "is_natural_token", "natural_token_value"]
+
+#: The most significant digits an entry of a parsed object may have. Entries are bounded by a
+#: small multiple of the size and every size that fits in memory is far below 10**20, so a
+#: longer entry is refused before it is converted (CPython refuses to convert strings of more
+#: than 4300 digits, with a message that is not about the object).
+MAX_TOKEN_DIGITS = 20
 
 
 def is_integer(value: object) -> bool:
@@ -25,6 +32,22 @@ def is_natural_token(token: str) -> bool:
     (True, False, False, False)
     """
     return token.isascii() and token.isdigit()
+
+
+def natural_token_value(token: str) -> int | None:
+    """The value of a token of ASCII digits with at most :data:`MAX_TOKEN_DIGITS` significant digits, else ``None``.
+
+    Leading zeros are ignored, however many there are.
+
+    >>> natural_token_value("042"), natural_token_value("+2"), natural_token_value("1_0")
+    (42, None, None)
+    >>> natural_token_value("9" * 4301) is None, natural_token_value("0" * 5000 + "7")
+    (True, 7)
+    """
+    if not is_natural_token(token):
+        return None
+    digits = token.lstrip("0") or "0"
+    return int(digits) if len(digits) <= MAX_TOKEN_DIGITS else None
 
 
 def check_size(value: object, name: str = "n") -> int:

@@ -24,8 +24,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from catalan._checks import check_size
+from catalan.errors import TooLarge
 from catalan.families._base import CatalanObject
+from catalan.limits import get_memory_limit, human_bytes, set_memory_limit
 from catalan.numbers import catalan_number
 from catalan.ranking import _check_array_size, _check_layout
 
@@ -34,57 +35,20 @@ if TYPE_CHECKING:
 
 __all__ = ["ArrayTooLarge", "enumerate_array", "get_memory_limit", "set_memory_limit"]
 
-_DEFAULT_LIMIT = 2 * 1024**3
-_limit = [_DEFAULT_LIMIT]
 
-
-class ArrayTooLarge(ValueError):
-    """An array enumeration whose result would exceed the memory limit."""
-
-
-def get_memory_limit() -> int:
-    """Return the largest result, in bytes, that :func:`enumerate_array` may build (default 2 GiB).
-
-    >>> get_memory_limit() > 0
-    True
-    """
-    return _limit[0]
-
-
-def set_memory_limit(nbytes: int | None) -> int:
-    """Set the memory limit of :func:`enumerate_array` in bytes (``None`` restores 2 GiB); return the old one.
-
-    Examples
-    --------
-    >>> old = set_memory_limit(1000)
-    >>> enumerate_array("dyck_path", 10)
-    Traceback (most recent call last):
-    ...
-    catalan.arrays.ArrayTooLarge: the 16,796 words of size 10 take 134,368 bytes (131.2 KiB) as packed uint64, over the memory limit of 1,000 bytes (1000 B); raise it with catalan.set_memory_limit
-    >>> _ = set_memory_limit(old)
-    """
-    old = _limit[0]
-    _limit[0] = _DEFAULT_LIMIT if nbytes is None else check_size(nbytes, "nbytes")
-    return old
-
-
-def _human(nbytes: int) -> str:
-    value = float(nbytes)
-    for unit in ("B", "KiB", "MiB", "GiB", "TiB", "PiB"):
-        if value < 1024 or unit == "PiB":
-            return f"{value:.0f} {unit}" if unit == "B" else f"{value:.1f} {unit}"
-        value /= 1024
-    raise AssertionError  # pragma: no cover
+class ArrayTooLarge(TooLarge):
+    """An array enumeration whose result would exceed the memory limit (:mod:`catalan.limits`)."""
 
 
 def _check_fits(n: int, count: int, layout: str) -> None:
     per_word = 8 if layout == "packed" else 2 * n + 8  # bits are built from the packed words
     need = count * per_word
-    if need > _limit[0]:
+    limit = get_memory_limit()
+    if need > limit:
         what = ("packed uint64" if layout == "packed"
                 else f"uint8 rows of {2 * n} steps (with the packed words they are built from)")
-        msg = (f"the {count:,} words of size {n} take {need:,} bytes ({_human(need)}) as {what}, over "
-               f"the memory limit of {_limit[0]:,} bytes ({_human(_limit[0])}); raise it with "
+        msg = (f"the {count:,} words of size {n} take {need:,} bytes ({human_bytes(need)}) as {what}, "
+               f"over the memory limit of {limit:,} bytes ({human_bytes(limit)}); raise it with "
                "catalan.set_memory_limit")
         raise ArrayTooLarge(msg)
 

@@ -22,7 +22,6 @@ import json
 import os
 import sys
 from collections.abc import Sequence
-from itertools import islice
 from typing import Any, NoReturn
 
 import catalan
@@ -63,7 +62,9 @@ def _cmd_list(args: argparse.Namespace) -> int:
     if args.order == "lex" and args.limit is not None:
         objects = catalan.iterate(cls, args.n, start=0, stop=args.limit)
     else:
-        objects = islice(catalan.iterate(cls, args.n, order=args.order), args.limit)
+        objects = catalan.iterate(cls, args.n, order=args.order)
+        if args.limit is not None:  # zip with a range: islice stops at sys.maxsize
+            objects = (obj for obj, _ in zip(objects, range(args.limit)))
     texts = [str(obj) for obj in objects]
     _emit(args, {"family": cls.family, "n": args.n, "order": args.order, "objects": texts}, texts)
     return 0
@@ -238,6 +239,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, TypeError, IndexError, OverflowError) as exc:
         text = " ".join(str(exc).split())
         print(f"catalan {args.command}: error: {text}", file=sys.stderr)
+        return 2
+    except MemoryError:
+        print(f"catalan {args.command}: error: out of memory (lower the size or the count, or "
+              "set a lower catalan.set_memory_limit so that such work is refused up front)",
+              file=sys.stderr)
         return 2
 
 

@@ -6,7 +6,7 @@ each concern has its own subclass so that callers can be precise.
 
 from __future__ import annotations
 
-__all__ = ["InvalidObject", "UnknownFamily"]
+__all__ = ["InvalidObject", "TooLarge", "UnknownFamily", "WrongFamily"]
 
 
 class InvalidObject(ValueError):
@@ -19,3 +19,14 @@ class InvalidObject(ValueError):
 
 class UnknownFamily(ValueError):
     """A family name (or class) that is not registered in :data:`catalan.FAMILIES`."""
+
+
+class WrongFamily(TypeError):
+    """An object of another family than the one the function or statistic was made for."""
+
+
+class TooLarge(ValueError):
+    """A size or count whose result cannot fit in the memory limit (:func:`catalan.set_memory_limit`).
+
+    Raised before any work starts; the message quotes the estimate and the limit.
+    """

@@ -40,7 +40,6 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from typing import Any
 
-from catalan._checks import check_size
 from catalan.families import (
     BinaryTree,
     CatalanObject,
@@ -50,6 +49,7 @@ from catalan.families import (
     Triangulation,
 )
 from catalan.families.binary_tree import _binary_root
+from catalan.limits import check_object_size
 
 __all__ = ["ORDERS", "UnknownOrder", "iter_binary_tree_rotations", "iter_dyck_gray", "iterate_gray"]
 
@@ -154,7 +154,7 @@ def iter_dyck_gray(n: int, *, reuse: bool = False) -> Iterator[Any]:
     >>> first is second
     True
     """
-    n = check_size(n, "n")
+    n = check_object_size(n)
     buf = [1] * n + [0] * n
     return _coolcat(n, buf, 1, 0, None if reuse else tuple)
 
@@ -184,7 +184,11 @@ def iter_binary_tree_rotations(n: int) -> Iterator[tuple[int, ...]]:
     >>> [str(BinaryTree.from_code(c)) for c in iter_binary_tree_rotations(2)]
     ['[[.,.],.]', '[.,[.,.]]']
     """
-    n = check_size(n, "n")
+    return _rotation_codes(check_object_size(n))  # checked now, not at the first next()
+
+
+def _rotation_codes(n: int) -> Iterator[tuple[int, ...]]:
+    """The generator behind :func:`iter_binary_tree_rotations`, for a checked ``n``."""
     left = [0] * (n + 1)
     right = [0] * (n + 1)
     parent = [0] * (n + 1)
@@ -267,7 +271,7 @@ def iterate_gray(family: str | type[CatalanObject], n: int) -> Iterator[CatalanO
     from catalan.registry import family_class
 
     cls = family_class(family)
-    n = check_size(n, "n")
+    n = check_object_size(n)
     if cls is DyckPath:
         make = DyckPath._trusted  # type: ignore[attr-defined]
         return _coolcat(n, [1] * n + [0] * n, 1, 0, lambda b: make(tuple(b)))

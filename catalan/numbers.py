@@ -11,6 +11,7 @@ from math import comb
 import numpy as np
 
 from catalan._checks import check_size
+from catalan.limits import check_fits
 
 __all__ = ["ballot_number", "catalan_number", "narayana_number"]
 
@@ -44,6 +45,7 @@ def catalan_number(n: int) -> int:
     [1, 1, 2, 5, 14, 42, 132, 429, 1430, 4862]
     """
     n = check_size(n, "n")
+    check_fits(2 * n if n > 2000 else n // 4, f"the Catalan number of {n:,}")
     central = comb(2 * n, n) if n <= 2000 else _central_binomial(n)
     return central // (n + 1)
 
@@ -109,6 +111,7 @@ def ballot_number(n: int, k: int) -> int:
     k = check_size(k, "k")
     if k > n:
         return 0
+    check_fits((n + k) // 8, f"the ballot number ({n:,}, {k:,})")
     return (n - k + 1) * comb(n + k, k) // (n + 1)
 
 
@@ -132,4 +135,5 @@ def narayana_number(n: int, k: int) -> int:
         return 1 if k == 0 else 0
     if not 1 <= k <= n:
         return 0
+    check_fits(2 * n // 8, f"the Narayana number ({n:,}, {k:,})")
     return comb(n, k) * comb(n, k - 1) // n

@@ -55,6 +55,7 @@ import numpy as np
 
 from catalan._checks import check_optional_size, check_size
 from catalan.families.ordered_tree import LukasiewiczWord
+from catalan.limits import check_fits
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -458,6 +459,8 @@ def sample_lukasiewicz(
     """
     n = _check_nodes(n_nodes)
     k = check_optional_size(size)
+    check_fits(8 * n * (1 if k is None else k),
+               f"{'a word' if k is None else f'{k:,} words'} of {n:,} int64 degrees")
     alphas = check_alpha(alpha)
     if k is None:
         if alphas.ndim != 0:

@@ -16,6 +16,7 @@ O(n) memory whatever ``n``.
 
 from __future__ import annotations
 
+import sys
 import threading
 from collections.abc import Iterator, Sequence
 from itertools import islice
@@ -28,6 +29,7 @@ from catalan._checks import check_index_arg, check_size
 from catalan._lexwords import lex_words
 from catalan.families._base import CatalanObject
 from catalan.families.words import _viable_height
+from catalan.limits import check_object_size
 from catalan.numbers import catalan_number
 
 if TYPE_CHECKING:
@@ -250,7 +252,7 @@ def unrank(family: str | type[CatalanObject], n: int, index: int) -> CatalanObje
     from catalan.registry import family_class
 
     cls = family_class(family)
-    n = check_size(n, "n")
+    n = check_object_size(n)
     total = catalan_number(n)
     i = _check_index(cls, n, index, total)
     if cls._dyck_order == -1:
@@ -280,7 +282,7 @@ def dyck_words_from(n: int, index: int, *, reverse: bool = False) -> Iterator[tu
     >>> ["".join(map(str, w)) for w in dyck_words_from(3, 1, reverse=True)]
     ['101100', '101010']
     """
-    n = check_size(n, "n")
+    n = check_object_size(n)
     index = check_index_arg(index, "index")
     total = catalan_number(n)
     if not 0 <= index < total:
@@ -307,7 +309,7 @@ def iterate_range(family: str | type[CatalanObject], n: int, start: int | None =
     from catalan.registry import family_class
 
     cls = family_class(family)
-    n = check_size(n, "n")
+    n = check_object_size(n)
     for name, value in (("start", start), ("stop", stop)):
         if value is not None:
             check_index_arg(value, name)
@@ -319,7 +321,16 @@ def iterate_range(family: str | type[CatalanObject], n: int, start: int | None =
         words = dyck_words_from(n, total - 1 - lo, reverse=True)
     else:
         words = dyck_words_from(n, lo)
-    return map(cls._from_dyck_word, islice(words, hi - lo))
+    if hi < total:  # else the words end by themselves (hi - lo may be beyond sys.maxsize)
+        words = _take(words, hi - lo)
+    return map(cls._from_dyck_word, words)
+
+
+def _take(items: Iterator, k: int) -> Iterator:
+    """The first ``k`` items, for any ``k`` (:func:`itertools.islice` stops at ``sys.maxsize``)."""
+    if k <= sys.maxsize:
+        return islice(items, k)
+    return (item for item, _ in zip(items, range(k)))
 
 
 # -- numpy batches ---------------------------------------------------------------------------

@@ -16,6 +16,7 @@ import numpy as np
 
 from catalan._checks import check_optional_size, check_size
 from catalan.families._base import CatalanObject
+from catalan.limits import check_fits, check_object_size
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -97,6 +98,8 @@ def sample_array(n: int, *, rng: Any = None, size: int | None = None) -> NDArray
     """
     n = check_size(n, "n")
     count = check_optional_size(size)
+    check_fits(2 * n * (1 if count is None else count),
+               f"{'a word' if count is None else f'{count:,} words'} of size {n:,} as uint8 steps")
     gen = np.random.default_rng(rng)
     if count is None:
         return _one_word(n, gen).astype(np.uint8)
@@ -146,6 +149,7 @@ def sample(family: str | type[CatalanObject], n: int, *, rng: Any = None,
     cls = family_class(family)
     n = check_size(n, "n")
     count = check_optional_size(size)
+    check_object_size(n, 1 if count is None else count)
     gen = np.random.default_rng(rng)
     if count is None:
         return cls._from_dyck_word(tuple(_one_word(n, gen).tolist()))

@@ -43,6 +43,7 @@ from itertools import pairwise
 from types import MappingProxyType
 from typing import Any
 
+from catalan.errors import WrongFamily
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -89,6 +90,12 @@ class Statistic:
     description: str
 
     def __call__(self, obj: CatalanObject) -> int:
+        cls = family_class(self.family)
+        if not isinstance(obj, cls):
+            shown = repr(obj) if len(repr(obj)) <= 80 else f"{repr(obj)[:77]}..."
+            msg = (f"the statistic {self.name!r} of {self.family} takes a {cls.__name__}, "
+                   f"got {shown} of type {type(obj).__name__}")
+            raise WrongFamily(msg)
         return self.func(obj)
 
 

@@ -13,8 +13,8 @@ from collections.abc import Callable, Iterable, Iterator
 from itertools import chain, repeat
 from typing import Any, ClassVar, TypeVar
 
-from catalan._checks import check_size
 from catalan.errors import InvalidObject
+from catalan.limits import check_object_size
 from catalan.numbers import catalan_number
 
 __all__ = ["CatalanObject", "batch_factory", "trusted_factory"]
@@ -132,7 +132,8 @@ class CatalanObject:
 
     @staticmethod
     def _check_n(n: object) -> int:
-        return check_size(n, "n")
+        """``n`` as the size of objects about to be built: :func:`catalan.limits.check_object_size`."""
+        return check_object_size(n)
 
     def __reduce__(self) -> tuple:
         return (type(self).parse, (str(self),))

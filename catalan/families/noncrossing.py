@@ -17,7 +17,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Iterator, Sequence
 
-from catalan._checks import is_integer, is_natural_token
+from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
 from catalan.families.words import _balanced_words
@@ -278,7 +278,7 @@ class NoncrossingPartition(CatalanObject):
         >>> NoncrossingPartition.parse("{1,x}")
         Traceback (most recent call last):
         ...
-        catalan.families.noncrossing.InvalidNoncrossingPartition: entry 1 of block 0 in '{1,x}' is 'x'; elements are positive integers
+        catalan.families.noncrossing.InvalidNoncrossingPartition: entry 1 of block 0 in '{1,x}' is 'x'; elements are positive integers (ASCII digits, at most 20 of them)
         """
         text = cls._check_text(text)
         blocks = []
@@ -292,10 +292,11 @@ class NoncrossingPartition(CatalanObject):
             tokens = match.group(1).replace(",", " ").split()
             block = []
             for j, token in enumerate(tokens):
-                if not is_natural_token(token):
-                    msg = f"entry {j} of block {k} in {text!r} is {token!r}; elements are positive integers"
+                value = natural_token_value(token)
+                if value is None:
+                    msg = f"entry {j} of block {k} in {text!r} is {token!r}; elements are positive integers (ASCII digits, at most {MAX_TOKEN_DIGITS} of them)"
                     raise InvalidNoncrossingPartition(msg)
-                block.append(int(token))
+                block.append(value)
             blocks.append(block)
         rest = text[pos:]
         if rest.replace(",", "").strip():
@@ -449,7 +450,11 @@ class NoncrossingMatching(CatalanObject):
             if match is None:
                 msg = f"arc {k} of {text!r} is {token!r}; write arcs as i-j"
                 raise InvalidNoncrossingMatching(msg)
-            arcs.append((int(match.group(1)), int(match.group(2))))
+            i, j = natural_token_value(match.group(1)), natural_token_value(match.group(2))
+            if i is None or j is None:
+                msg = f"arc {k} of {text!r} has an end of more than {MAX_TOKEN_DIGITS} digits"
+                raise InvalidNoncrossingMatching(msg)
+            arcs.append((i, j))
         return cls(arcs)
 
     @classmethod

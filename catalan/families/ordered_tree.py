@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 from typing import TYPE_CHECKING
 
-from catalan._checks import is_natural_token
+from catalan._checks import MAX_TOKEN_DIGITS, natural_token_value
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, batch_factory, trusted_factory
 from catalan.families._preorder import (
@@ -381,10 +381,11 @@ class LukasiewiczWord(CatalanObject):
         tokens = text.replace(",", " ").split()
         values = []
         for i, token in enumerate(tokens):
-            if not is_natural_token(token):
-                msg = f"entry {i} of {text!r} is {token!r}; entries are non-negative integers"
+            value = natural_token_value(token)
+            if value is None:
+                msg = f"entry {i} of {text!r} is {token!r}; entries are non-negative integers (ASCII digits, at most {MAX_TOKEN_DIGITS} of them)"
                 raise InvalidLukasiewiczWord(msg)
-            values.append(int(token))
+            values.append(value)
         return cls(values)
 
     @classmethod

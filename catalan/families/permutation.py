@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Sequence
 
-from catalan._checks import is_integer, is_natural_token
+from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
 from catalan.families.words import _balanced_words
@@ -177,10 +177,11 @@ class AvoidingPermutation(CatalanObject):
         text = cls._check_text(text)
         values = []
         for i, token in enumerate(text.replace(",", " ").split()):
-            if not is_natural_token(token):
-                msg = f"entry {i} of {text!r} is {token!r}; entries are positive integers"
+            value = natural_token_value(token)
+            if value is None:
+                msg = f"entry {i} of {text!r} is {token!r}; entries are positive integers (ASCII digits, at most {MAX_TOKEN_DIGITS} of them)"
                 raise InvalidAvoidingPermutation(msg)
-            values.append(int(token))
+            values.append(value)
         return cls(values)
 
     @classmethod

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Iterator, Sequence
 
-from catalan._checks import is_integer, is_natural_token
+from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
 from catalan.families.words import _balanced_words
@@ -159,10 +159,11 @@ class YoungTableau(CatalanObject):
         for name, part in zip(("top", "bottom"), match.groups()):
             row = []
             for c, token in enumerate(part.replace(",", " ").split()):
-                if not is_natural_token(token):
-                    msg = f"entry {c} of the {name} row of {text!r} is {token!r}; entries are positive integers"
+                value = natural_token_value(token)
+                if value is None:
+                    msg = f"entry {c} of the {name} row of {text!r} is {token!r}; entries are positive integers (ASCII digits, at most {MAX_TOKEN_DIGITS} of them)"
                     raise InvalidYoungTableau(msg)
-                row.append(int(token))
+                row.append(value)
             rows.append(row)
         return cls(rows)
 

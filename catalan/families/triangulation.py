@@ -7,7 +7,7 @@ from bisect import bisect_left
 from collections.abc import Iterable, Iterator
 from itertools import chain
 
-from catalan._checks import check_size, is_integer
+from catalan._checks import MAX_TOKEN_DIGITS, check_size, is_integer, natural_token_value
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
 from catalan.families._preorder import binary_code_blocks, subtree_ends
@@ -197,7 +197,11 @@ class Triangulation(CatalanObject):
         if match is None:
             msg = f"{text!r} does not start with '<vertices>-gon:', e.g. '5-gon: 0-2 0-3'"
             raise InvalidTriangulation(msg)
-        vertices = int(match.group(1))
+        vertices = natural_token_value(match.group(1))
+        if vertices is None:
+            msg = (f"the vertex count of {text!r} has more than {MAX_TOKEN_DIGITS} digits; no "
+                   "triangulation that fits in memory has that many vertices")
+            raise InvalidTriangulation(msg)
         if vertices < 2:
             msg = f"a polygon of a triangulation has at least 2 vertices, got {vertices} in {text!r}"
             raise InvalidTriangulation(msg)
@@ -207,7 +211,11 @@ class Triangulation(CatalanObject):
             if m is None:
                 msg = f"diagonal {k} of {text!r} is {token!r}; write diagonals as i-j"
                 raise InvalidTriangulation(msg)
-            pairs.append((int(m.group(1)), int(m.group(2))))
+            i, j = natural_token_value(m.group(1)), natural_token_value(m.group(2))
+            if i is None or j is None:
+                msg = f"diagonal {k} of {text!r} has an end of more than {MAX_TOKEN_DIGITS} digits"
+                raise InvalidTriangulation(msg)
+            pairs.append((i, j))
         return cls(vertices - 2, pairs)
 
     @classmethod
