@@ -8,14 +8,16 @@ raise, so a study reports a :class:`~planning.errors.StudyError` and an optimize
 
 from __future__ import annotations
 
+import numbers
 from collections.abc import Iterable
 from typing import Any
 
 import numpy as np
 
-from planning.errors import InvalidCell, PathOptionError
+from planning.errors import InvalidCell, ObjectiveValueError, PathOptionError
 
-__all__ = ["check_choice", "check_count", "check_free_cell", "parse_cell"]
+__all__ = ["brief_repr", "check_choice", "check_count", "check_free_cell", "check_real_number", "check_values",
+           "parse_cell"]
 
 
 def check_choice(what: str, value: Any, choices: Iterable[str],
@@ -120,3 +122,83 @@ def check_free_cell(what: str, cell: Any, blocked: np.ndarray) -> tuple[int, int
         msg = f"{what} {(x, y)} is a blocked cell"
         raise InvalidCell(msg)
     return x, y
+
+
+def brief_repr(value: Any, width: int = 80) -> str:
+    """``repr(value)`` cut to ``width`` characters, for messages (never fails, even for huge ints).
+
+    >>> brief_repr(10**5000)
+    '<an int of about 5000 digits>'
+    >>> brief_repr("x" * 100, 10)
+    "'xxxxxx..."
+    """
+    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 256:
+        return f"<an int of about {round(value.bit_length() * 0.30103)} digits>"
+    try:
+        text = repr(value)
+    except Exception:  # a broken __repr__ must not hide the real error
+        text = f"<{type(value).__name__} object>"
+    return text if len(text) <= width else f"{text[: width - 3]}..."
+
+
+_REAL_HINT = "it must return a real number (int or float; NaN counts as +inf)"
+
+
+def check_real_number(value: Any, what: str = "the objective") -> float:
+    """Return ``value`` as a float if it is a real number (Python, numpy, 0-d array), else raise.
+
+    Booleans, strings, ``None`` and complex numbers are refused with
+    :class:`~planning.errors.ObjectiveValueError` (a :class:`TypeError`) naming the value, and so
+    is an integer too large for a float. NaN is returned as is (the optimizers count it as +inf).
+
+    Examples
+    --------
+    >>> check_real_number(3), check_real_number(np.float32(0.5))
+    (3.0, 0.5)
+    >>> check_real_number(True)
+    Traceback (most recent call last):
+    ...
+    planning.errors.ObjectiveValueError: the objective returned True of type bool; it must return a real number (int or float; NaN counts as +inf)
+    """
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)):
+        try:
+            return float(value)
+        except OverflowError:
+            msg = f"{what} returned an integer too large for a float ({value.bit_length()} bits)"
+            raise ObjectiveValueError(msg) from None
+    shown = brief_repr(value)
+    msg = f"{what} returned {shown} of type {type(value).__name__}; {_REAL_HINT}"
+    raise ObjectiveValueError(msg)
+
+
+def check_values(values: Any, what: str = "the objective") -> np.ndarray:
+    """Return ``values`` as a float array if every entry is a real number, else raise.
+
+    An integer or float array is converted at once; any other array (booleans, strings,
+    objects) is refused naming its first bad entry.
+
+    Examples
+    --------
+    >>> check_values([1, 2.5])
+    array([1. , 2.5])
+    >>> check_values(np.array([1.0, "2"], dtype=object))
+    Traceback (most recent call last):
+    ...
+    planning.errors.ObjectiveValueError: the objective returned '2' of type str (entry 1); it must return a real number (int or float; NaN counts as +inf)
+    """
+    arr = values if isinstance(values, np.ndarray) else np.asarray(values, dtype=object)
+    if arr.dtype.kind in "iuf":
+        return arr.astype(float, copy=False)
+    flat = arr.reshape(-1)
+    out = np.empty(flat.size)
+    for i, value in enumerate(flat.tolist() if arr.dtype.kind != "O" else flat):
+        try:
+            out[i] = check_real_number(value, what)
+        except ObjectiveValueError as exc:
+            shown = brief_repr(value)
+            msg = (f"{what} returned {shown} of type {type(value).__name__} (entry {i}); "
+                   f"{_REAL_HINT}")
+            raise ObjectiveValueError(msg) from exc
+    return out.reshape(arr.shape)

@@ -21,7 +21,7 @@ import networkx as nx
 import numpy as np
 
 from planning._checks import check_free_cell
-from planning.grid import GridMap
+from planning.grid import GridMap, check_grid
 
 __all__ = ["GridPathResult", "shortest_grid_path"]
 
@@ -144,6 +144,7 @@ def shortest_grid_path(
     >>> shortest_grid_path(GridMap.from_text("#.\\n.#")).reason
     'the goal (1, 1) is not reachable from the start (0, 0)'
     """
+    check_grid(grid)
     source = _cell(grid, "start", start, grid.start)
     target = _cell(grid, "goal", goal, grid.goal)
     graph = grid_graph(grid.blocked)

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import warnings
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -189,6 +190,13 @@ def _maps(args: argparse.Namespace) -> int:
     return 0
 
 
+def _one_line_warning(message: Warning | str, category: type[Warning], *_args: Any,
+                      **_kwargs: Any) -> None:
+    """Show a warning (e.g. damaged store lines set aside) as one line on stderr."""
+    text = " ".join(str(message).split())
+    print(f"catalan-plan: warning: {text}", file=sys.stderr)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run ``catalan-plan`` with ``argv`` (default ``sys.argv[1:]``); return the exit status.
 
@@ -199,14 +207,21 @@ def main(argv: list[str] | None = None) -> int:
     """
     commands = {"solve": _solve, "study": _study, "report": _report, "maps": _maps}
     try:
-        args = _parser().parse_args(argv)
-        return commands[args.command](args)
+        with warnings.catch_warnings():
+            warnings.showwarning = _one_line_warning
+            warnings.simplefilter("always", UserWarning)  # e.g. StoreWarning: shown, not raised
+            args = _parser().parse_args(argv)
+            return commands[args.command](args)
     except _Fail as exc:
         print(f"catalan-plan: error: {exc}", file=sys.stderr)
         return 2
-    except (ValueError, OSError, KeyError) as exc:
+    except (ValueError, TypeError, OSError, KeyError) as exc:
         text = " ".join(str(exc).split()) or type(exc).__name__
         print(f"catalan-plan: error: {text}", file=sys.stderr)
+        return 2
+    except MemoryError:
+        print("catalan-plan: error: out of memory (use smaller maps or fewer runs or workers)",
+              file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("catalan-plan: interrupted (a study continues with --resume)", file=sys.stderr)

@@ -19,9 +19,14 @@ __all__ = [
     "InvalidOption",
     "MapError",
     "MapFormatError",
+    "MapTooLarge",
+    "MapTypeError",
+    "ObjectiveValueError",
     "OptimizerError",
     "PathOptionError",
     "StoreError",
+    "StoreLocked",
+    "StoreWarning",
     "StudyError",
     "UnknownMethod",
 ]
@@ -51,6 +56,23 @@ class MapFormatError(MapError):
     Traceback (most recent call last):
     ...
     planning.errors.MapFormatError: tiny.txt, line 2, column 2: unknown character 'x'; ...
+    """
+
+
+class MapTooLarge(MapError):
+    """An image map with more pixels than :data:`planning.mapio.MAX_IMAGE_PIXELS`, refused from its header."""
+
+
+class MapTypeError(MapError, TypeError):
+    """A map argument of the wrong type: not a :class:`~planning.GridMap`, or map text that is not a str.
+
+    Examples
+    --------
+    >>> from planning import GridMap
+    >>> GridMap.from_text(None)
+    Traceback (most recent call last):
+    ...
+    planning.errors.MapTypeError: map text must be a str, got None of type NoneType
     """
 
 
@@ -118,6 +140,19 @@ class InvalidBounds(OptimizerError):
     """
 
 
+class ObjectiveValueError(TypeError):
+    """An objective that returned something other than a real number (a bool, a str, None, ...).
+
+    Examples
+    --------
+    >>> from planning import minimize
+    >>> minimize(lambda x: "1.5", [(0, 1)], method="pso", budget=5)
+    Traceback (most recent call last):
+    ...
+    planning.errors.ObjectiveValueError: the objective returned '1.5' of type str; it must return a real number (int or float; NaN counts as +inf)
+    """
+
+
 class AskTellError(RuntimeError):
     """The ask/tell protocol was not followed (tell without ask, wrong shapes, budget used).
 
@@ -151,3 +186,12 @@ class ConfigMismatch(StudyError):
 
 class StoreError(StudyError):
     """An output folder whose files cannot be read as a study (not a kill's truncated line)."""
+
+
+class StoreLocked(StoreError):
+    """A study folder that another run is writing (:mod:`planning.study.lock`)."""
+
+
+class StoreWarning(UserWarning):
+    """A study store read with a reservation: damaged cells set aside on resume, or an old
+    store whose cells carry no checksums."""

@@ -40,15 +40,12 @@ The final vertical climb checks column ``a`` rows :math:`[Y_a, b]` under ``"stai
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from planning._checks import check_choice, check_free_cell
 from planning.errors import PathOptionError
-
-if TYPE_CHECKING:
-    from planning.grid import GridMap
+from planning.grid import GridMap, check_grid
 
 __all__ = [
     "COLLISIONS",
@@ -150,7 +147,10 @@ class Frame:
         ------
         PathOptionError
             For an unknown side or family, or a start/goal outside the map or blocked.
+        MapTypeError
+            If ``grid`` is not a :class:`~planning.GridMap`.
         """
+        check_grid(grid)
         side = check_choice("side", side, SIDES)
         family = check_choice("family", family, FAMILIES)
         start = grid.start if start is None else check_free_cell("start", start, grid.blocked)

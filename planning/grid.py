@@ -20,9 +20,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from planning._checks import check_free_cell
+from planning._checks import brief_repr, check_free_cell
 from planning._checks import parse_cell as parse_cell  # re-export (old import path)
-from planning.errors import InvalidCell, MapError, MapFormatError
+from planning.errors import InvalidCell, MapError, MapFormatError, MapTypeError
 from planning.mapio import (
     format_movingai,
     format_text,
@@ -37,7 +37,7 @@ if TYPE_CHECKING:
 
     from numpy.typing import ArrayLike
 
-__all__ = ["GridMap", "InvalidCell", "MapError", "MapFormatError"]
+__all__ = ["GridMap", "InvalidCell", "MapError", "MapFormatError", "check_grid"]
 
 
 def _validate_blocked(array: ArrayLike) -> np.ndarray:
@@ -470,3 +470,23 @@ class GridMap:
         array([[ True, False]])
         """
         write_image(self.blocked, Path(path))
+
+
+def check_grid(grid: Any, what: str = "grid") -> GridMap:
+    """Return ``grid`` if it is a :class:`GridMap`, else raise :class:`~planning.errors.MapTypeError`.
+
+    Every planner (:func:`~planning.plan`, :func:`~planning.optimal_path`, ...) checks its map
+    with this before any work, so a wrong argument is named instead of failing deep inside.
+
+    Examples
+    --------
+    >>> check_grid([[0]])
+    Traceback (most recent call last):
+    ...
+    planning.errors.MapTypeError: grid must be a GridMap (build one with GridMap.from_array, from_text, ...), got [[0]] of type list
+    """
+    if not isinstance(grid, GridMap):
+        msg = (f"{what} must be a GridMap (build one with GridMap.from_array, from_text, ...), "
+               f"got {brief_repr(grid)} of type {type(grid).__name__}")
+        raise MapTypeError(msg)
+    return grid

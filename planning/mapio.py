@@ -11,18 +11,33 @@ Computational Intelligence and AI in Games 4(2):144-148, 2012 (the Moving AI Lab
 
 from __future__ import annotations
 
+import re
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from planning.errors import MapError, MapFormatError
+from planning.errors import MapError, MapFormatError, MapTooLarge, MapTypeError
 
 if TYPE_CHECKING:
     from os import PathLike
 
-__all__ = ["Scenario", "read_scenarios"]
+__all__ = ["MAX_IMAGE_PIXELS", "SCENARIO_VERSIONS", "Scenario", "read_scenarios"]
+
+#: The most pixels an image map may have (4096 x 4096). The size is read from the file's header
+#: and checked before any pixel is decoded: decoding takes about 50 bytes a pixel, so the
+#: largest image takes under 1 GiB while it is converted.
+MAX_IMAGE_PIXELS = 4096 * 4096
+
+#: The ``version`` lines of a Moving AI ``.scen`` file that :func:`read_scenarios` knows.
+SCENARIO_VERSIONS = ("1", "1.0")
+
+#: A Moving AI header value or a ``.scen`` integer: ASCII digits only (no sign, no ``_``).
+_DIGITS = re.compile(r"[0-9]{1,18}\Z")
+#: An optimal length: a non-negative decimal in ASCII, optionally with an exponent.
+_LENGTH = re.compile(r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]{1,3})?\Z")
 
 #: ASCII text maps: character -> blocked.
 TEXT_CHARACTERS: dict[str, bool] = {".": False, "#": True, "@": True}
@@ -92,6 +107,7 @@ def parse_text(text: str, *, source: str = "<text>") -> np.ndarray:
     array([[0, 0],
            [1, 0]])
     """
+    _check_str(text)
     lines = [line.rstrip() for line in text.splitlines()]
     numbered = [(i + 1, line) for i, line in enumerate(lines)]
     while numbered and not numbered[0][1]:
@@ -117,15 +133,19 @@ def format_text(blocked: np.ndarray) -> str:
     return "".join("".join("#" if b else "." for b in row) + "\n" for row in blocked[::-1])
 
 
+def _check_str(text: object) -> None:
+    if not isinstance(text, str):
+        shown = repr(text) if len(repr(text)) <= 60 else f"{repr(text)[:57]}..."
+        msg = f"map text must be a str, got {shown} of type {type(text).__name__}"
+        raise MapTypeError(msg)
+
+
 def _header_value(line: str, key: str, lineno: int, source: str) -> int:
     parts = line.split()
     if len(parts) != 2 or parts[0] != key:
         msg = f"expected the header line '{key} <positive integer>'; got {line!r}"
         raise _fail(source, lineno, 1, msg)
-    try:
-        value = int(parts[1])
-    except ValueError:
-        value = 0
+    value = int(parts[1]) if _DIGITS.match(parts[1]) else 0
     if value <= 0:
         msg = f"{key} must be a positive integer; got {parts[1]!r}"
         raise _fail(source, lineno, line.index(parts[1]) + 1, msg)
@@ -148,6 +168,7 @@ def parse_movingai(text: str, *, source: str = "<movingai>") -> np.ndarray:
     ...
     planning.errors.MapFormatError: m.map, line 6, column 1: trailing content after the 1 map ...
     """
+    _check_str(text)
     lines = [line.rstrip() for line in text.splitlines()]
     if not lines or not lines[0]:
         raise _fail(source, 1, 1, "missing header; a Moving AI map starts with 'type octile'")
@@ -222,11 +243,12 @@ def read_image(path: Path, *, threshold: float = 0.5) -> np.ndarray:
     if not (0.0 < threshold <= 1.0):
         msg = f"threshold must be in (0, 1]; got {threshold!r}"
         raise MapError(msg)
+    _check_pixels(path)
     import matplotlib.image as mpimg
 
     try:
         image = np.asarray(mpimg.imread(path))
-    except (OSError, ValueError, SyntaxError) as error:
+    except (OSError, ValueError, SyntaxError, OverflowError) as error:
         msg = f"{path}: not an image matplotlib can read ({error})"
         raise MapFormatError(msg) from None
     if image.dtype.kind in "iu":
@@ -245,6 +267,32 @@ def read_image(path: Path, *, threshold: float = 0.5) -> np.ndarray:
         )
         raise MapFormatError(msg)
     return ((luminance < threshold) & opaque)[::-1].copy()
+
+
+def _check_pixels(path: Path) -> None:
+    """Refuse an image whose header declares more than :data:`MAX_IMAGE_PIXELS` pixels.
+
+    Pillow (the reader behind :func:`matplotlib.image.imread`) opens a file lazily: ``size``
+    comes from the header, nothing is decoded. Its own decompression-bomb guard (a warning, then
+    an error, far above our limit) is turned into :class:`~planning.errors.MapTooLarge`.
+    """
+    from PIL import Image
+
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+            with Image.open(path) as image:
+                width, height = image.size
+    except Image.DecompressionBombError as error:
+        msg = f"{path}: the image is too large to read ({error}); the limit is {MAX_IMAGE_PIXELS:,} pixels"
+        raise MapTooLarge(msg) from None
+    except (OSError, ValueError, SyntaxError, OverflowError) as error:
+        msg = f"{path}: not an image matplotlib can read ({error})"
+        raise MapFormatError(msg) from None
+    if width * height > MAX_IMAGE_PIXELS:
+        msg = (f"{path}: the image is {width} x {height} = {width * height:,} pixels, over the "
+               f"limit of {MAX_IMAGE_PIXELS:,} (planning.mapio.MAX_IMAGE_PIXELS)")
+        raise MapTooLarge(msg)
 
 
 def write_image(blocked: np.ndarray, path: Path) -> None:
@@ -344,8 +392,10 @@ def read_scenarios(path: str | PathLike[str]) -> list[Scenario]:
     Raises
     ------
     MapFormatError
-        For a missing version line, a line with the wrong number of fields, a field that is not
-        a number, or a start or goal outside the stated map size, naming file, line and column.
+        For a missing or unknown version line (:data:`SCENARIO_VERSIONS`), a line with the wrong
+        number of fields, an integer field that is not ASCII digits (no sign, ``_`` or other
+        digits), an optimal length that is not a finite non-negative decimal, or a start or goal
+        outside the stated map size, naming file, line and column.
 
     Examples
     --------
@@ -363,11 +413,9 @@ def read_scenarios(path: str | PathLike[str]) -> list[Scenario]:
         got = lines[0] if lines else ""
         msg = f"missing version line; expected 'version 1', got {got!r}"
         raise _fail(source, 1, 1, msg)
-    try:
-        float(first[1])
-    except ValueError:
-        msg = f"the version must be a number; got {first[1]!r}"
-        raise _fail(source, 1, lines[0].index(first[1]) + 1, msg) from None
+    if first[1] not in SCENARIO_VERSIONS:
+        msg = f"unknown version {first[1]!r}; this reader knows version {' and '.join(SCENARIO_VERSIONS)}"
+        raise _fail(source, 1, lines[0].index(first[1]) + 1, msg)
     scenarios = []
     for index, line in enumerate(lines[1:], start=2):
         if not line.strip():
@@ -386,12 +434,13 @@ def read_scenarios(path: str | PathLike[str]) -> list[Scenario]:
             if k == 1:
                 values.append(text)
                 continue
-            try:
-                values.append(float(text) if k == 8 else int(text))
-            except ValueError:
-                kind = "a number" if k == 8 else "an integer"
+            if not (_LENGTH if k == 8 else _DIGITS).match(text) or (
+                    k == 8 and not np.isfinite(float(text))):
+                kind = ("a finite non-negative decimal number" if k == 8
+                        else "a non-negative integer (ASCII digits)")
                 msg = f"{_SCEN_FIELDS[k]} must be {kind}; got {text!r}"
-                raise _fail(source, index, column, msg) from None
+                raise _fail(source, index, column, msg)
+            values.append(float(text) if k == 8 else int(text))
         scenario = Scenario(*values)  # type: ignore[arg-type]
         for k, (value, limit) in enumerate(
             zip(values[4:8], (values[2], values[3]) * 2, strict=True), start=4

@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from planning._checks import brief_repr
 from planning.errors import InvalidBounds
 from planning.exact import optimal_path
 from planning.objective import PathObjective
@@ -59,11 +60,14 @@ def _check_alpha_bounds(bounds: Any) -> tuple[float, float]:
     """
     try:
         lo, hi = (float(v) for v in bounds)
+    except OverflowError:  # an int beyond the float range
+        lo, hi = 0.0, math.inf
     except (TypeError, ValueError):
-        msg = f"bounds must be two numbers (low, high); got {bounds!r}"
+        msg = f"bounds must be two numbers (low, high); got {brief_repr(bounds)}"
         raise InvalidBounds(msg) from None
     if not (0.0 <= lo < hi < math.inf):
-        msg = f"bounds must satisfy 0 <= low < high < inf (alpha is >= 0); got {bounds!r}"
+        msg = (f"bounds must satisfy 0 <= low < high < inf (alpha is >= 0); "
+               f"got {brief_repr(bounds)}")
         raise InvalidBounds(msg)
     return lo, hi
 

@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
-from planning._checks import check_choice, check_count
+from planning._checks import brief_repr, check_choice, check_count, check_values
 from planning.errors import AskTellError, InvalidOption
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds
 from planning.optimizers._presets import PRESETS
@@ -202,14 +202,17 @@ class Optimizer:
             value, bool
         )
         if ok:
-            value = float(value)
+            try:
+                value = float(value)
+            except OverflowError:  # an int beyond the float range
+                value = np.inf if value > 0 else -np.inf
             ok = (np.isfinite(value) or (allow_inf and value == np.inf)) and (
                 value > low if open_low else value >= low
             )
             ok = ok and value <= high
         if not ok:
             bracket = "(" if open_low else "["
-            msg = f"{key} must be a number in {bracket}{low}, {high}], got {options[key]!r}"
+            msg = f"{key} must be a number in {bracket}{low}, {high}], got {brief_repr(options[key])}"
             raise InvalidOption(msg)
         return float(value)
 
@@ -336,6 +339,8 @@ class Optimizer:
         ------
         AskTellError
             Without a pending ask, or if ``x`` or the shape of ``f`` do not match it.
+        ObjectiveValueError
+            If a value is not a real number (booleans, strings and ``None`` are refused).
 
         Examples
         --------
@@ -357,7 +362,7 @@ class Optimizer:
         if told.shape != asked.shape or not np.array_equal(told, asked):
             msg = "tell() got points that are not the points of the last ask()"
             raise AskTellError(msg)
-        values = np.asarray(f, dtype=float)
+        values = check_values(f)
         expected = asked.shape[:2] if self._batched else asked.shape[1:2]
         if values.shape != expected:
             msg = f"tell() got values of shape {values.shape}; expected {expected}"

@@ -45,6 +45,9 @@ def parse_bounds(bounds: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """
     try:
         arr = np.asarray(bounds, dtype=float)
+    except OverflowError:
+        msg = "bounds must be finite; got an integer beyond the float range"
+        raise InvalidBounds(msg) from None
     except (TypeError, ValueError):
         msg = f"bounds must be a sequence of (low, high) pairs, got {bounds!r}"
         raise InvalidBounds(msg) from None

@@ -7,7 +7,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from planning.errors import AskTellError
+from planning._checks import check_count, check_real_number, check_values
+from planning.errors import AskTellError, InvalidOption
 from planning.optimizers._base import Optimizer
 from planning.optimizers._registry import get_optimizer
 from planning.optimizers._result import OptimizeResult
@@ -21,12 +22,23 @@ __all__ = ["minimize", "minimize_many"]
 def _evaluate(func: Callable[..., Any], x: np.ndarray, vectorized: bool) -> np.ndarray:
     """Values of ``func`` at the rows of ``x`` (n, D): one call if vectorised, else one per row."""
     if vectorized:
-        values = np.asarray(func(x), dtype=float)
+        values = check_values(func(x))
         if values.shape != (x.shape[0],):
             msg = f"a vectorised objective must return shape ({x.shape[0]},), got {values.shape}"
             raise AskTellError(msg)
         return values
-    return np.fromiter((func(row) for row in x), dtype=float, count=x.shape[0])
+    return np.fromiter((check_real_number(func(row)) for row in x), dtype=float, count=x.shape[0])
+
+
+def _check_front_end(method: str | type[Optimizer], budget: Any) -> type[Optimizer]:
+    """The optimizer class, after checking that the run has a budget (else it never ends)."""
+    cls = get_optimizer(method)
+    if budget is None:
+        msg = ("budget is None: minimize runs until the budget is used, so it needs an integer "
+               ">= 1 (an Optimizer without budget is for ask/tell loops that stop themselves)")
+        raise InvalidOption(msg)
+    check_count("budget", budget, 1, InvalidOption)
+    return cls
 
 
 def minimize(
@@ -78,9 +90,13 @@ def minimize(
     Raises
     ------
     UnknownMethod
-        For an unknown method (the message lists the valid ones).
+        For an unknown method (the message lists the valid ones) or the abstract base class.
     InvalidOption
-        For an unknown option or a bad value (the message lists the valid options).
+        For an unknown option or a bad value (the message lists the valid options), or a
+        budget that is not an integer >= 1 (``None`` included: the run would never end).
+    ObjectiveValueError
+        If ``func`` returns something other than a real number (a bool, a str, ``None``, ...);
+        NaN is accepted and counts as +inf.
 
     Examples
     --------
@@ -89,7 +105,7 @@ def minimize(
     >>> bool(abs(res.x[0] - 0.3) < 1e-3), res.nfev, res.history.shape
     (True, 500, (500,))
     """
-    cls = get_optimizer(method)
+    cls = _check_front_end(method, budget)
     opt = cls(bounds, popsize=popsize, budget=budget, rng=rng, preset=preset, **options)
     message = None
     while not opt.stop():
@@ -158,7 +174,8 @@ def minimize_many(
     >>> bool(np.array_equal(many[2].history, one.history)), many[2].fun == one.fun
     (True, True)
     """
-    cls = get_optimizer(method)
+    cls = _check_front_end(method, budget)
+    check_count("runs", runs, 1, InvalidOption)  # runs=None would mean one unbatched run
     opt = cls(bounds, popsize=popsize, budget=budget, rng=rng, runs=runs, preset=preset,
               **options)
     while not opt.stop():

@@ -42,6 +42,10 @@ def get_optimizer(method: str | type[Optimizer]) -> type[Optimizer]:
     'RBDE'
     """
     if isinstance(method, type) and issubclass(method, Optimizer):
+        if method._propose is Optimizer._propose:
+            msg = (f"{method.__name__} is an abstract optimizer (it does not implement _propose); "
+                   f"choose one of {', '.join(sorted(OPTIMIZERS))} or a subclass that does")
+            raise UnknownMethod(msg)
         return method
     try:
         return OPTIMIZERS[method]

@@ -2,8 +2,11 @@
 
 - in process (the default): tasks run one after another in the calling process;
 - ``workers=N``: a :class:`concurrent.futures.ProcessPoolExecutor` of ``N`` processes started
-  with the ``forkserver`` context where the platform has it, else ``spawn`` (never ``fork``,
-  which is unsafe with threads);
+  with the ``spawn`` context (never ``fork``, which is unsafe with threads; not ``forkserver``,
+  whose server would outlive a killed study). The workers are children of the study process
+  and die with it: each runs a thread (:func:`watch_parent`, the pool's initializer) that ends
+  the worker within :data:`WATCH_INTERVAL` seconds of its parent's death, so a study killed
+  with ``kill -9`` leaves no process behind;
 - ``executor=``: any :class:`concurrent.futures.Executor`, e.g. a thread pool, or a Dask
   ``distributed.Client`` (its :meth:`get_executor` is used; the extra ``dask`` installs it).
 
@@ -15,13 +18,19 @@ each task's records as they arrive.
 from __future__ import annotations
 
 import multiprocessing
+import os
+import threading
+import time
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from typing import Any
 
 from planning.errors import StudyError
 
-__all__ = ["as_executor", "run_tasks"]
+__all__ = ["WATCH_INTERVAL", "as_executor", "run_tasks", "watch_parent"]
+
+#: Seconds between two checks of a worker that its parent is alive.
+WATCH_INTERVAL = 0.2
 
 
 def as_executor(executor: Any) -> Executor:
@@ -49,9 +58,27 @@ def as_executor(executor: Any) -> Executor:
     raise StudyError(msg)
 
 
-def _context() -> Any:
-    methods = multiprocessing.get_all_start_methods()
-    return multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+def watch_parent(parent: int, interval: float = WATCH_INTERVAL) -> None:
+    """Start a daemon thread that ends this process once its parent ``parent`` is gone.
+
+    The initializer of the study's process pool. A process whose parent dies is adopted by
+    another (init or a subreaper), so :func:`os.getppid` changes; the thread then calls
+    :func:`os._exit` at once: a worker of a killed study does not finish its task or write
+    anything (the study process is the only writer).
+
+    Examples
+    --------
+    >>> watch_parent(os.getppid())  # the parent is alive: nothing happens
+    >>> any(t.name == "watch-parent" for t in threading.enumerate())
+    True
+    """
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(interval)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="watch-parent", daemon=True).start()
 
 
 def run_tasks(
@@ -80,7 +107,9 @@ def run_tasks(
     if executor is not None:
         _submit_all(as_executor(executor), func, tasks, on_result)
     elif workers is not None and workers > 1:
-        with ProcessPoolExecutor(max_workers=workers, mp_context=_context()) as pool:
+        context = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(max_workers=workers, mp_context=context,
+                                 initializer=watch_parent, initargs=(os.getpid(),)) as pool:
             _submit_all(pool, func, tasks, on_result)
     else:
         for task in tasks:

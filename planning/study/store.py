@@ -1,6 +1,6 @@
 """The study's output folder: ``manifest.json``, ``maps/``, and ``cells.jsonl``, one line a cell.
 
-Format (version 1), all plain text:
+Format (version 2), all plain text:
 
 - ``manifest.json``: ``{"format": "catalan-plan-study", "format_version": 1,
   "package_version": ..., "config": {...}}``, the full configuration of
@@ -16,16 +16,27 @@ Format (version 1), all plain text:
   feasible); ``climbs`` (the best path, ``-1`` after a collision); ``nfev``; ``history``, the
   best-so-far score compressed to its change points, ``[[k, v], ...]``: after ``k``
   evaluations (1-based) the best score became ``v`` and stays so until the next pair. Floats
-  are written by :func:`json.dumps` (shortest repr, exact round trip).
+  are written by :func:`json.dumps` (shortest repr, exact round trip). Last, ``checksum``:
+  the first 32 hex digits of the SHA-256 of the record without it in canonical form
+  (:func:`cell_checksum`), covering every key the record holds, so an edited, truncated or
+  bit-flipped line is detected.
+- ``.lock``: the writer's lock (:mod:`planning.study.lock`).
+
+Version 1 stores (before checksums) are still read, with a
+:class:`~planning.errors.StoreWarning`; their cells are validated all the same
+(:mod:`planning.study.records`), but a run does not resume them (it would mix lines with and
+without checksums): run the study into a new folder.
 
 Lines are appended in one ``write`` per finished group of cells, then flushed and fsynced, so a
-kill leaves at most one incomplete last line. :func:`read_cells` ignores such a line (no final
-newline or not valid JSON) and :func:`repair` cuts it off before appending again; a bad line
-elsewhere is a :class:`~planning.study.errors.StoreError`.
+kill leaves at most one incomplete last line. :func:`read_lines` ignores such a line (no final
+newline) and :func:`repair` cuts it off before appending again. Every complete line is returned
+with its number and, when it is not a checksummed cell record, the reason; what to do with a bad
+line (refuse, or set it aside and recompute) is the caller's decision (:mod:`.study`).
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import tempfile
@@ -33,25 +44,50 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
-from planning.errors import StoreError
+from planning.errors import StoreError, StoreWarning
 
 __all__ = [
     "CELLS",
     "CELL_KEYS",
     "MANIFEST",
     "append_cells",
+    "cell_checksum",
     "read_cells",
+    "read_lines",
     "read_manifest",
     "repair",
+    "rewrite_cells",
     "write_atomic",
 ]
 
 MANIFEST = "manifest.json"
 CELLS = "cells.jsonl"
 FORMAT = "catalan-plan-study"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
+#: The older format versions that are still read (no checksums).
+READ_VERSIONS = (1, 2)
 CELL_KEYS = ("map", "method", "run", "seed", "alpha", "value", "feasible", "length", "gap",
              "optimum", "first_collision", "climbs", "nfev", "history")
+
+
+def rewrite_cells(folder: Path, records: Iterable[Mapping[str, Any]]) -> None:
+    """Replace ``cells.jsonl`` by ``records`` (checksummed) atomically (:func:`write_atomic`).
+
+    Examples
+    --------
+    >>> folder = Path(tempfile.mkdtemp())
+    >>> append_cells(folder, [dict.fromkeys(CELL_KEYS, 0), dict.fromkeys(CELL_KEYS, 1)])
+    >>> rewrite_cells(folder, read_cells(folder)[1:])
+    >>> [r["run"] for r in read_cells(folder)]
+    [1]
+    """
+    text = "".join(_line(r) + "\n" for r in records)
+    write_atomic(folder / CELLS, text)
+
+
+def _line(record: Mapping[str, Any]) -> str:
+    body = {k: v for k, v in record.items() if k != "checksum"}
+    return json.dumps({**body, "checksum": cell_checksum(body)}, separators=(",", ":"))
 
 
 def write_atomic(path: Path, text: str) -> None:
@@ -120,9 +156,13 @@ def read_manifest(folder: Path) -> dict[str, Any] | None:
     if not isinstance(doc, dict) or doc.get("format") != FORMAT:
         msg = f"{path} is not a study manifest (no \"format\": {FORMAT!r})"
         raise StoreError(msg)
-    if doc.get("format_version") != FORMAT_VERSION:
-        msg = (f"{path} has format version {doc.get('format_version')!r}; this version reads "
-               f"{FORMAT_VERSION}")
+    version = doc.get("format_version")
+    if isinstance(version, bool) or version not in READ_VERSIONS:
+        msg = (f"{path} has format version {version!r}; this version reads "
+               f"{' and '.join(map(str, READ_VERSIONS))}")
+        raise StoreError(msg)
+    if not isinstance(doc.get("config"), dict):
+        msg = f"{path} has no configuration object (\"config\")"
         raise StoreError(msg)
     return doc
 
@@ -132,12 +172,74 @@ def _complete_prefix(data: bytes) -> int:
     return data.rfind(b"\n") + 1
 
 
-def _valid(line: bytes) -> bool:
+def cell_checksum(record: Mapping[str, Any]) -> str:
+    """The checksum of a cell record: SHA-256 of its canonical JSON (sorted keys, no spaces), 32 hex digits.
+
+    The key ``checksum`` itself is left out, so ``cell_checksum`` of a stored record is the
+    value stored with it.
+
+    Examples
+    --------
+    >>> a = cell_checksum({"run": 0, "alpha": 1.5})
+    >>> a == cell_checksum({"alpha": 1.5, "run": 0, "checksum": "x"}), len(a)
+    (True, 32)
+    >>> a == cell_checksum({"run": 0, "alpha": 2.5})
+    False
+    """
+    body = {k: v for k, v in record.items() if k != "checksum"}
+    text = json.dumps(body, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:32]
+
+
+def _parse_line(line: bytes, checksums: bool) -> tuple[dict[str, Any] | None, str | None]:
+    """``(record, None)`` for a good line, ``(record or None, reason)`` for a bad one."""
     try:
         record = json.loads(line)
-    except ValueError:
-        return False
-    return isinstance(record, dict) and all(key in record for key in CELL_KEYS)
+    except (ValueError, RecursionError):
+        return None, "not valid JSON"
+    if not isinstance(record, dict):
+        return None, f"not a JSON object but {type(record).__name__}"
+    missing = [key for key in CELL_KEYS if key not in record]
+    if missing:
+        return record, f"missing key(s) {', '.join(missing)}"
+    if checksums:
+        stored = record.get("checksum")
+        if not isinstance(stored, str):
+            return record, "no checksum"
+        if stored != cell_checksum(record):
+            return record, "checksum mismatch: the line was changed after it was written"
+    return record, None
+
+
+def read_lines(folder: Path, checksums: bool = True) -> list[tuple[int, dict[str, Any] | None, str | None]]:
+    """Every complete line of ``cells.jsonl`` as ``(line number, record, reason)``.
+
+    ``reason`` is ``None`` for a well-formed cell record (with a matching checksum when
+    ``checksums``), else what is wrong; ``record`` is the parsed JSON object, or ``None`` when
+    the line is not one. Blank lines and an incomplete last line (a kill during a write) are
+    skipped.
+
+    Examples
+    --------
+    >>> folder = Path(tempfile.mkdtemp())
+    >>> append_cells(folder, [dict.fromkeys(CELL_KEYS, 0)])
+    >>> with open(folder / CELLS, "a") as f:
+    ...     _ = f.write('{"map": 1}\\n{"map": "ma')   # a foreign line, then a kill
+    >>> [(n, reason) for n, _, reason in read_lines(folder)]
+    [(1, None), (2, 'missing key(s) method, run, seed, alpha, value, feasible, length, gap, optimum, first_collision, climbs, nfev, history')]
+    """
+    path = folder / CELLS
+    if not path.exists():
+        return []
+    data = path.read_bytes()
+    keep = _complete_prefix(data)
+    out = []
+    for number, line in enumerate(data[:keep].split(b"\n")[:-1], start=1):
+        if not line.strip():
+            continue
+        record, reason = _parse_line(line, checksums)
+        out.append((number, record, reason))
+    return out
 
 
 def read_cells(folder: Path) -> list[dict[str, Any]]:
@@ -146,7 +248,7 @@ def read_cells(folder: Path) -> list[dict[str, Any]]:
     Raises
     ------
     StoreError
-        For an invalid line that is not the last one, naming the file and line.
+        For a line that is not a checksummed cell record, naming the file, the line and why.
 
     Examples
     --------
@@ -158,21 +260,20 @@ def read_cells(folder: Path) -> list[dict[str, Any]]:
     >>> len(read_cells(folder))
     1
     """
-    path = folder / CELLS
-    if not path.exists():
-        return []
-    data = path.read_bytes()
-    keep = _complete_prefix(data)
     records = []
-    for number, line in enumerate(data[:keep].splitlines(), start=1):
-        if not line.strip():
-            continue
-        if not _valid(line):
-            msg = (f"{path}, line {number}: not a cell record (a JSON object with the keys "
-                   f"{', '.join(CELL_KEYS)})")
+    for number, record, reason in read_lines(folder):
+        if reason is not None:
+            msg = f"{folder / CELLS}, line {number}: {reason}"
             raise StoreError(msg)
-        records.append(json.loads(line))
+        records.append(record)
     return records
+
+
+def old_format_warning(folder: Path) -> StoreWarning:
+    """The warning for a version 1 store (cells without checksums)."""
+    return StoreWarning(f"{folder} is a study store of format version 1: its cells carry no "
+                        "checksums, so edits are detected only where they break the cells' "
+                        "types, budget or seeds")
 
 
 def repair(folder: Path) -> int:
@@ -201,7 +302,7 @@ def repair(folder: Path) -> int:
 
 
 def append_cells(folder: Path, records: Iterable[Mapping[str, Any]]) -> None:
-    """Append records to ``cells.jsonl`` in one write, then flush and fsync.
+    """Append records to ``cells.jsonl``, each with its checksum, in one write; then flush and fsync.
 
     Examples
     --------
@@ -210,7 +311,7 @@ def append_cells(folder: Path, records: Iterable[Mapping[str, Any]]) -> None:
     >>> [r["run"] for r in read_cells(folder)]
     [0, 1]
     """
-    text = "".join(json.dumps(dict(r), separators=(",", ":")) + "\n" for r in records)
+    text = "".join(_line(r) + "\n" for r in records)
     if not text:
         return
     with open(folder / CELLS, "ab") as handle:

@@ -10,9 +10,12 @@ cell a function of the configuration and its own names only.
 from __future__ import annotations
 
 import hashlib
+import json
 import math
+import os
 import re
 import sys
+import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,9 +25,16 @@ from typing import Any
 import numpy as np
 
 from catalan._version import __version__
-from planning._checks import check_choice, check_count
+from planning._checks import brief_repr, check_choice, check_count
 from planning.benchmark_maps import benchmark_maps
-from planning.errors import ConfigMismatch, InvalidBounds, OptimizerError, StoreError, StudyError
+from planning.errors import (
+    ConfigMismatch,
+    InvalidBounds,
+    OptimizerError,
+    StoreError,
+    StoreWarning,
+    StudyError,
+)
 from planning.geometry import COLLISIONS, FAMILIES, SIDES
 from planning.grid import GridMap
 from planning.objective import RANDOM_MODES
@@ -33,11 +43,17 @@ from planning.paths import PathResult, _frame
 from planning.plan import ALPHA_BOUNDS, _check_alpha_bounds
 from planning.study import store
 from planning.study.executors import run_tasks
+from planning.study.lock import folder_lock
+from planning.study.records import check_record
 from planning.study.runner import expand_history, run_task
 
 __all__ = ["CellResult", "Study", "StudyResult", "load_study"]
 
 _NAME = re.compile(r"^[A-Za-z0-9_.-]+$")
+
+#: Where a resume moves the damaged or foreign lines of ``cells.jsonl`` (one JSON object each:
+#: the line number, the reason and the original text).
+REJECTED = "cells.rejected.jsonl"
 
 
 def _map_digest(grid: GridMap) -> str:
@@ -53,6 +69,25 @@ def _positive(name: str, value: Any, minimum: int = 1) -> int:
 
 def _choice(name: str, value: Any, choices: Sequence[str]) -> str:
     return check_choice(name, value, choices, StudyError)
+
+
+def _check_options(options: Any) -> dict[str, dict[str, Any]]:
+    """``options`` as ``{method name: {option: value}}``, refusing anything else with a StudyError."""
+    if options is None:
+        return {}
+    if not isinstance(options, Mapping):
+        msg = (f"options must be a mapping of method name to a mapping of options, e.g. "
+               f"{{'pso': {{'omega': 0.5}}}}; got {brief_repr(options)} of type "
+               f"{type(options).__name__}")
+        raise StudyError(msg)
+    out = {}
+    for method, values in options.items():
+        if not isinstance(method, str) or not isinstance(values, Mapping):
+            msg = (f"options[{brief_repr(method)}] must map a method name to a mapping of "
+                   f"options; got {brief_repr(values)} of type {type(values).__name__}")
+            raise StudyError(msg)
+        out[method] = dict(values)
+    return out
 
 
 def _resolve_maps(maps: Any) -> dict[str, GridMap]:
@@ -173,7 +208,7 @@ class Study:
         if preset is not None and preset not in PRESETS:
             msg = f"unknown preset {preset!r}; choose one of {', '.join(PRESETS)} or None"
             raise StudyError(msg)
-        options = {str(k): dict(v) for k, v in (options or {}).items()}
+        options = _check_options(options)
         for m in options:
             if m not in methods:
                 msg = f"options given for {m!r}, which is not among the methods {methods}"
@@ -309,13 +344,28 @@ class Study:
         StudyError, ConfigMismatch, StoreError
             For bad arguments, an existing study (without ``resume``) or a different one, or
             unreadable files.
+        StoreLocked
+            If another run is writing to ``output`` (:mod:`planning.study.lock`).
+
+        Warns
+        -----
+        StoreWarning
+            On resume, for damaged or foreign lines of ``cells.jsonl`` (named by line number):
+            they are moved to ``cells.rejected.jsonl`` and their cells computed again.
         """
         if workers is not None:
             workers = _positive("workers", workers)
         folder = None if output is None else Path(output)
-        done: dict[tuple[str, str, int], dict] = {}
-        if folder is not None:
+        if folder is None:
+            return self._run(None, {}, workers, executor, progress, methods_per_task)
+        folder.mkdir(parents=True, exist_ok=True)
+        with folder_lock(folder):  # one writer per folder: a second run is refused here
             done = self._open(folder, resume)
+            return self._run(folder, done, workers, executor, progress, methods_per_task)
+
+    def _run(self, folder: Path | None, done: dict[tuple[str, str, int], dict],
+             workers: int | None, executor: Any, progress: bool | None,
+             methods_per_task: int | None) -> StudyResult:
         cells = self.cells()
         missing_pairs: dict[str, list[str]] = {}
         for m, h, r in cells:
@@ -376,16 +426,64 @@ class Study:
             msg = (f"{folder} was written by version {doc.get('package_version')!r}, this is "
                    f"{__version__!r}; differing key: package_version (results could differ)")
             raise ConfigMismatch(msg)
+        if doc["format_version"] != store.FORMAT_VERSION:
+            msg = (f"{folder} holds a study of store format version {doc['format_version']} "
+                   f"(cells without checksums); load_study and report read it, but a run does "
+                   f"not resume it: run the study into a new folder")
+            raise StoreError(msg)
         store.repair(folder)
-        valid = set(self.cells())
-        done = {}
-        for rec in store.read_cells(folder):
-            key = (rec["map"], rec["method"], rec["run"])
-            if key not in valid:
-                msg = f"{folder / store.CELLS}: cell {key} is not a cell of this study"
-                raise StoreError(msg)
-            done.setdefault(key, rec)
+        done, bad = _stored_cells(folder, doc)
+        if bad:
+            _set_aside(folder, bad, done)
         return done
+
+
+def _stored_cells(folder: Path, doc: Mapping[str, Any]
+                  ) -> tuple[dict[tuple[str, str, int], dict], list[tuple[int, str]]]:
+    """The usable cells of ``folder`` by key, and the bad lines as ``(line number, reason)``.
+
+    A line is bad when it is not a checksummed cell record (:func:`store.read_lines`), not a
+    cell of the manifest's study (:func:`~planning.study.records.check_record`), or a second,
+    different record of a cell already read.
+    """
+    config = doc["config"]
+    checksums = doc["format_version"] >= 2
+    done: dict[tuple[str, str, int], dict] = {}
+    first: dict[tuple[str, str, int], int] = {}
+    bad = []
+    for number, rec, reason in store.read_lines(folder, checksums=checksums):
+        if reason is None:
+            reason = check_record(rec, config)
+        if reason is None:
+            key = (rec["map"], rec["method"], rec["run"])
+            if key not in done:
+                done[key] = {k: v for k, v in rec.items() if k != "checksum"}
+                first[key] = number
+                continue
+            if store.cell_checksum(rec) == store.cell_checksum(done[key]):
+                continue  # the same record twice: harmless
+            reason = f"a second, different record of cell {key} (the first is line {first[key]})"
+        bad.append((number, reason))
+    return done, bad
+
+
+def _set_aside(folder: Path, bad: list[tuple[int, str]], done: Mapping[Any, dict]) -> None:
+    """Move the bad lines to ``cells.rejected.jsonl`` and rewrite ``cells.jsonl`` without them."""
+    raw = (folder / store.CELLS).read_bytes().split(b"\n")
+    rejected = "".join(
+        json.dumps({"line": n, "reason": reason,
+                    "text": raw[n - 1].decode("utf-8", "replace")}) + "\n"
+        for n, reason in bad)
+    with open(folder / REJECTED, "a", encoding="utf-8") as handle:
+        handle.write(rejected)
+        handle.flush()
+        os.fsync(handle.fileno())
+    store.rewrite_cells(folder, done.values())
+    shown = "; ".join(f"line {n}: {reason}" for n, reason in bad[:5])
+    more = f" (and {len(bad) - 5} more)" if len(bad) > 5 else ""
+    msg = (f"{folder / store.CELLS}: {len(bad)} damaged or foreign cell line(s) moved to "
+           f"{REJECTED} and their cells computed again: {shown}{more}")
+    warnings.warn(StoreWarning(msg), stacklevel=4)
 
 
 def _compare(new: Mapping[str, Any], old: Mapping[str, Any], folder: Path) -> None:
@@ -561,8 +659,15 @@ def load_study(folder: str | Path, *, complete: bool = True) -> StudyResult:
     Raises
     ------
     StoreError
-        Without a study in ``folder``, or, with ``complete``, when cells are missing (the
-        message says how many and how to resume).
+        Without a study in ``folder``; for a damaged or foreign line in ``cells.jsonl`` (a
+        checksum mismatch, a wrong type, an ``nfev`` other than the budget, a seed that is not
+        the cell's: the message names the lines; such a cell is never used); or, with
+        ``complete``, when cells are missing (the message says how many and how to resume).
+
+    Warns
+    -----
+    StoreWarning
+        For a store of format version 1 (no checksums; its cells are still validated).
 
     Examples
     --------
@@ -574,9 +679,17 @@ def load_study(folder: str | Path, *, complete: bool = True) -> StudyResult:
     """
     folder = Path(folder)
     study = Study.from_folder(folder)
-    records = {}
-    for rec in store.read_cells(folder):
-        records.setdefault((rec["map"], rec["method"], rec["run"]), rec)
+    doc = store.read_manifest(folder)
+    if doc["format_version"] != store.FORMAT_VERSION:
+        warnings.warn(store.old_format_warning(folder), stacklevel=2)
+    records, bad = _stored_cells(folder, doc)
+    if bad:
+        shown = "; ".join(f"line {n}: {reason}" for n, reason in bad[:5])
+        more = f" (and {len(bad) - 5} more)" if len(bad) > 5 else ""
+        msg = (f"{folder / store.CELLS}: {len(bad)} damaged or foreign cell line(s), not used: "
+               f"{shown}{more}; resume the study (catalan-plan study --resume -o {folder}) to "
+               f"set them aside and compute those cells again")
+        raise StoreError(msg)
     cells = [c for c in study.cells() if c in records]
     if complete and len(cells) < len(study.cells()):
         missing = len(study.cells()) - len(cells)

@@ -248,13 +248,13 @@ def test_read_scenarios_space_separated(tmp_path: Path) -> None:
     [
         ("", r"line 1, column 1: missing version line"),
         ("0\tm.map\t5\t4\t0\t3\t4\t0\t5.6\n", r"line 1, column 1: missing version line"),
-        ("version one\n", r"line 1, column 9: the version must be a number; got 'one'"),
+        ("version one\n", r"line 1, column 9: unknown version 'one'; this reader knows version 1 and 1\.0"),
         ("version 1\n0\tm.map\t5\t4\t0\t3\t4\t0\n", r"line 2, column 20: expected 9 fields .* got 8"),
         ("version 1\n0\tm.map\t5\t4\t0\t3\t4\t0\t5.6\tjunk\n", r"line 2, column 25: expected 9 fields"),
-        ("version 1\n0\tm.map\t5\tfour\t0\t3\t4\t0\t5.6\n", r"line 2, column 11: height must be an integer; got 'four'"),
-        ("version 1\n0\tm.map\t5\t4\t0\t3\t4\t0\tfar\n", r"line 2, column 21: optimal length must be a number"),
+        ("version 1\n0\tm.map\t5\tfour\t0\t3\t4\t0\t5.6\n", r"line 2, column 11: height must be a non-negative integer \(ASCII digits\); got 'four'"),
+        ("version 1\n0\tm.map\t5\t4\t0\t3\t4\t0\tfar\n", r"line 2, column 21: optimal length must be a finite non-negative decimal number"),
         ("version 1\n0\tm.map\t5\t4\t0\t3\t5\t0\t5.6\n", r"line 2, column 17: goal x 5 is outside the map size 0..4"),
-        ("version 1\n0\tm.map\t5\t4\t0\t-1\t4\t0\t5.6\n", r"line 2, column 15: start y -1 is outside"),
+        ("version 1\n0\tm.map\t5\t4\t0\t-1\t4\t0\t5.6\n", r"line 2, column 15: start y must be a non-negative integer \(ASCII digits\); got '-1'"),
     ],
 )
 def test_read_scenarios_errors(text: str, pattern: str, tmp_path: Path) -> None:

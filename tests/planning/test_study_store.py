@@ -11,6 +11,7 @@ import time
 import pytest
 
 import planning.study.study as study_module
+from planning.errors import StoreWarning
 from planning.study import ConfigMismatch, StoreError, Study, StudyError, load_study, store
 
 TINY = {"maps": ["map11", "map03"], "methods": ["sade", "pso"], "runs": 2, "budget": 60}
@@ -19,11 +20,12 @@ TINY = {"maps": ["map11", "map03"], "methods": ["sade", "pso"], "runs": 2, "budg
 def test_folder_format_and_round_trip(tmp_path):
     result = Study(**TINY).run(tmp_path)
     doc = json.loads((tmp_path / "manifest.json").read_text())
-    assert doc["format"] == "catalan-plan-study" and doc["format_version"] == 1
+    assert doc["format"] == "catalan-plan-study" and doc["format_version"] == 2
     assert doc["config"] == json.loads(json.dumps(dict(result.config)))
     assert sorted(p.name for p in (tmp_path / "maps").iterdir()) == ["map03.txt", "map11.txt"]
     lines = (tmp_path / "cells.jsonl").read_text().splitlines()
-    assert len(lines) == 8 and all(set(json.loads(x)) == set(store.CELL_KEYS) for x in lines)
+    assert len(lines) == 8
+    assert all(set(json.loads(x)) == {*store.CELL_KEYS, "checksum"} for x in lines)
     loaded = load_study(tmp_path)
     assert loaded.records() == result.records()
     assert loaded.maps == result.maps
@@ -70,8 +72,12 @@ def test_refusals(tmp_path, monkeypatch):
     monkeypatch.undo()
     lines = (tmp_path / "cells.jsonl").read_text().splitlines(keepends=True)
     (tmp_path / "cells.jsonl").write_text("".join([lines[0], "{not json}\n", *lines[1:]]))
-    with pytest.raises(StoreError, match="line 2: not a cell record"):
-        Study(**TINY).run(tmp_path, resume=True)
+    with pytest.raises(StoreError, match="line 2: not valid JSON"):
+        load_study(tmp_path)
+    with pytest.warns(StoreWarning, match="line 2: not valid JSON"):
+        Study(**TINY).run(tmp_path, resume=True)  # set aside, nothing to recompute
+    assert (tmp_path / "cells.jsonl").read_text() == "".join(lines)
+    assert json.loads((tmp_path / "cells.rejected.jsonl").read_text())["text"] == "{not json}"
     orphan = tmp_path / "orphan"
     orphan.mkdir()
     (orphan / "cells.jsonl").write_text("")
