@@ -40,10 +40,11 @@ The final vertical climb checks column ``a`` rows :math:`[Y_a, b]` under ``"stai
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
-from planning._checks import check_choice, check_free_cell
+from planning._checks import cell_problem, check_choice, check_free_cell, parse_cell
 from planning.errors import PathOptionError
 from planning.grid import GridMap, check_grid
 
@@ -53,6 +54,7 @@ __all__ = [
     "SIDES",
     "Frame",
     "PathOptionError",
+    "check_query",
     "swept_extents",
 ]
 
@@ -153,8 +155,8 @@ class Frame:
         check_grid(grid)
         side = check_choice("side", side, SIDES)
         family = check_choice("family", family, FAMILIES)
-        start = grid.start if start is None else check_free_cell("start", start, grid.blocked)
-        goal = grid.goal if goal is None else check_free_cell("goal", goal, grid.blocked)
+        start = check_free_cell("start", grid.start if start is None else start, grid.blocked)
+        goal = check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked)
         (sx, sy), (gx, gy) = start, goal
         box = grid.blocked[min(sy, gy) : max(sy, gy) + 1, min(sx, gx) : max(sx, gx) + 1]
         if gx < sx:
@@ -177,7 +179,7 @@ class Frame:
     def targets(self) -> np.ndarray:
         r"""Lower bounds :math:`D_x = \lceil x b / a \rceil` on :math:`Y_x`, ``x = 1..a+1``.
 
-        Used by :func:`catalan.paper_sampler.climb_block`; for a square frame ``D_x = x``, the
+        Used by :func:`catalan.biased_sampler.climb_block`; for a square frame ``D_x = x``, the
         paper's case. A frame with one column (``a = 0``) has the single forced climb ``b``.
         """
         if self.a == 0:
@@ -267,6 +269,33 @@ class Frame:
         if collision == "node":
             return np.ones(y.shape, dtype=bool)
         return self.up_free[self.a, y] > self.b - y
+
+
+def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
+                                                               tuple[int, int], str | None]:
+    """Parse ``start`` and ``goal`` (default: the map's query); say why they cannot be used.
+
+    Returns ``(start, goal, problem)``; ``problem`` is None, or a sentence saying which cell is
+    outside the map or blocked (a normal outcome, reported as ``feasible=False``).
+
+    Raises
+    ------
+    PathOptionError
+        If a cell is not a pair of integers (bad syntax is an error, not an outcome).
+
+    Examples
+    --------
+    >>> from planning.grid import GridMap
+    >>> grid = GridMap.from_text("..\\n#.")
+    >>> check_query(grid, None, None)
+    ((0, 0), (1, 1), 'start (0, 0) is a blocked cell')
+    >>> check_query(grid, (1, 0), (0, 1))
+    ((1, 0), (0, 1), None)
+    """
+    s = grid.start if start is None else parse_cell("start", start, PathOptionError)
+    g = grid.goal if goal is None else parse_cell("goal", goal, PathOptionError)
+    problem = cell_problem("start", s, grid.blocked) or cell_problem("goal", g, grid.blocked)
+    return s, g, problem
 
 
 def _free_runs(blocked: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
