@@ -282,6 +282,8 @@ def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
     ------
     PathOptionError
         If a cell is not a pair of integers (bad syntax is an error, not an outcome).
+    MapTypeError
+        If ``grid`` is not a :class:`~planning.GridMap`.
 
     Examples
     --------
@@ -292,6 +294,7 @@ def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
     >>> check_query(grid, (1, 0), (0, 1))
     ((1, 0), (0, 1), None)
     """
+    check_grid(grid)
     s = grid.start if start is None else parse_cell("start", start, PathOptionError)
     g = grid.goal if goal is None else parse_cell("goal", goal, PathOptionError)
     problem = cell_problem("start", s, grid.blocked) or cell_problem("goal", g, grid.blocked)
