@@ -24,6 +24,7 @@ bad input or usage, with one line on stderr.
 from __future__ import annotations
 
 import argparse
+import math
 import re
 import sys
 import warnings
@@ -82,7 +83,7 @@ def _cell_arg(option: str, text: str | None) -> tuple[int, int] | None:
 
 def _scenario_queries(args: argparse.Namespace, grid: Any) -> list[tuple[int, Any]]:
     """The ``(index, Scenario)`` pairs that ``--scen``, ``--index`` and ``--all`` select."""
-    from planning.mapio import read_scenarios
+    from planning.mapio import check_scenario_sizes, read_scenarios
 
     if args.start is not None or args.goal is not None:
         msg = "--scen gives the start and goal; drop --start/--goal"
@@ -95,11 +96,7 @@ def _scenario_queries(args: argparse.Namespace, grid: Any) -> list[tuple[int, An
     if not scenarios:
         msg = f"scenario file {args.scen!r} holds no problems"
         raise _Fail(msg)
-    for k, s in enumerate(scenarios):
-        if (s.width, s.height) != (grid.width, grid.height):
-            msg = (f"{args.scen}: problem {k} is for a {s.width} x {s.height} map ({s.map}); "
-                   f"{args.map} is {grid.width} x {grid.height}")
-            raise _Fail(msg)
+    check_scenario_sizes(scenarios, grid.width, grid.height, source=args.scen, map_name=args.map)
     if args.all:
         return list(enumerate(scenarios))
     index = 0 if args.index is None else args.index
@@ -136,7 +133,10 @@ def _parser() -> _Parser:
     pick.add_argument("--index", type=int, help="with --scen: the problem, from 0 (default 0)")
     pick.add_argument("--all", action="store_true", help="with --scen: every problem")
     solve.add_argument("--method", default="sade", choices=list(OPTIMIZERS))
-    solve.add_argument("--budget", type=int, default=1000)
+    solve.add_argument("--budget", type=int, help="evaluations (default 1000 for --legs 1, "
+                       "100 for a route)")
+    solve.add_argument("--legs", default="auto", help="'auto' (default): a route of legs "
+                       "joined at waypoints from the map; 1: the paper's single path; N: N legs")
     solve.add_argument("--seed", type=int, default=0)
     solve.add_argument("--collision", default="segment", choices=list(COLLISIONS))
     solve.add_argument("-o", "--output", help="write a picture of the path (PNG)")
@@ -182,10 +182,20 @@ def _solve(args: argparse.Namespace) -> int:
     if args.all and args.output:
         msg = "-o draws one query; drop --all or -o"
         raise _Fail(msg)
+    legs: Any = args.legs
+    if legs != "auto":
+        if not legs.isdigit() or int(legs) < 1:
+            msg = f"--legs {legs!r} is not 'auto' or a number of legs >= 1"
+            raise _Fail(msg)
+        legs = int(legs)
+    if args.budget is not None and args.budget < 1:
+        msg = f"--budget must be at least 1; got {args.budget}"
+        raise _Fail(msg)
     solved = 0
     for k, (start, goal) in queries:
         res = planning.plan(grid, start=start, goal=goal, method=args.method,
-                            budget=args.budget, rng=args.seed, collision=args.collision)
+                            budget=args.budget, rng=args.seed, collision=args.collision,
+                            legs=legs, references=("grid",))
         solved += res.feasible
         if args.all:
             text = (f"length {res.length:.4f}" if res.feasible else
@@ -210,10 +220,15 @@ def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | No
     print(f"map {grid.name or args.map} ({grid.width} x {grid.height}){problem}{where}, "
           f"method {res.method}, {res.nfev} evaluations, seed {args.seed}, {args.collision} "
           f"collision model")
+    shape = (f"a route of {len(res.legs)} leg{'s' if len(res.legs) != 1 else ''}"
+             if res.legs else f"best alpha {res.alpha:.6g}")
     if res.feasible:
-        print(f"best alpha {res.alpha:.6g}: collision-free path of length {res.length:.4f}")
+        print(f"{shape}: collision-free path of length {res.length:.4f}")
     else:
         print(f"no collision-free path found: {res.reason}")
+    grid_length = res.references.get("grid")
+    if grid_length is not None and math.isfinite(grid_length) and res.feasible:
+        print(f"8-connected optimum {grid_length:.4f} (ratio {res.length / grid_length:.4f})")
     if opt is not None and opt.feasible:
         gap = f", gap {res.gap:.2%}" if res.feasible else ""
         print(f"exact optimum {opt.length:.4f}{gap}")
