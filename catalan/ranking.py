@@ -16,6 +16,7 @@ O(n) memory whatever ``n``.
 
 from __future__ import annotations
 
+import sys
 import threading
 from collections.abc import Iterator, Sequence
 from itertools import islice
@@ -28,6 +29,7 @@ from catalan._checks import check_index_arg, check_size
 from catalan._lexwords import lex_words
 from catalan.families import CatalanObject, InvalidDyckPath, family_class
 from catalan.families.words import viable_height
+from catalan.limits import check_object_size
 from catalan.numbers import catalan_number
 
 if TYPE_CHECKING:
@@ -248,7 +250,7 @@ def unrank(family: str | type[CatalanObject], n: int, index: int) -> CatalanObje
     IndexError: index 5 is out of range for binary_tree of size 3: valid indices are 0 to 4 (or -5 to -1 from the end)
     """
     cls = family_class(family)
-    n = check_size(n, "n")
+    n = check_object_size(n)
     total = catalan_number(n)
     i = _check_index(cls, n, index, total)
     if cls._dyck_order == -1:
@@ -278,7 +280,7 @@ def dyck_words_from(n: int, index: int, *, reverse: bool = False) -> Iterator[tu
     >>> ["".join(map(str, w)) for w in dyck_words_from(3, 1, reverse=True)]
     ['101100', '101010']
     """
-    n = check_size(n, "n")
+    n = check_object_size(n)
     index = check_index_arg(index, "index")
     total = catalan_number(n)
     if not 0 <= index < total:
@@ -303,7 +305,7 @@ def iterate_range(family: str | type[CatalanObject], n: int, start: int | None =
     ['[.,[[.,.],.]]', '[[.,.],[.,.]]']
     """
     cls = family_class(family)
-    n = check_size(n, "n")
+    n = check_object_size(n)
     for name, value in (("start", start), ("stop", stop)):
         if value is not None:
             check_index_arg(value, name)
@@ -315,7 +317,16 @@ def iterate_range(family: str | type[CatalanObject], n: int, start: int | None =
         words = dyck_words_from(n, total - 1 - lo, reverse=True)
     else:
         words = dyck_words_from(n, lo)
-    return map(cls._from_dyck_word, islice(words, hi - lo))
+    if hi < total:  # else the words end by themselves (hi - lo may be beyond sys.maxsize)
+        words = _take(words, hi - lo)
+    return map(cls._from_dyck_word, words)
+
+
+def _take(items: Iterator, k: int) -> Iterator:
+    """The first ``k`` items, for any ``k`` (:func:`itertools.islice` stops at ``sys.maxsize``)."""
+    if k <= sys.maxsize:
+        return islice(items, k)
+    return (item for item, _ in zip(items, range(k)))
 
 
 # -- numpy batches ---------------------------------------------------------------------------
