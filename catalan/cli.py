@@ -21,7 +21,7 @@ import argparse
 import json
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from itertools import islice
 from typing import Any, NoReturn
 
@@ -64,9 +64,39 @@ def _cmd_list(args: argparse.Namespace) -> int:
         objects = catalan.iterate(cls, args.n, start=0, stop=args.limit)
     else:
         objects = islice(catalan.iterate(cls, args.n, order=args.order), args.limit)
-    texts = [str(obj) for obj in objects]
-    _emit(args, {"family": cls.family, "n": args.n, "order": args.order, "objects": texts}, texts)
+    _stream_list(args, cls.family, iter(objects))
     return 0
+
+
+def _stream_list(args: argparse.Namespace, family: str, objects: Iterator[Any]) -> None:
+    """Print the objects as they come: constant memory, the first line flushed at once.
+
+    The first object is built before anything is written, so an error raised by the enumeration
+    leaves no partial output. Later lines go out in blocks of :data:`_LIST_BLOCK` (one write per
+    block), which keeps the cost per line close to ``str(obj)``.
+    """
+    first = next(objects, None)
+    out = sys.stdout
+    if args.json:
+        head = json.dumps({"family": family, "n": args.n, "order": args.order})[:-1]
+        out.write(f'{head}, "objects": [')
+        if first is not None:
+            out.write(json.dumps(str(first)))
+            out.flush()
+            for block in iter(lambda: list(islice(objects, _LIST_BLOCK)), []):
+                out.write("".join(f", {json.dumps(str(obj))}" for obj in block))
+        out.write("]}\n")
+        return
+    if first is None:
+        return
+    out.write(f"{first}\n")
+    out.flush()
+    for block in iter(lambda: list(islice(objects, _LIST_BLOCK)), []):
+        out.write("".join(f"{obj}\n" for obj in block))
+
+
+#: Lines written per call by ``catalan list`` after the first.
+_LIST_BLOCK = 4096
 
 
 def _cmd_rank(args: argparse.Namespace) -> int:
@@ -194,6 +224,19 @@ def _parser() -> _Parser:
     return parser
 
 
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null after the reader closed the pipe, so that the interpreter's
+    final flush of the unwritten buffer raises nothing (the recipe of Python's ``signal`` docs)."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):  # a replaced stream (tests): drop it
+        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - lives until exit
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, fd)
+    os.close(devnull)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``catalan`` command with ``argv`` (``sys.argv[1:]`` by default); return the exit status.
 
@@ -233,7 +276,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args.func(args))
     except BrokenPipeError:  # e.g. ``catalan list dyck_path 20 | head``
-        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - silence the flush at exit
+        _silence_stdout()
         return 0
     except (ValueError, TypeError, IndexError, OverflowError) as exc:
         text = " ".join(str(exc).split())

@@ -121,3 +121,31 @@ def test_installed_console_script():
     done = subprocess.run([path, "count", "nope", "3"], capture_output=True, text=True,
                           timeout=60, check=False)
     assert done.returncode == 2 and done.stderr.count("\n") == 1 and "unknown family" in done.stderr
+
+
+def test_list_streams_and_stops_quietly_when_the_reader_closes_the_pipe():
+    # 6.6e9 Dyck paths of size 20: only a streaming command can answer two lines in time.
+    import os
+
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])}
+    proc = subprocess.Popen([sys.executable, "-m", "catalan.cli", "list", "dyck_path", "20"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    try:
+        lines = [proc.stdout.readline(), proc.stdout.readline()]
+        proc.stdout.close()
+        _, err = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
+    first = [str(p) for p in catalan.iterate("dyck_path", 20, stop=2)]
+    assert [line.decode().strip() for line in lines] == first
+    assert proc.returncode == 0
+    assert err == b""
+
+
+def test_list_json_streams_the_same_document(capsys):
+    status, out, _ = run(capsys, "list", "ordered_tree", "4", "--json")
+    assert status == 0 and json.loads(out) == {
+        "family": "ordered_tree", "n": 4, "order": "lex",
+        "objects": [str(t) for t in catalan.iterate("ordered_tree", 4)]}
+    status, out, _ = run(capsys, "list", "binary_tree", "3", "--limit", "0", "--json")
+    assert status == 0 and json.loads(out)["objects"] == []
