@@ -17,7 +17,7 @@ bijection exhaustively for small sizes. The modules group the maps by theme:
 [('contour', 'ordered_tree', 'dyck_path'), ('biane', 'dyck_path', 'noncrossing_partition')]
 """
 
-from catalan.bijections import dyck, trees, words
+from catalan.bijections import dyck, maps, trees, words
 from catalan.bijections._graph import (
     BIJECTIONS,
     Bijection,
@@ -31,6 +31,27 @@ from catalan.bijections._graph import (
     route,
     unregister_bijection,
 )
+from catalan.bijections.automorphisms import (
+    AUTOMORPHISMS,
+    Automorphism,
+    UnknownAutomorphism,
+    freeze_builtin_automorphisms,
+    register_automorphism,
+    unregister_automorphism,
+)
+from catalan.bijections.maps import (
+    InvalidAreaSequence,
+    area_sequence_to_dyck_path,
+    binary_tree_mirror,
+    dyck_path_reverse,
+    dyck_path_to_area_sequence,
+    kreweras_complement,
+    kreweras_complement_inverse,
+    lalanne_kreweras,
+    ordered_tree_mirror,
+    zeta_map,
+    zeta_map_inverse,
+)
 from catalan.bijections.verify import (
     BijectionCheck,
     Counterexample,
@@ -40,24 +61,42 @@ from catalan.bijections.verify import (
 )
 
 __all__ = [
+    "AUTOMORPHISMS",
     "BIJECTIONS",
+    "Automorphism",
     "Bijection",
     "BijectionCheck",
     "Counterexample",
+    "InvalidAreaSequence",
     "InvalidRoute",
+    "UnknownAutomorphism",
     "UnknownBijection",
     "VerificationError",
     "VerificationReport",
+    "area_sequence_to_dyck_path",
     "bijection_graph",
+    "binary_tree_mirror",
     "convert",
     "draw_bijection_graph",
     "dyck",
+    "dyck_path_reverse",
+    "dyck_path_to_area_sequence",
+    "kreweras_complement",
+    "kreweras_complement_inverse",
+    "lalanne_kreweras",
+    "maps",
+    "ordered_tree_mirror",
+    "register_automorphism",
     "register_bijection",
     "route",
     "trees",
+    "unregister_automorphism",
     "unregister_bijection",
     "verify",
     "words",
+    "zeta_map",
+    "zeta_map_inverse",
 ]
 
 _freeze_builtins()
+freeze_builtin_automorphisms()

@@ -7,6 +7,10 @@ have the same image (a hash set), and that ``f.inverse(f(x)) == x``. Injectivity
 ``|A_n| = C_n = |B_n|`` (checked: the number of distinct images is ``B.count(n)``) makes f onto
 B_n; and an inverse that undoes f on all of A_n is then f's inverse on all of B_n, so
 ``f(f.inverse(y)) == y`` needs no separate pass.
+
+The maps of a family onto itself (:data:`~catalan.bijections.automorphisms.AUTOMORPHISMS`) get
+the same checks with source = target, and, when they declare an order k (2 for an involution),
+the check that k applications of the map give every object back.
 """
 
 from __future__ import annotations
@@ -15,7 +19,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 from catalan._checks import check_size
-from catalan.bijections._graph import BIJECTIONS, Bijection, _bijection
+from catalan.bijections._graph import BIJECTIONS, Bijection, UnknownBijection
+from catalan.bijections.automorphisms import AUTOMORPHISMS, Automorphism
 from catalan.registry import family_class
 
 __all__ = ["BijectionCheck", "Counterexample", "VerificationError", "VerificationReport", "verify"]
@@ -31,7 +36,7 @@ class Counterexample:
 
     bijection: str
     n: int
-    check: str  #: one of "valid image", "injective", "onto", "round trip", "raised"
+    check: str  #: one of "valid image", "injective", "onto", "round trip", "order", "raised"
     obj: object
     detail: str
 
@@ -82,7 +87,7 @@ class VerificationReport:
                  f"{'all passed' if self.ok else f'{len(self.failures)} failed'}"]
         for c in self.checks:
             status = "ok" if c.ok else f"FAILED: {c.counterexample}"
-            lines.append(f"  {c.name:<16} {c.source} -> {c.target} ({c.objects} objects): {status}")
+            lines.append(f"  {c.name:<19} {c.source} -> {c.target} ({c.objects} objects): {status}")
         return "\n".join(lines)
 
     def raise_for_failures(self) -> None:
@@ -93,10 +98,11 @@ class VerificationReport:
             raise VerificationError(msg)
 
 
-def _check(b: Bijection, max_n: int) -> BijectionCheck:
+def _check(b: Bijection | Automorphism, max_n: int) -> BijectionCheck:
     source = family_class(b.source)
     target = family_class(b.target)
     forward, inverse = b.forward, b.inverse
+    order = b.order if isinstance(b, Automorphism) else None
     mapped = 0
     for n in range(max_n + 1):
         preimage: dict[object, object] = {}
@@ -129,6 +135,13 @@ def _check(b: Bijection, max_n: int) -> BijectionCheck:
             if back != x:
                 detail = f"it maps to {y!r}, which the inverse maps to {back!r}"
                 return _fail(b, max_n, mapped, n, "round trip", x, detail)
+            if order is not None:
+                z = y
+                for _ in range(order - 1):
+                    z = forward(z)
+                if z != x:
+                    detail = f"applying the map {order} times gives {z!r}"
+                    return _fail(b, max_n, mapped, n, "order", x, detail)
         expected = target.count(n)
         if len(preimage) != expected:
             missing = next((y for y in target.iterate(n) if y not in preimage), None)
@@ -138,23 +151,33 @@ def _check(b: Bijection, max_n: int) -> BijectionCheck:
     return BijectionCheck(b.name, b.source, b.target, max_n, mapped, None)
 
 
-def _fail(b: Bijection, max_n: int, mapped: int, n: int, check: str, obj: object,
+def _fail(b: Bijection | Automorphism, max_n: int, mapped: int, n: int, check: str, obj: object,
           detail: str) -> BijectionCheck:
     return BijectionCheck(b.name, b.source, b.target, max_n, mapped,
                           Counterexample(b.name, n, check, obj, detail))
 
 
-def verify(max_n: int, bijections: Iterable[str | Bijection] | None = None, *,
+def _resolve(name: str) -> Bijection | Automorphism:
+    found = BIJECTIONS.get(name) or AUTOMORPHISMS.get(name)
+    if found is None:
+        msg = (f"unknown bijection {name!r}; choose one of "
+               f"{', '.join(sorted([*BIJECTIONS, *AUTOMORPHISMS]))}")
+        raise UnknownBijection(msg)
+    return found
+
+
+def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | None = None, *,
            raise_on_failure: bool = False) -> VerificationReport:
-    """Check bijections exhaustively for all sizes ``0..max_n``.
+    """Check bijections and maps of a family onto itself exhaustively for all sizes ``0..max_n``.
 
     Parameters
     ----------
     max_n : int
         The largest size checked.
-    bijections : iterable of str or Bijection, optional
-        Names of registered bijections or :class:`Bijection` objects (registered or not, e.g.
-        one under development); all registered bijections by default.
+    bijections : iterable of str, Bijection or Automorphism, optional
+        Names of registered bijections or maps (:data:`~catalan.AUTOMORPHISMS`), or
+        :class:`Bijection`/:class:`~catalan.Automorphism` objects (registered or not, e.g. one
+        under development); every registered bijection and map by default.
     raise_on_failure : bool
         Raise :class:`VerificationError` on the first failing bijection instead of only
         reporting it.
@@ -162,7 +185,8 @@ def verify(max_n: int, bijections: Iterable[str | Bijection] | None = None, *,
     Returns
     -------
     VerificationReport
-        One :class:`BijectionCheck` per bijection, with the first counterexample of each.
+        One :class:`BijectionCheck` per bijection or map, with the first counterexample of each
+        (a map's check has the same family as source and target).
 
     Raises
     ------
@@ -174,14 +198,17 @@ def verify(max_n: int, bijections: Iterable[str | Bijection] | None = None, *,
     Notes
     -----
     Cost: sum over n <= max_n of C_n objects per bijection, each mapped, validated through its
-    text form, hashed and mapped back, so O(C_{max_n} max_n) per bijection; ``verify(9)`` over
-    all 13 bijections takes about two seconds.
+    text form, hashed and mapped back (and, for a map of order k, mapped k - 1 more times), so
+    O(C_{max_n} max_n) per bijection or map.
 
     Examples
     --------
     >>> report = verify(6)
-    >>> report.ok, len(report.checks) == len(BIJECTIONS)
+    >>> report.ok, len(report.checks) == len(BIJECTIONS) + len(AUTOMORPHISMS)
     (True, True)
+    >>> print(verify(4, ["lalanne_kreweras"]))
+    verified 1 bijection(s) for n <= 4: all passed
+      lalanne_kreweras    dyck_path -> dyck_path (23 objects): ok
     >>> import catalan
     >>> broken = Bijection("broken", "dyck_path", "parentheses",
     ...                    lambda p: catalan.Parentheses("()" * p.size),
@@ -190,8 +217,8 @@ def verify(max_n: int, bijections: Iterable[str | Bijection] | None = None, *,
     broken at n = 2: injective fails on DyckPath((1, 1, 0, 0)): DyckPath((1, 0, 1, 0)) and DyckPath((1, 1, 0, 0)) both map to Parentheses('()()')
     """
     max_n = check_size(max_n, "max_n")
-    chosen = list(BIJECTIONS.values()) if bijections is None else [
-        b if isinstance(b, Bijection) else _bijection(b) for b in bijections
+    chosen = [*BIJECTIONS.values(), *AUTOMORPHISMS.values()] if bijections is None else [
+        b if isinstance(b, (Bijection, Automorphism)) else _resolve(b) for b in bijections
     ]
     checks = []
     for b in chosen:

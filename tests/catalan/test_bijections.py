@@ -102,7 +102,7 @@ def test_draw_bijection_graph():
 def test_verify_9_passes_for_every_bijection():
     report = catalan.verify(9, raise_on_failure=True)
     assert report.ok and not report.failures
-    assert {c.name for c in report.checks} == set(BIJECTIONS)
+    assert {c.name for c in report.checks} == set(BIJECTIONS) | set(catalan.AUTOMORPHISMS)
     total = sum(catalan.catalan_number(n) for n in range(10))
     assert all(c.objects == total for c in report.checks)
     assert "all passed" in str(report)
