@@ -1,0 +1,536 @@
+"""The Tamari, Stanley and Kreweras lattices: order, meet, join, covers and Hasse diagrams.
+
+Each lattice is an order on the objects of size n of one family, registered in
+:data:`LATTICES` as a :class:`Lattice` (its ``leq``, ``meet``, ``join`` and ``covers`` work on
+objects of any size, without building the lattice); :func:`lattice` builds the Hasse diagram as
+a :class:`networkx.DiGraph` (an edge ``x -> y`` when y covers x) and :func:`count_intervals`
+counts its intervals.
+
+* **Tamari** (binary trees): ``s <= t`` when t is reached from s by right rotations
+  ``((A x B) y C) -> (A x (B y C))``; the least tree is the left comb. By Huang and Tamari, with
+  the nodes numbered in in-order, ``s <= t`` exactly when every node's right subtree in s has at
+  most as many nodes as in t, and the meet is the tree of the componentwise minimum of these
+  sizes; the join is the mirror image of the meet of the mirror images.
+* **Stanley** (Dyck paths): ``p <= q`` when p lies weakly below q at every step; the meet and
+  the join are the pointwise minimum and maximum of the heights; a cover turns a valley ``DU``
+  into a peak ``UD``.
+* **Kreweras** (noncrossing partitions): refinement; the meet is the partition into the
+  non-empty intersections of blocks; the join is ``K^(-1)(K(a) meet K(b))`` for the Kreweras
+  complement K (which reverses the order); a cover merges two blocks.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from itertools import combinations, pairwise
+from types import MappingProxyType
+from typing import TYPE_CHECKING, Any
+
+from catalan._checks import check_size
+from catalan.bijections.maps import (
+    binary_tree_mirror,
+    kreweras_complement,
+    kreweras_complement_inverse,
+)
+from catalan.families import BinaryTree, CatalanObject, DyckPath, NoncrossingPartition
+from catalan.families._preorder import tree_links
+from catalan.families.binary_tree import _binary_root
+from catalan.registry import family_class
+
+if TYPE_CHECKING:
+    import networkx as nx
+
+__all__ = [
+    "LATTICES",
+    "LATTICE_MAX_SIZE",
+    "Lattice",
+    "LatticeTooLarge",
+    "SizeMismatch",
+    "UnknownLattice",
+    "count_intervals",
+    "kreweras_join",
+    "kreweras_lattice",
+    "kreweras_leq",
+    "kreweras_meet",
+    "lattice",
+    "stanley_join",
+    "stanley_lattice",
+    "stanley_leq",
+    "stanley_meet",
+    "tamari_join",
+    "tamari_lattice",
+    "tamari_leq",
+    "tamari_meet",
+    "tamari_right_sizes",
+]
+
+#: The largest n for which :func:`lattice` builds a Hasse diagram (C_11 = 58786 nodes).
+LATTICE_MAX_SIZE = 11
+
+
+class UnknownLattice(ValueError):
+    """A lattice name that is not registered in :data:`LATTICES`."""
+
+
+class LatticeTooLarge(ValueError):
+    """A Hasse diagram larger than :data:`LATTICE_MAX_SIZE` allows."""
+
+
+class SizeMismatch(ValueError):
+    """Two objects of different sizes given to a lattice's comparison, meet or join."""
+
+
+def _same_size(a: CatalanObject, b: CatalanObject, cls: type, what: str) -> int:
+    for x in (a, b):
+        if type(x) is not cls:
+            msg = f"{what} takes two {cls.__name__} objects, got {type(x).__name__}: {x!r}"
+            raise TypeError(msg)
+    if a.size != b.size:
+        msg = f"{what} compares objects of one size; got sizes {a.size} and {b.size}"
+        raise SizeMismatch(msg)
+    return a.size
+
+
+# -- Tamari: binary trees by right rotations -----------------------------------------------------
+def _inorder_children(tree: BinaryTree) -> tuple[list[int], list[int]]:
+    """``left, right``: the children of each node (-1 for none), nodes numbered in in-order."""
+    parent, side, _ = tree_links(tree.code(), binary=True)
+    m = len(parent)
+    left = [-1] * m
+    right = [-1] * m
+    for v in range(1, m):
+        (right if side[v] else left)[parent[v]] = v
+    label = [0] * m  # preorder id -> in-order number
+    order = 0
+    walk: list[int] = []
+    v = 0 if m else -1
+    while walk or v >= 0:
+        while v >= 0:
+            walk.append(v)
+            v = left[v]
+        v = walk.pop()
+        label[v] = order
+        order += 1
+        v = right[v]
+    in_left = [-1] * m
+    in_right = [-1] * m
+    for v in range(m):
+        if left[v] >= 0:
+            in_left[label[v]] = label[left[v]]
+        if right[v] >= 0:
+            in_right[label[v]] = label[right[v]]
+    return in_left, in_right
+
+
+def tamari_right_sizes(tree: BinaryTree) -> tuple[int, ...]:
+    """The number of nodes in the right subtree of each node, nodes in in-order (Huang-Tamari).
+
+    These vectors order the Tamari lattice componentwise. O(n).
+
+    Reference: S. Huang and D. Tamari, "Problems of associativity: a simple proof for the
+    lattice property of systems ordered by a semi-associative law", J. Combin. Theory A 13
+    (1972).
+
+    >>> tamari_right_sizes(BinaryTree.parse("[[.,.],[.,.]]"))
+    (0, 1, 0)
+    """
+    left, right = _inorder_children(tree)
+    m = len(left)
+    size = [1] * m
+    order: list[int] = []  # parents before children; read backwards, children come first
+    root = _inorder_root(left, right)
+    stack = [root] if m else []
+    while stack:
+        v = stack.pop()
+        order.append(v)
+        stack.extend(c for c in (left[v], right[v]) if c >= 0)
+    for v in reversed(order):
+        for c in (left[v], right[v]):
+            if c >= 0:
+                size[v] += size[c]
+    return tuple(size[right[v]] if right[v] >= 0 else 0 for v in range(m))
+
+
+def _inorder_root(left: list[int], right: list[int]) -> int:
+    is_child = [False] * len(left)
+    for c in (*left, *right):
+        if c >= 0:
+            is_child[c] = True
+    return next((v for v, flag in enumerate(is_child) if not flag), -1)
+
+
+def _tree_from_right_sizes(sizes: tuple[int, ...] | list[int]) -> BinaryTree:
+    """The binary tree whose in-order right-subtree sizes are ``sizes`` (trusted). O(n).
+
+    Node i's subtree ends at ``i + sizes[i]``, so the tree is the Cartesian tree of the keys
+    ``(i + sizes[i], -i)`` (maximum at the root), built with one stack.
+    """
+    m = len(sizes)
+    left = [-1] * m
+    right = [-1] * m
+    stack: list[int] = []
+    for i in range(m):
+        end = i + sizes[i]
+        last = -1
+        while stack and stack[-1] + sizes[stack[-1]] < end:
+            last = stack.pop()
+        left[i] = last
+        if stack:
+            right[stack[-1]] = i
+        stack.append(i)
+    code: list[int] = []
+    todo = [stack[0]] if stack else [-1]
+    while todo:
+        v = todo.pop()
+        if v < 0:
+            code.append(0)
+            continue
+        code.append(1)
+        todo.append(right[v])
+        todo.append(left[v])
+    return _binary_root(tuple(code))
+
+
+def tamari_leq(s: BinaryTree, t: BinaryTree) -> bool:
+    """Whether ``s <= t`` in the Tamari lattice (t is reached from s by right rotations). O(n).
+
+    >>> tamari_leq(BinaryTree.parse("[[.,.],.]"), BinaryTree.parse("[.,[.,.]]"))
+    True
+    """
+    _same_size(s, t, BinaryTree, "tamari_leq")
+    return all(a <= b for a, b in zip(tamari_right_sizes(s), tamari_right_sizes(t)))
+
+
+def tamari_meet(s: BinaryTree, t: BinaryTree) -> BinaryTree:
+    """The greatest tree below both in the Tamari lattice: componentwise minimum of the
+    in-order right-subtree sizes (Huang and Tamari 1972). O(n).
+
+    See Also
+    --------
+    tamari_join : the least tree above both.
+
+    Examples
+    --------
+    >>> str(tamari_meet(BinaryTree.parse("[.,[[.,.],.]]"), BinaryTree.parse("[[.,.],[.,.]]")))
+    '[[[.,.],.],.]'
+    """
+    _same_size(s, t, BinaryTree, "tamari_meet")
+    return _tree_from_right_sizes([min(a, b) for a, b in zip(tamari_right_sizes(s),
+                                                              tamari_right_sizes(t))])
+
+
+def tamari_join(s: BinaryTree, t: BinaryTree) -> BinaryTree:
+    """The least tree above both in the Tamari lattice: the mirror of the meet of the mirrors
+    (the mirror image reverses the order). O(n).
+
+    >>> str(tamari_join(BinaryTree.parse("[[.,.],[.,.]]"), BinaryTree.parse("[[.,[.,.]],.]")))
+    '[.,[.,[.,.]]]'
+    """
+    _same_size(s, t, BinaryTree, "tamari_join")
+    return binary_tree_mirror(tamari_meet(binary_tree_mirror(s), binary_tree_mirror(t)))
+
+
+def _tamari_covers(tree: BinaryTree) -> list[BinaryTree]:
+    """The trees one right rotation above: for each node y with a left child x, x's right
+    subtree grows by y and y's right subtree. O(n) per cover."""
+    left, _ = _inorder_children(tree)
+    sizes = tamari_right_sizes(tree)
+    out = []
+    for y, x in enumerate(left):
+        if x >= 0:
+            new = list(sizes)
+            new[x] += 1 + sizes[y]
+            out.append(_tree_from_right_sizes(new))
+    return out
+
+
+# -- Stanley: Dyck paths by heights --------------------------------------------------------------
+def _steps_of_heights(heights: list[int]) -> DyckPath:
+    return DyckPath._trusted(tuple(int(b > a) for a, b in pairwise(heights)))  # type: ignore[attr-defined]
+
+
+def stanley_leq(p: DyckPath, q: DyckPath) -> bool:
+    """Whether p lies weakly below q at every step (the Stanley lattice). O(n).
+
+    >>> stanley_leq(DyckPath.parse("101010"), DyckPath.parse("110100"))
+    True
+    """
+    _same_size(p, q, DyckPath, "stanley_leq")
+    return all(a <= b for a, b in zip(p.heights(), q.heights()))
+
+
+def stanley_meet(p: DyckPath, q: DyckPath) -> DyckPath:
+    """The pointwise minimum of the two paths' heights (a Dyck path). O(n).
+
+    Reference: R. P. Stanley, "The Fibonacci lattice", Fibonacci Quart. 13 (1975); Bernardi
+    and Bonichon, "Intervals in Catalan lattices and realizers of triangulations", J. Combin.
+    Theory A 116 (2009).
+
+    See Also
+    --------
+    stanley_join : the pointwise maximum.
+
+    Examples
+    --------
+    >>> str(stanley_meet(DyckPath.parse("110010"), DyckPath.parse("101100")))
+    '101010'
+    """
+    _same_size(p, q, DyckPath, "stanley_meet")
+    return _steps_of_heights([min(a, b) for a, b in zip(p.heights(), q.heights())])
+
+
+def stanley_join(p: DyckPath, q: DyckPath) -> DyckPath:
+    """The pointwise maximum of the two paths' heights (a Dyck path). O(n).
+
+    >>> str(stanley_join(DyckPath.parse("110010"), DyckPath.parse("101100")))
+    '110100'
+    """
+    _same_size(p, q, DyckPath, "stanley_join")
+    return _steps_of_heights([max(a, b) for a, b in zip(p.heights(), q.heights())])
+
+
+def _stanley_covers(path: DyckPath) -> list[DyckPath]:
+    steps = path.steps
+    return [DyckPath._trusted((*steps[:i], 1, 0, *steps[i + 2:]))  # type: ignore[attr-defined]
+            for i in range(len(steps) - 1) if not steps[i] and steps[i + 1]]
+
+
+# -- Kreweras: noncrossing partitions by refinement ----------------------------------------------
+def _owner(p: NoncrossingPartition) -> list[int]:
+    owner = [0] * (p.size + 1)
+    for k, block in enumerate(p.blocks):
+        for x in block:
+            owner[x] = k
+    return owner
+
+
+def kreweras_leq(a: NoncrossingPartition, b: NoncrossingPartition) -> bool:
+    """Whether every block of ``a`` lies inside a block of ``b`` (refinement). O(n).
+
+    >>> kreweras_leq(NoncrossingPartition.parse("{1},{2,3}"), NoncrossingPartition.parse("{1,2,3}"))
+    True
+    """
+    _same_size(a, b, NoncrossingPartition, "kreweras_leq")
+    owner = _owner(b)
+    return all(owner[x] == owner[block[0]] for block in a.blocks for x in block)
+
+
+def kreweras_meet(a: NoncrossingPartition, b: NoncrossingPartition) -> NoncrossingPartition:
+    """The non-empty intersections of a block of ``a`` with a block of ``b`` (noncrossing, as
+    in the lattice of all set partitions). O(n log n).
+
+    Reference: G. Kreweras, "Sur les partitions non croisees d'un cycle", Discrete Math. 1
+    (1972).
+
+    See Also
+    --------
+    kreweras_join : the least partition above both.
+
+    Examples
+    --------
+    >>> str(kreweras_meet(NoncrossingPartition.parse("{1,2},{3}"), NoncrossingPartition.parse("{1},{2,3}")))
+    '{1},{2},{3}'
+    """
+    _same_size(a, b, NoncrossingPartition, "kreweras_meet")
+    owner_a, owner_b = _owner(a), _owner(b)
+    parts: dict[tuple[int, int], list[int]] = {}
+    for x in range(1, a.size + 1):
+        parts.setdefault((owner_a[x], owner_b[x]), []).append(x)
+    return NoncrossingPartition(parts.values())
+
+
+def kreweras_join(a: NoncrossingPartition, b: NoncrossingPartition) -> NoncrossingPartition:
+    """The least noncrossing partition coarser than both: ``K^(-1)(K(a) meet K(b))``, since the
+    Kreweras complement K reverses refinement. O(n log n).
+
+    >>> str(kreweras_join(NoncrossingPartition.parse("{1,3},{2},{4}"), NoncrossingPartition.parse("{1},{2,4},{3}")))
+    '{1,2,3,4}'
+    """
+    _same_size(a, b, NoncrossingPartition, "kreweras_join")
+    return kreweras_complement_inverse(kreweras_meet(kreweras_complement(a), kreweras_complement(b)))
+
+
+def _kreweras_covers(p: NoncrossingPartition) -> list[NoncrossingPartition]:
+    """Merge two blocks whenever the result is noncrossing. O(b^2 n log n) for b blocks."""
+    out = []
+    blocks = p.blocks
+    for i, j in combinations(range(len(blocks)), 2):
+        merged = [*blocks[:i], blocks[i] + blocks[j], *blocks[i + 1:j], *blocks[j + 1:]]
+        try:
+            out.append(NoncrossingPartition(merged))
+        except ValueError:  # the merged block crosses another one
+            continue
+    return out
+
+
+# -- the registry and the Hasse diagrams ---------------------------------------------------------
+@dataclass(frozen=True, slots=True)
+class Lattice:
+    """A lattice order on the objects of each size of one family.
+
+    Attributes
+    ----------
+    name, family : str
+        The lattice's name (a key of :data:`LATTICES`) and the family it orders.
+    leq, meet, join : callable
+        ``leq(x, y)``, ``meet(x, y)``, ``join(x, y)`` on two objects of the same size.
+    covers : callable
+        ``covers(x)``: the list of the objects that cover x (one step up).
+    reference : str
+        Where the lattice is described.
+    """
+
+    name: str
+    family: str
+    leq: Callable[[Any, Any], bool]
+    meet: Callable[[Any, Any], Any]
+    join: Callable[[Any, Any], Any]
+    covers: Callable[[Any], list]
+    reference: str = ""
+
+
+#: Read-only mapping from each lattice name to its :class:`Lattice`.
+LATTICES = MappingProxyType({
+    "tamari": Lattice("tamari", "binary_tree", tamari_leq, tamari_meet, tamari_join,
+                      _tamari_covers,
+                      "Tamari, Nieuw Arch. Wisk. 10 (1962); Huang and Tamari, JCTA 13 (1972)"),
+    "stanley": Lattice("stanley", "dyck_path", stanley_leq, stanley_meet, stanley_join,
+                       _stanley_covers, "Stanley, Fibonacci Quart. 13 (1975)"),
+    "kreweras": Lattice("kreweras", "noncrossing_partition", kreweras_leq, kreweras_meet,
+                        kreweras_join, _kreweras_covers, "Kreweras, Discrete Math. 1 (1972)"),
+})
+
+
+def lattice(name: str, n: int) -> nx.DiGraph:
+    """The Hasse diagram of a lattice on the objects of size ``n``: an edge ``x -> y`` when y
+    covers x.
+
+    The nodes are the objects (in the family's canonical order); ``graph.graph`` holds
+    ``name``, ``family`` and ``n``. The least element is the only node without a predecessor.
+
+    Parameters
+    ----------
+    name : {"tamari", "stanley", "kreweras"}
+        A key of :data:`LATTICES`.
+    n : int
+        The size, at most :data:`LATTICE_MAX_SIZE`.
+
+    Raises
+    ------
+    UnknownLattice
+        If the name is not registered (the message lists them).
+    LatticeTooLarge
+        If ``n > LATTICE_MAX_SIZE`` (checked before any work).
+
+    Notes
+    -----
+    Cost: C_n objects, each with its covers: O(n) per cover for Tamari and Stanley,
+    O(b^2 n log n) per object of b blocks for Kreweras.
+
+    Examples
+    --------
+    >>> g = lattice("tamari", 3)
+    >>> g.number_of_nodes(), g.number_of_edges()
+    (5, 5)
+    """
+    try:
+        spec = LATTICES[name]
+    except (KeyError, TypeError):
+        msg = f"unknown lattice {name!r}; choose one of {', '.join(sorted(LATTICES))}"
+        raise UnknownLattice(msg) from None
+    n = check_size(n, "n")
+    if n > LATTICE_MAX_SIZE:
+        msg = (f"the {name} lattice of size {n} has C_{n} elements; Hasse diagrams are built up "
+               f"to n = {LATTICE_MAX_SIZE} (the functions {name}_leq/meet/join work at any size)")
+        raise LatticeTooLarge(msg)
+    import networkx as nx
+
+    graph = nx.DiGraph(name=name, family=spec.family, n=n)
+    objects = list(family_class(spec.family).iterate(n))
+    graph.add_nodes_from(objects)
+    for x in objects:
+        graph.add_edges_from((x, y) for y in spec.covers(x))
+    return graph
+
+
+def tamari_lattice(n: int) -> nx.DiGraph:
+    """The Tamari lattice on binary trees of size ``n``: edges are right rotations.
+
+    It has ``(n - 1) C_n / 2`` covers and ``2 (4n + 1)! / ((n + 1)! (3n + 2)!)`` intervals
+    (Chapoton 2006).
+
+    Reference: D. Tamari, "The algebra of bracketings and their enumeration", Nieuw Arch. Wisk.
+    10 (1962); F. Chapoton, "Sur le nombre d'intervalles dans les treillis de Tamari", Sem.
+    Lothar. Combin. 55 (2006).
+
+    >>> g = tamari_lattice(4)
+    >>> g.number_of_edges(), count_intervals(g)
+    (21, 68)
+    """
+    return lattice("tamari", n)
+
+
+def stanley_lattice(n: int) -> nx.DiGraph:
+    """The Stanley lattice on Dyck paths of size ``n``: edges turn a valley into a peak.
+
+    It has ``6 (2n)! (2n + 2)! / (n! (n + 1)! (n + 2)! (n + 3)!)`` intervals (de Sainte-Catherine
+    and Viennot 1986).
+
+    Reference: R. P. Stanley, "The Fibonacci lattice", Fibonacci Quart. 13 (1975); M. de
+    Sainte-Catherine and G. Viennot, "Enumeration of certain Young tableaux with bounded
+    height", LNM 1234 (1986).
+
+    >>> count_intervals(stanley_lattice(3))
+    14
+    """
+    return lattice("stanley", n)
+
+
+def kreweras_lattice(n: int) -> nx.DiGraph:
+    """The Kreweras lattice of noncrossing partitions of size ``n`` under refinement: edges
+    merge two blocks.
+
+    It has ``binomial(3n, n) / (2n + 1)`` intervals (Kreweras 1972).
+
+    Reference: G. Kreweras, "Sur les partitions non croisees d'un cycle", Discrete Math. 1
+    (1972).
+
+    >>> count_intervals(kreweras_lattice(3))
+    12
+    """
+    return lattice("kreweras", n)
+
+
+def count_intervals(graph: nx.DiGraph) -> int:
+    """The number of pairs ``x <= y`` of the order whose Hasse diagram (or any DAG of it) is
+    ``graph``.
+
+    Each node's up-set is a bit set (a Python int) built in reverse topological order; the
+    answer is the sum of their sizes. O(V E / w) word operations for w-bit words, O(V^2) bits.
+
+    Raises
+    ------
+    ValueError
+        If the graph has a cycle (it is not an order).
+
+    >>> import networkx as nx
+    >>> count_intervals(nx.DiGraph([(0, 1), (1, 2)]))  # a chain of 3: 3 + 2 + 1
+    6
+    """
+    import networkx as nx
+
+    try:
+        order = list(nx.topological_sort(graph))
+    except nx.NetworkXUnfeasible:
+        msg = "the graph has a cycle, so it is not the Hasse diagram of an order"
+        raise ValueError(msg) from None
+    index = {v: i for i, v in enumerate(order)}
+    up = [0] * len(order)
+    for v in reversed(order):
+        i = index[v]
+        bits = 1 << i
+        for w in graph.successors(v):
+            bits |= up[index[w]]
+        up[i] = bits
+    return sum(bits.bit_count() for bits in up)
