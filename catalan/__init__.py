@@ -13,6 +13,7 @@ statistics and drawings.
 
 from catalan._version import __version__
 from catalan.arrays import ArrayTooLarge, enumerate_array, get_memory_limit, set_memory_limit
+from catalan.biased_sampler import LukasiewiczState, sample_lukasiewicz
 from catalan.bijections import (
     AUTOMORPHISMS,
     BIJECTIONS,
@@ -90,7 +91,6 @@ from catalan.lattices import (
     tamari_meet,
 )
 from catalan.numbers import ballot_number, catalan_number, narayana_number
-from catalan.paper_sampler import LukasiewiczState, sample_lukasiewicz
 from catalan.ranking import rank, rank_array, unrank, unrank_array
 from catalan.registry import (
     FAMILIES,

@@ -33,10 +33,8 @@ from catalan.bijections.maps import (
     kreweras_complement,
     kreweras_complement_inverse,
 )
-from catalan.families import BinaryTree, CatalanObject, DyckPath, NoncrossingPartition
+from catalan.families import BinaryTree, CatalanObject, DyckPath, NoncrossingPartition, family_class
 from catalan.families._preorder import tree_links
-from catalan.families.binary_tree import _binary_root
-from catalan.registry import family_class
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -189,7 +187,7 @@ def _tree_from_right_sizes(sizes: tuple[int, ...] | list[int]) -> BinaryTree:
         code.append(1)
         todo.append(right[v])
         todo.append(left[v])
-    return _binary_root(tuple(code))
+    return BinaryTree._from_trusted(tuple(code))
 
 
 def tamari_leq(s: BinaryTree, t: BinaryTree) -> bool:
@@ -247,7 +245,7 @@ def _tamari_covers(tree: BinaryTree) -> list[BinaryTree]:
 
 # -- Stanley: Dyck paths by heights --------------------------------------------------------------
 def _steps_of_heights(heights: list[int]) -> DyckPath:
-    return DyckPath._trusted(tuple(int(b > a) for a, b in pairwise(heights)))  # type: ignore[attr-defined]
+    return DyckPath._from_trusted(tuple(int(b > a) for a, b in pairwise(heights)))
 
 
 def stanley_leq(p: DyckPath, q: DyckPath) -> bool:
@@ -292,7 +290,7 @@ def stanley_join(p: DyckPath, q: DyckPath) -> DyckPath:
 
 def _stanley_covers(path: DyckPath) -> list[DyckPath]:
     steps = path.steps
-    return [DyckPath._trusted((*steps[:i], 1, 0, *steps[i + 2:]))  # type: ignore[attr-defined]
+    return [DyckPath._from_trusted((*steps[:i], 1, 0, *steps[i + 2:]))
             for i in range(len(steps) - 1) if not steps[i] and steps[i + 1]]
 
 

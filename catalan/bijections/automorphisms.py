@@ -16,7 +16,8 @@ from types import MappingProxyType
 from typing import Any
 
 from catalan.bijections._graph import BIJECTIONS
-from catalan.registry import family_class
+from catalan.families import family_class
+from catalan.families._registry import add_unregister_guard
 
 __all__ = [
     "AUTOMORPHISMS",
@@ -153,6 +154,18 @@ def get_automorphism(name: str) -> Automorphism:
     except KeyError:
         msg = f"unknown map {name!r}; choose one of {', '.join(sorted(_AUTOMORPHISMS))}"
         raise UnknownAutomorphism(msg) from None
+
+
+def _users(family: str) -> str | None:
+    """Why ``family`` cannot be unregistered: the maps that still act on it (or None)."""
+    users = [a.name for a in _AUTOMORPHISMS.values() if a.family == family]
+    if not users:
+        return None
+    return (f"the family {family!r} is still used by the map(s) {', '.join(users)}; "
+            "unregister them first")
+
+
+add_unregister_guard(_users)
 
 
 def freeze_builtin_automorphisms() -> None:

@@ -19,9 +19,7 @@ from catalan.bijections.automorphisms import Automorphism, register_automorphism
 from catalan.bijections.trees import mirror_code
 from catalan.families import BinaryTree, DyckPath, NoncrossingPartition, OrderedTree
 from catalan.families._preorder import tree_links
-from catalan.families.binary_tree import _binary_root
 from catalan.families.noncrossing import partition_blocks_to_dyck
-from catalan.families.ordered_tree import _ordered_root
 from catalan.families.words import InvalidDyckPath
 
 __all__ = [
@@ -38,7 +36,7 @@ __all__ = [
     "zeta_map_inverse",
 ]
 
-_dyck = DyckPath._trusted  # type: ignore[attr-defined]
+_dyck = DyckPath._from_trusted
 
 
 class InvalidAreaSequence(InvalidDyckPath):
@@ -242,7 +240,7 @@ def binary_tree_mirror(tree: BinaryTree) -> BinaryTree:
     >>> str(binary_tree_mirror(BinaryTree.parse("[[.,.],.]")))
     '[.,[.,.]]'
     """
-    return _binary_root(mirror_code(tree.code()))
+    return BinaryTree._from_trusted(mirror_code(tree.code()))
 
 
 def ordered_tree_mirror(tree: OrderedTree) -> OrderedTree:
@@ -265,7 +263,7 @@ def ordered_tree_mirror(tree: OrderedTree) -> OrderedTree:
         v = stack.pop()
         out.append(degrees[v])
         stack.extend(children[v])  # the last child is popped first
-    return _ordered_root(tuple(out))
+    return OrderedTree._from_trusted(tuple(out))
 
 
 # -- the Lalanne-Kreweras involution -------------------------------------------------------------
@@ -338,7 +336,7 @@ def _partition_of_cycles(perm: list[int]) -> NoncrossingPartition:
             block.append(x)
             x = perm[x]
         blocks.append(tuple(sorted(block)))
-    return NoncrossingPartition._from_dyck_word(partition_blocks_to_dyck(blocks))
+    return NoncrossingPartition._from_trusted(partition_blocks_to_dyck(blocks))
 
 
 def kreweras_complement(partition: NoncrossingPartition) -> NoncrossingPartition:

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from catalan._checks import check_size
 from catalan.bijections._graph import BIJECTIONS, Bijection, UnknownBijection
 from catalan.bijections.automorphisms import AUTOMORPHISMS, Automorphism
-from catalan.registry import family_class
+from catalan.families import family_class
 
 __all__ = ["BijectionCheck", "Counterexample", "VerificationError", "VerificationReport", "verify"]
 
