@@ -13,6 +13,7 @@ statistics and drawings.
 
 from catalan._version import __version__
 from catalan.arrays import ArrayTooLarge, enumerate_array, get_memory_limit, set_memory_limit
+from catalan.ascii_art import ascii_art
 from catalan.biased_sampler import LukasiewiczState, sample_lukasiewicz
 from catalan.bijections import (
     AUTOMORPHISMS,
@@ -40,7 +41,7 @@ from catalan.bijections import (
     verify,
     zeta_map,
 )
-from catalan.drawing import draw
+from catalan.drawing import draw, to_png, to_svg
 from catalan.errors import InvalidObject, UnknownFamily
 from catalan.families import (
     AvoidingPermutation,
@@ -68,6 +69,7 @@ from catalan.families import (
     YoungTableau,
 )
 from catalan.gray import UnknownOrder, iter_binary_tree_rotations, iter_dyck_gray
+from catalan.latex import to_latex
 from catalan.lattices import (
     LATTICE_MAX_SIZE,
     LATTICES,
@@ -155,6 +157,7 @@ __all__ = [
     "YoungTableau",
     "__version__",
     "area_sequence_to_dyck_path",
+    "ascii_art",
     "ballot_number",
     "bijection_graph",
     "catalan_number",
@@ -199,6 +202,9 @@ __all__ = [
     "tamari_lattice",
     "tamari_leq",
     "tamari_meet",
+    "to_latex",
+    "to_png",
+    "to_svg",
     "unrank",
     "unrank_array",
     "unregister_automorphism",

@@ -18,6 +18,7 @@ Examples
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import os
 import sys
@@ -135,23 +136,52 @@ def _cmd_convert(args: argparse.Namespace) -> int:
 
 
 def _cmd_draw(args: argparse.Namespace) -> int:
-    from matplotlib.figure import Figure
-
     obj = catalan.parse(args.family, args.text)
-    if not os.path.splitext(args.output)[1]:
-        msg = f"the output file {args.output!r} needs an extension that names the format, e.g. .png or .svg"
-        raise ValueError(msg)
-    fig = Figure(figsize=(5, 4))
-    ax = fig.add_subplot()
-    catalan.draw(obj, ax=ax, title=True)
+    fmt = _draw_format(args)
+    if fmt == "tex":
+        data: str | bytes = catalan.to_latex(obj, document=True)
+    else:
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=catalan.drawing.figure_size(obj))
+        catalan.draw(obj, ax=fig.add_subplot(), title=True)
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format=fmt, bbox_inches="tight")
+        data = buffer.getvalue()
+    if args.output is None:
+        if isinstance(data, str):
+            sys.stdout.write(data)
+        else:
+            sys.stdout.flush()
+            sys.stdout.buffer.write(data)
+        return 0
     try:
-        fig.savefig(args.output)
-    except (OSError, ValueError) as exc:
+        with open(args.output, "w" if isinstance(data, str) else "wb") as out:
+            out.write(data)
+    except OSError as exc:
         msg = f"cannot write the drawing to {args.output!r}: {exc}"
         raise ValueError(msg) from None
-    _emit(args, {"family": obj.family, "object": str(obj), "file": args.output},
+    _emit(args, {"family": obj.family, "object": str(obj), "file": args.output, "format": fmt},
           [f"wrote {args.output}"])
     return 0
+
+
+_DRAW_FORMATS = ("png", "svg", "pdf", "tex")
+
+
+def _draw_format(args: argparse.Namespace) -> str:
+    """The format of ``catalan draw``: ``--format``, else the output file's extension."""
+    if args.format is not None:
+        return str(args.format)
+    if args.output is None:
+        msg = "give --format (png, svg, pdf or tex) to write to stdout, or -o FILE"
+        raise ValueError(msg)
+    ext = os.path.splitext(args.output)[1].lstrip(".").lower()
+    if ext not in _DRAW_FORMATS:
+        msg = (f"the output file {args.output!r} needs an extension that names the format "
+               f"({', '.join('.' + f for f in _DRAW_FORMATS)}), or give --format")
+        raise ValueError(msg)
+    return ext
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
@@ -211,11 +241,14 @@ def _parser() -> _Parser:
     p.add_argument("--to", required=True, metavar="FAMILY", help="the target family")
     p.set_defaults(func=_cmd_convert)
 
-    p = sub.add_parser("draw", parents=[common], help="draw an object to an image file")
+    p = sub.add_parser("draw", parents=[common], help="draw an object (image or TikZ)")
     p.add_argument("family")
     p.add_argument("text")
-    p.add_argument("-o", "--output", required=True, metavar="FILE",
-                   help="the image file (format from the extension: .png, .svg, .pdf, ...)")
+    p.add_argument("-o", "--output", default=None, metavar="FILE",
+                   help="the file to write (stdout when omitted, then --format is needed)")
+    p.add_argument("--format", choices=_DRAW_FORMATS, default=None,
+                   help="png, svg, pdf or tex (a TikZ document for pdflatex); default: the "
+                        "output file's extension")
     p.set_defaults(func=_cmd_draw)
 
     p = sub.add_parser("verify", parents=[common], help="check every bijection for n <= N")

@@ -2,11 +2,16 @@
 
 :func:`draw` picks the picture that suits the family: a mountain for Dyck paths, nested arcs for
 parentheses, a grid with its diagonal for lattice paths and Lukasiewicz words, layered node-link
-diagrams for trees, a polygon with its diagonals for triangulations.
+diagrams for trees, a polygon with its diagonals for triangulations, and so on; a family without a
+picture of its own is drawn as the mountain of its Dyck word. Markers and line widths follow the
+room each element gets on the axes, and a new figure grows with the object, so large objects stay
+readable. :func:`to_svg` and :func:`to_png` render a drawing to a string or bytes; they are the
+objects' ``_repr_svg_`` and ``_repr_png_`` (what Jupyter shows).
 """
 
 from __future__ import annotations
 
+import io
 import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
@@ -25,19 +30,27 @@ from catalan.families import (
     Triangulation,
     YoungTableau,
 )
-from catalan.families._preorder import tree_links
+from catalan.families._base import set_renderer
+from catalan.layout import polygon_points, tree_layout
 
 if TYPE_CHECKING:
+    from matplotlib.artist import Artist
     from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
-__all__ = ["draw", "register_drawer"]
+__all__ = ["Style", "draw", "figure_size", "register_drawer", "to_png", "to_svg"]
 
 _DRAWERS: dict[type, Callable[..., None]] = {}
 _COLOR = "#1f5f99"
 
 
 def register_drawer(cls: type) -> Callable[[Callable[..., None]], Callable[..., None]]:
-    """Decorator: register ``func(obj, ax, **style)`` as the drawing of ``cls`` objects."""
+    """Decorator: register ``func(obj, ax, style)`` as the drawing of ``cls`` objects.
+
+    ``style`` is a :class:`Style`: the drawer takes its colour, sizes the markers and lines with
+    :meth:`Style.sizes` once the axes limits are set, and passes its main artists to
+    :meth:`Style.apply`.
+    """
 
     def decorate(func: Callable[..., None]) -> Callable[..., None]:
         _DRAWERS[cls] = func
@@ -46,7 +59,81 @@ def register_drawer(cls: type) -> Callable[[Callable[..., None]], Callable[..., 
     return decorate
 
 
-def draw(obj: CatalanObject, ax: Axes | None = None, **style: Any) -> Axes:
+class Style:
+    """The colour, marker size, line width and extra matplotlib keywords of one drawing.
+
+    ``markersize`` and ``linewidth`` are in points; ``None`` lets :meth:`sizes` fit them to the
+    room one element gets on the axes.
+    """
+
+    __slots__ = ("color", "kwargs", "linewidth", "markersize")
+
+    def __init__(self, color: Any = _COLOR, markersize: float | None = None,
+                 linewidth: float | None = None, kwargs: dict[str, Any] | None = None) -> None:
+        self.color = color
+        self.markersize = markersize
+        self.linewidth = linewidth
+        self.kwargs = dict(kwargs or {})
+
+    def sizes(self, ax: Axes, spacing: float = 1.0, *, marker: float = 7.0,
+              line: float = 2.0) -> tuple[float, float]:
+        """``(markersize, linewidth)`` in points for elements ``spacing`` data units apart.
+
+        The marker is at most ``marker`` points and at most 70 % of the spacing on screen (so
+        neighbours never touch); the line is at most ``line`` points and at most 40 % of the
+        marker, but not under 0.2 points. Explicit sizes given to :func:`draw` win.
+        """
+        unit = _points_per_unit(ax) * spacing
+        ms = min(marker, 0.7 * unit)
+        lw = max(0.2, min(line, 0.4 * max(ms, 0.5)))
+        return (self.markersize if self.markersize is not None else ms,
+                self.linewidth if self.linewidth is not None else lw)
+
+    def apply(self, *artists: Artist) -> None:
+        """Set the extra keywords on the drawing's main artists (``TypeError`` for one that an
+        artist does not have)."""
+        if not self.kwargs:
+            return
+        for artist in artists:
+            try:
+                artist.set(**self.kwargs)
+            except AttributeError as exc:
+                msg = (f"draw: {type(artist).__name__} has no property among "
+                       f"{', '.join(sorted(self.kwargs))}: {exc}")
+                raise TypeError(msg) from None
+
+
+def _points_per_unit(ax: Axes) -> float:
+    """How many points one data unit spans on the axes (the smaller of x and y)."""
+    fig = ax.figure
+    box = ax.get_position()
+    width_in, height_in = fig.get_size_inches()
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    ux = box.width * width_in * 72 / max(abs(x1 - x0), 1e-9)
+    uy = box.height * height_in * 72 / max(abs(y1 - y0), 1e-9)
+    return min(ux, uy)
+
+
+def figure_size(obj: CatalanObject) -> tuple[float, float]:
+    """The size in inches of a new figure for ``obj``: 4 x 4 up to size 10 or so, growing like
+    ``n ** 0.75`` to at most 24 inches wide, so that a tree of size 1000 gets 24 x 12 inches.
+
+    >>> import catalan
+    >>> figure_size(catalan.DyckPath.parse("1100")), figure_size(catalan.sample("binary_tree", 1000, rng=1))
+    ((4.0, 4.0), (24.0, 12.0))
+    """
+    n = max(obj.size, 1)
+    width = min(24.0, max(4.0, 0.6 * n ** 0.75))
+    square = isinstance(obj, (LatticePath, LukasiewiczWord, Triangulation, NoncrossingPartition,
+                              AvoidingPermutation))
+    height = width if square else min(12.0, max(4.0, width / 2))
+    return (width, height)
+
+
+def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
+         title: bool | str = True, markersize: float | None = None,
+         linewidth: float | None = None, **kwargs: Any) -> Axes:
     """Draw a family object on ``ax`` (a new figure's axes when ``None``) and return the axes.
 
     Parameters
@@ -54,46 +141,85 @@ def draw(obj: CatalanObject, ax: Axes | None = None, **style: Any) -> Axes:
     obj : CatalanObject
         Any object of a registered family.
     ax : matplotlib.axes.Axes, optional
-        Where to draw.
-    **style
-        ``color`` (the main colour) and ``title`` (``True`` for the object's text form, a string,
-        or ``False``).
+        Where to draw. A new figure is sized by :func:`figure_size`.
+    color : matplotlib colour
+        The main colour.
+    title : bool or str
+        ``True`` for the object's text form (cut at 40 characters), a string, or ``False``.
+    markersize, linewidth : float, optional
+        In points; by default fitted to the room one element gets, so large objects do not
+        become a blob (markers never wider than 70 % of the spacing of neighbours).
+    **kwargs
+        Other matplotlib artist properties (``alpha``, ``zorder``, ``linestyle``, ``label``,
+        ...), set on the artists that draw the object itself.
 
     Raises
     ------
     TypeError
-        If no drawing is registered for the object's type.
+        If ``obj`` is not a family object, or an artist lacks a property in ``kwargs``.
+
+    Notes
+    -----
+    Cost: O(n) artists' data; matplotlib's rendering dominates.
 
     Examples
     --------
     >>> import matplotlib
     >>> matplotlib.use("Agg")
     >>> import catalan
-    >>> ax = catalan.draw(catalan.DyckPath.parse("110100"))
-    >>> ax.get_title()
-    '110100'
+    >>> ax = catalan.draw(catalan.DyckPath.parse("110100"), alpha=0.5)
+    >>> ax.get_title(), ax.lines[-1].get_alpha()
+    ('110100', 0.5)
     """
-    func = _DRAWERS.get(type(obj))
-    if func is None:
-        msg = (f"no drawing for {type(obj).__name__}; drawable types: "
-               f"{', '.join(sorted(c.__name__ for c in _DRAWERS))}")
+    if not isinstance(obj, CatalanObject):
+        msg = f"draw expects a family object, got {type(obj).__name__}: {obj!r}"
         raise TypeError(msg)
-    color = style.pop("color", _COLOR)
-    title = style.pop("title", True)
-    if style:
-        msg = f"unknown style option(s) {', '.join(sorted(style))}; valid: color, title"
-        raise TypeError(msg)
+    func = _DRAWERS.get(type(obj), _draw_fallback)
     if ax is None:
         import matplotlib.pyplot as plt
 
-        _, ax = plt.subplots(figsize=(4, 4))
-    func(obj, ax, color=color)
+        _, ax = plt.subplots(figsize=figure_size(obj))
+    func(obj, ax, Style(color, markersize, linewidth, kwargs))
     if title is True:
         text = str(obj) or f"empty {type(obj).__name__}"
         ax.set_title(text if len(text) <= 40 else text[:37] + "...")
     elif title:
         ax.set_title(str(title))
     return ax
+
+
+def _figure(obj: CatalanObject, **style: Any) -> Figure:
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=figure_size(obj))
+    draw(obj, fig.add_subplot(), **style)
+    return fig
+
+
+def to_svg(obj: CatalanObject, **style: Any) -> str:
+    """The drawing of ``obj`` (:func:`draw`, with ``style``) as an SVG document.
+
+    Uses a bare :class:`matplotlib.figure.Figure` (no pyplot state, nothing left open).
+
+    >>> import catalan
+    >>> to_svg(catalan.BinaryTree.parse("[[.,.],.]")).lstrip().startswith("<?xml")
+    True
+    """
+    buffer = io.StringIO()
+    _figure(obj, **style).savefig(buffer, format="svg", bbox_inches="tight")
+    return buffer.getvalue()
+
+
+def to_png(obj: CatalanObject, *, dpi: float = 100, **style: Any) -> bytes:
+    """The drawing of ``obj`` (:func:`draw`, with ``style``) as PNG bytes.
+
+    >>> import catalan
+    >>> to_png(catalan.DyckPath.parse("1100"))[:4]
+    b'\\x89PNG'
+    """
+    buffer = io.BytesIO()
+    _figure(obj, **style).savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
+    return buffer.getvalue()
 
 
 def _tidy(ax: Axes, *, equal: bool = True) -> None:
@@ -105,188 +231,173 @@ def _tidy(ax: Axes, *, equal: bool = True) -> None:
         spine.set_visible(False)
 
 
-@register_drawer(DyckPath)
-def _draw_dyck(obj: DyckPath, ax: Axes, *, color: str) -> None:
-    heights = obj.heights()
-    xs = range(len(heights))
+def _empty(ax: Axes, text: str) -> None:
+    ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes)
+    _tidy(ax, equal=False)
+
+
+def _mountain(steps: tuple[int, ...], ax: Axes, style: Style) -> None:
+    heights = [0]
+    for s in steps:
+        heights.append(heights[-1] + (1 if s else -1))
     top = max(heights)
-    for h in range(top + 1):
-        ax.plot([0, len(heights) - 1], [h, h], color="0.88", lw=0.8, zorder=0)
-    ax.plot(xs, heights, color=color, lw=2, marker="o", ms=3 if len(heights) > 1 else 8)
     ax.set_xlim(-0.5, len(heights) - 0.5)
     ax.set_ylim(-0.5, top + 0.5)
     _tidy(ax)
+    ms, lw = style.sizes(ax, marker=4 if len(heights) > 1 else 8)
+    grid = 0.8 * min(1.0, lw)
+    for h in range(top + 1):
+        ax.plot([0, len(heights) - 1], [h, h], color="0.88", lw=grid, zorder=0)
+    (line,) = ax.plot(range(len(heights)), heights, color=style.color, lw=lw,
+                      marker="o" if ms >= 1 else "", ms=ms)
+    style.apply(line)
+
+
+@register_drawer(DyckPath)
+def _draw_dyck(obj: DyckPath, ax: Axes, style: Style) -> None:
+    _mountain(obj.steps, ax, style)
+
+
+def _draw_fallback(obj: CatalanObject, ax: Axes, style: Style) -> None:
+    """A family without a drawing of its own: the mountain of its Dyck word."""
+    _mountain(obj._dyck_word(), ax, style)
 
 
 @register_drawer(Parentheses)
-def _draw_parentheses(obj: Parentheses, ax: Axes, *, color: str) -> None:
+def _draw_parentheses(obj: Parentheses, ax: Axes, style: Style) -> None:
     from matplotlib.patches import Arc
 
-    stack: list[int] = []
-    for i, ch in enumerate(obj.text):
-        ax.text(i, -0.15, ch, ha="center", va="top", fontsize=10, family="monospace")
-        if ch == "(":
-            stack.append(i)
-        else:
-            j = stack.pop()
-            ax.add_patch(Arc(((i + j) / 2, 0), i - j, i - j, theta1=0, theta2=180, color=color,
-                             lw=1.5))
     width = max(len(obj.text), 1)
     ax.set_xlim(-0.7, width - 0.3)
     ax.set_ylim(-0.8, width / 2 + 0.3)
     _tidy(ax)
+    _, lw = style.sizes(ax, line=1.5)
+    font = min(10.0, 1.2 * _points_per_unit(ax))
+    stack: list[int] = []
+    arcs = []
+    for i, ch in enumerate(obj.text):
+        if font >= 3:
+            ax.text(i, -0.15, ch, ha="center", va="top", fontsize=font, family="monospace")
+        if ch == "(":
+            stack.append(i)
+        else:
+            j = stack.pop()
+            arcs.append(ax.add_patch(Arc(((i + j) / 2, 0), i - j, i - j, theta1=0, theta2=180,
+                                         color=style.color, lw=lw)))
+    style.apply(*arcs)
 
 
-def _draw_grid_path(ax: Axes, points: list[tuple[int, int]], n: int, color: str) -> None:
-    for k in range(n + 1):
-        ax.plot([0, n], [k, k], color="0.85", lw=0.8, zorder=0)
-        ax.plot([k, k], [0, n], color="0.85", lw=0.8, zorder=0)
-    ax.plot([0, n], [0, n], color="0.5", lw=1, ls="--", zorder=1)
-    xs, ys = zip(*points)
-    ax.plot(xs, ys, color=color, lw=2.2, marker="o", ms=3, zorder=2)
+def _draw_grid_path(ax: Axes, points: list[tuple[int, int]], n: int, style: Style) -> None:
     ax.set_xlim(-0.3, n + 0.3)
     ax.set_ylim(-0.3, n + 0.3)
     _tidy(ax)
+    ms, lw = style.sizes(ax, marker=4, line=2.2)
+    grid = 0.8 * min(1.0, lw)
+    for k in range(n + 1):
+        ax.plot([0, n], [k, k], color="0.85", lw=grid, zorder=0)
+        ax.plot([k, k], [0, n], color="0.85", lw=grid, zorder=0)
+    ax.plot([0, n], [0, n], color="0.5", lw=min(1.0, lw), ls="--", zorder=1)
+    xs, ys = zip(*points)
+    (line,) = ax.plot(xs, ys, color=style.color, lw=lw, marker="o" if ms >= 1 else "", ms=ms,
+                      zorder=2)
+    style.apply(line)
 
 
 @register_drawer(LatticePath)
-def _draw_lattice(obj: LatticePath, ax: Axes, *, color: str) -> None:
-    _draw_grid_path(ax, list(obj.points()), obj.size, color)
+def _draw_lattice(obj: LatticePath, ax: Axes, style: Style) -> None:
+    _draw_grid_path(ax, list(obj.points()), obj.size, style)
 
 
 @register_drawer(LukasiewiczWord)
-def _draw_lukasiewicz(obj: LukasiewiczWord, ax: Axes, *, color: str) -> None:
+def _draw_lukasiewicz(obj: LukasiewiczWord, ax: Axes, style: Style) -> None:
     # Parque's lattice path: node x sits at height t_1 + ... + t_x (x = 1..n), joined by segments.
     points = [(0, 0)]
     height = 0
     for x, t in enumerate(obj.degrees[:-1], start=1):
         height += t
         points.append((x, height))
-    _draw_grid_path(ax, points, obj.size, color)
+    _draw_grid_path(ax, points, obj.size, style)
 
 
-def _draw_layered(ax: Axes, xs: list[float], depth: list[int], parent: list[int], color: str,
-                  labels: list[str] | None = None) -> None:
-    for v, p in enumerate(parent):
-        if p >= 0:
-            ax.plot([xs[p], xs[v]], [-depth[p], -depth[v]], color="0.35", lw=1.2, zorder=1)
-    ax.scatter(xs, [-d for d in depth], s=60, color=color, zorder=2, edgecolors="white")
-    if labels:
-        for v, text in enumerate(labels):
-            ax.annotate(text, (xs[v], -depth[v]), textcoords="offset points", xytext=(6, 4),
-                        fontsize=7, color="0.3")
-    if xs:
-        ax.set_xlim(min(xs) - 0.7, max(xs) + 0.7)
-        ax.set_ylim(-max(depth) - 0.6, 0.6)
-    _tidy(ax, equal=False)
+def _draw_tree(obj: OrderedTree | BinaryTree, ax: Axes, style: Style) -> None:
+    from matplotlib.collections import LineCollection
 
-
-@register_drawer(OrderedTree)
-def _draw_ordered(obj: OrderedTree, ax: Axes, *, color: str) -> None:
-    degrees = obj.preorder_degrees()
-    parent, _, depth = tree_links(degrees)
-    m = len(degrees)
-    # Leaves get consecutive x in preorder; a parent sits midway between its first and last child
-    # (children come after their parent in preorder, so a backward pass sees them first).
-    xs = [0.0] * m
-    leaf = 0
-    for v in range(m):
-        if not degrees[v]:
-            xs[v] = float(leaf)
-            leaf += 1
-    first = [-1] * m
-    last = [-1] * m
-    for v in range(m - 1, 0, -1):
-        p = parent[v]
-        if last[p] < 0:
-            last[p] = v
-        first[p] = v
-    for v in range(m - 1, -1, -1):
-        if degrees[v]:
-            xs[v] = (xs[first[v]] + xs[last[v]]) / 2
-    _draw_layered(ax, xs, depth, parent, color)
-
-
-@register_drawer(BinaryTree)
-def _draw_binary(obj: BinaryTree, ax: Axes, *, color: str) -> None:
-    parent, side, depth = tree_links(obj.code(), binary=True)
-    if not parent:
-        ax.text(0.5, 0.5, "empty tree", ha="center", va="center", transform=ax.transAxes)
-        _tidy(ax, equal=False)
+    xs, depth, parent = tree_layout(obj)
+    if not xs:
+        _empty(ax, "empty tree")
         return
-    left = [-1] * len(parent)
-    right = [-1] * len(parent)
-    for v in range(1, len(parent)):
-        (right if side[v] else left)[parent[v]] = v
-    # In-order position as x, computed without recursion.
-    xs = [0.0] * len(parent)
-    order = 0
-    walk: list[int] = []
-    v = 0
-    while walk or v >= 0:
-        while v >= 0:
-            walk.append(v)
-            v = left[v]
-        v = walk.pop()
-        xs[v] = float(order)
-        order += 1
-        v = right[v]
-    _draw_layered(ax, xs, depth, parent, color)
+    ax.set_xlim(min(xs) - 0.7, max(xs) + 0.7)
+    ax.set_ylim(-max(depth) - 0.6, 0.6)
+    _tidy(ax, equal=False)
+    spacing = 0.5 if isinstance(obj, OrderedTree) else 1.0  # ordered trees have half steps
+    ms, lw = style.sizes(ax, spacing, marker=8, line=1.2)
+    segments = [((xs[p], -depth[p]), (xs[v], -depth[v])) for v, p in enumerate(parent) if p >= 0]
+    edges = ax.add_collection(LineCollection(segments, colors="0.35", linewidths=lw, zorder=1))
+    (nodes,) = ax.plot(xs, [-d for d in depth], ls="none", marker="o", ms=ms, color=style.color,
+                       mec="white", mew=min(0.8, ms / 8), zorder=2)
+    style.apply(edges, nodes)
+
+
+register_drawer(OrderedTree)(_draw_tree)
+register_drawer(BinaryTree)(_draw_tree)
 
 
 @register_drawer(Triangulation)
-def _draw_triangulation(obj: Triangulation, ax: Axes, *, color: str) -> None:
+def _draw_triangulation(obj: Triangulation, ax: Axes, style: Style) -> None:
     m = obj.size + 2
-    angles = [math.pi / 2 + 2 * math.pi * k / m + math.pi / m for k in range(m)]
-    pts = [(math.cos(a), math.sin(a)) for a in angles]
-    for k in range(m):
-        (x0, y0), (x1, y1) = pts[k], pts[(k + 1) % m]
-        ax.plot([x0, x1], [y0, y1], color="0.2", lw=1.8)
-    for i, j in sorted(obj.diagonals):
-        ax.plot([pts[i][0], pts[j][0]], [pts[i][1], pts[j][1]], color=color, lw=1.5)
-    for k, (x, y) in enumerate(pts):
-        ax.annotate(str(k), (x, y), textcoords="offset points", xytext=(8 * x, 8 * y),
-                    ha="center", va="center", fontsize=8)
+    pts = polygon_points(m, offset=0.5)
     ax.set_xlim(-1.3, 1.3)
     ax.set_ylim(-1.3, 1.3)
     _tidy(ax)
-
-
-# -- issue 3 families ------------------------------------------------------------------------
-def _empty(ax: Axes, text: str) -> None:
-    ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes)
-    _tidy(ax, equal=False)
+    side = 2 * math.sin(math.pi / m)
+    _, lw = style.sizes(ax, side, line=1.8)
+    artists = [ax.plot(*zip(*pts, pts[0]), color="0.2", lw=lw)[0]]
+    for i, j in sorted(obj.diagonals):
+        artists.append(ax.plot([pts[i][0], pts[j][0]], [pts[i][1], pts[j][1]],
+                               color=style.color, lw=0.85 * lw)[0])
+    font = min(8.0, 0.5 * side * _points_per_unit(ax))
+    if font >= 3:
+        for k, (x, y) in enumerate(pts):
+            ax.annotate(str(k), (x, y), textcoords="offset points", xytext=(font * x, font * y),
+                        ha="center", va="center", fontsize=font)
+    style.apply(*artists)
 
 
 @register_drawer(NoncrossingPartition)
-def _draw_noncrossing_partition(obj: NoncrossingPartition, ax: Axes, *, color: str) -> None:
+def _draw_noncrossing_partition(obj: NoncrossingPartition, ax: Axes, style: Style) -> None:
     # Points 1..n clockwise on a circle from the top; each block is the convex polygon of its points.
     from matplotlib.patches import Polygon
 
     n = obj.size
-    angles = [math.pi / 2 - 2 * math.pi * k / max(n, 1) for k in range(n)]
-    pts = [(math.cos(a), math.sin(a)) for a in angles]
-    circle = [(math.cos(2 * math.pi * t / 100), math.sin(2 * math.pi * t / 100)) for t in range(101)]
-    ax.plot(*zip(*circle), color="0.85", lw=0.8, zorder=0)
-    for block in obj.blocks:
-        corners = [pts[x - 1] for x in block]
-        if len(block) >= 3:
-            ax.add_patch(Polygon(corners, closed=True, facecolor=color, alpha=0.3, edgecolor=color,
-                                 lw=1.5, zorder=1))
-        elif len(block) == 2:
-            ax.plot(*zip(*corners), color=color, lw=1.8, zorder=1)
-    if pts:
-        ax.scatter(*zip(*pts), s=30, color=color, zorder=2, edgecolors="white")
-    for k, (x, y) in enumerate(pts, start=1):
-        ax.annotate(str(k), (x, y), textcoords="offset points", xytext=(9 * x, 9 * y),
-                    ha="center", va="center", fontsize=8)
+    pts = polygon_points(n, clockwise=True)
     ax.set_xlim(-1.3, 1.3)
     ax.set_ylim(-1.3, 1.3)
     _tidy(ax)
+    side = 2 * math.sin(math.pi / max(n, 2))
+    ms, lw = style.sizes(ax, side, marker=6, line=1.8)
+    circle = polygon_points(100)
+    ax.plot(*zip(*circle, circle[0]), color="0.85", lw=0.8, zorder=0)
+    artists: list[Any] = []
+    for block in obj.blocks:
+        corners = [pts[x - 1] for x in block]
+        if len(block) >= 3:
+            artists.append(ax.add_patch(Polygon(corners, closed=True, facecolor=style.color,
+                                                alpha=0.3, edgecolor=style.color, lw=lw, zorder=1)))
+        elif len(block) == 2:
+            artists.append(ax.plot(*zip(*corners), color=style.color, lw=lw, zorder=1)[0])
+    if pts:
+        artists.append(ax.plot(*zip(*pts), ls="none", marker="o", ms=ms, color=style.color,
+                               mec="white", zorder=2)[0])
+    font = min(8.0, 0.5 * side * _points_per_unit(ax))
+    if font >= 3:
+        for k, (x, y) in enumerate(pts, start=1):
+            ax.annotate(str(k), (x, y), textcoords="offset points", xytext=(font * x, font * y),
+                        ha="center", va="center", fontsize=font)
+    style.apply(*artists)
 
 
 @register_drawer(NoncrossingMatching)
-def _draw_noncrossing_matching(obj: NoncrossingMatching, ax: Axes, *, color: str) -> None:
+def _draw_noncrossing_matching(obj: NoncrossingMatching, ax: Axes, style: Style) -> None:
     # Points 1..2n on a line, each arc a half circle above it.
     from matplotlib.patches import Arc
 
@@ -294,36 +405,43 @@ def _draw_noncrossing_matching(obj: NoncrossingMatching, ax: Axes, *, color: str
     if not m:
         _empty(ax, "empty matching")
         return
-    for i, j in obj.arcs:
-        ax.add_patch(Arc(((i + j) / 2, 0), j - i, j - i, theta1=0, theta2=180, color=color, lw=1.5))
-    if m:
-        ax.scatter(range(1, m + 1), [0] * m, s=20, color="0.2", zorder=2)
-    for k in range(1, m + 1):
-        ax.text(k, -0.25, str(k), ha="center", va="top", fontsize=8)
     ax.set_xlim(0.3, m + 0.7)
     ax.set_ylim(-1.0, max(m, 2) / 2 + 0.3)
     _tidy(ax)
+    ms, lw = style.sizes(ax, marker=4.5, line=1.5)
+    arcs = [ax.add_patch(Arc(((i + j) / 2, 0), j - i, j - i, theta1=0, theta2=180,
+                             color=style.color, lw=lw)) for i, j in obj.arcs]
+    if ms >= 1:
+        ax.plot(range(1, m + 1), [0] * m, ls="none", marker="o", ms=ms, color="0.2", zorder=2)
+    font = min(8.0, 0.8 * _points_per_unit(ax))
+    if font >= 3:
+        for k in range(1, m + 1):
+            ax.text(k, -0.25, str(k), ha="center", va="top", fontsize=font)
+    style.apply(*arcs)
 
 
 @register_drawer(AvoidingPermutation)
-def _draw_avoiding_permutation(obj: AvoidingPermutation, ax: Axes, *, color: str) -> None:
+def _draw_avoiding_permutation(obj: AvoidingPermutation, ax: Axes, style: Style) -> None:
     # The permutation plot: a dot at (i, pi(i)) on an n x n grid.
     n = obj.size
     if not n:
         _empty(ax, "empty permutation")
         return
-    for k in range(1, n + 1):
-        ax.plot([0.5, n + 0.5], [k, k], color="0.9", lw=0.8, zorder=0)
-        ax.plot([k, k], [0.5, n + 0.5], color="0.9", lw=0.8, zorder=0)
-    if n:
-        ax.scatter(range(1, n + 1), obj.values, s=40, color=color, zorder=2)
     ax.set_xlim(0.3, n + 0.7)
     ax.set_ylim(0.3, n + 0.7)
     _tidy(ax)
+    ms, lw = style.sizes(ax, marker=6.5)
+    if n <= 200:
+        for k in range(1, n + 1):
+            ax.plot([0.5, n + 0.5], [k, k], color="0.9", lw=0.8 * min(1.0, lw), zorder=0)
+            ax.plot([k, k], [0.5, n + 0.5], color="0.9", lw=0.8 * min(1.0, lw), zorder=0)
+    (dots,) = ax.plot(range(1, n + 1), obj.values, ls="none", marker="o", ms=max(ms, 0.5),
+                      color=style.color, zorder=2)
+    style.apply(dots)
 
 
 @register_drawer(YoungTableau)
-def _draw_young_tableau(obj: YoungTableau, ax: Axes, *, color: str) -> None:
+def _draw_young_tableau(obj: YoungTableau, ax: Axes, style: Style) -> None:
     # English notation: the top row above the bottom one, one unit box per entry.
     from matplotlib.patches import Rectangle
 
@@ -331,10 +449,20 @@ def _draw_young_tableau(obj: YoungTableau, ax: Axes, *, color: str) -> None:
     if not n:
         _empty(ax, "empty tableau")
         return
-    for r, row in enumerate(obj.rows):
-        for c, entry in enumerate(row):
-            ax.add_patch(Rectangle((c, -r - 1), 1, 1, facecolor="white", edgecolor=color, lw=1.5))
-            ax.text(c + 0.5, -r - 0.5, str(entry), ha="center", va="center", fontsize=9)
     ax.set_xlim(-0.2, max(n, 1) + 0.2)
     ax.set_ylim(-2.2, 0.2)
     _tidy(ax)
+    _, lw = style.sizes(ax, line=1.5)
+    font = min(9.0, 0.4 * _points_per_unit(ax))
+    boxes = []
+    for r, row in enumerate(obj.rows):
+        for c, entry in enumerate(row):
+            boxes.append(ax.add_patch(Rectangle((c, -r - 1), 1, 1, facecolor="white",
+                                                edgecolor=style.color, lw=lw)))
+            if font >= 3:
+                ax.text(c + 0.5, -r - 0.5, str(entry), ha="center", va="center", fontsize=font)
+    style.apply(*boxes)
+
+
+set_renderer("svg", to_svg)
+set_renderer("png", to_png)

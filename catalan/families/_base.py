@@ -17,9 +17,33 @@ from catalan._checks import check_size
 from catalan.errors import InvalidObject
 from catalan.numbers import catalan_number
 
-__all__ = ["CatalanObject", "batch_factory", "trusted_factory"]
+__all__ = ["NOTEBOOK_MAX_SIZE", "CatalanObject", "batch_factory", "set_renderer", "trusted_factory"]
 
 T = TypeVar("T", bound="CatalanObject")
+
+# The display protocol: the modules that know how to draw (catalan.drawing, catalan.latex,
+# catalan.ascii_art, above this floor) register their renderers here when catalan is imported,
+# so the objects' display methods need no upward import.
+_RENDERERS: dict[str, Callable[..., Any]] = {}
+
+#: Jupyter's ``_repr_svg_``/``_repr_png_`` return None (Jupyter then shows the ``repr``) above
+#: this size, so that displaying a huge object does not stall a notebook; call
+#: :func:`catalan.draw` or :func:`catalan.drawing.to_svg` directly for those.
+NOTEBOOK_MAX_SIZE = 5000
+
+
+def set_renderer(kind: str, func: Callable[..., Any]) -> None:
+    """Register ``func(obj, **options)`` as the ``kind`` renderer ("svg", "png", "latex", "ascii")."""
+    _RENDERERS[kind] = func
+
+
+def _render(kind: str, obj: CatalanObject, **options: Any) -> Any:
+    try:
+        func = _RENDERERS[kind]
+    except KeyError:
+        msg = f"no {kind} renderer is registered (they are registered by 'import catalan')"
+        raise RuntimeError(msg) from None
+    return func(obj, **options)
 
 
 class CatalanObject:
@@ -161,6 +185,23 @@ class CatalanObject:
 
     def __reduce__(self) -> tuple:
         return (type(self).parse, (str(self),))
+
+    # -- display (renderers registered by the drawing modules, see set_renderer) ------------
+    def ascii_art(self) -> str:
+        """A multi-line ASCII picture (:func:`catalan.ascii_art.ascii_art`)."""
+        return _render("ascii", self)  # type: ignore[no-any-return]
+
+    def to_latex(self, *, document: bool = False) -> str:
+        """A TikZ picture, or a whole document (:func:`catalan.latex.to_latex`)."""
+        return _render("latex", self, document=document)  # type: ignore[no-any-return]
+
+    def _repr_svg_(self) -> str | None:
+        """The drawing as SVG, for Jupyter (None above :data:`NOTEBOOK_MAX_SIZE`)."""
+        return None if self.size > NOTEBOOK_MAX_SIZE else _render("svg", self)
+
+    def _repr_png_(self) -> bytes | None:
+        """The drawing as PNG, for Jupyter (None above :data:`NOTEBOOK_MAX_SIZE`)."""
+        return None if self.size > NOTEBOOK_MAX_SIZE else _render("png", self)
 
 
 def trusted_factory(cls: type[T], *slots: str) -> Any:

@@ -149,3 +149,30 @@ def test_list_json_streams_the_same_document(capsys):
         "objects": [str(t) for t in catalan.iterate("ordered_tree", 4)]}
     status, out, _ = run(capsys, "list", "binary_tree", "3", "--limit", "0", "--json")
     assert status == 0 and json.loads(out)["objects"] == []
+
+
+@pytest.mark.parametrize("fmt", ["svg", "png", "pdf", "tex"])
+def test_draw_formats(capsys, tmp_path, fmt):
+    target = tmp_path / "picture.out"
+    status, out, _ = run(capsys, "draw", "ordered_tree", "[[[]][]]", "--format", fmt, "-o",
+                         str(target), "--json")
+    assert status == 0 and json.loads(out)["format"] == fmt
+    data = target.read_bytes()
+    head = {"svg": b"<?xml", "png": b"\x89PNG", "pdf": b"%PDF", "tex": b"\\documentclass"}[fmt]
+    assert data.lstrip().startswith(head)
+    if fmt == "tex":
+        tree = catalan.OrderedTree.parse("[[[]][]]")
+        assert data.decode() == tree.to_latex(document=True)
+
+
+def test_draw_to_stdout_and_format_errors(capsys, tmp_path):
+    status, out, _ = run(capsys, "draw", "dyck_path", "1100", "--format", "tex")
+    assert status == 0 and out == catalan.DyckPath.parse("1100").to_latex(document=True)
+    status, out, err = run(capsys, "draw", "dyck_path", "1100")
+    assert status == 2 and "give --format" in err
+    status, out, err = run(capsys, "draw", "dyck_path", "1100", "-o", str(tmp_path / "x.jpg2"))
+    assert status == 2 and "needs an extension that names the format" in err
+    status, out, err = run(capsys, "draw", "dyck_path", "1100", "--format", "gif")
+    assert status == 2 and "invalid choice: 'gif'" in err
+    status, out, _ = run(capsys, "draw", "dyck_path", "1100", "-o", str(tmp_path / "x.TEX"))
+    assert status == 0 and (tmp_path / "x.TEX").read_text().startswith("\\documentclass")

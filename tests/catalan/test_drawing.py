@@ -34,10 +34,10 @@ def test_draw_creates_axes_and_takes_style():
         assert ax.get_title() == "mine"
     finally:
         plt.close(ax.figure)
-    with pytest.raises(TypeError, match="unknown style option"):
+    with pytest.raises(TypeError, match="Line2D has no property among colour"):
         catalan.draw(catalan.DyckPath(), colour="red")
 
 
 def test_draw_refuses_other_objects():
-    with pytest.raises(TypeError, match="no drawing for int"):
+    with pytest.raises(TypeError, match="draw expects a family object, got int"):
         catalan.draw(3)

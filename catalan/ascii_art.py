@@ -1,0 +1,245 @@
+"""Terminal pictures of family objects: :func:`ascii_art`, also ``obj.ascii_art()``.
+
+Paths are drawn as mountains (``/`` and ``\\``) or as staircases on a grid, trees as node-link
+diagrams (``o`` for a node), tableaux and permutations as their arrays; a family without a
+picture of its own (one registered by a user) is drawn as the mountain of its Dyck word. Every
+drawing is plain ASCII, iterative, and O(width x height) characters.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from catalan.families import (
+    AvoidingPermutation,
+    BinaryTree,
+    CatalanObject,
+    DyckPath,
+    LatticePath,
+    NoncrossingMatching,
+    NoncrossingPartition,
+    OrderedTree,
+    Parentheses,
+    Triangulation,
+    YoungTableau,
+)
+from catalan.families._base import set_renderer
+from catalan.layout import tree_layout
+
+__all__ = ["ascii_art", "mountain", "register_ascii_art"]
+
+_ART: dict[type, Callable[[Any], str]] = {}
+
+
+def register_ascii_art(cls: type) -> Callable[[Callable[[Any], str]], Callable[[Any], str]]:
+    """Decorator: register ``func(obj) -> str`` as the ascii art of ``cls`` objects."""
+
+    def decorate(func: Callable[[Any], str]) -> Callable[[Any], str]:
+        _ART[cls] = func
+        return func
+
+    return decorate
+
+
+def ascii_art(obj: CatalanObject) -> str:
+    """A multi-line ASCII picture of ``obj`` (no trailing spaces, no final newline).
+
+    Raises
+    ------
+    TypeError
+        If ``obj`` is not a family object.
+
+    Examples
+    --------
+    >>> import catalan
+    >>> print(ascii_art(catalan.DyckPath.parse("110100")))
+     /\\/\\
+    /    \\
+    >>> print(ascii_art(catalan.OrderedTree.parse("[[[]][]]")))
+      o
+    +-+-+
+    o   o
+    |
+    o
+    >>> print(ascii_art(catalan.NoncrossingPartition.parse("{1,4,5},{2,3},{6}")))
+    +-----+-+
+    | +-+ | |
+    1 2 3 4 5 6
+    """
+    if not isinstance(obj, CatalanObject):
+        msg = f"ascii_art expects a family object, got {type(obj).__name__}: {obj!r}"
+        raise TypeError(msg)
+    func = _ART.get(type(obj))
+    if func is None:
+        return mountain(obj._dyck_word())
+    return func(obj)
+
+
+def _join(rows: list[list[str]]) -> str:
+    return "\n".join("".join(row).rstrip() for row in rows)
+
+
+def mountain(steps: tuple[int, ...] | list[int]) -> str:
+    """The mountain of a Dyck word: ``/`` for an up step, ``\\`` for a down step, one column per
+    step, the highest row first. ``"."`` for the empty word.
+
+    >>> print(mountain((1, 0, 1, 1, 0, 0)))
+       /\\
+    /\\/  \\
+    """
+    if not steps:
+        return "."
+    height = top = 0
+    cells: list[tuple[int, int, str]] = []
+    for i, s in enumerate(steps):
+        if s:
+            cells.append((height, i, "/"))
+            height += 1
+            top = max(top, height)
+        else:
+            height -= 1
+            cells.append((height, i, "\\"))
+    rows = [[" "] * len(steps) for _ in range(top)]
+    for h, i, ch in cells:
+        rows[top - 1 - h][i] = ch
+    return _join(rows)
+
+
+@register_ascii_art(DyckPath)
+def _dyck(obj: DyckPath) -> str:
+    return mountain(obj.steps)
+
+
+@register_ascii_art(LatticePath)
+def _lattice(obj: LatticePath) -> str:
+    # Row k holds the north step from height k to k + 1 ("|" at column 2x) and the east steps at
+    # height k ("_" at column 2x + 1, at the bottom of the character cell); "." marks the
+    # diagonal cells. The top line holds the east steps at height n.
+    n = obj.size
+    if not n:
+        return "."
+    rows = [[" "] * (2 * n + 1) for _ in range(n + 1)]
+    for k in range(n):
+        rows[n - k][2 * k + 1] = "."
+    x = y = 0
+    for ch in obj.steps:
+        if ch == "N":
+            rows[n - y][2 * x] = "|"
+            y += 1
+        else:
+            rows[n - y][2 * x + 1] = "_"
+            x += 1
+    return _join(rows)
+
+
+def _tree_art(xs: list[float], depth: list[int], parent: list[int]) -> str:
+    if not xs:
+        return "."
+    # Columns: x values sorted and spread two characters apart, so halves stay on the grid.
+    scale = 2 if all(float(x).is_integer() for x in xs) else 4
+    col = [round(x * scale) for x in xs]
+    shift = min(col)
+    col = [c - shift for c in col]
+    width = max(col) + 1
+    levels = max(depth) + 1
+    rows = [[" "] * width for _ in range(2 * levels - 1)]
+    children: dict[int, list[int]] = {}
+    for v, p in enumerate(parent):
+        rows[2 * depth[v]][col[v]] = "o"
+        if p >= 0:
+            children.setdefault(p, []).append(v)
+    for p, kids in children.items():
+        line = rows[2 * depth[p] + 1]
+        cols = [col[k] for k in kids]
+        lo, hi = min(*cols, col[p]), max(*cols, col[p])
+        if lo == hi:
+            line[lo] = "|"
+            continue
+        for c in range(lo, hi + 1):
+            line[c] = "-"
+        for c in (*cols, col[p]):
+            line[c] = "+"
+    return _join(rows)
+
+
+@register_ascii_art(OrderedTree)
+def _ordered(obj: OrderedTree) -> str:
+    return _tree_art(*tree_layout(obj))
+
+
+@register_ascii_art(BinaryTree)
+def _binary(obj: BinaryTree) -> str:
+    return _tree_art(*tree_layout(obj))
+
+
+@register_ascii_art(YoungTableau)
+def _tableau(obj: YoungTableau) -> str:
+    if not obj.size:
+        return "."
+    width = len(str(2 * obj.size))
+    return "\n".join(" ".join(f"{x:>{width}}" for x in row) for row in obj.rows)
+
+
+@register_ascii_art(AvoidingPermutation)
+def _permutation(obj: AvoidingPermutation) -> str:
+    # The permutation matrix, value n on top: "x" at (i, pi(i)).
+    n = obj.size
+    if not n:
+        return "."
+    rows = [["."] * n for _ in range(n)]
+    for i, v in enumerate(obj.values):
+        rows[n - v][i] = "x"
+    return "\n".join(" ".join(row) for row in rows)
+
+
+@register_ascii_art(Parentheses)
+def _parentheses(obj: Parentheses) -> str:
+    return f"{mountain(obj._dyck_word())}\n{obj.text}" if obj.text else "."
+
+
+def _blocks_art(blocks: tuple[tuple[int, ...], ...], m: int) -> str:
+    """Elements 1..m on the bottom line; each block of two or more elements is a bar above its
+    elements, blocks nested inside it drawn lower (noncrossing, so bars never cross)."""
+    if not m:
+        return "."
+    width = len(str(m)) + 1
+    col = [0] + [(k - 1) * width for k in range(1, m + 1)]
+    big = sorted((b for b in blocks if len(b) > 1), key=lambda b: b[-1] - b[0])
+    level: dict[tuple[int, ...], int] = {}
+    for b in big:  # inner blocks are shorter, so they come first
+        inner = [level[c] for c in level if b[0] < c[0] and c[-1] < b[-1]]
+        level[b] = 1 + max(inner, default=0)
+    top = max(level.values(), default=0)
+    rows = [[" "] * (col[m] + width) for _ in range(top + 1)]
+    for k in range(1, m + 1):
+        for i, ch in enumerate(str(k)):
+            rows[top][col[k] + i] = ch
+    for b, lv in level.items():
+        bar = rows[top - lv]
+        for c in range(col[b[0]], col[b[-1]] + 1):
+            bar[c] = "-"
+        for x in b:
+            bar[col[x]] = "+"
+            for r in range(top - lv + 1, top):
+                if rows[r][col[x]] == " ":
+                    rows[r][col[x]] = "|"
+    return _join(rows)
+
+
+@register_ascii_art(NoncrossingPartition)
+def _partition(obj: NoncrossingPartition) -> str:
+    return _blocks_art(obj.blocks, obj.size)
+
+
+@register_ascii_art(NoncrossingMatching)
+def _matching(obj: NoncrossingMatching) -> str:
+    return _blocks_art(obj.arcs, 2 * obj.size)
+
+
+@register_ascii_art(Triangulation)
+def _triangulation(obj: Triangulation) -> str:
+    return str(obj)  # the diagonals of the polygon: no honest picture fits a text grid
+
+
+set_renderer("ascii", ascii_art)

@@ -1,0 +1,215 @@
+"""TikZ pictures of family objects: :func:`to_latex`, also ``obj.to_latex()``.
+
+The output is a ``tikzpicture`` environment that needs only ``\\usepackage{tikz}`` (no
+library), or with ``document=True`` a complete ``article`` document that ``pdflatex`` compiles
+as it is. The pictures follow :func:`catalan.draw`: a mountain for Dyck paths (and, through their
+Dyck word, parentheses and any family without a picture of its own), a staircase on a grid for
+lattice paths and Lukasiewicz words, node-link diagrams for trees, a polygon for triangulations,
+points on a circle for noncrossing partitions, arcs for matchings, dots for permutations, boxes
+for tableaux. Coordinates are printed with at most three decimals; the size is O(n) characters.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from catalan.families import (
+    AvoidingPermutation,
+    BinaryTree,
+    CatalanObject,
+    DyckPath,
+    LatticePath,
+    LukasiewiczWord,
+    NoncrossingMatching,
+    NoncrossingPartition,
+    OrderedTree,
+    Triangulation,
+    YoungTableau,
+)
+from catalan.families._base import set_renderer
+from catalan.layout import polygon_points, tree_layout
+
+__all__ = ["register_latex", "to_latex"]
+
+_TIKZ: dict[type, Callable[[Any], list[str]]] = {}
+_COLOR = "blue!60!black"
+
+
+def register_latex(cls: type) -> Callable[[Callable[[Any], list[str]]], Callable[[Any], list[str]]]:
+    """Decorator: register ``func(obj) -> list of TikZ commands`` as the picture of ``cls``."""
+
+    def decorate(func: Callable[[Any], list[str]]) -> Callable[[Any], list[str]]:
+        _TIKZ[cls] = func
+        return func
+
+    return decorate
+
+
+def to_latex(obj: CatalanObject, *, document: bool = False) -> str:
+    """The TikZ picture of ``obj``: a ``tikzpicture`` environment, or a whole document.
+
+    Parameters
+    ----------
+    obj : CatalanObject
+        An object of any family.
+    document : bool
+        Wrap the picture in a minimal ``article`` document (``tikz`` package, empty page style)
+        that compiles with ``pdflatex``.
+
+    Raises
+    ------
+    TypeError
+        If ``obj`` is not a family object.
+
+    Examples
+    --------
+    >>> import catalan
+    >>> print(to_latex(catalan.DyckPath.parse("10")))
+    \\begin{tikzpicture}[scale=0.5]
+      \\draw[very thin, gray!40] (0,0) -- (2,0);
+      \\draw[thick, blue!60!black] (0,0) -- (1,1) -- (2,0);
+    \\end{tikzpicture}
+    """
+    if not isinstance(obj, CatalanObject):
+        msg = f"to_latex expects a family object, got {type(obj).__name__}: {obj!r}"
+        raise TypeError(msg)
+    func = _TIKZ.get(type(obj))
+    lines = func(obj) if func is not None else _mountain(obj._dyck_word())
+    body = "\n".join(["\\begin{tikzpicture}[scale=0.5]", *(f"  {line}" for line in lines),
+                      "\\end{tikzpicture}"])
+    if not document:
+        return body
+    return "\n".join(["\\documentclass{article}", "\\usepackage{tikz}", "\\pagestyle{empty}",
+                      "\\begin{document}", body, "\\end{document}", ""])
+
+
+def _num(x: float) -> str:
+    text = f"{x:.3f}".rstrip("0").rstrip(".")
+    return "0" if text in ("-0", "") else text
+
+
+def _pt(x: float, y: float) -> str:
+    return f"({_num(x)},{_num(y)})"
+
+
+def _polyline(points: list[tuple[float, float]], style: str) -> str:
+    return f"\\draw[{style}] " + " -- ".join(_pt(x, y) for x, y in points) + ";"
+
+
+def _mountain(steps: tuple[int, ...]) -> list[str]:
+    points = [(0, 0)]
+    h = 0
+    for i, s in enumerate(steps, start=1):
+        h += 1 if s else -1
+        points.append((i, h))
+    if len(points) == 1:
+        return ["\\fill (0,0) circle (2pt);"]
+    return [f"\\draw[very thin, gray!40] (0,0) -- ({len(steps)},0);",
+            _polyline(points, f"thick, {_COLOR}")]
+
+
+@register_latex(DyckPath)
+def _dyck(obj: DyckPath) -> list[str]:
+    return _mountain(obj.steps)
+
+
+def _grid_path(points: list[tuple[float, float]], n: int) -> list[str]:
+    if not n:
+        return ["\\fill (0,0) circle (2pt);"]
+    return [f"\\draw[very thin, gray!40] (0,0) grid ({n},{n});",
+            f"\\draw[dashed, gray] (0,0) -- ({n},{n});",
+            _polyline(points, f"thick, {_COLOR}")]
+
+
+@register_latex(LatticePath)
+def _lattice(obj: LatticePath) -> list[str]:
+    return _grid_path(list(obj.points()), obj.size)
+
+
+@register_latex(LukasiewiczWord)
+def _lukasiewicz(obj: LukasiewiczWord) -> list[str]:
+    points = [(0, 0)]
+    height = 0
+    for x, t in enumerate(obj.degrees[:-1], start=1):
+        height += t
+        points.append((x, height))
+    return _grid_path(points, obj.size)
+
+
+def _tree(obj: OrderedTree | BinaryTree) -> list[str]:
+    xs, depth, parent = tree_layout(obj)
+    if not xs:
+        return ["\\node at (0,0) {empty tree};"]
+    lines = [f"\\draw[gray] {_pt(xs[p], -depth[p])} -- {_pt(xs[v], -depth[v])};"
+             for v, p in enumerate(parent) if p >= 0]
+    lines += [f"\\fill[{_COLOR}] {_pt(x, -d)} circle (4pt);" for x, d in zip(xs, depth)]
+    return lines
+
+
+register_latex(OrderedTree)(_tree)
+register_latex(BinaryTree)(_tree)
+
+
+@register_latex(Triangulation)
+def _triangulation(obj: Triangulation) -> list[str]:
+    m = obj.size + 2
+    pts = [(3 * x, 3 * y) for x, y in polygon_points(m, offset=0.5)]
+    lines = [_polyline([*pts, pts[0]], "thick")]
+    lines += [f"\\draw[{_COLOR}] {_pt(*pts[i])} -- {_pt(*pts[j])};" for i, j in sorted(obj.diagonals)]
+    lines += [f"\\node[font=\\scriptsize] at {_pt(1.15 * x, 1.15 * y)} {{{k}}};"
+              for k, (x, y) in enumerate(pts)]
+    return lines
+
+
+@register_latex(NoncrossingPartition)
+def _partition(obj: NoncrossingPartition) -> list[str]:
+    n = obj.size
+    pts = [(3 * x, 3 * y) for x, y in polygon_points(n, clockwise=True)]
+    lines = ["\\draw[gray!40] (0,0) circle (3);"]
+    for block in obj.blocks:
+        corners = [pts[x - 1] for x in block]
+        if len(block) >= 3:
+            lines.append(_polyline([*corners, corners[0]], f"{_COLOR}, fill={_COLOR}!20"))
+        elif len(block) == 2:
+            lines.append(_polyline(corners, f"thick, {_COLOR}"))
+    for k, (x, y) in enumerate(pts, start=1):
+        lines.append(f"\\fill[{_COLOR}] {_pt(x, y)} circle (3pt);")
+        lines.append(f"\\node[font=\\scriptsize] at {_pt(1.15 * x, 1.15 * y)} {{{k}}};")
+    return lines
+
+
+@register_latex(NoncrossingMatching)
+def _matching(obj: NoncrossingMatching) -> list[str]:
+    m = 2 * obj.size
+    if not m:
+        return ["\\node at (0,0) {empty matching};"]
+    lines = [f"\\draw[thick, {_COLOR}] ({i},0) arc (180:0:{_num((j - i) / 2)});" for i, j in obj.arcs]
+    lines += [f"\\fill ({k},0) circle (2pt) node[below, font=\\scriptsize] {{{k}}};"
+              for k in range(1, m + 1)]
+    return lines
+
+
+@register_latex(AvoidingPermutation)
+def _permutation(obj: AvoidingPermutation) -> list[str]:
+    n = obj.size
+    if not n:
+        return ["\\node at (0,0) {empty permutation};"]
+    lines = [f"\\draw[very thin, gray!40] (0.5,0.5) grid ({n}.5,{n}.5);"]
+    lines += [f"\\fill[{_COLOR}] ({i},{v}) circle (4pt);" for i, v in enumerate(obj.values, start=1)]
+    return lines
+
+
+@register_latex(YoungTableau)
+def _tableau(obj: YoungTableau) -> list[str]:
+    if not obj.size:
+        return ["\\node at (0,0) {empty tableau};"]
+    lines = []
+    for r, row in enumerate(obj.rows):
+        for c, entry in enumerate(row):
+            lines.append(f"\\draw[{_COLOR}] ({c},{-r - 1}) rectangle ({c + 1},{-r});")
+            lines.append(f"\\node at {_pt(c + 0.5, -r - 0.5)} {{{entry}}};")
+    return lines
+
+
+set_renderer("latex", to_latex)

@@ -1,0 +1,151 @@
+"""Display for every registered family: notebook SVG/PNG, TikZ (compiled where pdflatex exists),
+ascii art, and drawings that scale with the object's size."""
+
+import shutil
+import subprocess
+import sys
+
+import matplotlib
+import pytest
+
+import catalan
+from catalan import FAMILIES
+from catalan.ascii_art import ascii_art, mountain
+from catalan.drawing import figure_size
+from catalan.latex import to_latex
+
+matplotlib.use("Agg")
+
+OBJECTS = [(name, n) for name in FAMILIES for n in (0, 1, 4)]
+
+
+def _last(name, n):
+    return list(catalan.iterate(name, n))[-1]
+
+
+@pytest.mark.parametrize(("name", "n"), OBJECTS)
+def test_notebook_reprs(name, n):
+    obj = _last(name, n)
+    svg = obj._repr_svg_()
+    assert svg.lstrip().startswith("<?xml") and "<svg" in svg
+    png = obj._repr_png_()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize(("name", "n"), OBJECTS)
+def test_latex_is_a_tikzpicture(name, n):
+    obj = _last(name, n)
+    text = obj.to_latex()
+    assert text == to_latex(obj)
+    assert text.startswith("\\begin{tikzpicture}") and text.endswith("\\end{tikzpicture}")
+    assert text.count("{") == text.count("}") and text.count("(") == text.count(")")
+    assert all(line.rstrip().endswith((";", "]", "}")) for line in text.splitlines())
+    doc = obj.to_latex(document=True)
+    assert doc.startswith("\\documentclass{article}") and text in doc
+
+
+@pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex is not installed")
+@pytest.mark.parametrize("name", list(FAMILIES))
+def test_latex_compiles(name, tmp_path):
+    source = tmp_path / "picture.tex"
+    source.write_text(_last(name, 4).to_latex(document=True))
+    done = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error",
+                           source.name], cwd=tmp_path, capture_output=True, timeout=120)
+    assert done.returncode == 0, done.stdout.decode(errors="replace")[-2000:]
+    assert (tmp_path / "picture.pdf").stat().st_size > 0
+
+
+@pytest.mark.parametrize(("name", "n"), OBJECTS)
+def test_ascii_art(name, n):
+    obj = _last(name, n)
+    art = obj.ascii_art()
+    assert art == ascii_art(obj) and art.isascii() and art
+    assert all(line == line.rstrip() for line in art.splitlines())
+
+
+def test_ascii_art_of_paths_and_trees_is_multi_line():
+    path = catalan.DyckPath.parse("11011000")
+    art = path.ascii_art().splitlines()
+    assert len(art) == 3  # the height
+    # Each column holds one step: "/" for up, "\" for down, at the right height.
+    for i, s in enumerate(path.steps):
+        column = [line[i] if i < len(line) else " " for line in art]
+        assert [c for c in column if c != " "] == ["/" if s else "\\"]
+    tree = catalan.sample("binary_tree", 30, rng=3)
+    lines = tree.ascii_art().splitlines()
+    height = max(catalan.layout.binary_tree_layout(tree)[1]) + 1
+    assert len(lines) == 2 * height - 1
+    assert sum(line.count("o") for line in lines) == 30
+    ordered = catalan.sample("ordered_tree", 30, rng=3)
+    assert sum(line.count("o") for line in ordered.ascii_art().splitlines()) == 31
+    lattice = catalan.LatticePath("NNENEE").ascii_art().splitlines()
+    assert len(lattice) == 4 and sum(line.count("|") for line in lattice) == 3
+    assert sum(line.count("_") for line in lattice) == 3
+
+
+def test_ascii_art_of_large_objects_does_not_recurse():
+    deep = catalan.OrderedTree.from_preorder_degrees((1,) * 3000 + (0,))
+    assert len(deep.ascii_art().splitlines()) == 2 * 3001 - 1
+
+
+def test_display_works_for_a_user_family():
+    # A family with no picture of its own is shown through its Dyck word.
+    @catalan.register_family
+    class Mountain(catalan.DyckPath):
+        __slots__ = ()
+        family = "test_mountain"
+
+    try:
+        obj = Mountain((1, 1, 0, 0))
+        assert obj.ascii_art() == mountain((1, 1, 0, 0))
+        assert "\\draw" in obj.to_latex()
+        assert obj._repr_png_()[:4] == b"\x89PNG"
+    finally:
+        catalan.unregister_family("test_mountain")
+
+
+def test_draw_scales_with_the_object():
+    import matplotlib.pyplot as plt
+
+    small = catalan.BinaryTree.parse("[[.,.],[.,.]]")
+    big = catalan.sample("binary_tree", 1000, rng=7)
+    assert figure_size(small) == (4.0, 4.0)
+    width, height = figure_size(big)
+    assert width > 20 and height > 10
+    sizes = {}
+    for label, tree in (("small", small), ("big", big)):
+        ax = catalan.draw(tree)
+        try:
+            nodes = ax.lines[-1]
+            # the x spacing of neighbouring nodes (one in-order step) in points
+            box = ax.get_position()
+            span = ax.get_xlim()[1] - ax.get_xlim()[0]
+            spacing = box.width * ax.figure.get_size_inches()[0] * 72 / span
+            sizes[label] = (nodes.get_markersize(), spacing, ax.collections[0].get_linewidths()[0])
+        finally:
+            plt.close(ax.figure)
+    ms, spacing, lw = sizes["big"]
+    assert 0 < ms <= 0.7 * spacing  # neighbours never overlap: not a blob
+    assert lw <= ms
+    assert sizes["small"][0] == 8  # small trees keep full-size markers
+    assert sizes["small"][0] > ms
+
+
+def test_draw_passes_matplotlib_keywords():
+    import matplotlib.pyplot as plt
+
+    ax = catalan.draw(catalan.OrderedTree.parse("[[][]]"), alpha=0.4, zorder=5, markersize=3)
+    try:
+        nodes = ax.lines[-1]
+        assert nodes.get_alpha() == 0.4 and nodes.get_zorder() == 5 and nodes.get_markersize() == 3
+        assert ax.collections[0].get_alpha() == 0.4
+    finally:
+        plt.close(ax.figure)
+    with pytest.raises(TypeError, match="no property"):
+        catalan.draw(catalan.DyckPath(), colour="red")
+
+
+def test_importing_catalan_does_not_import_matplotlib():
+    code = "import sys, catalan; catalan.DyckPath.parse('10').ascii_art(); print('matplotlib' in sys.modules)"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "False"
