@@ -35,6 +35,7 @@ from catalan.bijections.maps import (
 )
 from catalan.families import BinaryTree, CatalanObject, DyckPath, NoncrossingPartition, family_class
 from catalan.families._preorder import tree_links
+from catalan.layout import binary_tree_layout
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -94,31 +95,12 @@ def _same_size(a: CatalanObject, b: CatalanObject, cls: type, what: str) -> int:
 def _inorder_children(tree: BinaryTree) -> tuple[list[int], list[int]]:
     """``left, right``: the children of each node (-1 for none), nodes numbered in in-order."""
     parent, side, _ = tree_links(tree.code(), binary=True)
-    m = len(parent)
-    left = [-1] * m
-    right = [-1] * m
-    for v in range(1, m):
-        (right if side[v] else left)[parent[v]] = v
-    label = [0] * m  # preorder id -> in-order number
-    order = 0
-    walk: list[int] = []
-    v = 0 if m else -1
-    while walk or v >= 0:
-        while v >= 0:
-            walk.append(v)
-            v = left[v]
-        v = walk.pop()
-        label[v] = order
-        order += 1
-        v = right[v]
-    in_left = [-1] * m
-    in_right = [-1] * m
-    for v in range(m):
-        if left[v] >= 0:
-            in_left[label[v]] = label[left[v]]
-        if right[v] >= 0:
-            in_right[label[v]] = label[right[v]]
-    return in_left, in_right
+    label = [int(x) for x in binary_tree_layout(tree)[0]]  # preorder id -> in-order number
+    left = [-1] * len(parent)
+    right = [-1] * len(parent)
+    for v in range(1, len(parent)):
+        (right if side[v] else left)[label[parent[v]]] = label[v]
+    return left, right
 
 
 def tamari_right_sizes(tree: BinaryTree) -> tuple[int, ...]:

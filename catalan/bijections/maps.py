@@ -311,14 +311,14 @@ def lalanne_kreweras(path: DyckPath) -> DyckPath:
 
 
 # -- the Kreweras complement ---------------------------------------------------------------------
-def _block_successor(partition: NoncrossingPartition) -> list[int]:
-    """The permutation of 1..n (index 0 unused) sending each element to the next of its block,
-    the largest to the smallest."""
-    succ = list(range(partition.size + 1))
+def _block_predecessor(partition: NoncrossingPartition) -> list[int]:
+    """The permutation ``P^(-1)`` of 1..n (index 0 unused), where ``P`` sends each element to
+    the next of its block and the largest to the smallest."""
+    pred = list(range(partition.size + 1))
     for block in partition.blocks:
         for x, y in zip(block, (*block[1:], block[0])):
-            succ[x] = y
-    return succ
+            pred[y] = x
+    return pred
 
 
 def _partition_of_cycles(perm: list[int]) -> NoncrossingPartition:
@@ -366,10 +366,7 @@ def kreweras_complement(partition: NoncrossingPartition) -> NoncrossingPartition
     '{1,2},{3}'
     """
     n = partition.size
-    succ = _block_successor(partition)
-    pred = [0] * (n + 1)
-    for x in range(1, n + 1):
-        pred[succ[x]] = x
+    pred = _block_predecessor(partition)
     return _partition_of_cycles([0, *(pred[x % n + 1] for x in range(1, n + 1))])
 
 
@@ -380,10 +377,7 @@ def kreweras_complement_inverse(partition: NoncrossingPartition) -> NoncrossingP
     '{1,3},{2}'
     """
     n = partition.size
-    succ = _block_successor(partition)
-    pred = [0] * (n + 1)
-    for x in range(1, n + 1):
-        pred[succ[x]] = x
+    pred = _block_predecessor(partition)
     return _partition_of_cycles([0, *(pred[x] % n + 1 for x in range(1, n + 1))])
 
 
