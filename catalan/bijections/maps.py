@@ -340,9 +340,11 @@ def _partition_of_cycles(perm: list[int]) -> NoncrossingPartition:
 
 
 def kreweras_complement(partition: NoncrossingPartition) -> NoncrossingPartition:
-    """The Kreweras complement: the coarsest partition K of ``1', ..., n'`` such that the
-    blocks of the partition and of K do not cross, with the points in the circular order
-    ``1 < 1' < 2 < 2' < ... < n < n'``; K is returned on 1..n (``i'`` read as i).
+    """The Kreweras complement: the coarsest partition of the primed points that crosses no block.
+
+    The points sit on a circle in the order ``1 < 1' < 2 < 2' < ... < n < n'``; the complement
+    K is the coarsest partition of the primed points such that the blocks of the partition and
+    of K do not cross. K is returned on 1..n (``i'`` read as i).
 
     Computed as a permutation: if ``P`` sends each element to the next of its block (cyclically),
     K is the partition into the cycles of ``i -> P^(-1)(i + 1)`` (indices mod n). It is a
