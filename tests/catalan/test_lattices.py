@@ -6,10 +6,13 @@ from math import comb, factorial
 
 import networkx as nx
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 import catalan
 from catalan import lattices as L
 from catalan.bijections import maps
+from catalan.strategies import for_family
 
 NAMES = list(L.LATTICES)
 
@@ -142,3 +145,21 @@ def test_bad_input():
         L.tamari_join(catalan.BinaryTree.parse("[.,.]"), catalan.DyckPath.parse("10"))
     with pytest.raises(ValueError, match="cycle"):
         L.count_intervals(nx.DiGraph([(0, 1), (1, 0)]))
+
+
+@pytest.mark.parametrize("name", NAMES)
+@given(data=st.data())
+def test_meet_and_join_laws_for_larger_sizes(name, data):
+    # Property check beyond exhaustive sizes: bounds, absorption and leq <-> meet agreement.
+    spec = L.LATTICES[name]
+    n = data.draw(st.integers(7, 40), label="n")
+    x, y, z = (data.draw(for_family(spec.family, n, n)) for _ in range(3))
+    meet, join = spec.meet(x, y), spec.join(x, y)
+    assert spec.leq(meet, x) and spec.leq(meet, y) and spec.leq(x, join) and spec.leq(y, join)
+    assert spec.meet(x, join) == x and spec.join(x, meet) == x
+    assert spec.leq(x, y) == (meet == x) == (join == y)
+    if spec.leq(z, x) and spec.leq(z, y):
+        assert spec.leq(z, meet)
+    assert spec.meet(spec.meet(x, y), z) == spec.meet(x, spec.meet(y, z))
+    for cover in spec.covers(x):
+        assert spec.leq(x, cover) and cover != x

@@ -5,10 +5,12 @@ from collections import Counter
 from itertools import combinations
 
 import pytest
+from hypothesis import given
 
 import catalan
 from catalan import AUTOMORPHISMS, Automorphism, DyckPath, NoncrossingPartition
 from catalan.bijections import maps
+from catalan.strategies import dyck_paths
 
 SIZES = range(7)
 
@@ -232,3 +234,15 @@ def test_bad_area_sequences_are_named(bad, message):
         catalan.area_sequence_to_dyck_path(bad)
     assert message in str(info.value)
     assert isinstance(info.value, catalan.InvalidDyckPath)
+
+
+@given(path=dyck_paths(20, 80))
+def test_maps_round_trip_for_larger_sizes(path):
+    z = catalan.zeta_map(path)
+    assert maps.zeta_map_inverse(z) == path
+    assert (area(path), dinv(path)) == (bounce(z), area(z))
+    assert catalan.lalanne_kreweras(catalan.lalanne_kreweras(path)) == path
+    partition = catalan.convert(path, "noncrossing_partition")
+    k = catalan.kreweras_complement(partition)
+    assert maps.kreweras_complement_inverse(k) == partition
+    assert partition.num_blocks + k.num_blocks == path.size + 1
