@@ -103,6 +103,23 @@ class Style:
                 raise TypeError(msg) from None
 
 
+def _check_properties(kwargs: dict[str, Any]) -> None:
+    """Refuse, before any figure is made, a keyword that no line, patch or collection takes."""
+    if not kwargs:
+        return
+    from matplotlib.collections import Collection
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    unknown = sorted(key for key in kwargs
+                     if not any(hasattr(cls, f"set_{key}") for cls in (Line2D, Patch, Collection)))
+    if unknown:
+        msg = (f"unknown style option(s) {', '.join(unknown)}: no matplotlib line, patch or "
+               "collection has such a property (valid: color, title, markersize, linewidth, "
+               "and artist properties such as alpha, zorder, linestyle, label)")
+        raise TypeError(msg)
+
+
 def _points_per_unit(ax: Axes) -> float:
     """How many points one data unit spans on the axes (the smaller of x and y)."""
     fig = ax.figure
@@ -174,12 +191,19 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
     if not isinstance(obj, CatalanObject):
         msg = f"draw expects a family object, got {type(obj).__name__}: {obj!r}"
         raise TypeError(msg)
+    _check_properties(kwargs)
     func = _DRAWERS.get(type(obj), _draw_fallback)
     if ax is None:
         import matplotlib.pyplot as plt
 
-        _, ax = plt.subplots(figsize=figure_size(obj))
-    func(obj, ax, Style(color, markersize, linewidth, kwargs))
+        fig, ax = plt.subplots(figsize=figure_size(obj))
+        try:
+            func(obj, ax, Style(color, markersize, linewidth, kwargs))
+        except BaseException:
+            plt.close(fig)
+            raise
+    else:
+        func(obj, ax, Style(color, markersize, linewidth, kwargs))
     if title is True:
         text = str(obj) or f"empty {type(obj).__name__}"
         ax.set_title(text if len(text) <= 40 else text[:37] + "...")

@@ -141,8 +141,13 @@ def test_draw_passes_matplotlib_keywords():
         assert ax.collections[0].get_alpha() == 0.4
     finally:
         plt.close(ax.figure)
-    with pytest.raises(TypeError, match="no property"):
+    with pytest.raises(TypeError, match=r"unknown style option\(s\) colour"):
         catalan.draw(catalan.DyckPath(), colour="red")
+    # A property of patches only: refused by the path's line, and no figure is left open.
+    before = plt.get_fignums()
+    with pytest.raises(TypeError, match="Line2D has no property among hatch"):
+        catalan.draw(catalan.DyckPath.parse("10"), hatch="/")
+    assert plt.get_fignums() == before
 
 
 def test_importing_catalan_does_not_import_matplotlib():

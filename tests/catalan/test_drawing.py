@@ -34,7 +34,7 @@ def test_draw_creates_axes_and_takes_style():
         assert ax.get_title() == "mine"
     finally:
         plt.close(ax.figure)
-    with pytest.raises(TypeError, match="Line2D has no property among colour"):
+    with pytest.raises(TypeError, match="unknown style option"):
         catalan.draw(catalan.DyckPath(), colour="red")
 
 
