@@ -88,20 +88,14 @@ def test_ascii_art_of_large_objects_does_not_recurse():
     assert len(deep.ascii_art().splitlines()) == 2 * 3001 - 1
 
 
-def test_display_works_for_a_user_family():
+def test_display_works_for_a_user_family(toy_family):
     # A family with no picture of its own is shown through its Dyck word.
-    @catalan.register_family
-    class Mountain(catalan.DyckPath):
-        __slots__ = ()
-        family = "test_mountain"
-
-    try:
-        obj = Mountain((1, 1, 0, 0))
-        assert obj.ascii_art() == mountain((1, 1, 0, 0))
-        assert "\\draw" in obj.to_latex()
-        assert obj._repr_png_()[:4] == b"\x89PNG"
-    finally:
-        catalan.unregister_family("test_mountain")
+    obj = toy_family("aabbab")
+    word = obj._dyck_word()
+    assert obj.ascii_art() == mountain(word)
+    assert obj.to_latex() == catalan.DyckPath(word).to_latex()
+    assert obj._repr_png_()[:4] == b"\x89PNG"
+    assert "<svg" in obj._repr_svg_()
 
 
 def test_draw_scales_with_the_object():
