@@ -83,6 +83,7 @@ from catalan.lattices import (
     kreweras_leq,
     kreweras_meet,
     lattice,
+    register_lattice,
     stanley_join,
     stanley_lattice,
     stanley_leq,
@@ -91,6 +92,7 @@ from catalan.lattices import (
     tamari_lattice,
     tamari_leq,
     tamari_meet,
+    unregister_lattice,
 )
 from catalan.numbers import ballot_number, catalan_number, narayana_number
 from catalan.ranking import rank, rank_array, unrank, unrank_array
@@ -188,6 +190,7 @@ __all__ = [
     "register_automorphism",
     "register_bijection",
     "register_family",
+    "register_lattice",
     "route",
     "sample",
     "sample_array",
@@ -210,6 +213,7 @@ __all__ = [
     "unregister_automorphism",
     "unregister_bijection",
     "unregister_family",
+    "unregister_lattice",
     "verify",
     "zeta_map",
 ]

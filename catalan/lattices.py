@@ -53,6 +53,7 @@ __all__ = [
     "kreweras_leq",
     "kreweras_meet",
     "lattice",
+    "register_lattice",
     "stanley_join",
     "stanley_lattice",
     "stanley_leq",
@@ -62,6 +63,7 @@ __all__ = [
     "tamari_leq",
     "tamari_meet",
     "tamari_right_sizes",
+    "unregister_lattice",
 ]
 
 #: The largest n for which :func:`lattice` builds a Hasse diagram (C_11 = 58786 nodes).
@@ -370,16 +372,69 @@ class Lattice:
     reference: str = ""
 
 
-#: Read-only mapping from each lattice name to its :class:`Lattice`.
-LATTICES = MappingProxyType({
-    "tamari": Lattice("tamari", "binary_tree", tamari_leq, tamari_meet, tamari_join,
-                      _tamari_covers,
-                      "Tamari, Nieuw Arch. Wisk. 10 (1962); Huang and Tamari, JCTA 13 (1972)"),
-    "stanley": Lattice("stanley", "dyck_path", stanley_leq, stanley_meet, stanley_join,
-                       _stanley_covers, "Stanley, Fibonacci Quart. 13 (1975)"),
-    "kreweras": Lattice("kreweras", "noncrossing_partition", kreweras_leq, kreweras_meet,
-                        kreweras_join, _kreweras_covers, "Kreweras, Discrete Math. 1 (1972)"),
-})
+_LATTICES: dict[str, Lattice] = {}
+
+#: Read-only mapping from each lattice name to its :class:`Lattice`, in registration order.
+LATTICES = MappingProxyType(_LATTICES)
+
+
+def register_lattice(spec: Lattice) -> Lattice:
+    """Add a lattice to :data:`LATTICES` (its tests and :func:`lattice` then cover it).
+
+    Raises
+    ------
+    TypeError
+        If ``spec`` is not a :class:`Lattice`.
+    ValueError
+        If the name is taken or the family is unknown.
+    """
+    if not isinstance(spec, Lattice):
+        msg = f"register_lattice expects a Lattice, got {type(spec).__name__}"
+        raise TypeError(msg)
+    if spec.name in _LATTICES:
+        msg = f"the lattice name {spec.name!r} is already registered"
+        raise ValueError(msg)
+    family_class(spec.family)  # raises UnknownFamily, listing the families
+    _LATTICES[spec.name] = spec
+    return spec
+
+
+def unregister_lattice(name: str) -> Lattice:
+    """Remove a lattice added by :func:`register_lattice` and return it (built-ins stay).
+
+    Raises
+    ------
+    UnknownLattice
+        If no lattice has that name (the message lists them).
+    ValueError
+        For a built-in lattice.
+    """
+    spec = _get(name)
+    if name in _BUILTIN:
+        msg = f"{name!r} is a built-in lattice and cannot be unregistered"
+        raise ValueError(msg)
+    del _LATTICES[name]
+    return spec
+
+
+def _get(name: str) -> Lattice:
+    try:
+        return _LATTICES[name]
+    except (KeyError, TypeError):
+        msg = f"unknown lattice {name!r}; choose one of {', '.join(sorted(_LATTICES))}"
+        raise UnknownLattice(msg) from None
+
+
+register_lattice(Lattice(
+    "tamari", "binary_tree", tamari_leq, tamari_meet, tamari_join, _tamari_covers,
+    "Tamari, Nieuw Arch. Wisk. 10 (1962); Huang and Tamari, JCTA 13 (1972)"))
+register_lattice(Lattice(
+    "stanley", "dyck_path", stanley_leq, stanley_meet, stanley_join, _stanley_covers,
+    "Stanley, Fibonacci Quart. 13 (1975)"))
+register_lattice(Lattice(
+    "kreweras", "noncrossing_partition", kreweras_leq, kreweras_meet, kreweras_join,
+    _kreweras_covers, "Kreweras, Discrete Math. 1 (1972)"))
+_BUILTIN = frozenset(_LATTICES)
 
 
 def lattice(name: str, n: int) -> nx.DiGraph:
@@ -414,11 +469,7 @@ def lattice(name: str, n: int) -> nx.DiGraph:
     >>> g.number_of_nodes(), g.number_of_edges()
     (5, 5)
     """
-    try:
-        spec = LATTICES[name]
-    except (KeyError, TypeError):
-        msg = f"unknown lattice {name!r}; choose one of {', '.join(sorted(LATTICES))}"
-        raise UnknownLattice(msg) from None
+    spec = _get(name)
     n = check_size(n, "n")
     if n > LATTICE_MAX_SIZE:
         msg = (f"the {name} lattice of size {n} has C_{n} elements; Hasse diagrams are built up "

@@ -163,3 +163,31 @@ def test_meet_and_join_laws_for_larger_sizes(name, data):
     assert spec.meet(spec.meet(x, y), z) == spec.meet(x, spec.meet(y, z))
     for cover in spec.covers(x):
         assert spec.leq(x, cover) and cover != x
+
+
+def _stanley_down_covers(p):
+    return [q for q in catalan.iterate("dyck_path", p.size) if p in L.LATTICES["stanley"].covers(q)]
+
+
+def test_register_a_lattice():
+    # The dual of the Stanley lattice, registered like a user's: lattice() builds it.
+    dual = L.Lattice("stanley_dual", "dyck_path", lambda p, q: L.stanley_leq(q, p),
+                     L.stanley_join, L.stanley_meet, _stanley_down_covers)
+    L.register_lattice(dual)
+    try:
+        graph = L.lattice("stanley_dual", 4)
+        assert nx.utils.graphs_equal(graph, nx.DiGraph(catalan.stanley_lattice(4).reverse(),
+                                                       **graph.graph))
+        with pytest.raises(ValueError, match="already registered"):
+            L.register_lattice(dual)
+    finally:
+        L.unregister_lattice("stanley_dual")
+    assert "stanley_dual" not in L.LATTICES
+    with pytest.raises(ValueError, match="built-in"):
+        L.unregister_lattice("tamari")
+    with pytest.raises(L.UnknownLattice):
+        L.unregister_lattice("stanley_dual")
+    with pytest.raises(TypeError):
+        L.register_lattice("tamari")
+    with pytest.raises(catalan.UnknownFamily):
+        L.register_lattice(L.Lattice("x", "dyck", abs, abs, abs, abs))
