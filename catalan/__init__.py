@@ -12,7 +12,7 @@ statistics and drawings.
 """
 
 from catalan._version import __version__
-from catalan.arrays import ArrayTooLarge, enumerate_array, get_memory_limit, set_memory_limit
+from catalan.arrays import ArrayTooLarge, enumerate_array
 from catalan.ascii_art import ascii_art
 from catalan.biased_sampler import LukasiewiczState, sample_lukasiewicz
 from catalan.bijections import (
@@ -42,7 +42,7 @@ from catalan.bijections import (
     zeta_map,
 )
 from catalan.drawing import draw, to_png, to_svg
-from catalan.errors import InvalidObject, UnknownFamily
+from catalan.errors import InvalidObject, TooLarge, UnknownFamily, WrongFamily
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -94,6 +94,7 @@ from catalan.lattices import (
     tamari_meet,
     unregister_lattice,
 )
+from catalan.limits import get_memory_limit, set_memory_limit
 from catalan.numbers import ballot_number, catalan_number, narayana_number
 from catalan.ranking import rank, rank_array, unrank, unrank_array
 from catalan.registry import (
@@ -147,6 +148,7 @@ __all__ = [
     "OrderedTree",
     "Parentheses",
     "SizeMismatch",
+    "TooLarge",
     "Triangulation",
     "UnknownAutomorphism",
     "UnknownBijection",
@@ -156,6 +158,7 @@ __all__ = [
     "UnknownStatistic",
     "VerificationError",
     "VerificationReport",
+    "WrongFamily",
     "YoungTableau",
     "__version__",
     "area_sequence_to_dyck_path",

@@ -30,7 +30,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from planning._checks import check_free_cell
-from planning.grid import GridMap
+from planning.grid import GridMap, check_grid
 
 __all__ = ["GridGraph", "GridPathResult", "grid_graph", "octile_distance", "shortest_grid_path"]
 
@@ -237,6 +237,7 @@ def shortest_grid_path(
     >>> shortest_grid_path(GridMap.from_text("#.\\n.#")).reason
     'the goal (1, 1) is not reachable from the start (0, 0)'
     """
+    check_grid(grid)
     source = check_free_cell("start", grid.start if start is None else start, grid.blocked)
     target = check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked)
     return grid_graph(grid.blocked).search(source, target)
