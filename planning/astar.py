@@ -9,9 +9,9 @@ move is a segment free under the ``segment`` collision model (:mod:`planning.sig
 closed squares a diagonal step meets are its two end cells and its two side cells.
 
 The graph of the free cells is built with numpy as a CSR matrix (:class:`GridGraph`, cached per
-map) and searched by :func:`scipy.sparse.csgraph.dijkstra` from the start, first within a
-distance limit (an upper bound guess from the octile distance), widened to the whole map only
-when the goal lies beyond it. The module keeps its historical name (it used networkx's A*).
+map) and searched by :func:`scipy.sparse.csgraph.dijkstra`: for a query that is short for its map,
+first from both ends at once within half a distance guess from the octile distance (exact
+whenever the optimum is within the guess), else from the start over the whole map. The module keeps its historical name (it used networkx's A*).
 
 Reference: E. W. Dijkstra, "A note on two problems in connexion with graphs", Numerische
 Mathematik 1:269-271, 1959; N. Sturtevant, "Benchmarks for Grid-Based Pathfinding", IEEE
@@ -142,28 +142,48 @@ class GridGraph:
 
         Notes
         -----
-        One :func:`scipy.sparse.csgraph.dijkstra` run from the start limited to
-        ``1.5 * octile + 8``, and a second, unlimited one only when the goal lies beyond; each
-        costs at most O(n log n) for ``n`` free cells.
+        First a bidirectional search for a path of length at most ``L = 1.25 octile + 4``:
+        one :func:`scipy.sparse.csgraph.dijkstra` call labels the cells within ``L/2 + sqrt 2``
+        of the start and of the goal, and the least sum ``d_s(v) + d_t(v)`` over the cells is
+        the optimum when it is ``<= L`` (on a shortest path of length ``D <= L``, the last cell
+        with ``d_s <= D/2`` has ``d_t <= D/2 + sqrt 2``; no sum is below ``D``). That labels
+        two discs of half the radius, about half the cells of one search to the goal; it is
+        tried only when the two discs hold fewer than half the free cells (scipy's search
+        labels the whole map, so only then does the limit pay). Otherwise, or when the sum
+        is larger, one unlimited Dijkstra run from the start settles it. Each costs at most
+        O(n log n) for ``n`` free cells; on long queries it is one run of scipy's Dijkstra.
         """
         source = int(self.index[start[1], start[0]])
         target = int(self.index[goal[1], goal[0]])
-        dist = pred = None
-        for limit in (1.5 * octile_distance(start, goal) + 8.0, np.inf):
+        bound = 1.25 * octile_distance(start, goal) + 4.0
+        nodes = None
+        if 4.0 * math.pi * (bound / 2 + SQRT2) ** 2 < len(self.cells):  # discs < half the map
+            dist, pred = dijkstra(self.matrix, directed=True, indices=[source, target],
+                                  return_predecessors=True, limit=bound / 2 + SQRT2 + 1e-9)
+            total = dist[0] + dist[1]
+            meet = int(np.argmin(total))
+            if total[meet] <= bound:
+                nodes = (_walk_back(pred[0], meet, source)[::-1]
+                         + _walk_back(pred[1], meet, target)[1:])
+        if nodes is None:
             dist, pred = dijkstra(self.matrix, directed=True, indices=source,
-                                  return_predecessors=True, limit=limit)
-            if np.isfinite(dist[target]):
-                break
-        else:
-            reason = f"the goal {tuple(goal)} is not reachable from the start {tuple(start)}"
-            return GridPathResult((), math.inf, False, reason)
-        nodes = [target]
-        while nodes[-1] != source:
-            nodes.append(int(pred[nodes[-1]]))
-        cells = self.cells[nodes[::-1]]
+                                  return_predecessors=True)
+            if not np.isfinite(dist[target]):
+                reason = f"the goal {tuple(goal)} is not reachable from the start {tuple(start)}"
+                return GridPathResult((), math.inf, False, reason)
+            nodes = _walk_back(pred, target, source)[::-1]
+        cells = self.cells[nodes]
         steps = np.abs(np.diff(cells, axis=0)).sum(axis=1)
         length = float(np.count_nonzero(steps == 1) + SQRT2 * np.count_nonzero(steps == 2))
         return GridPathResult(tuple(map(tuple, cells.tolist())), length, True, "")
+
+
+def _walk_back(pred: np.ndarray, node: int, root: int) -> list[int]:
+    """The nodes from ``node`` back to ``root`` along a Dijkstra predecessor array."""
+    nodes = [node]
+    while nodes[-1] != root:
+        nodes.append(int(pred[nodes[-1]]))
+    return nodes
 
 
 @lru_cache(maxsize=8)

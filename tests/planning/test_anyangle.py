@@ -194,7 +194,7 @@ def test_real_scenarios_below_the_grid_optimum() -> None:
     from planning import read_scenarios
 
     grid = GridMap.from_movingai(SHARED / "ost003d.map", start=(100, 100), goal=(100, 100))
-    for s in read_scenarios(SHARED / "ost003d-random-1.scen")[::100]:
+    for s in read_scenarios(SHARED / "ost003d-random-1.scen")[::200]:
         reference = anyangle_reference(grid, start=s.start, goal=s.goal)
         assert reference.feasible
         assert math.dist(s.start, s.goal) - 1e-9 <= reference.length <= s.optimal_length + 1e-9

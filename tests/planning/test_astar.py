@@ -186,7 +186,7 @@ def test_search_beyond_the_first_limit() -> None:
     blocked[1:, 20] = True  # a wall with a gap at the bottom only
     grid = GridMap.from_array(blocked, start=(19, 40), goal=(21, 40))
     result = shortest_grid_path(grid)
-    assert result.length > 1.5 * octile_distance((19, 40), (21, 40)) + 8
+    assert result.length > 1.25 * octile_distance((19, 40), (21, 40)) + 4  # beyond the guess
     assert result.length == pytest.approx(_nxgrid.nx_shortest(blocked, (19, 40), (21, 40))[1])
 
 
@@ -202,3 +202,27 @@ def test_real_scenarios_optimal_lengths() -> None:
     for s in scenarios[::4]:
         result = shortest_grid_path(grid, start=s.start, goal=s.goal)
         assert result.length == pytest.approx(s.optimal_length, abs=1e-6)
+
+
+def test_short_queries_on_a_large_map() -> None:
+    """Queries short for their map take the bidirectional limited search; same optima."""
+    rng = np.random.default_rng(77)
+    blocked = rng.random((60, 60)) < 0.3
+    free = np.argwhere(~blocked)
+    grid = GridMap.from_array(blocked, start=tuple(free[0][::-1]), goal=tuple(free[0][::-1]))
+    graph = _nxgrid.nx_grid_graph(blocked)
+    import networkx as nx
+
+    for _ in range(30):
+        y, x = free[rng.integers(len(free))]
+        near = free[(np.abs(free - (y, x)).max(axis=1) <= 8)]
+        v, u = near[rng.integers(len(near))]
+        a, b = (int(x), int(y)), (int(u), int(v))
+        result = shortest_grid_path(grid, start=a, goal=b)
+        try:
+            expected = nx.astar_path_length(graph, a, b, heuristic=math.dist, weight="weight")
+        except nx.NetworkXNoPath:
+            expected = math.inf
+        assert result.length == pytest.approx(expected, rel=1e-12)
+        if result.feasible:
+            _pathcheck.check_path(blocked, result.path, a, b, result.length)
