@@ -31,8 +31,8 @@ of the time ratio to pathfinding on the same query; > 1 means faster than pathfi
 
 ``python benchmarks/bench_movingai.py [--quick] [--queries N] [--plan-every K]``: ``--quick``
 runs every tenth scenario and 20 queries per other map; ``--plan-every K`` runs the planner on
-every K-th query only (the others on all). The full run takes about 15 minutes on the loaded
-2-core machine, most of it in ``plan`` and pathfinding; ``--quick`` about 2.
+every K-th query only (the others on all). The full run took about 3 minutes on the loaded
+2-core machine (1800 queries, five methods each), ``--quick`` well under a minute.
 """
 
 from __future__ import annotations
