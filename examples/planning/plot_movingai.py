@@ -6,7 +6,7 @@ The street map ``Berlin_1_256`` of the Moving AI Lab benchmarks (N. Sturtevant, 
 Grid-Based Pathfinding", 2012; Open Data Commons Attribution License), read with
 :meth:`planning.GridMap.from_movingai`. No path of the paper's diagonal family avoids its
 buildings, but the ``"monotone"`` family (every up-right lattice path) has one: its exact optimum
-(:func:`planning.optimal_path`, red) is compared with the 8-connected A* path
+(:func:`planning.optimal_path`, red) is compared with the 8-connected optimum
 (:func:`planning.shortest_grid_path`, blue), which may also move down and left.
 
 The data lives outside the repository (``../shared/data/movingai``); on a fresh clone this
@@ -43,16 +43,16 @@ else:
     grid = planning.GridMap.from_array(blocked, name="generated city blocks")
 
 best = planning.optimal_path(grid, family="monotone", collision="segment")
-astar = planning.shortest_grid_path(grid)
+grid_path = planning.shortest_grid_path(grid)
 diagonal = planning.optimal_path(grid, family="diagonal", collision="segment")
 
 fig, ax = plt.subplots(figsize=(7.5, 7.5))
-planning.draw_map(grid, astar.path, ax=ax, alpha=0.9, color="tab:blue", linewidth=1.5)
+planning.draw_map(grid, grid_path.path, ax=ax, alpha=0.9, color="tab:blue", linewidth=1.5)
 planning.draw_map(grid, best, ax=ax, alpha=1.0, color="tab:red", linewidth=1.5,
                   title=f"{grid.name}: {grid.width} x {grid.height}")
 ax.plot([], [], color="tab:red", label=f"monotone optimum, {best.length:.1f}")
-ax.plot([], [], color="tab:blue", label=f"8-connected A*, {astar.length:.1f}")
+ax.plot([], [], color="tab:blue", label=f"8-connected optimum, {grid_path.length:.1f}")
 ax.legend(loc="lower right")
 print(f"diagonal family: {diagonal.reason if not diagonal.feasible else diagonal.length}")
-print(f"monotone family optimum: {best.length:.2f}; A*: {astar.length:.2f}")
+print(f"monotone family optimum: {best.length:.2f}; 8-connected: {grid_path.length:.2f}")
 plt.show()
