@@ -17,9 +17,10 @@ from catalan._version import __version__
 from planning.astar import GridPathResult, shortest_grid_path
 from planning.benchmark_maps import benchmark_map_descriptions, benchmark_maps
 from planning.drawing import draw_map
-from planning.errors import InvalidCell, MapError, MapFormatError, PathOptionError
 
 # Sampled paths, the objective and the exact baselines
+from planning.encodings import ENCODINGS, Encoding
+from planning.errors import InvalidCell, MapError, MapFormatError, PathOptionError
 from planning.exact import count_paths, optimal_path, sample_feasible
 from planning.geometry import Frame
 from planning.grid import GridMap
@@ -53,6 +54,7 @@ from planning.study import Study, StudyResult, load_study
 
 __all__ = [
     "DPS",
+    "ENCODINGS",
     "OPTIMIZERS",
     "PRESETS",
     "PSO",
@@ -62,6 +64,7 @@ __all__ = [
     "DEBest",
     "DERand",
     "DESim",
+    "Encoding",
     "Frame",
     "GridMap",
     "GridPathResult",

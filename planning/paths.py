@@ -8,7 +8,8 @@ checked for collisions, all paths at once.
 **Rectangles.** For a frame of ``a`` column steps and total climb ``b`` the climbs
 :math:`s_1..s_{a+1}` follow the paper's equations with :math:`U_x = b - Y_{x-1}`,
 :math:`L_x = \min(\max(0, \lceil x b / a \rceil - Y_{x-1}), U_x)` and
-:math:`\lambda_x = r_x ((x-1)/(a+1))^\alpha`. For a square frame (``a = b = N - 1``) this is
+:math:`\lambda_x = r_x ((x-1)/(a+1))^\alpha` (``offset=1``, the default; ``offset=0`` uses
+:math:`x/(a+1)`, equation 13). For a square frame (``a = b = N - 1``) this is
 exactly the paper (:math:`\max(0, x - Y_{x-1}) = 1 - \mathrm{sgn}(S_x)`), and the climbs are a
 Lukasiewicz word of ``N`` nodes with :math:`P_x = (x, t_1 + \dots + t_x)`.
 
@@ -42,7 +43,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan._checks import check_size
-from catalan.biased_sampler import check_alpha, climb_block, factor_table
+from catalan.biased_sampler import check_alpha, check_offset, climb_block, factor_table
 from planning.geometry import COLLISIONS, Frame, _choose
 
 if TYPE_CHECKING:
@@ -236,6 +237,7 @@ def sample_paths(
     start: tuple[int, int] | None = None,
     goal: tuple[int, int] | None = None,
     stop_at_collision: bool = True,
+    offset: int = 1,
 ) -> PathBatch:
     """Draw ``size`` paths from start to goal with Parque's sampler and check them for collisions.
 
@@ -257,6 +259,9 @@ def sample_paths(
     stop_at_collision : bool, optional
         True: as Algorithm 1, a path ends at its first collision (climbs after it are ``-1``);
         False: complete every path and count its colliding segments.
+    offset : {1, 0}, optional
+        The reading of the sampler's index: 1 (default) :math:`((x-1)/(a+1))^\alpha`, 0
+        :math:`(x/(a+1))^\alpha` (equation 13); see :mod:`catalan.biased_sampler`.
 
     Returns
     -------
@@ -304,6 +309,7 @@ def sample_paths(
     collision = _choose("collision model", collision, COLLISIONS)
     frame = _frame(grid, side, family, start, goal)
     k = check_size(size, "size")
+    offset = check_offset(offset)
     alphas = check_alpha(alpha)
     try:
         alphas = np.ascontiguousarray(np.broadcast_to(alphas, (k,)))
@@ -321,7 +327,7 @@ def sample_paths(
         hi = min(k, lo + _BLOCK_PATHS)
         r = gen.random((rows, hi - lo))
         climbs, checker = sample_and_check(frame, alphas[lo:hi], r, collision,
-                                           stop=stop_at_collision)
+                                           stop=stop_at_collision, offset=offset)
         t[:, lo:hi] = climbs
         first[lo:hi], lengths[lo:hi], counts[lo:hi] = (
             checker.first, checker.length, checker.count)
@@ -332,14 +338,17 @@ def sample_paths(
 
 
 def draw_climbs(frame: Frame, alphas: np.ndarray, r: np.ndarray,
-                on_row: Any = None) -> np.ndarray:
+                on_row: Any = None, *, offset: int = 1, factors: Any = None) -> np.ndarray:
     """The climbs ``(a + 1, m)`` (float, integer valued) for the uniforms ``r`` (module docstring).
 
     ``r`` has ``a + 1`` rows (``a + 2`` for the monotone family) and is overwritten. ``on_row``
     is passed to :func:`catalan.biased_sampler.climb_block` (diagonal family only).
+    ``factors`` is a ready ``(table, index)`` of factors (an encoding's,
+    :meth:`planning.encodings.Encoding.lambdas`), else they are the paper's for ``alphas``
+    and ``offset``.
     """
     n = frame.n_entries
-    table, index = factor_table(n, n, alphas)
+    table, index = factor_table(n, n, alphas, offset) if factors is None else factors
     words = climb_block(r[:n], frame.targets(), frame.b, table, index, on_row)
     if frame.family == "monotone" and n > 1:
         shift = np.minimum(np.floor(r[n] * n), n - 1).astype(np.int64)
@@ -349,7 +358,7 @@ def draw_climbs(frame: Frame, alphas: np.ndarray, r: np.ndarray,
 
 
 def sample_and_check(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str, *,
-                     stop: bool) -> tuple[np.ndarray, Any]:
+                     stop: bool, offset: int = 1, factors: Any = None) -> tuple[np.ndarray, Any]:
     """Draw the climbs for ``r`` and check them; fused column by column for the diagonal family.
 
     With ``stop`` and the diagonal family, sampling ends as soon as every path of the block has
@@ -357,14 +366,16 @@ def sample_and_check(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision:
     the climbs (``-1`` after a path's first collision when ``stop``) and the checker.
     """
     if r.shape[1] <= _SMALL_BATCH:
-        return _plain_block(frame, alphas, r, collision, stop=stop)
+        return _plain_block(frame, alphas, r, collision, stop=stop, offset=offset,
+                            factors=factors)
     checker = _Checker(frame, collision, r.shape[1], stop=stop)
     if frame.family == "monotone":
-        climbs = draw_climbs(frame, alphas, r)
+        climbs = draw_climbs(frame, alphas, r, offset=offset, factors=factors)
         for x in range(1, frame.a + 2):
             checker.column(x, climbs[x - 1])
         return climbs, checker
-    climbs = draw_climbs(frame, alphas, r, on_row=lambda i, row: checker.column(i + 1, row))
+    climbs = draw_climbs(frame, alphas, r, on_row=lambda i, row: checker.column(i + 1, row),
+                         offset=offset, factors=factors)
     if checker.columns_done < frame.a + 1:  # stopped early: every path has collided
         climbs[checker.columns_done:] = -1.0
     return climbs[: frame.a + 1], checker
@@ -378,7 +389,7 @@ class _Outcome:
 
 
 def _plain_block(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str, *,
-                 stop: bool) -> tuple[np.ndarray, _Outcome]:
+                 stop: bool, offset: int = 1, factors: Any = None) -> tuple[np.ndarray, _Outcome]:
     """:func:`sample_and_check` one path at a time in plain Python, for small batches.
 
     The same operations in the same order as the vectorised code (the factors come from the
@@ -386,7 +397,7 @@ def _plain_block(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str
     """
     n, m = frame.n_entries, r.shape[1]
     a, b = frame.a, frame.b
-    table, index = factor_table(n, n, alphas)
+    table, index = factor_table(n, n, alphas, offset) if factors is None else factors
     targets = frame.targets().tolist()
     seglen = np.sqrt(1.0 + np.arange(b + 1, dtype=np.float64) ** 2).tolist()
     flat = frame.transition_bytes(collision)  # the whole table as bytes, if it is cached

@@ -1,0 +1,193 @@
+r"""Encodings: what the optimizers search, each a parameterisation of the ordered-tree sampler.
+
+Parque's sampler draws the climbs of a path entry by entry,
+:math:`t_i = \lfloor L_i + \lambda_i (U_i - L_i) + \frac12 \rfloor` with
+:math:`\lambda_i = r_i ((i - o)/n)^\alpha` (:mod:`catalan.biased_sampler`; ``o`` is the
+offset). Every choice of :math:`\lambda_i \in [0, 1]` keeps :math:`t_i` in
+:math:`[L_i, U_i]`, so *every* sequence of lambdas gives a valid Lukasiewicz word (a path of
+the family), and every word is reached by some sequence. An *encoding* maps a parameter vector
+``x`` of dimension ``D`` to the lambdas, i.e. to the pair :math:`(r_i, \phi_i)` with
+:math:`\lambda_i = r_i \phi_i`:
+
+``"paper"`` (``D = 1``, the default)
+    The paper: ``x = (alpha,)``, :math:`\phi_i = ((i - o)/n)^\alpha`, :math:`r_i` the
+    objective's uniforms (fresh or common). The search is one-dimensional.
+``"segments"`` (``D = 5``)
+    Piecewise alpha: the ``n`` entries are cut into five equal runs of columns and run ``s``
+    uses its own :math:`\alpha_s`, :math:`\phi_i = ((i - o)/n)^{\alpha_{s(i)}}`, with the
+    objective's uniforms. ``x`` lies in the alpha box in every coordinate.
+``"knots"`` (``D = 6``)
+    Common random numbers optimised: the uniforms :math:`r_i` are not drawn but set by the
+    optimizer, through six knots :math:`u_1..u_6 \in [0, 1]` at evenly spaced entries,
+    interpolated linearly and cubed, :math:`r_i = u(i)^3`, with :math:`\phi_i = 1`
+    (``alpha = 0``). The cube spreads the small lambdas that give flat runs and diagonal
+    steps (:math:`\lambda_i (U_i - L_i) < \frac12`) over as much of the box as the climbs.
+    The path is a deterministic function of ``x`` (the objective's uniforms are drawn, so the
+    stream keeps its layout, but only the monotone family's rotation uses them).
+
+Each encoding is searched by the same ten optimizers over its box (:meth:`Encoding.bounds`).
+
+Examples
+--------
+>>> import numpy as np
+>>> enc = ENCODINGS["knots"]
+>>> enc.dim, enc.bounds((0.0, 10.0))[0]
+(6, (0.0, 1.0))
+>>> r, table, index = enc.lambdas(np.full((2, 6), 0.5), np.zeros((8, 2)), 8, offset=1)
+>>> r.shape, float(r[0, 0]), table.shape, index
+((8, 2), 0.125, (8, 1), None)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from catalan.biased_sampler import factor_table
+from planning.errors import PathOptionError
+
+__all__ = ["ENCODINGS", "Encoding", "check_encoding"]
+
+
+@dataclass(frozen=True)
+class Encoding:
+    """A parameterisation of the sampler's lambdas (module docstring).
+
+    Attributes
+    ----------
+    name : str
+    dim : int
+        The dimension ``D`` of a parameter vector.
+    kind : str
+        ``"alpha"`` (one alpha), ``"segments"`` (one alpha per run of columns) or
+        ``"knots"`` (optimised uniforms).
+    """
+
+    name: str
+    dim: int
+    kind: str
+
+    def bounds(self, alpha_bounds: tuple[float, float]) -> list[tuple[float, float]]:
+        """The search box: the alpha box per alpha coordinate, ``[0, 1]`` per knot.
+
+        Examples
+        --------
+        >>> ENCODINGS["segments"].bounds((0.0, 10.0))[:2]
+        [(0.0, 10.0), (0.0, 10.0)]
+        """
+        if self.kind == "knots":
+            return [(0.0, 1.0)] * self.dim
+        return [tuple(float(v) for v in alpha_bounds)] * self.dim  # type: ignore[misc]
+
+    def check(self, x: np.ndarray) -> np.ndarray:
+        """``x`` as a float array ``(m, D)`` of valid parameters, or raise naming the bad one.
+
+        Alphas must be ``>= 0`` (``inf`` allowed), knots in ``[0, 1]``.
+
+        Raises
+        ------
+        PathOptionError
+            For a wrong shape or a value outside the domain.
+        """
+        arr = np.asarray(x, dtype=np.float64)
+        if arr.ndim == 1 and self.dim == 1:
+            arr = arr[:, None]
+        if arr.ndim != 2 or arr.shape[1] != self.dim:
+            msg = (f"encoding {self.name!r} takes parameter vectors of length {self.dim}; "
+                   f"got an array of shape {np.shape(x)}")
+            raise PathOptionError(msg)
+        hi = 1.0 if self.kind == "knots" else np.inf
+        bad = np.argwhere(~((arr >= 0.0) & (arr <= hi)))
+        if bad.size:
+            i, j = (int(v) for v in bad[0])
+            what = "knots lie in [0, 1]" if self.kind == "knots" else "alphas are >= 0"
+            msg = (f"encoding {self.name!r}: parameter {j} of vector {i} is "
+                   f"{float(arr[i, j])!r}; {what}")
+            raise PathOptionError(msg)
+        return arr
+
+    def lambdas(self, x: np.ndarray, r: np.ndarray, n: int, *, offset: int = 1
+                ) -> tuple[np.ndarray, np.ndarray, Any]:
+        r"""The sampler's inputs for the parameter vectors ``x`` (checked, ``(m, D)``).
+
+        Returns ``(r, table, index)`` for :func:`catalan.biased_sampler.climb_block`: the
+        numbers :math:`r_i` (``(n, m)``, the given uniforms' first ``n`` rows, or the knots'
+        values) and the factor table with its column index, so that
+        :math:`\lambda_i = r_i \cdot \mathrm{table}[i, \mathrm{index}_j]`.
+
+        Parameters
+        ----------
+        x : ndarray, shape (m, D)
+        r : ndarray, shape (n, m) or more rows
+            The objective's uniforms for these paths (entry-major).
+        n : int
+            Number of entries (the frame's climbs).
+        offset : {1, 0}, optional
+            The reading of the sampler's index (:mod:`catalan.biased_sampler`).
+        """
+        m = x.shape[0]
+        if self.kind == "alpha":
+            table, index = factor_table(n, n, x[:, 0], offset)
+            return r[:n], table, index
+        if self.kind == "segments":
+            runs = np.minimum((np.arange(n) * self.dim) // max(n, 1), self.dim - 1)
+            base = (np.arange(n, dtype=np.float64) + (1 - offset)) / n
+            table = np.power(base[:, None], x[:, runs].T)
+            return r[:n], table, np.arange(m)
+        weights = _knot_weights(n, self.dim)
+        values = weights @ x.T  # (n, m): the knots interpolated linearly
+        np.power(values, 3, out=values)
+        np.clip(values, 0.0, 1.0, out=values)
+        return values, np.ones((n, 1)), None
+
+
+def _knot_weights(n: int, k: int) -> np.ndarray:
+    """``(n, k)`` weights of linear interpolation between ``k`` evenly spaced knots.
+
+    Row ``i`` interpolates at entry ``i`` between knots placed at ``linspace(0, n - 1, k)``
+    (equal to :func:`numpy.interp` of the knot values).
+    """
+    out = np.zeros((n, k))
+    if k == 1 or n == 1:
+        out[:, 0] = 1.0
+        return out
+    pos = np.arange(n) * (k - 1) / (n - 1)
+    left = np.minimum(np.floor(pos).astype(np.int64), k - 2)
+    frac = pos - left
+    rows = np.arange(n)
+    out[rows, left] = 1.0 - frac
+    out[rows, left + 1] = frac
+    return out
+
+
+#: The encodings by name (module docstring); ``"paper"`` is the default everywhere.
+ENCODINGS = {
+    "paper": Encoding("paper", 1, "alpha"),
+    "segments": Encoding("segments", 5, "segments"),
+    "knots": Encoding("knots", 6, "knots"),
+}
+
+
+def check_encoding(name: Any) -> Encoding:
+    """The encoding called ``name`` (a key of :data:`ENCODINGS`), or raise listing the choices.
+
+    Raises
+    ------
+    PathOptionError
+        For an unknown name.
+
+    Examples
+    --------
+    >>> check_encoding("paper").dim
+    1
+    >>> check_encoding("spline")
+    Traceback (most recent call last):
+    ...
+    planning.errors.PathOptionError: unknown encoding 'spline'; choose one of knots, paper, segments
+    """
+    if isinstance(name, str) and name in ENCODINGS:
+        return ENCODINGS[name]
+    msg = f"unknown encoding {name!r}; choose one of {', '.join(sorted(ENCODINGS))}"
+    raise PathOptionError(msg)

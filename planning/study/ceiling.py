@@ -1,0 +1,207 @@
+"""The sampler's ceiling: the shortest path a fixed alpha reaches with a given number of samples.
+
+An optimizer of alpha can at best find the alpha whose paths are shortest, and with ``budget``
+evaluations it sees ``budget`` paths. :func:`sampler_ceiling` measures that limit directly:
+for every alpha of a grid it draws ``budget`` paths (:func:`planning.sample_paths`) and keeps
+the shortest collision-free one; the best over the grid is what an oracle that knew the best
+alpha in advance would get from the same number of samples. Compared with the exact optimum
+(:func:`planning.optimal_path`) it separates the two limits of the paper's scheme: the search
+for alpha (optimizers below the ceiling) and the one-number encoding (a ceiling far above the
+optimum).
+
+``python -m planning.study.ceiling -o ceiling.csv [--study NAME=FOLDER ...]`` writes the table
+of the docs' study page: per map the optimum, the ceiling with the study's budget and with 100
+times it (and their alphas), and for each given study folder the best and the median final
+length over all its runs. The sampled values are kept in ``FILE`` with the suffix ``.json``
+and reused while the budget, factor, seed and grid are the same (the 100x column costs about
+7.5 million samples per map).
+
+**Seeding.** Alpha ``k`` of map ``m`` draws from ``SeedSequence(seed, spawn_key=(name_key(m),
+k))`` (:func:`planning.study.seeding.name_key`), so a map's ceiling does not depend on the
+other maps or on the budget's block structure beyond the stream itself.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from planning.exact import optimal_path
+from planning.paths import sample_paths
+from planning.study.seeding import name_key
+from planning.study.store import write_atomic
+
+__all__ = ["CEILING_ALPHAS", "ceiling_table", "ceiling_values", "main", "sampler_ceiling"]
+
+#: The alpha grid: steps of 0.05 up to 3 (every collision-free window of the 20 maps starts
+#: below 3), then steps of 0.5 to 10, the box's end.
+CEILING_ALPHAS = np.round(np.concatenate([np.arange(0.0, 3.0, 0.05),
+                                          np.arange(3.0, 10.001, 0.5)]), 2)
+
+_CHUNK = 65536
+
+
+def sampler_ceiling(
+    grid: Any,
+    *,
+    budget: int = 1000,
+    alphas: Sequence[float] | np.ndarray = CEILING_ALPHAS,
+    seed: int = 2026,
+    collision: str = "segment",
+    side: str = "above",
+    family: str = "diagonal",
+    offset: int = 1,
+) -> tuple[float, float]:
+    """The shortest collision-free path among ``budget`` samples at the best alpha of a grid.
+
+    Returns ``(length, alpha)``: the minimum over ``alphas`` of the shortest feasible length
+    among ``budget`` paths drawn at that alpha, and the alpha that reached it (``inf`` and
+    ``nan`` when no sample of any alpha is feasible).
+
+    Notes
+    -----
+    Cost: ``len(alphas) * budget`` path samples (about a million per second on one core at
+    50 x 50).
+
+    Examples
+    --------
+    >>> from planning import benchmark_maps, optimal_path
+    >>> grid = benchmark_maps()["map03"]
+    >>> length, alpha = sampler_ceiling(grid, budget=200, alphas=[0.0, 0.5, 1.0, 2.0])
+    >>> bool(optimal_path(grid).length <= length < 80), alpha in (0.0, 0.5, 1.0, 2.0)
+    (True, True)
+    """
+    key = name_key(grid.name or "map")
+    best, best_alpha = math.inf, math.nan
+    for k, alpha in enumerate(np.asarray(alphas, dtype=float)):
+        gen = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(key, k)))
+        left = int(budget)
+        while left > 0:
+            size = min(left, _CHUNK)
+            batch = sample_paths(grid, float(alpha), size=size, rng=gen, side=side,
+                                 collision=collision, family=family, offset=offset)
+            if batch.feasible.any():
+                shortest = float(batch.lengths[batch.feasible].min())
+                if shortest < best:
+                    best, best_alpha = shortest, float(alpha)
+            left -= size
+    return best, best_alpha
+
+
+def _study_columns(folder: str | Path) -> dict[str, tuple[float, float]]:
+    """Per map: the best and the median final length over every run of the study in ``folder``
+    (infeasible runs count as ``inf`` in the median)."""
+    from planning.study.study import load_study
+
+    result = load_study(folder)
+    out = {}
+    for name in result.map_names:
+        lengths = np.array([c.length for h in result.methods for c in result.group(name, h)])
+        out[name] = (float(lengths.min()), float(np.median(lengths)))
+    return out
+
+
+def ceiling_values(maps: Any = None, *, budget: int = 1000, factor: int = 100,
+                   seed: int = 2026, alphas: Sequence[float] | np.ndarray = CEILING_ALPHAS
+                   ) -> dict[str, dict[str, float]]:
+    """Per map: the exact optimum and the ceilings with ``budget`` and ``factor * budget``.
+
+    Values are ``{"optimum", "small", "small_alpha", "large", "large_alpha"}`` floats.
+    """
+    from planning.benchmark_maps import benchmark_maps
+
+    grids = benchmark_maps() if maps is None else dict(maps)
+    out = {}
+    for name, grid in grids.items():
+        small = sampler_ceiling(grid, budget=budget, seed=seed, alphas=alphas)
+        large = sampler_ceiling(grid, budget=factor * budget, seed=seed, alphas=alphas)
+        out[name] = {"optimum": float(optimal_path(grid).length), "small": small[0],
+                     "small_alpha": small[1], "large": large[0], "large_alpha": large[1]}
+    return out
+
+
+def ceiling_table(values: dict[str, dict[str, float]], *, budget: int = 1000,
+                  factor: int = 100, studies: Sequence[tuple[str, str | Path]] = ()
+                  ) -> tuple[list[str], list[list[str]]]:
+    """The ceiling table: ``(header, rows)``, one row per map of ``values`` (two decimals).
+
+    Columns: map, exact optimum, the ceiling with ``budget`` samples and its alpha, the
+    ceiling with ``factor * budget`` samples and its alpha (from :func:`ceiling_values`),
+    then the best and the median final length of each study ``(name, folder)``.
+
+    Examples
+    --------
+    >>> values = {"m": {"optimum": 70.0, "small": 80.0, "small_alpha": 0.2, "large": 75.5,
+    ...                 "large_alpha": 0.25}}
+    >>> ceiling_table(values)[1]
+    [['m', '70.00', '80.00', '0.2', '75.50', '0.25']]
+    """
+    cols = [(name, _study_columns(folder)) for name, folder in studies]
+    header = ["map", "optimum", f"best alpha, {budget} samples", "its alpha",
+              f"best alpha, {factor * budget} samples", "its alpha"]
+    for name, _ in cols:
+        header += [f"{name}: best run", f"{name}: median run"]
+    rows = []
+    for name, v in values.items():
+        row = [name, f"{v['optimum']:.2f}", f"{v['small']:.2f}", f"{v['small_alpha']:g}",
+               f"{v['large']:.2f}", f"{v['large_alpha']:g}"]
+        for _, col in cols:
+            best, med = col.get(name, (math.nan, math.nan))
+            row += [f"{best:.2f}", f"{med:.2f}"]
+        rows.append(row)
+    return header, rows
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Write the ceiling table as CSV (``-o FILE``); see the module docstring."""
+    parser = argparse.ArgumentParser(prog="python -m planning.study.ceiling",
+                                     description=__doc__.splitlines()[0])
+    parser.add_argument("-o", "--output", required=True, help="CSV file to write")
+    parser.add_argument("--budget", type=int, default=1000)
+    parser.add_argument("--factor", type=int, default=100)
+    parser.add_argument("--seed", type=int, default=2026)
+    parser.add_argument("--study", action="append", default=[], metavar="NAME=FOLDER",
+                        help="a study folder whose best and median lengths to add")
+    args = parser.parse_args(argv)
+    studies = []
+    for item in args.study:
+        name, sep, folder = item.partition("=")
+        if not sep:
+            print(f"python -m planning.study.ceiling: error: --study takes NAME=FOLDER; got "
+                  f"{item!r}", file=sys.stderr)
+            return 2
+        studies.append((name, folder))
+    params = {"budget": args.budget, "factor": args.factor, "seed": args.seed,
+              "alphas": CEILING_ALPHAS.tolist()}
+    cache = Path(args.output).with_suffix(".json")
+    values = None
+    if cache.exists():
+        doc = json.loads(cache.read_text(encoding="ascii"))
+        if doc.get("params") == params:
+            values = doc["values"]
+            print(f"reusing the sampled ceilings of {cache}")
+    if values is None:
+        values = ceiling_values(budget=args.budget, factor=args.factor, seed=args.seed)
+        write_atomic(cache, json.dumps({"params": params, "values": values}, indent=1))
+    header, rows = ceiling_table(values, budget=args.budget, factor=args.factor,
+                                 studies=studies)
+    out = Path(args.output)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with out.open("w", newline="", encoding="ascii") as fh:
+        writer = csv.writer(fh)
+        writer.writerow(header)
+        writer.writerows(rows)
+    print(f"ceiling table of {len(rows)} maps written to {out.resolve()}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
