@@ -174,6 +174,16 @@ class Frame:
         """Number of climbs ``a + 1`` (the number of nodes of the tree in the square case)."""
         return self.a + 1
 
+    @property
+    def uniforms_per_path(self) -> int:
+        """Uniform numbers the sampler draws per path: one per climb, plus the rotation's.
+
+        ``a + 1`` for the diagonal family, ``a + 2`` for the monotone one (the last number
+        picks the rotation, see :mod:`planning.paths`). The one definition of the stream's
+        layout used by :func:`~planning.sample_paths` and :class:`~planning.PathObjective`.
+        """
+        return self.n_entries + (self.family == "monotone")
+
     def targets(self) -> np.ndarray:
         r"""Lower bounds :math:`D_x = \lceil x b / a \rceil` on :math:`Y_x`, ``x = 1..a+1``.
 

@@ -1,32 +1,71 @@
 """The one-dimensional objective f(alpha) the optimizers minimise: the length of a sampled path.
 
 Each evaluation draws path(s) with :func:`planning.sample_paths`'s machinery for the given alpha
-and scores them: a feasible path scores its length; an infeasible one scores
-``penalty + (a + 2 - x)`` where ``x`` is its first colliding segment and ``penalty = a + b + 1``
-exceeds every feasible length (a path of ``a`` unit columns and total climb ``b`` is at most
-``a + b`` long). So every infeasible path is worse than every feasible one, and better the
-further it got. With ``n_samples > 1`` the score is the best of ``n_samples`` paths.
+and scores them (:func:`path_scores`): a feasible path scores its length; an infeasible one
+scores ``penalty + (a + 2 - x)`` where ``x`` is its first colliding segment and
+``penalty = a + b + 1`` (:func:`penalty_of`) exceeds every feasible length (a path of ``a``
+unit columns and total climb ``b`` is at most ``a + b`` long). So every infeasible path is
+worse than every feasible one, and better the further it got. With ``n_samples > 1`` the score
+is the best of ``n_samples`` paths.
+
+One engine, :class:`BatchObjective`, evaluates ``K`` independent *slots* (one per optimizer
+run of a study) in one vectorised call; :class:`PathObjective`, the objective of a single run,
+is its one-slot case.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import check_size
 from catalan.paper_sampler import check_alpha
-from planning.geometry import COLLISIONS, PathOptionError, _choose
-from planning.paths import PathResult, _frame, sample_and_check
+from planning._checks import check_choice, check_count
+from planning.errors import PathOptionError
+from planning.geometry import COLLISIONS, Frame
+from planning.paths import PathResult, cached_frame, sample_and_check
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
     from planning.grid import GridMap
 
-__all__ = ["PathObjective"]
+__all__ = ["RANDOM_MODES", "BatchObjective", "PathObjective", "path_scores", "penalty_of"]
 
+#: The random modes of the objective: ``"fresh"`` uniforms per evaluation (the paper) or
+#: ``"common"`` random numbers reused by every evaluation.
 RANDOM_MODES = ("fresh", "common")
+
+
+def penalty_of(frame: Frame) -> float:
+    """The penalty ``a + b + 1`` of ``frame``: above every feasible length, below every infeasible score.
+
+    Examples
+    --------
+    >>> from planning import Frame, GridMap
+    >>> penalty_of(Frame.of(GridMap.from_array(np.zeros((3, 5), dtype=bool))))
+    7.0
+    """
+    return float(frame.a + frame.b + 1)
+
+
+def path_scores(frame: Frame, first: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """The objective's score per path: its length if feasible, else ``penalty + (a + 2 - first)``.
+
+    ``first`` is the 1-based first colliding segment (``-1``: feasible), as in
+    :attr:`planning.PathBatch.first_collision`. Reference: V. Parque, "Learning
+    Obstacle-Avoiding Lattice Paths using Swarm Heuristics" (the penalised path length; the
+    progress term ``a + 2 - first`` is ours, see the module docstring).
+
+    Examples
+    --------
+    >>> from planning import Frame, GridMap
+    >>> frame = Frame.of(GridMap.from_array(np.zeros((3, 3), dtype=bool)))
+    >>> path_scores(frame, np.array([-1, 1, 3]), np.array([2.8, 0.0, 2.0])).tolist()
+    [2.8, 8.0, 6.0]
+    """
+    return np.where(first < 0, lengths, penalty_of(frame) + (frame.a + 2 - first))
 
 
 def _path_major(gen: np.random.Generator, rows: int, paths: int,
@@ -44,6 +83,193 @@ def _path_major(gen: np.random.Generator, rows: int, paths: int,
         return np.ascontiguousarray(block)
     out[...] = block
     return out
+
+
+class BatchObjective:
+    """``K`` independent objective slots evaluated in one batch: the engine of the objective.
+
+    Slot ``k`` is exactly what a separate :class:`PathObjective` with ``rng=rngs[k]`` is: it
+    draws the uniforms of its ``m`` alphas from its own generator path by path, ``rows``
+    consecutive numbers per path in the order of the alphas (``"fresh"``), or reuses its one
+    common block, drawn once in the same layout (``"common"``), and keeps its own best path.
+    All blocks are sampled and collision-checked in one call of the machinery of
+    :func:`planning.sample_paths`; every path's climbs depend only on its own alpha and
+    uniforms, so the scores equal those of separate objectives bit for bit.
+
+    Parameters
+    ----------
+    grid : GridMap
+    rngs : sequence of SeedSequence, Generator, int or None
+        One per slot: the slot's generator is ``default_rng(rngs[k])``.
+    side, collision, family, random, n_samples, start, goal
+        As in :class:`PathObjective`.
+
+    Attributes
+    ----------
+    frame : Frame
+    rows : int
+        Uniforms per path (:attr:`Frame.uniforms_per_path`).
+    penalty : float
+        :func:`penalty_of` the frame.
+    n_evaluations : ndarray of int, shape (K,)
+        Alphas evaluated so far per slot.
+    best_value, best_alpha : ndarray, shape (K,)
+        Each slot's best score and the alpha that drew it (``inf`` and ``nan`` before any).
+    best_first : ndarray of int, shape (K,)
+        First colliding segment of each slot's best path (-1: feasible).
+    best_climbs : list of ndarray or None
+        The climbs of each slot's best path (``-1`` after a collision).
+
+    Notes
+    -----
+    Slot ``k`` draws its chunk path by path (``rows`` consecutive uniforms per path, in alpha
+    order), so its scores equal those of a separate objective evaluating the same alphas, in
+    one batch or one at a time. Cost per call: one vectorised sample-and-check over all paths,
+    O(total paths x N), plus one generator call per slot.
+
+    Examples
+    --------
+    >>> from planning import GridMap, PathObjective
+    >>> grid = GridMap.from_array(np.zeros((12, 12), dtype=bool))
+    >>> seeds = np.random.SeedSequence(3).spawn(2)
+    >>> batch = BatchObjective(grid, seeds)
+    >>> alphas = [np.array([0.5, 2.0]), np.array([1.0, 5.0, 9.0])]
+    >>> scores = batch.evaluate(alphas)
+    >>> single = PathObjective(grid, rng=seeds[1]).evaluate(alphas[1])
+    >>> bool(np.array_equal(scores[1], single))
+    True
+    """
+
+    def __init__(
+        self,
+        grid: GridMap,
+        rngs: Sequence[Any],
+        *,
+        side: str = "above",
+        collision: str = "segment",
+        family: str = "diagonal",
+        random: str = "fresh",
+        n_samples: int = 1,
+        start: tuple[int, int] | None = None,
+        goal: tuple[int, int] | None = None,
+    ) -> None:
+        self.collision = check_choice("collision model", collision, COLLISIONS)
+        self.random = check_choice("random mode", random, RANDOM_MODES)
+        self.frame = cached_frame(grid, side, family, start, goal)
+        self.n_samples = check_count("n_samples", n_samples, 1, PathOptionError)
+        self.rows = self.frame.uniforms_per_path
+        self.gens = [np.random.default_rng(r) for r in rngs]
+        self.common = ([_path_major(g, self.rows, self.n_samples) for g in self.gens]
+                       if self.random == "common" else None)
+        k = len(self.gens)
+        self.penalty = penalty_of(self.frame)
+        self.n_evaluations = np.zeros(k, dtype=np.int64)
+        self.best_value = np.full(k, np.inf)
+        self.best_alpha = np.full(k, np.nan)
+        self.best_first = np.full(k, -1, dtype=np.int64)
+        self.best_climbs: list[np.ndarray | None] = [None] * k
+
+    @property
+    def size(self) -> int:
+        """Number of slots ``K``."""
+        return len(self.gens)
+
+    def evaluate(self, alphas: Sequence[ArrayLike]) -> list[np.ndarray]:
+        """Scores of ``alphas[k]`` (a 1-D array, possibly empty) for every slot ``k``.
+
+        Raises
+        ------
+        ValueError
+            For a bad alpha (naming its slot) or not one array per slot.
+        """
+        try:
+            parts = [np.ravel(a) for a in alphas]
+            if any(p.dtype.kind not in "fiu" for p in parts):
+                raise TypeError
+        except (TypeError, ValueError):  # not plain numbers: check_alpha says what is wrong
+            parts = [check_alpha(a).ravel() for a in alphas]
+        if len(parts) != self.size:
+            msg = f"expected {self.size} arrays of alphas (one per slot), got {len(parts)}"
+            raise ValueError(msg)
+        if sum(p.size for p in parts) == 0:
+            return [np.empty(0) for _ in parts]
+        alpha_all = np.concatenate(parts)
+        try:
+            alpha_all = check_alpha(alpha_all)  # once for all slots, before any draw
+        except ValueError:
+            for k, part in enumerate(parts):  # name the slot of the bad alpha
+                check_alpha(part, f"alpha of slot {k}")
+            raise
+        return self._evaluate_checked(parts, alpha_all)
+
+    def _evaluate_checked(self, parts: list[np.ndarray],
+                          alpha_all: np.ndarray) -> list[np.ndarray]:
+        """:meth:`evaluate` for alphas already checked: ``parts`` per slot, ``alpha_all`` joined."""
+        ns = self.n_samples
+        sizes = np.array([p.size for p in parts], dtype=np.int64)
+        total = int(sizes.sum())
+        if total == 0:
+            return [np.empty(0) for _ in parts]
+        r = np.empty((self.rows, total * ns))
+        col = 0
+        for k, m in enumerate(sizes):
+            if m == 0:
+                continue
+            width = int(m) * ns
+            if self.common is not None:
+                r[:, col:col + width] = np.tile(self.common[k], (1, int(m)))
+            else:  # path by path, straight into the slot's columns
+                _path_major(self.gens[k], self.rows, width, out=r[:, col:col + width])
+            col += width
+        per_path = np.repeat(alpha_all, ns)
+        climbs, checker = sample_and_check(self.frame, per_path, r, self.collision, stop=True)
+        scores = path_scores(self.frame, checker.first, checker.length)
+        best = scores.reshape(total, ns).min(axis=1)
+        self.n_evaluations += sizes
+        self._track(sizes, scores, per_path, climbs, checker.first)
+        return np.split(best, np.cumsum(sizes)[:-1])
+
+    def _track(self, sizes: np.ndarray, scores: np.ndarray, per_path: np.ndarray,
+               climbs: np.ndarray, first: np.ndarray) -> None:
+        """Update each slot's best path (strictly better only, the first minimum)."""
+        widths = sizes * self.n_samples
+        live = np.flatnonzero(widths > 0)
+        starts = np.concatenate([[0], np.cumsum(widths)[:-1]])[live]
+        minima = np.minimum.reduceat(scores, starts)
+        improved = np.flatnonzero(minima < self.best_value[live])
+        for i in improved:
+            k, lo = int(live[i]), int(starts[i])
+            j = lo + int(np.argmin(scores[lo:lo + widths[k]]))
+            self.best_value[k] = scores[j]
+            self.best_alpha[k] = per_path[j]
+            self.best_first[k] = first[j]
+            self.best_climbs[k] = climbs[:, j].astype(np.int64)
+
+    def best_path(self, k: int = 0) -> PathResult | None:
+        """Slot ``k``'s best path so far (up to its first collision), None before any evaluation."""
+        climbs = self.best_climbs[k]
+        if climbs is None:
+            return None
+        return PathResult.from_climbs(self.frame, climbs, int(self.best_first[k]))
+
+    def common_path(self, alpha: float, k: int = 0) -> PathResult:
+        """The best of slot ``k``'s ``n_samples`` common-stream paths for ``alpha``.
+
+        Rebuilds exactly the path an evaluation scored; not counted as an evaluation.
+
+        Raises
+        ------
+        PathOptionError
+            With ``random="fresh"`` (its paths are not reproducible one by one).
+        """
+        if self.common is None:
+            msg = "path(alpha) needs random='common'; with 'fresh' use best_path"
+            raise PathOptionError(msg)
+        a = float(check_alpha(alpha))
+        climbs, checker = sample_and_check(self.frame, np.full(self.n_samples, a),
+                                           self.common[k].copy(), self.collision, stop=True)
+        j = int(np.argmin(path_scores(self.frame, checker.first, checker.length)))
+        return PathResult.from_climbs(self.frame, climbs[:, j], int(checker.first[j]))
 
 
 class PathObjective:
@@ -126,22 +352,36 @@ class PathObjective:
         start: tuple[int, int] | None = None,
         goal: tuple[int, int] | None = None,
     ) -> None:
-        self.collision = _choose("collision model", collision, COLLISIONS)
-        self.random = _choose("random mode", random, RANDOM_MODES)
-        self.frame = _frame(grid, side, family, start, goal)
-        self.n_samples = check_size(n_samples, "n_samples")
-        if self.n_samples < 1:
-            msg = f"n_samples must be at least 1; got {n_samples}"
-            raise PathOptionError(msg)
-        self._rows = self.frame.n_entries + (self.frame.family == "monotone")
-        self._gen = np.random.default_rng(rng)
-        self._common = (_path_major(self._gen, self._rows, self.n_samples)
-                        if self.random == "common" else None)
-        self.penalty = float(self.frame.a + self.frame.b + 1)
-        self.n_evaluations = 0
-        self.best_alpha = float("nan")
-        self.best_value = float("inf")
-        self.best_path: PathResult | None = None
+        self.engine = BatchObjective(grid, [rng], side=side, collision=collision,
+                                     family=family, random=random, n_samples=n_samples,
+                                     start=start, goal=goal)
+
+    # The one slot's state, read from the engine.
+    collision = property(lambda self: self.engine.collision)
+    random = property(lambda self: self.engine.random)
+    frame = property(lambda self: self.engine.frame)
+    n_samples = property(lambda self: self.engine.n_samples)
+    penalty = property(lambda self: self.engine.penalty)
+
+    @property
+    def n_evaluations(self) -> int:
+        """Number of alphas evaluated so far."""
+        return int(self.engine.n_evaluations[0])
+
+    @property
+    def best_value(self) -> float:
+        """The best score so far (``inf`` before any evaluation)."""
+        return float(self.engine.best_value[0])
+
+    @property
+    def best_alpha(self) -> float:
+        """The alpha of :attr:`best_value` (``nan`` before any evaluation)."""
+        return float(self.engine.best_alpha[0])
+
+    @property
+    def best_path(self) -> PathResult | None:
+        """The path that scored :attr:`best_value` (None before any evaluation)."""
+        return self.engine.best_path(0)
 
     def __repr__(self) -> str:
         f = self.frame
@@ -153,34 +393,14 @@ class PathObjective:
         arr = check_alpha(alpha)
         if arr.ndim >= 1 and arr.shape[-1] == 1:
             arr = arr[..., 0]
-        scores = self._scores(arr.ravel()).reshape(arr.shape)
+        flat = arr.ravel()
+        scores = self.engine._evaluate_checked([flat], flat)[0].reshape(arr.shape)
         return float(scores) if scores.ndim == 0 else scores
 
-    def evaluate(self, alphas: np.ndarray) -> np.ndarray:
+    def evaluate(self, alphas: ArrayLike) -> np.ndarray:
         """Scores of a 1-D array of alphas (no shape handling; see the class Notes)."""
-        return self._scores(check_alpha(alphas).ravel())
-
-    def _scores(self, alphas: np.ndarray) -> np.ndarray:
-        """:meth:`evaluate` for alphas already checked and flattened (checked once per call)."""
-        m = alphas.size
-        if m == 0:
-            return np.empty(0)
-        per_path = np.repeat(alphas, self.n_samples)
-        if self._common is not None:
-            r = np.tile(self._common, (1, m))
-        else:
-            r = _path_major(self._gen, self._rows, m * self.n_samples)
-        climbs, checker = sample_and_check(self.frame, per_path, r, self.collision, stop=True)
-        first, lengths = checker.first, checker.length
-        scores = np.where(first < 0, lengths, self.penalty + (self.frame.a + 2 - first))
-        best = scores.reshape(m, self.n_samples).min(axis=1)
-        self.n_evaluations += m
-        j = int(np.argmin(scores))
-        if scores[j] < self.best_value:
-            self.best_value = float(scores[j])
-            self.best_alpha = float(per_path[j])
-            self.best_path = PathResult.from_climbs(self.frame, climbs[:, j], int(first[j]))
-        return best
+        flat = check_alpha(alphas).ravel()
+        return self.engine._evaluate_checked([flat], flat)[0]
 
     def path(self, alpha: float) -> PathResult:
         """The best of the ``n_samples`` common-stream paths for ``alpha`` (``"common"`` only).
@@ -193,14 +413,4 @@ class PathObjective:
         PathOptionError
             With ``random="fresh"`` (its paths are not reproducible one by one).
         """
-        if self._common is None:
-            msg = "path(alpha) needs random='common'; with 'fresh' use best_path"
-            raise PathOptionError(msg)
-        a = float(check_alpha(alpha))
-        r = self._common.copy()
-        climbs, checker = sample_and_check(self.frame, np.full(self.n_samples, a), r,
-                                           self.collision, stop=True)
-        first, lengths = checker.first, checker.length
-        scores = np.where(first < 0, lengths, self.penalty + (self.frame.a + 2 - first))
-        j = int(np.argmin(scores))
-        return PathResult.from_climbs(self.frame, climbs[:, j], int(first[j]))
+        return self.engine.common_path(alpha, 0)

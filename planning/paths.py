@@ -43,7 +43,8 @@ import numpy as np
 
 from catalan._checks import check_size
 from catalan.paper_sampler import _factor_table, check_alpha, climb_block
-from planning.geometry import COLLISIONS, Frame, _choose
+from planning._checks import check_choice
+from planning.geometry import COLLISIONS, Frame
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -214,14 +215,21 @@ def _cached_frame(grid: GridMap, side: str, family: str, start: Any, goal: Any) 
     return Frame.of(grid, side=side, family=family, start=start, goal=goal)
 
 
-def _frame(grid: GridMap, side: str, family: str, start: Any, goal: Any) -> Frame:
-    """:meth:`Frame.of`, cached for the last few maps (frames hold derived tables)."""
+def cached_frame(grid: GridMap, side: str, family: str, start: Any, goal: Any) -> Frame:
+    """:meth:`Frame.of`, cached for the last few maps (frames hold derived tables).
+
+    Internal to :mod:`planning` (used by the objective, the exact solvers and the study).
+    """
     try:
         return _cached_frame(grid, side, family,
                              None if start is None else tuple(start),
                              None if goal is None else tuple(goal))
     except TypeError:  # unhashable arguments: let Frame.of report them
         return Frame.of(grid, side=side, family=family, start=start, goal=goal)
+
+
+#: Old name of :func:`cached_frame`, kept for code written against it.
+_frame = cached_frame
 
 
 def sample_paths(
@@ -301,8 +309,8 @@ def sample_paths(
     >>> batch.t[3].tolist()  # alpha = 50 hugs the diagonal and stops in the block
     [1, 1, -1, -1, -1, -1, -1, -1]
     """
-    collision = _choose("collision model", collision, COLLISIONS)
-    frame = _frame(grid, side, family, start, goal)
+    collision = check_choice("collision model", collision, COLLISIONS)
+    frame = cached_frame(grid, side, family, start, goal)
     k = check_size(size, "size")
     alphas = check_alpha(alpha)
     try:
@@ -312,7 +320,7 @@ def sample_paths(
         raise ValueError(msg) from None
     gen = np.random.default_rng(rng)
     n = frame.n_entries
-    rows = n + (frame.family == "monotone")
+    rows = frame.uniforms_per_path
     t = np.empty((n, k), dtype=np.int64)  # entry-major; exposed as the (k, n) view t.T
     first = np.empty(k, dtype=np.int64)
     lengths = np.empty(k)

@@ -22,7 +22,7 @@ from planning.errors import (
     OptimizerError,
     UnknownMethod,
 )
-from planning.optimizers._base import Optimizer, spawn_generators
+from planning.optimizers._base import Optimizer, run_lockstep, spawn_generators
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds, repair
 from planning.optimizers._minimize import minimize, minimize_many
 from planning.optimizers._presets import PRESETS
@@ -65,5 +65,6 @@ __all__ = [
     "minimize_many",
     "parse_bounds",
     "repair",
+    "run_lockstep",
     "spawn_generators",
 ]

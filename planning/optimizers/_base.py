@@ -14,18 +14,23 @@ A subclass implements four hooks:
 - ``_accept(idx, x, f)``: the selection after their evaluation;
 
 and optionally ``_end_generation()`` (bookkeeping once per generation) and ``_memory()``.
+
+The ask/evaluate/tell loop is written once, in :func:`run_lockstep` (several optimizers
+advanced together, as the study does) and :meth:`Optimizer.optimize` (one optimizer, what
+:func:`~planning.minimize` and :func:`~planning.minimize_many` call), after pycma's
+``OOOptimizer.optimize``.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping, Sequence
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
 from planning._checks import check_choice, check_count
-from planning.errors import AskTellError, InvalidOption
+from planning.errors import AskTellError, InvalidBounds, InvalidOption
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds
 from planning.optimizers._presets import PRESETS
 from planning.optimizers._result import OptimizeResult
@@ -33,7 +38,7 @@ from planning.optimizers._result import OptimizeResult
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
-__all__ = ["Optimizer", "spawn_generators"]
+__all__ = ["Optimizer", "run_lockstep", "spawn_generators"]
 
 ACCEPTANCE = ("<=", "<")
 
@@ -78,6 +83,15 @@ class Optimizer:
         ``R`` independent runs advanced in lock step (``ask() -> (R, S, D)``).
     preset : str or None
         A named set of options (``"paper"``), see :data:`planning.optimizers.PRESETS`.
+    x0 : array_like, shape (D,) or (R, D), optional
+        A guess that replaces the first member of the initial population (of every run, or
+        row ``r`` for run ``r``), as scipy's ``differential_evolution`` does; the random
+        stream is unchanged (the member is drawn, then replaced).
+    tol : float, optional
+        Convergence test (scipy's ``differential_evolution`` rule): after a complete
+        generation, stop once the memory's values satisfy ``std(f) <= tol * |mean(f)|``
+        (all finite; for ``runs=R``, in every run). ``None`` (default): no test, the budget
+        alone ends the run.
     **options
         Algorithm options, see the class's ``defaults``; every optimizer also has
         ``synchronous`` (default True: generational updates, candidates asked in batches of
@@ -88,7 +102,7 @@ class Optimizer:
     InvalidOption
         For an unknown option (the message lists the valid ones), a bad value or preset.
     InvalidBounds
-        For bad bounds.
+        For bad bounds, or an ``x0`` outside them.
 
     Notes
     -----
@@ -126,6 +140,8 @@ class Optimizer:
         rng: Any = None,
         runs: int | None = None,
         preset: str | None = None,
+        x0: ArrayLike | None = None,
+        tol: float | None = None,
         **options: Any,
     ) -> None:
         self._low, self._high = parse_bounds(bounds)
@@ -136,6 +152,10 @@ class Optimizer:
         self._batched = runs is not None
         self._runs = 1 if runs is None else check_count("runs", runs, 1, InvalidOption)
         self._rngs = spawn_generators(rng, runs)
+        self._x0 = None if x0 is None else self._check_x0(x0)
+        self._tol = None if tol is None else self._number({"tol": tol}, "tol", 0.0)
+        self._converged = False
+        self._halted: dict[str, Any] = {}
         self._options = self._resolve_options(preset, options)
         self._configure()
         self._pending: tuple[np.ndarray, np.ndarray] | None = None
@@ -146,6 +166,23 @@ class Optimizer:
         self._best_f = np.full(self._runs, np.inf)
         self._best_x = np.full((self._runs, self._dim), np.nan)
         self._history: list[np.ndarray] = []
+
+    def _check_x0(self, x0: ArrayLike) -> np.ndarray:
+        """``x0`` as an array ``(R, D)`` inside the bounds."""
+        try:
+            arr = np.asarray(x0, dtype=float)
+        except (TypeError, ValueError):
+            msg = f"x0 must be an array of numbers, got {x0!r}"
+            raise InvalidBounds(msg) from None
+        shapes = [(self._dim,)] + ([(self._runs, self._dim)] if self._batched else [])
+        if arr.shape not in shapes:
+            want = " or ".join(str(sh) for sh in shapes)
+            msg = f"x0 must have shape {want}, got shape {arr.shape}"
+            raise InvalidBounds(msg)
+        if not (np.isfinite(arr).all() and (arr >= self._low).all() and (arr <= self._high).all()):
+            msg = f"x0 {arr.tolist()} lies outside the bounds"
+            raise InvalidBounds(msg)
+        return np.broadcast_to(arr, (self._runs, self._dim)).copy()
 
     # -- options -------------------------------------------------------------------------------
     @classmethod
@@ -314,6 +351,8 @@ class Optimizer:
                 raise AskTellError(msg)
         if not self._started:
             self._initial = self._initial_positions()
+            if self._x0 is not None:
+                self._initial[:, 0] = self._x0
             idx = np.arange(size)
             x = self._initial[:, :size]
         else:
@@ -376,12 +415,23 @@ class Optimizer:
         if self._options["synchronous"]:
             self._nit += 1
             self._end_generation()
+            self._converged = self._test_tol()
         else:
             self._cursor += 1
             if self._cursor == self._popsize:
                 self._cursor = 0
                 self._nit += 1
                 self._end_generation()
+                self._converged = self._test_tol()
+
+    def _test_tol(self) -> bool:
+        """Whether every run's memory passes the ``tol`` test (False without ``tol``)."""
+        if self._tol is None:
+            return False
+        f = self._memory()[1]
+        if not np.isfinite(f).all():
+            return False
+        return bool((f.std(axis=1) <= self._tol * np.abs(f.mean(axis=1))).all())
 
     def _record(self, x: np.ndarray, f: np.ndarray) -> None:
         self._nfev += f.shape[1]
@@ -396,7 +446,11 @@ class Optimizer:
         self._best_x = np.where(better[:, None], x[rows, j], self._best_x)
 
     def stop(self) -> dict[str, Any]:
-        """Return the stopping criteria met: ``{"budget": budget}`` once it is used, else ``{}``.
+        """Return the stopping criteria met (``{}``: go on), as pycma's ``stop()``.
+
+        Keys: ``"budget"`` (the budget is used; value: the budget), ``"tol"`` (the
+        convergence test passed; value: ``tol``), ``"callback"`` (a callback of
+        :meth:`optimize` asked to stop; value: True).
 
         Examples
         --------
@@ -404,13 +458,61 @@ class Optimizer:
         >>> PSO([(0, 1)], budget=10).stop()
         {}
         """
+        met: dict[str, Any] = {}
         if self._budget is not None and self._nfev >= self._budget:
-            return {"budget": self._budget}
-        return {}
+            met["budget"] = self._budget
+        if self._converged:
+            met["tol"] = self._tol
+        met.update(self._halted)
+        return met
+
+    def halt(self) -> None:
+        """Stop the run at a callback's request: from now on :meth:`stop` has ``"callback"``."""
+        self._halted = {"callback": True}
+
+    def optimize(
+        self,
+        func: Callable[..., Any],
+        *,
+        args: tuple[Any, ...] = (),
+        vectorized: bool = False,
+        callback: Callable[[Any], Any] | None = None,
+    ) -> OptimizeResult | tuple[OptimizeResult, ...]:
+        """Run the ask/evaluate/tell loop on ``func`` until :meth:`stop`; return :attr:`result`.
+
+        ``func(x, *args) -> float`` for a point ``x`` of shape ``(D,)``, or with
+        ``vectorized=True`` ``func(X, *args) -> (n,)`` for the rows of ``X`` (``(n, D)``);
+        with ``runs=R`` the candidates of all runs are evaluated together, ``X`` of shape
+        ``(R * n, D)``. ``callback(result)`` is called after each told batch with
+        :attr:`result`; returning True or raising :class:`StopIteration` stops the run
+        (:meth:`halt`).
+
+        Examples
+        --------
+        >>> from planning.optimizers import DERand
+        >>> opt = DERand([(-1, 1)], budget=50, rng=0)
+        >>> res = opt.optimize(lambda x, c: float((x[0] - c) ** 2), args=(0.5,))
+        >>> res.nfev, res.status, opt.stop()
+        (50, 1, {'budget': 50})
+        """
+        def evaluate(_: list[int], asked: list[np.ndarray]) -> list[np.ndarray]:
+            x = asked[0]
+            flat = x.reshape(-1, x.shape[-1])
+            return [evaluate_points(func, flat, vectorized, args).reshape(x.shape[:-1])]
+
+        def tell_back(opt: Optimizer) -> Any:
+            return None if callback is None else callback(opt.result)
+
+        run_lockstep([self], evaluate, None if callback is None else tell_back)
+        return self.result
 
     @property
     def result(self) -> OptimizeResult | tuple[OptimizeResult, ...]:
         """The best point and value so far with the history (a tuple of results for ``runs=R``).
+
+        ``status`` and ``message`` say why the run stopped (scipy's codes where they exist):
+        0 the convergence test passed (``success`` is True only then), 1 the budget is used,
+        2 a callback stopped it, -1 still running.
 
         Raises
         ------
@@ -421,20 +523,17 @@ class Optimizer:
             msg = "no evaluation told yet"
             raise AskTellError(msg)
         history = np.concatenate(self._history, axis=1)
-        stopped = self.stop()
-        message = (
-            f"budget of {stopped['budget']} evaluations used" if stopped
-            else f"{self._nfev} evaluations told"
-        )
+        status, message = _status(self.stop(), self._nfev)
         results = tuple(
             OptimizeResult(
                 x=self._best_x[r].copy(),
                 fun=float(self._best_f[r]),
                 nfev=self._nfev,
                 nit=self._nit,
-                success=True,
+                success=status == 0,
                 message=message,
                 history=history[r].copy(),
+                status=status,
             )
             for r in range(self._runs)
         )
@@ -455,3 +554,74 @@ class Optimizer:
     def __repr__(self) -> str:
         runs = f", runs={self._runs}" if self._batched else ""
         return f"{type(self).__name__}(dim={self._dim}, popsize={self._popsize}{runs})"
+
+
+def _status(stopped: Mapping[str, Any], nfev: int) -> tuple[int, str]:
+    """``(status, message)`` of a run whose met stopping criteria are ``stopped``."""
+    if "tol" in stopped:
+        return 0, f"converged: the population's values agree within tol={stopped['tol']}"
+    if "callback" in stopped:
+        return 2, "stopped by the callback"
+    if "budget" in stopped:
+        return 1, (f"budget of {stopped['budget']} evaluations used (maximum number of "
+                   f"function evaluations reached)")
+    return -1, f"running: {nfev} evaluations told"
+
+
+def evaluate_points(func: Callable[..., Any], x: np.ndarray, vectorized: bool,
+                    args: tuple[Any, ...] = ()) -> np.ndarray:
+    """Values of ``func(., *args)`` at the rows of ``x`` (n, D): one call if vectorised, else per row.
+
+    Raises
+    ------
+    AskTellError
+        If a vectorised ``func`` does not return one value per row.
+    """
+    if vectorized:
+        values = np.asarray(func(x, *args), dtype=float)
+        if values.shape != (x.shape[0],):
+            msg = f"a vectorised objective must return shape ({x.shape[0]},), got {values.shape}"
+            raise AskTellError(msg)
+        return values
+    return np.fromiter((func(row, *args) for row in x), dtype=float, count=x.shape[0])
+
+
+def run_lockstep(
+    optimizers: Sequence[Optimizer],
+    evaluate: Callable[[list[int], list[np.ndarray]], Sequence[ArrayLike]],
+    callback: Callable[[Optimizer], Any] | None = None,
+) -> None:
+    """Advance ``optimizers`` together until each one stops: the one ask/evaluate/tell loop.
+
+    Each round asks every optimizer that has not stopped (their indices ``active``), calls
+    ``evaluate(active, asked)`` once with the points they asked, in that order, and tells
+    each its values. Then ``callback(opt)`` is called for each told optimizer; returning True
+    or raising :class:`StopIteration` halts that one (:meth:`Optimizer.halt`).
+
+    Examples
+    --------
+    >>> from planning.optimizers import DERand, PSO
+    >>> opts = [PSO([(-1, 1)], budget=30, rng=1), DERand([(-1, 1)], budget=50, rng=2)]
+    >>> calls = []
+    >>> def evaluate(active, asked):
+    ...     calls.append(active)
+    ...     return [(x ** 2).sum(axis=-1) for x in asked]
+    >>> run_lockstep(opts, evaluate)
+    >>> [o.nfev for o in opts], calls[-1]
+    ([30, 50], [1])
+    """
+    active = [j for j, opt in enumerate(optimizers) if not opt.stop()]
+    while active:
+        asked = [optimizers[j].ask() for j in active]
+        values = evaluate(active, asked)
+        for j, x, f in zip(active, asked, values, strict=True):
+            optimizers[j].tell(x, f)
+        if callback is not None:
+            for j in active:
+                try:
+                    halt = callback(optimizers[j])
+                except StopIteration:
+                    halt = True
+                if halt:
+                    optimizers[j].halt()
+        active = [j for j in active if not optimizers[j].stop()]

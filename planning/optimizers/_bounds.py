@@ -5,7 +5,7 @@ Runtime complexity: O(size of the candidate array) per repair.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -13,7 +13,7 @@ from planning._checks import check_choice
 from planning.errors import InvalidBounds, InvalidOption
 
 if TYPE_CHECKING:
-    from numpy.typing import ArrayLike
+    pass
 
 __all__ = ["BOUND_HANDLING", "parse_bounds", "repair"]
 
@@ -21,13 +21,16 @@ __all__ = ["BOUND_HANDLING", "parse_bounds", "repair"]
 BOUND_HANDLING = ("clip", "midpoint", "reflect", "resample")
 
 
-def parse_bounds(bounds: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-    """Return the arrays ``(low, high)`` of a sequence of ``(low, high)`` pairs, one per dimension.
+def parse_bounds(bounds: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Return the arrays ``(low, high)`` of box bounds, one pair per dimension.
 
     Parameters
     ----------
-    bounds : array_like, shape (D, 2)
-        Finite pairs with ``low < high``.
+    bounds : array_like of shape (D, 2), array_like of shape (2, D), or scipy.optimize.Bounds
+        ``(low, high)`` pairs (scipy's ``minimize`` form); or the rows ``low`` and ``high``
+        (read so only when the shape is not ``(D, 2)``: a ``(2, 2)`` array is two pairs); or
+        any object with ``lb`` and ``ub`` attributes such as :class:`scipy.optimize.Bounds`
+        (scalars broadcast against each other). Finite, with ``low < high``.
 
     Returns
     -------
@@ -36,20 +39,33 @@ def parse_bounds(bounds: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     Raises
     ------
     InvalidBounds
-        If the shape is not ``(D, 2)`` with ``D >= 1``, a bound is not finite or ``low >= high``.
+        If the shape is neither, ``D = 0``, a bound is not finite or ``low >= high``.
 
     Examples
     --------
     >>> parse_bounds([(0, 1), (-2, 2)])
     (array([ 0., -2.]), array([1., 2.]))
+    >>> parse_bounds([[0, -2, 5], [1, 2, 6]])  # shape (2, D): rows low and high
+    (array([ 0., -2.,  5.]), array([1., 2., 6.]))
+    >>> from scipy.optimize import Bounds
+    >>> parse_bounds(Bounds([0, -2], [1, 2]))
+    (array([ 0., -2.]), array([1., 2.]))
     """
     try:
-        arr = np.asarray(bounds, dtype=float)
+        if hasattr(bounds, "lb") and hasattr(bounds, "ub"):
+            low, high = np.broadcast_arrays(np.atleast_1d(np.asarray(bounds.lb, dtype=float)),
+                                            np.atleast_1d(np.asarray(bounds.ub, dtype=float)))
+            arr = np.stack([low, high], axis=1)
+        else:
+            arr = np.asarray(bounds, dtype=float)
     except (TypeError, ValueError):
         msg = f"bounds must be a sequence of (low, high) pairs, got {bounds!r}"
         raise InvalidBounds(msg) from None
+    if arr.ndim == 2 and arr.shape[0] == 2 and arr.shape[1] != 2:
+        arr = arr.T
     if arr.ndim != 2 or arr.shape[1] != 2 or arr.shape[0] == 0:
-        msg = f"bounds must have shape (D, 2) with D >= 1, got shape {arr.shape}"
+        msg = (f"bounds must have shape (D, 2) or (2, D) with D >= 1, or be a "
+               f"scipy.optimize.Bounds; got shape {arr.shape}")
         raise InvalidBounds(msg)
     for i, (low, high) in enumerate(arr):
         if not (np.isfinite(low) and np.isfinite(high)):

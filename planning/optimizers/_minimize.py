@@ -5,9 +5,6 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
-from planning.errors import AskTellError
 from planning.optimizers._base import Optimizer
 from planning.optimizers._registry import get_optimizer
 from planning.optimizers._result import OptimizeResult
@@ -18,23 +15,15 @@ if TYPE_CHECKING:
 __all__ = ["minimize", "minimize_many"]
 
 
-def _evaluate(func: Callable[..., Any], x: np.ndarray, vectorized: bool) -> np.ndarray:
-    """Values of ``func`` at the rows of ``x`` (n, D): one call if vectorised, else one per row."""
-    if vectorized:
-        values = np.asarray(func(x), dtype=float)
-        if values.shape != (x.shape[0],):
-            msg = f"a vectorised objective must return shape ({x.shape[0]},), got {values.shape}"
-            raise AskTellError(msg)
-        return values
-    return np.fromiter((func(row) for row in x), dtype=float, count=x.shape[0])
-
-
 def minimize(
     func: Callable[..., Any],
-    bounds: ArrayLike,
+    bounds: Any,
     *,
     method: str | type[Optimizer],
     budget: int,
+    x0: ArrayLike | None = None,
+    args: tuple[Any, ...] = (),
+    tol: float | None = None,
     popsize: int = 10,
     rng: Any = None,
     vectorized: bool = False,
@@ -44,20 +33,31 @@ def minimize(
 ) -> OptimizeResult:
     """Minimise ``func`` over the box ``bounds`` with at most ``budget`` evaluations.
 
-    Runs the ask/evaluate/tell loop of the optimizer ``method`` until its budget is used (the
-    last batch cut to fit) or ``callback`` returns True.
+    Runs the ask/evaluate/tell loop of the optimizer ``method`` (:meth:`Optimizer.optimize`)
+    until its budget is used (the last batch cut to fit), its convergence test passes
+    (``tol``) or ``callback`` stops it. The arguments read as those of
+    :func:`scipy.optimize.minimize` and :func:`scipy.optimize.differential_evolution`.
 
     Parameters
     ----------
     func : callable
-        ``func(x) -> float`` for ``x`` of shape (D,); with ``vectorized=True``,
-        ``func(X) -> (n,)`` for ``X`` of shape (n, D).
-    bounds : array_like, shape (D, 2)
-        ``(low, high)`` per dimension; no point outside is ever evaluated.
+        ``func(x, *args) -> float`` for ``x`` of shape (D,); with ``vectorized=True``,
+        ``func(X, *args) -> (n,)`` for ``X`` of shape (n, D).
+    bounds : array_like of shape (D, 2) or (2, D), or scipy.optimize.Bounds
+        ``(low, high)`` per dimension (see :func:`~planning.optimizers.parse_bounds`); no
+        point outside is ever evaluated.
     method : str or Optimizer subclass
         A name of :data:`planning.OPTIMIZERS`.
     budget : int
         Maximum number of evaluations.
+    x0 : array_like, shape (D,), optional
+        A guess: it replaces the first member of the initial population (scipy's
+        ``differential_evolution`` rule), so it is the first point evaluated.
+    args : tuple, optional
+        Extra arguments passed to ``func``.
+    tol : float, optional
+        Stop once the population's values satisfy ``std(f) <= tol * |mean(f)|`` after a
+        generation (scipy's ``differential_evolution`` test); default: no test.
     popsize : int, default 10
         Population size (the paper's value).
     rng : int, SeedSequence, Generator or None
@@ -65,7 +65,8 @@ def minimize(
     vectorized : bool, default False
         Whether ``func`` takes a whole batch.
     callback : callable or None
-        Called after each told batch with the result so far; returning True stops the run.
+        Called after each told batch with the result so far; returning True or raising
+        :class:`StopIteration` stops the run.
     preset : str or None
         ``"paper"`` for the paper's settings (see :data:`planning.optimizers.PRESETS`).
     **options
@@ -74,6 +75,8 @@ def minimize(
     Returns
     -------
     OptimizeResult
+        ``success``, ``status`` and ``message`` say why the run stopped: status 0 converged
+        (``tol``; ``success`` True), 1 budget used, 2 stopped by the callback.
 
     Raises
     ------
@@ -81,27 +84,24 @@ def minimize(
         For an unknown method (the message lists the valid ones).
     InvalidOption
         For an unknown option or a bad value (the message lists the valid options).
+    InvalidBounds
+        For bad bounds or an ``x0`` outside them.
 
     Examples
     --------
     >>> res = minimize(lambda x: float((x[0] - 0.3) ** 2), [(0, 1)], method="sade",
     ...                budget=500, rng=0)
-    >>> bool(abs(res.x[0] - 0.3) < 1e-3), res.nfev, res.history.shape
-    (True, 500, (500,))
+    >>> bool(abs(res.x[0] - 0.3) < 1e-3), res.nfev, res.history.shape, res.status
+    (True, 500, (500,), 1)
+    >>> res = minimize(lambda x, c: float((x[0] - c) ** 2), [(0, 1)], method="sade",
+    ...                budget=5000, args=(0.3,), tol=1e-3, x0=[0.5], rng=0)
+    >>> res.success, res["status"], res.nfev < 5000
+    (True, 0, True)
     """
     cls = get_optimizer(method)
-    opt = cls(bounds, popsize=popsize, budget=budget, rng=rng, preset=preset, **options)
-    message = None
-    while not opt.stop():
-        x = opt.ask()
-        opt.tell(x, _evaluate(func, x, vectorized))
-        if callback is not None and callback(opt.result):
-            message = "stopped by the callback"
-            break
-    res = opt.result
-    if message is None:
-        return res
-    return OptimizeResult(res.x, res.fun, res.nfev, res.nit, True, message, res.history)
+    opt = cls(bounds, popsize=popsize, budget=budget, rng=rng, preset=preset, x0=x0, tol=tol,
+              **options)
+    return opt.optimize(func, args=args, vectorized=vectorized, callback=callback)
 
 
 def minimize_many(
@@ -161,8 +161,4 @@ def minimize_many(
     cls = get_optimizer(method)
     opt = cls(bounds, popsize=popsize, budget=budget, rng=rng, runs=runs, preset=preset,
               **options)
-    while not opt.stop():
-        x = opt.ask()
-        flat = x.reshape(-1, x.shape[-1])
-        opt.tell(x, _evaluate(func, flat, vectorized).reshape(x.shape[:2]))
-    return opt.result
+    return opt.optimize(func, vectorized=vectorized)

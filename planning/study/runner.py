@@ -2,10 +2,11 @@
 
 :func:`run_task` builds one batched optimizer per method (``runs`` runs each, seeded by
 :func:`planning.study.seeding.pair_seed`, so run ``r`` is the cell's sequence) and one
-:class:`~planning.study.evaluate.BatchObjective` with a slot per (method, run) seeded by the
+:class:`~planning.objective.BatchObjective` with a slot per (method, run) seeded by the
 cell's objective seed; each generation asks every optimizer, evaluates all candidates of all
-methods and runs in one vectorised call, and tells each optimizer its values. Cell ``(m, h, r)``
-is therefore exactly ``planning.plan(grid, method=h, rng=cell_seed(seed, m, h, r), ...)``.
+methods and runs in one vectorised call, and tells each optimizer its values (the loop is
+:func:`planning.optimizers.run_lockstep`, the one :func:`planning.minimize` runs too). Cell
+``(m, h, r)`` is therefore exactly ``planning.plan(grid, method=h, rng=cell_seed(seed, m, h, r), ...)``.
 The function is pure (picklable arguments, returns plain records), so any executor may run it.
 """
 
@@ -18,9 +19,9 @@ import numpy as np
 
 from planning.exact import optimal_path
 from planning.grid import GridMap
-from planning.optimizers import get_optimizer
+from planning.objective import BatchObjective
+from planning.optimizers import get_optimizer, run_lockstep
 from planning.plan import objective_seed
-from planning.study.evaluate import BatchObjective
 from planning.study.seeding import cell_seed, pair_seed
 
 __all__ = ["compress_history", "expand_history", "run_task"]
@@ -95,17 +96,18 @@ def run_task(grid: GridMap, config: Mapping[str, Any], methods: Sequence[str]) -
                                family=config["family"], random=config["random"],
                                n_samples=int(config["n_samples"]))
     empty = np.empty(0)
-    active = list(range(len(optimizers)))
-    while active:
-        asked = {j: optimizers[j].ask() for j in active}
+
+    def evaluate(active: list[int], asked: list[np.ndarray]) -> list[np.ndarray]:
+        """All candidates of all methods and runs in one call (idle slots get no alphas)."""
+        given = dict(zip(active, asked, strict=True))
         alphas = []
         for j in range(len(optimizers)):
-            x = asked.get(j)
+            x = given.get(j)
             alphas.extend([empty] * runs if x is None else [x[r, :, 0] for r in range(runs)])
         scores = objective.evaluate(alphas)
-        for j in active:
-            optimizers[j].tell(asked[j], np.stack(scores[j * runs:(j + 1) * runs]))
-        active = [j for j in active if not optimizers[j].stop()]
+        return [np.stack(scores[j * runs:(j + 1) * runs]) for j in active]
+
+    run_lockstep(optimizers, evaluate)
     optimum = optimal_path(grid, side=config["side"], collision=config["collision"],
                            family=config["family"])
     opt_length = float(optimum.length) if optimum.feasible else None

@@ -102,7 +102,7 @@ def test_n_samples_takes_the_best():
 def test_bad_options():
     with pytest.raises(PathOptionError, match="random mode 'crn'"):
         PathObjective(GRID, random="crn")
-    with pytest.raises(PathOptionError, match="n_samples must be at least 1; got 0"):
+    with pytest.raises(PathOptionError, match="n_samples must be an integer >= 1; got 0"):
         PathObjective(GRID, n_samples=0)
     with pytest.raises(PathOptionError, match="random='common'"):
         PathObjective(GRID).path(1.0)

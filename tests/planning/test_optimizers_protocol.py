@@ -140,7 +140,7 @@ def test_budget_is_never_exceeded_and_history_is_best_so_far(name: str, budget: 
     assert res.history.shape == (budget,)
     np.testing.assert_array_equal(res.history, np.minimum.accumulate(values))
     assert res.fun == res.history[-1] == value(res.x)
-    assert res.success and "budget" in res.message
+    assert not res.success and res.status == 1 and "budget" in res.message  # scipy: maxfev
 
 
 @pytest.mark.parametrize("name", NAMES)
