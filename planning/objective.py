@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan.paper_sampler import check_alpha
+from catalan.biased_sampler import check_alpha
 from planning._checks import check_choice, check_count
 from planning.errors import PathOptionError
 from planning.geometry import COLLISIONS, Frame

@@ -29,8 +29,8 @@ from planning.geometry import COLLISIONS, FAMILIES, SIDES
 from planning.grid import GridMap
 from planning.objective import RANDOM_MODES
 from planning.optimizers import OPTIMIZERS, PRESETS, get_optimizer
-from planning.paths import PathResult, _frame
-from planning.plan import ALPHA_BOUNDS, _check_alpha_bounds
+from planning.paths import PathResult, cached_frame
+from planning.plan import ALPHA_BOUNDS, check_alpha_bounds
 from planning.study import store
 from planning.study.executors import run_tasks
 from planning.study.runner import expand_history, run_task
@@ -167,7 +167,7 @@ class Study:
             msg = f"methods must be unique; got {methods}"
             raise StudyError(msg)
         try:
-            lo, hi = _check_alpha_bounds(bounds)
+            lo, hi = check_alpha_bounds(bounds)
         except InvalidBounds as exc:
             raise StudyError(str(exc)) from None
         if preset is not None and preset not in PRESETS:
@@ -544,7 +544,7 @@ class StudyResult:
     def best_path(self, cell: CellResult) -> PathResult:
         """The cell's best path as a :class:`~planning.PathResult` (to its first collision)."""
         grid = self.maps[cell.map]
-        frame = _frame(grid, self.config["side"], self.config["family"], None, None)
+        frame = cached_frame(grid, self.config["side"], self.config["family"], None, None)
         first = -1 if cell.feasible else cell.first_collision
         return PathResult.from_climbs(frame, np.array(cell.climbs, dtype=np.int64), first,
                                       cell.length if cell.feasible else None)
