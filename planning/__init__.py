@@ -44,6 +44,8 @@ from planning.optimizers import (
     UMSSaDE,
     minimize,
     minimize_many,
+    register_optimizer,
+    unregister_optimizer,
 )
 from planning.paths import PathBatch, PathResult, sample_paths
 
@@ -91,7 +93,9 @@ __all__ = [
     "optimal_path",
     "plan",
     "read_scenarios",
+    "register_optimizer",
     "sample_feasible",
     "sample_paths",
     "shortest_grid_path",
+    "unregister_optimizer",
 ]

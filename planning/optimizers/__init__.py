@@ -1,8 +1,10 @@
 """Ten gradient-free optimizers behind one ask/tell protocol, batched over independent runs.
 
 The heuristics of the paper's study (PSO, PSOSP, DPS, PSOFER, DE/best/1/bin, DE/rand/1/bin,
-DESIM, SaDE, UMSSADE, RBDE), registered by name in :data:`OPTIMIZERS`; the front ends
-:func:`minimize` and :func:`minimize_many`; the ``paper`` preset in :data:`PRESETS`.
+DESIM, SaDE, UMSSADE, RBDE), registered by name in :data:`OPTIMIZERS` (open:
+:func:`register_optimizer` adds one); the front ends :func:`minimize` and :func:`minimize_many`
+over the one ask/tell loop :func:`run_lockstep`; the ``paper`` preset of each class, collected
+in :data:`PRESETS`.
 
 Examples
 --------
@@ -25,8 +27,13 @@ from planning.errors import (
 from planning.optimizers._base import Optimizer, run_lockstep, spawn_generators
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds, repair
 from planning.optimizers._minimize import minimize, minimize_many
-from planning.optimizers._presets import PRESETS
-from planning.optimizers._registry import OPTIMIZERS, get_optimizer
+from planning.optimizers._registry import (
+    OPTIMIZERS,
+    PRESETS,
+    get_optimizer,
+    register_optimizer,
+    unregister_optimizer,
+)
 from planning.optimizers._result import OptimizeResult
 from planning.optimizers.debest import DEBest
 from planning.optimizers.derand import DERand
@@ -64,7 +71,9 @@ __all__ = [
     "minimize",
     "minimize_many",
     "parse_bounds",
+    "register_optimizer",
     "repair",
     "run_lockstep",
     "spawn_generators",
+    "unregister_optimizer",
 ]

@@ -32,7 +32,6 @@ import numpy as np
 from planning._checks import check_choice, check_count
 from planning.errors import AskTellError, InvalidBounds, InvalidOption
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds
-from planning.optimizers._presets import PRESETS
 from planning.optimizers._result import OptimizeResult
 
 if TYPE_CHECKING:
@@ -82,7 +81,7 @@ class Optimizer:
         ``None``: one run, arrays without run axis (``ask() -> (S, D)``). An integer ``R``:
         ``R`` independent runs advanced in lock step (``ask() -> (R, S, D)``).
     preset : str or None
-        A named set of options (``"paper"``), see :data:`planning.optimizers.PRESETS`.
+        A named set of options of the class (``"paper"``), see :attr:`presets`.
     x0 : array_like, shape (D,) or (R, D), optional
         A guess that replaces the first member of the initial population (of every run, or
         row ``r`` for run ``r``), as scipy's ``differential_evolution`` does; the random
@@ -130,6 +129,12 @@ class Optimizer:
     defaults: ClassVar[Mapping[str, Any]] = MappingProxyType({})
     #: Smallest population the algorithm can work with.
     min_popsize: ClassVar[int] = 1
+    #: Named sets of options, ``presets[preset]`` the options it overrides (explicit options
+    #: override a preset). ``"paper"`` holds the settings of the paper's study; a class that
+    #: does not set it takes its defaults for it. :data:`planning.PRESETS` is derived from
+    #: these.
+    presets: ClassVar[Mapping[str, Mapping[str, Any]]] = MappingProxyType(
+        {"paper": MappingProxyType({})})
 
     def __init__(
         self,
@@ -200,10 +205,11 @@ class Optimizer:
     def _resolve_options(self, preset: str | None, options: Mapping[str, Any]) -> dict[str, Any]:
         merged = self.all_defaults()
         if preset is not None:
-            if preset not in PRESETS:
-                msg = f"unknown preset {preset!r}; choose one of {', '.join(sorted(PRESETS))}"
+            if not isinstance(preset, str) or preset not in self.presets:
+                msg = (f"unknown preset {preset!r} for method {self.name!r}; choose one of "
+                       f"{', '.join(sorted(self.presets))}")
                 raise InvalidOption(msg)
-            merged.update(PRESETS[preset].get(self.name, {}))
+            merged.update(self.presets[preset])
         for key, value in options.items():
             if key not in merged:
                 valid = ", ".join(sorted(merged))

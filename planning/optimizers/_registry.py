@@ -1,10 +1,18 @@
-"""The registry of optimizers by name: :data:`OPTIMIZERS` and :func:`get_optimizer`."""
+"""The open registry of optimizers: :data:`OPTIMIZERS`, :func:`register_optimizer`, presets.
+
+The ten optimizers of the paper's study are registered here, in the paper's order; a new one is
+one module with an :class:`~planning.optimizers.Optimizer` subclass plus
+``@register_optimizer`` on it. Presets live on the classes (:attr:`Optimizer.presets`);
+:data:`PRESETS` is derived from the registry on every access.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Mapping
 from types import MappingProxyType
+from typing import Any
 
-from planning.errors import UnknownMethod
+from planning.errors import InvalidOption, UnknownMethod
 from planning.optimizers._base import Optimizer
 from planning.optimizers.debest import DEBest
 from planning.optimizers.derand import DERand
@@ -17,15 +25,86 @@ from planning.optimizers.rbde import RBDE
 from planning.optimizers.sade import SaDE
 from planning.optimizers.umssade import UMSSaDE
 
-__all__ = ["OPTIMIZERS", "get_optimizer"]
+__all__ = ["OPTIMIZERS", "PRESETS", "get_optimizer", "register_optimizer",
+           "unregister_optimizer"]
 
-#: The ten optimizers of the paper's study, by name, in the paper's order.
-OPTIMIZERS = MappingProxyType(
-    {
-        cls.name: cls
-        for cls in (PSO, PSOSP, DPS, PSOFER, DEBest, DERand, DESim, SaDE, UMSSaDE, RBDE)
-    }
-)
+_OPTIMIZERS: dict[str, type[Optimizer]] = {}
+
+#: The registered optimizers by name (a live read-only view), the paper's ten first in the
+#: paper's order, then those added by :func:`register_optimizer`.
+OPTIMIZERS: Mapping[str, type[Optimizer]] = MappingProxyType(_OPTIMIZERS)
+
+
+def register_optimizer(cls: type[Optimizer]) -> type[Optimizer]:
+    """Add an optimizer class to :data:`OPTIMIZERS` under its ``name`` (usable as a decorator).
+
+    The class is then known by name to :func:`~planning.minimize`, :func:`~planning.plan`,
+    :class:`~planning.Study` and the command line. Registering the same class twice is
+    harmless.
+
+    Raises
+    ------
+    InvalidOption
+        If ``cls`` is not an :class:`Optimizer` subclass with a non-empty ``name``, or the name
+        is taken by another class.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from planning.optimizers import Optimizer, minimize
+    >>> @register_optimizer
+    ... class Grid(Optimizer):
+    ...     '''Evaluate a fixed grid of points, then the same points again.'''
+    ...     name = "grid-demo"
+    ...     def _initial_positions(self):
+    ...         t = np.linspace(0, 1, self.popsize)[None, :, None]
+    ...         return self._low + t * self._width
+    ...     def _init_state(self, x, f):
+    ...         self._x = x
+    ...     def _propose(self, idx):
+    ...         return self._x[:, idx]
+    ...     def _accept(self, idx, x, f):
+    ...         pass
+    ...     def _memory(self):
+    ...         return self._x, self._x[..., 0]
+    >>> minimize(lambda x: float((x[0] - 0.3) ** 2), [(0, 1)], method="grid-demo",
+    ...          budget=20, popsize=11).x
+    array([0.3])
+    >>> unregister_optimizer("grid-demo") is Grid
+    True
+    """
+    name = getattr(cls, "name", None)
+    if not (isinstance(cls, type) and issubclass(cls, Optimizer) and isinstance(name, str)
+            and name):
+        msg = f"{cls!r} is not an Optimizer subclass with a non-empty 'name'"
+        raise InvalidOption(msg)
+    if _OPTIMIZERS.get(name, cls) is not cls:
+        msg = f"the method name {name!r} is already registered for {_OPTIMIZERS[name].__name__}"
+        raise InvalidOption(msg)
+    _OPTIMIZERS[name] = cls
+    return cls
+
+
+def unregister_optimizer(method: str | type[Optimizer]) -> type[Optimizer]:
+    """Remove an optimizer added by :func:`register_optimizer` and return its class.
+
+    The paper's ten cannot be removed.
+
+    Raises
+    ------
+    UnknownMethod
+        If ``method`` is not registered.
+    InvalidOption
+        For a built-in optimizer.
+    """
+    cls = get_optimizer(method)
+    if cls.name not in _OPTIMIZERS or _OPTIMIZERS[cls.name] is not cls:
+        msg = f"{cls.__name__} is not registered"
+        raise UnknownMethod(msg)
+    if cls.name in _BUILTIN:
+        msg = f"{cls.name!r} is a built-in optimizer and cannot be unregistered"
+        raise InvalidOption(msg)
+    return _OPTIMIZERS.pop(cls.name)
 
 
 def get_optimizer(method: str | type[Optimizer]) -> type[Optimizer]:
@@ -44,7 +123,46 @@ def get_optimizer(method: str | type[Optimizer]) -> type[Optimizer]:
     if isinstance(method, type) and issubclass(method, Optimizer):
         return method
     try:
-        return OPTIMIZERS[method]
+        return _OPTIMIZERS[method]
     except (KeyError, TypeError):
-        msg = f"unknown method {method!r}; choose one of {', '.join(sorted(OPTIMIZERS))}"
+        msg = f"unknown method {method!r}; choose one of {', '.join(sorted(_OPTIMIZERS))}"
         raise UnknownMethod(msg) from None
+
+
+class _Presets(Mapping[str, Mapping[str, Mapping[str, Any]]]):
+    """``PRESETS[preset][method]``: the options ``preset`` sets for each registered method.
+
+    Derived from the classes' :attr:`~Optimizer.presets` on every access, so it is never out
+    of date; a method that does not define a preset is absent from its table.
+    """
+
+    def _names(self) -> list[str]:
+        seen: dict[str, None] = {}
+        for cls in _OPTIMIZERS.values():
+            seen.update(dict.fromkeys(cls.presets))
+        return list(seen)
+
+    def __getitem__(self, preset: str) -> Mapping[str, Mapping[str, Any]]:
+        table = {name: MappingProxyType(dict(cls.presets[preset]))
+                 for name, cls in _OPTIMIZERS.items() if preset in cls.presets}
+        if not table:
+            raise KeyError(preset)
+        return MappingProxyType(table)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._names())
+
+    def __len__(self) -> int:
+        return len(self._names())
+
+    def __repr__(self) -> str:
+        return f"PRESETS({dict((k, dict(v)) for k, v in self.items())!r})"
+
+
+#: ``PRESETS[preset][method]`` is the dict of options the preset sets for that method (derived
+#: from the registered classes' ``presets``); ``"paper"`` holds the settings of the paper's study.
+PRESETS: Mapping[str, Mapping[str, Mapping[str, Any]]] = _Presets()
+
+for _cls in (PSO, PSOSP, DPS, PSOFER, DEBest, DERand, DESim, SaDE, UMSSaDE, RBDE):
+    register_optimizer(_cls)
+_BUILTIN = frozenset(_OPTIMIZERS)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from types import MappingProxyType
+
 import numpy as np
 
 from planning.optimizers._de import DEBase
@@ -43,6 +45,9 @@ class DEBest(DEBase):
     """
 
     name = "debest"
+    #: The paper's settings (population 10; PSO omega = 0.7, c1 = c2 = 2.05; DE CR = 0.5,
+    #: F = 0.7; RBDE beta = 2).
+    presets = MappingProxyType({"paper": MappingProxyType({"F": 0.7, "CR": 0.5})})
 
     def _propose(self, idx: np.ndarray) -> np.ndarray:
         r = distinct_indices(self._random(len(idx), self._popsize), idx, 2)

@@ -42,6 +42,9 @@ class DPS(SwarmBase):
     """
 
     name = "dps"
+    #: The paper's settings (population 10; PSO omega = 0.7, c1 = c2 = 2.05; DE CR = 0.5,
+    #: F = 0.7; RBDE beta = 2).
+    presets = MappingProxyType({"paper": MappingProxyType({"omega": 0.7, "c1": 2.05, "F": 0.7})})
     min_popsize = 3
     defaults = MappingProxyType({"omega": 0.7, "c1": 2.05, "F": 0.7, **SwarmBase.defaults})
 

@@ -61,6 +61,9 @@ class PSO(SwarmBase):
     """
 
     name = "pso"
+    #: The paper's settings (population 10; PSO omega = 0.7, c1 = c2 = 2.05; DE CR = 0.5,
+    #: F = 0.7; RBDE beta = 2).
+    presets = MappingProxyType({"paper": MappingProxyType({"omega": 0.7, "c1": 2.05, "c2": 2.05})})
     defaults = MappingProxyType(
         {"omega": 0.7298, "c1": 1.49618, "c2": 1.49618, "constriction": False,
          **SwarmBase.defaults}

@@ -81,6 +81,8 @@ class PSOFER(ConstrictedSwarm):
     """
 
     name = "psofer"
+    #: The paper's phi1 = phi2 = 2.05; its omega is played by chi = 0.7298, left as defined.
+    presets = MappingProxyType({"paper": MappingProxyType({"phi1": 2.05, "phi2": 2.05})})
     defaults = MappingProxyType({**ConstrictedSwarm.defaults, "vmax": 0.5})
 
     def _propose(self, idx: np.ndarray) -> np.ndarray:

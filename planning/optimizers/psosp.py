@@ -111,6 +111,8 @@ class PSOSP(ConstrictedSwarm):
     """
 
     name = "psosp"
+    #: The paper's phi1 = phi2 = 2.05; its omega is played by chi = 0.7298, left as defined.
+    presets = MappingProxyType({"paper": MappingProxyType({"phi1": 2.05, "phi2": 2.05})})
     defaults = MappingProxyType(
         {"radius": 0.1, "pmax": None, **ConstrictedSwarm.defaults}
     )

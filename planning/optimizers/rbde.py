@@ -87,6 +87,9 @@ class RBDE(DEBase):
     """
 
     name = "rbde"
+    #: The paper's settings (population 10; PSO omega = 0.7, c1 = c2 = 2.05; DE CR = 0.5,
+    #: F = 0.7; RBDE beta = 2).
+    presets = MappingProxyType({"paper": MappingProxyType({"F": 0.7, "CR": 0.5, "beta": 2.0})})
     defaults = MappingProxyType({"beta": 2.0, "ranked": "all", **DEBase.defaults})
 
     def _configure(self) -> None:

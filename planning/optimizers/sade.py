@@ -84,6 +84,8 @@ class SaDE(DEBase):
     """
 
     name = "sade"
+    #: SaDE adapts F and CR itself: the paper's preset leaves the reference's defaults.
+    presets = MappingProxyType({"paper": MappingProxyType({})})
     min_popsize = 6
     defaults = MappingProxyType(
         {

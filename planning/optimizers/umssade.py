@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from types import MappingProxyType
+
 import numpy as np
 
 from planning.optimizers._sampling import distinct_indices, truncated_normal
@@ -143,6 +145,8 @@ class UMSSaDE(SaDE):
     """
 
     name = "umssade"
+    #: As SaDE: the paper's preset leaves the reference's defaults.
+    presets = MappingProxyType({"paper": MappingProxyType({})})
 
     def _configure(self) -> None:
         super()._configure()

@@ -20,7 +20,7 @@ import numpy as np
 from planning.exact import optimal_path
 from planning.grid import GridMap
 from planning.objective import BatchObjective
-from planning.optimizers import get_optimizer, run_lockstep
+from planning.optimizers import Optimizer, get_optimizer, run_lockstep
 from planning.plan import objective_seed
 from planning.study.seeding import cell_seed, pair_seed
 
@@ -57,7 +57,8 @@ def expand_history(points: Sequence[Sequence[float]], nfev: int) -> np.ndarray:
     return out
 
 
-def run_task(grid: GridMap, config: Mapping[str, Any], methods: Sequence[str]) -> list[dict]:
+def run_task(grid: GridMap, config: Mapping[str, Any],
+             methods: Sequence[str | type[Optimizer]]) -> list[dict]:
     """Run every run of ``methods`` on ``grid`` under ``config``; return one record per cell.
 
     Parameters
@@ -66,8 +67,9 @@ def run_task(grid: GridMap, config: Mapping[str, Any], methods: Sequence[str]) -
         The map (its name is the map's name in the study).
     config : mapping
         A study configuration (:meth:`planning.study.Study.config`).
-    methods : sequence of str
-        Method names of the configuration.
+    methods : sequence of str or Optimizer subclass
+        Methods of the configuration: registered names, or the classes themselves (a study
+        passes classes, so an optimizer class that is not registered runs too).
 
     Returns
     -------
@@ -86,8 +88,9 @@ def run_task(grid: GridMap, config: Mapping[str, Any], methods: Sequence[str]) -
     bounds = [tuple(config["bounds"])]
     options = config.get("options", {})
     optimizers, seeds = [], []
-    for method in methods:
-        cls = get_optimizer(method)
+    classes = [get_optimizer(m) for m in methods]
+    methods = [cls.name for cls in classes]
+    for cls, method in zip(classes, methods, strict=True):
         optimizers.append(cls(bounds, popsize=int(config["popsize"]), budget=int(config["budget"]),
                               rng=pair_seed(seed, name, method), runs=runs,
                               preset=config["preset"], **options.get(method, {})))

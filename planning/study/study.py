@@ -28,7 +28,7 @@ from planning.errors import ConfigMismatch, InvalidBounds, OptimizerError, Store
 from planning.geometry import COLLISIONS, FAMILIES, SIDES
 from planning.grid import GridMap
 from planning.objective import RANDOM_MODES
-from planning.optimizers import OPTIMIZERS, PRESETS, get_optimizer
+from planning.optimizers import OPTIMIZERS, PRESETS, Optimizer
 from planning.paths import PathResult, cached_frame
 from planning.plan import ALPHA_BOUNDS, check_alpha_bounds
 from planning.study import store
@@ -53,6 +53,32 @@ def _positive(name: str, value: Any, minimum: int = 1) -> int:
 
 def _choice(name: str, value: Any, choices: Sequence[str]) -> str:
     return check_choice(name, value, choices, StudyError)
+
+
+def _resolve_methods(methods: list[Any]) -> dict[str, type[Optimizer]]:
+    """Method names and classes -> ``{name: class}`` in order (names unique, classes named)."""
+    if not methods:
+        msg = "methods must be a non-empty list of method names or optimizer classes"
+        raise StudyError(msg)
+    classes: dict[str, type[Optimizer]] = {}
+    for m in methods:
+        if isinstance(m, type) and issubclass(m, Optimizer):
+            name = m.name
+            if not isinstance(name, str) or not _NAME.match(name):
+                msg = f"optimizer class {m.__name__} needs a 'name' of letters, digits, '_', '.' or '-'"
+                raise StudyError(msg)
+            if OPTIMIZERS.get(name, m) is not m:
+                msg = (f"optimizer class {m.__name__} is named {name!r}, the name of the "
+                       f"registered {OPTIMIZERS[name].__name__}; give it another name")
+                raise StudyError(msg)
+        else:
+            name = _choice("method", m, tuple(OPTIMIZERS))
+            m = OPTIMIZERS[name]
+        if name in classes:
+            msg = f"methods must be unique; {name!r} appears twice"
+            raise StudyError(msg)
+        classes[name] = m
+    return classes
 
 
 def _resolve_maps(maps: Any) -> dict[str, GridMap]:
@@ -103,8 +129,11 @@ class Study:
         Benchmark map names (``"map01"`` ..), named :class:`~planning.GridMap` objects, or a
         dict name -> map; default all 20 benchmark maps. Names must be unique (they key the
         seeds and name files).
-    methods : sequence of str, optional
-        Names of :data:`planning.OPTIMIZERS`; default all ten in the paper's order.
+    methods : sequence of str or Optimizer subclass, optional
+        Names of :data:`planning.OPTIMIZERS` or optimizer classes (registered or not; a
+        class is known in the study by its ``name``); default every registered optimizer, the
+        paper's ten in the paper's order first. A study of an unregistered class runs and is
+        stored, but reloading it (:func:`load_study`) needs the class registered.
     runs : int, optional
         Independent runs per (map, method), default 20 (the paper's).
     budget : int, optional
@@ -141,7 +170,7 @@ class Study:
     def __init__(
         self,
         maps: Any = None,
-        methods: Sequence[str] | None = None,
+        methods: Sequence[str | type[Optimizer]] | None = None,
         *,
         runs: int = 20,
         budget: int = 1000,
@@ -157,15 +186,10 @@ class Study:
         options: Mapping[str, Mapping[str, Any]] | None = None,
     ) -> None:
         self._maps = _resolve_maps(maps)
-        methods = list(OPTIMIZERS) if methods is None else list(methods)
-        if isinstance(methods, str) or not methods:
-            msg = "methods must be a non-empty list of method names"
-            raise StudyError(msg)
-        for m in methods:  # names only: get_optimizer would also take a class
-            _choice("method", m, tuple(OPTIMIZERS))
-        if len(set(methods)) != len(methods):
-            msg = f"methods must be unique; got {methods}"
-            raise StudyError(msg)
+        if isinstance(methods, str):
+            methods = [methods]
+        classes = _resolve_methods(list(OPTIMIZERS) if methods is None else list(methods))
+        methods = list(classes)
         try:
             lo, hi = check_alpha_bounds(bounds)
         except InvalidBounds as exc:
@@ -196,13 +220,14 @@ class Study:
             "n_samples": _positive("n_samples", n_samples),
             "options": options,
         }
-        for m in methods:  # let each optimizer validate its options now, not in a worker
+        for m, cls in classes.items():  # let each optimizer validate its options now
             try:
-                get_optimizer(m)([(lo, hi)], popsize=config["popsize"], budget=1, rng=0,
+                cls([(lo, hi)], popsize=config["popsize"], budget=1, rng=0,
                                  preset=preset, **options.get(m, {}))
             except OptimizerError as exc:
                 raise StudyError(str(exc)) from None
         self._config = config
+        self._classes = classes
 
     # -- configuration -------------------------------------------------------------------------
     @property
@@ -351,7 +376,8 @@ class Study:
         tasks = []
         for m, methods in pairs.items():
             for i in range(0, len(methods), per_task):
-                tasks.append((self._maps[m], self._config, methods[i:i + per_task]))
+                chunk = [self._classes[h] for h in methods[i:i + per_task]]
+                tasks.append((self._maps[m], self._config, chunk))
         return tasks
 
     def _open(self, folder: Path, resume: bool) -> dict[tuple[str, str, int], dict]:

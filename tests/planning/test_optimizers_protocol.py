@@ -24,10 +24,7 @@ def sphere(x: np.ndarray) -> np.ndarray:
     return np.sum(np.asarray(x) ** 2, axis=-1)
 
 
-def test_registry_has_the_ten_methods_in_the_paper_order() -> None:
-    assert NAMES == [
-        "pso", "psosp", "dps", "psofer", "debest", "derand", "desim", "sade", "umssade", "rbde",
-    ]
+def test_every_registered_class_is_named_and_documented() -> None:
     for name, cls in OPTIMIZERS.items():
         assert cls.name == name
         assert get_optimizer(cls) is cls

@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 
 from planning import GridMap, PathObjective, benchmark_maps, plan
-from planning.optimizers import SaDE
 from planning.study import Study, StudyError
 from planning.study.evaluate import BatchObjective
 from planning.study.runner import compress_history, expand_history
@@ -117,7 +116,6 @@ def test_custom_maps_and_bad_configurations():
         ({"maps": [maps["map01"], maps["map01"]]}, "appears twice"),
         ({"methods": ["sade", "nope"]}, "unknown method 'nope'"),
         ({"methods": ["sade", "sade"]}, "unique"),
-        ({"methods": [SaDE]}, "unknown method"),  # names only (they key seeds and files)
         ({"methods": [["sade"]]}, "unknown method"),
         ({"side": 3}, "unknown side 3; choose one of 'above', 'below'"),
         ({"runs": 0}, "runs must be"),
