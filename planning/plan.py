@@ -30,7 +30,9 @@ from planning.paths import PathResult
 if TYPE_CHECKING:
     from planning.grid import GridMap
 
-__all__ = ["ALPHA_BOUNDS", "PlanResult", "as_seed_sequence", "objective_seed", "plan"]
+__all__ = [
+    "ALPHA_BOUNDS", "PlanResult", "as_seed_sequence", "check_alpha_bounds", "objective_seed", "plan",
+]
 
 #: The default search box of alpha. The paper gives alpha in [0, inf] but not the box its
 #: optimizers searched; on the 20 benchmark maps every collision-free alpha region we measured
@@ -38,7 +40,7 @@ __all__ = ["ALPHA_BOUNDS", "PlanResult", "as_seed_sequence", "objective_seed", "
 ALPHA_BOUNDS = (0.0, 10.0)
 
 
-def _check_alpha_bounds(bounds: Any) -> tuple[float, float]:
+def check_alpha_bounds(bounds: Any) -> tuple[float, float]:
     """``bounds`` as floats ``(low, high)`` with ``0 <= low < high < inf`` (alpha is >= 0).
 
     Checked before any run starts: an optimizer searching a box below 0 would otherwise stop
@@ -51,9 +53,9 @@ def _check_alpha_bounds(bounds: Any) -> tuple[float, float]:
 
     Examples
     --------
-    >>> _check_alpha_bounds([0, 10])
+    >>> check_alpha_bounds([0, 10])
     (0.0, 10.0)
-    >>> _check_alpha_bounds((-1, 1))
+    >>> check_alpha_bounds((-1, 1))
     Traceback (most recent call last):
     ...
     planning.errors.InvalidBounds: bounds must satisfy 0 <= low < high < inf (alpha ...
@@ -277,7 +279,7 @@ def plan(
     True
     """
     cls = get_optimizer(method)
-    box = _check_alpha_bounds(bounds)
+    box = check_alpha_bounds(bounds)
     seq = as_seed_sequence(rng)
     start, goal, problem = check_query(grid, start, goal)
     if problem is not None:

@@ -2,10 +2,11 @@
 
 :func:`run_task` builds one batched optimizer per method (``runs`` runs each, seeded by
 :func:`planning.study.seeding.pair_seed`, so run ``r`` is the cell's sequence) and one
-:class:`~planning.study.evaluate.BatchObjective` with a slot per (method, run) seeded by the
+:class:`~planning.objective.BatchObjective` with a slot per (method, run) seeded by the
 cell's objective seed; each generation asks every optimizer, evaluates all candidates of all
-methods and runs in one vectorised call, and tells each optimizer its values. Cell ``(m, h, r)``
-is therefore exactly ``planning.plan(grid, method=h, rng=cell_seed(seed, m, h, r), ...)``.
+methods and runs in one vectorised call, and tells each optimizer its values (the loop is
+:func:`planning.optimizers.run_lockstep`, the one :func:`planning.minimize` runs too). Cell
+``(m, h, r)`` is therefore exactly ``planning.plan(grid, method=h, rng=cell_seed(seed, m, h, r), ...)``.
 The function is pure (picklable arguments, returns plain records), so any executor may run it.
 """
 
@@ -18,9 +19,9 @@ import numpy as np
 
 from planning.exact import optimal_path
 from planning.grid import GridMap
-from planning.optimizers import get_optimizer
+from planning.objective import BatchObjective
+from planning.optimizers import Optimizer, get_optimizer, run_lockstep
 from planning.plan import objective_seed
-from planning.study.evaluate import BatchObjective
 from planning.study.seeding import cell_seed, pair_seed
 
 __all__ = ["compress_history", "expand_history", "run_task"]
@@ -56,7 +57,8 @@ def expand_history(points: Sequence[Sequence[float]], nfev: int) -> np.ndarray:
     return out
 
 
-def run_task(grid: GridMap, config: Mapping[str, Any], methods: Sequence[str]) -> list[dict]:
+def run_task(grid: GridMap, config: Mapping[str, Any],
+             methods: Sequence[str | type[Optimizer]]) -> list[dict]:
     """Run every run of ``methods`` on ``grid`` under ``config``; return one record per cell.
 
     Parameters
@@ -65,8 +67,9 @@ def run_task(grid: GridMap, config: Mapping[str, Any], methods: Sequence[str]) -
         The map (its name is the map's name in the study).
     config : mapping
         A study configuration (:meth:`planning.study.Study.config`).
-    methods : sequence of str
-        Method names of the configuration.
+    methods : sequence of str or Optimizer subclass
+        Methods of the configuration: registered names, or the classes themselves (a study
+        passes classes, so an optimizer class that is not registered runs too).
 
     Returns
     -------
@@ -85,8 +88,9 @@ def run_task(grid: GridMap, config: Mapping[str, Any], methods: Sequence[str]) -
     bounds = [tuple(config["bounds"])]
     options = config.get("options", {})
     optimizers, seeds = [], []
-    for method in methods:
-        cls = get_optimizer(method)
+    classes = [get_optimizer(m) for m in methods]
+    methods = [cls.name for cls in classes]
+    for cls, method in zip(classes, methods, strict=True):
         optimizers.append(cls(bounds, popsize=int(config["popsize"]), budget=int(config["budget"]),
                               rng=pair_seed(seed, name, method), runs=runs,
                               preset=config["preset"], **options.get(method, {})))
@@ -95,17 +99,18 @@ def run_task(grid: GridMap, config: Mapping[str, Any], methods: Sequence[str]) -
                                family=config["family"], random=config["random"],
                                n_samples=int(config["n_samples"]))
     empty = np.empty(0)
-    active = list(range(len(optimizers)))
-    while active:
-        asked = {j: optimizers[j].ask() for j in active}
+
+    def evaluate(active: list[int], asked: list[np.ndarray]) -> list[np.ndarray]:
+        """All candidates of all methods and runs in one call (idle slots get no alphas)."""
+        given = dict(zip(active, asked, strict=True))
         alphas = []
         for j in range(len(optimizers)):
-            x = asked.get(j)
+            x = given.get(j)
             alphas.extend([empty] * runs if x is None else [x[r, :, 0] for r in range(runs)])
         scores = objective.evaluate(alphas)
-        for j in active:
-            optimizers[j].tell(asked[j], np.stack(scores[j * runs:(j + 1) * runs]))
-        active = [j for j in active if not optimizers[j].stop()]
+        return [np.stack(scores[j * runs:(j + 1) * runs]) for j in active]
+
+    run_lockstep(optimizers, evaluate)
     optimum = optimal_path(grid, side=config["side"], collision=config["collision"],
                            family=config["family"])
     opt_length = float(optimum.length) if optimum.feasible else None
