@@ -64,6 +64,19 @@ def _load_map(spec: str) -> Any:
                                       source=str(path))
 
 
+def _sampler_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--penalty``, ``--offset`` and ``--encoding`` (the objective's reading of the paper)."""
+    from planning.encodings import ENCODINGS
+    from planning.objective import PENALTIES
+
+    parser.add_argument("--penalty", default="progress", choices=list(PENALTIES),
+                        help="how a colliding path scores (default progress)")
+    parser.add_argument("--offset", type=int, default=1, choices=[1, 0],
+                        help="sampler index reading: 1 (i-1)/n (default) or 0 i/n (eq. 13)")
+    parser.add_argument("--encoding", default="paper", choices=list(ENCODINGS),
+                        help="what the optimizer searches (default paper: one alpha)")
+
+
 _CELL = re.compile(r"^\s*(-?\d+)\s*,\s*(-?\d+)\s*$")
 
 
@@ -138,6 +151,7 @@ def _parser() -> _Parser:
     solve.add_argument("--budget", type=int, default=1000)
     solve.add_argument("--seed", type=int, default=0)
     solve.add_argument("--collision", default="segment", choices=list(COLLISIONS))
+    _sampler_arguments(solve)
     solve.add_argument("-o", "--output", help="write a picture of the path (PNG)")
 
     study = sub.add_parser("study", help="run (or resume) a study into a folder")
@@ -148,6 +162,7 @@ def _parser() -> _Parser:
     study.add_argument("--budget", type=int, default=1000)
     study.add_argument("--seed", type=int, default=2026)
     study.add_argument("--collision", default="segment", choices=list(COLLISIONS))
+    _sampler_arguments(study)
     where = study.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, help="local worker processes")
     where.add_argument("--scheduler", help="address of a Dask scheduler (extra 'dask')")
@@ -184,7 +199,8 @@ def _solve(args: argparse.Namespace) -> int:
     solved = 0
     for k, (start, goal) in queries:
         res = planning.plan(grid, start=start, goal=goal, method=args.method,
-                            budget=args.budget, rng=args.seed, collision=args.collision)
+                            budget=args.budget, rng=args.seed, collision=args.collision,
+                            penalty=args.penalty, offset=args.offset, encoding=args.encoding)
         solved += res.feasible
         if args.all:
             text = (f"length {res.length:.4f}" if res.feasible else
@@ -242,7 +258,8 @@ def _study(args: argparse.Namespace) -> int:
     maps_arg = _names(args.maps)
     maps = None if maps_arg is None else [_load_map(m) for m in maps_arg]
     study = Study(maps, _names(args.methods), runs=args.runs, budget=args.budget,
-                  seed=args.seed, collision=args.collision)
+                  seed=args.seed, collision=args.collision, penalty=args.penalty,
+                  offset=args.offset, encoding=args.encoding)
     executor, client = None, None
     if args.scheduler:
         try:

@@ -8,6 +8,18 @@ unit columns and total climb ``b`` is at most ``a + b`` long). So every infeasib
 worse than every feasible one, and better the further it got. With ``n_samples > 1`` the score
 is the best of ``n_samples`` paths.
 
+**Penalties** (``penalty=``, :data:`PENALTIES`; the paper does not say how a colliding path
+scores). ``"progress"`` (the default) is the score above, which rewards colliding late.
+``"flat"`` scores every colliding path the same, ``penalty + a + 1`` (the ``"progress"``
+score of a path colliding at its first segment, so both penalties agree on the worst case and
+every score ``>= penalty`` is still infeasible): the landscape is then flat outside the
+collision-free alphas and gives the optimizers no direction.
+
+**Sampler options.** ``offset=`` chooses the reading of the sampler's index (1: Algorithm 1,
+``(x-1)/(a+1)``, the default; 0: equation 13, ``x/(a+1)``; :mod:`catalan.biased_sampler`),
+and ``encoding=`` what a candidate is (:data:`planning.ENCODINGS`: one alpha, the default,
+or a richer parameter vector of the same sampler, :mod:`planning.encodings`).
+
 One engine, :class:`BatchObjective`, evaluates ``K`` independent *slots* (one per optimizer
 run of a study) in one vectorised call; :class:`PathObjective`, the objective of a single run,
 is its one-slot case.
@@ -20,8 +32,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan.biased_sampler import check_alpha
+from catalan.biased_sampler import check_alpha, check_offset
 from planning._checks import check_choice, check_count
+from planning.encodings import check_encoding
 from planning.errors import PathOptionError
 from planning.geometry import COLLISIONS, Frame
 from planning.paths import PathResult, cached_frame, sample_and_check
@@ -31,11 +44,15 @@ if TYPE_CHECKING:
 
     from planning.grid import GridMap
 
-__all__ = ["RANDOM_MODES", "BatchObjective", "PathObjective", "path_scores", "penalty_of"]
+__all__ = ["PENALTIES", "RANDOM_MODES", "BatchObjective", "PathObjective", "path_scores",
+           "penalty_of"]
 
 #: The random modes of the objective: ``"fresh"`` uniforms per evaluation (the paper) or
 #: ``"common"`` random numbers reused by every evaluation.
 RANDOM_MODES = ("fresh", "common")
+
+#: How a colliding path scores (module docstring): ``"progress"`` (default) or ``"flat"``.
+PENALTIES = ("progress", "flat")
 
 
 def penalty_of(frame: Frame) -> float:
@@ -50,13 +67,16 @@ def penalty_of(frame: Frame) -> float:
     return float(frame.a + frame.b + 1)
 
 
-def path_scores(frame: Frame, first: np.ndarray, lengths: np.ndarray) -> np.ndarray:
-    """The objective's score per path: its length if feasible, else ``penalty + (a + 2 - first)``.
+def path_scores(frame: Frame, first: np.ndarray, lengths: np.ndarray,
+                penalty: str = "progress") -> np.ndarray:
+    """The objective's score per path: its length if feasible, else the penalised score.
 
     ``first`` is the 1-based first colliding segment (``-1``: feasible), as in
-    :attr:`planning.PathBatch.first_collision`. Reference: V. Parque, "Learning
-    Obstacle-Avoiding Lattice Paths using Swarm Heuristics" (the penalised path length; the
-    progress term ``a + 2 - first`` is ours, see the module docstring).
+    :attr:`planning.PathBatch.first_collision`. A colliding path scores
+    ``penalty_of(frame) + (a + 2 - first)`` under ``"progress"`` and
+    ``penalty_of(frame) + a + 1`` under ``"flat"`` (module docstring). Reference: V. Parque,
+    "Learning Obstacle-Avoiding Lattice Paths using Swarm Heuristics" (the penalised path
+    length; both penalty terms are ours: the paper does not say how colliding paths score).
 
     Examples
     --------
@@ -64,7 +84,11 @@ def path_scores(frame: Frame, first: np.ndarray, lengths: np.ndarray) -> np.ndar
     >>> frame = Frame.of(GridMap.from_array(np.zeros((3, 3), dtype=bool)))
     >>> path_scores(frame, np.array([-1, 1, 3]), np.array([2.8, 0.0, 2.0])).tolist()
     [2.8, 8.0, 6.0]
+    >>> path_scores(frame, np.array([-1, 1, 3]), np.array([2.8, 0.0, 2.0]), "flat").tolist()
+    [2.8, 8.0, 8.0]
     """
+    if penalty == "flat":
+        return np.where(first < 0, lengths, penalty_of(frame) + frame.a + 1)
     return np.where(first < 0, lengths, penalty_of(frame) + (frame.a + 2 - first))
 
 
@@ -101,7 +125,7 @@ class BatchObjective:
     grid : GridMap
     rngs : sequence of SeedSequence, Generator, int or None
         One per slot: the slot's generator is ``default_rng(rngs[k])``.
-    side, collision, family, random, n_samples, start, goal
+    side, collision, family, random, n_samples, start, goal, penalty, offset, encoding
         As in :class:`PathObjective`.
 
     Attributes
@@ -114,7 +138,10 @@ class BatchObjective:
     n_evaluations : ndarray of int, shape (K,)
         Alphas evaluated so far per slot.
     best_value, best_alpha : ndarray, shape (K,)
-        Each slot's best score and the alpha that drew it (``inf`` and ``nan`` before any).
+        Each slot's best score and the alpha that drew it (``inf`` and ``nan`` before any);
+        with a richer encoding ``best_alpha`` is the first parameter.
+    best_x : ndarray, shape (K, D)
+        Each slot's best parameter vector (``D`` = the encoding's dimension).
     best_first : ndarray of int, shape (K,)
         First colliding segment of each slot's best path (-1: feasible).
     best_climbs : list of ndarray or None
@@ -152,8 +179,17 @@ class BatchObjective:
         n_samples: int = 1,
         start: tuple[int, int] | None = None,
         goal: tuple[int, int] | None = None,
+        penalty: str = "progress",
+        offset: int = 1,
+        encoding: str = "paper",
     ) -> None:
         self.collision = check_choice("collision model", collision, COLLISIONS)
+        self.penalty_mode = check_choice("penalty", penalty, PENALTIES)
+        try:
+            self.offset = check_offset(offset)
+        except (TypeError, ValueError) as exc:
+            raise PathOptionError(str(exc)) from None
+        self.encoding = check_encoding(encoding)
         self.random = check_choice("random mode", random, RANDOM_MODES)
         self.frame = cached_frame(grid, side, family, start, goal)
         self.n_samples = check_count("n_samples", n_samples, 1, PathOptionError)
@@ -165,7 +201,7 @@ class BatchObjective:
         self.penalty = penalty_of(self.frame)
         self.n_evaluations = np.zeros(k, dtype=np.int64)
         self.best_value = np.full(k, np.inf)
-        self.best_alpha = np.full(k, np.nan)
+        self.best_x = np.full((k, self.encoding.dim), np.nan)
         self.best_first = np.full(k, -1, dtype=np.int64)
         self.best_climbs: list[np.ndarray | None] = [None] * k
 
@@ -173,6 +209,11 @@ class BatchObjective:
     def size(self) -> int:
         """Number of slots ``K``."""
         return len(self.gens)
+
+    @property
+    def best_alpha(self) -> np.ndarray:
+        """Each slot's best alpha (the first parameter of :attr:`best_x`)."""
+        return self.best_x[:, 0]
 
     def evaluate(self, alphas: Sequence[ArrayLike]) -> list[np.ndarray]:
         """Scores of ``alphas[k]`` (a 1-D array, possibly empty) for every slot ``k``.
@@ -182,6 +223,8 @@ class BatchObjective:
         ValueError
             For a bad alpha (naming its slot) or not one array per slot.
         """
+        if self.encoding.dim > 1:
+            return self._evaluate_vectors(alphas)
         try:
             parts = [np.ravel(a) for a in alphas]
             if any(p.dtype.kind not in "fiu" for p in parts):
@@ -202,11 +245,31 @@ class BatchObjective:
             raise
         return self._evaluate_checked(parts, alpha_all)
 
+    def _evaluate_vectors(self, xs: Sequence[ArrayLike]) -> list[np.ndarray]:
+        """:meth:`evaluate` for an encoding of dimension ``D > 1``: ``xs[k]`` is ``(m_k, D)``."""
+        d = self.encoding.dim
+        parts = []
+        for k, x in enumerate(xs):
+            arr = np.asarray(x, dtype=np.float64)
+            if arr.size == 0:
+                arr = arr.reshape(0, d)
+            try:
+                parts.append(self.encoding.check(arr))
+            except PathOptionError as exc:
+                msg = f"slot {k}: {exc}"
+                raise PathOptionError(msg) from None
+        if len(parts) != self.size:
+            msg = f"expected {self.size} arrays of parameters (one per slot), got {len(parts)}"
+            raise ValueError(msg)
+        return self._evaluate_checked(parts, np.concatenate(parts) if parts else
+                                      np.empty((0, d)))
+
     def _evaluate_checked(self, parts: list[np.ndarray],
                           alpha_all: np.ndarray) -> list[np.ndarray]:
-        """:meth:`evaluate` for alphas already checked: ``parts`` per slot, ``alpha_all`` joined."""
+        """:meth:`evaluate` for candidates already checked: ``parts`` per slot, joined in
+        ``alpha_all`` (alphas ``(m,)`` for the paper's encoding, else vectors ``(m, D)``)."""
         ns = self.n_samples
-        sizes = np.array([p.size for p in parts], dtype=np.int64)
+        sizes = np.array([p.shape[0] for p in parts], dtype=np.int64)
         total = int(sizes.sum())
         if total == 0:
             return [np.empty(0) for _ in parts]
@@ -221,13 +284,26 @@ class BatchObjective:
             else:  # path by path, straight into the slot's columns
                 _path_major(self.gens[k], self.rows, width, out=r[:, col:col + width])
             col += width
-        per_path = np.repeat(alpha_all, ns)
-        climbs, checker = sample_and_check(self.frame, per_path, r, self.collision, stop=True)
-        scores = path_scores(self.frame, checker.first, checker.length)
+        per_path = np.repeat(alpha_all, ns, axis=0)
+        climbs, checker = self._sample(per_path, r)
+        scores = path_scores(self.frame, checker.first, checker.length, self.penalty_mode)
         best = scores.reshape(total, ns).min(axis=1)
         self.n_evaluations += sizes
         self._track(sizes, scores, per_path, climbs, checker.first)
         return np.split(best, np.cumsum(sizes)[:-1])
+
+    def _sample(self, per_path: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, Any]:
+        """Sample and check the paths of the candidates ``per_path`` (one per path) from ``r``."""
+        if self.encoding.kind == "alpha":
+            alphas = per_path if per_path.ndim == 1 else per_path[:, 0]
+            return sample_and_check(self.frame, alphas, r, self.collision, stop=True,
+                                    offset=self.offset)
+        n = self.frame.n_entries
+        values, table, index = self.encoding.lambdas(per_path, r, n, offset=self.offset)
+        if self.encoding.kind == "knots":  # the optimised numbers replace the uniforms
+            r[:n] = values
+        return sample_and_check(self.frame, np.zeros(per_path.shape[0]), r, self.collision,
+                                stop=True, factors=(table, index))
 
     def _track(self, sizes: np.ndarray, scores: np.ndarray, per_path: np.ndarray,
                climbs: np.ndarray, first: np.ndarray) -> None:
@@ -241,7 +317,7 @@ class BatchObjective:
             k, lo = int(live[i]), int(starts[i])
             j = lo + int(np.argmin(scores[lo:lo + widths[k]]))
             self.best_value[k] = scores[j]
-            self.best_alpha[k] = per_path[j]
+            self.best_x[k] = per_path[j]
             self.best_first[k] = first[j]
             self.best_climbs[k] = climbs[:, j].astype(np.int64)
 
@@ -265,10 +341,14 @@ class BatchObjective:
         if self.common is None:
             msg = "path(alpha) needs random='common'; with 'fresh' use best_path"
             raise PathOptionError(msg)
-        a = float(check_alpha(alpha))
-        climbs, checker = sample_and_check(self.frame, np.full(self.n_samples, a),
-                                           self.common[k].copy(), self.collision, stop=True)
-        j = int(np.argmin(path_scores(self.frame, checker.first, checker.length)))
+        if self.encoding.dim > 1:
+            x = self.encoding.check(np.asarray(alpha, dtype=float).reshape(1, -1))
+            per_path = np.repeat(x, self.n_samples, axis=0)
+        else:
+            per_path = np.full(self.n_samples, float(check_alpha(alpha)))
+        climbs, checker = self._sample(per_path, self.common[k].copy())
+        j = int(np.argmin(path_scores(self.frame, checker.first, checker.length,
+                                      self.penalty_mode)))
         return PathResult.from_climbs(self.frame, climbs[:, j], int(checker.first[j]))
 
 
@@ -291,11 +371,19 @@ class PathObjective:
         Passed to :func:`numpy.random.default_rng`.
     n_samples : int, optional
         Paths per evaluation; the score is their best (default 1, the paper).
+    penalty : {"progress", "flat"}, optional
+        How a colliding path scores (module docstring); default ``"progress"``.
+    offset : {1, 0}, optional
+        The reading of the sampler's index (module docstring); default 1.
+    encoding : str, optional
+        A name of :data:`planning.ENCODINGS` (default ``"paper"``, one alpha). With a richer
+        encoding ``f`` takes parameter vectors of its dimension ``D``: ``(D,)`` gives a
+        float, ``(S, D)`` gives ``(S,)``.
 
     Attributes
     ----------
     penalty : float
-        ``a + b + 1``; feasible scores are below it, infeasible ones above.
+        ``a + b + 1``; feasible scores are below it, infeasible ones at or above.
     n_evaluations : int
         Number of alphas evaluated so far.
     best_alpha, best_value : float
@@ -351,10 +439,14 @@ class PathObjective:
         n_samples: int = 1,
         start: tuple[int, int] | None = None,
         goal: tuple[int, int] | None = None,
+        penalty: str = "progress",
+        offset: int = 1,
+        encoding: str = "paper",
     ) -> None:
         self.engine = BatchObjective(grid, [rng], side=side, collision=collision,
                                      family=family, random=random, n_samples=n_samples,
-                                     start=start, goal=goal)
+                                     start=start, goal=goal, penalty=penalty, offset=offset,
+                                     encoding=encoding)
 
     # The one slot's state, read from the engine.
     collision = property(lambda self: self.engine.collision)
@@ -362,6 +454,9 @@ class PathObjective:
     frame = property(lambda self: self.engine.frame)
     n_samples = property(lambda self: self.engine.n_samples)
     penalty = property(lambda self: self.engine.penalty)
+    penalty_mode = property(lambda self: self.engine.penalty_mode)
+    offset = property(lambda self: self.engine.offset)
+    encoding = property(lambda self: self.engine.encoding)
 
     @property
     def n_evaluations(self) -> int:
@@ -379,6 +474,11 @@ class PathObjective:
         return float(self.engine.best_alpha[0])
 
     @property
+    def best_x(self) -> np.ndarray:
+        """The best parameter vector so far (``(D,)``; NaN before any evaluation)."""
+        return self.engine.best_x[0].copy()
+
+    @property
     def best_path(self) -> PathResult | None:
         """The path that scored :attr:`best_value` (None before any evaluation)."""
         return self.engine.best_path(0)
@@ -390,6 +490,12 @@ class PathObjective:
                 f"n_samples={self.n_samples}, n_evaluations={self.n_evaluations})")
 
     def __call__(self, alpha: float | ArrayLike) -> Any:
+        if self.engine.encoding.dim > 1:
+            arr = np.asarray(alpha, dtype=np.float64)
+            lead = arr.shape[:-1]
+            scores = self.engine._evaluate_vectors([arr.reshape(-1, arr.shape[-1])
+                                                    if arr.ndim else arr])[0]
+            return float(scores[0]) if not lead else scores.reshape(lead)
         arr = check_alpha(alpha)
         if arr.ndim >= 1 and arr.shape[-1] == 1:
             arr = arr[..., 0]
@@ -398,7 +504,9 @@ class PathObjective:
         return float(scores) if scores.ndim == 0 else scores
 
     def evaluate(self, alphas: ArrayLike) -> np.ndarray:
-        """Scores of a 1-D array of alphas (no shape handling; see the class Notes)."""
+        """Scores of a 1-D array of alphas, or ``(m, D)`` vectors (see the class Notes)."""
+        if self.engine.encoding.dim > 1:
+            return self.engine._evaluate_vectors([alphas])[0]
         flat = check_alpha(alphas).ravel()
         return self.engine._evaluate_checked([flat], flat)[0]
 

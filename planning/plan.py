@@ -125,6 +125,9 @@ class PlanResult:
         The exact shortest path of the family (None when not computed).
     method : str
     nfev : int
+    params : tuple of float
+        The best parameter vector (``(alpha,)`` for the paper's encoding; the richer
+        encodings' vectors otherwise, :data:`planning.ENCODINGS`).
 
     Examples
     --------
@@ -144,6 +147,7 @@ class PlanResult:
     optimum: PathResult | None
     method: str
     nfev: int
+    params: tuple[float, ...] = ()
 
     @property
     def feasible(self) -> bool:
@@ -210,6 +214,9 @@ def plan(
     family: str = "diagonal",
     random: str = "fresh",
     n_samples: int = 1,
+    penalty: str = "progress",
+    offset: int = 1,
+    encoding: str = "paper",
     exact: bool = True,
     **options: Any,
 ) -> PlanResult:
@@ -238,9 +245,13 @@ def plan(
         The search box of alpha (default :data:`ALPHA_BOUNDS`).
     preset : str or None, optional
         Optimizer preset (default ``"paper"``, the paper's settings).
-    collision, side, family, random, n_samples
+    collision, side, family, random, n_samples, penalty, offset
         Options of :class:`planning.PathObjective` (defaults: the paper's set-up with the
-        ``"segment"`` collision model).
+        ``"segment"`` collision model, the ``"progress"`` penalty and offset 1).
+    encoding : str, optional
+        What the optimizer searches (:data:`planning.ENCODINGS`): ``"paper"`` (alpha in
+        ``bounds``, default) or a richer parameter vector of the same sampler, searched in
+        :meth:`planning.Encoding.bounds` (alphas in ``bounds``, knots in [0, 1]).
     exact : bool, optional
         Compute the exact optimum for :attr:`PlanResult.gap` (a few milliseconds on 50 x 50).
     **options
@@ -286,8 +297,10 @@ def plan(
         return _failed(cls.name, goal, f"no path: {problem}")
     objective = PathObjective(grid, side=side, collision=collision, family=family,
                               random=random, n_samples=n_samples, rng=objective_seed(seq),
-                              start=start, goal=goal)
-    res = minimize(objective, [box], method=cls, budget=budget, popsize=popsize,
+                              start=start, goal=goal, penalty=penalty, offset=offset,
+                              encoding=encoding)
+    res = minimize(objective, objective.encoding.bounds(box), method=cls, budget=budget,
+                   popsize=popsize,
                    rng=seq, vectorized=True, preset=preset, **options)
     best = objective.best_path
     if best is None:  # pragma: no cover - minimize evaluates at least once
@@ -296,4 +309,5 @@ def plan(
     optimum = (optimal_path(grid, side=side, collision=collision, family=family,
                             start=start, goal=goal) if exact else None)
     return PlanResult(best, float(objective.best_alpha), float(res.fun), objective.penalty,
-                      res.history, optimum, cls.name, int(res.nfev))
+                      res.history, optimum, cls.name, int(res.nfev),
+                      tuple(float(v) for v in objective.best_x))

@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from planning.encodings import check_encoding
 from planning.exact import optimal_path
 from planning.grid import GridMap
 from planning.objective import BatchObjective
@@ -85,7 +86,8 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
     [('derand', 0, 50), ('derand', 1, 50)]
     """
     name, runs, seed = grid.name, int(config["runs"]), int(config["seed"])
-    bounds = [tuple(config["bounds"])]
+    encoding = check_encoding(config.get("encoding", "paper"))
+    bounds = encoding.bounds(tuple(config["bounds"]))
     options = config.get("options", {})
     optimizers, seeds = [], []
     classes = [get_optimizer(m) for m in methods]
@@ -97,7 +99,9 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
         seeds.extend(objective_seed(cell_seed(seed, name, method, r)) for r in range(runs))
     objective = BatchObjective(grid, seeds, side=config["side"], collision=config["collision"],
                                family=config["family"], random=config["random"],
-                               n_samples=int(config["n_samples"]))
+                               n_samples=int(config["n_samples"]),
+                               penalty=config.get("penalty", "progress"),
+                               offset=int(config.get("offset", 1)), encoding=encoding.name)
     empty = np.empty(0)
 
     def evaluate(active: list[int], asked: list[np.ndarray]) -> list[np.ndarray]:
@@ -106,7 +110,12 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
         alphas = []
         for j in range(len(optimizers)):
             x = given.get(j)
-            alphas.extend([empty] * runs if x is None else [x[r, :, 0] for r in range(runs)])
+            if x is None:
+                alphas.extend([empty] * runs)
+            elif encoding.dim == 1:
+                alphas.extend(x[r, :, 0] for r in range(runs))
+            else:
+                alphas.extend(x[r] for r in range(runs))
         scores = objective.evaluate(alphas)
         return [np.stack(scores[j * runs:(j + 1) * runs]) for j in active]
 
@@ -125,6 +134,8 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
                 msg = f"optimizer and objective disagree on the best of {name}/{method}/{r}"
                 raise AssertionError(msg)
             seq = cell_seed(seed, name, method, r)
+            extra = ({} if encoding.dim == 1 else
+                     {"params": [float(v) for v in objective.best_x[k]]})
             records.append({
                 "map": name, "method": method, "run": r,
                 "seed": {"entropy": seq.entropy, "spawn_key": list(seq.spawn_key)},
@@ -132,6 +143,6 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
                 "feasible": feasible, "length": length, "gap": gap, "optimum": opt_length,
                 "first_collision": int(objective.best_first[k]),
                 "climbs": [int(c) for c in objective.best_climbs[k]],
-                "nfev": int(res.nfev), "history": compress_history(res.history),
+                "nfev": int(res.nfev), "history": compress_history(res.history), **extra,
             })
     return records

@@ -22,12 +22,14 @@ from typing import Any
 import numpy as np
 
 from catalan._version import __version__
+from catalan.biased_sampler import check_offset
 from planning._checks import check_choice, check_count
 from planning.benchmark_maps import benchmark_maps
+from planning.encodings import ENCODINGS
 from planning.errors import ConfigMismatch, InvalidBounds, OptimizerError, StoreError, StudyError
 from planning.geometry import COLLISIONS, FAMILIES, SIDES
 from planning.grid import GridMap
-from planning.objective import RANDOM_MODES
+from planning.objective import PENALTIES, RANDOM_MODES
 from planning.optimizers import OPTIMIZERS, PRESETS, Optimizer
 from planning.paths import PathResult, cached_frame
 from planning.plan import ALPHA_BOUNDS, check_alpha_bounds
@@ -149,6 +151,15 @@ class Study:
     collision, side, family, random, n_samples
         Objective options (:class:`planning.PathObjective`); defaults ``"segment"``,
         ``"above"``, ``"diagonal"``, ``"fresh"`` (the paper's), 1.
+    penalty : {"progress", "flat"}, optional
+        How a colliding path scores (:data:`planning.objective.PENALTIES`); default
+        ``"progress"``.
+    offset : {1, 0}, optional
+        The reading of the sampler's index (:mod:`catalan.biased_sampler`); default 1.
+    encoding : str, optional
+        What the optimizers search (:data:`planning.ENCODINGS`); default ``"paper"`` (alpha).
+        Penalty, offset and encoding are stored in the manifest; a manifest written before
+        they existed reads as the defaults.
     options : mapping of str to mapping, optional
         Extra options per method, e.g. ``{"pso": {"constriction": True}}``.
 
@@ -184,6 +195,9 @@ class Study:
         random: str = "fresh",
         n_samples: int = 1,
         options: Mapping[str, Mapping[str, Any]] | None = None,
+        penalty: str = "progress",
+        offset: int = 1,
+        encoding: str = "paper",
     ) -> None:
         self._maps = _resolve_maps(maps)
         if isinstance(methods, str):
@@ -219,6 +233,9 @@ class Study:
             "random": _choice("random mode", random, RANDOM_MODES),
             "n_samples": _positive("n_samples", n_samples),
             "options": options,
+            "penalty": _choice("penalty", penalty, PENALTIES),
+            "offset": _offset(offset),
+            "encoding": _choice("encoding", encoding, tuple(ENCODINGS)),
         }
         for m, cls in classes.items():  # let each optimizer validate its options now
             try:
@@ -289,8 +306,9 @@ class Study:
             maps[entry["name"]] = GridMap.from_text(text, start=tuple(entry["start"]),
                                                     goal=tuple(entry["goal"]),
                                                     name=entry["name"], source=str(path))
+        config = {**_SAMPLER_DEFAULTS, **config}  # older manifests: the defaults
         keys = ("runs", "budget", "seed", "popsize", "bounds", "preset", "collision", "side",
-                "family", "random", "n_samples", "options")
+                "family", "random", "n_samples", "options", *_SAMPLER_DEFAULTS)
         study = cls(maps, config["methods"], **{k: config[k] for k in keys})
         _compare(study.config, config, folder)
         return study
@@ -414,7 +432,19 @@ class Study:
         return done
 
 
+def _offset(offset: Any) -> int:
+    try:
+        return check_offset(offset)
+    except (TypeError, ValueError) as exc:
+        raise StudyError(str(exc)) from None
+
+
+#: Configuration keys added with their defaults: a manifest without them is read as these.
+_SAMPLER_DEFAULTS = {"penalty": "progress", "offset": 1, "encoding": "paper"}
+
+
 def _compare(new: Mapping[str, Any], old: Mapping[str, Any], folder: Path) -> None:
+    old = {**_SAMPLER_DEFAULTS, **old}
     keys = sorted(set(new) | set(old))
     differ = [k for k in keys if _jsonish(new.get(k)) != _jsonish(old.get(k))]
     if differ:
