@@ -1,0 +1,74 @@
+"""The reproduction's goals: the fast report, the full command, and the richer encodings.
+
+1. The full study's report (eight figures and ``report.md`` with its bootstrap intervals)
+   drawn by two forked workers, against the same report drawn in one process. Goal: <= 5 s.
+2. ``catalan-plan study --workers 2`` on the full study (compute and report, wall time, one
+   run). Goal: <= 30 s.
+3. Each encoding of :data:`planning.ENCODINGS` with the paper's budget (20 maps x 10 methods
+   x 20 runs x 1000 evaluations, population 10): the best method (most maps solved in every
+   run, then the lowest median gap over all runs), its maps solved in every run and its
+   median gap to the exact optimum; the paper's one-alpha encoding is the baseline. Goal:
+   some method solves every run of all 20 maps with a median gap <= 1 %.
+"""
+
+from __future__ import annotations
+
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _timing import median_time
+from planning.study.compare import best_method
+
+from planning import ENCODINGS
+from planning.cli import main as cli_main
+from planning.study import Study, write_report
+
+
+def report_times() -> None:
+    result = Study().run(workers=2)
+    with tempfile.TemporaryDirectory() as tmp:
+        two = median_time(lambda: write_report(result, tmp, progress=False, workers=2),
+                          repeat=3)
+        one = median_time(lambda: write_report(result, tmp, progress=False, workers=1),
+                          repeat=3)
+    print(f"full study report (8 figures + report.md): {two:.2f} s with 2 workers, "
+          f"{one:.2f} s in one process ({one / two:.2f}x; goal <= 5 s)")
+
+
+def command_time() -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        start = time.perf_counter()
+        cli_main(["study", "--workers", "2", "-o", str(Path(tmp) / "s")])
+        wall = time.perf_counter() - start
+    print(f"catalan-plan study --workers 2 (compute and report): {wall:.1f} s (goal <= 30 s)")
+
+
+def encodings() -> None:
+    rows = []
+    for name in ENCODINGS:
+        result = Study(encoding=name).run(workers=2)
+        method, solved, median, worst = best_method(result)
+        rows.append((name, method, solved, median, worst))
+        print(f"encoding {name!r}: best method {method}, {solved}/20 maps solved in every run, "
+              f"median gap {median * 100:.2f} % (worst map's median {worst * 100:.2f} %)",
+              flush=True)
+    paper = rows[0]
+    best = min(rows, key=lambda r: (-r[2], r[3]))
+    goal = best[2] == 20 and best[3] <= 0.01
+    print(f"best encoding {best[0]!r} ({best[1]}) against the paper's ({paper[1]}): "
+          f"{best[2]} vs {paper[2]} maps always solved, median gap {best[3] * 100:.2f} % vs "
+          f"{paper[3] * 100:.2f} % ({paper[3] / max(best[3], 1e-12):.2f}x lower); goal "
+          f"(all 20 maps, median gap <= 1 %): {'met' if goal else 'not met'}")
+
+
+def main() -> None:
+    report_times()
+    command_time()
+    encodings()
+
+
+if __name__ == "__main__":
+    main()
