@@ -13,8 +13,9 @@ optimum).
 of the docs' study page: per map the optimum, the ceiling with the study's budget and with 100
 times it (and their alphas), and for each given study folder the best and the median final
 length over all its runs. The sampled values are kept in ``FILE`` with the suffix ``.json``
-and reused while the budget, factor, seed and grid are the same (the 100x column costs about
-7.5 million samples per map).
+and reused while the budget, factor, seed and grids are the same. The large budget searches
+the grid :data:`CEILING_ALPHAS_LARGE` (steps of 0.1 below 3, where every map's best alpha
+lies), 3 million samples per map.
 
 **Seeding.** Alpha ``k`` of map ``m`` draws from ``SeedSequence(seed, spawn_key=(name_key(m),
 k))`` (:func:`planning.study.seeding.name_key`), so a map's ceiling does not depend on the
@@ -39,12 +40,16 @@ from planning.paths import sample_paths
 from planning.study.seeding import name_key
 from planning.study.store import write_atomic
 
-__all__ = ["CEILING_ALPHAS", "ceiling_table", "ceiling_values", "main", "sampler_ceiling"]
+__all__ = ["CEILING_ALPHAS", "CEILING_ALPHAS_LARGE", "ceiling_table", "ceiling_values", "main", "sampler_ceiling"]
 
 #: The alpha grid: steps of 0.05 up to 3 (every collision-free window of the 20 maps starts
 #: below 3), then steps of 0.5 to 10, the box's end.
 CEILING_ALPHAS = np.round(np.concatenate([np.arange(0.0, 3.0, 0.05),
                                           np.arange(3.0, 10.001, 0.5)]), 2)
+
+#: The grid of the large budget: steps of 0.1 up to 3, where every map's best alpha lies
+#: (keeps the 100x column at 3 million samples per map).
+CEILING_ALPHAS_LARGE = np.round(np.arange(0.0, 3.0, 0.1), 2)
 
 _CHUNK = 65536
 
@@ -122,7 +127,8 @@ def ceiling_values(maps: Any = None, *, budget: int = 1000, factor: int = 100,
     out = {}
     for name, grid in grids.items():
         small = sampler_ceiling(grid, budget=budget, seed=seed, alphas=alphas)
-        large = sampler_ceiling(grid, budget=factor * budget, seed=seed, alphas=alphas)
+        large = sampler_ceiling(grid, budget=factor * budget, seed=seed,
+                                alphas=CEILING_ALPHAS_LARGE)
         out[name] = {"optimum": float(optimal_path(grid).length), "small": small[0],
                      "small_alpha": small[1], "large": large[0], "large_alpha": large[1]}
     return out
@@ -134,7 +140,8 @@ def ceiling_table(values: dict[str, dict[str, float]], *, budget: int = 1000,
     """The ceiling table: ``(header, rows)``, one row per map of ``values`` (two decimals).
 
     Columns: map, exact optimum, the ceiling with ``budget`` samples and its alpha, the
-    ceiling with ``factor * budget`` samples and its alpha (from :func:`ceiling_values`),
+    ceiling with ``factor * budget`` samples (on :data:`CEILING_ALPHAS_LARGE`) and its alpha
+    (from :func:`ceiling_values`),
     then the best and the median final length of each study ``(name, folder)``.
 
     Examples
@@ -180,7 +187,7 @@ def main(argv: list[str] | None = None) -> int:
             return 2
         studies.append((name, folder))
     params = {"budget": args.budget, "factor": args.factor, "seed": args.seed,
-              "alphas": CEILING_ALPHAS.tolist()}
+              "alphas": CEILING_ALPHAS.tolist(), "alphas_large": CEILING_ALPHAS_LARGE.tolist()}
     cache = Path(args.output).with_suffix(".json")
     values = None
     if cache.exists():
