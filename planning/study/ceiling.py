@@ -15,7 +15,8 @@ times it (and their alphas), and for each given study folder the best and the me
 length over all its runs. The sampled values are kept in ``FILE`` with the suffix ``.json``
 and reused while the budget, factor, seed and grids are the same. The large budget searches
 the grid :data:`CEILING_ALPHAS_LARGE` (steps of 0.1 below 3, where every map's best alpha
-lies), 3 million samples per map.
+lies) plus the small budget's best alpha when it is not on it, about 3 million samples per
+map.
 
 **Seeding.** Alpha ``k`` of map ``m`` draws from ``SeedSequence(seed, spawn_key=(name_key(m),
 k))`` (:func:`planning.study.seeding.name_key`), so a map's ceiling does not depend on the
@@ -64,12 +65,16 @@ def sampler_ceiling(
     side: str = "above",
     family: str = "diagonal",
     offset: int = 1,
+    first_index: int = 0,
 ) -> tuple[float, float]:
     """The shortest collision-free path among ``budget`` samples at the best alpha of a grid.
 
     Returns ``(length, alpha)``: the minimum over ``alphas`` of the shortest feasible length
     among ``budget`` paths drawn at that alpha, and the alpha that reached it (``inf`` and
     ``nan`` when no sample of any alpha is feasible).
+
+    Alpha ``alphas[k]`` draws from the seed index ``first_index + k`` (module docstring), so
+    a grid extended at its end keeps the values of its first alphas.
 
     Notes
     -----
@@ -86,7 +91,7 @@ def sampler_ceiling(
     """
     key = name_key(grid.name or "map")
     best, best_alpha = math.inf, math.nan
-    for k, alpha in enumerate(np.asarray(alphas, dtype=float)):
+    for k, alpha in enumerate(np.asarray(alphas, dtype=float), start=first_index):
         gen = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(key, k)))
         left = int(budget)
         while left > 0:
@@ -129,6 +134,10 @@ def ceiling_values(maps: Any = None, *, budget: int = 1000, factor: int = 100,
         small = sampler_ceiling(grid, budget=budget, seed=seed, alphas=alphas)
         large = sampler_ceiling(grid, budget=factor * budget, seed=seed,
                                 alphas=CEILING_ALPHAS_LARGE)
+        if not np.isclose(CEILING_ALPHAS_LARGE, small[1]).any():  # the small budget's best
+            extra = sampler_ceiling(grid, budget=factor * budget, seed=seed,
+                                    alphas=[small[1]], first_index=CEILING_ALPHAS_LARGE.size)
+            large = min(large, extra)
         out[name] = {"optimum": float(optimal_path(grid).length), "small": small[0],
                      "small_alpha": small[1], "large": large[0], "large_alpha": large[1]}
     return out
@@ -140,7 +149,8 @@ def ceiling_table(values: dict[str, dict[str, float]], *, budget: int = 1000,
     """The ceiling table: ``(header, rows)``, one row per map of ``values`` (two decimals).
 
     Columns: map, exact optimum, the ceiling with ``budget`` samples and its alpha, the
-    ceiling with ``factor * budget`` samples (on :data:`CEILING_ALPHAS_LARGE`) and its alpha
+    ceiling with ``factor * budget`` samples (on :data:`CEILING_ALPHAS_LARGE` and the small
+    budget's best alpha) and its alpha
     (from :func:`ceiling_values`),
     then the best and the median final length of each study ``(name, folder)``.
 
@@ -187,7 +197,7 @@ def main(argv: list[str] | None = None) -> int:
             return 2
         studies.append((name, folder))
     params = {"budget": args.budget, "factor": args.factor, "seed": args.seed,
-              "alphas": CEILING_ALPHAS.tolist(), "alphas_large": CEILING_ALPHAS_LARGE.tolist()}
+              "alphas": CEILING_ALPHAS.tolist(), "alphas_large": CEILING_ALPHAS_LARGE.tolist(), "large_adds_small_best": True}
     cache = Path(args.output).with_suffix(".json")
     values = None
     if cache.exists():
