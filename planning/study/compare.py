@@ -7,6 +7,8 @@ and writes two CSV files into ``DIR``:
   (:func:`planning.study.statistics.mean_success_intervals`), the maps solved in every run,
   the median gap of the feasible runs and the rank-sum wins / losses with Holm's correction
   per map;
+- ``orderings.csv``: per variant, each neighbouring pair of methods by mean success with the
+  bootstrap interval of the difference and whether the ordering survives;
 - ``maps.csv``: per map and variant, the mean success over the methods, and for each variant
   the methods solving every run;
 - ``encodings.csv`` (only when a variant's encoding is not ``"paper"``): per variant, the
@@ -20,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import itertools
 import sys
 from collections.abc import Mapping
 from pathlib import Path
@@ -29,7 +32,7 @@ import numpy as np
 
 from planning.study import statistics
 
-__all__ = ["FIELDS", "best_method", "main", "maps_rows", "methods_rows"]
+__all__ = ["FIELDS", "best_method", "main", "maps_rows", "methods_rows", "ordering_rows"]
 
 
 def _pct(value: float) -> str:
@@ -123,6 +126,32 @@ def maps_rows(results: Mapping[str, Any]) -> tuple[list[str], list[list[str]]]:
     return header, rows
 
 
+def ordering_rows(results: Mapping[str, Any], *, n_resamples: int = 9999
+                  ) -> tuple[list[str], list[list[str]]]:
+    """Header and rows of ``orderings.csv``: each variant's methods by mean success, and for
+    each neighbouring pair the difference with its bootstrap 95 % interval and whether the
+    ordering survives (the interval excludes 0).
+
+    Examples
+    --------
+    >>> from planning.study import Study
+    >>> a = Study(maps=["map12"], methods=["pso", "sade"], runs=3, budget=60).run()
+    >>> ordering_rows({"default": a}, n_resamples=99)[0]
+    ['variant', 'ahead', 'behind', 'difference', '95 % interval', 'survives']
+    """
+    rows = []
+    for n, res in results.items():
+        diff, ci = statistics.success_differences(res, n_resamples=n_resamples)
+        means = statistics.success_ratios(res).mean(axis=1)
+        order = np.argsort(-means, kind="stable")
+        for a, b in itertools.pairwise(order):
+            rows.append([n, f"{res.methods[a]} ({means[a]:.3f})",
+                         f"{res.methods[b]} ({means[b]:.3f})", f"{diff[a, b]:+.3f}",
+                         f"[{ci[a, b, 0]:+.3f}, {ci[a, b, 1]:+.3f}]",
+                         "yes" if ci[a, b, 0] > 0 else "no"])
+    return ["variant", "ahead", "behind", "difference", "95 % interval", "survives"], rows
+
+
 def best_method(result: Any) -> tuple[str, int, float, float]:
     """``(method, maps solved in every run, median gap, worst map's median gap)`` of the best method.
 
@@ -173,7 +202,7 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     fields = tuple(f for f in args.fields.split(",") if f)
     tables = {"methods.csv": methods_rows(results, fields=fields),
-              "maps.csv": maps_rows(results)}
+              "maps.csv": maps_rows(results), "orderings.csv": ordering_rows(results)}
     enc = {n: r for n, r in results.items() if r.config.get("encoding", "paper") != "paper"}
     if enc:
         rows = []
