@@ -25,7 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _timing import median_time, report
 
 from planning import benchmark_maps, plan, sample_paths
-from planning.plan import ALPHA_BOUNDS
+from planning.planner import ALPHA_BOUNDS
 from planning.study import Study
 from planning.study.seeding import cell_seed
 

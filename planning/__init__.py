@@ -15,7 +15,7 @@ from catalan._version import __version__
 
 # Maps, files and drawing
 from planning.astar import GridPathResult, shortest_grid_path
-from planning.benchmark_maps import benchmark_map_descriptions, benchmark_maps
+from planning.benchmarks import benchmark_map_descriptions, benchmark_maps
 from planning.drawing import draw_map
 from planning.errors import InvalidCell, MapError, MapFormatError, PathOptionError
 
@@ -50,7 +50,7 @@ from planning.optimizers import (
 from planning.paths import PathBatch, PathResult, sample_paths
 
 # Planning and studies
-from planning.plan import PlanResult, plan
+from planning.planner import PlanResult, plan
 from planning.study import Study, StudyResult, load_study
 
 __all__ = [

@@ -65,8 +65,9 @@ class PathResult:
 
     Attributes
     ----------
-    t : tuple of int
-        The climbs :math:`s_1..s_{a+1}` in the frame (empty when there is no path).
+    climbs : tuple of int
+        The climbs :math:`s_1..s_{a+1}` in the frame (empty when there is no path). Also
+        readable as ``t``, the paper's name (an alias kept for older code).
     nodes : tuple of (int, int)
         The map cells of :math:`P_0..P_a`.
     length : float
@@ -84,12 +85,17 @@ class PathResult:
     ((0, 0), (1, 1), (2, 2))
     """
 
-    t: tuple[int, ...]
+    climbs: tuple[int, ...]
     nodes: tuple[tuple[int, int], ...]
     length: float
     feasible: bool
     reason: str
     goal: tuple[int, int]
+
+    @property
+    def t(self) -> tuple[int, ...]:
+        """Alias of :attr:`climbs` (the paper's notation :math:`t_1..t_N`)."""
+        return self.climbs
 
     @classmethod
     def from_climbs(cls, frame: Frame, climbs: ArrayLike, first: int = -1,
@@ -144,10 +150,10 @@ class PathBatch:
 
     Attributes
     ----------
-    t : ndarray of int64, shape (B, a + 1)
+    climbs : ndarray of int64, shape (B, a + 1)
         The climbs per path in the frame (for ``side="below"`` the horizontal runs per row).
         With ``stopped`` true, entries from the first colliding one on are ``-1`` (not drawn,
-        as Algorithm 1 stops there).
+        as Algorithm 1 stops there). Also readable as ``t`` (the paper's name, an alias).
     alpha : ndarray of float, shape (B,)
     feasible : ndarray of bool, shape (B,)
     first_collision : ndarray of int, shape (B,)
@@ -166,13 +172,13 @@ class PathBatch:
     >>> from planning.grid import GridMap
     >>> grid = GridMap.from_array(np.zeros((5, 5), dtype=bool))
     >>> batch = sample_paths(grid, 50.0, size=2, rng=1)
-    >>> batch.t.tolist(), batch.feasible.tolist()
+    >>> batch.climbs.tolist(), batch.feasible.tolist()
     ([[1, 1, 1, 1, 0], [1, 1, 1, 1, 0]], [True, True])
     >>> batch.nodes[0].tolist()
     [[0, 0], [1, 1], [2, 2], [3, 3], [4, 4]]
     """
 
-    t: np.ndarray
+    climbs: np.ndarray
     alpha: np.ndarray
     feasible: np.ndarray
     first_collision: np.ndarray
@@ -183,9 +189,14 @@ class PathBatch:
     stopped: bool
 
     @property
+    def t(self) -> np.ndarray:
+        """Alias of :attr:`climbs` (the paper's notation)."""
+        return self.climbs
+
+    @property
     def size(self) -> int:
         """Number of paths ``B``."""
-        return int(self.t.shape[0])
+        return int(self.climbs.shape[0])
 
     @property
     def nodes(self) -> np.ndarray:
@@ -193,7 +204,7 @@ class PathBatch:
 
         Computed on access, O(B a).
         """
-        t = self.t
+        t = self.climbs
         heights = np.zeros(t.shape, dtype=np.int64)
         np.cumsum(np.maximum(t[:, :-1], 0), axis=1, out=heights[:, 1:])
         xs = np.broadcast_to(np.arange(t.shape[1]), t.shape)
@@ -206,7 +217,7 @@ class PathBatch:
 
     def path(self, i: int) -> PathResult:
         """Path ``i`` as a :class:`PathResult` (its nodes as in :attr:`nodes`; O(a), row ``i`` only)."""
-        return PathResult.from_climbs(self.frame, self.t[i], int(self.first_collision[i]),
+        return PathResult.from_climbs(self.frame, self.climbs[i], int(self.first_collision[i]),
                                       float(self.lengths[i]))
 
 
@@ -306,7 +317,7 @@ def sample_paths(
     ([True, True, False, False], [-1, -1, 3, 3])
     >>> batch.path(1).polyline
     ((0, 0), (1, 1), (2, 6), (3, 7), (4, 7), (5, 7), (6, 7), (7, 7))
-    >>> batch.t[3].tolist()  # alpha = 50 hugs the diagonal and stops in the block
+    >>> batch.climbs[3].tolist()  # alpha = 50 hugs the diagonal and stops in the block
     [1, 1, -1, -1, -1, -1, -1, -1]
     """
     collision = check_choice("collision model", collision, COLLISIONS)

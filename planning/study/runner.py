@@ -21,7 +21,7 @@ from planning.exact import optimal_path
 from planning.grid import GridMap
 from planning.objective import BatchObjective
 from planning.optimizers import Optimizer, get_optimizer, run_lockstep
-from planning.plan import objective_seed
+from planning.planner import objective_seed
 from planning.study.seeding import cell_seed, pair_seed
 
 __all__ = ["compress_history", "expand_history", "run_task"]

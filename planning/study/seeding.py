@@ -9,7 +9,7 @@ which is ``SeedSequence(seed, spawn_key=(name_key(m), name_key(h))).spawn(runs)[
 ``runs > r``: the pair's sequence spawns its runs, as :func:`planning.minimize_many` does. The
 cell is exactly ``planning.plan(grid, method=h, rng=cell_seed(seed, m, h, r), ...)``: the
 optimizer draws from the cell's sequence, the objective from its first child
-(:func:`planning.plan.objective_seed`). The keys depend on names only, so a cell's results do
+(:func:`planning.planner.objective_seed`). The keys depend on names only, so a cell's results do
 not depend on the order of the maps and methods, on which other maps and methods the study
 holds, on the number of runs beyond it, on the workers or the executor, or on resuming.
 """

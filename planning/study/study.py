@@ -23,14 +23,14 @@ import numpy as np
 
 from catalan._version import __version__
 from planning._checks import check_choice, check_count
-from planning.benchmark_maps import benchmark_maps
+from planning.benchmarks import benchmark_maps
 from planning.errors import ConfigMismatch, InvalidBounds, OptimizerError, StoreError, StudyError
 from planning.geometry import COLLISIONS, FAMILIES, SIDES
 from planning.grid import GridMap
 from planning.objective import RANDOM_MODES
 from planning.optimizers import OPTIMIZERS, PRESETS, Optimizer
 from planning.paths import PathResult, cached_frame
-from planning.plan import ALPHA_BOUNDS, check_alpha_bounds
+from planning.planner import ALPHA_BOUNDS, check_alpha_bounds
 from planning.study import store
 from planning.study.executors import run_tasks
 from planning.study.runner import expand_history, run_task
@@ -143,7 +143,7 @@ class Study:
     popsize : int, optional
         Population size, default 10 (the paper's).
     bounds : (float, float), optional
-        The search box of alpha, default :data:`planning.plan.ALPHA_BOUNDS`.
+        The search box of alpha, default :data:`planning.planner.ALPHA_BOUNDS`.
     preset : str or None, optional
         Optimizer preset, default ``"paper"``.
     collision, side, family, random, n_samples

@@ -1,4 +1,4 @@
-"""Tests of planning.benchmark_maps: structure, determinism, and feasibility proofs.
+"""Tests of planning.benchmarks (the benchmark maps): structure, determinism, and feasibility proofs.
 
 Feasibility is proved by an independent exact dynamic programme over (column, height) written
 here from the geometry of issue 5 (the oracle), whose optimal paths are then re-checked cell by
@@ -17,8 +17,7 @@ import pytest
 
 from planning import GridMap, benchmark_map_descriptions, benchmark_maps
 
-# the module (planning.benchmark_maps, the attribute, is the function of the same name)
-bm_module = importlib.import_module("planning.benchmark_maps")
+bm_module = importlib.import_module("planning.benchmarks")
 
 MODELS = ("node", "staircase", "segment")
 NARROW = ("map11", "map12", "map13", "map19")

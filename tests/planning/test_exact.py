@@ -48,9 +48,9 @@ def test_optimum_and_count_match_brute_force(seed, family):
                 assert best.reason.startswith("no feasible path")
                 continue
             assert best.feasible and best.reason == "ok"
-            assert best.t in feasible
+            assert best.climbs in feasible
             assert best.length == pytest.approx(min(ref.length_of(c) for c in feasible))
-            assert best.length == pytest.approx(ref.length_of(best.t))
+            assert best.length == pytest.approx(ref.length_of(best.climbs))
 
 
 @pytest.mark.parametrize(("width", "height"), [(3, 6), (6, 3), (5, 7), (1, 4), (4, 1)])
@@ -123,7 +123,7 @@ def test_reflection_matches_reflected_map():
         there = optimal_path(flipped, collision=collision)
         assert here.feasible == there.feasible
         if here.feasible:
-            assert here.t == there.t and here.length == pytest.approx(there.length)
+            assert here.climbs == there.climbs and here.length == pytest.approx(there.length)
             assert [(6 - x, y) for x, y in here.nodes] == list(there.nodes)
         assert count_paths(grid, start=(6, 0), goal=(0, 5), collision=collision) == count_paths(
             flipped, collision=collision)
@@ -132,7 +132,7 @@ def test_reflection_matches_reflected_map():
 def test_no_feasible_path_is_a_normal_result():
     grid = GridMap.from_text("...\n.#.\n...")
     best = optimal_path(grid, collision="segment")
-    assert not best.feasible and best.t == () and math.isinf(best.length)
+    assert not best.feasible and best.climbs == () and math.isinf(best.length)
     assert "no feasible path" in best.reason
     assert count_paths(grid) == 0
     drawn = sample_feasible(grid, rng=0)
@@ -145,9 +145,9 @@ def test_sample_feasible_is_uniform():
     total = count_paths(grid, **kw)
     assert 10 <= total <= 60
     draws = sample_feasible(grid, size=40 * total, rng=11, **kw)
-    assert all(p.feasible and not ref.colliding_steps(grid.blocked, p.t, "segment")
+    assert all(p.feasible and not ref.colliding_steps(grid.blocked, p.climbs, "segment")
                for p in draws)
-    freq = Counter(p.t for p in draws)
+    freq = Counter(p.climbs for p in draws)
     assert len(freq) == total
     assert chisquare(list(freq.values())).pvalue > 1e-3
 

@@ -76,7 +76,7 @@ def test_a_registered_optimizer_runs_through_minimize_plan_and_a_study(registere
     cell = result.cell("map02", "random-search", 1)
     alone = plan(grid, method="random-search", budget=60,
                  rng=cell_seed(2026, "map02", "random-search", 1))
-    assert cell.value == alone.value and list(cell.climbs) == list(alone.path.t)
+    assert cell.value == alone.value and list(cell.climbs) == list(alone.path.climbs)
     assert np.array_equal(cell.history, alone.history)
 
 

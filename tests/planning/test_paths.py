@@ -48,8 +48,8 @@ def test_matches_plain_algorithm_1(seed):
     r = np.random.default_rng(seed).random((n, 200))
     for j, alpha in enumerate(alphas):
         t, feasible, first = ref.algorithm1(grid.blocked, alpha, r[:, j])
-        assert batch.t[j, : len(t)].tolist() == t
-        assert (batch.t[j, len(t):] == -1).all()
+        assert batch.climbs[j, : len(t)].tolist() == t
+        assert (batch.climbs[j, len(t):] == -1).all()
         assert bool(batch.feasible[j]) == feasible
         assert int(batch.first_collision[j]) == first
     assert 0 < batch.feasible.sum() < 200
@@ -58,7 +58,7 @@ def test_matches_plain_algorithm_1(seed):
 def test_square_climbs_are_the_paper_sampler_words():
     grid = GridMap.from_array(np.zeros((20, 20), dtype=bool))
     batch = sample_paths(grid, 0.7, size=500, rng=4)
-    assert np.array_equal(batch.t, sample_lukasiewicz(20, 0.7, size=500, rng=4))
+    assert np.array_equal(batch.climbs, sample_lukasiewicz(20, 0.7, size=500, rng=4))
     assert batch.feasible.all()
 
 
@@ -69,7 +69,7 @@ def test_collisions_match_exact_geometry_when_completed(collision, family):
     batch = sample_paths(grid, np.linspace(0, 2, 300), size=300, rng=2, collision=collision,
                          family=family, stop_at_collision=False)
     for j in range(batch.size):
-        climbs = batch.t[j].tolist()
+        climbs = batch.climbs[j].tolist()
         bad = ref.colliding_steps(grid.blocked, climbs, collision)
         assert int(batch.collisions[j]) == len(bad)
         assert int(batch.first_collision[j]) == (bad[0] if bad else -1)
@@ -86,10 +86,10 @@ def test_stopping_keeps_the_prefix():
     assert np.array_equal(full.first_collision, stop.first_collision)
     for j in np.flatnonzero(~stop.feasible):
         c = stop.first_collision[j]
-        assert np.array_equal(stop.t[j, : c - 1], full.t[j, : c - 1])
-        assert (stop.t[j, c - 1:] == -1).all()
+        assert np.array_equal(stop.climbs[j, : c - 1], full.climbs[j, : c - 1])
+        assert (stop.climbs[j, c - 1:] == -1).all()
         assert (stop.nodes[j, c:] == -1).all()
-        assert stop.lengths[j] == pytest.approx(ref.length_of([*full.t[j, : c - 1], 0]))
+        assert stop.lengths[j] == pytest.approx(ref.length_of([*full.climbs[j, : c - 1], 0]))
     assert np.allclose(stop.lengths[stop.feasible], full.lengths[full.feasible])
 
 
@@ -98,7 +98,7 @@ def test_below_is_the_transposed_above():
     transposed = GridMap.from_array(grid.blocked.T)
     below = sample_paths(grid, 0.5, size=300, rng=1, side="below")
     above = sample_paths(transposed, 0.5, size=300, rng=1)
-    assert np.array_equal(below.t, above.t)
+    assert np.array_equal(below.climbs, above.climbs)
     assert np.array_equal(below.feasible, above.feasible)
     assert np.array_equal(below.nodes, above.nodes[..., ::-1])
 
@@ -109,8 +109,8 @@ def test_paths_are_in_their_family(width, height, alpha, seed, family):
     grid = GridMap.from_array(np.zeros((height, width), dtype=bool))
     batch = sample_paths(grid, alpha, size=50, rng=seed, family=family)
     a, b = width - 1, height - 1
-    assert batch.t.shape == (50, width)
-    assert (batch.t >= 0).all() and (batch.t.sum(axis=1) == b).all()
+    assert batch.climbs.shape == (50, width)
+    assert (batch.climbs >= 0).all() and (batch.climbs.sum(axis=1) == b).all()
     assert batch.feasible.all()
     nodes = batch.nodes
     assert (nodes[:, 0] == 0).all() and (nodes[:, :, 0] == np.arange(width)).all()
@@ -123,7 +123,7 @@ def test_monotone_rotations_reach_every_square_path():
     n = 4
     grid = GridMap.from_array(np.zeros((n, n), dtype=bool))
     batch = sample_paths(grid, 0.0, size=4000, rng=3, family="monotone")
-    seen = {tuple(row) for row in batch.t.tolist()}
+    seen = {tuple(row) for row in batch.climbs.tolist()}
     assert seen == set(ref.all_climbs(n - 1, n - 1, "monotone"))
     assert len(seen) == math.comb(2 * n - 2, n - 1)
 
@@ -153,7 +153,7 @@ def test_result_is_read_only_and_path_view():
     grid = GridMap.from_array(np.zeros((5, 5), dtype=bool))
     batch = sample_paths(grid, 50.0, size=3, rng=1)
     with pytest.raises(ValueError, match="read-only"):
-        batch.t[0, 0] = 3
+        batch.climbs[0, 0] = 3
     path = batch.path(0)
     assert path.feasible and path.reason == "ok"
     assert path.length == pytest.approx(4 * math.sqrt(2))
@@ -170,7 +170,7 @@ def test_path_i_is_row_i_of_the_batch(stop, side):
     for i in range(batch.size):
         path = batch.path(i)
         drawn = tuple((int(x), int(y)) for x, y in nodes[i] if x >= 0)
-        assert path.nodes == drawn and path.t == tuple(batch.t[i].tolist())
+        assert path.nodes == drawn and path.climbs == tuple(batch.climbs[i].tolist())
         assert path.length == batch.lengths[i]  # the sampler's sum, bit for bit
         assert path.feasible == batch.feasible[i]
         assert path.reason == ("ok" if path.feasible
@@ -211,7 +211,7 @@ def test_small_batches_plain_loop_equals_vectorised(monkeypatch, family, stop):
                 vec = sample_paths(grid, alphas, **kw)
                 monkeypatch.setattr(paths_module, "_SMALL_BATCH", 100)
                 plain = sample_paths(grid, alphas, **kw)
-                assert np.array_equal(vec.t, plain.t)
+                assert np.array_equal(vec.climbs, plain.climbs)
                 assert np.array_equal(vec.first_collision, plain.first_collision)
                 assert np.array_equal(vec.lengths, plain.lengths)
                 if not stop:

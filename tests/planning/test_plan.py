@@ -16,7 +16,7 @@ from planning import (
     plan,
 )
 from planning.optimizers import OPTIMIZERS, InvalidBounds, UnknownMethod
-from planning.plan import ALPHA_BOUNDS, as_seed_sequence, objective_seed
+from planning.planner import ALPHA_BOUNDS, as_seed_sequence, objective_seed
 
 MAPS = benchmark_maps()
 
@@ -100,7 +100,7 @@ def test_bad_alpha_bounds_raise_before_any_run(bounds, monkeypatch):
         msg = "plan() started a run"
         raise AssertionError(msg)
 
-    module = sys.modules["planning.plan"]  # the name planning.plan is the function
+    module = sys.modules["planning.planner"]
     monkeypatch.setattr(module, "minimize", no_run)
     monkeypatch.setattr(module, "PathObjective", no_run)
     with pytest.raises(InvalidBounds, match=r"bounds must (satisfy 0 <= low < high|be two)"):

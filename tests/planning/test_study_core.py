@@ -39,7 +39,7 @@ def test_batch_objective_equals_separate_objectives(random, n_samples):
                 assert got[k].size == 0
     for k, f in enumerate(singles):
         assert batch.best_value[k] == f.best_value and batch.best_alpha[k] == f.best_alpha
-        assert tuple(batch.best_climbs[k]) == f.best_path.t
+        assert tuple(batch.best_climbs[k]) == f.best_path.climbs
         assert (batch.best_first[k] < 0) == f.best_path.feasible
     with pytest.raises(ValueError, match="one per slot"):
         batch.evaluate([np.ones(1)])
@@ -53,7 +53,7 @@ def test_cells_are_plan_runs():
                    rng=cell_seed(2026, cell.map, cell.method, cell.run))
         assert np.array_equal(cell.history, ref.history)
         assert (cell.alpha, cell.value, cell.feasible) == (ref.alpha, ref.value, ref.feasible)
-        assert cell.climbs == ref.path.t and cell.length == ref.length
+        assert cell.climbs == ref.path.climbs and cell.length == ref.length
         path = result.best_path(cell)
         assert path.nodes == ref.path.nodes and path.feasible == ref.path.feasible
         assert cell.optimum == pytest.approx(ref.optimum.length)
