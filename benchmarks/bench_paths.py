@@ -122,7 +122,7 @@ def main() -> None:
     big = GridMap.from_array(blocked, start=start, goal=goal)
     report_optimal("optimal_path 256 x 256 segment", big, label, goal_ms=2000)
     report_optimal("optimal_path 256 x 256 segment, monotone", big, label, goal_ms=2000,
-                   family="monotone")
+                   path_class="monotone")
 
 
 def report_optimal(title: str, grid: GridMap, label: str, *, goal_ms: float,
@@ -130,12 +130,12 @@ def report_optimal(title: str, grid: GridMap, label: str, *, goal_ms: float,
     """Cold (the map's tables built in the call) and warm (cached tables) timings."""
     def cold() -> None:
         _cached_frame.cache_clear()
-        optimal_path(grid, family=family)
+        optimal_path(grid, path_class=family)
 
     cold_ms = median_time(cold, repeat=5) * 1e3
-    optimal_path(grid, family=family)
-    warm_ms = median_time(lambda: optimal_path(grid, family=family), repeat=5) * 1e3
-    best = optimal_path(grid, family=family)
+    optimal_path(grid, path_class=family)
+    warm_ms = median_time(lambda: optimal_path(grid, path_class=family), repeat=5) * 1e3
+    best = optimal_path(grid, path_class=family)
     outcome = f"length {best.length:.3f}" if best.feasible else best.reason
     print(f"{title}: {cold_ms:.1f} ms cold, {warm_ms:.1f} ms warm (goal <= {goal_ms} ms)\n"
           f"  ({label}, start {grid.start}, goal {grid.goal}; {outcome})")

@@ -53,20 +53,49 @@ if TYPE_CHECKING:
 __all__ = [
     "COLLISIONS",
     "FAMILIES",
+    "PATH_CLASSES",
     "SIDES",
     "Frame",
     "PathOptionError",
     "check_query",
+    "path_class_arg",
     "swept_extents",
 ]
 
 COLLISIONS = ("node", "staircase", "segment")
 SIDES = ("above", "below")
-FAMILIES = ("diagonal", "monotone")
+#: The path classes: ``"diagonal"`` (the paper: the nodes stay on one side of the diagonal) and
+#: ``"monotone"`` (every monotone lattice path); see the module docstring.
+PATH_CLASSES = ("diagonal", "monotone")
+#: Old name of :data:`PATH_CLASSES` (kept for older code; "family" means a Catalan family in
+#: :mod:`catalan`).
+FAMILIES = PATH_CLASSES
 
 
 #: Old name of :func:`planning._checks.check_choice`, kept for code written against it.
 _choose = check_choice
+
+
+def path_class_arg(path_class: str | None = None, family: str | None = None) -> str:
+    """The path class given as ``path_class`` or by its old keyword ``family`` (default diagonal).
+
+    Every function that takes ``path_class=`` also takes ``family=``, its old name.
+
+    Raises
+    ------
+    PathOptionError
+        For an unknown class, or two different values under both names.
+
+    Examples
+    --------
+    >>> path_class_arg(), path_class_arg("monotone"), path_class_arg(family="monotone")
+    ('diagonal', 'monotone', 'monotone')
+    """
+    if path_class is not None and family is not None and path_class != family:
+        msg = f"path_class={path_class!r} and its old name family={family!r} disagree; give one"
+        raise PathOptionError(msg)
+    value = path_class if path_class is not None else family
+    return check_choice("path class", "diagonal" if value is None else value, PATH_CLASSES)
 
 
 def swept_extents(rise: np.ndarray, collision: str) -> tuple[np.ndarray, np.ndarray]:
@@ -109,7 +138,8 @@ class Frame:
         The goal in frame coordinates: ``a`` column steps, total climb ``b``.
     start, goal : tuple of int
         The map cells.
-    side, family : str
+    side, path_class : str
+        ``path_class`` is also readable as ``family`` (its old name).
     up_free, down_free : ndarray of int, shape (a + 1, b + 1)
         ``up_free[x, y]``: number of consecutive free cells from ``(x, y)`` upwards (0 if
         blocked); ``down_free`` downwards. A run of rows ``[lo, hi]`` of column ``x`` is free iff
@@ -130,7 +160,7 @@ class Frame:
     start: tuple[int, int]
     goal: tuple[int, int]
     side: str
-    family: str
+    path_class: str
     up_free: np.ndarray
     down_free: np.ndarray
     _cache: dict = field(default_factory=dict, repr=False)
@@ -141,19 +171,22 @@ class Frame:
         grid: GridMap,
         *,
         side: str = "above",
-        family: str = "diagonal",
+        path_class: str | None = None,
         start: tuple[int, int] | None = None,
         goal: tuple[int, int] | None = None,
+        family: str | None = None,
     ) -> Frame:
         """Build the frame of ``grid`` from ``start`` to ``goal`` (default: the grid's own).
+
+        ``path_class`` is ``"diagonal"`` (default) or ``"monotone"``; ``family`` is its old name.
 
         Raises
         ------
         PathOptionError
-            For an unknown side or family, or a start/goal outside the map or blocked.
+            For an unknown side or path class, or a start/goal outside the map or blocked.
         """
         side = check_choice("side", side, SIDES)
-        family = check_choice("family", family, FAMILIES)
+        path_class = path_class_arg(path_class, family)
         start = check_free_cell("start", grid.start if start is None else start, grid.blocked)
         goal = check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked)
         (sx, sy), (gx, gy) = start, goal
@@ -168,7 +201,12 @@ class Frame:
         box.setflags(write=False)
         b, a = box.shape[0] - 1, box.shape[1] - 1
         up, down = _free_runs(box)
-        return cls(box, a, b, start, goal, side, family, up, down)
+        return cls(box, a, b, start, goal, side, path_class, up, down)
+
+    @property
+    def family(self) -> str:
+        """Old name of :attr:`path_class`."""
+        return self.path_class
 
     @property
     def n_entries(self) -> int:
@@ -183,7 +221,7 @@ class Frame:
         picks the rotation, see :mod:`planning.paths`). The one definition of the stream's
         layout used by :func:`~planning.sample_paths` and :class:`~planning.PathObjective`.
         """
-        return self.n_entries + (self.family == "monotone")
+        return self.n_entries + (self.path_class == "monotone")
 
     def targets(self) -> np.ndarray:
         r"""Lower bounds :math:`D_x = \lceil x b / a \rceil` on :math:`Y_x`, ``x = 1..a+1``.
@@ -198,7 +236,7 @@ class Frame:
 
     def min_heights(self) -> np.ndarray:
         r"""The lowest allowed :math:`Y_x` for ``x = 0..a`` in this family (integer array)."""
-        if self.family == "monotone" or self.a == 0:
+        if self.path_class == "monotone" or self.a == 0:
             return np.zeros(self.a + 1, dtype=np.int64)
         x = np.arange(self.a + 1)
         return -((-x * self.b) // self.a)

@@ -92,7 +92,7 @@ def draw_leg_climbs(a: np.ndarray, b: np.ndarray, alpha: np.ndarray, rho: np.nda
     0. The equations are those of :func:`catalan.paper_sampler.climb_block` with the targets
     :math:`D_x = \lceil x b / a \rceil` and the factor :math:`((x - 1) / (a + 1))^\alpha`, in
     the same floating-point order, so that one leg gives the climbs of
-    :func:`planning.sample_paths` (``family="monotone"``) for the same uniforms; the word is
+    :func:`planning.sample_paths` (``path_class="monotone"``) for the same uniforms; the word is
     then rotated by ``min(floor(rho (a + 1)), a)`` places. ``alpha = inf`` is allowed (the
     limit: every climb at its lower bound).
 

@@ -23,7 +23,7 @@ import numpy as np
 from catalan.biased_sampler import check_alpha
 from planning._checks import check_choice, check_count
 from planning.errors import PathOptionError
-from planning.geometry import COLLISIONS, Frame
+from planning.geometry import COLLISIONS, Frame, path_class_arg
 from planning.paths import PathResult, cached_frame, sample_and_check
 
 if TYPE_CHECKING:
@@ -101,7 +101,7 @@ class BatchObjective:
     grid : GridMap
     rngs : sequence of SeedSequence, Generator, int or None
         One per slot: the slot's generator is ``default_rng(rngs[k])``.
-    side, collision, family, random, n_samples, start, goal
+    side, collision, path_class, random, n_samples, start, goal
         As in :class:`PathObjective`.
 
     Attributes
@@ -147,7 +147,8 @@ class BatchObjective:
         *,
         side: str = "above",
         collision: str = "segment",
-        family: str = "diagonal",
+        path_class: str | None = None,
+        family: str | None = None,
         random: str = "fresh",
         n_samples: int = 1,
         start: tuple[int, int] | None = None,
@@ -155,7 +156,7 @@ class BatchObjective:
     ) -> None:
         self.collision = check_choice("collision model", collision, COLLISIONS)
         self.random = check_choice("random mode", random, RANDOM_MODES)
-        self.frame = cached_frame(grid, side, family, start, goal)
+        self.frame = cached_frame(grid, side, path_class_arg(path_class, family), start, goal)
         self.n_samples = check_count("n_samples", n_samples, 1, PathOptionError)
         self.rows = self.frame.uniforms_per_path
         self.gens = [np.random.default_rng(r) for r in rngs]
@@ -278,7 +279,7 @@ class PathObjective:
     Parameters
     ----------
     grid : GridMap
-    side, collision, family, start, goal
+    side, collision, path_class, start, goal
         As in :func:`planning.sample_paths` (defaults ``"above"``, ``"segment"``,
         ``"diagonal"``, the grid's cells).
     random : {"fresh", "common"}, optional
@@ -345,7 +346,8 @@ class PathObjective:
         *,
         side: str = "above",
         collision: str = "segment",
-        family: str = "diagonal",
+        path_class: str | None = None,
+        family: str | None = None,
         random: str = "fresh",
         rng: np.random.Generator | int | None = None,
         n_samples: int = 1,
@@ -353,7 +355,8 @@ class PathObjective:
         goal: tuple[int, int] | None = None,
     ) -> None:
         self.engine = BatchObjective(grid, [rng], side=side, collision=collision,
-                                     family=family, random=random, n_samples=n_samples,
+                                     path_class=path_class, family=family, random=random,
+                                     n_samples=n_samples,
                                      start=start, goal=goal)
 
     # The one slot's state, read from the engine.
@@ -385,7 +388,7 @@ class PathObjective:
 
     def __repr__(self) -> str:
         f = self.frame
-        return (f"PathObjective(a={f.a}, b={f.b}, side={f.side!r}, family={f.family!r}, "
+        return (f"PathObjective(a={f.a}, b={f.b}, side={f.side!r}, path_class={f.path_class!r}, "
                 f"collision={self.collision!r}, random={self.random!r}, "
                 f"n_samples={self.n_samples}, n_evaluations={self.n_evaluations})")
 

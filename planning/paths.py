@@ -44,7 +44,7 @@ import numpy as np
 from catalan._checks import check_size
 from catalan.biased_sampler import check_alpha, climb_block, factor_table
 from planning._checks import check_choice
-from planning.geometry import COLLISIONS, Frame
+from planning.geometry import COLLISIONS, Frame, path_class_arg
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -222,21 +222,21 @@ class PathBatch:
 
 
 @lru_cache(maxsize=4)
-def _cached_frame(grid: GridMap, side: str, family: str, start: Any, goal: Any) -> Frame:
-    return Frame.of(grid, side=side, family=family, start=start, goal=goal)
+def _cached_frame(grid: GridMap, side: str, path_class: str, start: Any, goal: Any) -> Frame:
+    return Frame.of(grid, side=side, path_class=path_class, start=start, goal=goal)
 
 
-def cached_frame(grid: GridMap, side: str, family: str, start: Any, goal: Any) -> Frame:
+def cached_frame(grid: GridMap, side: str, path_class: str, start: Any, goal: Any) -> Frame:
     """:meth:`Frame.of`, cached for the last few maps (frames hold derived tables).
 
     Internal to :mod:`planning` (used by the objective, the exact solvers and the study).
     """
     try:
-        return _cached_frame(grid, side, family,
+        return _cached_frame(grid, side, path_class,
                              None if start is None else tuple(start),
                              None if goal is None else tuple(goal))
     except TypeError:  # unhashable arguments: let Frame.of report them
-        return Frame.of(grid, side=side, family=family, start=start, goal=goal)
+        return Frame.of(grid, side=side, path_class=path_class, start=start, goal=goal)
 
 
 #: Old name of :func:`cached_frame`, kept for code written against it.
@@ -251,7 +251,8 @@ def sample_paths(
     rng: np.random.Generator | int | None = None,
     side: str = "above",
     collision: str = "segment",
-    family: str = "diagonal",
+    path_class: str | None = None,
+    family: str | None = None,
     start: tuple[int, int] | None = None,
     goal: tuple[int, int] | None = None,
     stop_at_collision: bool = True,
@@ -270,7 +271,8 @@ def sample_paths(
     side : {"above", "below"}, optional
     collision : {"segment", "node", "staircase"}, optional
         ``"node"`` is the paper's Algorithm 1; see :mod:`planning.geometry`.
-    family : {"diagonal", "monotone"}, optional
+    path_class : {"diagonal", "monotone"}, optional
+        The paths drawn (:mod:`planning.geometry`); ``family`` is its old name.
     start, goal : tuple of int, optional
         Override the grid's cells; any quadrant (handled by reflection).
     stop_at_collision : bool, optional
@@ -284,7 +286,7 @@ def sample_paths(
     Raises
     ------
     PathOptionError
-        For an unknown side, collision model or family or a bad start/goal.
+        For an unknown side, collision model or path class or a bad start/goal.
     TypeError, ValueError
         For a bad ``size`` or ``alpha`` (see :func:`catalan.sample_lukasiewicz`).
 
@@ -321,7 +323,7 @@ def sample_paths(
     [1, 1, -1, -1, -1, -1, -1, -1]
     """
     collision = check_choice("collision model", collision, COLLISIONS)
-    frame = cached_frame(grid, side, family, start, goal)
+    frame = cached_frame(grid, side, path_class_arg(path_class, family), start, goal)
     k = check_size(size, "size")
     alphas = check_alpha(alpha)
     try:
@@ -360,7 +362,7 @@ def draw_climbs(frame: Frame, alphas: np.ndarray, r: np.ndarray,
     n = frame.n_entries
     table, index = factor_table(n, n, alphas)
     words = climb_block(r[:n], frame.targets(), frame.b, table, index, on_row)
-    if frame.family == "monotone" and n > 1:
+    if frame.path_class == "monotone" and n > 1:
         shift = np.minimum(np.floor(r[n] * n), n - 1).astype(np.int64)
         order = (np.arange(n)[:, None] + shift[None, :]) % n
         words = np.take_along_axis(words, order, axis=0)
@@ -378,7 +380,7 @@ def sample_and_check(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision:
     if r.shape[1] <= _SMALL_BATCH:
         return _plain_block(frame, alphas, r, collision, stop=stop)
     checker = _Checker(frame, collision, r.shape[1], stop=stop)
-    if frame.family == "monotone":
+    if frame.path_class == "monotone":
         climbs = draw_climbs(frame, alphas, r)
         for x in range(1, frame.a + 2):
             checker.column(x, climbs[x - 1])
@@ -434,7 +436,7 @@ def _plain_block(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str
             t = int(lower + v + 0.5)  # floor, as the value is positive
             word.append(t)
             y += t
-        if frame.family == "monotone" and n > 1:
+        if frame.path_class == "monotone" and n > 1:
             k = min(math.floor(rj[n] * n), n - 1)
             word = word[k:] + word[:k]
         yy, total, bad, dead = 0, 0.0, 0, False

@@ -26,7 +26,7 @@ from planning._checks import check_choice
 from planning.astar import shortest_grid_path
 from planning.errors import InvalidBounds, PathOptionError
 from planning.exact import optimal_path
-from planning.geometry import COLLISIONS, check_query
+from planning.geometry import COLLISIONS, check_query, path_class_arg
 from planning.legs import Leg
 from planning.objective import PathObjective
 from planning.optimizers import get_optimizer, minimize
@@ -221,7 +221,8 @@ def plan(
     preset: str | None = "paper",
     collision: str = "segment",
     side: str = "above",
-    family: str = "diagonal",
+    path_class: str | None = None,
+    family: str | None = None,
     random: str = "fresh",
     n_samples: int = 1,
     exact: bool = True,
@@ -255,14 +256,14 @@ def plan(
         The search box of alpha (default :data:`ALPHA_BOUNDS`).
     preset : str or None, optional
         Optimizer preset (default ``"paper"``, the paper's settings).
-    collision, side, family, random, n_samples
+    collision, side, path_class, random, n_samples
         Options of :class:`planning.PathObjective` (defaults: the paper's set-up with the
-        ``"segment"`` collision model).
+        ``"segment"`` collision model); ``family`` is the old name of ``path_class``.
     exact : bool, optional
         Compute the exact optimum for :attr:`PlanResult.gap` (a few milliseconds on 50 x 50;
         for a route, of each leg's family between the route's waypoints).
     legs : None, 1, "auto", int or sequence of (int, int), optional
-        ``1``: the paper's single path of the ``family`` on the ``side`` of the diagonal from
+        ``1``: the paper's single path of the ``path_class`` on the ``side`` of the diagonal from
         start to goal, alpha tuned (default when neither ``start`` nor ``goal`` is given, so
         the paper's set-up is unchanged). ``"auto"`` (default when a start or goal is given):
         a route of legs from the string-pulled coarse route, every leg's alpha, rotation and
@@ -308,6 +309,7 @@ def plan(
     True
     """
     cls = get_optimizer(method)
+    path_class = path_class_arg(path_class, family)
     box = check_alpha_bounds(bounds)
     seq = as_seed_sequence(rng)
     if legs is None:
@@ -323,7 +325,7 @@ def plan(
         return _plan_route(grid, start, goal, legs, cls, budget=budget, popsize=popsize,
                            seq=seq, preset=preset, collision=collision, exact=exact,
                            references=wanted, options=options)
-    objective = PathObjective(grid, side=side, collision=collision, family=family,
+    objective = PathObjective(grid, side=side, collision=collision, path_class=path_class,
                               random=random, n_samples=n_samples, rng=objective_seed(seq),
                               start=start, goal=goal)
     res = minimize(objective, [box], method=cls, budget=budget, popsize=popsize,
@@ -332,7 +334,7 @@ def plan(
     if best is None:  # pragma: no cover - minimize evaluates at least once
         msg = "no evaluation was made"
         raise RuntimeError(msg)
-    optimum = (optimal_path(grid, side=side, collision=collision, family=family,
+    optimum = (optimal_path(grid, side=side, collision=collision, path_class=path_class,
                             start=start, goal=goal) if exact else None)
     refs = {}
     if "grid" in wanted:
@@ -399,7 +401,7 @@ def _plan_route(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], le
                       float(sum(leg.length for leg in best)), feasible, why, goal)
     optimum = None
     if exact:
-        parts = [optimal_path(grid, side=leg.side, family="monotone", collision=collision,
+        parts = [optimal_path(grid, side=leg.side, path_class="monotone", collision=collision,
                               start=leg.start, goal=leg.goal) for leg in best]
         ok = all(p.feasible for p in parts)
         optimum = PathResult((), _join([p.polyline for p in parts]) if ok else (),

@@ -21,10 +21,10 @@ colors = {0.1: "tab:orange", 1.2: "tab:green", 6.0: "tab:purple"}
 
 fig, axes = plt.subplots(1, 2, figsize=(11, 5.4))
 for ax, family in zip(axes, ["diagonal", "monotone"]):
-    planning.draw_map(grid, ax=ax, title=f'family="{family}"')
+    planning.draw_map(grid, ax=ax, title=f'path_class="{family}"')
     for alpha, color in colors.items():
         for side in ("above", "below"):
-            batch = planning.sample_paths(grid, alpha, size=15, rng=rng, side=side, family=family)
+            batch = planning.sample_paths(grid, alpha, size=15, rng=rng, side=side, path_class=family)
             planning.draw_map(grid, batch, ax=ax, alpha=0.35, color=color, title=ax.get_title())
         ax.plot([], [], color=color, label=f"alpha = {alpha}")
     ax.plot([0, 29], [0, 29], ":", color="0.4", lw=1)

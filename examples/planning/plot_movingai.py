@@ -42,9 +42,9 @@ else:
     blocked[:3, :3] = blocked[-3:, -3:] = False
     grid = planning.GridMap.from_array(blocked, name="generated city blocks")
 
-best = planning.optimal_path(grid, family="monotone", collision="segment")
+best = planning.optimal_path(grid, path_class="monotone", collision="segment")
 astar = planning.shortest_grid_path(grid)
-diagonal = planning.optimal_path(grid, family="diagonal", collision="segment")
+diagonal = planning.optimal_path(grid, path_class="diagonal", collision="segment")
 
 fig, ax = plt.subplots(figsize=(7.5, 7.5))
 planning.draw_map(grid, astar.path, ax=ax, alpha=0.9, color="tab:blue", linewidth=1.5)

@@ -93,7 +93,7 @@ def _optima(result: StudyResult) -> dict[str, Any]:
     """The exact optimum of every map of ``result``, computed once per result."""
     c = result.config
     return {name: optimal_path(result.maps[name], side=c["side"], collision=c["collision"],
-                               family=c["family"])
+                               path_class=c["family"])
             for name in result.map_names}
 
 

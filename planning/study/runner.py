@@ -96,7 +96,7 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
                               preset=config["preset"], **options.get(method, {})))
         seeds.extend(objective_seed(cell_seed(seed, name, method, r)) for r in range(runs))
     objective = BatchObjective(grid, seeds, side=config["side"], collision=config["collision"],
-                               family=config["family"], random=config["random"],
+                               path_class=config["family"], random=config["random"],
                                n_samples=int(config["n_samples"]))
     empty = np.empty(0)
 
@@ -112,7 +112,7 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
 
     run_lockstep(optimizers, evaluate)
     optimum = optimal_path(grid, side=config["side"], collision=config["collision"],
-                           family=config["family"])
+                           path_class=config["family"])
     opt_length = float(optimum.length) if optimum.feasible else None
     records = []
     for j, method in enumerate(methods):

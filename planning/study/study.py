@@ -24,8 +24,15 @@ import numpy as np
 from catalan._version import __version__
 from planning._checks import check_choice, check_count
 from planning.benchmarks import benchmark_maps
-from planning.errors import ConfigMismatch, InvalidBounds, OptimizerError, StoreError, StudyError
-from planning.geometry import COLLISIONS, FAMILIES, SIDES
+from planning.errors import (
+    ConfigMismatch,
+    InvalidBounds,
+    OptimizerError,
+    PathOptionError,
+    StoreError,
+    StudyError,
+)
+from planning.geometry import COLLISIONS, SIDES, path_class_arg
 from planning.grid import GridMap
 from planning.objective import RANDOM_MODES
 from planning.optimizers import OPTIMIZERS, PRESETS, Optimizer
@@ -53,6 +60,13 @@ def _positive(name: str, value: Any, minimum: int = 1) -> int:
 
 def _choice(name: str, value: Any, choices: Sequence[str]) -> str:
     return check_choice(name, value, choices, StudyError)
+
+
+def _path_class(path_class: str | None, family: str | None) -> str:
+    try:
+        return path_class_arg(path_class, family)
+    except PathOptionError as exc:
+        raise StudyError(str(exc)) from None
 
 
 def _resolve_methods(methods: list[Any]) -> dict[str, type[Optimizer]]:
@@ -146,9 +160,11 @@ class Study:
         The search box of alpha, default :data:`planning.planner.ALPHA_BOUNDS`.
     preset : str or None, optional
         Optimizer preset, default ``"paper"``.
-    collision, side, family, random, n_samples
+    collision, side, path_class, random, n_samples
         Objective options (:class:`planning.PathObjective`); defaults ``"segment"``,
-        ``"above"``, ``"diagonal"``, ``"fresh"`` (the paper's), 1.
+        ``"above"``, ``"diagonal"``, ``"fresh"`` (the paper's), 1. ``family`` is the old name
+        of ``path_class`` (the configuration stores it under its old key ``"family"``, so
+        stored studies stay readable).
     options : mapping of str to mapping, optional
         Extra options per method, e.g. ``{"pso": {"constriction": True}}``.
 
@@ -180,7 +196,8 @@ class Study:
         preset: str | None = "paper",
         collision: str = "segment",
         side: str = "above",
-        family: str = "diagonal",
+        path_class: str | None = None,
+        family: str | None = None,
         random: str = "fresh",
         n_samples: int = 1,
         options: Mapping[str, Mapping[str, Any]] | None = None,
@@ -215,7 +232,7 @@ class Study:
             "preset": preset,
             "collision": _choice("collision model", collision, COLLISIONS),
             "side": _choice("side", side, SIDES),
-            "family": _choice("family", family, FAMILIES),
+            "family": _path_class(path_class, family),
             "random": _choice("random mode", random, RANDOM_MODES),
             "n_samples": _positive("n_samples", n_samples),
             "options": options,

@@ -40,8 +40,8 @@ def test_optimum_and_count_match_brute_force(seed, family):
         for collision in MODELS:
             feasible = [c for c in ref.all_climbs(n - 1, n - 1, family)
                         if not ref.colliding_steps(blocked, c, collision)]
-            best = optimal_path(grid, side=side, collision=collision, family=family)
-            assert count_paths(grid, side=side, collision=collision, family=family) == len(
+            best = optimal_path(grid, side=side, collision=collision, path_class=family)
+            assert count_paths(grid, side=side, collision=collision, path_class=family) == len(
                 feasible)
             if not feasible:
                 assert not best.feasible and math.isinf(best.length)
@@ -63,7 +63,7 @@ def test_rectangles_match_brute_force(width, height):
             for collision in MODELS:
                 feasible = [c for c in ref.all_climbs(a, b, family)
                             if not ref.colliding_steps(blocked, c, collision)]
-                kw = dict(side=side, collision=collision, family=family)
+                kw = dict(side=side, collision=collision, path_class=family)
                 assert count_paths(grid, **kw) == len(feasible)
                 best = optimal_path(grid, **kw)
                 assert best.feasible == bool(feasible)
@@ -77,7 +77,7 @@ def test_counts_on_empty_square_maps(n):
     for collision in MODELS:
         assert count_paths(grid, collision=collision) == catalan_number(n - 1)
         assert count_paths(grid, side="below", collision=collision) == catalan_number(n - 1)
-        assert count_paths(grid, collision=collision, family="monotone") == math.comb(
+        assert count_paths(grid, collision=collision, path_class="monotone") == math.comb(
             2 * n - 2, n - 1)
 
 
@@ -91,7 +91,7 @@ def test_counts_on_empty_rectangles(a, b):
     if b % a == 0:  # Fuss-Catalan number
         m = b // a
         assert diagonal == math.comb((m + 1) * a, a) // (m * a + 1)
-    assert count_paths(grid, family="monotone") == math.comb(a + b, a)
+    assert count_paths(grid, path_class="monotone") == math.comb(a + b, a)
 
 
 def test_counts_to_intermediate_goals_are_catalan():
@@ -105,13 +105,13 @@ def test_counts_match_slow_dp_on_random_maps(seed):
     grid = random_grid(11, 9, 0.12, 100 + seed)
     for family in ("diagonal", "monotone"):
         for collision in MODELS:
-            assert count_paths(grid, family=family, collision=collision) == ref.slow_count(
+            assert count_paths(grid, path_class=family, collision=collision) == ref.slow_count(
                 grid.blocked, family, collision)
 
 
 def test_big_counts_are_exact_python_ints():
     grid = GridMap.from_array(np.zeros((60, 60), dtype=bool))
-    count = count_paths(grid, family="monotone", collision="node")
+    count = count_paths(grid, path_class="monotone", collision="node")
     assert type(count) is int and count == math.comb(118, 59)
 
 
@@ -141,7 +141,7 @@ def test_no_feasible_path_is_a_normal_result():
 
 def test_sample_feasible_is_uniform():
     grid = random_grid(6, 6, 0.15, 3)
-    kw = dict(collision="segment", family="monotone")
+    kw = dict(collision="segment", path_class="monotone")
     total = count_paths(grid, **kw)
     assert 10 <= total <= 60
     draws = sample_feasible(grid, size=40 * total, rng=11, **kw)
@@ -165,8 +165,8 @@ def test_unknown_options_raise():
         optimal_path(grid, collision="edge")
     with pytest.raises(PathOptionError, match="side 'left'"):
         count_paths(grid, side="left")
-    with pytest.raises(PathOptionError, match="family 'any'"):
-        sample_feasible(grid, family="any")
+    with pytest.raises(PathOptionError, match="path class 'any'"):
+        sample_feasible(grid, path_class="any")
     with pytest.raises(PathOptionError, match=r"goal \(5, 5\)"):
         count_paths(grid, goal=(5, 5))
     with pytest.raises(PathOptionError, match=r"goal must be a pair"):
@@ -179,4 +179,4 @@ def test_bad_cells_are_an_outcome_of_optimal_path():
     assert not res.feasible and res.reason == "no feasible path: start (0, 0) is a blocked cell"
     res = optimal_path(grid, start=(1, 0), goal=(7, 0))
     assert not res.feasible and "goal (7, 0) is outside the map" in res.reason
-    assert optimal_path(grid, start=(1, 0), family="monotone").feasible
+    assert optimal_path(grid, start=(1, 0), path_class="monotone").feasible

@@ -77,7 +77,7 @@ def test_ragged_sampler_matches_sample_paths(seed):
         below, a, b, _, _ = leg_frames([start], [goal])
         side = "below" if below[0] else "above"
         alpha = float(rng.choice([0.0, 0.7, 3.0, 40.0]))
-        batch = sample_paths(grid, alpha, size=3, rng=seed, side=side, family="monotone",
+        batch = sample_paths(grid, alpha, size=3, rng=seed, side=side, path_class="monotone",
                              start=start, goal=goal, stop_at_collision=False)
         r = np.random.default_rng(seed).random((int(a[0]) + 2, 3))
         for j in range(3):
@@ -116,7 +116,7 @@ def test_legs_free_matches_sample_paths(seed, collision):
         below, _a, _b, _, _ = leg_frames([start], [goal])
         side = "below" if below[0] else "above"
         batch = sample_paths(grid, rng.choice([0.0, 1.0, 20.0]), size=20, rng=seed,
-                             side=side, family="monotone", start=start, goal=goal,
+                             side=side, path_class="monotone", start=start, goal=goal,
                              collision=collision, stop_at_collision=False)
         bad, length = legs_free(grid, [start] * 20, [goal] * 20, batch.t.T, collision)
         assert ((bad == 0) == batch.feasible).all()

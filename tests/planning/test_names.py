@@ -1,9 +1,13 @@
-"""Names: no public function of planning shadows a module of the same name."""
+"""Names: no function shadows a module; descriptive names with the old ones as aliases."""
 
 import importlib
 import pkgutil
 
+import numpy as np
+import pytest
+
 import planning
+import planning.geometry
 
 
 def test_no_public_name_shadows_a_module() -> None:
@@ -19,3 +23,22 @@ def test_climbs_keep_the_paper_name_as_an_alias() -> None:
     batch = planning.sample_paths(grid, 1.0, size=3, rng=0)
     assert best.t == best.climbs and best.climbs[0] >= 1
     assert batch.t is batch.climbs and batch.climbs.shape == (3, 4)
+
+
+def test_path_class_keeps_family_as_an_alias() -> None:
+    grid = planning.benchmark_maps()["map03"]
+    new = planning.optimal_path(grid, path_class="monotone")
+    old = planning.optimal_path(grid, family="monotone")
+    assert new == old and planning.geometry.FAMILIES is planning.geometry.PATH_CLASSES
+    frame = planning.Frame.of(grid, family="monotone")
+    assert frame.path_class == frame.family == "monotone"
+    a = planning.sample_paths(grid, 1.0, size=5, rng=2, path_class="monotone")
+    b = planning.sample_paths(grid, 1.0, size=5, rng=2, family="monotone")
+    assert np.array_equal(a.climbs, b.climbs)
+    with pytest.raises(planning.PathOptionError, match="disagree"):
+        planning.sample_paths(grid, 1.0, size=5, path_class="monotone", family="diagonal")
+    with pytest.raises(planning.PathOptionError, match="unknown path class 'any'"):
+        planning.PathObjective(grid, path_class="any")
+    study = planning.Study(maps=["map03"], methods=["pso"], runs=1, budget=10,
+                           path_class="monotone")
+    assert study.config["family"] == "monotone"  # the stored key keeps its name

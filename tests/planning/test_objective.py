@@ -45,8 +45,8 @@ def test_common_scores_follow_sample_paths_and_are_ordered():
 
 def test_penalty_exceeds_every_feasible_length():
     empty = GridMap.from_array(np.zeros((12, 7), dtype=bool))
-    f = PathObjective(empty, family="monotone", n_samples=1, rng=0)
-    batch = sample_paths(empty, np.linspace(0, 5, 2000), size=2000, rng=1, family="monotone")
+    f = PathObjective(empty, path_class="monotone", n_samples=1, rng=0)
+    batch = sample_paths(empty, np.linspace(0, 5, 2000), size=2000, rng=1, path_class="monotone")
     assert batch.lengths.max() < f.penalty == 6 + 11 + 1
 
 
@@ -120,8 +120,8 @@ def test_fresh_batch_equals_one_by_one(family, n_samples):
     # the uniforms are drawn path by path: a batch takes the numbers its alphas would take
     # one at a time (sizes on both sides of the vectorised/plain-loop threshold of 32 paths)
     alphas = np.random.default_rng(1).random(60) * 4
-    batched = PathObjective(GRID, family=family, n_samples=n_samples, rng=11)
-    single = PathObjective(GRID, family=family, n_samples=n_samples, rng=11)
+    batched = PathObjective(GRID, path_class=family, n_samples=n_samples, rng=11)
+    single = PathObjective(GRID, path_class=family, n_samples=n_samples, rng=11)
     start = 0
     for size in (5, 1, 20, 34):
         chunk = alphas[start:start + size]

@@ -67,7 +67,7 @@ def test_square_climbs_are_the_paper_sampler_words():
 def test_collisions_match_exact_geometry_when_completed(collision, family):
     grid = random_grid(9, 7, 0.05, 22)
     batch = sample_paths(grid, np.linspace(0, 2, 300), size=300, rng=2, collision=collision,
-                         family=family, stop_at_collision=False)
+                         path_class=family, stop_at_collision=False)
     for j in range(batch.size):
         climbs = batch.climbs[j].tolist()
         bad = ref.colliding_steps(grid.blocked, climbs, collision)
@@ -107,7 +107,7 @@ def test_below_is_the_transposed_above():
        seed=st.integers(0, 2**32 - 1), family=st.sampled_from(["diagonal", "monotone"]))
 def test_paths_are_in_their_family(width, height, alpha, seed, family):
     grid = GridMap.from_array(np.zeros((height, width), dtype=bool))
-    batch = sample_paths(grid, alpha, size=50, rng=seed, family=family)
+    batch = sample_paths(grid, alpha, size=50, rng=seed, path_class=family)
     a, b = width - 1, height - 1
     assert batch.climbs.shape == (50, width)
     assert (batch.climbs >= 0).all() and (batch.climbs.sum(axis=1) == b).all()
@@ -122,7 +122,7 @@ def test_paths_are_in_their_family(width, height, alpha, seed, family):
 def test_monotone_rotations_reach_every_square_path():
     n = 4
     grid = GridMap.from_array(np.zeros((n, n), dtype=bool))
-    batch = sample_paths(grid, 0.0, size=4000, rng=3, family="monotone")
+    batch = sample_paths(grid, 0.0, size=4000, rng=3, path_class="monotone")
     seen = {tuple(row) for row in batch.climbs.tolist()}
     assert seen == set(ref.all_climbs(n - 1, n - 1, "monotone"))
     assert len(seen) == math.comb(2 * n - 2, n - 1)
@@ -205,7 +205,7 @@ def test_small_batches_plain_loop_equals_vectorised(monkeypatch, family, stop):
         for side in ("above", "below"):
             for collision in MODELS:
                 alphas = rng.random(6) * 3
-                kw = dict(size=6, rng=trial, side=side, collision=collision, family=family,
+                kw = dict(size=6, rng=trial, side=side, collision=collision, path_class=family,
                           stop_at_collision=stop)
                 monkeypatch.setattr(paths_module, "_SMALL_BATCH", 0)
                 vec = sample_paths(grid, alphas, **kw)
