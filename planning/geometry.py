@@ -135,7 +135,8 @@ class Frame:
     blocked : ndarray of bool, shape (b + 1, a + 1)
         ``blocked[y, x]`` in frame coordinates.
     a, b : int
-        The goal in frame coordinates: ``a`` column steps, total climb ``b``.
+        The goal in frame coordinates: ``a`` column steps, total climb ``b`` (the paper's
+        names; also readable as :attr:`run` and :attr:`rise`).
     start, goal : tuple of int
         The map cells.
     side, path_class : str
@@ -202,6 +203,16 @@ class Frame:
         b, a = box.shape[0] - 1, box.shape[1] - 1
         up, down = _free_runs(box)
         return cls(box, a, b, start, goal, side, path_class, up, down)
+
+    @property
+    def run(self) -> int:
+        """The column steps from start to goal in the frame (the paper's ``a``)."""
+        return self.a
+
+    @property
+    def rise(self) -> int:
+        """The total climb from start to goal in the frame (the paper's ``b``)."""
+        return self.b
 
     @property
     def family(self) -> str:

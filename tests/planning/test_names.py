@@ -42,3 +42,9 @@ def test_path_class_keeps_family_as_an_alias() -> None:
     study = planning.Study(maps=["map03"], methods=["pso"], runs=1, budget=10,
                            path_class="monotone")
     assert study.config["family"] == "monotone"  # the stored key keeps its name
+
+
+def test_frame_extents_have_descriptive_names() -> None:
+    grid = planning.GridMap.from_array(np.zeros((3, 5), dtype=bool))
+    frame = planning.Frame.of(grid)
+    assert (frame.run, frame.rise) == (frame.a, frame.b) == (4, 2)
