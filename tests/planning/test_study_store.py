@@ -48,7 +48,8 @@ def test_resume_recomputes_only_missing_cells(tmp_path, monkeypatch):
     result = Study(**TINY).run(tmp_path, resume=True)
     assert sorted(result.records(), key=str) == sorted(reference, key=str)
     assert result.records() == reference
-    assert calls == [["pso"]]  # only the pair (map03, pso) has missing runs
+    # only the pair (map03, pso) has missing runs (tasks carry the optimizer classes)
+    assert [[cls.name for cls in methods] for methods in calls] == [["pso"]]
     assert [json.loads(x) for x in path.read_text().splitlines()]  # the cut line is gone
     assert len(path.read_text().splitlines()) == 8
     calls.clear()
