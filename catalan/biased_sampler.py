@@ -89,6 +89,7 @@ import numpy as np
 
 from catalan._checks import check_optional_size, check_size
 from catalan.families.ordered_tree import LukasiewiczWord
+from catalan.limits import check_fits
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -537,6 +538,8 @@ def sample_lukasiewicz(
     """
     n = _check_nodes(n_nodes)
     k = check_optional_size(size)
+    check_fits(8 * n * (1 if k is None else k),
+               f"{'a word' if k is None else f'{k:,} words'} of {n:,} int64 degrees")
     alphas = check_alpha(alpha)
     offset = check_offset(offset)
     if k is None:

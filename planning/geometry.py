@@ -40,15 +40,13 @@ The final vertical climb checks column ``a`` rows :math:`[Y_a, b]` under ``"stai
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from planning._checks import cell_problem, check_choice, check_free_cell, parse_cell
 from planning.errors import PathOptionError
-
-if TYPE_CHECKING:
-    from planning.grid import GridMap
+from planning.grid import GridMap, check_grid
 
 __all__ = [
     "COLLISIONS",
@@ -185,7 +183,10 @@ class Frame:
         ------
         PathOptionError
             For an unknown side or path class, or a start/goal outside the map or blocked.
+        MapTypeError
+            If ``grid`` is not a :class:`~planning.GridMap`.
         """
+        check_grid(grid)
         side = check_choice("side", side, SIDES)
         path_class = path_class_arg(path_class, family)
         start = check_free_cell("start", grid.start if start is None else start, grid.blocked)
@@ -340,6 +341,8 @@ def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
     ------
     PathOptionError
         If a cell is not a pair of integers (bad syntax is an error, not an outcome).
+    MapTypeError
+        If ``grid`` is not a :class:`~planning.GridMap`.
 
     Examples
     --------
@@ -350,6 +353,7 @@ def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
     >>> check_query(grid, (1, 0), (0, 1))
     ((1, 0), (0, 1), None)
     """
+    check_grid(grid)
     s = grid.start if start is None else parse_cell("start", start, PathOptionError)
     g = grid.goal if goal is None else parse_cell("goal", goal, PathOptionError)
     problem = cell_problem("start", s, grid.blocked) or cell_problem("goal", g, grid.blocked)

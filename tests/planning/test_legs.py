@@ -83,7 +83,7 @@ def test_ragged_sampler_matches_sample_paths(seed):
         for j in range(3):
             starts.append(start)
             goals.append(goal)
-            expected.append(batch.t[j])
+            expected.append(batch.climbs[j])
             rs.append(r[:-1, j])
             rhos.append(r[-1, j])
             alphas.append(alpha)
