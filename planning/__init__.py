@@ -14,17 +14,24 @@ programming, ten swarm optimizers behind one ask/tell interface, and the study r
 from catalan._version import __version__
 
 # Maps, files and drawing
+from planning.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
 from planning.astar import GridPathResult, shortest_grid_path
-from planning.benchmark_maps import benchmark_map_descriptions, benchmark_maps
+from planning.benchmarks import benchmark_map_descriptions, benchmark_maps
 from planning.drawing import draw_map
 
 # Sampled paths, the objective and the exact baselines
 from planning.encodings import ENCODINGS, Encoding
-from planning.errors import InvalidCell, MapError, MapFormatError, PathOptionError
+from planning.errors import (
+    InvalidCell,
+    MapError,
+    MapFormatError,
+    PathOptionError,
+    ScenarioError,
+)
 from planning.exact import count_paths, optimal_path, sample_feasible
 from planning.geometry import Frame
 from planning.grid import GridMap
-from planning.mapio import Scenario, read_scenarios
+from planning.mapio import Scenario, check_scenario_sizes, read_scenarios, scenario_at
 from planning.objective import PathObjective
 
 # Optimizers
@@ -51,7 +58,7 @@ from planning.optimizers import (
 from planning.paths import PathBatch, PathResult, sample_paths
 
 # Planning and studies
-from planning.plan import PlanResult, plan
+from planning.planner import PlanResult, plan
 from planning.study import Study, StudyResult, load_study
 
 __all__ = [
@@ -63,6 +70,8 @@ __all__ = [
     "PSOFER",
     "PSOSP",
     "RBDE",
+    "AnyAngleResult",
+    "CoarseRoute",
     "DEBest",
     "DERand",
     "DESim",
@@ -82,12 +91,16 @@ __all__ = [
     "PlanResult",
     "SaDE",
     "Scenario",
+    "ScenarioError",
     "Study",
     "StudyResult",
     "UMSSaDE",
     "__version__",
+    "anyangle_reference",
     "benchmark_map_descriptions",
     "benchmark_maps",
+    "check_scenario_sizes",
+    "coarse_route",
     "count_paths",
     "draw_map",
     "load_study",
@@ -99,6 +112,7 @@ __all__ = [
     "register_optimizer",
     "sample_feasible",
     "sample_paths",
+    "scenario_at",
     "shortest_grid_path",
     "unregister_optimizer",
 ]

@@ -5,6 +5,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
+from planning._checks import check_count
+from planning.errors import InvalidOption
 from planning.optimizers._base import Optimizer
 from planning.optimizers._registry import get_optimizer
 from planning.optimizers._result import OptimizeResult
@@ -13,6 +15,17 @@ if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
 __all__ = ["minimize", "minimize_many"]
+
+
+def _check_front_end(method: str | type[Optimizer], budget: Any) -> type[Optimizer]:
+    """The optimizer class, after checking that the run has a budget (else it never ends)."""
+    cls = get_optimizer(method)
+    if budget is None:
+        msg = ("budget is None: minimize runs until the budget is used, so it needs an integer "
+               ">= 1 (an Optimizer without budget is for ask/tell loops that stop themselves)")
+        raise InvalidOption(msg)
+    check_count("budget", budget, 1, InvalidOption)
+    return cls
 
 
 def minimize(
@@ -81,11 +94,15 @@ def minimize(
     Raises
     ------
     UnknownMethod
-        For an unknown method (the message lists the valid ones).
+        For an unknown method (the message lists the valid ones) or the abstract base class.
     InvalidOption
-        For an unknown option or a bad value (the message lists the valid options).
+        For an unknown option or a bad value (the message lists the valid options), or a
+        budget that is not an integer >= 1 (``None`` included: the run would never end).
     InvalidBounds
         For bad bounds or an ``x0`` outside them.
+    ObjectiveValueError
+        If ``func`` returns something other than a real number (a bool, a str, ``None``, ...);
+        NaN is accepted and counts as +inf.
 
     Examples
     --------
@@ -98,7 +115,7 @@ def minimize(
     >>> res.success, res["status"], res.nfev < 5000
     (True, 0, True)
     """
-    cls = get_optimizer(method)
+    cls = _check_front_end(method, budget)
     opt = cls(bounds, popsize=popsize, budget=budget, rng=rng, preset=preset, x0=x0, tol=tol,
               **options)
     return opt.optimize(func, args=args, vectorized=vectorized, callback=callback)
@@ -158,7 +175,8 @@ def minimize_many(
     >>> bool(np.array_equal(many[2].history, one.history)), many[2].fun == one.fun
     (True, True)
     """
-    cls = get_optimizer(method)
+    cls = _check_front_end(method, budget)
+    check_count("runs", runs, 1, InvalidOption)  # runs=None would mean one unbatched run
     opt = cls(bounds, popsize=popsize, budget=budget, rng=rng, runs=runs, preset=preset,
               **options)
     return opt.optimize(func, vectorized=vectorized)

@@ -22,7 +22,7 @@ from planning.exact import optimal_path
 from planning.grid import GridMap
 from planning.objective import BatchObjective
 from planning.optimizers import Optimizer, get_optimizer, run_lockstep
-from planning.plan import objective_seed
+from planning.planner import objective_seed
 from planning.study.seeding import cell_seed, pair_seed
 
 __all__ = ["compress_history", "expand_history", "run_task"]
@@ -98,7 +98,7 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
                               preset=config["preset"], **options.get(method, {})))
         seeds.extend(objective_seed(cell_seed(seed, name, method, r)) for r in range(runs))
     objective = BatchObjective(grid, seeds, side=config["side"], collision=config["collision"],
-                               family=config["family"], random=config["random"],
+                               path_class=config["family"], random=config["random"],
                                n_samples=int(config["n_samples"]),
                                penalty=config.get("penalty", "progress"),
                                offset=int(config.get("offset", 1)), encoding=encoding.name)
@@ -121,7 +121,7 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
 
     run_lockstep(optimizers, evaluate)
     optimum = optimal_path(grid, side=config["side"], collision=config["collision"],
-                           family=config["family"])
+                           path_class=config["family"])
     opt_length = float(optimum.length) if optimum.feasible else None
     records = []
     for j, method in enumerate(methods):

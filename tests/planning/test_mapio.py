@@ -253,13 +253,13 @@ def test_read_scenarios_space_separated(tmp_path: Path) -> None:
     [
         ("", r"line 1, column 1: missing version line"),
         ("0\tm.map\t5\t4\t0\t3\t4\t0\t5.6\n", r"line 1, column 1: missing version line"),
-        ("version one\n", r"line 1, column 9: the version must be a number; got 'one'"),
+        ("version one\n", r"line 1, column 9: unknown version 'one'; this reader knows version 1 and 1\.0"),
         ("version 1\n0\tm.map\t5\t4\t0\t3\t4\t0\n", r"line 2, column 20: expected 9 fields .* got 8"),
         ("version 1\n0\tm.map\t5\t4\t0\t3\t4\t0\t5.6\tjunk\n", r"line 2, column 25: expected 9 fields"),
-        ("version 1\n0\tm.map\t5\tfour\t0\t3\t4\t0\t5.6\n", r"line 2, column 11: height must be an integer; got 'four'"),
-        ("version 1\n0\tm.map\t5\t4\t0\t3\t4\t0\tfar\n", r"line 2, column 21: optimal length must be a number"),
+        ("version 1\n0\tm.map\t5\tfour\t0\t3\t4\t0\t5.6\n", r"line 2, column 11: height must be a non-negative integer \(ASCII digits\); got 'four'"),
+        ("version 1\n0\tm.map\t5\t4\t0\t3\t4\t0\tfar\n", r"line 2, column 21: optimal length must be a finite non-negative decimal number"),
         ("version 1\n0\tm.map\t5\t4\t0\t3\t5\t0\t5.6\n", r"line 2, column 17: goal x 5 is outside the map size 0..4"),
-        ("version 1\n0\tm.map\t5\t4\t0\t-1\t4\t0\t5.6\n", r"line 2, column 15: start y -1 is outside"),
+        ("version 1\n0\tm.map\t5\t4\t0\t-1\t4\t0\t5.6\n", r"line 2, column 15: start y must be a non-negative integer \(ASCII digits\); got '-1'"),
     ],
 )
 def test_read_scenarios_errors(text: str, pattern: str, tmp_path: Path) -> None:
@@ -323,3 +323,22 @@ def test_real_scenarios(shared: Path) -> None:
     for s in scenarios:
         assert s.map == "ost003d.map" and (s.width, s.height) == (grid.width, grid.height)
         assert grid.is_free(*s.start) and grid.is_free(*s.goal)
+
+
+def test_scenario_at_and_sizes() -> None:
+    from planning import ScenarioError, check_scenario_sizes, scenario_at
+
+    problems = [Scenario(0, "m.map", 4, 3, 0, 2, 3, 0, 3.41421356),
+                Scenario(0, "m.map", 4, 3, 1, 2, 3, 1, 2.41421356)]
+    assert scenario_at(problems, 1) is problems[1]
+    assert scenario_at(problems, np.int64(0)) is problems[0]
+    for bad in (2, -1, True, 1.0, "0"):
+        with pytest.raises(ScenarioError, match=r"out of range: m.scen has 2 problems \(0..1\)"):
+            scenario_at(problems, bad, source="m.scen")
+    with pytest.raises(ScenarioError, match=r"has 0 problems \(none\)"):
+        scenario_at([], 0)
+    check_scenario_sizes(problems, 4, 3)
+    with pytest.raises(ScenarioError, match=r"s.scen: problem 0 is for a 4 x 3 map \(m.map\); "
+                                            r"big.map is 5 x 3"):
+        check_scenario_sizes(problems, 5, 3, source="s.scen", map_name="big.map")
+    assert issubclass(ScenarioError, MapError) and issubclass(ScenarioError, ValueError)

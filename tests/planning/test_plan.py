@@ -16,7 +16,7 @@ from planning import (
     plan,
 )
 from planning.optimizers import OPTIMIZERS, InvalidBounds, UnknownMethod
-from planning.plan import ALPHA_BOUNDS, as_seed_sequence, objective_seed
+from planning.planner import ALPHA_BOUNDS, as_seed_sequence, objective_seed
 
 MAPS = benchmark_maps()
 
@@ -100,7 +100,7 @@ def test_bad_alpha_bounds_raise_before_any_run(bounds, monkeypatch):
         msg = "plan() started a run"
         raise AssertionError(msg)
 
-    module = sys.modules["planning.plan"]  # the name planning.plan is the function
+    module = sys.modules["planning.planner"]
     monkeypatch.setattr(module, "minimize", no_run)
     monkeypatch.setattr(module, "PathObjective", no_run)
     with pytest.raises(InvalidBounds, match=r"bounds must (satisfy 0 <= low < high|be two)"):
@@ -126,5 +126,5 @@ def test_start_and_goal_are_query_arguments():
 def test_default_query_is_unchanged_by_explicit_corners():
     grid = benchmark_maps()["map05"]
     a = plan(grid, method="pso", budget=100, rng=4)
-    b = plan(grid, method="pso", budget=100, rng=4, start=(0, 0), goal=(49, 49))
+    b = plan(grid, method="pso", budget=100, rng=4, start=(0, 0), goal=(49, 49), legs=1)
     assert a.value == b.value and a.path == b.path and (a.history == b.history).all()
