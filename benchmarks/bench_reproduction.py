@@ -20,11 +20,11 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _timing import median_time
-from planning.study.compare import best_method
 
 from planning import ENCODINGS
 from planning.cli import main as cli_main
 from planning.study import Study, write_report
+from planning.study.compare import best_method
 
 
 def report_times() -> None:
