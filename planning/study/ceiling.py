@@ -26,7 +26,6 @@ other maps or on the budget's block structure beyond the stream itself.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import math
 import sys
@@ -38,6 +37,7 @@ import numpy as np
 
 from planning.exact import optimal_path
 from planning.paths import sample_paths
+from planning.study.compare import write_csv
 from planning.study.seeding import name_key
 from planning.study.store import write_atomic
 
@@ -212,10 +212,7 @@ def main(argv: list[str] | None = None) -> int:
                                  studies=studies)
     out = Path(args.output)
     out.parent.mkdir(parents=True, exist_ok=True)
-    with out.open("w", newline="", encoding="ascii") as fh:
-        writer = csv.writer(fh)
-        writer.writerow(header)
-        writer.writerows(rows)
+    write_csv(out, header, rows)
     print(f"ceiling table of {len(rows)} maps written to {out.resolve()}")
     return 0
 

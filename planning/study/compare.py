@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import itertools
 import sys
 from collections.abc import Mapping
@@ -31,12 +32,20 @@ from typing import Any
 import numpy as np
 
 from planning.study import statistics
+from planning.study.report import _pct
+from planning.study.store import write_atomic
 
-__all__ = ["FIELDS", "best_method", "main", "maps_rows", "methods_rows", "ordering_rows"]
+__all__ = ["FIELDS", "best_method", "main", "maps_rows", "methods_rows", "ordering_rows",
+           "write_csv"]
 
 
-def _pct(value: float) -> str:
-    return f"{round(value * 100, 2) + 0.0:.2f}"
+def write_csv(path: str | Path, header: list[str], rows: list[list[str]]) -> None:
+    """Write ``header`` and ``rows`` to the CSV file ``path`` (ASCII), atomically."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(header)
+    writer.writerows(rows)
+    write_atomic(Path(path), buffer.getvalue())
 
 
 #: The columns :func:`methods_rows` can give per variant, in this order.
@@ -215,10 +224,7 @@ def main(argv: list[str] | None = None) -> int:
                                     "worst map's median gap %"], rows)
     tables = {f"{args.prefix}{k}": v for k, v in tables.items()}
     for fname, (header, rows) in tables.items():
-        with (out / fname).open("w", newline="", encoding="ascii") as fh:
-            writer = csv.writer(fh)
-            writer.writerow(header)
-            writer.writerows(rows)
+        write_csv(out / fname, header, rows)
     print(f"{', '.join(tables)} written to {out.resolve()}")
     return 0
 
