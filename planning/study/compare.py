@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 
 from planning.study import statistics
-from planning.study.report import _pct
+from planning.study.report import format_percent
 from planning.study.store import write_atomic
 
 __all__ = ["FIELDS", "best_method", "main", "maps_rows", "methods_rows", "ordering_rows",
@@ -88,7 +88,7 @@ def methods_rows(results: Mapping[str, Any], *, n_resamples: int = 9999,
             values = dict(zip(FIELDS, (
                 f"{ratios[j].mean():.3f}", f"[{ci[j, 0]:.3f}, {ci[j, 1]:.3f}]",
                 f"{int((ratios[j] == 1).sum())}/{ratios.shape[1]}",
-                _pct(np.median(finite)) if finite.size else "-",
+                format_percent(np.median(finite)) if finite.size else "-",
                 f"{int(w[j].sum())} / {int(w[:, j].sum())}"), strict=True))
             per[h] = [values[f] for f in fields]
         cols[n] = per
@@ -218,7 +218,7 @@ def main(argv: list[str] | None = None) -> int:
         for n, r in results.items():
             h, solved, median, worst = best_method(r)
             rows.append([n, r.config.get("encoding", "paper"), h,
-                         f"{solved}/{len(r.map_names)}", _pct(median), _pct(worst)])
+                         f"{solved}/{len(r.map_names)}", format_percent(median), format_percent(worst)])
         tables["encodings.csv"] = (["variant", "encoding", "best method",
                                     "maps solved in every run", "median gap % (all runs)",
                                     "worst map's median gap %"], rows)

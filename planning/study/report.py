@@ -27,6 +27,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "difference_table",
+    "format_percent",
     "interval_table",
     "ordering_lines",
     "success_interval_table",
@@ -42,8 +43,14 @@ def _table(header: list[str], rows: list[list[str]]) -> str:
     return "\n".join(lines)
 
 
-def _pct(value: float) -> str:
-    """A gap as a percentage with two decimals (a rounding ``-0.00`` shown as ``0.00``)."""
+def format_percent(value: float) -> str:
+    """A gap as a percentage with two decimals (a rounding ``-0.00`` shown as ``0.00``).
+
+    Examples
+    --------
+    >>> format_percent(0.01234), format_percent(-1e-9)
+    ('1.23', '0.00')
+    """
     return f"{round(value * 100, 2) + 0.0:.2f}"
 
 
@@ -88,8 +95,8 @@ def summary_table(result: StudyResult) -> str:
         rows.append([
             h, f"{ratios[j].mean():.3f}", f"{int((ratios[j] == 1).sum())}/{ratios.shape[1]}",
             f"{int((ratios[j] == 0).sum())}",
-            _pct(np.median(finite)) if finite.size else "-",
-            _pct(np.mean(finite)) if finite.size else "-",
+            format_percent(np.median(finite)) if finite.size else "-",
+            format_percent(np.mean(finite)) if finite.size else "-",
             str(int(w[j].sum())), str(int(w[:, j].sum())),
         ])
     return _table(["method", "mean success", "maps solved in every run", "maps never solved",
@@ -207,7 +214,7 @@ def _hardest_table(result: StudyResult) -> str:
         rows.append([name, f"{ratios[:, i].mean():.3f}",
                      f"{int((ratios[:, i] == 1).sum())}/{ratios.shape[0]}",
                      f"{opt:.2f}",
-                     _pct(np.median(finite)) if finite.size else "-"])
+                     format_percent(np.median(finite)) if finite.size else "-"])
     return _table(["map", "mean success", "methods solving every run", "optimum length",
                    "median gap % (feasible runs)"], rows)
 
