@@ -16,8 +16,11 @@ from catalan._version import __version__
 # Maps, files and drawing
 from planning.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
 from planning.astar import GridPathResult, shortest_grid_path
-from planning.benchmark_maps import benchmark_map_descriptions, benchmark_maps
+from planning.benchmarks import benchmark_map_descriptions, benchmark_maps
 from planning.drawing import draw_map
+
+# Sampled paths, the objective and the exact baselines
+from planning.encodings import ENCODINGS, Encoding
 from planning.errors import (
     InvalidCell,
     MapError,
@@ -25,8 +28,6 @@ from planning.errors import (
     PathOptionError,
     ScenarioError,
 )
-
-# Sampled paths, the objective and the exact baselines
 from planning.exact import count_paths, optimal_path, sample_feasible
 from planning.geometry import Frame
 from planning.grid import GridMap
@@ -51,15 +52,18 @@ from planning.optimizers import (
     UMSSaDE,
     minimize,
     minimize_many,
+    register_optimizer,
+    unregister_optimizer,
 )
 from planning.paths import PathBatch, PathResult, sample_paths
 
 # Planning and studies
-from planning.plan import PlanResult, plan
+from planning.planner import PlanResult, plan
 from planning.study import Study, StudyResult, load_study
 
 __all__ = [
     "DPS",
+    "ENCODINGS",
     "OPTIMIZERS",
     "PRESETS",
     "PSO",
@@ -71,6 +75,7 @@ __all__ = [
     "DEBest",
     "DERand",
     "DESim",
+    "Encoding",
     "Frame",
     "GridMap",
     "GridPathResult",
@@ -104,8 +109,10 @@ __all__ = [
     "optimal_path",
     "plan",
     "read_scenarios",
+    "register_optimizer",
     "sample_feasible",
     "sample_paths",
     "scenario_at",
     "shortest_grid_path",
+    "unregister_optimizer",
 ]

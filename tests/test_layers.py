@@ -36,11 +36,10 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 
-# The packages checked. arch-planning removes planning's cycles concurrently (issue 13) and adds
-# "planning" here once they are gone.
-PACKAGES = ["catalan"]
+# The packages checked.
+PACKAGES = ["catalan", "planning"]
 # The packages whose modules import no underscore name from another module of ours.
-DECLARED = ["catalan"]
+DECLARED = ["catalan", "planning"]
 
 
 def _module_names(package: str, root: Path) -> dict[str, Path]:

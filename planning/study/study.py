@@ -25,22 +25,25 @@ from typing import Any
 import numpy as np
 
 from catalan._version import __version__
+from catalan.biased_sampler import check_offset
 from planning._checks import brief_repr, check_choice, check_count
-from planning.benchmark_maps import benchmark_maps
+from planning.benchmarks import benchmark_maps
+from planning.encodings import ENCODINGS
 from planning.errors import (
     ConfigMismatch,
     InvalidBounds,
     OptimizerError,
+    PathOptionError,
     StoreError,
     StoreWarning,
     StudyError,
 )
-from planning.geometry import COLLISIONS, FAMILIES, SIDES
+from planning.geometry import COLLISIONS, SIDES, path_class_arg
 from planning.grid import GridMap
-from planning.objective import RANDOM_MODES
-from planning.optimizers import OPTIMIZERS, PRESETS, get_optimizer
-from planning.paths import PathResult, _frame
-from planning.plan import ALPHA_BOUNDS, _check_alpha_bounds
+from planning.objective import PENALTIES, RANDOM_MODES
+from planning.optimizers import OPTIMIZERS, PRESETS, Optimizer, get_optimizer
+from planning.paths import PathResult, cached_frame
+from planning.planner import ALPHA_BOUNDS, check_alpha_bounds
 from planning.study import store
 from planning.study.executors import run_tasks
 from planning.study.lock import folder_lock
@@ -69,6 +72,43 @@ def _positive(name: str, value: Any, minimum: int = 1) -> int:
 
 def _choice(name: str, value: Any, choices: Sequence[str]) -> str:
     return check_choice(name, value, choices, StudyError)
+
+
+def _path_class(path_class: str | None, family: str | None) -> str:
+    try:
+        return path_class_arg(path_class, family)
+    except PathOptionError as exc:
+        raise StudyError(str(exc)) from None
+
+
+def _resolve_methods(methods: list[Any]) -> dict[str, type[Optimizer]]:
+    """Method names and classes -> ``{name: class}`` in order (names unique, classes named)."""
+    if not methods:
+        msg = "methods must be a non-empty list of method names or optimizer classes"
+        raise StudyError(msg)
+    classes: dict[str, type[Optimizer]] = {}
+    for m in methods:
+        if isinstance(m, type) and issubclass(m, Optimizer):
+            try:
+                get_optimizer(m)  # refuses an abstract class
+            except OptimizerError as exc:
+                raise StudyError(str(exc)) from None
+            name = m.name
+            if not isinstance(name, str) or not _NAME.match(name):
+                msg = f"optimizer class {m.__name__} needs a 'name' of letters, digits, '_', '.' or '-'"
+                raise StudyError(msg)
+            if OPTIMIZERS.get(name, m) is not m:
+                msg = (f"optimizer class {m.__name__} is named {name!r}, the name of the "
+                       f"registered {OPTIMIZERS[name].__name__}; give it another name")
+                raise StudyError(msg)
+        else:
+            name = _choice("method", m, tuple(OPTIMIZERS))
+            m = OPTIMIZERS[name]
+        if name in classes:
+            msg = f"methods must be unique; {name!r} appears twice"
+            raise StudyError(msg)
+        classes[name] = m
+    return classes
 
 
 def _check_options(options: Any) -> dict[str, dict[str, Any]]:
@@ -138,8 +178,11 @@ class Study:
         Benchmark map names (``"map01"`` ..), named :class:`~planning.GridMap` objects, or a
         dict name -> map; default all 20 benchmark maps. Names must be unique (they key the
         seeds and name files).
-    methods : sequence of str, optional
-        Names of :data:`planning.OPTIMIZERS`; default all ten in the paper's order.
+    methods : sequence of str or Optimizer subclass, optional
+        Names of :data:`planning.OPTIMIZERS` or optimizer classes (registered or not; a
+        class is known in the study by its ``name``); default every registered optimizer, the
+        paper's ten in the paper's order first. A study of an unregistered class runs and is
+        stored, but reloading it (:func:`load_study`) needs the class registered.
     runs : int, optional
         Independent runs per (map, method), default 20 (the paper's).
     budget : int, optional
@@ -149,12 +192,23 @@ class Study:
     popsize : int, optional
         Population size, default 10 (the paper's).
     bounds : (float, float), optional
-        The search box of alpha, default :data:`planning.plan.ALPHA_BOUNDS`.
+        The search box of alpha, default :data:`planning.planner.ALPHA_BOUNDS`.
     preset : str or None, optional
         Optimizer preset, default ``"paper"``.
-    collision, side, family, random, n_samples
+    collision, side, path_class, random, n_samples
         Objective options (:class:`planning.PathObjective`); defaults ``"segment"``,
-        ``"above"``, ``"diagonal"``, ``"fresh"`` (the paper's), 1.
+        ``"above"``, ``"diagonal"``, ``"fresh"`` (the paper's), 1. ``family`` is the old name
+        of ``path_class`` (the configuration stores it under its old key ``"family"``, so
+        stored studies stay readable).
+    penalty : {"progress", "flat"}, optional
+        How a colliding path scores (:data:`planning.objective.PENALTIES`); default
+        ``"progress"``.
+    offset : {1, 0}, optional
+        The reading of the sampler's index (:mod:`catalan.biased_sampler`); default 1.
+    encoding : str, optional
+        What the optimizers search (:data:`planning.ENCODINGS`); default ``"paper"`` (alpha).
+        Penalty, offset and encoding are stored in the manifest; a manifest written before
+        they existed reads as the defaults.
     options : mapping of str to mapping, optional
         Extra options per method, e.g. ``{"pso": {"constriction": True}}``.
 
@@ -176,7 +230,7 @@ class Study:
     def __init__(
         self,
         maps: Any = None,
-        methods: Sequence[str] | None = None,
+        methods: Sequence[str | type[Optimizer]] | None = None,
         *,
         runs: int = 20,
         budget: int = 1000,
@@ -186,23 +240,22 @@ class Study:
         preset: str | None = "paper",
         collision: str = "segment",
         side: str = "above",
-        family: str = "diagonal",
+        path_class: str | None = None,
+        family: str | None = None,
         random: str = "fresh",
         n_samples: int = 1,
         options: Mapping[str, Mapping[str, Any]] | None = None,
+        penalty: str = "progress",
+        offset: int = 1,
+        encoding: str = "paper",
     ) -> None:
         self._maps = _resolve_maps(maps)
-        methods = list(OPTIMIZERS) if methods is None else list(methods)
-        if isinstance(methods, str) or not methods:
-            msg = "methods must be a non-empty list of method names"
-            raise StudyError(msg)
-        for m in methods:  # names only: get_optimizer would also take a class
-            _choice("method", m, tuple(OPTIMIZERS))
-        if len(set(methods)) != len(methods):
-            msg = f"methods must be unique; got {methods}"
-            raise StudyError(msg)
+        if isinstance(methods, str):
+            methods = [methods]
+        classes = _resolve_methods(list(OPTIMIZERS) if methods is None else list(methods))
+        methods = list(classes)
         try:
-            lo, hi = _check_alpha_bounds(bounds)
+            lo, hi = check_alpha_bounds(bounds)
         except InvalidBounds as exc:
             raise StudyError(str(exc)) from None
         if preset is not None and preset not in PRESETS:
@@ -226,18 +279,22 @@ class Study:
             "preset": preset,
             "collision": _choice("collision model", collision, COLLISIONS),
             "side": _choice("side", side, SIDES),
-            "family": _choice("family", family, FAMILIES),
+            "family": _path_class(path_class, family),
             "random": _choice("random mode", random, RANDOM_MODES),
             "n_samples": _positive("n_samples", n_samples),
             "options": options,
+            "penalty": _choice("penalty", penalty, PENALTIES),
+            "offset": _offset(offset),
+            "encoding": _choice("encoding", encoding, tuple(ENCODINGS)),
         }
-        for m in methods:  # let each optimizer validate its options now, not in a worker
+        for m, cls in classes.items():  # let each optimizer validate its options now
             try:
-                get_optimizer(m)([(lo, hi)], popsize=config["popsize"], budget=1, rng=0,
-                                 preset=preset, **options.get(m, {}))
+                cls([(lo, hi)], popsize=config["popsize"], budget=1, rng=0, preset=preset,
+                    **options.get(m, {}))
             except OptimizerError as exc:
                 raise StudyError(str(exc)) from None
         self._config = config
+        self._classes = classes
 
     # -- configuration -------------------------------------------------------------------------
     @property
@@ -299,8 +356,9 @@ class Study:
             maps[entry["name"]] = GridMap.from_text(text, start=tuple(entry["start"]),
                                                     goal=tuple(entry["goal"]),
                                                     name=entry["name"], source=str(path))
+        config = {**_SAMPLER_DEFAULTS, **config}  # older manifests: the defaults
         keys = ("runs", "budget", "seed", "popsize", "bounds", "preset", "collision", "side",
-                "family", "random", "n_samples", "options")
+                "family", "random", "n_samples", "options", *_SAMPLER_DEFAULTS)
         study = cls(maps, config["methods"], **{k: config[k] for k in keys})
         _compare(study.config, config, folder)
         return study
@@ -401,7 +459,8 @@ class Study:
         tasks = []
         for m, methods in pairs.items():
             for i in range(0, len(methods), per_task):
-                tasks.append((self._maps[m], self._config, methods[i:i + per_task]))
+                chunk = [self._classes[h] for h in methods[i:i + per_task]]
+                tasks.append((self._maps[m], self._config, chunk))
         return tasks
 
     def _open(self, folder: Path, resume: bool) -> dict[tuple[str, str, int], dict]:
@@ -436,6 +495,17 @@ class Study:
         if bad:
             _set_aside(folder, bad, done)
         return done
+
+
+def _offset(offset: Any) -> int:
+    try:
+        return check_offset(offset)
+    except (TypeError, ValueError) as exc:
+        raise StudyError(str(exc)) from None
+
+
+#: Configuration keys added with their defaults: a manifest without them is read as these.
+_SAMPLER_DEFAULTS = {"penalty": "progress", "offset": 1, "encoding": "paper"}
 
 
 def _stored_cells(folder: Path, doc: Mapping[str, Any]
@@ -487,6 +557,7 @@ def _set_aside(folder: Path, bad: list[tuple[int, str]], done: Mapping[Any, dict
 
 
 def _compare(new: Mapping[str, Any], old: Mapping[str, Any], folder: Path) -> None:
+    old = {**_SAMPLER_DEFAULTS, **old}
     keys = sorted(set(new) | set(old))
     differ = [k for k in keys if _jsonish(new.get(k)) != _jsonish(old.get(k))]
     if differ:
@@ -642,7 +713,7 @@ class StudyResult:
     def best_path(self, cell: CellResult) -> PathResult:
         """The cell's best path as a :class:`~planning.PathResult` (to its first collision)."""
         grid = self.maps[cell.map]
-        frame = _frame(grid, self.config["side"], self.config["family"], None, None)
+        frame = cached_frame(grid, self.config["side"], self.config["family"], None, None)
         first = -1 if cell.feasible else cell.first_collision
         return PathResult.from_climbs(frame, np.array(cell.climbs, dtype=np.int64), first,
                                       cell.length if cell.feasible else None)
