@@ -26,7 +26,7 @@ from planning._checks import brief_repr, check_choice
 from planning.astar import shortest_grid_path
 from planning.errors import InvalidBounds, PathOptionError
 from planning.exact import optimal_path
-from planning.geometry import COLLISIONS, check_query
+from planning.geometry import COLLISIONS, check_query, path_class_arg
 from planning.legs import Leg
 from planning.objective import PathObjective
 from planning.optimizers import get_optimizer, minimize
@@ -36,7 +36,9 @@ from planning.routes import RouteObjective, route_waypoints
 if TYPE_CHECKING:
     from planning.grid import GridMap
 
-__all__ = ["ALPHA_BOUNDS", "PlanResult", "as_seed_sequence", "objective_seed", "plan"]
+__all__ = [
+    "ALPHA_BOUNDS", "PlanResult", "as_seed_sequence", "check_alpha_bounds", "objective_seed", "plan",
+]
 
 #: The default search box of alpha. The paper gives alpha in [0, inf] but not the box its
 #: optimizers searched; on the 20 benchmark maps every collision-free alpha region we measured
@@ -44,7 +46,7 @@ __all__ = ["ALPHA_BOUNDS", "PlanResult", "as_seed_sequence", "objective_seed", "
 ALPHA_BOUNDS = (0.0, 10.0)
 
 
-def _check_alpha_bounds(bounds: Any) -> tuple[float, float]:
+def check_alpha_bounds(bounds: Any) -> tuple[float, float]:
     """``bounds`` as floats ``(low, high)`` with ``0 <= low < high < inf`` (alpha is >= 0).
 
     Checked before any run starts: an optimizer searching a box below 0 would otherwise stop
@@ -57,9 +59,9 @@ def _check_alpha_bounds(bounds: Any) -> tuple[float, float]:
 
     Examples
     --------
-    >>> _check_alpha_bounds([0, 10])
+    >>> check_alpha_bounds([0, 10])
     (0.0, 10.0)
-    >>> _check_alpha_bounds((-1, 1))
+    >>> check_alpha_bounds((-1, 1))
     Traceback (most recent call last):
     ...
     planning.errors.InvalidBounds: bounds must satisfy 0 <= low < high < inf (alpha ...
@@ -138,6 +140,9 @@ class PlanResult:
     references : mapping of str to float
         Reference lengths computed on request (``references=`` of :func:`plan`), e.g.
         ``"grid"``: the shortest 8-connected walk without corner cutting.
+    params : tuple of float
+        The best parameter vector (``(alpha,)`` for the paper's encoding; the richer
+        encodings' vectors otherwise, :data:`planning.ENCODINGS`).
 
     Examples
     --------
@@ -159,6 +164,7 @@ class PlanResult:
     nfev: int
     legs: tuple[Leg, ...] = ()
     references: Mapping[str, float] = field(default_factory=dict)
+    params: tuple[float, ...] = ()
 
     @property
     def feasible(self) -> bool:
@@ -222,9 +228,13 @@ def plan(
     preset: str | None = "paper",
     collision: str = "segment",
     side: str = "above",
-    family: str = "diagonal",
+    path_class: str | None = None,
+    family: str | None = None,
     random: str = "fresh",
     n_samples: int = 1,
+    penalty: str = "progress",
+    offset: int = 1,
+    encoding: str = "paper",
     exact: bool = True,
     legs: Any = None,
     references: Sequence[str] = (),
@@ -256,14 +266,20 @@ def plan(
         The search box of alpha (default :data:`ALPHA_BOUNDS`).
     preset : str or None, optional
         Optimizer preset (default ``"paper"``, the paper's settings).
-    collision, side, family, random, n_samples
+    collision, side, path_class, random, n_samples
         Options of :class:`planning.PathObjective` (defaults: the paper's set-up with the
-        ``"segment"`` collision model).
+        ``"segment"`` collision model); ``family`` is the old name of ``path_class``.
+    penalty, offset
+        Options of :class:`planning.PathObjective` (defaults ``"progress"`` and 1).
+    encoding : str, optional
+        What the optimizer searches (:data:`planning.ENCODINGS`): ``"paper"`` (alpha in
+        ``bounds``, default) or a richer parameter vector of the same sampler, searched in
+        :meth:`planning.Encoding.bounds` (alphas in ``bounds``, knots in [0, 1]).
     exact : bool, optional
         Compute the exact optimum for :attr:`PlanResult.gap` (a few milliseconds on 50 x 50;
         for a route, of each leg's family between the route's waypoints).
     legs : None, 1, "auto", int or sequence of (int, int), optional
-        ``1``: the paper's single path of the ``family`` on the ``side`` of the diagonal from
+        ``1``: the paper's single path of the ``path_class`` on the ``side`` of the diagonal from
         start to goal, alpha tuned (default when neither ``start`` nor ``goal`` is given, so
         the paper's set-up is unchanged). ``"auto"`` (default when a start or goal is given):
         a route of legs from the string-pulled coarse route, every leg's alpha, rotation and
@@ -309,7 +325,8 @@ def plan(
     True
     """
     cls = get_optimizer(method)
-    box = _check_alpha_bounds(bounds)
+    path_class = path_class_arg(path_class, family)
+    box = check_alpha_bounds(bounds)
     seq = as_seed_sequence(rng)
     if legs is None:
         legs = 1 if start is None and goal is None else "auto"
@@ -324,22 +341,25 @@ def plan(
         return _plan_route(grid, start, goal, legs, cls, budget=budget, popsize=popsize,
                            seq=seq, preset=preset, collision=collision, exact=exact,
                            references=wanted, options=options)
-    objective = PathObjective(grid, side=side, collision=collision, family=family,
+    objective = PathObjective(grid, side=side, collision=collision, path_class=path_class,
                               random=random, n_samples=n_samples, rng=objective_seed(seq),
-                              start=start, goal=goal)
-    res = minimize(objective, [box], method=cls, budget=budget, popsize=popsize,
+                              start=start, goal=goal, penalty=penalty, offset=offset,
+                              encoding=encoding)
+    res = minimize(objective, objective.encoding.bounds(box), method=cls, budget=budget,
+                   popsize=popsize,
                    rng=seq, vectorized=True, preset=preset, **options)
     best = objective.best_path
     if best is None:  # pragma: no cover - minimize evaluates at least once
         msg = "no evaluation was made"
         raise RuntimeError(msg)
-    optimum = (optimal_path(grid, side=side, collision=collision, family=family,
+    optimum = (optimal_path(grid, side=side, collision=collision, path_class=path_class,
                             start=start, goal=goal) if exact else None)
     refs = {}
     if "grid" in wanted:
         refs["grid"] = shortest_grid_path(grid, start=start, goal=goal).length
     return PlanResult(best, float(objective.best_alpha), float(res.fun), objective.penalty,
-                      res.history, optimum, cls.name, int(res.nfev), references=refs)
+                      res.history, optimum, cls.name, int(res.nfev), references=refs,
+                      params=tuple(float(v) for v in objective.best_x))
 
 
 REFERENCES = ("grid",)
@@ -400,7 +420,7 @@ def _plan_route(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], le
                       float(sum(leg.length for leg in best)), feasible, why, goal)
     optimum = None
     if exact:
-        parts = [optimal_path(grid, side=leg.side, family="monotone", collision=collision,
+        parts = [optimal_path(grid, side=leg.side, path_class="monotone", collision=collision,
                               start=leg.start, goal=leg.goal) for leg in best]
         ok = all(p.feasible for p in parts)
         optimum = PathResult((), _join([p.polyline for p in parts]) if ok else (),
