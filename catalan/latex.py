@@ -7,10 +7,15 @@ Dyck word, parentheses and any family without a picture of its own), a staircase
 lattice paths and Lukasiewicz words, node-link diagrams for trees, a polygon for triangulations,
 points on a circle for noncrossing partitions, arcs for matchings, dots for permutations, boxes
 for tableaux. Coordinates are printed with at most three decimals; the size is O(n) characters.
+The scale is 0.5 cm per unit, shrunk for large objects so that the picture's coordinates fit in
+11 cm x 17 cm (an ``article`` page's text block); text (labels, entries) keeps its size, and the
+polygon, circle and arc pictures drop their point labels above 40 points, where they would overlap.
 """
 
 from __future__ import annotations
 
+import math
+import re
 from collections.abc import Callable
 from typing import Any
 
@@ -34,6 +39,11 @@ __all__ = ["register_latex", "to_latex"]
 
 _TIKZ: dict[type, Callable[[Any], list[str]]] = {}
 _COLOR = "blue!60!black"
+_SCALE = 0.5  # cm per unit for small pictures
+_MAX_WIDTH = 11.0  # cm: article's text width is 12.2 cm, less the indent and the marks' overhang
+_MAX_HEIGHT = 17.0  # cm: its text height is 19.4 cm
+_MAX_LABELS = 40  # point labels on polygons, circles and arcs up to this many points
+_COORD = re.compile(r"\((-?[0-9.]+),(-?[0-9.]+)\)")
 
 
 def register_latex(cls: type) -> Callable[[Callable[[Any], list[str]]], Callable[[Any], list[str]]]:
@@ -76,12 +86,32 @@ def to_latex(obj: CatalanObject, *, document: bool = False) -> str:
         raise TypeError(msg)
     func = _TIKZ.get(type(obj))
     lines = func(obj) if func is not None else _mountain(obj._dyck_word())
-    body = "\n".join(["\\begin{tikzpicture}[scale=0.5]", *(f"  {line}" for line in lines),
-                      "\\end{tikzpicture}"])
+    body = "\n".join([f"\\begin{{tikzpicture}}[scale={_num(_fit_scale(lines))}]",
+                      *(f"  {line}" for line in lines), "\\end{tikzpicture}"])
     if not document:
         return body
     return "\n".join(["\\documentclass{article}", "\\usepackage{tikz}", "\\pagestyle{empty}",
                       "\\begin{document}", body, "\\end{document}", ""])
+
+
+def _fit_scale(lines: list[str]) -> float:
+    """0.5, or less so that the ``(x,y)`` coordinates in ``lines`` span at most 11 x 17 cm."""
+    xs: list[float] = []
+    ys: list[float] = []
+    for line in lines:
+        for x, y in _COORD.findall(line):
+            xs.append(float(x))
+            ys.append(float(y))
+    if not xs:
+        return _SCALE
+    width, height = max(xs) - min(xs), max(ys) - min(ys)
+    scale = min(_SCALE, _MAX_WIDTH / max(width, 1e-9), _MAX_HEIGHT / max(height, 1e-9))
+    return math.floor(scale * 1000) / 1000  # printed with three decimals: round down, never up
+
+
+def _circle_radius(m: int) -> float:
+    """3 units, growing with ``m`` so neighbouring vertices stay about 0.9 units apart."""
+    return max(3.0, 0.15 * m)
 
 
 def _num(x: float) -> str:
@@ -154,19 +184,22 @@ register_latex(BinaryTree)(_tree)
 @register_latex(Triangulation)
 def _triangulation(obj: Triangulation) -> list[str]:
     m = obj.size + 2
-    pts = [(3 * x, 3 * y) for x, y in polygon_points(m, offset=0.5)]
+    r = _circle_radius(m)
+    pts = [(r * x, r * y) for x, y in polygon_points(m, offset=0.5)]
     lines = [_polyline([*pts, pts[0]], "thick")]
     lines += [f"\\draw[{_COLOR}] {_pt(*pts[i])} -- {_pt(*pts[j])};" for i, j in sorted(obj.diagonals)]
-    lines += [f"\\node[font=\\scriptsize] at {_pt(1.15 * x, 1.15 * y)} {{{k}}};"
-              for k, (x, y) in enumerate(pts)]
+    if m <= _MAX_LABELS:
+        lines += [f"\\node[font=\\scriptsize] at {_pt(x + 0.45 * x / r, y + 0.45 * y / r)} {{{k}}};"
+                  for k, (x, y) in enumerate(pts)]
     return lines
 
 
 @register_latex(NoncrossingPartition)
 def _partition(obj: NoncrossingPartition) -> list[str]:
     n = obj.size
-    pts = [(3 * x, 3 * y) for x, y in polygon_points(n, clockwise=True)]
-    lines = ["\\draw[gray!40] (0,0) circle (3);"]
+    r = _circle_radius(n)
+    pts = [(r * x, r * y) for x, y in polygon_points(n, clockwise=True)]
+    lines = [f"\\draw[gray!40] (0,0) circle ({_num(r)});"]
     for block in obj.blocks:
         corners = [pts[x - 1] for x in block]
         if len(block) >= 3:
@@ -175,7 +208,8 @@ def _partition(obj: NoncrossingPartition) -> list[str]:
             lines.append(_polyline(corners, f"thick, {_COLOR}"))
     for k, (x, y) in enumerate(pts, start=1):
         lines.append(f"\\fill[{_COLOR}] {_pt(x, y)} circle (3pt);")
-        lines.append(f"\\node[font=\\scriptsize] at {_pt(1.15 * x, 1.15 * y)} {{{k}}};")
+        if n <= _MAX_LABELS:
+            lines.append(f"\\node[font=\\scriptsize] at {_pt(x + 0.45 * x / r, y + 0.45 * y / r)} {{{k}}};")
     return lines
 
 
@@ -185,7 +219,8 @@ def _matching(obj: NoncrossingMatching) -> list[str]:
     if not m:
         return ["\\node at (0,0) {empty matching};"]
     lines = [f"\\draw[thick, {_COLOR}] ({i},0) arc (180:0:{_num((j - i) / 2)});" for i, j in obj.arcs]
-    lines += [f"\\fill ({k},0) circle (2pt) node[below, font=\\scriptsize] {{{k}}};"
+    label = m <= _MAX_LABELS
+    lines += [f"\\fill ({k},0) circle (2pt)" + (f" node[below, font=\\scriptsize] {{{k}}};" if label else ";")
               for k in range(1, m + 1)]
     return lines
 
@@ -205,10 +240,13 @@ def _tableau(obj: YoungTableau) -> list[str]:
     if not obj.size:
         return ["\\node at (0,0) {empty tableau};"]
     lines = []
+    # Entries keep their size while long rows shrink the boxes: past 22 boxes (0.5 cm each no
+    # longer fits 11 cm) the entries are set \tiny.
+    node = "\\node" if max(len(row) for row in obj.rows) <= 22 else "\\node[font=\\tiny]"
     for r, row in enumerate(obj.rows):
         for c, entry in enumerate(row):
             lines.append(f"\\draw[{_COLOR}] ({c},{-r - 1}) rectangle ({c + 1},{-r});")
-            lines.append(f"\\node at {_pt(c + 0.5, -r - 0.5)} {{{entry}}};")
+            lines.append(f"{node} at {_pt(c + 0.5, -r - 0.5)} {{{entry}}};")
     return lines
 
 

@@ -1,6 +1,7 @@
 """Display for every registered family: notebook SVG/PNG, TikZ (compiled where pdflatex exists),
 ascii art, and drawings that scale with the object's size."""
 
+import re
 import shutil
 import subprocess
 import sys
@@ -44,15 +45,47 @@ def test_latex_is_a_tikzpicture(name, n):
     assert doc.startswith("\\documentclass{article}") and text in doc
 
 
+def _compile(tmp_path, stem, source):
+    (tmp_path / f"{stem}.tex").write_text(source)
+    done = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", f"{stem}.tex"],
+                          cwd=tmp_path, capture_output=True, timeout=120)
+    log = done.stdout.decode(errors="replace")
+    assert done.returncode == 0, log[-2000:]
+    assert (tmp_path / f"{stem}.pdf").stat().st_size > 0
+    assert "Overfull" not in log, log[-2000:]  # the picture fits the page
+
+
+# Needs pdflatex with TikZ (Debian: texlive-latex-base, texlive-pictures).
 @pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex is not installed")
 @pytest.mark.parametrize("name", list(FAMILIES))
 def test_latex_compiles(name, tmp_path):
-    source = tmp_path / "picture.tex"
-    source.write_text(_last(name, 4).to_latex(document=True))
-    done = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error",
-                           source.name], cwd=tmp_path, capture_output=True, timeout=120)
-    assert done.returncode == 0, done.stdout.decode(errors="replace")[-2000:]
-    assert (tmp_path / "picture.pdf").stat().st_size > 0
+    objects = [_last(name, n) for n in (0, 1, 3)] + [catalan.sample(name, 30, rng=7)]
+    for k, obj in enumerate(objects):
+        _compile(tmp_path, f"doc{k}", obj.to_latex(document=True))
+    # The fragment form, inside a document of the user's that loads tikz.
+    fragments = "\n\n".join(obj.to_latex() for obj in objects)
+    _compile(tmp_path, "fragments", "\\documentclass{article}\n\\usepackage{tikz}\n"
+             f"\\begin{{document}}\n{fragments}\n\\end{{document}}\n")
+
+
+_COORD = re.compile(r"\((-?[0-9.]+),(-?[0-9.]+)\)")
+
+
+@pytest.mark.parametrize("name", list(FAMILIES))
+@pytest.mark.parametrize("n", [3, 30, 200])
+def test_latex_pictures_fit_the_page(name, n):
+    # Small pictures keep 0.5 cm per unit; large ones shrink to fit 11 cm x 17 cm.
+    text = catalan.sample(name, n, rng=n).to_latex()
+    scale = float(re.match(r"\\begin\{tikzpicture\}\[scale=([0-9.]+)\]", text).group(1))
+    points = [(float(x), float(y)) for x, y in _COORD.findall(text)]
+    xs, ys = [x for x, _ in points], [y for _, y in points]
+    assert 0 < scale <= 0.5
+    assert scale * (max(xs) - min(xs)) <= 11.0 and scale * (max(ys) - min(ys)) <= 17.0
+    if n == 3:
+        assert scale == 0.5
+    # Labels only where they do not crowd: none on big polygons, circles and arc diagrams.
+    if n == 200 and name in ("triangulation", "noncrossing_partition", "noncrossing_matching"):
+        assert "\\node" not in text
 
 
 @pytest.mark.parametrize(("name", "n"), OBJECTS)
