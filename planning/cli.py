@@ -141,8 +141,9 @@ def _parser() -> _Parser:
     solve.add_argument("-o", "--output", help="write a picture of the path (PNG)")
 
     study = sub.add_parser("study", help="run (or resume) a study into a folder")
-    study.add_argument("--maps", nargs="+", help="names or files, comma or space separated "
-                       "(default: the 20 benchmark maps)")
+    study.add_argument("--maps", nargs="+", help="names or files, comma or space separated; "
+                       "a .scen file adds one task per problem (default: the 20 benchmark "
+                       "maps)")
     study.add_argument("--methods", nargs="+", help="method names (default: all ten)")
     study.add_argument("--runs", type=int, default=20)
     study.add_argument("--budget", type=int, default=1000)
@@ -194,7 +195,7 @@ def _solve(args: argparse.Namespace) -> int:
     for k, (start, goal) in queries:
         res = planning.plan(grid, start=start, goal=goal, method=args.method,
                             budget=args.budget, rng=args.seed, collision=args.collision,
-                            legs=legs, references=("grid",))
+                            legs=legs, references=("grid", "any_angle"))
         solved += res.feasible
         if args.all:
             text = (f"length {res.length:.4f}" if res.feasible else
@@ -226,8 +227,10 @@ def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | No
     else:
         print(f"no collision-free path found: {res.reason}")
     grid_length = res.references.get("grid")
+    any_angle = res.references.get("any_angle")
     if grid_length is not None and math.isfinite(grid_length) and res.feasible:
-        print(f"8-connected optimum {grid_length:.4f} (ratio {res.length / grid_length:.4f})")
+        print(f"8-connected optimum {grid_length:.4f} (ratio {res.length / grid_length:.4f}), "
+              f"any-angle shortest {any_angle:.4f} (ratio {res.length / any_angle:.4f})")
     if opt is not None and opt.feasible:
         gap = f", gap {res.gap:.2%}" if res.feasible else ""
         print(f"exact optimum {opt.length:.4f}{gap}")
@@ -238,14 +241,19 @@ def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | No
 
         fig = Figure(figsize=(6, 6), layout="constrained")
         ax = fig.subplots()
-        if opt is not None and opt.feasible:
+        routed = bool(res.legs)
+        if opt is not None and opt.feasible and not routed:
             planning.draw_map(grid, opt, ax=ax, alpha=0.9, color="tab:red", linewidth=1.2)
         state = (f"length {res.length:.2f}" if res.feasible
                  else "no collision-free path (attempt drawn)")
         endpoints = {} if not nodes else {"start": nodes[0], "goal": res.path.goal}
+        note = (f"{len(res.legs)} legs, dots: waypoints" if routed else "red: optimum")
         planning.draw_map(grid, res.path if nodes else None, ax=ax, alpha=1.0,
                           linewidth=2.0, **endpoints, title=f"{grid.name}: {res.method}, {state} "
-                          f"(red: optimum)")
+                          f"({note})")
+        if len(res.legs) > 1:
+            xs, ys = zip(*[leg.goal for leg in res.legs[:-1]], strict=True)
+            ax.plot(xs, ys, "o", color="tab:orange", markersize=4, zorder=4)
         Path(args.output).parent.mkdir(parents=True, exist_ok=True)
         fig.savefig(args.output, dpi=110)
         print(f"picture written to {Path(args.output).resolve()}")
@@ -255,7 +263,8 @@ def _study(args: argparse.Namespace) -> int:
     from planning.study import Study, success_table, write_report
 
     maps_arg = _names(args.maps)
-    maps = None if maps_arg is None else [_load_map(m) for m in maps_arg]
+    maps = None if maps_arg is None else [Path(m) if m.endswith(".scen") else _load_map(m)
+                                          for m in maps_arg]
     study = Study(maps, _names(args.methods), runs=args.runs, budget=args.budget,
                   seed=args.seed, collision=args.collision)
     executor, client = None, None

@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from planning._checks import check_choice
+from planning.anyangle import anyangle_reference
 from planning.astar import shortest_grid_path
 from planning.errors import InvalidBounds, PathOptionError
 from planning.exact import optimal_path
@@ -133,8 +134,9 @@ class PlanResult:
     legs : tuple of Leg
         The legs of a route (empty for the paper's single path).
     references : mapping of str to float
-        Reference lengths computed on request (``references=`` of :func:`plan`), e.g.
-        ``"grid"``: the shortest 8-connected walk without corner cutting.
+        Reference lengths computed on request (``references=`` of :func:`plan`):
+        ``"grid"``, the shortest 8-connected walk without corner cutting, and ``"any_angle"``,
+        the shortest any-angle curve (``inf`` when the goal is unreachable).
 
     Examples
     --------
@@ -269,7 +271,10 @@ def plan(
         themselves, give such a route without that guarantee.
     references : sequence of str, optional
         Reference lengths for :attr:`PlanResult.references`: ``"grid"``, the shortest
-        8-connected walk without corner cutting (:func:`planning.shortest_grid_path`).
+        8-connected walk without corner cutting (:func:`planning.shortest_grid_path`), and
+        ``"any_angle"``, the shortest curve meeting no blocked cell
+        (:func:`planning.anyangle.anyangle_reference`, a visibility graph; a lower bound of
+        every path collision free under the ``"segment"`` model).
     **options
         Options of the optimizer (its class's ``all_defaults()``).
 
@@ -332,14 +337,25 @@ def plan(
         raise RuntimeError(msg)
     optimum = (optimal_path(grid, side=side, collision=collision, family=family,
                             start=start, goal=goal) if exact else None)
-    refs = {}
-    if "grid" in wanted:
-        refs["grid"] = shortest_grid_path(grid, start=start, goal=goal).length
+    refs = _references(grid, start, goal, wanted)
     return PlanResult(best, float(objective.best_alpha), float(res.fun), objective.penalty,
                       res.history, optimum, cls.name, int(res.nfev), references=refs)
 
 
-REFERENCES = ("grid",)
+REFERENCES = ("grid", "any_angle")
+
+
+def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
+                wanted: Sequence[str], walk: Sequence[tuple[int, int]] | None = None,
+                ) -> dict[str, float]:
+    """The reference lengths named in ``wanted`` (``walk``: a shortest grid walk, if known)."""
+    refs: dict[str, float] = {}
+    if "grid" in wanted:
+        refs["grid"] = (shortest_grid_path(grid, start=start, goal=goal).length if walk is None
+                        else float(sum(math.dist(p, q) for p, q in pairwise(walk))))
+    if "any_angle" in wanted:
+        refs["any_angle"] = anyangle_reference(grid, start=start, goal=goal).length
+    return refs
 
 
 def _check_references(references: Any) -> tuple[str, ...]:
@@ -369,14 +385,12 @@ def _plan_route(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], le
     """:func:`plan` for a route of legs (:mod:`planning.routes`)."""
     collision = check_choice("collision model", collision, COLLISIONS)
     waypoints, walk, reason = route_waypoints(grid, start, goal, legs, collision)
-    refs = {}
-    if "grid" in references:
-        refs["grid"] = (math.inf if walk is None else
-                        float(sum(math.dist(p, q) for p, q in pairwise(walk))))
     if waypoints is None:
+        refs = {name: math.inf for name in references}
         failed = _failed(cls.name, goal, f"no path: {reason}")
         return PlanResult(failed.path, math.nan, math.inf, math.inf, np.empty(0), None,
                           cls.name, 0, references=refs)
+    refs = _references(grid, start, goal, references, walk)
     if start == goal:
         leg = Leg(start, goal, (0,))
         path = PathResult((), (start,), 0.0, True, "ok", goal)

@@ -15,7 +15,7 @@ import re
 import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from pathlib import Path
+from pathlib import Path, PurePath
 from types import MappingProxyType
 from typing import Any
 
@@ -27,6 +27,7 @@ from planning.benchmark_maps import benchmark_maps
 from planning.errors import ConfigMismatch, InvalidBounds, OptimizerError, StoreError, StudyError
 from planning.geometry import COLLISIONS, FAMILIES, SIDES
 from planning.grid import GridMap
+from planning.mapio import read_scenarios
 from planning.objective import RANDOM_MODES
 from planning.optimizers import OPTIMIZERS, PRESETS, get_optimizer
 from planning.paths import PathResult, _frame
@@ -35,7 +36,7 @@ from planning.study import store
 from planning.study.executors import run_tasks
 from planning.study.runner import expand_history, run_task
 
-__all__ = ["CellResult", "Study", "StudyResult", "load_study"]
+__all__ = ["CellResult", "Study", "StudyResult", "load_study", "scenario_tasks"]
 
 _NAME = re.compile(r"^[A-Za-z0-9_.-]+$")
 
@@ -55,6 +56,52 @@ def _choice(name: str, value: Any, choices: Sequence[str]) -> str:
     return check_choice(name, value, choices, StudyError)
 
 
+def scenario_tasks(path: str | PurePath) -> list[tuple[str, GridMap]]:
+    """The tasks of a Moving AI ``.scen`` file: one ``(name, map)`` per problem, in file order.
+
+    Each map is the scenario's ``.map`` file (looked up next to the ``.scen`` file) with the
+    problem's start and goal as its default query; names are ``<scen stem>-<k>`` with ``k``
+    the problem's index from 0 (four digits).
+
+    Raises
+    ------
+    StudyError
+        If the map file is missing or its size differs from the one the problem states.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> folder = Path(tempfile.mkdtemp())
+    >>> GridMap.from_text("...\\n...").to_movingai(folder / "m.map")
+    >>> _ = (folder / "q.scen").write_text("version 1\\n0\\tm.map\\t3\\t2\\t0\\t1\\t2\\t0\\t2\\n")
+    >>> [(name, grid.start, grid.goal) for name, grid in scenario_tasks(folder / "q.scen")]
+    [('q-0000', (0, 0), (2, 1))]
+    """
+    path = Path(path)
+    try:
+        problems = read_scenarios(path)
+    except OSError as exc:
+        msg = f"cannot read the scenario file {str(path)!r}: {exc.strerror or exc}"
+        raise StudyError(msg) from None
+    loaded: dict[str, GridMap] = {}
+    out = []
+    for k, problem in enumerate(problems):
+        if problem.map not in loaded:
+            file = path.parent / problem.map
+            if not file.is_file():
+                msg = f"{path}: problem {k} names the map {problem.map!r}, not found at {file}"
+                raise StudyError(msg)
+            loaded[problem.map] = GridMap.from_movingai(file)
+        grid = loaded[problem.map]
+        if (problem.width, problem.height) != (grid.width, grid.height):
+            msg = (f"{path}: problem {k} is for a {problem.width} x {problem.height} map; "
+                   f"{problem.map} is {grid.width} x {grid.height}")
+            raise StudyError(msg)
+        name = f"{path.stem}-{k:04d}"
+        out.append((name, GridMap(grid.blocked, problem.start, problem.goal, name)))
+    return out
+
+
 def _resolve_maps(maps: Any) -> dict[str, GridMap]:
     bench = benchmark_maps()
     if maps is None:
@@ -63,10 +110,12 @@ def _resolve_maps(maps: Any) -> dict[str, GridMap]:
     if isinstance(maps, Mapping):
         items = [(str(k), v) for k, v in maps.items()]
     else:
-        if isinstance(maps, (str, GridMap)):
+        if isinstance(maps, (str, GridMap, PurePath)):
             maps = [maps]
         for item in maps:
-            if isinstance(item, str):
+            if isinstance(item, (str, PurePath)) and str(item).endswith(".scen"):
+                items.extend(scenario_tasks(item))
+            elif isinstance(item, str):
                 if item not in bench:
                     msg = (f"unknown benchmark map {item!r}; choose map01 .. map20 or pass "
                            f"GridMap objects")
@@ -102,7 +151,10 @@ class Study:
     maps : None, sequence of str or GridMap, or mapping of str to GridMap, optional
         Benchmark map names (``"map01"`` ..), named :class:`~planning.GridMap` objects, or a
         dict name -> map; default all 20 benchmark maps. Names must be unique (they key the
-        seeds and name files).
+        seeds and name files). A path to a Moving AI ``.scen`` file (alone or in the list)
+        adds one task per problem (:func:`scenario_tasks`): the scenario's map with the
+        problem's start and goal; every cell then runs the paper's single path of the
+        configured family for that query.
     methods : sequence of str, optional
         Names of :data:`planning.OPTIMIZERS`; default all ten in the paper's order.
     runs : int, optional

@@ -12,10 +12,16 @@ from planning import GridMap, sample_paths
 from planning.legs import InvalidLeg, Leg, draw_leg_climbs, leg_frames, legs_free
 
 _spec = importlib.util.spec_from_file_location(
-    "_segment_oracle", Path(__file__).with_name("_segment_oracle.py"))
-oracle = importlib.util.module_from_spec(_spec)
+    "_pathcheck", Path(__file__).with_name("_pathcheck.py"))
+oracle = importlib.util.module_from_spec(_spec)  # the independent cell-by-cell checker
 _spec.loader.exec_module(oracle)
-polyline_free = oracle.polyline_free
+
+
+def polyline_free(blocked, nodes) -> bool:
+    """Whether no vertex or segment of the polyline touches a blocked or outside cell."""
+    pts = [tuple(p) for p in nodes]
+    return all(oracle.segment_collision(blocked, p, q) is None
+               for p, q in zip(pts, pts[1:] or pts, strict=False))
 
 
 def _compositions(total: int, parts: int):

@@ -14,9 +14,16 @@ from planning.legs import Leg
 from planning.routes import RouteObjective, pull_string
 
 _spec = importlib.util.spec_from_file_location(
-    "_segment_oracle", Path(__file__).with_name("_segment_oracle.py"))
-oracle = importlib.util.module_from_spec(_spec)
+    "_pathcheck", Path(__file__).with_name("_pathcheck.py"))
+oracle = importlib.util.module_from_spec(_spec)  # the independent cell-by-cell checker
 _spec.loader.exec_module(oracle)
+
+
+def polyline_free(blocked, nodes) -> bool:
+    """Whether no vertex or segment of the polyline touches a blocked or outside cell."""
+    pts = [tuple(p) for p in nodes]
+    return all(oracle.segment_collision(blocked, p, q) is None
+               for p, q in zip(pts, pts[1:] or pts, strict=False))
 
 SHARED = Path(os.environ.get("CATALAN_MOVINGAI_DIR",
                              Path(__file__).resolve().parents[2] / ".." / "shared" / "data"
@@ -26,8 +33,7 @@ SHARED = Path(os.environ.get("CATALAN_MOVINGAI_DIR",
 def _check_route(grid, res, start, goal):
     """Re-check a returned route cell by cell and leg by leg."""
     nodes = res.nodes
-    assert nodes[0] == start and nodes[-1] == goal
-    assert oracle.polyline_free(grid.blocked, nodes)
+    oracle.check_path(grid.blocked, nodes, start, goal, res.length)
     assert res.length == pytest.approx(sum(math.dist(p, q) for p, q in itertools.pairwise(nodes)))
     joined = [res.legs[0].start] + [leg.goal for leg in res.legs]
     assert joined[0] == start and joined[-1] == goal
@@ -78,10 +84,10 @@ def test_a_turning_route_is_shorter_than_the_grid_walk():
         ..........
         ..........
     """.replace(" ", ""))
-    res = plan(grid, start=(0, 1), goal=(0, 3), references=("grid",), rng=0)
+    res = plan(grid, start=(0, 1), goal=(0, 3), references=("grid", "any_angle"), rng=0)
     assert res.feasible and len(res.legs) >= 2
     _check_route(grid, res, (0, 1), (0, 3))
-    assert res.length <= res.references["grid"] + 1e-9
+    assert res.references["any_angle"] <= res.length <= res.references["grid"] + 1e-9
 
 
 def test_query_validation_is_an_outcome():
@@ -144,4 +150,4 @@ def test_every_shared_map_answers_a_query():
         res = plan(grid, start=start, goal=goal, budget=10, rng=0, exact=False)
         assert res.feasible == shortest_grid_path(grid, start=start, goal=goal).feasible
         if res.feasible:
-            assert oracle.polyline_free(grid.blocked, res.nodes)
+            assert polyline_free(grid.blocked, res.nodes)

@@ -142,3 +142,24 @@ def test_progress_bar_on_request(capsys):
     assert "study" in err and "2/2" in err
     Study(maps=["map01"], methods=["pso"], runs=2, budget=20).run()  # not a terminal: quiet
     assert capsys.readouterr().err == ""
+
+
+def test_a_scenario_file_is_a_set_of_tasks(tmp_path):
+    from planning.cli import main
+    from planning.study.study import scenario_tasks
+
+    GridMap.from_text("....\n.##.\n....").to_movingai(tmp_path / "m.map")
+    rows = ["version 1", "0\tm.map\t4\t3\t0\t2\t3\t2\t3", "0\tm.map\t4\t3\t0\t0\t0\t2\t2"]
+    (tmp_path / "q.scen").write_text("\n".join(rows) + "\n")
+    tasks = scenario_tasks(tmp_path / "q.scen")
+    assert [(n, g.start, g.goal) for n, g in tasks] == [("q-0000", (0, 0), (3, 0)),
+                                                        ("q-0001", (0, 2), (0, 0))]
+    study = Study(tmp_path / "q.scen", ["derand"], runs=2, budget=20)
+    assert list(study.maps) == ["q-0000", "q-0001"]
+    result = study.run()
+    assert result.cell("q-0000", "derand", 1).nfev == 20
+    assert main(["study", "--maps", str(tmp_path / "q.scen"), "--methods", "derand",
+                 "--runs", "1", "--budget", "10", "--no-report", "-o", str(tmp_path / "s")]) == 0
+    (tmp_path / "bad.scen").write_text("version 1\n0\tm.map\t5\t3\t0\t0\t1\t1\t1\n")
+    with pytest.raises(StudyError, match=r"problem 0 is for a 5 x 3 map; m.map is 4 x 3"):
+        Study(tmp_path / "bad.scen")
