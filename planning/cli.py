@@ -82,7 +82,7 @@ def _cell_arg(option: str, text: str | None) -> tuple[int, int] | None:
 
 def _scenario_queries(args: argparse.Namespace, grid: Any) -> list[tuple[int, Any]]:
     """The ``(index, Scenario)`` pairs that ``--scen``, ``--index`` and ``--all`` select."""
-    from planning.mapio import check_scenario_sizes, read_scenarios
+    from planning.mapio import check_scenario_sizes, read_scenarios, scenario_at
 
     if args.start is not None or args.goal is not None:
         msg = "--scen gives the start and goal; drop --start/--goal"
@@ -99,11 +99,7 @@ def _scenario_queries(args: argparse.Namespace, grid: Any) -> list[tuple[int, An
     if args.all:
         return list(enumerate(scenarios))
     index = 0 if args.index is None else args.index
-    if not 0 <= index < len(scenarios):
-        msg = (f"--index {index} is out of range: {args.scen} has {len(scenarios)} problems "
-               f"(0..{len(scenarios) - 1})")
-        raise _Fail(msg)
-    return [(index, scenarios[index])]
+    return [(index, scenario_at(scenarios, index, source=args.scen))]
 
 
 def _names(values: list[str] | None) -> list[str] | None:
@@ -195,7 +191,7 @@ def _solve(args: argparse.Namespace) -> int:
     for k, (start, goal) in queries:
         res = planning.plan(grid, start=start, goal=goal, method=args.method,
                             budget=args.budget, rng=args.seed, collision=args.collision,
-                            legs=legs, references=("grid", "any_angle"))
+                            legs=legs, references=("grid", "any_angle"), exact=True)
         solved += res.feasible
         if args.all:
             text = (f"length {res.length:.4f}" if res.feasible else

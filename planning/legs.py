@@ -214,8 +214,8 @@ def legs_free(grid: GridMap, start: ArrayLike, goal: ArrayLike, climbs: ArrayLik
 
     Returns ``(bad, length)``, each of shape (L,): the number of colliding segments of each
     leg (its ``a`` segments and the final climb; 0: collision free) and its polyline length
-    :math:`\sum_x \sqrt{1 + s_x^2} + s_{a+1}`. Cells outside the map count as blocked.
-    See the module docstring for the swept cells.
+    :math:`\sum_x \sqrt{1 + s_x^2} + s_{a+1}`. Both ends of every leg must be cells of the
+    map (so are all its nodes). See the module docstring for the swept cells.
 
     Examples
     --------
@@ -245,12 +245,11 @@ def legs_free(grid: GridMap, start: ArrayLike, goal: ArrayLike, climbs: ArrayLik
     e0, e1 = swept_extents(rise, collision)
     p, q = np.roll(pts, 1, axis=0), pts
 
+    flat = runs.ravel()
+
     def run(d: np.ndarray, cells: np.ndarray) -> np.ndarray:
-        x, y = cells[..., 0], cells[..., 1]
-        inside = (x >= 0) & (x < width) & (y >= 0) & (y < height)
-        vals = runs[np.broadcast_to(d, x.shape), np.clip(y, 0, height - 1),
-                    np.clip(x, 0, width - 1)]
-        return np.where(inside, vals, 0)
+        # every node of a leg lies in the box of its two ends, inside the map
+        return np.take(flat, (d * height + cells[..., 1]) * width + cells[..., 0])
 
     ok = (run(forward[None, :], p) > e0) & (run(backward[None, :], q) > e1)
     bad = np.where(seg, ~ok, False).sum(axis=0)

@@ -224,7 +224,7 @@ def plan(
     family: str = "diagonal",
     random: str = "fresh",
     n_samples: int = 1,
-    exact: bool = True,
+    exact: bool | None = None,
     legs: Any = None,
     references: Sequence[str] = (),
     **options: Any,
@@ -259,8 +259,9 @@ def plan(
         Options of :class:`planning.PathObjective` (defaults: the paper's set-up with the
         ``"segment"`` collision model).
     exact : bool, optional
-        Compute the exact optimum for :attr:`PlanResult.gap` (a few milliseconds on 50 x 50;
-        for a route, of each leg's family between the route's waypoints).
+        Compute the exact optimum for :attr:`PlanResult.gap` (a few milliseconds on 50 x 50);
+        for a route, that of each leg's family between the route's waypoints. Default: true
+        for the paper's single path, false for a route (a reference on request).
     legs : None, 1, "auto", int or sequence of (int, int), optional
         ``1``: the paper's single path of the ``family`` on the ``side`` of the diagonal from
         start to goal, alpha tuned (default when neither ``start`` nor ``goal`` is given, so
@@ -318,6 +319,8 @@ def plan(
     paper = type(legs) is int and legs == 1
     if budget is None:
         budget = 1000 if paper else 100
+    if exact is None:
+        exact = paper
     wanted = _check_references(references)
     start, goal, problem = check_query(grid, start, goal)
     if problem is not None:

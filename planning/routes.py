@@ -58,6 +58,9 @@ def leg_alpha(exponent: np.ndarray) -> np.ndarray:
 #: How far (cells, in x and in y) the search may move an inner waypoint.
 SHIFT = 1
 
+#: The first number of walk cells string pulling looks ahead (doubled while all are seen).
+_WINDOW = 64
+
 Cell = tuple[int, int]
 
 
@@ -79,7 +82,8 @@ def pull_string(grid: GridMap, cells: Sequence[Cell], collision: str = "segment"
     """Indices of the waypoints of ``cells`` (a walk) after string pulling (module docstring).
 
     From each waypoint ``i`` the next is the largest ``j > i`` whose chord-hugging leg
-    ``cells[i] -> cells[j]`` is collision free; ``j = i + 1`` always qualifies for a walk
+    ``cells[i] -> cells[j]`` is collision free, looked for among the next 64 cells (twice as
+    many while the last of them is still seen); ``j = i + 1`` always qualifies for a walk
     without corner cutting. Returns indices from 0 to ``len(cells) - 1``.
 
     Notes
@@ -99,12 +103,17 @@ def pull_string(grid: GridMap, cells: Sequence[Cell], collision: str = "segment"
     out = [0]
     i = 0
     while i < last:
-        goals = pts[i + 1:]
-        starts = np.broadcast_to(pts[i], goals.shape)
-        _, a, b, _, _ = leg_frames(starts, goals)
-        bad, _ = legs_free(grid, starts, goals, _hug(a, b), collision)
-        free = np.flatnonzero(bad == 0)
-        i = i + 1 + (int(free[-1]) if free.size else 0)
+        window = _WINDOW
+        while True:  # widen the window while its last cell is still seen
+            goals = pts[i + 1: i + 1 + window]
+            starts = np.broadcast_to(pts[i], goals.shape)
+            _, a, b, _, _ = leg_frames(starts, goals)
+            bad, _ = legs_free(grid, starts, goals, _hug(a, b), collision)
+            free = np.flatnonzero(bad == 0)
+            if free[-1] < len(goals) - 1 or i + len(goals) >= last:
+                break
+            window *= 2
+        i = i + 1 + int(free[-1])
         out.append(i)
     return out
 

@@ -24,10 +24,17 @@ import numpy as np
 from catalan._version import __version__
 from planning._checks import check_choice, check_count
 from planning.benchmark_maps import benchmark_maps
-from planning.errors import ConfigMismatch, InvalidBounds, OptimizerError, StoreError, StudyError
+from planning.errors import (
+    ConfigMismatch,
+    InvalidBounds,
+    OptimizerError,
+    ScenarioError,
+    StoreError,
+    StudyError,
+)
 from planning.geometry import COLLISIONS, FAMILIES, SIDES
 from planning.grid import GridMap
-from planning.mapio import read_scenarios
+from planning.mapio import check_scenario_sizes, read_scenarios
 from planning.objective import RANDOM_MODES
 from planning.optimizers import OPTIMIZERS, PRESETS, get_optimizer
 from planning.paths import PathResult, _frame
@@ -84,19 +91,22 @@ def scenario_tasks(path: str | PurePath) -> list[tuple[str, GridMap]]:
         msg = f"cannot read the scenario file {str(path)!r}: {exc.strerror or exc}"
         raise StudyError(msg) from None
     loaded: dict[str, GridMap] = {}
+    for k, problem in enumerate(problems):
+        if problem.map in loaded:
+            continue
+        file = path.parent / problem.map
+        if not file.is_file():
+            msg = f"{path}: problem {k} names the map {problem.map!r}, not found at {file}"
+            raise StudyError(msg)
+        grid = loaded[problem.map] = GridMap.from_movingai(file)
+        try:  # problems numbered within their map (a file usually names one map)
+            check_scenario_sizes([p for p in problems if p.map == problem.map], grid.width,
+                                 grid.height, source=str(path), map_name=problem.map)
+        except ScenarioError as exc:
+            raise StudyError(str(exc)) from None
     out = []
     for k, problem in enumerate(problems):
-        if problem.map not in loaded:
-            file = path.parent / problem.map
-            if not file.is_file():
-                msg = f"{path}: problem {k} names the map {problem.map!r}, not found at {file}"
-                raise StudyError(msg)
-            loaded[problem.map] = GridMap.from_movingai(file)
         grid = loaded[problem.map]
-        if (problem.width, problem.height) != (grid.width, grid.height):
-            msg = (f"{path}: problem {k} is for a {problem.width} x {problem.height} map; "
-                   f"{problem.map} is {grid.width} x {grid.height}")
-            raise StudyError(msg)
         name = f"{path.stem}-{k:04d}"
         out.append((name, GridMap(grid.blocked, problem.start, problem.goal, name)))
     return out

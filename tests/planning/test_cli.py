@@ -129,7 +129,7 @@ def test_solve_without_a_path_exits_1_and_draws(tmp_path, capsys):
     (["--start", "3;4"], "--start '3;4' is not a cell; expected X,Y"),
     (["--goal", "1,2,3"], "--goal '1,2,3' is not a cell"),
     (["--index", "1"], "--index and --all need --scen FILE"),
-    (["--scen", "m.scen", "--index", "2"], "--index 2 is out of range: m.scen has 2 problems"),
+    (["--scen", "m.scen", "--index", "2"], "problem 2 is out of range: m.scen has 2 problems (0..1)"),
     (["--scen", "m.scen", "--start", "0,0"], "--scen gives the start and goal"),
     (["--scen", "small.scen"], "problem 0 is for a 3 x 3 map (m.map); m.map is 4 x 3"),
     (["--scen", "m.scen", "--all", "-o", "x.png"], "-o draws one query"),

@@ -112,7 +112,7 @@ def test_start_and_goal_are_query_arguments():
     res = plan(grid, budget=20, rng=0)
     assert not res.feasible and res.nfev == 0 and res.nodes == ()
     assert res.reason == "no path: start (0, 0) is a blocked cell"
-    res = plan(grid, start=(1, 0), goal=(3, 0), budget=20, rng=0)
+    res = plan(grid, start=(1, 0), goal=(3, 0), budget=20, rng=0, exact=True)
     assert res.feasible and res.nodes[0] == (1, 0) and res.nodes[-1] == (3, 0)
     assert res.optimum.feasible and res.optimum.nodes[0] == (1, 0)
     for start, goal, fragment in [((1, 0), (5, 0), "goal (5, 0) is outside the map"),

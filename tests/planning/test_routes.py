@@ -53,7 +53,7 @@ def test_a_path_whenever_an_8_connected_walk_exists(seed):
     free = np.argwhere(~grid.blocked)[:, ::-1]
     for _ in range(6):
         start, goal = (tuple(int(v) for v in free[i]) for i in rng.integers(0, len(free), 2))
-        res = plan(grid, start=start, goal=goal, budget=30, rng=seed)
+        res = plan(grid, start=start, goal=goal, budget=30, rng=seed, exact=True)
         walk = shortest_grid_path(grid, start=start, goal=goal)
         assert res.feasible == walk.feasible, (start, goal, res.reason)
         if res.feasible:

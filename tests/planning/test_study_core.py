@@ -161,5 +161,5 @@ def test_a_scenario_file_is_a_set_of_tasks(tmp_path):
     assert main(["study", "--maps", str(tmp_path / "q.scen"), "--methods", "derand",
                  "--runs", "1", "--budget", "10", "--no-report", "-o", str(tmp_path / "s")]) == 0
     (tmp_path / "bad.scen").write_text("version 1\n0\tm.map\t5\t3\t0\t0\t1\t1\t1\n")
-    with pytest.raises(StudyError, match=r"problem 0 is for a 5 x 3 map; m.map is 4 x 3"):
+    with pytest.raises(StudyError, match=r"problem 0 is for a 5 x 3 map \(m.map\); m.map is 4 x 3"):
         Study(tmp_path / "bad.scen")
