@@ -20,6 +20,7 @@ from planning.benchmark_maps import benchmark_map_descriptions, benchmark_maps
 from planning.drawing import draw_map
 from planning.errors import (
     InvalidCell,
+    InvalidLeg,
     MapError,
     MapFormatError,
     PathOptionError,
@@ -30,6 +31,7 @@ from planning.errors import (
 from planning.exact import count_paths, optimal_path, sample_feasible
 from planning.geometry import Frame
 from planning.grid import GridMap
+from planning.legs import Leg
 from planning.mapio import Scenario, check_scenario_sizes, read_scenarios, scenario_at
 from planning.objective import PathObjective
 
@@ -56,6 +58,7 @@ from planning.paths import PathBatch, PathResult, sample_paths
 
 # Planning and studies
 from planning.plan import PlanResult, plan
+from planning.routes import RouteObjective, pull_string
 from planning.study import Study, StudyResult, load_study
 
 __all__ = [
@@ -75,6 +78,8 @@ __all__ = [
     "GridMap",
     "GridPathResult",
     "InvalidCell",
+    "InvalidLeg",
+    "Leg",
     "MapError",
     "MapFormatError",
     "OptimizeResult",
@@ -84,6 +89,7 @@ __all__ = [
     "PathOptionError",
     "PathResult",
     "PlanResult",
+    "RouteObjective",
     "SaDE",
     "Scenario",
     "ScenarioError",
@@ -103,6 +109,7 @@ __all__ = [
     "minimize_many",
     "optimal_path",
     "plan",
+    "pull_string",
     "read_scenarios",
     "sample_feasible",
     "sample_paths",

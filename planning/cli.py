@@ -129,7 +129,7 @@ def _parser() -> _Parser:
     pick.add_argument("--all", action="store_true", help="with --scen: every problem")
     solve.add_argument("--method", default="sade", choices=list(OPTIMIZERS))
     solve.add_argument("--budget", type=int, help="evaluations (default 1000 for --legs 1, "
-                       "100 for a route)")
+                       "50 for a route)")
     solve.add_argument("--legs", default="auto", help="'auto' (default): a route of legs "
                        "joined at waypoints from the map; 1: the paper's single path; N: N legs")
     solve.add_argument("--seed", type=int, default=0)

@@ -17,6 +17,7 @@ __all__ = [
     "ConfigMismatch",
     "InvalidBounds",
     "InvalidCell",
+    "InvalidLeg",
     "InvalidOption",
     "MapError",
     "MapFormatError",
@@ -90,6 +91,19 @@ class InvalidCell(MapError, PathOptionError):
 
 
 # -- optimizers -------------------------------------------------------------------------------
+class InvalidLeg(PathOptionError):
+    """Climbs that are not a lattice path of a leg's rectangle, or a bad tree for a leg.
+
+    Examples
+    --------
+    >>> from planning.legs import Leg
+    >>> Leg((0, 0), (2, 4), (1, 1, 1))
+    Traceback (most recent call last):
+    ...
+    planning.errors.InvalidLeg: climbs (1, 1, 1) are not 3 non-negative integers summing to 4 (the leg (0, 0) -> (2, 4))
+    """
+
+
 class OptimizerError(ValueError):
     """Base class of the bad-input errors of :mod:`planning.optimizers`."""
 

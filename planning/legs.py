@@ -44,7 +44,7 @@ import numpy as np
 
 from catalan import OrderedTree
 from planning._checks import parse_cell
-from planning.errors import PathOptionError
+from planning.errors import InvalidLeg
 from planning.geometry import swept_extents
 
 if TYPE_CHECKING:
@@ -58,10 +58,6 @@ Cell = tuple[int, int]
 
 #: Direction indices of :func:`free_runs`: towards +x, -x, +y, -y.
 _RIGHT, _LEFT, _UP, _DOWN = 0, 1, 2, 3
-
-
-class InvalidLeg(PathOptionError):
-    """Climbs that are not a lattice path of the leg's rectangle, or a bad tree for a leg."""
 
 
 def leg_frames(start: ArrayLike, goal: ArrayLike) -> tuple[np.ndarray, ...]:

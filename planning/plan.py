@@ -245,7 +245,7 @@ def plan(
     method : str, optional
         A name of :data:`planning.OPTIMIZERS` (default ``"sade"``).
     budget : int, optional
-        Objective evaluations: default 1000 (the paper's) for a single path, 100 for a route
+        Objective evaluations: default 1000 (the paper's) for a single path, 50 for a route
         (whose first evaluation is its collision-free seed, see :mod:`planning.routes`).
     rng : int, SeedSequence, Generator or None, optional
         The seed (module docstring: how it is split between optimizer and objective).
@@ -318,7 +318,7 @@ def plan(
         legs = 1 if start is None and goal is None else "auto"
     paper = type(legs) is int and legs == 1
     if budget is None:
-        budget = 1000 if paper else 100
+        budget = 1000 if paper else 50
     if exact is None:
         exact = paper
     wanted = _check_references(references)
