@@ -43,7 +43,8 @@ import numpy as np
 
 from catalan._checks import check_size
 from catalan.biased_sampler import check_alpha, climb_block, factor_table
-from planning.geometry import COLLISIONS, Frame, _choose
+from planning._checks import check_choice
+from planning.geometry import COLLISIONS, Frame, path_class_arg
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -64,8 +65,9 @@ class PathResult:
 
     Attributes
     ----------
-    t : tuple of int
-        The climbs :math:`s_1..s_{a+1}` in the frame (empty when there is no path).
+    climbs : tuple of int
+        The climbs :math:`s_1..s_{a+1}` in the frame (empty when there is no path). Also
+        readable as ``t``, the paper's name (an alias kept for older code).
     nodes : tuple of (int, int)
         The map cells of :math:`P_0..P_a`.
     length : float
@@ -83,12 +85,17 @@ class PathResult:
     ((0, 0), (1, 1), (2, 2))
     """
 
-    t: tuple[int, ...]
+    climbs: tuple[int, ...]
     nodes: tuple[tuple[int, int], ...]
     length: float
     feasible: bool
     reason: str
     goal: tuple[int, int]
+
+    @property
+    def t(self) -> tuple[int, ...]:
+        """Alias of :attr:`climbs` (the paper's notation :math:`t_1..t_N`)."""
+        return self.climbs
 
     @classmethod
     def from_climbs(cls, frame: Frame, climbs: ArrayLike, first: int = -1,
@@ -143,10 +150,10 @@ class PathBatch:
 
     Attributes
     ----------
-    t : ndarray of int64, shape (B, a + 1)
+    climbs : ndarray of int64, shape (B, a + 1)
         The climbs per path in the frame (for ``side="below"`` the horizontal runs per row).
         With ``stopped`` true, entries from the first colliding one on are ``-1`` (not drawn,
-        as Algorithm 1 stops there).
+        as Algorithm 1 stops there). Also readable as ``t`` (the paper's name, an alias).
     alpha : ndarray of float, shape (B,)
     feasible : ndarray of bool, shape (B,)
     first_collision : ndarray of int, shape (B,)
@@ -165,13 +172,13 @@ class PathBatch:
     >>> from planning.grid import GridMap
     >>> grid = GridMap.from_array(np.zeros((5, 5), dtype=bool))
     >>> batch = sample_paths(grid, 50.0, size=2, rng=1)
-    >>> batch.t.tolist(), batch.feasible.tolist()
+    >>> batch.climbs.tolist(), batch.feasible.tolist()
     ([[1, 1, 1, 1, 0], [1, 1, 1, 1, 0]], [True, True])
     >>> batch.nodes[0].tolist()
     [[0, 0], [1, 1], [2, 2], [3, 3], [4, 4]]
     """
 
-    t: np.ndarray
+    climbs: np.ndarray
     alpha: np.ndarray
     feasible: np.ndarray
     first_collision: np.ndarray
@@ -182,9 +189,14 @@ class PathBatch:
     stopped: bool
 
     @property
+    def t(self) -> np.ndarray:
+        """Alias of :attr:`climbs` (the paper's notation)."""
+        return self.climbs
+
+    @property
     def size(self) -> int:
         """Number of paths ``B``."""
-        return int(self.t.shape[0])
+        return int(self.climbs.shape[0])
 
     @property
     def nodes(self) -> np.ndarray:
@@ -192,7 +204,7 @@ class PathBatch:
 
         Computed on access, O(B a).
         """
-        t = self.t
+        t = self.climbs
         heights = np.zeros(t.shape, dtype=np.int64)
         np.cumsum(np.maximum(t[:, :-1], 0), axis=1, out=heights[:, 1:])
         xs = np.broadcast_to(np.arange(t.shape[1]), t.shape)
@@ -205,23 +217,30 @@ class PathBatch:
 
     def path(self, i: int) -> PathResult:
         """Path ``i`` as a :class:`PathResult` (its nodes as in :attr:`nodes`; O(a), row ``i`` only)."""
-        return PathResult.from_climbs(self.frame, self.t[i], int(self.first_collision[i]),
+        return PathResult.from_climbs(self.frame, self.climbs[i], int(self.first_collision[i]),
                                       float(self.lengths[i]))
 
 
 @lru_cache(maxsize=4)
-def _cached_frame(grid: GridMap, side: str, family: str, start: Any, goal: Any) -> Frame:
-    return Frame.of(grid, side=side, family=family, start=start, goal=goal)
+def _cached_frame(grid: GridMap, side: str, path_class: str, start: Any, goal: Any) -> Frame:
+    return Frame.of(grid, side=side, path_class=path_class, start=start, goal=goal)
 
 
-def _frame(grid: GridMap, side: str, family: str, start: Any, goal: Any) -> Frame:
-    """:meth:`Frame.of`, cached for the last few maps (frames hold derived tables)."""
+def cached_frame(grid: GridMap, side: str, path_class: str, start: Any, goal: Any) -> Frame:
+    """:meth:`Frame.of`, cached for the last few maps (frames hold derived tables).
+
+    Internal to :mod:`planning` (used by the objective, the exact solvers and the study).
+    """
     try:
-        return _cached_frame(grid, side, family,
+        return _cached_frame(grid, side, path_class,
                              None if start is None else tuple(start),
                              None if goal is None else tuple(goal))
     except TypeError:  # unhashable arguments: let Frame.of report them
-        return Frame.of(grid, side=side, family=family, start=start, goal=goal)
+        return Frame.of(grid, side=side, path_class=path_class, start=start, goal=goal)
+
+
+#: Old name of :func:`cached_frame`, kept for code written against it.
+_frame = cached_frame
 
 
 def sample_paths(
@@ -232,7 +251,8 @@ def sample_paths(
     rng: np.random.Generator | int | None = None,
     side: str = "above",
     collision: str = "segment",
-    family: str = "diagonal",
+    path_class: str | None = None,
+    family: str | None = None,
     start: tuple[int, int] | None = None,
     goal: tuple[int, int] | None = None,
     stop_at_collision: bool = True,
@@ -251,7 +271,8 @@ def sample_paths(
     side : {"above", "below"}, optional
     collision : {"segment", "node", "staircase"}, optional
         ``"node"`` is the paper's Algorithm 1; see :mod:`planning.geometry`.
-    family : {"diagonal", "monotone"}, optional
+    path_class : {"diagonal", "monotone"}, optional
+        The paths drawn (:mod:`planning.geometry`); ``family`` is its old name.
     start, goal : tuple of int, optional
         Override the grid's cells; any quadrant (handled by reflection).
     stop_at_collision : bool, optional
@@ -265,7 +286,7 @@ def sample_paths(
     Raises
     ------
     PathOptionError
-        For an unknown side, collision model or family or a bad start/goal.
+        For an unknown side, collision model or path class or a bad start/goal.
     TypeError, ValueError
         For a bad ``size`` or ``alpha`` (see :func:`catalan.sample_lukasiewicz`).
 
@@ -298,11 +319,11 @@ def sample_paths(
     ([True, True, False, False], [-1, -1, 3, 3])
     >>> batch.path(1).polyline
     ((0, 0), (1, 1), (2, 6), (3, 7), (4, 7), (5, 7), (6, 7), (7, 7))
-    >>> batch.t[3].tolist()  # alpha = 50 hugs the diagonal and stops in the block
+    >>> batch.climbs[3].tolist()  # alpha = 50 hugs the diagonal and stops in the block
     [1, 1, -1, -1, -1, -1, -1, -1]
     """
-    collision = _choose("collision model", collision, COLLISIONS)
-    frame = _frame(grid, side, family, start, goal)
+    collision = check_choice("collision model", collision, COLLISIONS)
+    frame = cached_frame(grid, side, path_class_arg(path_class, family), start, goal)
     k = check_size(size, "size")
     alphas = check_alpha(alpha)
     try:
@@ -312,7 +333,7 @@ def sample_paths(
         raise ValueError(msg) from None
     gen = np.random.default_rng(rng)
     n = frame.n_entries
-    rows = n + (frame.family == "monotone")
+    rows = frame.uniforms_per_path
     t = np.empty((n, k), dtype=np.int64)  # entry-major; exposed as the (k, n) view t.T
     first = np.empty(k, dtype=np.int64)
     lengths = np.empty(k)
@@ -341,7 +362,7 @@ def draw_climbs(frame: Frame, alphas: np.ndarray, r: np.ndarray,
     n = frame.n_entries
     table, index = factor_table(n, n, alphas)
     words = climb_block(r[:n], frame.targets(), frame.b, table, index, on_row)
-    if frame.family == "monotone" and n > 1:
+    if frame.path_class == "monotone" and n > 1:
         shift = np.minimum(np.floor(r[n] * n), n - 1).astype(np.int64)
         order = (np.arange(n)[:, None] + shift[None, :]) % n
         words = np.take_along_axis(words, order, axis=0)
@@ -359,7 +380,7 @@ def sample_and_check(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision:
     if r.shape[1] <= _SMALL_BATCH:
         return _plain_block(frame, alphas, r, collision, stop=stop)
     checker = _Checker(frame, collision, r.shape[1], stop=stop)
-    if frame.family == "monotone":
+    if frame.path_class == "monotone":
         climbs = draw_climbs(frame, alphas, r)
         for x in range(1, frame.a + 2):
             checker.column(x, climbs[x - 1])
@@ -415,7 +436,7 @@ def _plain_block(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str
             t = int(lower + v + 0.5)  # floor, as the value is positive
             word.append(t)
             y += t
-        if frame.family == "monotone" and n > 1:
+        if frame.path_class == "monotone" and n > 1:
             k = min(math.floor(rj[n] * n), n - 1)
             word = word[k:] + word[:k]
         yy, total, bad, dead = 0, 0.0, 0, False
