@@ -142,6 +142,9 @@ class PlanResult:
         Reference lengths computed on request (``references=`` of :func:`plan`):
         ``"grid"``, the shortest 8-connected walk without corner cutting, and ``"any_angle"``,
         the shortest any-angle curve (``inf`` when the goal is unreachable).
+    params : tuple of float
+        The best parameter vector (``(alpha,)`` for the paper's encoding; the richer
+        encodings' vectors otherwise, :data:`planning.ENCODINGS`).
 
     Examples
     --------
@@ -163,6 +166,7 @@ class PlanResult:
     nfev: int
     legs: tuple[Leg, ...] = ()
     references: Mapping[str, float] = field(default_factory=dict)
+    params: tuple[float, ...] = ()
 
     @property
     def feasible(self) -> bool:
@@ -230,6 +234,9 @@ def plan(
     family: str | None = None,
     random: str = "fresh",
     n_samples: int = 1,
+    penalty: str = "progress",
+    offset: int = 1,
+    encoding: str = "paper",
     exact: bool | None = None,
     legs: Any = None,
     references: Sequence[str] = (),
@@ -264,6 +271,12 @@ def plan(
     collision, side, path_class, random, n_samples
         Options of :class:`planning.PathObjective` (defaults: the paper's set-up with the
         ``"segment"`` collision model); ``family`` is the old name of ``path_class``.
+    penalty, offset
+        Options of :class:`planning.PathObjective` (defaults ``"progress"`` and 1).
+    encoding : str, optional
+        What the optimizer searches (:data:`planning.ENCODINGS`): ``"paper"`` (alpha in
+        ``bounds``, default) or a richer parameter vector of the same sampler, searched in
+        :meth:`planning.Encoding.bounds` (alphas in ``bounds``, knots in [0, 1]).
     exact : bool, optional
         Compute the exact optimum for :attr:`PlanResult.gap` (a few milliseconds on 50 x 50);
         for a route, that of each leg's family between the route's waypoints. Default: true
@@ -338,8 +351,10 @@ def plan(
                            references=wanted, options=options)
     objective = PathObjective(grid, side=side, collision=collision, path_class=path_class,
                               random=random, n_samples=n_samples, rng=objective_seed(seq),
-                              start=start, goal=goal)
-    res = minimize(objective, [box], method=cls, budget=budget, popsize=popsize,
+                              start=start, goal=goal, penalty=penalty, offset=offset,
+                              encoding=encoding)
+    res = minimize(objective, objective.encoding.bounds(box), method=cls, budget=budget,
+                   popsize=popsize,
                    rng=seq, vectorized=True, preset=preset, **options)
     best = objective.best_path
     if best is None:  # pragma: no cover - minimize evaluates at least once
@@ -349,7 +364,8 @@ def plan(
                             start=start, goal=goal) if exact else None)
     refs = _references(grid, start, goal, wanted)
     return PlanResult(best, float(objective.best_alpha), float(res.fun), objective.penalty,
-                      res.history, optimum, cls.name, int(res.nfev), references=refs)
+                      res.history, optimum, cls.name, int(res.nfev), references=refs,
+                      params=tuple(float(v) for v in objective.best_x))
 
 
 REFERENCES = ("grid", "any_angle")

@@ -25,8 +25,10 @@ from typing import Any
 import numpy as np
 
 from catalan._version import __version__
+from catalan.biased_sampler import check_offset
 from planning._checks import brief_repr, check_choice, check_count
 from planning.benchmarks import benchmark_maps
+from planning.encodings import ENCODINGS
 from planning.errors import (
     ConfigMismatch,
     InvalidBounds,
@@ -40,7 +42,7 @@ from planning.errors import (
 from planning.geometry import COLLISIONS, SIDES, path_class_arg
 from planning.grid import GridMap
 from planning.mapio import check_scenario_sizes, read_scenarios
-from planning.objective import RANDOM_MODES
+from planning.objective import PENALTIES, RANDOM_MODES
 from planning.optimizers import OPTIMIZERS, PRESETS, Optimizer, get_optimizer
 from planning.paths import PathResult, cached_frame
 from planning.planner import ALPHA_BOUNDS, check_alpha_bounds
@@ -254,6 +256,15 @@ class Study:
         ``"above"``, ``"diagonal"``, ``"fresh"`` (the paper's), 1. ``family`` is the old name
         of ``path_class`` (the configuration stores it under its old key ``"family"``, so
         stored studies stay readable).
+    penalty : {"progress", "flat"}, optional
+        How a colliding path scores (:data:`planning.objective.PENALTIES`); default
+        ``"progress"``.
+    offset : {1, 0}, optional
+        The reading of the sampler's index (:mod:`catalan.biased_sampler`); default 1.
+    encoding : str, optional
+        What the optimizers search (:data:`planning.ENCODINGS`); default ``"paper"`` (alpha).
+        Penalty, offset and encoding are stored in the manifest; a manifest written before
+        they existed reads as the defaults.
     options : mapping of str to mapping, optional
         Extra options per method, e.g. ``{"pso": {"constriction": True}}``.
 
@@ -290,6 +301,9 @@ class Study:
         random: str = "fresh",
         n_samples: int = 1,
         options: Mapping[str, Mapping[str, Any]] | None = None,
+        penalty: str = "progress",
+        offset: int = 1,
+        encoding: str = "paper",
     ) -> None:
         self._maps = _resolve_maps(maps)
         if isinstance(methods, str):
@@ -325,6 +339,9 @@ class Study:
             "random": _choice("random mode", random, RANDOM_MODES),
             "n_samples": _positive("n_samples", n_samples),
             "options": options,
+            "penalty": _choice("penalty", penalty, PENALTIES),
+            "offset": _offset(offset),
+            "encoding": _choice("encoding", encoding, tuple(ENCODINGS)),
         }
         for m, cls in classes.items():  # let each optimizer validate its options now
             try:
@@ -395,8 +412,9 @@ class Study:
             maps[entry["name"]] = GridMap.from_text(text, start=tuple(entry["start"]),
                                                     goal=tuple(entry["goal"]),
                                                     name=entry["name"], source=str(path))
+        config = {**_SAMPLER_DEFAULTS, **config}  # older manifests: the defaults
         keys = ("runs", "budget", "seed", "popsize", "bounds", "preset", "collision", "side",
-                "family", "random", "n_samples", "options")
+                "family", "random", "n_samples", "options", *_SAMPLER_DEFAULTS)
         study = cls(maps, config["methods"], **{k: config[k] for k in keys})
         _compare(study.config, config, folder)
         return study
@@ -535,6 +553,17 @@ class Study:
         return done
 
 
+def _offset(offset: Any) -> int:
+    try:
+        return check_offset(offset)
+    except (TypeError, ValueError) as exc:
+        raise StudyError(str(exc)) from None
+
+
+#: Configuration keys added with their defaults: a manifest without them is read as these.
+_SAMPLER_DEFAULTS = {"penalty": "progress", "offset": 1, "encoding": "paper"}
+
+
 def _stored_cells(folder: Path, doc: Mapping[str, Any]
                   ) -> tuple[dict[tuple[str, str, int], dict], list[tuple[int, str]]]:
     """The usable cells of ``folder`` by key, and the bad lines as ``(line number, reason)``.
@@ -584,6 +613,7 @@ def _set_aside(folder: Path, bad: list[tuple[int, str]], done: Mapping[Any, dict
 
 
 def _compare(new: Mapping[str, Any], old: Mapping[str, Any], folder: Path) -> None:
+    old = {**_SAMPLER_DEFAULTS, **old}
     keys = sorted(set(new) | set(old))
     differ = [k for k in keys if _jsonish(new.get(k)) != _jsonish(old.get(k))]
     if differ:
