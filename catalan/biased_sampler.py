@@ -538,7 +538,7 @@ def sample_lukasiewicz(
     """
     n = _check_nodes(n_nodes)
     k = check_optional_size(size)
-    check_fits(8 * n * (1 if k is None else k),
+    check_fits(8 * n * (1 if k is None else max(k, 1)),
                f"{'a word' if k is None else f'{k:,} words'} of {n:,} int64 degrees")
     alphas = check_alpha(alpha)
     offset = check_offset(offset)
@@ -553,6 +553,8 @@ def sample_lukasiewicz(
     except ValueError:
         msg = f"alpha of shape {alphas.shape} does not broadcast to size ({k},)"
         raise ValueError(msg) from None
+    if k == 0:  # no loop over the n entries for no words
+        return np.zeros((0, n), dtype=np.int64)
     return _sample_batch(n, alphas, k, np.random.default_rng(rng), offset)
 
 

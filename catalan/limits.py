@@ -14,11 +14,11 @@ operation                                     estimate
                                               Legendre's formula), else the ``2n``-bit result
 :func:`~catalan.ballot_number`,               the result, ``(n + k) / 8`` bytes
 :func:`~catalan.narayana_number`
-one object of size ``n`` (``unrank``,         ``16 n`` bytes: the ``2n`` steps of its Dyck word,
-``iterate`` in any order, ``sample``,         one 8-byte reference each
+one object of size ``n`` (``unrank``,         ``16 n + 64`` bytes: the ``2n`` steps of its Dyck
+``iterate`` in any order, ``sample``,         word, one 8-byte reference each, and a header
 ``iter_dyck_gray``, ...)
 ``sample(..., size=k)``                       ``k`` objects
-``sample_array(n, size=k)``                   ``2nk`` bytes (``uint8`` rows)
+``sample_array(n, size=k)``                   ``(2n + 1) k`` bytes (``uint8`` rows)
 the array functions (:mod:`catalan.arrays`)   the array (``8`` bytes a word packed, ``2n + 8``
                                               as bits)
 ============================================  ==================================================
@@ -30,7 +30,7 @@ Time is not bounded by this rule: an enumeration of a size that fits still yield
 >>> unrank("dyck_path", 10**9, 0)
 Traceback (most recent call last):
 ...
-catalan.errors.TooLarge: an object of size 1,000,000,000 would need at least 16,000,000,000 bytes (14.9 GiB), over the memory limit of 2,147,483,648 bytes (2.0 GiB); raise it with catalan.set_memory_limit
+catalan.errors.TooLarge: an object of size 1,000,000,000 would need at least 16,000,000,064 bytes (14.9 GiB), over the memory limit of 2,147,483,648 bytes (2.0 GiB); raise it with catalan.set_memory_limit
 """
 
 from __future__ import annotations
@@ -105,12 +105,15 @@ def check_fits(need: int, what: str, error: type[TooLarge] = TooLarge) -> None:
 
 
 def object_bytes(n: int) -> int:
-    """A lower bound on the bytes one object of size ``n`` takes: 8 per step of its ``2n``-step Dyck word.
+    """A lower bound on the bytes one object of size ``n`` takes: 8 per step of its ``2n``-step Dyck word, plus 64.
+
+    The 64 bytes are the object's header and the reference that holds it, so that a list of
+    ``k`` empty objects counts too.
 
     >>> object_bytes(10)
-    160
+    224
     """
-    return 16 * n
+    return 16 * n + 64
 
 
 def check_object_size(n: object, count: int = 1) -> int:
@@ -121,7 +124,7 @@ def check_object_size(n: object, count: int = 1) -> int:
     >>> check_object_size(10**6, count=10**6)
     Traceback (most recent call last):
     ...
-    catalan.errors.TooLarge: 1,000,000 objects of size 1,000,000 would need at least 16,000,000,000,000 bytes (14.6 TiB), over the memory limit of 2,147,483,648 bytes (2.0 GiB); raise it with catalan.set_memory_limit
+    catalan.errors.TooLarge: 1,000,000 objects of size 1,000,000 would need at least 16,000,064,000,000 bytes (14.6 TiB), over the memory limit of 2,147,483,648 bytes (2.0 GiB); raise it with catalan.set_memory_limit
     """
     n = check_size(n, "n")
     what = f"an object of size {n:,}" if count == 1 else f"{count:,} objects of size {n:,}"

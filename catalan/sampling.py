@@ -98,11 +98,13 @@ def sample_array(n: int, *, rng: Any = None, size: int | None = None) -> NDArray
     """
     n = check_size(n, "n")
     count = check_optional_size(size)
-    check_fits(2 * n * (1 if count is None else count),
+    check_fits((2 * n + 1) * (1 if count is None else max(count, 1)),  # + 1: a row's work
                f"{'a word' if count is None else f'{count:,} words'} of size {n:,} as uint8 steps")
     gen = np.random.default_rng(rng)
     if count is None:
         return _one_word(n, gen).astype(np.uint8)
+    if count == 0:  # no work arrays of 2n steps for no words
+        return np.zeros((0, 2 * n), dtype=np.uint8)
     return _words(n, count, gen)
 
 

@@ -97,6 +97,8 @@ def minimize(
     ObjectiveValueError
         If ``func`` returns something other than a real number (a bool, a str, ``None``, ...);
         NaN is accepted and counts as +inf.
+    AskTellError
+        If a vectorised ``func`` returns an array of the wrong shape.
 
     Examples
     --------

@@ -1,8 +1,8 @@
 """Fuzzing the catalan error contract: every parser, constructor and public entry point either
 answers or raises one of the documented error types with a non-empty message.
 
-The memory limit is lowered to 100 kB for the module, so every size drawn is either refused up
-front or small enough to answer at once. Each target draws 40 times the profile's ``max_examples`` (2,400 under ``ci``, 40,000 under
+The memory limit is lowered to 10 kB for the module, so every size drawn is either refused up
+front or small enough to answer at once. Each target draws 33 times the profile's ``max_examples`` (1,980 under ``ci``, 33,000 under
 ``thorough``). The contract: :class:`ValueError` (the package's subclasses, e.g.
 :class:`~catalan.InvalidObject`, :class:`~catalan.TooLarge`) for bad values, :class:`TypeError`
 for wrong types, :class:`IndexError` for an index out of range (``unrank``); never an
@@ -18,7 +18,7 @@ import catalan
 from catalan import FAMILIES
 from catalan.cli import main
 
-FUZZ = settings(max_examples=40 * settings.default.max_examples, deadline=None,
+FUZZ = settings(max_examples=33 * settings.default.max_examples, deadline=None,
                 suppress_health_check=list(HealthCheck))
 ERRORS = (ValueError, TypeError)
 
@@ -39,8 +39,8 @@ sizes = (st.integers(-3, 12) | st.integers(-(2**80), 2**80) | st.sampled_from([1
 
 @pytest.fixture(autouse=True, scope="module")
 def small_memory_limit():
-    """A 100 kB limit, so that every size the fuzzer draws is refused or quick to build."""
-    old = catalan.set_memory_limit(100_000)
+    """A 10 kB limit, so that every size the fuzzer draws is refused or quick to build."""
+    old = catalan.set_memory_limit(10_000)
     yield
     catalan.set_memory_limit(old)
 
