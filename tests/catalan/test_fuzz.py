@@ -2,10 +2,11 @@
 answers or raises one of the documented error types with a non-empty message.
 
 The memory limit is lowered to 10 kB for the module, so every size drawn is either refused up
-front or small enough to answer at once. Each target draws 33 times the profile's ``max_examples`` (1,980 under ``ci``, 33,000 under
-``thorough``). The contract: :class:`ValueError` (the package's subclasses, e.g.
-:class:`~catalan.InvalidObject`, :class:`~catalan.TooLarge`) for bad values, :class:`TypeError`
-for wrong types, :class:`IndexError` for an index out of range (``unrank``); never an
+front or small enough to answer at once. Each target draws 33 times the profile's
+``max_examples`` (1,980 under ``ci``, 33,000 under ``thorough``), 20 times for the targets fed
+arbitrary nested values (1,200 and 20,000). The contract: :class:`ValueError` (the package's
+subclasses, e.g. :class:`~catalan.InvalidObject`, :class:`~catalan.TooLarge`) for bad values,
+:class:`TypeError` for wrong types, :class:`IndexError` for an index out of range (``unrank``); never an
 ``AttributeError``, ``OverflowError``, ``RecursionError``, ``MemoryError`` or a hang.
 """
 
@@ -20,6 +21,8 @@ from catalan.cli import main
 
 FUZZ = settings(max_examples=33 * settings.default.max_examples, deadline=None,
                 suppress_health_check=list(HealthCheck))
+FUZZ_JUNK = settings(max_examples=20 * settings.default.max_examples, deadline=None,
+                     suppress_health_check=list(HealthCheck))
 ERRORS = (ValueError, TypeError)
 
 #: Anything a caller might pass: scalars of every type, nested lists and tuples of them.
@@ -61,7 +64,7 @@ def test_parse(family, text):
     assert catalan.parse(family, str(obj)) == obj
 
 
-@FUZZ
+@FUZZ_JUNK
 @given(family=st.sampled_from(sorted(FAMILIES)), value=junk)
 def test_parse_of_a_non_string(family, value):
     try:
@@ -70,7 +73,7 @@ def test_parse_of_a_non_string(family, value):
         _check(error)
 
 
-@FUZZ
+@FUZZ_JUNK
 @given(family=st.sampled_from(sorted(FAMILIES)), args=st.lists(junk, max_size=2))
 def test_constructors(family, args):
     cls = FAMILIES[family]

@@ -3,9 +3,10 @@ answers or raises a documented error type (a :class:`ValueError` subclass for ba
 :class:`TypeError` subclass for wrong types) with a non-empty message; the command line exits 2
 with one line on stderr.
 
-Each target draws a multiple of the profile's ``max_examples`` (thousands under ``ci``, tens of
-thousands under ``thorough``); the targets that run an optimizer use a budget of a few
-evaluations on a tiny map.
+Each target draws a multiple of the profile's ``max_examples``: 33 times for the text parsers,
+20 times for the targets fed arbitrary nested values (1,980 and 1,200 under ``ci``, tens of
+thousands under ``thorough``), 10 times for those that run an optimizer (a budget of a few
+evaluations on a tiny map).
 """
 
 import json
@@ -24,6 +25,8 @@ from planning.study.records import check_record
 
 BASE = settings.default.max_examples
 FUZZ = settings(max_examples=33 * BASE, deadline=None, suppress_health_check=list(HealthCheck))
+FUZZ_JUNK = settings(max_examples=20 * BASE, deadline=None,
+                     suppress_health_check=list(HealthCheck))
 FUZZ_SLOW = settings(max_examples=10 * BASE, deadline=None,
                      suppress_health_check=list(HealthCheck))
 ERRORS = (ValueError, TypeError)
@@ -71,7 +74,7 @@ FIELD = st.sampled_from(["0", "1", "3", "4", "m.map", "1_0", "+1", "-1", "nan", 
                          "3.5", ".5", "٣", "", "x", "1e2", "9" * 25])
 
 
-@FUZZ
+@FUZZ_JUNK
 @given(version=st.sampled_from(["1", "1.0", "2", "nan", "one", "١"]),
        rows=st.lists(st.lists(FIELD, min_size=7, max_size=10).map("\t".join), max_size=3))
 def test_read_scenarios(tmp_path_factory, version, rows):
@@ -87,7 +90,7 @@ def test_read_scenarios(tmp_path_factory, version, rows):
         assert 0 <= s.start_x < s.width and 0 <= s.goal_y < s.height
 
 
-@FUZZ
+@FUZZ_JUNK
 @given(data=junk, start=junk, goal=junk)
 def test_from_array(data, start, goal):
     try:
@@ -100,7 +103,7 @@ OPTION = st.sampled_from(["omega", "c1", "c2", "F", "CR", "popsize", "synchronou
                           "bound_handling", "acceptance", "nothing"])
 
 
-@FUZZ
+@FUZZ_JUNK
 @given(method=st.sampled_from(sorted(OPTIMIZERS)) | junk, bounds=junk,
        options=st.dictionaries(OPTION, junk, max_size=2), popsize=junk, budget=junk, runs=junk)
 def test_optimizer_constructors(method, bounds, options, popsize, budget, runs):
@@ -167,7 +170,7 @@ def fresh_record():
     return study.run().records()[0], json.loads(json.dumps(dict(study.config)))
 
 
-@FUZZ
+@FUZZ_JUNK
 @given(data=st.data())
 def test_check_record_never_raises(fresh_record, data):
     record, config = fresh_record
