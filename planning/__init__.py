@@ -16,7 +16,7 @@ from catalan._version import __version__
 # Maps, files and drawing
 from planning.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
 from planning.astar import GridPathResult, shortest_grid_path
-from planning.benchmark_maps import benchmark_map_descriptions, benchmark_maps
+from planning.benchmarks import benchmark_map_descriptions, benchmark_maps
 from planning.drawing import draw_map
 from planning.errors import (
     InvalidCell,
@@ -51,11 +51,13 @@ from planning.optimizers import (
     UMSSaDE,
     minimize,
     minimize_many,
+    register_optimizer,
+    unregister_optimizer,
 )
 from planning.paths import PathBatch, PathResult, sample_paths
 
 # Planning and studies
-from planning.plan import PlanResult, plan
+from planning.planner import PlanResult, plan
 from planning.study import Study, StudyResult, load_study
 
 __all__ = [
@@ -104,8 +106,10 @@ __all__ = [
     "optimal_path",
     "plan",
     "read_scenarios",
+    "register_optimizer",
     "sample_feasible",
     "sample_paths",
     "scenario_at",
     "shortest_grid_path",
+    "unregister_optimizer",
 ]
