@@ -18,10 +18,12 @@ Examples
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from itertools import islice
 from typing import Any, NoReturn
 
 import catalan
@@ -65,9 +67,39 @@ def _cmd_list(args: argparse.Namespace) -> int:
         objects = catalan.iterate(cls, args.n, order=args.order)
         if args.limit is not None:  # zip with a range: islice stops at sys.maxsize
             objects = (obj for obj, _ in zip(objects, range(args.limit)))
-    texts = [str(obj) for obj in objects]
-    _emit(args, {"family": cls.family, "n": args.n, "order": args.order, "objects": texts}, texts)
+    _stream_list(args, cls.family, iter(objects))
     return 0
+
+
+def _stream_list(args: argparse.Namespace, family: str, objects: Iterator[Any]) -> None:
+    """Print the objects as they come: constant memory, the first line flushed at once.
+
+    The first object is built before anything is written, so an error raised by the enumeration
+    leaves no partial output. Later lines go out in blocks of :data:`_LIST_BLOCK` (one write per
+    block), which keeps the cost per line close to ``str(obj)``.
+    """
+    first = next(objects, None)
+    out = sys.stdout
+    if args.json:
+        head = json.dumps({"family": family, "n": args.n, "order": args.order})[:-1]
+        out.write(f'{head}, "objects": [')
+        if first is not None:
+            out.write(json.dumps(str(first)))
+            out.flush()
+            for block in iter(lambda: list(islice(objects, _LIST_BLOCK)), []):
+                out.write("".join(f", {json.dumps(str(obj))}" for obj in block))
+        out.write("]}\n")
+        return
+    if first is None:
+        return
+    out.write(f"{first}\n")
+    out.flush()
+    for block in iter(lambda: list(islice(objects, _LIST_BLOCK)), []):
+        out.write("".join(f"{obj}\n" for obj in block))
+
+
+#: Lines written per call by ``catalan list`` after the first.
+_LIST_BLOCK = 4096
 
 
 def _cmd_rank(args: argparse.Namespace) -> int:
@@ -106,23 +138,52 @@ def _cmd_convert(args: argparse.Namespace) -> int:
 
 
 def _cmd_draw(args: argparse.Namespace) -> int:
-    from matplotlib.figure import Figure
-
     obj = catalan.parse(args.family, args.text)
-    if not os.path.splitext(args.output)[1]:
-        msg = f"the output file {args.output!r} needs an extension that names the format, e.g. .png or .svg"
-        raise ValueError(msg)
-    fig = Figure(figsize=(5, 4))
-    ax = fig.add_subplot()
-    catalan.draw(obj, ax=ax, title=True)
+    fmt = _draw_format(args)
+    if fmt == "tex":
+        data: str | bytes = catalan.to_latex(obj, document=True)
+    else:
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=catalan.drawing.figure_size(obj))
+        catalan.draw(obj, ax=fig.add_subplot(), title=True)
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format=fmt, bbox_inches="tight")
+        data = buffer.getvalue()
+    if args.output is None:
+        if isinstance(data, str):
+            sys.stdout.write(data)
+        else:
+            sys.stdout.flush()
+            sys.stdout.buffer.write(data)
+        return 0
     try:
-        fig.savefig(args.output)
-    except (OSError, ValueError) as exc:
+        with open(args.output, "w" if isinstance(data, str) else "wb") as out:
+            out.write(data)
+    except OSError as exc:
         msg = f"cannot write the drawing to {args.output!r}: {exc}"
         raise ValueError(msg) from None
-    _emit(args, {"family": obj.family, "object": str(obj), "file": args.output},
+    _emit(args, {"family": obj.family, "object": str(obj), "file": args.output, "format": fmt},
           [f"wrote {args.output}"])
     return 0
+
+
+_DRAW_FORMATS = ("png", "svg", "pdf", "tex")
+
+
+def _draw_format(args: argparse.Namespace) -> str:
+    """The format of ``catalan draw``: ``--format``, else the output file's extension."""
+    if args.format is not None:
+        return str(args.format)
+    if args.output is None:
+        msg = "give --format (png, svg, pdf or tex) to write to stdout, or -o FILE"
+        raise ValueError(msg)
+    ext = os.path.splitext(args.output)[1].lstrip(".").lower()
+    if ext not in _DRAW_FORMATS:
+        msg = (f"the output file {args.output!r} needs an extension that names the format "
+               f"({', '.join('.' + f for f in _DRAW_FORMATS)}), or give --format")
+        raise ValueError(msg)
+    return ext
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
@@ -182,17 +243,33 @@ def _parser() -> _Parser:
     p.add_argument("--to", required=True, metavar="FAMILY", help="the target family")
     p.set_defaults(func=_cmd_convert)
 
-    p = sub.add_parser("draw", parents=[common], help="draw an object to an image file")
+    p = sub.add_parser("draw", parents=[common], help="draw an object (image or TikZ)")
     p.add_argument("family")
     p.add_argument("text")
-    p.add_argument("-o", "--output", required=True, metavar="FILE",
-                   help="the image file (format from the extension: .png, .svg, .pdf, ...)")
+    p.add_argument("-o", "--output", default=None, metavar="FILE",
+                   help="the file to write (stdout when omitted, then --format is needed)")
+    p.add_argument("--format", choices=_DRAW_FORMATS, default=None,
+                   help="png, svg, pdf or tex (a TikZ document for pdflatex); default: the "
+                        "output file's extension")
     p.set_defaults(func=_cmd_draw)
 
     p = sub.add_parser("verify", parents=[common], help="check every bijection for n <= N")
     p.add_argument("--max-n", type=int, required=True, dest="max_n")
     p.set_defaults(func=_cmd_verify)
     return parser
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null after the reader closed the pipe, so that the interpreter's
+    final flush of the unwritten buffer raises nothing (the recipe of Python's ``signal`` docs)."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):  # a replaced stream (tests): drop it
+        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - lives until exit
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, fd)
+    os.close(devnull)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -234,7 +311,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args.func(args))
     except BrokenPipeError:  # e.g. ``catalan list dyck_path 20 | head``
-        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - silence the flush at exit
+        _silence_stdout()
         return 0
     except (ValueError, TypeError, IndexError, OverflowError) as exc:
         text = " ".join(str(exc).split())

@@ -18,6 +18,9 @@ from planning.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, c
 from planning.astar import GridPathResult, shortest_grid_path
 from planning.benchmarks import benchmark_map_descriptions, benchmark_maps
 from planning.drawing import draw_map
+
+# Sampled paths, the objective and the exact baselines
+from planning.encodings import ENCODINGS, Encoding
 from planning.errors import (
     InvalidCell,
     MapError,
@@ -25,8 +28,6 @@ from planning.errors import (
     PathOptionError,
     ScenarioError,
 )
-
-# Sampled paths, the objective and the exact baselines
 from planning.exact import count_paths, optimal_path, sample_feasible
 from planning.geometry import Frame
 from planning.grid import GridMap
@@ -62,6 +63,7 @@ from planning.study import Study, StudyResult, load_study
 
 __all__ = [
     "DPS",
+    "ENCODINGS",
     "OPTIMIZERS",
     "PRESETS",
     "PSO",
@@ -73,6 +75,7 @@ __all__ = [
     "DEBest",
     "DERand",
     "DESim",
+    "Encoding",
     "Frame",
     "GridMap",
     "GridPathResult",
