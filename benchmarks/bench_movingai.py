@@ -31,7 +31,7 @@ of the time ratio to pathfinding on the same query; > 1 means faster than pathfi
 
 ``python benchmarks/bench_movingai.py [--quick] [--queries N] [--plan-every K]``: ``--quick``
 runs every tenth scenario and 20 queries per other map; ``--plan-every K`` runs the planner on
-every K-th query only (the others on all). The full run took about 3 minutes on the loaded
+every K-th query only (the others on all). The full run took about 2.5 to 4 minutes on the loaded
 2-core machine (1800 queries, five methods each), ``--quick`` well under a minute.
 """
 
