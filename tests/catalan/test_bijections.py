@@ -400,11 +400,10 @@ def test_docs_page_lists_every_bijection_and_claim():
         (row,) = [r.split("\n\n")[0] for r in rows if r.startswith(f"``{b.name}``\n")]
         assert f"     - ``{b.source}`` → ``{b.target}``" in row, b.name
         assert row.rstrip().endswith(("yes" if b.default else "no") + f" / {b.cost:g}"), b.name
-    for c in catalan.CARRIED:
-        b = BIJECTIONS[c.bijection]
-        assert any(line.startswith(f"``{c.bijection}``") and f"{b.source}.{c.source_stat} " in line
-                   and f"{b.target}.{c.target_stat} " in line and f"n >= {c.min_n}" in line
-                   for line in page.splitlines()), c
+    # the claims' table is the docstring of catalan.statistics.carried (checked in
+    # test_statistics.py), rendered in the statistics tutorial
+    tutorial = (Path(__file__).resolve().parents[2] / "docs" / "tutorials" / "statistics.rst").read_text()
+    assert ".. automodule:: catalan.statistics.carried" in tutorial
 
 
 def test_convert_fast_path_agrees_with_routes():
