@@ -3,7 +3,9 @@
 Objects are read and written in their families' text forms (``catalan list dyck_path 3`` prints
 ``101010`` ...); ``--json`` prints one JSON document instead. Bad input (an unknown family, a text
 that does not parse, an index out of range, ...) prints one line to stderr and exits with status 2;
-a verification that finds a counterexample exits with status 1.
+a verification that finds a counterexample exits with status 1. ``distribution FAMILY STAT N``
+prints ``value count`` lines; ``identify FAMILY EXPR`` takes ``module:function`` or a Python
+expression in the object ``x`` and exits with status 1 when no registered statistic matches.
 
 Examples
 --------
@@ -136,6 +138,87 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     return 0 if report.ok else 1
 
 
+def _cmd_distribution(args: argparse.Namespace) -> int:
+    cls = catalan.family_class(args.family)
+    stat = catalan.statistic(cls, args.statistic)
+    dist = catalan.distribution(cls, stat, args.n, max_objects=args.max_objects)
+    method = catalan.statistics.distribution_method(cls, stat, args.n)
+    _emit(args, {"family": cls.family, "statistic": stat.name, "n": args.n, "method": method,
+                 "distribution": [[value, count] for value, count in dist.items()]},
+          [f"{value} {count}" for value, count in dist.items()])
+    return 0
+
+
+def _user_statistic(spec: str) -> Any:
+    """A statistic from the command line: ``module:function``, or a Python expression in ``x``."""
+    import importlib
+    import re
+
+    if re.fullmatch(r"[A-Za-z_][\w.]*:[A-Za-z_]\w*", spec):
+        module, _, name = spec.partition(":")
+        try:
+            func = getattr(importlib.import_module(module), name)
+        except (ImportError, AttributeError) as exc:
+            msg = f"cannot load the statistic {spec!r}: {exc}"
+            raise ValueError(msg) from None
+        if not callable(func):
+            msg = f"{spec!r} is not a function"
+            raise TypeError(msg)
+        return func
+    try:
+        code = compile(spec, "<statistic>", "eval")
+    except SyntaxError as exc:
+        msg = (f"the statistic {spec!r} is neither module:function nor a Python expression in x "
+               f"({exc.msg})")
+        raise ValueError(msg) from None
+
+    def evaluate(x: Any) -> Any:
+        try:
+            return eval(code, {"catalan": catalan}, {"x": x})  # the user's own expression
+        except Exception as exc:  # report the object it failed on
+            msg = f"the statistic {spec!r} raised {type(exc).__name__}: {exc} on {x!r}"
+            raise ValueError(msg) from None
+
+    return evaluate
+
+
+def _cmd_identify(args: argparse.Namespace) -> int:
+    cls = catalan.family_class(args.family)
+    report = catalan.identify(_user_statistic(args.statistic), cls, max_n=args.max_n)
+    if args.json:
+        print(json.dumps({
+            "family": report.family, "sizes": list(report.sizes),
+            "matches": [{"family": m.family, "statistic": m.statistic, "relation": m.relation,
+                         "route": list(m.route)} for m in report.matches],
+            "equidistributed": list(report.equidistributed)}))
+    else:
+        print(report)
+    if not report.matches:
+        print(f"catalan identify: no registered statistic equals it through the named bijections "
+              f"for n <= {report.sizes[-1]}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def _add_statistics_commands(sub: Any, common: _Parser) -> None:
+    p = sub.add_parser("distribution", parents=[common],
+                       help="the exact distribution of a statistic over the objects of size N")
+    p.add_argument("family")
+    p.add_argument("statistic")
+    p.add_argument("n", type=int)
+    p.add_argument("--max-objects", type=int, default=catalan.statistics.ENUMERATION_LIMIT,
+                   dest="max_objects", help="refuse to enumerate more objects than this")
+    p.set_defaults(func=_cmd_distribution)
+
+    p = sub.add_parser("identify", parents=[common],
+                       help="which registered statistics a statistic of yours equals")
+    p.add_argument("family")
+    p.add_argument("statistic", help="module:function, or a Python expression in the object x")
+    p.add_argument("--max-n", type=int, default=7, dest="max_n",
+                   help="the largest size compared (default 7)")
+    p.set_defaults(func=_cmd_identify)
+
+
 def _parser() -> _Parser:
     common = _Parser(add_help=False)
     common.add_argument("--json", action="store_true", help="print one JSON document")
@@ -191,6 +274,7 @@ def _parser() -> _Parser:
     p = sub.add_parser("verify", parents=[common], help="check every bijection for n <= N")
     p.add_argument("--max-n", type=int, required=True, dest="max_n")
     p.set_defaults(func=_cmd_verify)
+    _add_statistics_commands(sub, common)
     return parser
 
 
@@ -205,8 +289,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     Returns
     -------
     int
-        0 on success, 1 when ``verify`` finds a counterexample, 2 for bad input (one line on
-        stderr, no traceback).
+        0 on success, 1 when ``verify`` finds a counterexample or ``identify`` no match, 2 for
+        bad input (one line on stderr, no traceback).
 
     Examples
     --------
