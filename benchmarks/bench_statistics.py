@@ -1,0 +1,124 @@
+"""Distributions of Dyck-path statistics against SageMath's enumeration, at n = 10..14.
+
+SageMath (passagemath-combinat) computes a distribution the way its users do:
+``Counter(w.stat() for w in DyckWords(n))``. We call ``catalan.distribution("dyck_path", stat, n)``,
+which uses a recurrence or dynamic program when one is known (every statistic below except
+``pyramid_weight`` and ``tunnels``, which enumerate in both libraries). Before timing, the two
+distributions are compared and must be equal. Figures are milliseconds per distribution: ours
+the median of 5 runs, Sage's one run (at n = 14 it enumerates 2,674,440 paths, about a minute per
+statistic). The whole run takes tens of minutes; ``python benchmarks/bench_statistics.py 10 11``
+restricts the sizes and ``--stats area peaks`` the statistics.
+
+Also checked, without timing: the distributions of SageMath's ``Permutation`` statistics over
+``Permutations(n, avoiding=[2, 3, 1])`` and of its ``BinaryTree`` statistics over
+``BinaryTrees(n)`` equal those of ours for 1 <= n <= 7.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections import Counter
+from math import factorial
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from _timing import median_time, report
+
+import catalan
+from catalan.statistics import distribution_method
+
+#: our statistic -> how SageMath's DyckWord computes it
+SAGE_DYCK = {
+    "area": lambda w: w.area(),
+    "bounce": lambda w: w.bounce(),
+    "dinv": lambda w: w.dinv(),
+    "major_index": lambda w: w.major_index(),
+    "peaks": lambda w: w.number_of_peaks(),
+    "valleys": lambda w: w.number_of_valleys(),
+    "returns": lambda w: w.number_of_touch_points(),
+    "initial_rises": lambda w: w.number_of_initial_rises(),
+    "double_rises": lambda w: w.number_of_double_rises(),
+    "height": lambda w: max(w.heights()),
+    "pyramid_weight": lambda w: w.pyramid_weight(),
+    "tunnels": lambda w: w.number_of_tunnels(),
+}
+
+SAGE_PERMUTATION = {
+    "inversions": lambda p: p.number_of_inversions(),
+    "major_index": lambda p: p.major_index(),
+    "descents": lambda p: p.number_of_descents(),
+    "fixed_points": lambda p: p.number_of_fixed_points(),
+    "peaks": lambda p: p.number_of_peaks(),
+    "recoils": lambda p: p.number_of_recoils(),
+    "saliances": lambda p: p.number_of_saliances(),
+    "lis": lambda p: p.longest_increasing_subsequence_length(),
+}
+
+SAGE_BINARY = {
+    "canopy_zeros": lambda t: list(t.canopee()).count(0) if not t.is_empty() else 0,
+    "left_children": lambda t: t.number_of_left_nodes(),
+    "height": lambda t: t.depth(),
+    "hook_number": lambda t: t.hook_number(),
+}
+
+
+def _sage():
+    try:
+        from sage.combinat.binary_tree import BinaryTrees
+        from sage.combinat.dyck_word import DyckWords
+        from sage.combinat.permutation import Permutations
+    except Exception:
+        return None
+    return DyckWords, Permutations, BinaryTrees
+
+
+def _check_other_families(sage) -> None:
+    _, permutations, binary_trees = sage
+    for n in range(1, 8):
+        for name, f in SAGE_PERMUTATION.items():
+            theirs = dict(sorted(Counter(int(f(p)) for p in permutations(n, avoiding=[2, 3, 1])).items()))
+            assert theirs == catalan.distribution("avoiding_permutation", name, n), (name, n)
+        for name, f in SAGE_BINARY.items():
+            theirs = dict(sorted(Counter(int(f(t)) for t in binary_trees(n)).items()))
+            assert theirs == catalan.distribution("binary_tree", name, n), (name, n)
+        # hook lengths: n! / prod(hooks) is Sage's q_hook_length_fraction at q = 1
+        theirs = Counter(int(t.q_hook_length_fraction()(q=1)) for t in binary_trees(n))
+        ours = Counter(factorial(n) // v for v in
+                       (catalan.statistic("binary_tree", "hook_product")(t)
+                        for t in catalan.iterate("binary_tree", n)))
+        assert theirs == ours, n
+    print("Permutation (231-avoiding) and BinaryTree statistics: distributions agree for 1 <= n <= 7")
+
+
+def main(argv: list[str] | None = None) -> None:
+    argv = list(argv or [])
+    names = list(SAGE_DYCK)
+    if "--stats" in argv:
+        k = argv.index("--stats")
+        names, argv = argv[k + 1:], argv[:k]
+    sizes = [int(a) for a in argv] or list(range(10, 15))
+    sage = _sage()
+    if sage is None:
+        print("SageMath (passagemath-combinat) is not installed: timing ours only")
+    else:
+        _check_other_families(sage)
+    for n in sizes:
+        for name in names:
+            ours_s = median_time(lambda name=name, n=n: catalan.distribution("dyck_path", name, n))
+            method = "recurrence" if "polynomial" in distribution_method("dyck_path", name, n) else "enumeration"
+            baseline = None
+            if sage is not None:
+                words = sage[0]
+                f = SAGE_DYCK[name]
+                start = time.perf_counter()
+                theirs = Counter(int(f(w)) for w in words(n))
+                baseline = (time.perf_counter() - start) * 1e3
+                assert dict(sorted(theirs.items())) == catalan.distribution("dyck_path", name, n), (name, n)
+            report(f"n={n} {name} ({method})", ours_s * 1e3, baseline, unit="ms",
+                   higher_is_better=False, baseline_name="Sage")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
