@@ -13,8 +13,7 @@ from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
 
-from catalan.families import CatalanObject
-from catalan.registry import family_class
+from catalan.families import CatalanObject, family_class
 
 __all__ = [
     "STATISTICS",

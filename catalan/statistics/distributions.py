@@ -19,9 +19,8 @@ import sympy
 
 from catalan._checks import check_size
 from catalan.bijections import BIJECTIONS
-from catalan.families import CatalanObject
+from catalan.families import CatalanObject, family_class
 from catalan.numbers import catalan_number, narayana_number
-from catalan.registry import family_class
 from catalan.statistics.base import STATISTICS, Statistic, statistic
 from catalan.statistics.carried import Relation, carried_from
 from catalan.statistics.recurrences import (

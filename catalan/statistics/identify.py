@@ -16,8 +16,7 @@ from typing import Any
 
 from catalan._checks import check_size, is_integer
 from catalan.bijections import BIJECTIONS
-from catalan.families import CatalanObject
-from catalan.registry import FAMILIES, family_class
+from catalan.families import FAMILIES, CatalanObject, family_class
 from catalan.statistics.base import (
     STATISTICS,
     InvalidStatisticValue,
