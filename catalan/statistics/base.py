@@ -13,13 +13,13 @@ from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
 
+from catalan.errors import WrongFamily
 from catalan.families import CatalanObject, family_class
 
 __all__ = [
     "STATISTICS",
     "InvalidStatisticValue",
     "Statistic",
-    "StatisticFamilyError",
     "UnknownStatistic",
     "register_statistic",
     "statistic",
@@ -28,10 +28,6 @@ __all__ = [
 
 class UnknownStatistic(ValueError):
     """A statistic name that the family does not have, or a statistic of another family."""
-
-
-class StatisticFamilyError(TypeError):
-    """A statistic evaluated on an object of another family."""
 
 
 class InvalidStatisticValue(ValueError):
@@ -71,13 +67,15 @@ class Statistic:
 
         Raises
         ------
-        StatisticFamilyError
-            If ``obj`` is not an object of the statistic's family.
+        catalan.WrongFamily
+            If ``obj`` is not an object of the statistic's family (a :class:`TypeError`).
         """
         if getattr(obj, "family", None) != self.family or not isinstance(obj, CatalanObject):
-            msg = (f"the statistic {self.family}.{self.name} applies to {self.family} objects, "
-                   f"got {type(obj).__name__}: {obj!r}")
-            raise StatisticFamilyError(msg)
+            shown = repr(obj) if len(repr(obj)) <= 80 else f"{repr(obj)[:77]}..."
+            msg = (f"the statistic {self.name!r} of {self.family} takes a "
+                   f"{family_class(self.family).__name__}, got {shown} of type "
+                   f"{type(obj).__name__}")
+            raise WrongFamily(msg)
         return self.func(obj)
 
     @property

@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Sequence
 from itertools import product
+from math import prod
 
 import numpy as np
 import sympy
@@ -20,6 +21,7 @@ import sympy
 from catalan._checks import check_size
 from catalan.bijections import BIJECTIONS
 from catalan.families import CatalanObject, family_class
+from catalan.limits import check_fits
 from catalan.numbers import catalan_number, narayana_number
 from catalan.statistics.base import STATISTICS, Statistic, statistic
 from catalan.statistics.carried import Relation, carried_from
@@ -70,18 +72,26 @@ def _array_to_counts(arr: np.ndarray) -> dict[tuple[int, ...], int]:
 
 
 def _direct_method(family: str, names: tuple[str, ...]):
-    """A polynomial-time evaluator ``n -> {values: count}`` of these statistics, or None."""
+    """``(evaluator n -> {values: count}, bytes(n))`` of a polynomial-time method, or None.
+
+    ``bytes(n)`` is a lower bound on the memory the method's arrays take at size n.
+    """
     if len(names) == 1 and (family, names[0]) in RECURRENCES:
         func = RECURRENCES[family, names[0]]
-        return lambda n: _array_to_counts(func(n))
+        if names[0] in ("area", "bounce", "dinv"):  # Carlitz: n arrays of n^2 / 2 coefficients
+            return (lambda n: _array_to_counts(func(n))), lambda n: 8 * n**3 // 6
+        return (lambda n: _array_to_counts(func(n))), lambda n: 8 * (n + 1) ** 2
     if family != "dyck_path":
         return None
     if all(name in LOCAL for name in names):
-        return lambda n: _array_to_counts(dyck_local_counts(list(names), n))
+        def need(n: int) -> int:  # one array per height: (n + 1) times the product of the ranges
+            return 8 * (n + 1) * prod(LOCAL[name][1](n) + 1 for name in names)
+        return (lambda n: _array_to_counts(dyck_local_counts(list(names), n))), need
     if names in _QT_PAIRS:
         transpose = _QT_PAIRS[names]
-        return lambda n: _array_to_counts(qt_catalan_coefficients(n).T if transpose
-                                          else qt_catalan_coefficients(n))
+        # Haglund's table: the matrices of C_(m,k), m <= n, k <= m, of (m^2 / 2)^2 entries
+        return (lambda n: _array_to_counts(qt_catalan_coefficients(n).T if transpose
+                                           else qt_catalan_coefficients(n))), lambda n: n**6 // 12
     return None
 
 
@@ -150,6 +160,8 @@ def joint_distribution(family: str | type[CatalanObject],
     ------
     DistributionTooCostly
         If only enumeration applies and ``C_n > max_objects`` (checked before any work).
+    catalan.TooLarge
+        If the recurrence's arrays would not fit in the memory limit (checked before any work).
     catalan.statistics.UnknownStatistic, catalan.UnknownFamily
         Naming the valid choices.
 
@@ -160,10 +172,12 @@ def joint_distribution(family: str | type[CatalanObject],
     """
     n = check_size(n)
     fam, stats = _resolve(family, statistics)
-    _, method, relations = _plan(fam, tuple(s.name for s in stats), n)
+    desc, method, relations = _plan(fam, tuple(s.name for s in stats), n)
     if method is not None:
+        func, need = method
+        check_fits(need(n), f"the {desc} at n = {n}")
         counts: Counter[tuple[int, ...]] = Counter()
-        for values, c in method(n).items():
+        for values, c in func(n).items():
             counts[tuple(r(v, n) for r, v in zip(relations, values, strict=True))] += c
         return dict(sorted(counts.items()))
     total = catalan_number(n)
@@ -279,6 +293,7 @@ def q_catalan(n: int) -> sympy.Poly:
     Poly(q**3 + q**2 + 2*q + 1, q, domain='ZZ')
     """
     n = check_size(n)
+    check_fits(8 * n**3 // 6, f"the q-Catalan recurrence at n = {n}")
     coeffs = q_catalan_coefficients(n)
     return sympy.Poly.from_dict({(i,): int(c) for i, c in enumerate(coeffs) if c},
                                 sympy.Symbol("q"), domain="ZZ")
@@ -295,6 +310,7 @@ def qt_catalan(n: int) -> sympy.Poly:
     q**3 + q**2*t + q*t**2 + q*t + t**3
     """
     n = check_size(n)
+    check_fits(n**6 // 12, f"Haglund's recurrence at n = {n}")
     mat = qt_catalan_coefficients(n)
     q, t = sympy.symbols("q t")
     return sympy.Poly.from_dict(_array_to_counts(mat), q, t, domain="ZZ")

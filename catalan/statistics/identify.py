@@ -16,12 +16,12 @@ from typing import Any
 
 from catalan._checks import check_size, is_integer
 from catalan.bijections import BIJECTIONS
+from catalan.errors import WrongFamily
 from catalan.families import FAMILIES, CatalanObject, family_class
 from catalan.statistics.base import (
     STATISTICS,
     InvalidStatisticValue,
     Statistic,
-    StatisticFamilyError,
     statistic,
 )
 from catalan.statistics.carried import RELATIONS
@@ -115,7 +115,7 @@ def _user_values(stat: Callable[[Any], Any] | Mapping[Any, Any] | Statistic | st
             if not isinstance(key, cls):
                 msg = (f"the mapping's key {key!r} is not a {fam} object ({type(key).__name__}); "
                        f"identify compares statistics of {fam}")
-                raise StatisticFamilyError(msg)
+                raise WrongFamily(msg)
         sizes = sorted({key.size for key in stat})
         objects = [x for n in sizes for x in cls.iterate(n)]
         missing = [x for x in objects if x not in stat]
@@ -167,7 +167,7 @@ def identify(stat: Callable[[Any], int] | Mapping[Any, int] | Statistic | str,
     catalan.UnknownFamily, catalan.statistics.UnknownStatistic
         For an unknown family, or a statistic name that ``family`` does not have or a
         :class:`Statistic` of another family (listing the choices).
-    catalan.statistics.StatisticFamilyError
+    catalan.WrongFamily
         If a mapping's key is an object of another family.
     catalan.statistics.InvalidStatisticValue
         If ``stat`` returns a non-integer (naming the object), or a mapping misses an object.

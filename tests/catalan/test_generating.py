@@ -136,3 +136,14 @@ def test_generating_function_errors():
         generating_function("dyck_path", [], 3)
     with pytest.raises(catalan.UnknownStatistic, match="choose one of"):
         generating_function("dyck_path", ["area", "nope"], 3)
+
+
+def test_recurrences_check_the_memory_limit_first():
+    with pytest.raises(catalan.TooLarge, match=r"recurrence for dyck_path peaks at n = 1000000 would need"):
+        catalan.distribution("dyck_path", "peaks", 10**6)
+    with pytest.raises(catalan.TooLarge, match="carried from dyck_path by contour"):
+        catalan.distribution("ordered_tree", "leaves", 10**6)
+    with pytest.raises(catalan.TooLarge, match="q-Catalan recurrence at n = 100000"):
+        catalan.q_catalan(10**5)
+    with pytest.raises(catalan.TooLarge, match="Haglund's recurrence at n = 1000"):
+        catalan.qt_catalan(1000)

@@ -4,8 +4,8 @@ and the typed errors."""
 import pytest
 
 import catalan
-from catalan import identify
-from catalan.statistics import InvalidStatisticValue, StatisticFamilyError, UnknownStatistic
+from catalan import WrongFamily, identify
+from catalan.statistics import InvalidStatisticValue, UnknownStatistic
 
 
 def _area(p):
@@ -62,7 +62,7 @@ def test_identify_errors():
         identify(lambda p: 1.5, "dyck_path")
     with pytest.raises(InvalidStatisticValue, match=r"returned True \(bool\)"):
         identify(lambda p: True, "dyck_path")
-    with pytest.raises(StatisticFamilyError, match="is not a dyck_path object"):
+    with pytest.raises(WrongFamily, match="is not a dyck_path object"):
         identify({catalan.BinaryTree.empty(): 0}, "dyck_path")
     with pytest.raises(InvalidStatisticValue, match="gives no value for 1100"):
         identify({catalan.DyckPath.parse("1010"): 0}, "dyck_path")

@@ -18,8 +18,8 @@ from sympy.combinatorics import Permutation
 
 import catalan
 import catalan.statistics.carried as carried_module
-from catalan import BIJECTIONS, CARRIED, FAMILIES, STATISTICS
-from catalan.statistics import StatisticFamilyError, UnknownStatistic
+from catalan import BIJECTIONS, CARRIED, FAMILIES, STATISTICS, WrongFamily
+from catalan.statistics import UnknownStatistic
 
 MAX_N = 8
 
@@ -514,7 +514,7 @@ def test_statistic_errors():
         catalan.distribution("ordered_tree", STATISTICS["dyck_path"]["peaks"], 3)
     with pytest.raises(ValueError, match="n must be a non-negative integer"):
         catalan.distribution("dyck_path", "peaks", -2)
-    with pytest.raises(StatisticFamilyError, match="applies to dyck_path objects, got BinaryTree"):
+    with pytest.raises(WrongFamily, match=r"takes a DyckPath, got .* of type BinaryTree"):
         catalan.statistic("dyck_path", "peaks")(catalan.BinaryTree.empty())
     with pytest.raises(ValueError, match="already has a statistic named 'peaks'"):
         catalan.statistics.register_statistic("dyck_path", "peaks", len, "x")
