@@ -8,7 +8,8 @@ checked for collisions, all paths at once.
 **Rectangles.** For a frame of ``a`` column steps and total climb ``b`` the climbs
 :math:`s_1..s_{a+1}` follow the paper's equations with :math:`U_x = b - Y_{x-1}`,
 :math:`L_x = \min(\max(0, \lceil x b / a \rceil - Y_{x-1}), U_x)` and
-:math:`\lambda_x = r_x ((x-1)/(a+1))^\alpha`. For a square frame (``a = b = N - 1``) this is
+:math:`\lambda_x = r_x ((x-1)/(a+1))^\alpha` (``offset=1``, the default; ``offset=0`` uses
+:math:`x/(a+1)`, equation 13). For a square frame (``a = b = N - 1``) this is
 exactly the paper (:math:`\max(0, x - Y_{x-1}) = 1 - \mathrm{sgn}(S_x)`), and the climbs are a
 Lukasiewicz word of ``N`` nodes with :math:`P_x = (x, t_1 + \dots + t_x)`.
 
@@ -42,8 +43,9 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan._checks import check_size
-from catalan.biased_sampler import check_alpha, climb_block, factor_table
-from planning.geometry import COLLISIONS, Frame, _choose
+from catalan.biased_sampler import check_alpha, check_offset, climb_block, factor_table
+from planning._checks import check_choice
+from planning.geometry import COLLISIONS, Frame, path_class_arg
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -64,8 +66,9 @@ class PathResult:
 
     Attributes
     ----------
-    t : tuple of int
-        The climbs :math:`s_1..s_{a+1}` in the frame (empty when there is no path).
+    climbs : tuple of int
+        The climbs :math:`s_1..s_{a+1}` in the frame (empty when there is no path). Also
+        readable as ``t``, the paper's name (an alias kept for older code).
     nodes : tuple of (int, int)
         The map cells of :math:`P_0..P_a`.
     length : float
@@ -83,12 +86,17 @@ class PathResult:
     ((0, 0), (1, 1), (2, 2))
     """
 
-    t: tuple[int, ...]
+    climbs: tuple[int, ...]
     nodes: tuple[tuple[int, int], ...]
     length: float
     feasible: bool
     reason: str
     goal: tuple[int, int]
+
+    @property
+    def t(self) -> tuple[int, ...]:
+        """Alias of :attr:`climbs` (the paper's notation :math:`t_1..t_N`)."""
+        return self.climbs
 
     @classmethod
     def from_climbs(cls, frame: Frame, climbs: ArrayLike, first: int = -1,
@@ -143,10 +151,10 @@ class PathBatch:
 
     Attributes
     ----------
-    t : ndarray of int64, shape (B, a + 1)
+    climbs : ndarray of int64, shape (B, a + 1)
         The climbs per path in the frame (for ``side="below"`` the horizontal runs per row).
         With ``stopped`` true, entries from the first colliding one on are ``-1`` (not drawn,
-        as Algorithm 1 stops there).
+        as Algorithm 1 stops there). Also readable as ``t`` (the paper's name, an alias).
     alpha : ndarray of float, shape (B,)
     feasible : ndarray of bool, shape (B,)
     first_collision : ndarray of int, shape (B,)
@@ -165,13 +173,13 @@ class PathBatch:
     >>> from planning.grid import GridMap
     >>> grid = GridMap.from_array(np.zeros((5, 5), dtype=bool))
     >>> batch = sample_paths(grid, 50.0, size=2, rng=1)
-    >>> batch.t.tolist(), batch.feasible.tolist()
+    >>> batch.climbs.tolist(), batch.feasible.tolist()
     ([[1, 1, 1, 1, 0], [1, 1, 1, 1, 0]], [True, True])
     >>> batch.nodes[0].tolist()
     [[0, 0], [1, 1], [2, 2], [3, 3], [4, 4]]
     """
 
-    t: np.ndarray
+    climbs: np.ndarray
     alpha: np.ndarray
     feasible: np.ndarray
     first_collision: np.ndarray
@@ -182,9 +190,14 @@ class PathBatch:
     stopped: bool
 
     @property
+    def t(self) -> np.ndarray:
+        """Alias of :attr:`climbs` (the paper's notation)."""
+        return self.climbs
+
+    @property
     def size(self) -> int:
         """Number of paths ``B``."""
-        return int(self.t.shape[0])
+        return int(self.climbs.shape[0])
 
     @property
     def nodes(self) -> np.ndarray:
@@ -192,7 +205,7 @@ class PathBatch:
 
         Computed on access, O(B a).
         """
-        t = self.t
+        t = self.climbs
         heights = np.zeros(t.shape, dtype=np.int64)
         np.cumsum(np.maximum(t[:, :-1], 0), axis=1, out=heights[:, 1:])
         xs = np.broadcast_to(np.arange(t.shape[1]), t.shape)
@@ -205,23 +218,30 @@ class PathBatch:
 
     def path(self, i: int) -> PathResult:
         """Path ``i`` as a :class:`PathResult` (its nodes as in :attr:`nodes`; O(a), row ``i`` only)."""
-        return PathResult.from_climbs(self.frame, self.t[i], int(self.first_collision[i]),
+        return PathResult.from_climbs(self.frame, self.climbs[i], int(self.first_collision[i]),
                                       float(self.lengths[i]))
 
 
 @lru_cache(maxsize=4)
-def _cached_frame(grid: GridMap, side: str, family: str, start: Any, goal: Any) -> Frame:
-    return Frame.of(grid, side=side, family=family, start=start, goal=goal)
+def _cached_frame(grid: GridMap, side: str, path_class: str, start: Any, goal: Any) -> Frame:
+    return Frame.of(grid, side=side, path_class=path_class, start=start, goal=goal)
 
 
-def _frame(grid: GridMap, side: str, family: str, start: Any, goal: Any) -> Frame:
-    """:meth:`Frame.of`, cached for the last few maps (frames hold derived tables)."""
+def cached_frame(grid: GridMap, side: str, path_class: str, start: Any, goal: Any) -> Frame:
+    """:meth:`Frame.of`, cached for the last few maps (frames hold derived tables).
+
+    Internal to :mod:`planning` (used by the objective, the exact solvers and the study).
+    """
     try:
-        return _cached_frame(grid, side, family,
+        return _cached_frame(grid, side, path_class,
                              None if start is None else tuple(start),
                              None if goal is None else tuple(goal))
     except TypeError:  # unhashable arguments: let Frame.of report them
-        return Frame.of(grid, side=side, family=family, start=start, goal=goal)
+        return Frame.of(grid, side=side, path_class=path_class, start=start, goal=goal)
+
+
+#: Old name of :func:`cached_frame`, kept for code written against it.
+_frame = cached_frame
 
 
 def sample_paths(
@@ -232,10 +252,12 @@ def sample_paths(
     rng: np.random.Generator | int | None = None,
     side: str = "above",
     collision: str = "segment",
-    family: str = "diagonal",
+    path_class: str | None = None,
+    family: str | None = None,
     start: tuple[int, int] | None = None,
     goal: tuple[int, int] | None = None,
     stop_at_collision: bool = True,
+    offset: int = 1,
 ) -> PathBatch:
     """Draw ``size`` paths from start to goal with Parque's sampler and check them for collisions.
 
@@ -251,12 +273,16 @@ def sample_paths(
     side : {"above", "below"}, optional
     collision : {"segment", "node", "staircase"}, optional
         ``"node"`` is the paper's Algorithm 1; see :mod:`planning.geometry`.
-    family : {"diagonal", "monotone"}, optional
+    path_class : {"diagonal", "monotone"}, optional
+        The paths drawn (:mod:`planning.geometry`); ``family`` is its old name.
     start, goal : tuple of int, optional
         Override the grid's cells; any quadrant (handled by reflection).
     stop_at_collision : bool, optional
         True: as Algorithm 1, a path ends at its first collision (climbs after it are ``-1``);
         False: complete every path and count its colliding segments.
+    offset : {1, 0}, optional
+        The reading of the sampler's index: 1 (default) :math:`((x-1)/(a+1))^\alpha`, 0
+        :math:`(x/(a+1))^\alpha` (equation 13); see :mod:`catalan.biased_sampler`.
 
     Returns
     -------
@@ -265,7 +291,7 @@ def sample_paths(
     Raises
     ------
     PathOptionError
-        For an unknown side, collision model or family or a bad start/goal.
+        For an unknown side, collision model or path class or a bad start/goal.
     TypeError, ValueError
         For a bad ``size`` or ``alpha`` (see :func:`catalan.sample_lukasiewicz`).
 
@@ -298,12 +324,13 @@ def sample_paths(
     ([True, True, False, False], [-1, -1, 3, 3])
     >>> batch.path(1).polyline
     ((0, 0), (1, 1), (2, 6), (3, 7), (4, 7), (5, 7), (6, 7), (7, 7))
-    >>> batch.t[3].tolist()  # alpha = 50 hugs the diagonal and stops in the block
+    >>> batch.climbs[3].tolist()  # alpha = 50 hugs the diagonal and stops in the block
     [1, 1, -1, -1, -1, -1, -1, -1]
     """
-    collision = _choose("collision model", collision, COLLISIONS)
-    frame = _frame(grid, side, family, start, goal)
+    collision = check_choice("collision model", collision, COLLISIONS)
+    frame = cached_frame(grid, side, path_class_arg(path_class, family), start, goal)
     k = check_size(size, "size")
+    offset = check_offset(offset)
     alphas = check_alpha(alpha)
     try:
         alphas = np.ascontiguousarray(np.broadcast_to(alphas, (k,)))
@@ -312,7 +339,7 @@ def sample_paths(
         raise ValueError(msg) from None
     gen = np.random.default_rng(rng)
     n = frame.n_entries
-    rows = n + (frame.family == "monotone")
+    rows = frame.uniforms_per_path
     t = np.empty((n, k), dtype=np.int64)  # entry-major; exposed as the (k, n) view t.T
     first = np.empty(k, dtype=np.int64)
     lengths = np.empty(k)
@@ -321,7 +348,7 @@ def sample_paths(
         hi = min(k, lo + _BLOCK_PATHS)
         r = gen.random((rows, hi - lo))
         climbs, checker = sample_and_check(frame, alphas[lo:hi], r, collision,
-                                           stop=stop_at_collision)
+                                           stop=stop_at_collision, offset=offset)
         t[:, lo:hi] = climbs
         first[lo:hi], lengths[lo:hi], counts[lo:hi] = (
             checker.first, checker.length, checker.count)
@@ -332,16 +359,19 @@ def sample_paths(
 
 
 def draw_climbs(frame: Frame, alphas: np.ndarray, r: np.ndarray,
-                on_row: Any = None) -> np.ndarray:
+                on_row: Any = None, *, offset: int = 1, factors: Any = None) -> np.ndarray:
     """The climbs ``(a + 1, m)`` (float, integer valued) for the uniforms ``r`` (module docstring).
 
     ``r`` has ``a + 1`` rows (``a + 2`` for the monotone family) and is overwritten. ``on_row``
     is passed to :func:`catalan.biased_sampler.climb_block` (diagonal family only).
+    ``factors`` is a ready ``(table, index)`` of factors (an encoding's,
+    :meth:`planning.encodings.Encoding.lambdas`), else they are the paper's for ``alphas``
+    and ``offset``.
     """
     n = frame.n_entries
-    table, index = factor_table(n, n, alphas)
+    table, index = factor_table(n, n, alphas, offset) if factors is None else factors
     words = climb_block(r[:n], frame.targets(), frame.b, table, index, on_row)
-    if frame.family == "monotone" and n > 1:
+    if frame.path_class == "monotone" and n > 1:
         shift = np.minimum(np.floor(r[n] * n), n - 1).astype(np.int64)
         order = (np.arange(n)[:, None] + shift[None, :]) % n
         words = np.take_along_axis(words, order, axis=0)
@@ -349,7 +379,7 @@ def draw_climbs(frame: Frame, alphas: np.ndarray, r: np.ndarray,
 
 
 def sample_and_check(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str, *,
-                     stop: bool) -> tuple[np.ndarray, Any]:
+                     stop: bool, offset: int = 1, factors: Any = None) -> tuple[np.ndarray, Any]:
     """Draw the climbs for ``r`` and check them; fused column by column for the diagonal family.
 
     With ``stop`` and the diagonal family, sampling ends as soon as every path of the block has
@@ -357,14 +387,16 @@ def sample_and_check(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision:
     the climbs (``-1`` after a path's first collision when ``stop``) and the checker.
     """
     if r.shape[1] <= _SMALL_BATCH:
-        return _plain_block(frame, alphas, r, collision, stop=stop)
+        return _plain_block(frame, alphas, r, collision, stop=stop, offset=offset,
+                            factors=factors)
     checker = _Checker(frame, collision, r.shape[1], stop=stop)
-    if frame.family == "monotone":
-        climbs = draw_climbs(frame, alphas, r)
+    if frame.path_class == "monotone":
+        climbs = draw_climbs(frame, alphas, r, offset=offset, factors=factors)
         for x in range(1, frame.a + 2):
             checker.column(x, climbs[x - 1])
         return climbs, checker
-    climbs = draw_climbs(frame, alphas, r, on_row=lambda i, row: checker.column(i + 1, row))
+    climbs = draw_climbs(frame, alphas, r, on_row=lambda i, row: checker.column(i + 1, row),
+                         offset=offset, factors=factors)
     if checker.columns_done < frame.a + 1:  # stopped early: every path has collided
         climbs[checker.columns_done:] = -1.0
     return climbs[: frame.a + 1], checker
@@ -378,7 +410,7 @@ class _Outcome:
 
 
 def _plain_block(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str, *,
-                 stop: bool) -> tuple[np.ndarray, _Outcome]:
+                 stop: bool, offset: int = 1, factors: Any = None) -> tuple[np.ndarray, _Outcome]:
     """:func:`sample_and_check` one path at a time in plain Python, for small batches.
 
     The same operations in the same order as the vectorised code (the factors come from the
@@ -386,7 +418,7 @@ def _plain_block(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str
     """
     n, m = frame.n_entries, r.shape[1]
     a, b = frame.a, frame.b
-    table, index = factor_table(n, n, alphas)
+    table, index = factor_table(n, n, alphas, offset) if factors is None else factors
     targets = frame.targets().tolist()
     seglen = np.sqrt(1.0 + np.arange(b + 1, dtype=np.float64) ** 2).tolist()
     flat = frame.transition_bytes(collision)  # the whole table as bytes, if it is cached
@@ -415,7 +447,7 @@ def _plain_block(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str
             t = int(lower + v + 0.5)  # floor, as the value is positive
             word.append(t)
             y += t
-        if frame.family == "monotone" and n > 1:
+        if frame.path_class == "monotone" and n > 1:
             k = min(math.floor(rj[n] * n), n - 1)
             word = word[k:] + word[:k]
         yy, total, bad, dead = 0, 0.0, 0, False

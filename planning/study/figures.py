@@ -25,6 +25,7 @@ import numpy as np
 
 from planning.drawing import draw_map
 from planning.exact import optimal_path
+from planning.paths import cached_frame
 from planning.study import statistics
 
 if TYPE_CHECKING:
@@ -92,7 +93,7 @@ def _optima(result: StudyResult) -> dict[str, Any]:
     """The exact optimum of every map of ``result``, computed once per result."""
     c = result.config
     return {name: optimal_path(result.maps[name], side=c["side"], collision=c["collision"],
-                               family=c["family"])
+                               path_class=c["family"])
             for name in result.map_names}
 
 
@@ -106,10 +107,8 @@ def _feasible_polylines(result: StudyResult, name: str, cells: Any) -> np.ndarra
     The same vertices as :meth:`StudyResult.best_path` (nodes, then the goal; when the last
     node is the goal it is repeated, which draws nothing), built in one numpy step.
     """
-    from planning.paths import _frame
-
     c = result.config
-    frame = _frame(result.maps[name], c["side"], c["family"], None, None)
+    frame = cached_frame(result.maps[name], c["side"], c["family"], None, None)
     feasible = [cell.climbs for cell in cells if cell.feasible]
     if not feasible:
         return np.empty((0, frame.a + 2, 2))

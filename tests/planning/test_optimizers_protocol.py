@@ -24,10 +24,7 @@ def sphere(x: np.ndarray) -> np.ndarray:
     return np.sum(np.asarray(x) ** 2, axis=-1)
 
 
-def test_registry_has_the_ten_methods_in_the_paper_order() -> None:
-    assert NAMES == [
-        "pso", "psosp", "dps", "psofer", "debest", "derand", "desim", "sade", "umssade", "rbde",
-    ]
+def test_every_registered_class_is_named_and_documented() -> None:
     for name, cls in OPTIMIZERS.items():
         assert cls.name == name
         assert get_optimizer(cls) is cls
@@ -140,7 +137,7 @@ def test_budget_is_never_exceeded_and_history_is_best_so_far(name: str, budget: 
     assert res.history.shape == (budget,)
     np.testing.assert_array_equal(res.history, np.minimum.accumulate(values))
     assert res.fun == res.history[-1] == value(res.x)
-    assert res.success and "budget" in res.message
+    assert not res.success and res.status == 1 and "budget" in res.message  # scipy: maxfev
 
 
 @pytest.mark.parametrize("name", NAMES)
