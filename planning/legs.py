@@ -44,7 +44,7 @@ import numpy as np
 
 from catalan import OrderedTree
 from planning._checks import parse_cell
-from planning.errors import PathOptionError
+from planning.errors import InvalidLeg
 from planning.geometry import swept_extents
 
 if TYPE_CHECKING:
@@ -58,10 +58,6 @@ Cell = tuple[int, int]
 
 #: Direction indices of :func:`free_runs`: towards +x, -x, +y, -y.
 _RIGHT, _LEFT, _UP, _DOWN = 0, 1, 2, 3
-
-
-class InvalidLeg(PathOptionError):
-    """Climbs that are not a lattice path of the leg's rectangle, or a bad tree for a leg."""
 
 
 def leg_frames(start: ArrayLike, goal: ArrayLike) -> tuple[np.ndarray, ...]:
@@ -214,8 +210,8 @@ def legs_free(grid: GridMap, start: ArrayLike, goal: ArrayLike, climbs: ArrayLik
 
     Returns ``(bad, length)``, each of shape (L,): the number of colliding segments of each
     leg (its ``a`` segments and the final climb; 0: collision free) and its polyline length
-    :math:`\sum_x \sqrt{1 + s_x^2} + s_{a+1}`. Cells outside the map count as blocked.
-    See the module docstring for the swept cells.
+    :math:`\sum_x \sqrt{1 + s_x^2} + s_{a+1}`. Both ends of every leg must be cells of the
+    map (so are all its nodes). See the module docstring for the swept cells.
 
     Examples
     --------
@@ -245,12 +241,11 @@ def legs_free(grid: GridMap, start: ArrayLike, goal: ArrayLike, climbs: ArrayLik
     e0, e1 = swept_extents(rise, collision)
     p, q = np.roll(pts, 1, axis=0), pts
 
+    flat = runs.ravel()
+
     def run(d: np.ndarray, cells: np.ndarray) -> np.ndarray:
-        x, y = cells[..., 0], cells[..., 1]
-        inside = (x >= 0) & (x < width) & (y >= 0) & (y < height)
-        vals = runs[np.broadcast_to(d, x.shape), np.clip(y, 0, height - 1),
-                    np.clip(x, 0, width - 1)]
-        return np.where(inside, vals, 0)
+        # every node of a leg lies in the box of its two ends, inside the map
+        return np.take(flat, (d * height + cells[..., 1]) * width + cells[..., 0])
 
     ok = (run(forward[None, :], p) > e0) & (run(backward[None, :], q) > e1)
     bad = np.where(seg, ~ok, False).sum(axis=0)
