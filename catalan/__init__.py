@@ -107,7 +107,21 @@ from catalan.registry import (
     unregister_family,
 )
 from catalan.sampling import sample, sample_array
-from catalan.statistics import CARRIED, STATISTICS, UnknownStatistic, distribution, statistic
+from catalan.statistics import (
+    CARRIED,
+    STATISTICS,
+    DistributionTooCostly,
+    IdentifyReport,
+    InvalidStatisticValue,
+    UnknownStatistic,
+    distribution,
+    generating_function,
+    identify,
+    narayana_polynomial,
+    q_catalan,
+    qt_catalan,
+    statistic,
+)
 
 __all__ = [
     "AUTOMORPHISMS",
@@ -123,7 +137,9 @@ __all__ = [
     "Bijection",
     "BinaryTree",
     "CatalanObject",
+    "DistributionTooCostly",
     "DyckPath",
+    "IdentifyReport",
     "InvalidAreaSequence",
     "InvalidAvoidingPermutation",
     "InvalidBinaryTree",
@@ -136,6 +152,7 @@ __all__ = [
     "InvalidOrderedTree",
     "InvalidParentheses",
     "InvalidRoute",
+    "InvalidStatisticValue",
     "InvalidTriangulation",
     "InvalidYoungTableau",
     "Lattice",
@@ -175,7 +192,9 @@ __all__ = [
     "dyck_path_to_area_sequence",
     "enumerate_array",
     "family_class",
+    "generating_function",
     "get_memory_limit",
+    "identify",
     "iter_binary_tree_rotations",
     "iter_dyck_gray",
     "iterate",
@@ -187,7 +206,10 @@ __all__ = [
     "lalanne_kreweras",
     "lattice",
     "narayana_number",
+    "narayana_polynomial",
     "parse",
+    "q_catalan",
+    "qt_catalan",
     "rank",
     "rank_array",
     "register_automorphism",

@@ -23,6 +23,7 @@ from planning.drawing import draw_map
 from planning.encodings import ENCODINGS, Encoding
 from planning.errors import (
     InvalidCell,
+    InvalidLeg,
     MapError,
     MapFormatError,
     PathOptionError,
@@ -31,6 +32,7 @@ from planning.errors import (
 from planning.exact import count_paths, optimal_path, sample_feasible
 from planning.geometry import Frame
 from planning.grid import GridMap
+from planning.legs import Leg
 from planning.mapio import Scenario, check_scenario_sizes, read_scenarios, scenario_at
 from planning.objective import PathObjective
 
@@ -59,6 +61,7 @@ from planning.paths import PathBatch, PathResult, sample_paths
 
 # Planning and studies
 from planning.planner import PlanResult, plan
+from planning.routes import RouteObjective, pull_string
 from planning.study import Study, StudyResult, load_study
 
 __all__ = [
@@ -80,6 +83,8 @@ __all__ = [
     "GridMap",
     "GridPathResult",
     "InvalidCell",
+    "InvalidLeg",
+    "Leg",
     "MapError",
     "MapFormatError",
     "OptimizeResult",
@@ -89,6 +94,7 @@ __all__ = [
     "PathOptionError",
     "PathResult",
     "PlanResult",
+    "RouteObjective",
     "SaDE",
     "Scenario",
     "ScenarioError",
@@ -108,6 +114,7 @@ __all__ = [
     "minimize_many",
     "optimal_path",
     "plan",
+    "pull_string",
     "read_scenarios",
     "register_optimizer",
     "sample_feasible",

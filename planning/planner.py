@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from planning._checks import brief_repr, check_choice
+from planning.anyangle import anyangle_reference
 from planning.astar import shortest_grid_path
 from planning.errors import InvalidBounds, PathOptionError
 from planning.exact import optimal_path
@@ -138,8 +139,9 @@ class PlanResult:
     legs : tuple of Leg
         The legs of a route (empty for the paper's single path).
     references : mapping of str to float
-        Reference lengths computed on request (``references=`` of :func:`plan`), e.g.
-        ``"grid"``: the shortest 8-connected walk without corner cutting.
+        Reference lengths computed on request (``references=`` of :func:`plan`):
+        ``"grid"``, the shortest 8-connected walk without corner cutting, and ``"any_angle"``,
+        the shortest any-angle curve (``inf`` when the goal is unreachable).
     params : tuple of float
         The best parameter vector (``(alpha,)`` for the paper's encoding; the richer
         encodings' vectors otherwise, :data:`planning.ENCODINGS`).
@@ -235,7 +237,7 @@ def plan(
     penalty: str = "progress",
     offset: int = 1,
     encoding: str = "paper",
-    exact: bool = True,
+    exact: bool | None = None,
     legs: Any = None,
     references: Sequence[str] = (),
     **options: Any,
@@ -256,7 +258,7 @@ def plan(
     method : str, optional
         A name of :data:`planning.OPTIMIZERS` (default ``"sade"``).
     budget : int, optional
-        Objective evaluations: default 1000 (the paper's) for a single path, 100 for a route
+        Objective evaluations: default 1000 (the paper's) for a single path, 50 for a route
         (whose first evaluation is its collision-free seed, see :mod:`planning.routes`).
     rng : int, SeedSequence, Generator or None, optional
         The seed (module docstring: how it is split between optimizer and objective).
@@ -276,8 +278,9 @@ def plan(
         ``bounds``, default) or a richer parameter vector of the same sampler, searched in
         :meth:`planning.Encoding.bounds` (alphas in ``bounds``, knots in [0, 1]).
     exact : bool, optional
-        Compute the exact optimum for :attr:`PlanResult.gap` (a few milliseconds on 50 x 50;
-        for a route, of each leg's family between the route's waypoints).
+        Compute the exact optimum for :attr:`PlanResult.gap` (a few milliseconds on 50 x 50);
+        for a route, that of each leg's family between the route's waypoints. Default: true
+        for the paper's single path, false for a route (a reference on request).
     legs : None, 1, "auto", int or sequence of (int, int), optional
         ``1``: the paper's single path of the ``path_class`` on the ``side`` of the diagonal from
         start to goal, alpha tuned (default when neither ``start`` nor ``goal`` is given, so
@@ -288,7 +291,10 @@ def plan(
         themselves, give such a route without that guarantee.
     references : sequence of str, optional
         Reference lengths for :attr:`PlanResult.references`: ``"grid"``, the shortest
-        8-connected walk without corner cutting (:func:`planning.shortest_grid_path`).
+        8-connected walk without corner cutting (:func:`planning.shortest_grid_path`), and
+        ``"any_angle"``, the shortest curve meeting no blocked cell
+        (:func:`planning.anyangle.anyangle_reference`, a visibility graph; a lower bound of
+        every path collision free under the ``"segment"`` model).
     **options
         Options of the optimizer (its class's ``all_defaults()``).
 
@@ -332,7 +338,9 @@ def plan(
         legs = 1 if start is None and goal is None else "auto"
     paper = type(legs) is int and legs == 1
     if budget is None:
-        budget = 1000 if paper else 100
+        budget = 1000 if paper else 50
+    if exact is None:
+        exact = paper
     wanted = _check_references(references)
     start, goal, problem = check_query(grid, start, goal)
     if problem is not None:
@@ -354,15 +362,26 @@ def plan(
         raise RuntimeError(msg)
     optimum = (optimal_path(grid, side=side, collision=collision, path_class=path_class,
                             start=start, goal=goal) if exact else None)
-    refs = {}
-    if "grid" in wanted:
-        refs["grid"] = shortest_grid_path(grid, start=start, goal=goal).length
+    refs = _references(grid, start, goal, wanted)
     return PlanResult(best, float(objective.best_alpha), float(res.fun), objective.penalty,
                       res.history, optimum, cls.name, int(res.nfev), references=refs,
                       params=tuple(float(v) for v in objective.best_x))
 
 
-REFERENCES = ("grid",)
+REFERENCES = ("grid", "any_angle")
+
+
+def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
+                wanted: Sequence[str], walk: Sequence[tuple[int, int]] | None = None,
+                ) -> dict[str, float]:
+    """The reference lengths named in ``wanted`` (``walk``: a shortest grid walk, if known)."""
+    refs: dict[str, float] = {}
+    if "grid" in wanted:
+        refs["grid"] = (shortest_grid_path(grid, start=start, goal=goal).length if walk is None
+                        else float(sum(math.dist(p, q) for p, q in pairwise(walk))))
+    if "any_angle" in wanted:
+        refs["any_angle"] = anyangle_reference(grid, start=start, goal=goal).length
+    return refs
 
 
 def _check_references(references: Any) -> tuple[str, ...]:
@@ -392,14 +411,12 @@ def _plan_route(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], le
     """:func:`plan` for a route of legs (:mod:`planning.routes`)."""
     collision = check_choice("collision model", collision, COLLISIONS)
     waypoints, walk, reason = route_waypoints(grid, start, goal, legs, collision)
-    refs = {}
-    if "grid" in references:
-        refs["grid"] = (math.inf if walk is None else
-                        float(sum(math.dist(p, q) for p, q in pairwise(walk))))
     if waypoints is None:
+        refs = {name: math.inf for name in references}
         failed = _failed(cls.name, goal, f"no path: {reason}")
         return PlanResult(failed.path, math.nan, math.inf, math.inf, np.empty(0), None,
                           cls.name, 0, references=refs)
+    refs = _references(grid, start, goal, references, walk)
     if start == goal:
         leg = Leg(start, goal, (0,))
         path = PathResult((), (start,), 0.0, True, "ok", goal)
