@@ -55,7 +55,8 @@ def _compile(tmp_path, stem, source):
     assert "Overfull" not in log, log[-2000:]  # the picture fits the page
 
 
-# Needs pdflatex with TikZ (Debian: texlive-latex-base, texlive-pictures).
+# Needs pdflatex with TikZ (Debian: texlive-latex-base, texlive-latex-recommended (xcolor),
+# texlive-pictures).
 @pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex is not installed")
 @pytest.mark.parametrize("name", list(FAMILIES))
 def test_latex_compiles(name, tmp_path):
