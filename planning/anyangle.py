@@ -42,16 +42,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
 from itertools import pairwise
 
 import numpy as np
 from scipy.sparse import coo_matrix, csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from planning._checks import check_free_cell
-from planning.astar import GridPathResult, grid_graph
-from planning.grid import GridMap
+from planning.astar import GridPathResult, grid_graph, walk_back
+from planning.grid import GridMap, cached_per_map, query_cells
 from planning.sight import SightMap
 
 __all__ = [
@@ -227,18 +225,14 @@ class VisibilityGraph:
         if not np.isfinite(dist[n + 1]):
             reason = f"the goal {tuple(goal)} is not reachable from the start {tuple(start)}"
             return AnyAngleResult((), math.inf, False, reason)
-        nodes = [n + 1]
-        while nodes[-1] != n:
-            nodes.append(int(pred[nodes[-1]]))
+        nodes = walk_back(pred, n + 1, n)
         inner = [tuple((self.corners[k] / 2.0).tolist()) for k in nodes[-2:0:-1]]
         points = (tuple(map(float, start)), *inner, tuple(map(float, goal)))
         return AnyAngleResult(points, float(sum(math.dist(a, b) for a, b in pairwise(points))),
                               True, "")
 
 
-@lru_cache(maxsize=8)
-def _graph_of(shape: tuple[int, int], data: bytes) -> VisibilityGraph:
-    return VisibilityGraph(np.frombuffer(data, dtype=bool).reshape(shape))
+_graph_of = cached_per_map(VisibilityGraph)
 
 
 def visibility_graph(blocked: np.ndarray) -> VisibilityGraph:
@@ -250,8 +244,7 @@ def visibility_graph(blocked: np.ndarray) -> VisibilityGraph:
     >>> visibility_graph(blocked) is visibility_graph(blocked.copy())
     True
     """
-    blocked = np.ascontiguousarray(blocked, dtype=bool)
-    return _graph_of(blocked.shape, blocked.tobytes())
+    return _graph_of(blocked)
 
 
 def anyangle_reference(
@@ -300,8 +293,7 @@ def anyangle_reference(
     >>> round(result.length, 4)
     3.4142
     """
-    source = check_free_cell("start", grid.start if start is None else start, grid.blocked)
-    target = check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked)
+    source, target = query_cells(grid, start, goal)
     bound = grid_graph(grid.blocked).search(source, target)
     if not bound.feasible:  # the same components: a clear curve exists iff a grid path does
         return AnyAngleResult((), math.inf, False, bound.reason)
@@ -352,10 +344,7 @@ def coarse_route(
     >>> route.waypoints, round(route.length, 4), round(route.grid_path.length, 4)
     (((0, 1), (0, 2), (4, 2), (4, 1)), 6.0, 6.0)
     """
-    path = grid_graph(grid.blocked).search(
-        check_free_cell("start", grid.start if start is None else start, grid.blocked),
-        check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked),
-    )
+    path = grid_graph(grid.blocked).search(*query_cells(grid, start, goal))
     if not path.feasible:
         return CoarseRoute((), math.inf, path, False, path.reason)
     cells = np.asarray(path.path, dtype=np.int64)

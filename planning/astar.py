@@ -23,16 +23,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from planning._checks import check_free_cell
-from planning.grid import GridMap, check_grid
+from planning.grid import GridMap, cached_per_map, check_grid, query_cells
 
-__all__ = ["GridGraph", "GridPathResult", "grid_graph", "octile_distance", "shortest_grid_path"]
+__all__ = ["GridGraph", "GridPathResult", "grid_graph", "octile_distance", "shortest_grid_path",
+           "walk_back"]
 
 Cell = tuple[int, int]
 SQRT2 = math.sqrt(2.0)
@@ -163,32 +162,36 @@ class GridGraph:
             total = dist[0] + dist[1]
             meet = int(np.argmin(total))
             if total[meet] <= bound:
-                nodes = (_walk_back(pred[0], meet, source)[::-1]
-                         + _walk_back(pred[1], meet, target)[1:])
+                nodes = (walk_back(pred[0], meet, source)[::-1]
+                         + walk_back(pred[1], meet, target)[1:])
         if nodes is None:
             dist, pred = dijkstra(self.matrix, directed=True, indices=source,
                                   return_predecessors=True)
             if not np.isfinite(dist[target]):
                 reason = f"the goal {tuple(goal)} is not reachable from the start {tuple(start)}"
                 return GridPathResult((), math.inf, False, reason)
-            nodes = _walk_back(pred, target, source)[::-1]
+            nodes = walk_back(pred, target, source)[::-1]
         cells = self.cells[nodes]
         steps = np.abs(np.diff(cells, axis=0)).sum(axis=1)
         length = float(np.count_nonzero(steps == 1) + SQRT2 * np.count_nonzero(steps == 2))
         return GridPathResult(tuple(map(tuple, cells.tolist())), length, True, "")
 
 
-def _walk_back(pred: np.ndarray, node: int, root: int) -> list[int]:
-    """The nodes from ``node`` back to ``root`` along a Dijkstra predecessor array."""
+def walk_back(pred: np.ndarray, node: int, root: int) -> list[int]:
+    """The nodes from ``node`` back to ``root`` along a Dijkstra predecessor array.
+
+    Examples
+    --------
+    >>> walk_back(np.array([-9999, 0, 1, 1]), 3, 0)
+    [3, 1, 0]
+    """
     nodes = [node]
     while nodes[-1] != root:
         nodes.append(int(pred[nodes[-1]]))
     return nodes
 
 
-@lru_cache(maxsize=8)
-def _graph_of(shape: tuple[int, int], data: bytes) -> GridGraph:
-    return GridGraph.of(np.frombuffer(data, dtype=bool).reshape(shape))
+_graph_of = cached_per_map(GridGraph.of)
 
 
 def grid_graph(blocked: np.ndarray) -> GridGraph:
@@ -202,8 +205,7 @@ def grid_graph(blocked: np.ndarray) -> GridGraph:
     >>> grid_graph(blocked) is grid_graph(blocked.copy())
     True
     """
-    blocked = np.ascontiguousarray(blocked, dtype=bool)
-    return _graph_of(blocked.shape, blocked.tobytes())
+    return _graph_of(blocked)
 
 
 def shortest_grid_path(
@@ -258,6 +260,5 @@ def shortest_grid_path(
     'the goal (1, 1) is not reachable from the start (0, 0)'
     """
     check_grid(grid)
-    source = check_free_cell("start", grid.start if start is None else start, grid.blocked)
-    target = check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked)
+    source, target = query_cells(grid, start, goal)
     return grid_graph(grid.blocked).search(source, target)

@@ -17,9 +17,11 @@ first line of a file is the top row ``y = H - 1``.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 
@@ -40,7 +42,8 @@ if TYPE_CHECKING:
 
     from numpy.typing import ArrayLike
 
-__all__ = ["GridMap", "InvalidCell", "MapError", "MapFormatError", "check_grid"]
+__all__ = ["GridMap", "InvalidCell", "MapError", "MapFormatError", "cached_per_map", "check_grid",
+           "query_cells"]
 
 
 def _validate_blocked(array: ArrayLike) -> np.ndarray:
@@ -488,3 +491,49 @@ def check_grid(grid: Any, what: str = "grid") -> GridMap:
                f"got {brief_repr(grid)} of type {type(grid).__name__}")
         raise MapTypeError(msg)
     return grid
+
+
+def query_cells(
+    grid: GridMap, start: tuple[int, int] | None, goal: tuple[int, int] | None
+) -> tuple[tuple[int, int], tuple[int, int]]:
+    """The checked ``(start, goal)`` of a query on ``grid``; ``None`` takes the map's default.
+
+    Raises :class:`~planning.errors.InvalidCell` if either cell is blocked or outside the map.
+
+    Examples
+    --------
+    >>> grid = GridMap.from_text("...\\n.#.")
+    >>> query_cells(grid, None, (0, 1))
+    ((0, 0), (0, 1))
+    """
+    return (check_free_cell("start", grid.start if start is None else start, grid.blocked),
+            check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked))
+
+
+_Built = TypeVar("_Built")
+
+
+def cached_per_map(
+    build: Callable[[np.ndarray], _Built], maxsize: int = 8
+) -> Callable[[np.ndarray], _Built]:
+    """Wrap ``build(blocked)`` in a cache keyed by the map's contents (the last ``maxsize`` maps).
+
+    The wrapper takes any array of ``blocked[y, x]``; an equal map (same shape and cells) reuses
+    the object built for the first, which ``build`` gets as a read-only boolean array.
+
+    Examples
+    --------
+    >>> count = cached_per_map(lambda blocked: [int(blocked.sum())])
+    >>> blocked = np.eye(3, dtype=bool)
+    >>> count(blocked) is count(blocked.copy()), count(blocked)
+    (True, [3])
+    """
+    @lru_cache(maxsize=maxsize)
+    def of_contents(shape: tuple[int, ...], data: bytes) -> _Built:
+        return build(np.frombuffer(data, dtype=bool).reshape(shape))
+
+    def cached(blocked: np.ndarray) -> _Built:
+        blocked = np.ascontiguousarray(blocked, dtype=bool)
+        return of_contents(blocked.shape, blocked.tobytes())
+
+    return cached
