@@ -42,7 +42,7 @@ from catalan.bijections import (
     zeta_map,
 )
 from catalan.drawing import draw, to_png, to_svg
-from catalan.errors import InvalidObject, TooLarge, UnknownFamily, WrongFamily
+from catalan.errors import ArgumentTypeError, InvalidObject, TooLarge, UnknownFamily, WrongFamily
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -131,6 +131,7 @@ __all__ = [
     "LATTICES",
     "LATTICE_MAX_SIZE",
     "STATISTICS",
+    "ArgumentTypeError",
     "ArrayTooLarge",
     "Automorphism",
     "AvoidingPermutation",

@@ -2,11 +2,99 @@
 
 from __future__ import annotations
 
+import functools
 import numbers
 import operator
+from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Set as AbstractSet
+from typing import Any, TypeVar
 
-__all__ = ["MAX_TOKEN_DIGITS", "check_index_arg", "check_optional_size", "check_size", "is_integer",
-           "is_natural_token", "natural_token_value"]
+from catalan.errors import ArgumentTypeError, WrongFamily
+
+__all__ = [
+    "MAX_TOKEN_DIGITS",
+    "check_index_arg",
+    "check_optional_size",
+    "check_size",
+    "expects",
+    "is_integer",
+    "is_natural_token",
+    "natural_token_value",
+    "sequence_arg",
+    "wrong_family",
+]
+
+_F = TypeVar("_F", bound=Callable[..., Any])
+
+
+def sequence_arg(value: object, what: str) -> tuple[Any, ...]:
+    """``value`` as a tuple, refusing what is not an ordered collection.
+
+    A mapping or a set is refused too: its iteration order is not the caller's sequence.
+
+    >>> sequence_arg([1, 0], "steps")
+    (1, 0)
+    >>> sequence_arg(None, "steps")
+    Traceback (most recent call last):
+    ...
+    catalan.errors.ArgumentTypeError: steps must be a sequence, got None of type NoneType
+    """
+    if isinstance(value, (Mapping, AbstractSet)) or not isinstance(value, Iterable):
+        shown = repr(value)
+        if len(shown) > 60:
+            shown = shown[:57] + "..."
+        msg = f"{what} must be a sequence, got {shown} of type {type(value).__name__}"
+        raise ArgumentTypeError(msg)
+    return tuple(value)
+
+
+def wrong_family(what: str, cls: type, obj: object, position: int = 0) -> WrongFamily:
+    """The :class:`~catalan.WrongFamily` error of ``what`` given ``obj`` instead of a ``cls``."""
+    shown = repr(obj)
+    if len(shown) > 60:
+        shown = shown[:57] + "..."
+    where = f"argument {position} of " if position else ""
+    return WrongFamily(f"{where}{what} takes a {cls.__name__}, got {shown} of type "
+                       f"{type(obj).__name__}")
+
+
+def expects(*classes: type) -> Callable[[_F], _F]:
+    """Decorate a map or statistic so that its first positional arguments must be ``classes``.
+
+    An object of another family (which may share attributes with the right one, as a
+    :class:`~catalan.LatticePath` shares ``steps`` with a :class:`~catalan.DyckPath`) is
+    refused with :class:`~catalan.WrongFamily` instead of being read as if it were one. The
+    wrapped function stays reachable as ``__wrapped__``.
+
+    >>> from catalan.families import DyckPath
+    >>> @expects(DyckPath)
+    ... def length(path):
+    ...     return len(path.steps)
+    >>> length("1100")
+    Traceback (most recent call last):
+    ...
+    catalan.errors.WrongFamily: length takes a DyckPath, got '1100' of type str
+    """
+    def decorate(func: _F) -> _F:
+        name = func.__name__
+        if len(classes) == 1:
+            (cls,) = classes
+
+            @functools.wraps(func)
+            def one(obj: Any, *args: Any, **kwargs: Any) -> Any:
+                if not isinstance(obj, cls):
+                    raise wrong_family(name, cls, obj)
+                return func(obj, *args, **kwargs)
+            return one  # type: ignore[return-value]
+
+        @functools.wraps(func)
+        def many(*args: Any, **kwargs: Any) -> Any:
+            for i, (cls, obj) in enumerate(zip(classes, args)):
+                if not isinstance(obj, cls):
+                    raise wrong_family(name, cls, obj, i)
+            return func(*args, **kwargs)
+        return many  # type: ignore[return-value]
+    return decorate
 
 #: The most significant digits an entry of a parsed object may have. Entries are bounded by a
 #: small multiple of the size and every size that fits in memory is far below 10**20, so a

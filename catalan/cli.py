@@ -356,6 +356,10 @@ def _silence_stdout() -> None:
     os.close(devnull)
 
 
+#: Exit status of an unexpected internal error (reported in one line, never a traceback).
+EXIT_INTERNAL = 4
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``catalan`` command with ``argv`` (``sys.argv[1:]`` by default); return the exit status.
 
@@ -368,7 +372,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     -------
     int
         0 on success, 1 when ``verify`` finds a counterexample or ``identify`` no match, 2 for
-        bad input (one line on stderr, no traceback).
+        bad input (one line on stderr, no traceback), :data:`EXIT_INTERNAL` (4) for an
+        internal error (one line too), 130 for Ctrl-C.
 
     Examples
     --------
@@ -406,6 +411,14 @@ def main(argv: Sequence[str] | None = None) -> int:
               "set a lower catalan.set_memory_limit so that such work is refused up front)",
               file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"catalan {args.command}: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:
+        text = " ".join(str(exc).split())
+        print(f"catalan {args.command}: internal error: {type(exc).__name__}: {text} (a bug: "
+              f"please report it with the command line)", file=sys.stderr)
+        return EXIT_INTERNAL
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -32,6 +32,7 @@ from catalan.families import (
 )
 from catalan.families._base import set_renderer
 from catalan.layout import polygon_points, tree_layout
+from catalan.limits import check_fits
 
 if TYPE_CHECKING:
     from matplotlib.artist import Artist
@@ -234,15 +235,42 @@ def to_svg(obj: CatalanObject, **style: Any) -> str:
     return buffer.getvalue()
 
 
+#: The resolutions :func:`to_png` accepts (FreeType cannot size text below about 10 dpi).
+MIN_DPI, MAX_DPI = 10, 2400
+
+
 def to_png(obj: CatalanObject, *, dpi: float = 100, **style: Any) -> bytes:
     """The drawing of ``obj`` (:func:`draw`, with ``style``) as PNG bytes.
+
+    ``dpi`` is a real number in ``[MIN_DPI, MAX_DPI]``; the image (4 bytes a pixel of the
+    figure at that resolution) must fit in the memory limit (:func:`catalan.set_memory_limit`),
+    checked before it is rendered.
+
+    Raises
+    ------
+    TypeError
+        If ``dpi`` is not a real number (a bool included).
+    ValueError
+        If ``dpi`` is outside ``[MIN_DPI, MAX_DPI]``.
+    catalan.TooLarge
+        If the image would not fit in the memory limit.
 
     >>> import catalan
     >>> to_png(catalan.DyckPath.parse("1100"))[:4]
     b'\\x89PNG'
     """
+    if isinstance(dpi, bool) or not isinstance(dpi, (int, float)) or isinstance(dpi, complex):
+        msg = f"dpi must be a real number, got {dpi!r} of type {type(dpi).__name__}"
+        raise TypeError(msg)
+    if not MIN_DPI <= dpi <= MAX_DPI:  # FreeType cannot size text below ~10 dpi
+        msg = f"dpi must lie in [{MIN_DPI}, {MAX_DPI}], got {dpi!r}"
+        raise ValueError(msg)
+    fig = _figure(obj, **style)
+    width, height = fig.get_size_inches()
+    check_fits(int(4 * math.ceil(width * dpi + 2) * math.ceil(height * dpi + 2)),
+               f"a PNG of {width:.1f} x {height:.1f} inches at {dpi} dpi")
     buffer = io.BytesIO()
-    _figure(obj, **style).savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
+    fig.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
     return buffer.getvalue()
 
 

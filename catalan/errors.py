@@ -6,7 +6,7 @@ each concern has its own subclass so that callers can be precise.
 
 from __future__ import annotations
 
-__all__ = ["InvalidObject", "TooLarge", "UnknownFamily", "WrongFamily"]
+__all__ = ["ArgumentTypeError", "InvalidObject", "TooLarge", "UnknownFamily", "WrongFamily"]
 
 
 class InvalidObject(ValueError):
@@ -23,6 +23,13 @@ class UnknownFamily(ValueError):
 
 class WrongFamily(TypeError):
     """An object of another family than the one the function or statistic was made for."""
+
+
+class ArgumentTypeError(TypeError):
+    """An argument of the wrong type (``None``, a number or a dict where a sequence belongs, ...).
+
+    The message names the argument, what was given and what is accepted.
+    """
 
 
 class TooLarge(ValueError):

@@ -27,7 +27,7 @@ from itertools import combinations, pairwise
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
-from catalan._checks import check_size
+from catalan._checks import check_size, expects
 from catalan.bijections.maps import (
     binary_tree_mirror,
     kreweras_complement,
@@ -36,6 +36,7 @@ from catalan.bijections.maps import (
 from catalan.families import BinaryTree, CatalanObject, DyckPath, NoncrossingPartition, family_class
 from catalan.families._preorder import tree_links
 from catalan.layout import binary_tree_layout
+from catalan.limits import check_fits
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -105,6 +106,7 @@ def _inorder_children(tree: BinaryTree) -> tuple[list[int], list[int]]:
     return left, right
 
 
+@expects(BinaryTree)
 def tamari_right_sizes(tree: BinaryTree) -> tuple[int, ...]:
     """The number of nodes in the right subtree of each node, nodes in in-order (Huang-Tamari).
 
@@ -174,6 +176,7 @@ def _tree_from_right_sizes(sizes: tuple[int, ...] | list[int]) -> BinaryTree:
     return BinaryTree._from_trusted(tuple(code))
 
 
+@expects(BinaryTree, BinaryTree)
 def tamari_leq(s: BinaryTree, t: BinaryTree) -> bool:
     """Whether ``s <= t`` in the Tamari lattice (t is reached from s by right rotations). O(n).
 
@@ -184,6 +187,7 @@ def tamari_leq(s: BinaryTree, t: BinaryTree) -> bool:
     return all(a <= b for a, b in zip(tamari_right_sizes(s), tamari_right_sizes(t)))
 
 
+@expects(BinaryTree, BinaryTree)
 def tamari_meet(s: BinaryTree, t: BinaryTree) -> BinaryTree:
     """The greatest tree below both in the Tamari lattice: componentwise minimum of the
     in-order right-subtree sizes (Huang and Tamari 1972). O(n).
@@ -202,6 +206,7 @@ def tamari_meet(s: BinaryTree, t: BinaryTree) -> BinaryTree:
                                                               tamari_right_sizes(t))])
 
 
+@expects(BinaryTree, BinaryTree)
 def tamari_join(s: BinaryTree, t: BinaryTree) -> BinaryTree:
     """The least tree above both in the Tamari lattice: the mirror of the meet of the mirrors
     (the mirror image reverses the order). O(n).
@@ -232,6 +237,7 @@ def _steps_of_heights(heights: list[int]) -> DyckPath:
     return DyckPath._from_trusted(tuple(int(b > a) for a, b in pairwise(heights)))
 
 
+@expects(DyckPath, DyckPath)
 def stanley_leq(p: DyckPath, q: DyckPath) -> bool:
     """Whether p lies weakly below q at every step (the Stanley lattice). O(n).
 
@@ -242,6 +248,7 @@ def stanley_leq(p: DyckPath, q: DyckPath) -> bool:
     return all(a <= b for a, b in zip(p.heights(), q.heights()))
 
 
+@expects(DyckPath, DyckPath)
 def stanley_meet(p: DyckPath, q: DyckPath) -> DyckPath:
     """The pointwise minimum of the two paths' heights (a Dyck path). O(n).
 
@@ -262,6 +269,7 @@ def stanley_meet(p: DyckPath, q: DyckPath) -> DyckPath:
     return _steps_of_heights([min(a, b) for a, b in zip(p.heights(), q.heights())])
 
 
+@expects(DyckPath, DyckPath)
 def stanley_join(p: DyckPath, q: DyckPath) -> DyckPath:
     """The pointwise maximum of the two paths' heights (a Dyck path). O(n).
 
@@ -287,6 +295,7 @@ def _owner(p: NoncrossingPartition) -> list[int]:
     return owner
 
 
+@expects(NoncrossingPartition, NoncrossingPartition)
 def kreweras_leq(a: NoncrossingPartition, b: NoncrossingPartition) -> bool:
     """Whether every block of ``a`` lies inside a block of ``b`` (refinement). O(n).
 
@@ -298,6 +307,7 @@ def kreweras_leq(a: NoncrossingPartition, b: NoncrossingPartition) -> bool:
     return all(owner[x] == owner[block[0]] for block in a.blocks for x in block)
 
 
+@expects(NoncrossingPartition, NoncrossingPartition)
 def kreweras_meet(a: NoncrossingPartition, b: NoncrossingPartition) -> NoncrossingPartition:
     """The non-empty intersections of a block of ``a`` with a block of ``b`` (noncrossing, as
     in the lattice of all set partitions). O(n log n).
@@ -322,6 +332,7 @@ def kreweras_meet(a: NoncrossingPartition, b: NoncrossingPartition) -> Noncrossi
     return NoncrossingPartition(parts.values())
 
 
+@expects(NoncrossingPartition, NoncrossingPartition)
 def kreweras_join(a: NoncrossingPartition, b: NoncrossingPartition) -> NoncrossingPartition:
     """The least noncrossing partition coarser than both: ``K^(-1)(K(a) meet K(b))``, since the
     Kreweras complement K reverses refinement. O(n log n).
@@ -544,6 +555,10 @@ def count_intervals(graph: nx.DiGraph) -> int:
     ------
     ValueError
         If the graph has a cycle (it is not an order).
+    TypeError
+        If ``graph`` is not a :class:`networkx.DiGraph` (an undirected graph included).
+    catalan.TooLarge
+        If the ``V^2`` bits of the up-sets do not fit in the memory limit.
 
     >>> import networkx as nx
     >>> count_intervals(nx.DiGraph([(0, 1), (1, 2)]))  # a chain of 3: 3 + 2 + 1
@@ -551,6 +566,13 @@ def count_intervals(graph: nx.DiGraph) -> int:
     """
     import networkx as nx
 
+    if not isinstance(graph, nx.DiGraph):
+        msg = (f"count_intervals takes a networkx.DiGraph (a Hasse diagram), got {graph!r:.60} "
+               f"of type {type(graph).__name__}")
+        raise TypeError(msg)
+    # the up-sets are V bit sets of V bits each
+    check_fits(graph.number_of_nodes() ** 2 // 8 + 64 * graph.number_of_nodes(),
+               f"the up-sets of a {graph.number_of_nodes():,}-node order")
     try:
         order = list(nx.topological_sort(graph))
     except nx.NetworkXUnfeasible:

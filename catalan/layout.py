@@ -8,12 +8,14 @@ from __future__ import annotations
 
 import math
 
+from catalan._checks import expects
 from catalan.families import BinaryTree, OrderedTree
 from catalan.families._preorder import tree_links
 
 __all__ = ["binary_tree_layout", "ordered_tree_layout", "polygon_points", "tree_layout"]
 
 
+@expects(OrderedTree)
 def ordered_tree_layout(tree: OrderedTree) -> tuple[list[float], list[int], list[int]]:
     """``(x, depth, parent)`` of the nodes in preorder: leaves at consecutive x, each parent
     midway between its first and last child. O(n), iterative.
@@ -44,6 +46,7 @@ def ordered_tree_layout(tree: OrderedTree) -> tuple[list[float], list[int], list
     return xs, depth, parent
 
 
+@expects(BinaryTree)
 def binary_tree_layout(tree: BinaryTree) -> tuple[list[float], list[int], list[int]]:
     """``(x, depth, parent)`` of the nodes in preorder, x being the in-order position (so a left
     child is left of its parent, a right child right of it). O(n), iterative.

@@ -360,7 +360,13 @@ def check_array_size(n: object) -> int:
 
 def _as_bits(words: ArrayLike, n: int) -> NDArray[np.uint8]:
     """Words as a (k, 2n) uint8 array of 0/1, from packed uint64 (1-d) or 0/1 rows (2-d)."""
-    arr = np.asarray(words)
+    try:
+        arr = np.asarray(words)
+    except (ValueError, TypeError, OverflowError):  # ragged rows, or entries numpy cannot hold
+        shown = repr(words) if len(repr(words)) <= 60 else repr(words)[:57] + "..."
+        msg = (f"words must be a 1-d array of packed integers or a 2-d array of shape (k, {2 * n})"
+               f" with rows of equal length; got {shown}")
+        raise ValueError(msg) from None
     if arr.ndim == 1 and arr.size == 0:
         return np.zeros((0, 2 * n), dtype=np.uint8)
     if arr.ndim == 1:

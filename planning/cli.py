@@ -28,6 +28,7 @@ import math
 import re
 import sys
 import warnings
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -241,7 +242,7 @@ def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | No
         print(f"no collision-free path found: {res.reason}")
     grid_length = res.references.get("grid")
     any_angle = res.references.get("any_angle")
-    if grid_length is not None and math.isfinite(grid_length) and res.feasible:
+    if grid_length is not None and math.isfinite(grid_length) and grid_length > 0 and res.feasible:
         print(f"8-connected optimum {grid_length:.4f} (ratio {res.length / grid_length:.4f}), "
               f"any-angle shortest {any_angle:.4f} (ratio {res.length / any_angle:.4f})")
     if opt is not None and opt.feasible:
@@ -343,8 +344,19 @@ def _one_line_warning(message: Warning | str, category: type[Warning], *_args: A
     print(f"catalan-plan: warning: {text}", file=sys.stderr)
 
 
+#: Exit status of a run interrupted because a worker process died (killed, out of memory).
+EXIT_INTERRUPTED = 3
+#: Exit status of an unexpected internal error (reported in one line, never a traceback).
+EXIT_INTERNAL = 4
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run ``catalan-plan`` with ``argv`` (default ``sys.argv[1:]``); return the exit status.
+
+    The exit status is 0 on success, 1 when a command ran but found no answer (no path), 2
+    for bad input, :data:`EXIT_INTERRUPTED` (3) when a worker process died (the study keeps
+    its finished runs; ``--resume`` continues), :data:`EXIT_INTERNAL` (4) for an internal
+    error, 130 for Ctrl-C. Every error is one line on stderr, never a traceback.
 
     Examples
     --------
@@ -372,6 +384,16 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("catalan-plan: interrupted (a study continues with --resume)", file=sys.stderr)
         return 130
+    except BrokenProcessPool:
+        print("catalan-plan: interrupted: a worker process died (killed, or out of memory); "
+              "the runs finished so far are kept, a study continues with --resume",
+              file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except Exception as exc:
+        text = " ".join(str(exc).split())
+        print(f"catalan-plan: internal error: {type(exc).__name__}: {text} (a bug: please "
+              f"report it with the command line)", file=sys.stderr)
+        return EXIT_INTERNAL
 
 
 if __name__ == "__main__":

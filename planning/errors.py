@@ -26,11 +26,13 @@ __all__ = [
     "ObjectiveValueError",
     "OptimizerError",
     "PathOptionError",
+    "ProposalError",
     "ScenarioError",
     "StoreError",
     "StoreLocked",
     "StoreWarning",
     "StudyError",
+    "StudyTypeError",
     "UnknownMethod",
 ]
 
@@ -195,6 +197,13 @@ class AskTellError(RuntimeError):
     """
 
 
+class ProposalError(AskTellError):
+    """An optimizer proposed points the driver will not evaluate: not finite, outside the bounds, or not numbers.
+
+    The message names the optimizer (a user-registered one's bug, never the objective's).
+    """
+
+
 # -- studies ----------------------------------------------------------------------------------
 class StudyError(ValueError):
     """A bad study configuration: unknown map or method, bad runs, budget, seed or option.
@@ -207,6 +216,10 @@ class StudyError(ValueError):
     ...
     planning.errors.StudyError: unknown benchmark map 'map99'; choose map01 .. map20 or pass GridMap objects
     """
+
+
+class StudyTypeError(StudyError, TypeError):
+    """A study argument of the wrong type (a number where a list of maps belongs, ...)."""
 
 
 class ConfigMismatch(StudyError):

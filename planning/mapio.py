@@ -242,6 +242,11 @@ def read_image(path: Path, *, threshold: float = 0.5) -> np.ndarray:
     >>> read_image(target)
     array([[ True, False]])
     """
+    if isinstance(threshold, (bool, np.bool_)) or not isinstance(threshold, (int, float,
+                                                                        np.integer, np.floating)):
+        msg = (f"threshold must be a real number in (0, 1], got {threshold!r} of type "
+               f"{type(threshold).__name__}")
+        raise MapTypeError(msg)
     if not (0.0 < threshold <= 1.0):
         msg = f"threshold must be in (0, 1]; got {threshold!r}"
         raise MapError(msg)

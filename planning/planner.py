@@ -193,9 +193,14 @@ class PlanResult:
 
     @property
     def gap(self) -> float:
-        """``length / optimum - 1``: ``inf`` if infeasible, ``nan`` without a feasible optimum."""
+        """``length / optimum - 1``: ``inf`` if infeasible, ``nan`` without a feasible optimum.
+
+        A zero-length optimum (start = goal) has gap 0 for a zero-length path, else ``inf``.
+        """
         if self.optimum is None or not self.optimum.feasible:
             return float("nan")
+        if self.optimum.length == 0:
+            return 0.0 if self.length == 0 else float("inf")
         return self.length / self.optimum.length - 1.0
 
     def evaluations_to_feasible(self) -> int | None:

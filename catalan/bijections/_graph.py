@@ -9,6 +9,7 @@ cheapest chain of default bijections (Dijkstra on ``cost``) or follows a named r
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from itertools import pairwise
@@ -255,10 +256,11 @@ def bijection_graph() -> nx.DiGraph:
 
 
 def _step(bijection: Bijection, current: str) -> tuple[Callable[[Any], Any], str]:
+    # convert checks the object's family first: the chain calls the maps without their checks
     if bijection.source == current:
-        return bijection.forward, bijection.target
+        return inspect.unwrap(bijection.forward), bijection.target
     if bijection.target == current:
-        return bijection.inverse, bijection.source
+        return inspect.unwrap(bijection.inverse), bijection.source
     msg = (f"the bijection {bijection.name!r} joins {bijection.source!r} and {bijection.target!r}; "
            f"it cannot be applied to a {current!r} object")
     raise InvalidRoute(msg)
@@ -327,6 +329,10 @@ def route(source: str | type[CatalanObject], target: str | type[CatalanObject],
 
 def _resolve(src: str, dst: str, via: str | Iterable[str]) -> list[tuple[str, str, str, Callable]]:
     graph = _graph()
+    if not isinstance(via, (str, list, tuple)):
+        msg = (f"via must be a family or bijection name, or a list of them, got {via!r} of type "
+               f"{type(via).__name__}")
+        raise InvalidRoute(msg)
     items = [via] if isinstance(via, str) else list(via)
     steps = []
     current = src

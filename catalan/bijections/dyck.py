@@ -5,6 +5,7 @@ Each one reads the Dyck word once, left to right, with at most one stack: O(n), 
 
 from __future__ import annotations
 
+from catalan._checks import expects
 from catalan.bijections._graph import Bijection, register_bijection
 from catalan.families import (
     AvoidingPermutation,
@@ -28,6 +29,7 @@ __all__ = [
 _dyck = DyckPath._from_trusted
 
 
+@expects(DyckPath)
 def dyck_path_to_noncrossing_matching(path: DyckPath) -> NoncrossingMatching:
     """Match each down step with the latest unmatched up step: arcs join the positions 1..2n.
 
@@ -43,6 +45,7 @@ def dyck_path_to_noncrossing_matching(path: DyckPath) -> NoncrossingMatching:
     return NoncrossingMatching._from_dyck_word(path.steps)
 
 
+@expects(NoncrossingMatching)
 def noncrossing_matching_to_dyck_path(matching: NoncrossingMatching) -> DyckPath:
     """Inverse of :func:`dyck_path_to_noncrossing_matching`: up at left ends, down at right ends.
 
@@ -52,6 +55,7 @@ def noncrossing_matching_to_dyck_path(matching: NoncrossingMatching) -> DyckPath
     return _dyck(matching._dyck_word())
 
 
+@expects(DyckPath)
 def dyck_path_to_young_tableau(path: DyckPath) -> YoungTableau:
     """Put the positions of the up steps in the top row and those of the down steps below.
 
@@ -66,6 +70,7 @@ def dyck_path_to_young_tableau(path: DyckPath) -> YoungTableau:
     return YoungTableau._from_dyck_word(path.steps)
 
 
+@expects(YoungTableau)
 def young_tableau_to_dyck_path(tableau: YoungTableau) -> DyckPath:
     """Inverse of :func:`dyck_path_to_young_tableau`: i is an up step iff it is in the top row.
 
@@ -75,6 +80,7 @@ def young_tableau_to_dyck_path(tableau: YoungTableau) -> DyckPath:
     return _dyck(tableau._dyck_word())
 
 
+@expects(DyckPath)
 def dyck_path_to_noncrossing_partition(path: DyckPath) -> NoncrossingPartition:
     """Biane's bijection: the i-th up step is element i, and each maximal run of k down steps
     closes a block made of the k latest elements not yet in a block.
@@ -94,6 +100,7 @@ def dyck_path_to_noncrossing_partition(path: DyckPath) -> NoncrossingPartition:
     return NoncrossingPartition._from_dyck_word(path.steps)
 
 
+@expects(NoncrossingPartition)
 def noncrossing_partition_to_dyck_path(partition: NoncrossingPartition) -> DyckPath:
     """Inverse of :func:`dyck_path_to_noncrossing_partition`: for i = 1..n, U, then ``D^|B|`` if i = max B.
 
@@ -103,6 +110,7 @@ def noncrossing_partition_to_dyck_path(partition: NoncrossingPartition) -> DyckP
     return _dyck(partition._dyck_word())
 
 
+@expects(AvoidingPermutation)
 def avoiding_permutation_to_dyck_path(permutation: AvoidingPermutation) -> DyckPath:
     """Stack sorting: an up step for each push, a down step for each pop (Knuth 1968).
 
@@ -119,6 +127,7 @@ def avoiding_permutation_to_dyck_path(permutation: AvoidingPermutation) -> DyckP
     return _dyck(permutation._dyck_word())
 
 
+@expects(DyckPath)
 def dyck_path_to_avoiding_permutation(path: DyckPath) -> AvoidingPermutation:
     """Inverse of :func:`avoiding_permutation_to_dyck_path`: the k-th down step pops the value k.
 

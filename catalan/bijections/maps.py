@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from catalan._checks import is_integer
+from catalan._checks import expects, is_integer
 from catalan.bijections.automorphisms import Automorphism, register_automorphism
 from catalan.bijections.trees import mirror_code
 from catalan.families import BinaryTree, DyckPath, NoncrossingPartition, OrderedTree
@@ -44,6 +44,7 @@ class InvalidAreaSequence(InvalidDyckPath):
 
 
 # -- area sequences ------------------------------------------------------------------------------
+@expects(DyckPath)
 def dyck_path_to_area_sequence(path: DyckPath) -> tuple[int, ...]:
     """The area sequence ``(a_1, ..., a_n)``: ``a_i`` is the height before the i-th up step.
 
@@ -116,6 +117,7 @@ def area_sequence_to_dyck_path(sequence: Iterable[int]) -> DyckPath:
 
 
 # -- the zeta map --------------------------------------------------------------------------------
+@expects(DyckPath)
 def zeta_map(path: DyckPath) -> DyckPath:
     """Haglund's zeta map: ``(area, dinv)`` of the path become ``(bounce, area)`` of the image.
 
@@ -161,6 +163,7 @@ def zeta_map(path: DyckPath) -> DyckPath:
     return _dyck(tuple(steps))
 
 
+@expects(DyckPath)
 def zeta_map_inverse(path: DyckPath) -> DyckPath:
     """Inverse of :func:`zeta_map`: rebuild the area sequence level by level from the image.
 
@@ -216,6 +219,7 @@ def zeta_map_inverse(path: DyckPath) -> DyckPath:
 
 
 # -- reversal and mirrors ------------------------------------------------------------------------
+@expects(DyckPath)
 def dyck_path_reverse(path: DyckPath) -> DyckPath:
     """The path read backwards (its mirror image): step ``2n - 1 - i`` flipped. An involution, O(n).
 
@@ -230,6 +234,7 @@ def dyck_path_reverse(path: DyckPath) -> DyckPath:
     return _dyck(tuple(1 - s for s in reversed(path.steps)))
 
 
+@expects(BinaryTree)
 def binary_tree_mirror(tree: BinaryTree) -> BinaryTree:
     """The mirror image: left and right subtrees exchanged at every node. An involution, O(n).
 
@@ -243,6 +248,7 @@ def binary_tree_mirror(tree: BinaryTree) -> BinaryTree:
     return BinaryTree._from_trusted(mirror_code(tree.code()))
 
 
+@expects(OrderedTree)
 def ordered_tree_mirror(tree: OrderedTree) -> OrderedTree:
     """The mirror image: the children of every node in reverse order. An involution, O(n).
 
@@ -267,6 +273,7 @@ def ordered_tree_mirror(tree: OrderedTree) -> OrderedTree:
 
 
 # -- the Lalanne-Kreweras involution -------------------------------------------------------------
+@expects(DyckPath)
 def lalanne_kreweras(path: DyckPath) -> DyckPath:
     """The Lalanne-Kreweras involution: double rises and double falls become the image's runs.
 
@@ -339,6 +346,7 @@ def _partition_of_cycles(perm: list[int]) -> NoncrossingPartition:
     return NoncrossingPartition._from_trusted(partition_blocks_to_dyck(blocks))
 
 
+@expects(NoncrossingPartition)
 def kreweras_complement(partition: NoncrossingPartition) -> NoncrossingPartition:
     """The Kreweras complement: the coarsest partition of the primed points that crosses no block.
 
@@ -372,6 +380,7 @@ def kreweras_complement(partition: NoncrossingPartition) -> NoncrossingPartition
     return _partition_of_cycles([0, *(pred[x % n + 1] for x in range(1, n + 1))])
 
 
+@expects(NoncrossingPartition)
 def kreweras_complement_inverse(partition: NoncrossingPartition) -> NoncrossingPartition:
     """Inverse of :func:`kreweras_complement`: the cycles of ``i -> K^(-1)(i) + 1`` (mod n). O(n).
 

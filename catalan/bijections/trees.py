@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from catalan._checks import expects
 from catalan.bijections._graph import Bijection, register_bijection
 from catalan.families import BinaryTree, DyckPath, LukasiewiczWord, OrderedTree, Triangulation
 from catalan.families._preorder import subtree_ends
@@ -86,6 +87,7 @@ def contour_word_to_degrees(steps: Sequence[int]) -> tuple[int, ...]:
     return tuple(degrees)
 
 
+@expects(OrderedTree)
 def ordered_tree_to_dyck_path(tree: OrderedTree) -> DyckPath:
     """The contour (depth-first walk) of the tree: an up step down each edge, a down step back up.
 
@@ -101,6 +103,7 @@ def ordered_tree_to_dyck_path(tree: OrderedTree) -> DyckPath:
     return _dyck(contour_word(tree.preorder_degrees()))
 
 
+@expects(DyckPath)
 def dyck_path_to_ordered_tree(path: DyckPath) -> OrderedTree:
     """Inverse of :func:`ordered_tree_to_dyck_path`.
 
@@ -111,6 +114,7 @@ def dyck_path_to_ordered_tree(path: DyckPath) -> OrderedTree:
 
 
 # -- ordered trees and Lukasiewicz words ---------------------------------------------------------
+@expects(OrderedTree)
 def ordered_tree_to_lukasiewicz_word(tree: OrderedTree) -> LukasiewiczWord:
     """The preorder degree sequence of the tree (the tuple ``t`` of Parque's paper). O(n).
 
@@ -123,6 +127,7 @@ def ordered_tree_to_lukasiewicz_word(tree: OrderedTree) -> LukasiewiczWord:
     return _luka(tree.preorder_degrees())
 
 
+@expects(LukasiewiczWord)
 def lukasiewicz_word_to_ordered_tree(word: LukasiewiczWord) -> OrderedTree:
     """Inverse of :func:`ordered_tree_to_lukasiewicz_word`.
 
@@ -133,6 +138,7 @@ def lukasiewicz_word_to_ordered_tree(word: LukasiewiczWord) -> OrderedTree:
 
 
 # -- ordered trees and binary trees: the rotation correspondence ---------------------------------
+@expects(OrderedTree)
 def ordered_tree_to_binary_tree(tree: OrderedTree) -> BinaryTree:
     """The rotation correspondence: first child becomes left child, next sibling becomes right child.
 
@@ -150,6 +156,7 @@ def ordered_tree_to_binary_tree(tree: OrderedTree) -> BinaryTree:
     return _binary_tree((*contour_word(tree.preorder_degrees()), 0))
 
 
+@expects(BinaryTree)
 def binary_tree_to_ordered_tree(tree: BinaryTree) -> OrderedTree:
     """Inverse of :func:`ordered_tree_to_binary_tree`: left child = first child, right = next sibling.
 
@@ -181,6 +188,7 @@ def mirror_code(code: Sequence[int]) -> tuple[int, ...]:
     return tuple(out)
 
 
+@expects(BinaryTree)
 def binary_tree_to_dyck_path_1L0R(tree: BinaryTree) -> DyckPath:
     """The ``1L0R`` word: ``D(empty) = ()``, ``D(T) = 1 D(left) 0 D(right)``. O(n).
 
@@ -196,6 +204,7 @@ def binary_tree_to_dyck_path_1L0R(tree: BinaryTree) -> DyckPath:
     return _dyck(tree._dyck_word())  # the extended preorder code without its last 0
 
 
+@expects(DyckPath)
 def dyck_path_to_binary_tree_1L0R(path: DyckPath) -> BinaryTree:
     """Inverse of :func:`binary_tree_to_dyck_path_1L0R` (first-return decomposition ``1 L 0 R``).
 
@@ -205,6 +214,7 @@ def dyck_path_to_binary_tree_1L0R(path: DyckPath) -> BinaryTree:
     return BinaryTree._from_dyck_word(path.steps)
 
 
+@expects(BinaryTree)
 def binary_tree_to_dyck_path_1R0L(tree: BinaryTree) -> DyckPath:
     """The ``1R0L`` word: ``D(empty) = ()``, ``D(T) = 1 D(right) 0 D(left)``. O(n).
 
@@ -218,6 +228,7 @@ def binary_tree_to_dyck_path_1R0L(tree: BinaryTree) -> DyckPath:
     return _dyck(mirror_code(tree.code())[:-1])
 
 
+@expects(DyckPath)
 def dyck_path_to_binary_tree_1R0L(path: DyckPath) -> BinaryTree:
     """Inverse of :func:`binary_tree_to_dyck_path_1R0L` (decomposition ``1 R 0 L``).
 
@@ -228,6 +239,7 @@ def dyck_path_to_binary_tree_1R0L(path: DyckPath) -> BinaryTree:
 
 
 # -- triangulations and binary trees: the dual tree ----------------------------------------------
+@expects(Triangulation)
 def triangulation_to_binary_tree(triangulation: Triangulation) -> BinaryTree:
     """The dual binary tree: one node per triangle, rooted at the triangle on the side (0, n + 1).
 
@@ -244,6 +256,7 @@ def triangulation_to_binary_tree(triangulation: Triangulation) -> BinaryTree:
     return _binary_tree(triangulation.dual_code())
 
 
+@expects(BinaryTree)
 def binary_tree_to_triangulation(tree: BinaryTree) -> Triangulation:
     """Inverse of :func:`triangulation_to_binary_tree`. O(n).
 

@@ -5,6 +5,7 @@ Each map is a letter-by-letter translation or a run-length recoding: one O(n) pa
 
 from __future__ import annotations
 
+from catalan._checks import expects
 from catalan.bijections._graph import Bijection, register_bijection
 from catalan.families import DyckPath, LatticePath, LukasiewiczWord, Parentheses
 from catalan.families._preorder import dyck_to_lukasiewicz
@@ -26,6 +27,7 @@ _TO_PAREN = str.maketrans("10", "()")
 _TO_NE = str.maketrans("10", "NE")
 
 
+@expects(DyckPath)
 def dyck_path_to_parentheses(path: DyckPath) -> Parentheses:
     """Write each up step as ``(`` and each down step as ``)``. O(n).
 
@@ -35,6 +37,7 @@ def dyck_path_to_parentheses(path: DyckPath) -> Parentheses:
     return _paren(str(path).translate(_TO_PAREN))
 
 
+@expects(Parentheses)
 def parentheses_to_dyck_path(parens: Parentheses) -> DyckPath:
     """Inverse of :func:`dyck_path_to_parentheses`: ``(`` is an up step, ``)`` a down step.
 
@@ -44,6 +47,7 @@ def parentheses_to_dyck_path(parens: Parentheses) -> DyckPath:
     return _dyck(parens._dyck_word())
 
 
+@expects(DyckPath)
 def dyck_path_to_lattice_path(path: DyckPath) -> LatticePath:
     """Write each up step as ``N`` (north) and each down step as ``E`` (east). O(n).
 
@@ -56,6 +60,7 @@ def dyck_path_to_lattice_path(path: DyckPath) -> LatticePath:
     return _lattice(str(path).translate(_TO_NE))
 
 
+@expects(LatticePath)
 def lattice_path_to_dyck_path(path: LatticePath) -> DyckPath:
     """Inverse of :func:`dyck_path_to_lattice_path`.
 
@@ -65,6 +70,7 @@ def lattice_path_to_dyck_path(path: LatticePath) -> DyckPath:
     return _dyck(path._dyck_word())
 
 
+@expects(LukasiewiczWord)
 def lukasiewicz_word_to_lattice_path(word: LukasiewiczWord) -> LatticePath:
     """Parque's encoding: column x of the lattice path rises by ``t_x``, then the path steps east.
 
@@ -84,6 +90,7 @@ def lukasiewicz_word_to_lattice_path(word: LukasiewiczWord) -> LatticePath:
     return _lattice("".join("N" * d + "E" for d in word.degrees[:-1]))
 
 
+@expects(LatticePath)
 def lattice_path_to_lukasiewicz_word(path: LatticePath) -> LukasiewiczWord:
     """Inverse of :func:`lukasiewicz_word_to_lattice_path`: count the ``N`` before each ``E``.
 

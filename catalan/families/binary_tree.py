@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from typing import TYPE_CHECKING
 
-from catalan._checks import is_integer
+from catalan._checks import is_integer, sequence_arg
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, batch_factory, trusted_factory
 from catalan.families._preorder import binary_code_blocks, subtree_ends, tree_links
@@ -121,7 +121,7 @@ class BinaryTree(CatalanObject):
         >>> BinaryTree.from_code((1, 1, 0, 0, 0)) == BinaryTree(BinaryTree())
         True
         """
-        values = tuple(code)
+        values = sequence_arg(code, "the code of a BinaryTree")
         pending = 1
         for i, b in enumerate(values):
             if not is_integer(b) or b not in (0, 1):

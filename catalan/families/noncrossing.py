@@ -17,7 +17,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Iterator, Sequence
 
-from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value
+from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value, sequence_arg
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
 from catalan.families.words import balanced_words
@@ -181,9 +181,9 @@ class NoncrossingPartition(CatalanObject):
 
     def __init__(self, blocks: Iterable[Iterable[int]] = ()) -> None:
         raw = []
-        for k, block in enumerate(blocks):
+        for k, block in enumerate(sequence_arg(blocks, "the blocks of a NoncrossingPartition")):
             try:
-                items = tuple(block)
+                items = sequence_arg(block, f"block {k}")
             except TypeError:
                 msg = f"block {k} is {block!r}, not an iterable of integers"
                 raise InvalidNoncrossingPartition(msg) from None
@@ -361,7 +361,7 @@ class NoncrossingMatching(CatalanObject):
 
     def __init__(self, arcs: Iterable[tuple[int, int]] = ()) -> None:
         pairs = []
-        for k, item in enumerate(arcs):
+        for k, item in enumerate(sequence_arg(arcs, "the arcs of a NoncrossingMatching")):
             try:
                 i, j = item
             except (TypeError, ValueError):

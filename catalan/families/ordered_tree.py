@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 from typing import TYPE_CHECKING
 
-from catalan._checks import MAX_TOKEN_DIGITS, natural_token_value
+from catalan._checks import MAX_TOKEN_DIGITS, natural_token_value, sequence_arg
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, batch_factory, trusted_factory
 from catalan.families._preorder import (
@@ -88,7 +88,7 @@ class OrderedTree(CatalanObject):
     _ctx: list
 
     def __init__(self, children: Iterable[OrderedTree] = ()) -> None:
-        kids = tuple(children)
+        kids = sequence_arg(children, "the children of an OrderedTree")
         code = [len(kids)]
         for i, child in enumerate(kids):
             if not isinstance(child, OrderedTree):
@@ -116,7 +116,7 @@ class OrderedTree(CatalanObject):
         ...
         catalan.families.ordered_tree.InvalidOrderedTree: the preorder degrees (1, 0, 0) describes a complete tree after 2 entries; entry 2 (0) and the 0 after it are extra
         """
-        values = tuple(degrees)
+        values = sequence_arg(degrees, "the degrees")
         code = check_lukasiewicz(values, InvalidOrderedTree, f"the preorder degrees {values!r}")
         return OrderedTree._from_trusted(code)
 
@@ -347,7 +347,7 @@ class LukasiewiczWord(CatalanObject):
     degrees: tuple[int, ...]
 
     def __init__(self, degrees: Iterable[int] = (0,)) -> None:
-        values = tuple(degrees)
+        values = sequence_arg(degrees, "the degrees")
         _set(self, "degrees", check_lukasiewicz(values, InvalidLukasiewiczWord, f"the word {values!r}"))
 
     def _code(self) -> tuple[int, ...]:

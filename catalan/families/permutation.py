@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Sequence
 
-from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value
+from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value, sequence_arg
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
 from catalan.families.words import balanced_words
@@ -113,7 +113,7 @@ class AvoidingPermutation(CatalanObject):
     _word: tuple[int, ...]
 
     def __init__(self, values: Iterable[int] = ()) -> None:
-        vals = tuple(values)
+        vals = sequence_arg(values, "the values of an AvoidingPermutation")
         n = len(vals)
         where = [-1] * (n + 1)
         for i, v in enumerate(vals):

@@ -11,6 +11,7 @@ from catalan._checks import MAX_TOKEN_DIGITS, check_size, is_integer, natural_to
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
 from catalan.families._preorder import binary_code_blocks, subtree_ends
+from catalan.families.binary_tree import BinaryTree
 
 __all__ = ["InvalidTriangulation", "Triangulation"]
 
@@ -136,12 +137,24 @@ class Triangulation(CatalanObject):
     def from_dual_code(cls, code: tuple[int, ...]) -> Triangulation:
         """The triangulation whose dual binary tree has this extended preorder code (trusted).
 
-        The code must be a valid extended preorder code (as :meth:`BinaryTree.code` returns).
+        The code must be a valid extended preorder code (as :meth:`BinaryTree.code` returns);
+        it is checked, O(n).
+
+        Raises
+        ------
+        InvalidTriangulation
+            If ``code`` is not the code of a binary tree.
+        catalan.ArgumentTypeError
+            If ``code`` is not a sequence.
 
         >>> Triangulation.from_dual_code((1, 1, 0, 0, 0))
         Triangulation(2, [(0, 2)])
         """
-        code = tuple(code)
+        try:  # validated: the code of the dual binary tree
+            code = BinaryTree.from_code(code).code()
+        except InvalidObject as exc:
+            msg = f"not the dual code of a triangulation: {exc}"
+            raise InvalidTriangulation(msg) from None
         ends = subtree_ends(code, binary=True)
         n = (len(code) - 1) // 2
         diagonals = []

@@ -8,6 +8,7 @@ line, the tests and the docs) derives its list of statistics from :data:`STATIST
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -114,7 +115,8 @@ def register_statistic(family: str | type[CatalanObject], name: str, func: Calla
     if name in table:
         msg = f"{fam} already has a statistic named {name!r}"
         raise ValueError(msg)
-    stat = Statistic(fam, name, func, description)
+    # the family is checked by Statistic.__call__; the hot loops call the bare function
+    stat = Statistic(fam, name, inspect.unwrap(func), description)
     table[name] = stat
     return stat
 

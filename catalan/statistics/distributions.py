@@ -278,8 +278,15 @@ def generating_function(family: str | type[CatalanObject],
                if variables is not None else
                f"at most {len(VARIABLES)} statistics at once, got {len(stats)}")
         raise ValueError(msg)
+    for name in names:  # sympy.symbols would read "x:3" as a range and "x,y" as two names
+        if not isinstance(name, str):
+            msg = f"a variable name must be a str, got {name!r} of type {type(name).__name__}"
+            raise TypeError(msg)
+        if not (name.isascii() and name.isidentifier()):
+            msg = f"variable name {name!r} is not an ASCII identifier (letters, digits, _)"
+            raise ValueError(msg)
     joint = joint_distribution(fam, stats, n, max_objects=max_objects)
-    gens = sympy.symbols(names)
+    gens = [sympy.Symbol(name) for name in names]
     return sympy.Poly.from_dict(joint, *gens, domain="ZZ")
 
 

@@ -20,6 +20,7 @@ Every statistic is one O(n) pass without recursion (``dinv`` too, with a table o
 
 from __future__ import annotations
 
+from catalan._checks import expects
 from catalan.families import DyckPath, LatticePath, Parentheses
 from catalan.statistics.base import register_statistic
 
@@ -67,6 +68,7 @@ def area_sequence(steps: tuple[int, ...]) -> list[int]:
     return out
 
 
+@expects(DyckPath)
 def dyck_peaks(p: DyckPath) -> int:
     """Peaks: positions i with an up step at i and a down step at i + 1 (Deutsch 1999).
 
@@ -76,12 +78,14 @@ def dyck_peaks(p: DyckPath) -> int:
     return sum(1 for i in range(len(s) - 1) if s[i] and not s[i + 1])
 
 
+@expects(DyckPath)
 def dyck_valleys(p: DyckPath) -> int:
     """Valleys: a down step followed by an up step (one fewer than the peaks when n >= 1)."""
     s = p.steps
     return sum(1 for i in range(len(s) - 1) if not s[i] and s[i + 1])
 
 
+@expects(DyckPath)
 def dyck_returns(p: DyckPath) -> int:
     """Returns (SageMath's touch points): down steps that end on the axis (Deutsch 1999).
 
@@ -95,6 +99,7 @@ def dyck_returns(p: DyckPath) -> int:
     return count
 
 
+@expects(DyckPath)
 def dyck_height(p: DyckPath) -> int:
     """The largest height reached: the maximum of SageMath's ``heights()`` (Deutsch 1999)."""
     h = top = 0
@@ -104,6 +109,7 @@ def dyck_height(p: DyckPath) -> int:
     return top
 
 
+@expects(DyckPath)
 def dyck_area(p: DyckPath) -> int:
     """Area: whole unit cells between the path and the diagonal, the sum of the area sequence.
 
@@ -120,6 +126,7 @@ def dyck_area(p: DyckPath) -> int:
     return area
 
 
+@expects(DyckPath)
 def dyck_bounce(p: DyckPath) -> int:
     """Haglund's bounce: the sum of the x-coordinates j_i of the bounce path's diagonal touches.
 
@@ -144,6 +151,7 @@ def dyck_bounce(p: DyckPath) -> int:
     return total
 
 
+@expects(DyckPath)
 def dyck_dinv(p: DyckPath) -> int:
     """Haglund's dinv: pairs i < j of the area sequence with ``a_i = a_j`` or ``a_i = a_j + 1``.
 
@@ -158,6 +166,7 @@ def dyck_dinv(p: DyckPath) -> int:
     return total
 
 
+@expects(DyckPath)
 def dyck_major_index(p: DyckPath) -> int:
     """Major index (SageMath's): the sum of the positions i of the valleys (0 at i, 1 at i + 1).
 
@@ -167,6 +176,7 @@ def dyck_major_index(p: DyckPath) -> int:
     return sum(i + 1 for i in range(len(s) - 1) if not s[i] and s[i + 1])
 
 
+@expects(DyckPath)
 def dyck_pyramid_weight(p: DyckPath) -> int:
     """Pyramid weight: the sum of the lengths h of the maximal pyramids ``1^h 0^h``.
 
@@ -191,18 +201,21 @@ def dyck_pyramid_weight(p: DyckPath) -> int:
     return total
 
 
+@expects(DyckPath)
 def dyck_double_rises(p: DyckPath) -> int:
     """Double rises: two consecutive up steps (Deutsch 1999)."""
     s = p.steps
     return sum(1 for i in range(len(s) - 1) if s[i] and s[i + 1])
 
 
+@expects(DyckPath)
 def dyck_double_falls(p: DyckPath) -> int:
     """Double falls: two consecutive down steps (Deutsch 1999)."""
     s = p.steps
     return sum(1 for i in range(len(s) - 1) if not s[i] and not s[i + 1])
 
 
+@expects(DyckPath)
 def dyck_initial_rises(p: DyckPath) -> int:
     """Initial rise: the length of the maximal run of up steps at the start (Deutsch 1999)."""
     k = 0
@@ -213,6 +226,7 @@ def dyck_initial_rises(p: DyckPath) -> int:
     return k
 
 
+@expects(DyckPath)
 def dyck_final_falls(p: DyckPath) -> int:
     """Final descent: the length of the maximal run of down steps at the end (Deutsch 1999)."""
     k = 0
@@ -223,6 +237,7 @@ def dyck_final_falls(p: DyckPath) -> int:
     return k
 
 
+@expects(DyckPath)
 def dyck_hills(p: DyckPath) -> int:
     """Hills: peaks at height 1, i.e. factors ``10`` starting on the axis (Deutsch 1999).
 
@@ -237,6 +252,7 @@ def dyck_hills(p: DyckPath) -> int:
     return count
 
 
+@expects(DyckPath)
 def dyck_first_return(p: DyckPath) -> int:
     """Half the position of the first return to the axis (0 for the empty path).
 
@@ -250,6 +266,7 @@ def dyck_first_return(p: DyckPath) -> int:
     return 0
 
 
+@expects(DyckPath)
 def dyck_tunnels(p: DyckPath) -> int:
     """Centred tunnels (SageMath's ``number_of_tunnels()``): matched up/down steps at
     positions i < j with ``i + j = 2n + 1``, i.e. symmetric about the middle of the word.
@@ -269,6 +286,7 @@ def dyck_tunnels(p: DyckPath) -> int:
     return count
 
 
+@expects(DyckPath)
 def dyck_peak_height_sum(p: DyckPath) -> int:
     """The sum of the heights of the peaks (the height after each up step followed by a down)."""
     s = p.steps
@@ -281,6 +299,7 @@ def dyck_peak_height_sum(p: DyckPath) -> int:
 
 
 # -- parentheses and lattice paths ----------------------------------------------------------------
+@expects(Parentheses)
 def parentheses_depth(w: Parentheses) -> int:
     """Nesting depth: the largest number of parentheses open at once."""
     depth = top = 0
@@ -290,11 +309,13 @@ def parentheses_depth(w: Parentheses) -> int:
     return top
 
 
+@expects(Parentheses)
 def parentheses_adjacent_pairs(w: Parentheses) -> int:
     """Occurrences of ``()``: pairs of parentheses with nothing between them."""
     return w.text.count("()")
 
 
+@expects(LatticePath)
 def lattice_area(p: LatticePath) -> int:
     """Whole unit cells between the path and the diagonal.
 
@@ -311,6 +332,7 @@ def lattice_area(p: LatticePath) -> int:
     return area
 
 
+@expects(LatticePath)
 def lattice_touches(p: LatticePath) -> int:
     """Points (k, k) with k >= 1 where the path comes back to the diagonal."""
     x = y = count = 0
@@ -324,6 +346,7 @@ def lattice_touches(p: LatticePath) -> int:
     return count
 
 
+@expects(LatticePath)
 def lattice_height(p: LatticePath) -> int:
     """The largest ``y - x`` on the path: how far it strays from the diagonal."""
     x = y = top = 0

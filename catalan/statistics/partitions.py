@@ -12,6 +12,7 @@ and major index of a standard Young tableau).
 
 from __future__ import annotations
 
+from catalan._checks import expects
 from catalan.families import NoncrossingMatching, NoncrossingPartition, YoungTableau
 from catalan.statistics.base import register_statistic
 
@@ -29,31 +30,37 @@ __all__ = [
 ]
 
 
+@expects(NoncrossingPartition)
 def partition_blocks(p: NoncrossingPartition) -> int:
     """The number of blocks (Narayana distributed; Kreweras 1972)."""
     return len(p.blocks)
 
 
+@expects(NoncrossingPartition)
 def partition_singletons(p: NoncrossingPartition) -> int:
     """Blocks with one element."""
     return sum(1 for b in p.blocks if len(b) == 1)
 
 
+@expects(NoncrossingPartition)
 def partition_largest_block(p: NoncrossingPartition) -> int:
     """The size of a largest block (0 for the empty partition)."""
     return max((len(b) for b in p.blocks), default=0)
 
 
+@expects(NoncrossingPartition)
 def partition_block_of_1(p: NoncrossingPartition) -> int:
     """The size of the block that contains 1 (0 for the empty partition)."""
     return len(p.blocks[0]) if p.blocks else 0  # blocks are sorted by their least element
 
 
+@expects(NoncrossingMatching)
 def matching_short_arcs(m: NoncrossingMatching) -> int:
     """Short arcs: arcs (i, i + 1) joining neighbours."""
     return sum(1 for i, j in m.arcs if j == i + 1)
 
 
+@expects(NoncrossingMatching)
 def matching_outer(m: NoncrossingMatching) -> int:
     """Outer arcs: arcs under no other arc."""
     reach = count = 0
@@ -64,6 +71,7 @@ def matching_outer(m: NoncrossingMatching) -> int:
     return count
 
 
+@expects(NoncrossingMatching)
 def matching_nestings(m: NoncrossingMatching) -> int:
     """Nestings: pairs of arcs one of which lies under the other (i < k < l < j).
 
@@ -80,6 +88,7 @@ def matching_nestings(m: NoncrossingMatching) -> int:
     return total
 
 
+@expects(NoncrossingMatching)
 def matching_depth(m: NoncrossingMatching) -> int:
     """Depth: the largest number of arcs nested one under the other."""
     top = depth = 0
@@ -92,12 +101,14 @@ def matching_depth(m: NoncrossingMatching) -> int:
     return top
 
 
+@expects(YoungTableau)
 def tableau_descents(t: YoungTableau) -> int:
     """Descents: entries i with i + 1 in a lower row (here: i on top, i + 1 below)."""
     top = set(t.rows[0])
     return sum(1 for i in top if i + 1 not in top and i < 2 * t.size)
 
 
+@expects(YoungTableau)
 def tableau_major_index(t: YoungTableau) -> int:
     """Major index: the sum of the descents (Stanley, EC2, 7.19)."""
     top = set(t.rows[0])

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from bisect import bisect_left
 
+from catalan._checks import expects
 from catalan.families import AvoidingPermutation
 from catalan.statistics.base import register_statistic
 
@@ -38,6 +39,7 @@ __all__ = [
 ]
 
 
+@expects(AvoidingPermutation)
 def permutation_runs(p: AvoidingPermutation) -> int:
     """Maximal decreasing runs (factors ``pi(i) > pi(i + 1) > ...``): ascents + 1; 0 if n = 0.
 
@@ -47,6 +49,7 @@ def permutation_runs(p: AvoidingPermutation) -> int:
     return (1 if v else 0) + sum(1 for i in range(len(v) - 1) if v[i] < v[i + 1])
 
 
+@expects(AvoidingPermutation)
 def permutation_components(p: AvoidingPermutation) -> int:
     """Components: the k in 1..n with ``{pi(1), ..., pi(k)} = {1, ..., k}``."""
     top = count = 0
@@ -57,18 +60,21 @@ def permutation_components(p: AvoidingPermutation) -> int:
     return count
 
 
+@expects(AvoidingPermutation)
 def permutation_descents(p: AvoidingPermutation) -> int:
     """Descents: positions i with ``pi(i) > pi(i + 1)``."""
     v = p.values
     return sum(1 for i in range(len(v) - 1) if v[i] > v[i + 1])
 
 
+@expects(AvoidingPermutation)
 def permutation_major_index(p: AvoidingPermutation) -> int:
     """Major index: the sum of the descent positions i (MacMahon)."""
     v = p.values
     return sum(i + 1 for i in range(len(v) - 1) if v[i] > v[i + 1])
 
 
+@expects(AvoidingPermutation)
 def permutation_inversions(p: AvoidingPermutation) -> int:
     """Inversions: pairs of positions i < j with ``pi(i) > pi(j)``. O(n log n) (Fenwick tree)."""
     v = p.values
@@ -89,28 +95,33 @@ def permutation_inversions(p: AvoidingPermutation) -> int:
     return total
 
 
+@expects(AvoidingPermutation)
 def permutation_fixed_points(p: AvoidingPermutation) -> int:
     """Fixed points: i with ``pi(i) = i``."""
     return sum(1 for i, x in enumerate(p.values, start=1) if i == x)
 
 
+@expects(AvoidingPermutation)
 def permutation_excedances(p: AvoidingPermutation) -> int:
     """Excedances: i with ``pi(i) > i``."""
     return sum(1 for i, x in enumerate(p.values, start=1) if x > i)
 
 
+@expects(AvoidingPermutation)
 def permutation_peaks(p: AvoidingPermutation) -> int:
     """Peaks: positions 1 < i < n with ``pi(i - 1) < pi(i) > pi(i + 1)``."""
     v = p.values
     return sum(1 for i in range(1, len(v) - 1) if v[i - 1] < v[i] > v[i + 1])
 
 
+@expects(AvoidingPermutation)
 def permutation_valleys(p: AvoidingPermutation) -> int:
     """Valleys: positions 1 < i < n with ``pi(i - 1) > pi(i) < pi(i + 1)``."""
     v = p.values
     return sum(1 for i in range(1, len(v) - 1) if v[i - 1] > v[i] < v[i + 1])
 
 
+@expects(AvoidingPermutation)
 def permutation_recoils(p: AvoidingPermutation) -> int:
     """Recoils: values i < n such that i + 1 stands to the left of i (descents of the inverse)."""
     where = [0] * (len(p.values) + 2)
@@ -119,6 +130,7 @@ def permutation_recoils(p: AvoidingPermutation) -> int:
     return sum(1 for x in range(1, len(p.values)) if where[x + 1] < where[x])
 
 
+@expects(AvoidingPermutation)
 def permutation_saliances(p: AvoidingPermutation) -> int:
     """Saliances (right-to-left maxima): positions i with ``pi(i) > pi(j)`` for every j > i."""
     top = count = 0
@@ -129,6 +141,7 @@ def permutation_saliances(p: AvoidingPermutation) -> int:
     return count
 
 
+@expects(AvoidingPermutation)
 def permutation_left_to_right_maxima(p: AvoidingPermutation) -> int:
     """Left-to-right maxima: positions i with ``pi(i) > pi(j)`` for every j < i."""
     top = count = 0
@@ -150,16 +163,19 @@ def _longest_increasing(values: tuple[int, ...] | list[int]) -> int:
     return len(tails)
 
 
+@expects(AvoidingPermutation)
 def permutation_lis(p: AvoidingPermutation) -> int:
     """The length of a longest increasing subsequence (Schensted 1961). O(n log n)."""
     return _longest_increasing(p.values)
 
 
+@expects(AvoidingPermutation)
 def permutation_lds(p: AvoidingPermutation) -> int:
     """The length of a longest decreasing subsequence (Schensted 1961). O(n log n)."""
     return _longest_increasing([-x for x in p.values])
 
 
+@expects(AvoidingPermutation)
 def permutation_first_value(p: AvoidingPermutation) -> int:
     """The first entry ``pi(1)`` (0 for the empty permutation)."""
     return p.values[0] if p.values else 0

@@ -17,6 +17,7 @@ hooks); F. Hurtado and M. Noy, "Ears of triangulations and Catalan numbers", Dis
 
 from __future__ import annotations
 
+from catalan._checks import expects
 from catalan.families import BinaryTree, LukasiewiczWord, OrderedTree, Triangulation
 from catalan.families._preorder import subtree_ends, tree_links
 from catalan.statistics.base import register_statistic
@@ -53,36 +54,43 @@ __all__ = [
 
 
 # -- ordered trees --------------------------------------------------------------------------------
+@expects(OrderedTree)
 def tree_leaves(t: OrderedTree) -> int:
     """Leaves: nodes without children (the single node of the size-0 tree counts)."""
     return t.preorder_degrees().count(0)
 
 
+@expects(OrderedTree)
 def tree_root_degree(t: OrderedTree) -> int:
     """Root degree: the number of children of the root."""
     return t.degree
 
 
+@expects(OrderedTree)
 def tree_height(t: OrderedTree) -> int:
     """Height: the number of edges on a longest path from the root."""
     return max(tree_links(t.preorder_degrees())[2])
 
 
+@expects(OrderedTree)
 def tree_path_length(t: OrderedTree) -> int:
     """Path length: the sum of the depths of all nodes (Knuth, TAOCP 1, 2.3.4.5)."""
     return sum(tree_links(t.preorder_degrees())[2])
 
 
+@expects(OrderedTree)
 def tree_max_degree(t: OrderedTree) -> int:
     """The largest number of children of a node."""
     return max(t.preorder_degrees())
 
 
+@expects(OrderedTree)
 def tree_unary_nodes(t: OrderedTree) -> int:
     """Nodes with exactly one child."""
     return t.preorder_degrees().count(1)
 
 
+@expects(OrderedTree)
 def tree_leftmost_depth(t: OrderedTree) -> int:
     """The depth of the leftmost leaf (the length of the branch of first children)."""
     k = 0
@@ -93,6 +101,7 @@ def tree_leftmost_depth(t: OrderedTree) -> int:
     return k
 
 
+@expects(OrderedTree)
 def tree_root_leaves(t: OrderedTree) -> int:
     """Children of the root that are leaves."""
     degrees = t.preorder_degrees()
@@ -101,34 +110,40 @@ def tree_root_leaves(t: OrderedTree) -> int:
 
 
 # -- binary trees ---------------------------------------------------------------------------------
+@expects(BinaryTree)
 def binary_leaves(t: BinaryTree) -> int:
     """Leaves: nodes with no child (0 for the empty tree)."""
     code = t.code()
     return sum(1 for i in range(len(code) - 2) if code[i] and not code[i + 1] and not code[i + 2])
 
 
+@expects(BinaryTree)
 def binary_left_children(t: BinaryTree) -> int:
     """Left nodes (SageMath's ``number_of_left_nodes``): nodes that are a left child."""
     code = t.code()  # in preorder a left child comes right after its parent
     return sum(1 for i in range(len(code) - 1) if code[i] and code[i + 1])
 
 
+@expects(BinaryTree)
 def binary_right_children(t: BinaryTree) -> int:
     """Right nodes: nodes that are a right child (n - 1 minus the left nodes when n >= 1)."""
     return sum(1 for s in tree_links(t.code(), binary=True)[1][1:] if s == 1)
 
 
+@expects(BinaryTree)
 def binary_height(t: BinaryTree) -> int:
     """Nodes on a longest path from the root (SageMath's ``depth``; 0 for the empty tree)."""
     depth = tree_links(t.code(), binary=True)[2]
     return max(depth) + 1 if depth else 0
 
 
+@expects(BinaryTree)
 def binary_path_length(t: BinaryTree) -> int:
     """Internal path length: the sum of the depths of the nodes, the root at depth 0."""
     return sum(tree_links(t.code(), binary=True)[2])
 
 
+@expects(BinaryTree)
 def binary_full_nodes(t: BinaryTree) -> int:
     """Nodes with two children."""
     code = t.code()
@@ -136,6 +151,7 @@ def binary_full_nodes(t: BinaryTree) -> int:
     return sum(1 for i, c in enumerate(code) if c and code[i + 1] and code[ends[i + 1]])
 
 
+@expects(BinaryTree)
 def binary_left_branch(t: BinaryTree) -> int:
     """Nodes on the left branch from the root (the root, its left child, its left child, ...)."""
     k = 0
@@ -146,6 +162,7 @@ def binary_left_branch(t: BinaryTree) -> int:
     return k
 
 
+@expects(BinaryTree)
 def binary_right_branch(t: BinaryTree) -> int:
     """Nodes on the right branch from the root (the root, its right child, ...)."""
     code = t.code()
@@ -157,6 +174,7 @@ def binary_right_branch(t: BinaryTree) -> int:
     return k
 
 
+@expects(BinaryTree)
 def binary_canopy_zeros(t: BinaryTree) -> int:
     """The number of 0s in the canopy (SageMath's ``canopee``): right leaves between the extremes.
 
@@ -186,6 +204,7 @@ def _slots(code: tuple[int, ...]) -> list[int]:
     return out
 
 
+@expects(BinaryTree)
 def binary_hook_number(t: BinaryTree) -> int:
     """SageMath's hook number: the number of hooks in the partition of the nodes into hooks.
 
@@ -212,6 +231,7 @@ def binary_hook_number(t: BinaryTree) -> int:
     return tops
 
 
+@expects(BinaryTree)
 def binary_hook_product(t: BinaryTree) -> int:
     """The product of the hook lengths: over the nodes, the size of the subtree rooted there.
 
@@ -228,27 +248,32 @@ def binary_hook_product(t: BinaryTree) -> int:
 
 
 # -- Lukasiewicz words ----------------------------------------------------------------------------
+@expects(LukasiewiczWord)
 def lukasiewicz_zeros(w: LukasiewiczWord) -> int:
     """Entries equal to 0 (the leaves of the ordered tree it encodes)."""
     return w.degrees.count(0)
 
 
+@expects(LukasiewiczWord)
 def lukasiewicz_first(w: LukasiewiczWord) -> int:
     """The first entry (the degree of the root of the ordered tree it encodes)."""
     return w.degrees[0]
 
 
+@expects(LukasiewiczWord)
 def lukasiewicz_max(w: LukasiewiczWord) -> int:
     """The largest entry (the largest degree of the ordered tree it encodes)."""
     return max(w.degrees)
 
 
+@expects(LukasiewiczWord)
 def lukasiewicz_ones(w: LukasiewiczWord) -> int:
     """Entries equal to 1 (the nodes with one child of the ordered tree it encodes)."""
     return w.degrees.count(1)
 
 
 # -- triangulations -------------------------------------------------------------------------------
+@expects(Triangulation)
 def triangulation_ears(t: Triangulation) -> int:
     """Ears: triangles with two sides on the polygon (Hurtado and Noy 1996).
 
@@ -258,11 +283,13 @@ def triangulation_ears(t: Triangulation) -> int:
                if (k - i == 1) + (j - k == 1) + ((i, j) == (0, t.size + 1)) >= 2)
 
 
+@expects(Triangulation)
 def triangulation_degree_0(t: Triangulation) -> int:
     """The number of diagonals at vertex 0 (its degree in the triangulation minus its 2 sides)."""
     return sum(1 for i, j in t.diagonals if i == 0 or j == 0)
 
 
+@expects(Triangulation)
 def triangulation_max_degree(t: Triangulation) -> int:
     """The largest number of diagonals at one vertex."""
     degree = [0] * (t.size + 2)
@@ -272,6 +299,7 @@ def triangulation_max_degree(t: Triangulation) -> int:
     return max(degree)
 
 
+@expects(Triangulation)
 def triangulation_internal(t: Triangulation) -> int:
     """Internal triangles: triangles whose three sides are diagonals."""
     m = t.size + 1

@@ -22,6 +22,7 @@ from planning.errors import (
     InvalidBounds,
     InvalidOption,
     OptimizerError,
+    ProposalError,
     UnknownMethod,
 )
 from planning.optimizers._base import Optimizer, run_lockstep, spawn_generators
@@ -64,6 +65,7 @@ __all__ = [
     "OptimizeResult",
     "Optimizer",
     "OptimizerError",
+    "ProposalError",
     "SaDE",
     "UMSSaDE",
     "UnknownMethod",

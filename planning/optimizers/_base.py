@@ -36,7 +36,7 @@ from planning._checks import (
     check_real_number,
     check_values,
 )
-from planning.errors import AskTellError, InvalidBounds, InvalidOption
+from planning.errors import AskTellError, InvalidBounds, InvalidOption, ProposalError
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds
 from planning.optimizers._result import OptimizeResult
 
@@ -182,8 +182,8 @@ class Optimizer:
         """``x0`` as an array ``(R, D)`` inside the bounds."""
         try:
             arr = np.asarray(x0, dtype=float)
-        except (TypeError, ValueError):
-            msg = f"x0 must be an array of numbers, got {x0!r}"
+        except (TypeError, ValueError, OverflowError):
+            msg = f"x0 must be an array of finite floats, got {brief_repr(x0)}"
             raise InvalidBounds(msg) from None
         shapes = [(self._dim,)] + ([(self._runs, self._dim)] if self._batched else [])
         if arr.shape not in shapes:
@@ -317,7 +317,9 @@ class Optimizer:
 
     # -- hooks -----------------------------------------------------------------------------------
     def _initial_positions(self) -> np.ndarray:
-        return self._low + self._random(self._popsize, self._dim) * self._width
+        # ``minimum``: ``low + u * width`` may round above ``high`` for u just below 1
+        return np.minimum(self._low + self._random(self._popsize, self._dim) * self._width,
+                          self._high)
 
     def _init_state(self, x: np.ndarray, f: np.ndarray) -> None:
         raise NotImplementedError
@@ -365,16 +367,50 @@ class Optimizer:
                 msg = f"the budget of {self._budget} evaluations is used up"
                 raise AskTellError(msg)
         if not self._started:
-            self._initial = self._initial_positions()
+            self._initial = self._checked_points(self._initial_positions(),
+                                                 (self._runs, self._popsize, self._dim))
             if self._x0 is not None:
                 self._initial[:, 0] = self._x0
             idx = np.arange(size)
             x = self._initial[:, :size]
         else:
             idx = np.arange(size) if self._options["synchronous"] else np.array([self._cursor])
-            x = self._propose(idx)
+            x = self._checked_points(self._propose(idx), (self._runs, idx.size, self._dim))
         self._pending = (idx, x)
         return x.copy() if self._batched else x[0].copy()
+
+    def _checked_points(self, points: Any, shape: tuple[int, ...]) -> np.ndarray:
+        """The proposed ``points`` as floats of ``shape``, after checking they are finite and in the box.
+
+        The driver's guarantee: whatever a subclass proposes, nothing else is ever evaluated.
+        A point past a bound by rounding alone (at most 8 ulps of the bound) is clipped onto it.
+
+        Raises
+        ------
+        ProposalError
+            Naming the optimizer, for points of another shape or type, or a point that is not
+            finite or lies outside the bounds.
+        """
+        who = f"optimizer {self.name or type(self).__name__!r} ({type(self).__qualname__})"
+        arr = np.asarray(points) if isinstance(points, np.ndarray) else None
+        if arr is None or arr.dtype.kind not in "fiu":
+            kind = type(points).__name__ if arr is None else f"an array of dtype {arr.dtype}"
+            msg = f"{who} proposed {kind}; the driver takes only numeric arrays"
+            raise ProposalError(msg)
+        if arr.shape != shape:
+            msg = f"{who} proposed points of shape {arr.shape}; expected {shape}"
+            raise ProposalError(msg)
+        arr = arr.astype(float)
+        # rounding slack: ``low + u * width`` may land an ulp or two past a bound
+        slack = 8 * np.spacing(np.maximum(np.abs(self._low), np.abs(self._high)))
+        bad = ~(np.isfinite(arr) & (arr >= self._low - slack) & (arr <= self._high + slack))
+        if bad.any():
+            where = tuple(int(i) for i in np.argwhere(bad)[0])
+            msg = (f"{who} proposed {arr[where]!r} in dimension {where[-1]}, outside the bounds "
+                   f"[{self._low[where[-1]]!r}, {self._high[where[-1]]!r}] or not finite; the "
+                   f"driver evaluates only finite points inside the bounds")
+            raise ProposalError(msg)
+        return np.clip(arr, self._low, self._high)
 
     def tell(self, x: ArrayLike, f: ArrayLike) -> None:
         """Take back the points of the last :meth:`ask` with their values ``f``.

@@ -39,7 +39,8 @@ def parse_bounds(bounds: Any) -> tuple[np.ndarray, np.ndarray]:
     Raises
     ------
     InvalidBounds
-        If the shape is neither, ``D = 0``, a bound is not finite or ``low >= high``.
+        If the shape is neither, ``D = 0``, a bound is not finite, ``low >= high`` or the
+        width ``high - low`` overflows to infinity.
 
     Examples
     --------
@@ -76,6 +77,12 @@ def parse_bounds(bounds: Any) -> tuple[np.ndarray, np.ndarray]:
             raise InvalidBounds(msg)
         if not low < high:
             msg = f"bound {i} is ({low}, {high}); low must be below high"
+            raise InvalidBounds(msg)
+        with np.errstate(over="ignore"):
+            width = high - low
+        if not np.isfinite(width):
+            msg = (f"bound {i} is ({low}, {high}); its width high - low overflows the float "
+                   f"range (the optimizers draw points as low + u * width), so it is refused")
             raise InvalidBounds(msg)
     return arr[:, 0].copy(), arr[:, 1].copy()
 

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
-from planning._checks import check_count
-from planning.errors import InvalidOption
+import numpy as np
+
+from planning._checks import brief_repr, check_count
+from planning.errors import InvalidBounds, InvalidOption
 from planning.optimizers._base import Optimizer
 from planning.optimizers._registry import get_optimizer
 from planning.optimizers._result import OptimizeResult
@@ -14,7 +16,7 @@ from planning.optimizers._result import OptimizeResult
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
-__all__ = ["minimize", "minimize_many"]
+__all__ = ["DEFAULT_MAXITER", "minimize", "minimize_many"]
 
 
 def _check_front_end(method: str | type[Optimizer], budget: Any) -> type[Optimizer]:
@@ -28,99 +30,189 @@ def _check_front_end(method: str | type[Optimizer], budget: Any) -> type[Optimiz
     return cls
 
 
+#: The default number of generations when neither ``maxfev`` nor ``maxiter`` is given
+#: (scipy's ``differential_evolution`` default).
+DEFAULT_MAXITER = 1000
+_SCIPY_OPTIONS = ("maxfev", "maxiter", "popsize", "disp")
+
+
+def _looks_like_bounds(value: Any) -> bool:
+    """Whether a second positional argument is the bounds of the older ``minimize(f, bounds)``."""
+    if hasattr(value, "lb") and hasattr(value, "ub"):
+        return True
+    try:
+        return np.ndim(value) == 2  # x0 is 1-D, bounds are (D, 2) or (2, D)
+    except (TypeError, ValueError, OverflowError):
+        return False
+
+
+def _budget_of(options: dict[str, Any], budget: Any, popsize: int) -> int:
+    """The evaluation budget from ``budget=``, ``options["maxfev"]`` or ``options["maxiter"]``."""
+    given = [k for k, v in (("budget", budget), ("maxfev", options.get("maxfev"))) if v is not None]
+    if len(given) == 2:
+        msg = "give the budget once: budget= or options['maxfev'], not both"
+        raise InvalidOption(msg)
+    if budget is None:
+        budget = options.get("maxfev")
+    if budget is None:
+        maxiter = options.get("maxiter", DEFAULT_MAXITER)
+        maxiter = check_count("options['maxiter']", maxiter, 0, InvalidOption)
+        return popsize * (maxiter + 1)
+    if "maxiter" in options:
+        msg = "give options['maxfev'] (evaluations) or options['maxiter'] (generations), not both"
+        raise InvalidOption(msg)
+    return check_count("budget (options['maxfev'])", budget, 1, InvalidOption)
+
+
 def minimize(
-    func: Callable[..., Any],
-    bounds: Any,
-    *,
-    method: str | type[Optimizer],
-    budget: int,
+    fun: Callable[..., Any],
     x0: ArrayLike | None = None,
     args: tuple[Any, ...] = (),
+    method: str | type[Optimizer] = "sade",
+    bounds: Any = None,
     tol: float | None = None,
-    popsize: int = 10,
-    rng: Any = None,
-    vectorized: bool = False,
     callback: Callable[[OptimizeResult], Any] | None = None,
+    options: Mapping[str, Any] | None = None,
+    rng: Any = None,
+    *,
+    seed: Any = None,
+    budget: int | None = None,
+    vectorized: bool = False,
     preset: str | None = None,
-    **options: Any,
+    **method_options: Any,
 ) -> OptimizeResult:
-    """Minimise ``func`` over the box ``bounds`` with at most ``budget`` evaluations.
+    """Minimise ``fun`` over the box ``bounds``: :func:`scipy.optimize.minimize`'s call.
 
     Runs the ask/evaluate/tell loop of the optimizer ``method`` (:meth:`Optimizer.optimize`)
     until its budget is used (the last batch cut to fit), its convergence test passes
-    (``tol``) or ``callback`` stops it. The arguments read as those of
-    :func:`scipy.optimize.minimize` and :func:`scipy.optimize.differential_evolution`.
+    (``tol``) or ``callback`` stops it. The arguments are those of
+    :func:`scipy.optimize.minimize` (``minimize(rosen, x0, bounds=Bounds(...))`` works as
+    written for scipy), ``seed`` as in :func:`scipy.optimize.differential_evolution`.
+
+    No point outside the bounds, and no non-finite point, is ever evaluated or returned,
+    whatever the optimizer (a registered one of a user included) proposes: the driver checks
+    every proposal and raises :class:`~planning.errors.ProposalError`, naming the optimizer,
+    for a point that is not a finite float inside the box. Bounds whose width ``high - low``
+    overflows the float range are refused (:class:`~planning.errors.InvalidBounds`).
 
     Parameters
     ----------
-    func : callable
-        ``func(x, *args) -> float`` for ``x`` of shape (D,); with ``vectorized=True``,
-        ``func(X, *args) -> (n,)`` for ``X`` of shape (n, D).
-    bounds : array_like of shape (D, 2) or (2, D), or scipy.optimize.Bounds
-        ``(low, high)`` per dimension (see :func:`~planning.optimizers.parse_bounds`); no
-        point outside is ever evaluated.
-    method : str or Optimizer subclass
-        A name of :data:`planning.OPTIMIZERS`.
-    budget : int
-        Maximum number of evaluations.
+    fun : callable
+        ``fun(x, *args) -> float`` for ``x`` of shape (D,); with ``vectorized=True``,
+        ``fun(X, *args) -> (n,)`` for ``X`` of shape (n, D).
     x0 : array_like, shape (D,), optional
         A guess: it replaces the first member of the initial population (scipy's
-        ``differential_evolution`` rule), so it is the first point evaluated.
+        ``differential_evolution`` rule), so it is the first point evaluated. For the older
+        call ``minimize(fun, bounds, ...)``, a second positional argument of shape (D, 2) or
+        (2, D), or a :class:`scipy.optimize.Bounds`, is read as ``bounds`` when ``bounds`` is
+        not given (an ``x0`` is one-dimensional, so the two never mix up).
     args : tuple, optional
-        Extra arguments passed to ``func``.
+        Extra arguments passed to ``fun``.
+    method : str or Optimizer subclass, default "sade"
+        A name of :data:`planning.OPTIMIZERS`.
+    bounds : array_like of shape (D, 2) or (2, D), or scipy.optimize.Bounds
+        ``(low, high)`` per dimension (see :func:`~planning.optimizers.parse_bounds`);
+        required: the optimizers search a box.
     tol : float, optional
         Stop once the population's values satisfy ``std(f) <= tol * |mean(f)|`` after a
         generation (scipy's ``differential_evolution`` test); default: no test.
-    popsize : int, default 10
-        Population size (the paper's value).
-    rng : int, SeedSequence, Generator or None
-        Seed; the same seed gives the same trajectory bit for bit.
-    vectorized : bool, default False
-        Whether ``func`` takes a whole batch.
     callback : callable or None
         Called after each told batch with the result so far; returning True or raising
         :class:`StopIteration` stops the run.
+    options : dict, optional
+        scipy's options: ``maxfev`` (the budget: maximum number of evaluations),
+        ``maxiter`` (generations after the initial population, so the budget is
+        ``popsize * (maxiter + 1)``; default :data:`DEFAULT_MAXITER` when neither is given),
+        ``popsize`` (default 10, the paper's value), ``disp`` (accepted, ignored); any other
+        key is an option of the method (``method`` class's ``all_defaults()``).
+    rng : int, SeedSequence, Generator or None
+        Seed; the same seed gives the same trajectory bit for bit.
+    seed : int, SeedSequence, Generator or None
+        scipy's older name of ``rng`` (give one of the two).
+    budget : int, optional
+        The same as ``options["maxfev"]`` (give one of the two).
+    vectorized : bool, default False
+        Whether ``fun`` takes a whole batch.
     preset : str or None
         ``"paper"`` for the paper's settings (see :data:`planning.optimizers.PRESETS`).
-    **options
-        Options of the method (``method`` class's ``all_defaults()``).
+    **method_options
+        Options of the method, and ``popsize``, as keywords (the same as putting them in
+        ``options``).
 
     Returns
     -------
     OptimizeResult
-        ``success``, ``status`` and ``message`` say why the run stopped: status 0 converged
-        (``tol``; ``success`` True), 1 budget used, 2 stopped by the callback.
+        A :class:`scipy.optimize.OptimizeResult`; ``success``, ``status`` and ``message``
+        say why the run stopped: status 0 converged (``tol``; ``success`` True), 1 budget
+        used, 2 stopped by the callback.
 
     Raises
     ------
     UnknownMethod
         For an unknown method (the message lists the valid ones) or the abstract base class.
     InvalidOption
-        For an unknown option or a bad value (the message lists the valid options), or a
-        budget that is not an integer >= 1 (``None`` included: the run would never end).
+        For an unknown option or a bad value (the message lists the valid options), a
+        budget that is not an integer >= 1, or a budget or seed given twice.
     InvalidBounds
-        For bad bounds or an ``x0`` outside them.
+        For missing or bad bounds or an ``x0`` outside them.
     ObjectiveValueError
-        If ``func`` returns something other than a real number (a bool, a str, ``None``, ...);
+        If ``fun`` returns something other than a real number (a bool, a str, ``None``, ...);
         NaN is accepted and counts as +inf.
     AskTellError
-        If a vectorised ``func`` returns an array of the wrong shape.
+        If a vectorised ``fun`` returns an array of the wrong shape;
+        :class:`~planning.errors.ProposalError` if the optimizer proposes a point that is not
+        finite and in the bounds.
 
     Examples
     --------
-    >>> res = minimize(lambda x: float((x[0] - 0.3) ** 2), [(0, 1)], method="sade",
-    ...                budget=500, rng=0)
-    >>> bool(abs(res.x[0] - 0.3) < 1e-3), res.nfev, res.history.shape, res.status
-    (True, 500, (500,), 1)
-    >>> res = minimize(lambda x, c: float((x[0] - c) ** 2), [(0, 1)], method="sade",
-    ...                budget=5000, args=(0.3,), tol=1e-3, x0=[0.5], rng=0)
-    >>> res.success, res["status"], res.nfev < 5000
+    >>> import numpy as np
+    >>> from scipy.optimize import Bounds, rosen
+    >>> res = minimize(rosen, [0.5, 0.5], bounds=Bounds([-2, -2], [2, 2]),
+    ...                options={"maxfev": 3000}, rng=0)
+    >>> bool(res.fun < 1e-2), res.nfev, res.status
+    (True, 3000, 1)
+    >>> res = minimize(lambda x: float((x[0] - 0.3) ** 2), bounds=[(0, 1)], method="pso",
+    ...                budget=500, seed=0)
+    >>> bool(abs(res.x[0] - 0.3) < 1e-3), res.nfev, res.history.shape
+    (True, 500, (500,))
+    >>> res = minimize(lambda x, c: float((x[0] - c) ** 2), [0.5], args=(0.3,),
+    ...                bounds=[(0, 1)], tol=1e-3, options={"maxiter": 500}, rng=0)
+    >>> res.success, res["status"], res.nfev < 5010
     (True, 0, True)
     """
-    cls = _check_front_end(method, budget)
-    opt = cls(bounds, popsize=popsize, budget=budget, rng=rng, preset=preset, x0=x0, tol=tol,
-              **options)
-    return opt.optimize(func, args=args, vectorized=vectorized, callback=callback)
+    if bounds is None and x0 is not None and _looks_like_bounds(x0):
+        x0, bounds = None, x0
+    if bounds is None:
+        msg = ("bounds are required: the optimizers search a box; pass bounds=[(low, high), "
+               "...] or a scipy.optimize.Bounds")
+        raise InvalidBounds(msg)
+    if seed is not None:
+        if rng is not None:
+            msg = "give the seed once: rng= or seed=, not both"
+            raise InvalidOption(msg)
+        rng = seed
+    if options is None:
+        options = {}
+    if not isinstance(options, Mapping):
+        msg = f"options must be a dict, got {brief_repr(options)}"
+        raise TypeError(msg)
+    options = dict(options)
+    for key in options:
+        if not isinstance(key, str):
+            msg = f"the keys of options must be str, got {key!r}"
+            raise InvalidOption(msg)
+    twice = sorted(set(options) & set(method_options))
+    if twice:
+        msg = f"option {twice[0]!r} given twice, in options and as a keyword"
+        raise InvalidOption(msg)
+    options.update(method_options)
+    popsize = check_count("popsize", options.get("popsize", 10), 1, InvalidOption)
+    total = _budget_of(options, budget, popsize)
+    cls = _check_front_end(method, total)
+    rest = {k: v for k, v in options.items() if k not in _SCIPY_OPTIONS}
+    opt = cls(bounds, popsize=popsize, budget=total, rng=rng, preset=preset, x0=x0, tol=tol,
+              **rest)
+    return opt.optimize(fun, args=args, vectorized=vectorized, callback=callback)
 
 
 def minimize_many(

@@ -1,23 +1,31 @@
-"""The result object of every optimizer run."""
+"""The result object of every optimizer run: a :class:`scipy.optimize.OptimizeResult`."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from dataclasses import dataclass, fields
-from typing import Any
+from dataclasses import FrozenInstanceError
+from typing import Any, NoReturn
 
 import numpy as np
+import scipy.optimize
 
 __all__ = ["OptimizeResult"]
 
+_FIELDS = ("x", "fun", "nfev", "nit", "success", "message", "history", "status")
 
-@dataclass(frozen=True, slots=True, eq=False)
-class OptimizeResult:
-    """The outcome of one optimizer run; reads like :class:`scipy.optimize.OptimizeResult`.
 
-    Fields are read as attributes or as keys (``res.fun`` or ``res["fun"]``, ``"x" in res``,
-    ``res.keys()``, ``dict(res)``), as scipy's result allows; unlike it the result is
-    immutable.
+class OptimizeResult(scipy.optimize.OptimizeResult):
+    """The outcome of one optimizer run, a read-only :class:`scipy.optimize.OptimizeResult`.
+
+    It is scipy's result (a :class:`dict` with attribute access: ``res.fun`` or
+    ``res["fun"]``, ``"x" in res``, ``res.keys()``, ``dict(res)``) and prints as scipy's
+    does, long arrays elided (``history`` shows its first and last values). Unlike scipy's it
+    is immutable: setting or deleting a field raises (``FrozenInstanceError`` for an
+    attribute, ``TypeError`` for a key).
+
+    Parameters
+    ----------
+    x, fun, nfev, nit, success, message, history, status
+        The fields below, positionally or by keyword.
 
     Attributes
     ----------
@@ -42,53 +50,65 @@ class OptimizeResult:
 
     Examples
     --------
-    >>> import numpy as np
+    >>> import numpy as np, scipy.optimize
     >>> res = OptimizeResult(x=np.array([0.0]), fun=0.0, nfev=2, nit=0, success=False,
     ...                      message="budget of 2 evaluations used", history=np.array([1.0, 0.0]),
     ...                      status=1)
-    >>> res.fun, res["nfev"], "status" in res
-    (0.0, 2, True)
+    >>> res.fun, res["nfev"], "status" in res, isinstance(res, scipy.optimize.OptimizeResult)
+    (0.0, 2, True, True)
+    >>> print(res)
+     message: budget of 2 evaluations used
+     success: False
+      status: 1
+         fun: 0.0
+           x: [ 0.000e+00]
+         nit: 0
+        nfev: 2
+     history: [ 1.000e+00  0.000e+00]
     """
 
-    x: np.ndarray
-    fun: float
-    nfev: int
-    nit: int
-    success: bool
-    message: str
-    history: np.ndarray
-    status: int = -1
+    def __init__(
+        self,
+        x: np.ndarray,
+        fun: float,
+        nfev: int,
+        nit: int,
+        success: bool,
+        message: str,
+        history: np.ndarray,
+        status: int = -1,
+    ) -> None:
+        values = (x, fun, nfev, nit, success, message, history, status)
+        dict.__init__(self, zip(_FIELDS, values, strict=True))
 
-    # -- key access, as scipy's OptimizeResult (a dict) ------------------------------------------
-    def keys(self) -> list[str]:
-        """The field names, in order."""
-        return [f.name for f in fields(self)]
+    # -- read-only -----------------------------------------------------------------------------
+    def _frozen(self, *_: Any, **__: Any) -> NoReturn:
+        msg = "an OptimizeResult is read-only"
+        raise TypeError(msg)
 
-    def values(self) -> list[Any]:
-        """The field values, in the order of :meth:`keys`."""
-        return [getattr(self, k) for k in self.keys()]
+    def __setattr__(self, name: str, value: Any) -> NoReturn:
+        msg = f"cannot assign to field {name!r}: an OptimizeResult is read-only"
+        raise FrozenInstanceError(msg)
 
-    def items(self) -> list[tuple[str, Any]]:
-        """``(name, value)`` pairs, in the order of :meth:`keys`."""
-        return [(k, getattr(self, k)) for k in self.keys()]
+    def __delattr__(self, name: str) -> NoReturn:
+        msg = f"cannot delete field {name!r}: an OptimizeResult is read-only"
+        raise FrozenInstanceError(msg)
 
-    def get(self, key: str, default: Any = None) -> Any:
-        """The field ``key``, or ``default`` if there is no such field."""
-        return getattr(self, key) if key in self.keys() else default
+    __setitem__ = __delitem__ = update = pop = popitem = clear = setdefault = _frozen
+    __ior__ = _frozen
 
-    def __getitem__(self, key: str) -> Any:
-        if not isinstance(key, str) or key not in self.keys():
-            raise KeyError(key)
-        return getattr(self, key)
+    def __dir__(self) -> list[str]:
+        return [*self.keys(), "evaluations_to"]
 
-    def __contains__(self, key: object) -> bool:
-        return key in self.keys()
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (type(self), tuple(self[k] for k in _FIELDS))
 
-    def __iter__(self) -> Iterator[str]:
-        return iter(self.keys())
+    def __copy__(self) -> OptimizeResult:
+        return self
 
-    def __len__(self) -> int:
-        return len(self.keys())
+    def __deepcopy__(self, memo: dict[int, Any]) -> OptimizeResult:
+        return type(self)(*(np.copy(v) if isinstance(v, np.ndarray) else v
+                            for v in (self[k] for k in _FIELDS)))
 
     def evaluations_to(self, target: float) -> int | None:
         """Return how many evaluations the run needed to reach ``fun <= target`` (None: never).
@@ -100,5 +120,5 @@ class OptimizeResult:
         >>> res.evaluations_to(1.0), res.evaluations_to(-1.0)
         (2, None)
         """
-        hits = np.flatnonzero(self.history <= target)
+        hits = np.flatnonzero(self["history"] <= target)
         return int(hits[0]) + 1 if hits.size else None

@@ -15,6 +15,7 @@ map, and the exact optima are computed once per result.
 from __future__ import annotations
 
 import math
+import os
 import sys
 from collections.abc import Callable
 from functools import lru_cache
@@ -27,6 +28,7 @@ from planning.drawing import draw_map
 from planning.exact import optimal_path
 from planning.paths import cached_frame
 from planning.study import statistics
+from planning.study.executors import watch_parent
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -404,7 +406,9 @@ def save_figures(result: StudyResult, folder: str | Path, *,
     pool = None
     if workers > 1 and "fork" in mp.get_all_start_methods():
         _SHARED[:] = [result]
-        pool = ProcessPoolExecutor(min(workers, len(names)), mp_context=mp.get_context("fork"))
+        # the drawing workers die with this process, as the study's do (watch_parent)
+        pool = ProcessPoolExecutor(min(workers, len(names)), mp_context=mp.get_context("fork"),
+                                   initializer=watch_parent, initargs=(os.getpid(),))
     try:
         if pool is not None:
             futures = {pool.submit(_save_shared, n, folder, formats, dpi): n for n in names}

@@ -38,6 +38,7 @@ from planning.errors import (
     StoreError,
     StoreWarning,
     StudyError,
+    StudyTypeError,
 )
 from planning.geometry import COLLISIONS, SIDES, path_class_arg
 from planning.grid import GridMap
@@ -191,6 +192,10 @@ def _resolve_maps(maps: Any) -> dict[str, GridMap]:
     else:
         if isinstance(maps, (str, GridMap, PurePath)):
             maps = [maps]
+        if not isinstance(maps, (list, tuple)):
+            msg = (f"maps must be a benchmark map name, a GridMap, a path, or a list or dict of "
+                   f"them; got {maps!r:.60} of type {type(maps).__name__}")
+            raise StudyTypeError(msg)
         for item in maps:
             if isinstance(item, (str, PurePath)) and str(item).endswith(".scen"):
                 items.extend(scenario_tasks(item))

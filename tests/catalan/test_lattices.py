@@ -141,7 +141,7 @@ def test_bad_input():
         L.lattice("stanley", -1)
     with pytest.raises(L.SizeMismatch, match="sizes 2 and 3"):
         L.stanley_meet(catalan.DyckPath.parse("1010"), catalan.DyckPath.parse("101010"))
-    with pytest.raises(TypeError, match="two BinaryTree objects, got DyckPath"):
+    with pytest.raises(catalan.WrongFamily, match="takes a BinaryTree, got DyckPath"):
         L.tamari_join(catalan.BinaryTree.parse("[.,.]"), catalan.DyckPath.parse("10"))
     with pytest.raises(ValueError, match="cycle"):
         L.count_intervals(nx.DiGraph([(0, 1), (1, 0)]))

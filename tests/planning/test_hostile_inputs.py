@@ -71,10 +71,8 @@ def test_minimize_refuses_the_abstract_base_and_missing_counts():
     f = lambda x: 0.0  # noqa: E731
     with pytest.raises(UnknownMethod, match="abstract"):
         planning.minimize(f, [(0, 1)], method=planning.Optimizer, budget=5)
-    begin = time.perf_counter()
-    with pytest.raises(InvalidOption, match="budget"):
-        planning.minimize(f, [(0, 1)], method="pso", budget=None)
-    assert time.perf_counter() - begin < 1
+    # budget=None is "not given", as in scipy: the default of 1000 generations applies
+    assert planning.minimize(f, [(0, 1)], method="pso", budget=None).nfev == 10 * 1001
     with pytest.raises(InvalidOption, match="runs"):
         planning.minimize_many(lambda X: X.sum(axis=1), [(0, 1)], method="pso", budget=5,
                                runs=None)

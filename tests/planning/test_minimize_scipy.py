@@ -27,16 +27,16 @@ def test_x0_is_the_first_point_and_leaves_the_rest_of_the_stream(name: str) -> N
             seen[k].append(x.copy())
             return sphere(x)
 
-        minimize(func, [(-1, 1), (-1, 1)], method=name, budget=10, rng=3, x0=x0)
+        minimize(func, x0, bounds=[(-1, 1), (-1, 1)], method=name, budget=10, rng=3)
     np.testing.assert_array_equal(seen[1][0], [0.25, -0.5])
     np.testing.assert_array_equal(np.array(seen[1][1:]), np.array(seen[0][1:]))
 
 
 def test_x0_outside_the_bounds_or_of_the_wrong_shape_is_refused() -> None:
     with pytest.raises(InvalidBounds, match="outside the bounds"):
-        minimize(sphere, [(0, 1)], method="pso", budget=10, x0=[2.0])
+        minimize(sphere, [2.0], bounds=[(0, 1)], method="pso", budget=10)
     with pytest.raises(InvalidBounds, match=r"shape \(1,\)"):
-        minimize(sphere, [(0, 1)], method="pso", budget=10, x0=[0.5, 0.5])
+        minimize(sphere, [0.5, 0.5], bounds=[(0, 1)], method="pso", budget=10)
 
 
 def test_args_are_passed_to_func_also_vectorised() -> None:

@@ -215,3 +215,64 @@ def test_killing_a_two_worker_study_leaves_no_process_behind(tmp_path):
     for pid in left:  # do not leave them to the rest of the suite
         os.kill(pid, signal.SIGKILL)
     assert not left, f"processes outlived the killed study: {left}"
+
+
+def _wait_for_workers(proc: subprocess.Popen, ready: callable, count: int = 2) -> set[int]:
+    """The live descendants of ``proc`` once there are ``count`` of them and ``ready()`` holds."""
+    workers: set[int] = set()
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None:
+        workers = {p for p in _descendants(proc.pid) if _alive(p)}
+        if len(workers) >= count and ready():
+            return workers
+        time.sleep(0.02)
+    return workers
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc (Linux)")
+def test_killing_the_report_leaves_no_drawing_worker_behind(stored, tmp_path):
+    """Issue 23, item 6: the report's forked drawing pool dies with its parent (kill -9)."""
+    folder = _copy(stored[0], tmp_path / "report")
+    proc = subprocess.Popen([*CLI, "report", str(folder), "--workers", "2", "--svg"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        workers = _wait_for_workers(proc, lambda: True)
+        assert len(workers) >= 2 and proc.poll() is None, "the drawing pool never started"
+    finally:
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait()
+    deadline = time.monotonic() + 20
+    while time.monotonic() < deadline and any(_alive(p) for p in workers):
+        time.sleep(0.05)
+    left = [p for p in workers if _alive(p)]
+    for pid in left:
+        os.kill(pid, signal.SIGKILL)
+    assert not left, f"drawing workers outlived the killed report: {left}"
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc (Linux)")
+def test_a_killed_worker_ends_the_study_in_one_line_with_the_interrupted_code(tmp_path):
+    """Issue 23, item 5: kill -9 of one worker gives one line and exit 3, never a traceback."""
+    from planning.cli import EXIT_INTERRUPTED
+
+    folder = tmp_path / "one-killed"
+    proc = subprocess.Popen([*CLI, "study", "--workers", "2", "--maps", "map01", "map02",
+                             "map03", "--methods", "sade", "pso", "--runs", "20", "--budget",
+                             "3000", "--no-report", "-o", str(folder)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        workers = _wait_for_workers(proc, lambda: (folder / store.MANIFEST).exists(), count=3)
+        spawned = [p for p in workers
+                   if "spawn_main" in Path(f"/proc/{p}/cmdline").read_text(errors="replace")]
+        assert spawned and proc.poll() is None, "the pool never started"
+        time.sleep(0.5)
+        os.kill(spawned[0], signal.SIGKILL)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == EXIT_INTERRUPTED, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and "worker process died" in lines[0] and "Traceback" not in err
+    assert "--resume" in lines[0]
