@@ -12,9 +12,6 @@ statistics and drawings.
 """
 
 from catalan._version import __version__
-from catalan.arrays import ArrayTooLarge, enumerate_array
-from catalan.ascii_art import ascii_art
-from catalan.biased_sampler import LukasiewiczState, sample_lukasiewicz
 from catalan.bijections import (
     AUTOMORPHISMS,
     BIJECTIONS,
@@ -41,8 +38,19 @@ from catalan.bijections import (
     verify,
     zeta_map,
 )
-from catalan.drawing import draw, to_png, to_svg
+from catalan.display.ascii_art import ascii_art
+from catalan.display.drawing import draw, to_png, to_svg
+from catalan.display.latex import to_latex
 from catalan.errors import InvalidObject, TooLarge, UnknownFamily, WrongFamily
+from catalan.facade import (
+    FAMILIES,
+    count,
+    family_class,
+    iterate,
+    parse,
+    register_family,
+    unregister_family,
+)
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -68,8 +76,6 @@ from catalan.families import (
     Triangulation,
     YoungTableau,
 )
-from catalan.gray import UnknownOrder, iter_binary_tree_rotations, iter_dyck_gray
-from catalan.latex import to_latex
 from catalan.lattices import (
     LATTICE_MAX_SIZE,
     LATTICES,
@@ -96,17 +102,11 @@ from catalan.lattices import (
 )
 from catalan.limits import get_memory_limit, set_memory_limit
 from catalan.numbers import ballot_number, catalan_number, narayana_number
-from catalan.ranking import rank, rank_array, unrank, unrank_array
-from catalan.registry import (
-    FAMILIES,
-    count,
-    family_class,
-    iterate,
-    parse,
-    register_family,
-    unregister_family,
-)
-from catalan.sampling import sample, sample_array
+from catalan.orders.arrays import ArrayTooLarge, enumerate_array
+from catalan.orders.gray import UnknownOrder, iter_binary_tree_rotations, iter_dyck_gray
+from catalan.orders.ranking import rank, rank_array, unrank, unrank_array
+from catalan.samplers.biased import LukasiewiczState, sample_lukasiewicz
+from catalan.samplers.uniform import sample, sample_array
 from catalan.statistics import (
     CARRIED,
     STATISTICS,

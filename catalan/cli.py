@@ -147,7 +147,7 @@ def _cmd_draw(args: argparse.Namespace) -> int:
     else:
         from matplotlib.figure import Figure
 
-        fig = Figure(figsize=catalan.drawing.figure_size(obj))
+        fig = Figure(figsize=catalan.display.drawing.figure_size(obj))
         catalan.draw(obj, ax=fig.add_subplot(), title=True)
         buffer = io.BytesIO()
         fig.savefig(buffer, format=fmt, bbox_inches="tight")

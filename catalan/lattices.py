@@ -28,14 +28,14 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from catalan._checks import check_size
-from catalan.bijections.maps import (
+from catalan.bijections.self_maps import (
     binary_tree_mirror,
     kreweras_complement,
     kreweras_complement_inverse,
 )
+from catalan.display.layout import binary_tree_layout
 from catalan.families import BinaryTree, CatalanObject, DyckPath, NoncrossingPartition, family_class
 from catalan.families._preorder import tree_links
-from catalan.layout import binary_tree_layout
 
 if TYPE_CHECKING:
     import networkx as nx

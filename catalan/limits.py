@@ -19,7 +19,7 @@ one object of size ``n`` (``unrank``,         ``16 n + 64`` bytes: the ``2n`` st
 ``iter_dyck_gray``, ...)
 ``sample(..., size=k)``                       ``k`` objects
 ``sample_array(n, size=k)``                   ``(2n + 1) k`` bytes (``uint8`` rows)
-the array functions (:mod:`catalan.arrays`)   the array (``8`` bytes a word packed, ``2n + 8``
+the array functions (:mod:`catalan.orders.arrays`)   the array (``8`` bytes a word packed, ``2n + 8``
                                               as bits)
 ============================================  ==================================================
 
@@ -65,7 +65,7 @@ def set_memory_limit(nbytes: int | None) -> int:
     >>> enumerate_array("dyck_path", 10)
     Traceback (most recent call last):
     ...
-    catalan.arrays.ArrayTooLarge: the 16,796 words of size 10 take 134,368 bytes (131.2 KiB) as packed uint64, over the memory limit of 1,000 bytes (1000 B); raise it with catalan.set_memory_limit
+    catalan.orders.arrays.ArrayTooLarge: the 16,796 words of size 10 take 134,368 bytes (131.2 KiB) as packed uint64, over the memory limit of 1,000 bytes (1000 B); raise it with catalan.set_memory_limit
     >>> _ = set_memory_limit(old)
     """
     old = _limit[0]

@@ -2,7 +2,7 @@ r"""Encodings: what the optimizers search, each a parameterisation of the ordere
 
 Parque's sampler draws the climbs of a path entry by entry,
 :math:`t_i = \lfloor L_i + \lambda_i (U_i - L_i) + \frac12 \rfloor` with
-:math:`\lambda_i = r_i ((i - o)/n)^\alpha` (:mod:`catalan.biased_sampler`; ``o`` is the
+:math:`\lambda_i = r_i ((i - o)/n)^\alpha` (:mod:`catalan.samplers.biased`; ``o`` is the
 offset). Every choice of :math:`\lambda_i \in [0, 1]` keeps :math:`t_i` in
 :math:`[L_i, U_i]`, so *every* sequence of lambdas gives a valid Lukasiewicz word (a path of
 the family), and every word is reached by some sequence. An *encoding* maps a parameter vector
@@ -45,7 +45,7 @@ from typing import Any
 
 import numpy as np
 
-from catalan.biased_sampler import factor_table
+from catalan.samplers.biased import factor_table
 from planning.errors import PathOptionError
 
 __all__ = ["ENCODINGS", "Encoding", "check_encoding"]
@@ -112,7 +112,7 @@ class Encoding:
                 ) -> tuple[np.ndarray, np.ndarray, Any]:
         r"""The sampler's inputs for the parameter vectors ``x`` (checked, ``(m, D)``).
 
-        Returns ``(r, table, index)`` for :func:`catalan.biased_sampler.climb_block`: the
+        Returns ``(r, table, index)`` for :func:`catalan.samplers.biased.climb_block`: the
         numbers :math:`r_i` (``(n, m)``, the given uniforms' first ``n`` rows, or the knots'
         values) and the factor table with its column index, so that
         :math:`\lambda_i = r_i \cdot \mathrm{table}[i, \mathrm{index}_j]`.
@@ -125,7 +125,7 @@ class Encoding:
         n : int
             Number of entries (the frame's climbs).
         offset : {1, 0}, optional
-            The reading of the sampler's index (:mod:`catalan.biased_sampler`).
+            The reading of the sampler's index (:mod:`catalan.samplers.biased`).
         """
         m = x.shape[0]
         if self.kind == "alpha":

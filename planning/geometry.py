@@ -238,7 +238,7 @@ class Frame:
     def targets(self) -> np.ndarray:
         r"""Lower bounds :math:`D_x = \lceil x b / a \rceil` on :math:`Y_x`, ``x = 1..a+1``.
 
-        Used by :func:`catalan.biased_sampler.climb_block`; for a square frame ``D_x = x``, the
+        Used by :func:`catalan.samplers.biased.climb_block`; for a square frame ``D_x = x``, the
         paper's case. A frame with one column (``a = 0``) has the single forced climb ``b``.
         """
         if self.a == 0:

@@ -85,7 +85,7 @@ def draw_leg_climbs(a: np.ndarray, b: np.ndarray, alpha: np.ndarray, rho: np.nda
     r"""The climbs of ``L`` legs of sizes ``(a, b)`` drawn by Parque's sampler, rotated by ``rho``.
 
     Leg ``j`` uses ``r[i, j]`` for its climb :math:`s_{i+1}`; rows ``i > a[j]`` of the result are
-    0. The equations are those of :func:`catalan.paper_sampler.climb_block` with the targets
+    0. The equations are those of :func:`catalan.samplers.biased.climb_block` with the targets
     :math:`D_x = \lceil x b / a \rceil` and the factor :math:`((x - 1) / (a + 1))^\alpha`, in
     the same floating-point order, so that one leg gives the climbs of
     :func:`planning.sample_paths` (``path_class="monotone"``) for the same uniforms; the word is

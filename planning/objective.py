@@ -16,7 +16,7 @@ every score ``>= penalty`` is still infeasible): the landscape is then flat outs
 collision-free alphas and gives the optimizers no direction.
 
 **Sampler options.** ``offset=`` chooses the reading of the sampler's index (1: Algorithm 1,
-``(x-1)/(a+1)``, the default; 0: equation 13, ``x/(a+1)``; :mod:`catalan.biased_sampler`),
+``(x-1)/(a+1)``, the default; 0: equation 13, ``x/(a+1)``; :mod:`catalan.samplers.biased`),
 and ``encoding=`` what a candidate is (:data:`planning.ENCODINGS`: one alpha, the default,
 or a richer parameter vector of the same sampler, :mod:`planning.encodings`).
 
@@ -32,7 +32,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan.biased_sampler import check_alpha, check_offset
+from catalan.samplers.biased import check_alpha, check_offset
 from planning._checks import check_choice, check_count
 from planning.encodings import check_encoding
 from planning.errors import PathOptionError

@@ -1,6 +1,6 @@
 r"""Tree-sampled lattice paths on grids: Parque's Algorithm 1, vectorised over a batch of paths.
 
-Each path is drawn by the sampler of :mod:`catalan.biased_sampler` (one vectorised numpy step
+Each path is drawn by the sampler of :mod:`catalan.samplers.biased` (one vectorised numpy step
 per column for the whole batch, also for a vector of alphas), placed in the :class:`Frame` of the
 map (geometry, families and collision models are defined in :mod:`planning.geometry`), and
 checked for collisions, all paths at once.
@@ -20,7 +20,7 @@ in bijection by the cycle lemma (Dvoretzky and Motzkin, 1947): each of the
 :math:`\binom{2N-2}{N-1}` sequences of ``N`` climbs summing to ``N - 1`` has exactly one
 rotation that is a Lukasiewicz word, and its ``N`` rotations are distinct. So the monotone
 support is the set of rotations of the word support: every monotone path for ``alpha = 0``;
-for ``alpha > 0`` the words have :math:`t_1 = 1` (see :mod:`catalan.biased_sampler`), so only
+for ``alpha > 0`` the words have :math:`t_1 = 1` (see :mod:`catalan.samplers.biased`), so only
 rotations of those. Alpha keeps its
 meaning: a rotation of a word that hugs the diagonal still hugs it (one flat step moves),
 and a rotation of an L-shaped word is an axis-parallel Z or L. For non-square frames the
@@ -43,7 +43,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan._checks import check_size
-from catalan.biased_sampler import check_alpha, check_offset, climb_block, factor_table
+from catalan.samplers.biased import check_alpha, check_offset, climb_block, factor_table
 from planning._checks import check_choice
 from planning.geometry import COLLISIONS, Frame, path_class_arg
 
@@ -282,7 +282,7 @@ def sample_paths(
         False: complete every path and count its colliding segments.
     offset : {1, 0}, optional
         The reading of the sampler's index: 1 (default) :math:`((x-1)/(a+1))^\alpha`, 0
-        :math:`(x/(a+1))^\alpha` (equation 13); see :mod:`catalan.biased_sampler`.
+        :math:`(x/(a+1))^\alpha` (equation 13); see :mod:`catalan.samplers.biased`.
 
     Returns
     -------
@@ -363,7 +363,7 @@ def draw_climbs(frame: Frame, alphas: np.ndarray, r: np.ndarray,
     """The climbs ``(a + 1, m)`` (float, integer valued) for the uniforms ``r`` (module docstring).
 
     ``r`` has ``a + 1`` rows (``a + 2`` for the monotone family) and is overwritten. ``on_row``
-    is passed to :func:`catalan.biased_sampler.climb_block` (diagonal family only).
+    is passed to :func:`catalan.samplers.biased.climb_block` (diagonal family only).
     ``factors`` is a ready ``(table, index)`` of factors (an encoding's,
     :meth:`planning.encodings.Encoding.lambdas`), else they are the paper's for ``alphas``
     and ``offset``.

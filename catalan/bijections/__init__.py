@@ -17,7 +17,7 @@ bijection exhaustively for small sizes. The modules group the maps by theme:
 [('contour', 'ordered_tree', 'dyck_path'), ('biane', 'dyck_path', 'noncrossing_partition')]
 """
 
-from catalan.bijections import dyck, maps, trees, words
+from catalan.bijections import dyck, self_maps, trees, words
 from catalan.bijections._graph import (
     BIJECTIONS,
     Bijection,
@@ -31,7 +31,7 @@ from catalan.bijections._graph import (
     route,
     unregister_bijection,
 )
-from catalan.bijections.automorphisms import (
+from catalan.bijections.automorphism_registry import (
     AUTOMORPHISMS,
     Automorphism,
     UnknownAutomorphism,
@@ -39,7 +39,7 @@ from catalan.bijections.automorphisms import (
     register_automorphism,
     unregister_automorphism,
 )
-from catalan.bijections.maps import (
+from catalan.bijections.self_maps import (
     InvalidAreaSequence,
     area_sequence_to_dyck_path,
     binary_tree_mirror,
@@ -89,6 +89,7 @@ __all__ = [
     "register_automorphism",
     "register_bijection",
     "route",
+    "self_maps",
     "trees",
     "unregister_automorphism",
     "unregister_bijection",
@@ -97,6 +98,8 @@ __all__ = [
     "zeta_map",
     "zeta_map_inverse",
 ]
+
+maps = self_maps  # the module's name before it was renamed for what it holds
 
 freeze_builtin_bijections()
 freeze_builtin_automorphisms()

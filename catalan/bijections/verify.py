@@ -8,7 +8,7 @@ have the same image (a hash set), and that ``f.inverse(f(x)) == x``. Injectivity
 B_n; and an inverse that undoes f on all of A_n is then f's inverse on all of B_n, so
 ``f(f.inverse(y)) == y`` needs no separate pass.
 
-The maps of a family onto itself (:data:`~catalan.bijections.automorphisms.AUTOMORPHISMS`) get
+The maps of a family onto itself (:data:`~catalan.bijections.automorphism_registry.AUTOMORPHISMS`) get
 the same checks with source = target, and, when they declare an order k (2 for an involution),
 the check that k applications of the map give every object back.
 """
@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 from catalan._checks import check_size
 from catalan.bijections._graph import BIJECTIONS, Bijection, UnknownBijection
-from catalan.bijections.automorphisms import AUTOMORPHISMS, Automorphism
+from catalan.bijections.automorphism_registry import AUTOMORPHISMS, Automorphism
 from catalan.families import family_class
 
 __all__ = ["BijectionCheck", "Counterexample", "VerificationError", "VerificationReport", "verify"]

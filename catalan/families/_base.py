@@ -21,14 +21,14 @@ __all__ = ["NOTEBOOK_MAX_SIZE", "CatalanObject", "batch_factory", "set_renderer"
 
 T = TypeVar("T", bound="CatalanObject")
 
-# The display protocol: the modules that know how to draw (catalan.drawing, catalan.latex,
-# catalan.ascii_art, above this floor) register their renderers here when catalan is imported,
+# The display protocol: the modules that know how to draw (catalan.display.drawing, catalan.display.latex,
+# catalan.display.ascii_art, above this floor) register their renderers here when catalan is imported,
 # so the objects' display methods need no upward import.
 _RENDERERS: dict[str, Callable[..., Any]] = {}
 
 #: Jupyter's ``_repr_svg_``/``_repr_png_`` return None (Jupyter then shows the ``repr``) above
 #: this size, so that displaying a huge object does not stall a notebook; call
-#: :func:`catalan.draw` or :func:`catalan.drawing.to_svg` directly for those.
+#: :func:`catalan.draw` or :func:`catalan.display.drawing.to_svg` directly for those.
 NOTEBOOK_MAX_SIZE = 5000
 
 
@@ -189,11 +189,11 @@ class CatalanObject:
 
     # -- display (renderers registered by the drawing modules, see set_renderer) ------------
     def ascii_art(self) -> str:
-        """A multi-line ASCII picture (:func:`catalan.ascii_art.ascii_art`)."""
+        """A multi-line ASCII picture (:func:`catalan.display.ascii_art.ascii_art`)."""
         return _render("ascii", self)  # type: ignore[no-any-return]
 
     def to_latex(self, *, document: bool = False) -> str:
-        """A TikZ picture, or a whole document (:func:`catalan.latex.to_latex`)."""
+        """A TikZ picture, or a whole document (:func:`catalan.display.latex.to_latex`)."""
         return _render("latex", self, document=document)  # type: ignore[no-any-return]
 
     def _repr_svg_(self) -> str | None:

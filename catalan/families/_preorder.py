@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator, Sequence
 
 from catalan._checks import is_integer
-from catalan._lexwords import lex_blocks
+from catalan.orders._lexwords import lex_blocks
 
 __all__ = [
     "binary_code_blocks",
@@ -128,7 +128,7 @@ def _luka_viable(pending: int, remaining: int) -> bool:
 
 def lukasiewicz_blocks(n: int) -> Iterator[list[tuple[int, ...]]]:
     """All Lukasiewicz words of length ``n + 1`` (ordered trees with n edges), lexicographically,
-    in blocks (see :func:`catalan._lexwords.lex_blocks`).
+    in blocks (see :func:`catalan.orders._lexwords.lex_blocks`).
 
     >>> [w for block in lukasiewicz_blocks(2) for w in block]
     [(1, 1, 0), (2, 0, 0)]
@@ -148,7 +148,7 @@ def _bin_viable(pending: int, remaining: int) -> bool:
 
 def binary_code_blocks(n: int) -> Iterator[list[tuple[int, ...]]]:
     """All extended preorder codes of binary trees with n nodes (length 2n + 1), lexicographically,
-    in blocks (see :func:`catalan._lexwords.lex_blocks`).
+    in blocks (see :func:`catalan.orders._lexwords.lex_blocks`).
 
     >>> [c for block in binary_code_blocks(2) for c in block]
     [(1, 0, 1, 0, 0), (1, 1, 0, 0, 0)]

@@ -2,7 +2,7 @@
 
 This is the bottom floor of :mod:`catalan` above the family base class: every module that accepts
 a family by name (bijections, ranking, Gray orders, sampling, statistics, strategies, drawing and
-the facade :mod:`catalan.registry`) looks it up here, and nothing here imports them. A layer
+the facade :mod:`catalan.facade`) looks it up here, and nothing here imports them. A layer
 above that holds references to families (the bijection registry) declares it with
 :func:`add_unregister_guard`, so that :func:`unregister_family` can refuse to remove a family
 still in use without importing that layer.

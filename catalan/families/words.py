@@ -1,7 +1,7 @@
 """Dyck paths, parenthesis strings and lattice paths: the Catalan families that are words.
 
 The three share one automaton, the height of a walk that never goes below zero, and are
-enumerated by :func:`catalan._lexwords.lex_words`.
+enumerated by :func:`catalan.orders._lexwords.lex_words`.
 """
 
 from __future__ import annotations
@@ -10,9 +10,9 @@ from collections.abc import Iterable, Iterator
 from itertools import chain
 
 from catalan._checks import is_integer
-from catalan._lexwords import lex_blocks
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, batch_factory
+from catalan.orders._lexwords import lex_blocks
 
 __all__ = [
     "DyckPath",

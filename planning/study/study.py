@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from catalan._version import __version__
-from catalan.biased_sampler import check_offset
+from catalan.samplers.biased import check_offset
 from planning._checks import brief_repr, check_choice, check_count
 from planning.benchmarks import benchmark_maps
 from planning.encodings import ENCODINGS
@@ -260,7 +260,7 @@ class Study:
         How a colliding path scores (:data:`planning.objective.PENALTIES`); default
         ``"progress"``.
     offset : {1, 0}, optional
-        The reading of the sampler's index (:mod:`catalan.biased_sampler`); default 1.
+        The reading of the sampler's index (:mod:`catalan.samplers.biased`); default 1.
     encoding : str, optional
         What the optimizers search (:data:`planning.ENCODINGS`); default ``"paper"`` (alpha).
         Penalty, offset and encoding are stored in the manifest; a manifest written before

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 import catalan
 from catalan import lattices as L
-from catalan.bijections import maps
+from catalan.bijections import self_maps
 from catalan.strategies import for_family
 
 NAMES = list(L.LATTICES)
@@ -112,8 +112,8 @@ def test_anti_automorphisms():
     trees = list(catalan.iterate("binary_tree", 4))
     for s in trees:
         for t in trees:
-            assert L.tamari_leq(s, t) == L.tamari_leq(maps.binary_tree_mirror(t),
-                                                     maps.binary_tree_mirror(s))
+            assert L.tamari_leq(s, t) == L.tamari_leq(self_maps.binary_tree_mirror(t),
+                                                     self_maps.binary_tree_mirror(s))
     parts = list(catalan.iterate("noncrossing_partition", 4))
     for a in parts:
         for b in parts:
@@ -124,7 +124,7 @@ def test_anti_automorphisms():
 def test_meet_and_join_work_on_large_objects():
     n = 20_000
     left_comb = catalan.BinaryTree.parse("[" * n + "." + ",.]" * n)
-    right_comb = maps.binary_tree_mirror(left_comb)
+    right_comb = self_maps.binary_tree_mirror(left_comb)
     assert L.tamari_meet(left_comb, right_comb) == left_comb
     assert L.tamari_join(left_comb, right_comb) == right_comb
     low = catalan.DyckPath((1, 0) * n)

@@ -8,7 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from catalan import sample_lukasiewicz
-from catalan.biased_sampler import climb_block, lukasiewicz_targets
+from catalan.samplers.biased import climb_block, lukasiewicz_targets
 from planning.encodings import ENCODINGS, _knot_weights, check_encoding
 from planning.errors import PathOptionError
 

@@ -16,6 +16,7 @@ import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
+from catalan.display.layout import polygon_points, tree_layout
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -31,7 +32,6 @@ from catalan.families import (
     YoungTableau,
 )
 from catalan.families._base import set_renderer
-from catalan.layout import polygon_points, tree_layout
 
 if TYPE_CHECKING:
     from matplotlib.artist import Artist

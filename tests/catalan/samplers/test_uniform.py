@@ -6,7 +6,7 @@ from scipy.stats import chisquare
 
 import catalan
 from catalan import FAMILIES, catalan_number, rank, sample, sample_array
-from catalan.sampling import _arrangement
+from catalan.samplers.uniform import _arrangement
 
 ALPHA = 1e-4
 PER_OBJECT = 30  # expected draws per object in the chi-square tests

@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+from catalan.display.layout import tree_layout
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -25,7 +26,6 @@ from catalan.families import (
     YoungTableau,
 )
 from catalan.families._base import set_renderer
-from catalan.layout import tree_layout
 
 __all__ = ["ascii_art", "mountain", "register_ascii_art"]
 

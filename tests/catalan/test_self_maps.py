@@ -9,7 +9,7 @@ from hypothesis import given
 
 import catalan
 from catalan import AUTOMORPHISMS, Automorphism, DyckPath, NoncrossingPartition
-from catalan.bijections import maps
+from catalan.bijections import self_maps
 from catalan.strategies import dyck_paths
 
 SIZES = range(7)
@@ -76,7 +76,7 @@ def test_default_verification_covers_the_maps():
 
 def test_verify_catches_a_wrong_order_and_a_non_bijection():
     # The reversal is an involution, not of order 3.
-    wrong = Automorphism("rev3", "dyck_path", maps.dyck_path_reverse, maps.dyck_path_reverse,
+    wrong = Automorphism("rev3", "dyck_path", self_maps.dyck_path_reverse, self_maps.dyck_path_reverse,
                          order=3)
     failure = catalan.verify(4, [wrong]).failures[0].counterexample
     assert failure.check == "order" and failure.n == 3  # 1010 and 1100 are symmetric
@@ -85,7 +85,7 @@ def test_verify_catches_a_wrong_order_and_a_non_bijection():
 
 
 def test_register_and_unregister_a_map():
-    m = Automorphism("my_reverse", "dyck_path", maps.dyck_path_reverse, maps.dyck_path_reverse,
+    m = Automorphism("my_reverse", "dyck_path", self_maps.dyck_path_reverse, self_maps.dyck_path_reverse,
                      order=2)
     catalan.register_automorphism(m)
     try:
@@ -137,20 +137,20 @@ def test_lalanne_kreweras_exchanges_peaks(n):
 
 def test_dyck_reverse_preserves_area_and_mirrors_the_heights():
     for path in DyckPath.iterate(6):
-        image = maps.dyck_path_reverse(path)
+        image = self_maps.dyck_path_reverse(path)
         assert image.heights() == path.heights()[::-1]
         assert area(image) == area(path)
 
 
 def test_tree_mirrors_reverse_the_drawings():
     for tree in catalan.iterate("binary_tree", 5):
-        image = maps.binary_tree_mirror(tree)
+        image = self_maps.binary_tree_mirror(tree)
         assert str(image) == _swap_binary_text(str(tree))
     for tree in catalan.iterate("ordered_tree", 5):
         kids = [str(c) for c in tree.children]
-        assert [str(maps.ordered_tree_mirror(c)) for c in reversed(tree.children)] == [
-            str(c) for c in maps.ordered_tree_mirror(tree).children]
-        assert len(kids) == maps.ordered_tree_mirror(tree).degree
+        assert [str(self_maps.ordered_tree_mirror(c)) for c in reversed(tree.children)] == [
+            str(c) for c in self_maps.ordered_tree_mirror(tree).children]
+        assert len(kids) == self_maps.ordered_tree_mirror(tree).degree
 
 
 def _swap_binary_text(text):
@@ -168,11 +168,11 @@ def _swap_binary_text(text):
 def test_large_objects_do_not_recurse():
     path = DyckPath((1,) * 50_000 + (0,) * 50_000)
     assert catalan.zeta_map(path) == DyckPath((1, 0) * 50_000)
-    assert maps.zeta_map_inverse(catalan.zeta_map(path)) == path
+    assert self_maps.zeta_map_inverse(catalan.zeta_map(path)) == path
     comb = catalan.BinaryTree.parse("[" * 20_000 + "." + ",.]" * 20_000)
-    assert maps.binary_tree_mirror(maps.binary_tree_mirror(comb)) == comb
+    assert self_maps.binary_tree_mirror(self_maps.binary_tree_mirror(comb)) == comb
     deep = catalan.OrderedTree.from_preorder_degrees((1,) * 30_000 + (0,))
-    assert maps.ordered_tree_mirror(deep) == deep
+    assert self_maps.ordered_tree_mirror(deep) == deep
 
 
 # -- the Kreweras complement against its definition --------------------------------------------
@@ -239,10 +239,10 @@ def test_bad_area_sequences_are_named(bad, message):
 @given(path=dyck_paths(20, 80))
 def test_maps_round_trip_for_larger_sizes(path):
     z = catalan.zeta_map(path)
-    assert maps.zeta_map_inverse(z) == path
+    assert self_maps.zeta_map_inverse(z) == path
     assert (area(path), dinv(path)) == (bounce(z), area(z))
     assert catalan.lalanne_kreweras(catalan.lalanne_kreweras(path)) == path
     partition = catalan.convert(path, "noncrossing_partition")
     k = catalan.kreweras_complement(partition)
-    assert maps.kreweras_complement_inverse(k) == partition
+    assert self_maps.kreweras_complement_inverse(k) == partition
     assert partition.num_blocks + k.num_blocks == path.size + 1

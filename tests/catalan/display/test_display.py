@@ -11,9 +11,9 @@ import pytest
 
 import catalan
 from catalan import FAMILIES
-from catalan.ascii_art import ascii_art, mountain
-from catalan.drawing import figure_size
-from catalan.latex import to_latex
+from catalan.display.ascii_art import ascii_art, mountain
+from catalan.display.drawing import figure_size
+from catalan.display.latex import to_latex
 
 matplotlib.use("Agg")
 
@@ -107,7 +107,7 @@ def test_ascii_art_of_paths_and_trees_is_multi_line():
         assert [c for c in column if c != " "] == ["/" if s else "\\"]
     tree = catalan.sample("binary_tree", 30, rng=3)
     lines = tree.ascii_art().splitlines()
-    height = max(catalan.layout.binary_tree_layout(tree)[1]) + 1
+    height = max(catalan.display.layout.binary_tree_layout(tree)[1]) + 1
     assert len(lines) == 2 * height - 1
     assert sum(line.count("o") for line in lines) == 30
     ordered = catalan.sample("ordered_tree", 30, rng=3)

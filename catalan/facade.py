@@ -1,7 +1,7 @@
 """The facade functions that accept a family name or class: :func:`count`, :func:`iterate`, :func:`parse`.
 
 This module is the top floor of the family layers: it dispatches to the family classes, the Gray
-orders (:mod:`catalan.gray`) and the rank ranges (:mod:`catalan.ranking`). The registry itself
+orders (:mod:`catalan.orders.gray`) and the rank ranges (:mod:`catalan.orders.ranking`). The registry itself
 (:data:`FAMILIES`, :func:`register_family`, :func:`unregister_family`, :func:`family_class`) lives
 at the bottom, in :mod:`catalan.families`, and is re-exported here and from :mod:`catalan`.
 """
@@ -17,8 +17,8 @@ from catalan.families import (
     register_family,
     unregister_family,
 )
-from catalan.gray import check_order, iterate_gray
-from catalan.ranking import iterate_range
+from catalan.orders.gray import check_order, iterate_gray
+from catalan.orders.ranking import iterate_range
 
 __all__ = ["FAMILIES", "count", "family_class", "iterate", "parse", "register_family",
            "unregister_family"]
@@ -49,17 +49,17 @@ def iterate(family: str | type[CatalanObject], n: int, *, order: str = "lex",
         The size.
     order : {"lex", "gray"}
         ``"lex"``: the canonical order. ``"gray"``: a minimal-change order, documented per
-        family in :mod:`catalan.gray` (a prefix shift of the Dyck word for the word families,
+        family in :mod:`catalan.orders.gray` (a prefix shift of the Dyck word for the word families,
         one rotation per step for binary trees, one diagonal flip for triangulations).
     start, stop : int, optional
         Only with ``order="lex"``: yield the objects of ranks ``start <= r < stop`` (slice
         semantics, ``list(iterate(family, n))[start:stop]``) without generating the earlier
-        ones (:func:`catalan.ranking.iterate_range`), so an enumeration can be split across
+        ones (:func:`catalan.orders.ranking.iterate_range`), so an enumeration can be split across
         workers.
 
     Raises
     ------
-    catalan.gray.UnknownOrder
+    catalan.orders.gray.UnknownOrder
         If ``order`` is not one of the orders above.
     ValueError
         If ``start`` or ``stop`` is given with ``order="gray"``.

@@ -15,7 +15,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from catalan._checks import is_integer
-from catalan.bijections.automorphisms import Automorphism, register_automorphism
+from catalan.bijections.automorphism_registry import Automorphism, register_automorphism
 from catalan.bijections.trees import mirror_code
 from catalan.families import BinaryTree, DyckPath, NoncrossingPartition, OrderedTree
 from catalan.families._preorder import tree_links
@@ -95,7 +95,7 @@ def area_sequence_to_dyck_path(sequence: Iterable[int]) -> DyckPath:
     >>> area_sequence_to_dyck_path([0, 2])
     Traceback (most recent call last):
     ...
-    catalan.bijections.maps.InvalidAreaSequence: entry 1 of the area sequence (0, 2) is 2; it must lie in 0..1 (one more than the entry before at most)
+    catalan.bijections.self_maps.InvalidAreaSequence: entry 1 of the area sequence (0, 2) is 2; it must lie in 0..1 (one more than the entry before at most)
     """
     values = tuple(sequence)
     for i, a in enumerate(values):

@@ -1,7 +1,7 @@
 """All Dyck words of one size as a numpy array, with a configurable memory limit.
 
-The array functions (:func:`enumerate_array`, :func:`~catalan.ranking.rank_array`,
-:func:`~catalan.ranking.unrank_array`, :func:`~catalan.sampling.sample_array`) hold Dyck words in
+The array functions (:func:`enumerate_array`, :func:`~catalan.orders.ranking.rank_array`,
+:func:`~catalan.orders.ranking.unrank_array`, :func:`~catalan.samplers.uniform.sample_array`) hold Dyck words in
 one of two layouts:
 
 ``"packed"`` (default)
@@ -28,7 +28,7 @@ from catalan.errors import TooLarge
 from catalan.families import CatalanObject, family_class
 from catalan.limits import get_memory_limit, human_bytes, set_memory_limit
 from catalan.numbers import catalan_number
-from catalan.ranking import check_array_size, check_layout
+from catalan.orders.ranking import check_array_size, check_layout
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray

@@ -26,11 +26,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from catalan._checks import check_index_arg, check_size
-from catalan._lexwords import lex_words
 from catalan.families import CatalanObject, InvalidDyckPath, family_class
 from catalan.families.words import viable_height
 from catalan.limits import check_object_size
 from catalan.numbers import catalan_number
+from catalan.orders._lexwords import lex_words
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike, NDArray
@@ -272,7 +272,7 @@ def dyck_words_from(n: int, index: int, *, reverse: bool = False) -> Iterator[tu
 
     With ``reverse=True`` the order is reversed (the words of rank ``index``, ``index - 1``, ...).
     Nothing before the starting word is generated: it is unranked (O(n) big-integer work), then
-    :func:`catalan._lexwords.lex_words` resumes from it (the walk over the viable prefixes is
+    :func:`catalan.orders._lexwords.lex_words` resumes from it (the walk over the viable prefixes is
     rebuilt along the word), so that most of the work is one tuple concatenation per word.
 
     >>> ["".join(map(str, w)) for w in dyck_words_from(3, 2)]
@@ -349,7 +349,7 @@ def _uint64_table() -> NDArray[np.uint64]:
 
 
 def check_array_size(n: object) -> int:
-    """``n`` checked by :func:`~catalan._checks.check_size` and ``n <= ARRAY_MAX_SIZE`` (shared with :mod:`catalan.arrays`)."""
+    """``n`` checked by :func:`~catalan._checks.check_size` and ``n <= ARRAY_MAX_SIZE`` (shared with :mod:`catalan.orders.arrays`)."""
     n = check_size(n, "n")
     if n > ARRAY_MAX_SIZE:
         msg = (f"n = {n} is too large for uint64 ranks and packed words (2n steps do not fit in "
@@ -528,7 +528,7 @@ LAYOUTS = ("packed", "bits")
 
 
 def check_layout(layout: object) -> None:
-    """Refuse a ``layout`` that is not one of :data:`LAYOUTS` (shared with :mod:`catalan.arrays`)."""
+    """Refuse a ``layout`` that is not one of :data:`LAYOUTS` (shared with :mod:`catalan.orders.arrays`)."""
     if layout not in LAYOUTS:
         msg = f"unknown layout {layout!r}; choose one of {', '.join(LAYOUTS)}"
         raise ValueError(msg)

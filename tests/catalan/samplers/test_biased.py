@@ -8,7 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from catalan import LukasiewiczState, LukasiewiczWord, catalan_number, sample_lukasiewicz
-from catalan.biased_sampler import _BLOCK_WORDS
+from catalan.samplers.biased import _BLOCK_WORDS
 
 
 def is_lukasiewicz(word) -> bool:
@@ -219,10 +219,10 @@ def test_paper_sampler_is_a_deprecated_alias(monkeypatch):
     import importlib
     import sys
 
-    import catalan.biased_sampler as new
+    import catalan.samplers.biased as new
 
     monkeypatch.delitem(sys.modules, "catalan.paper_sampler", raising=False)
-    with pytest.warns(DeprecationWarning, match=r"renamed catalan\.biased_sampler"):
+    with pytest.warns(DeprecationWarning, match=r"renamed catalan\.samplers\.biased"):
         old = importlib.import_module("catalan.paper_sampler")
     assert old.__all__ and all(getattr(old, name) is getattr(new, name) for name in old.__all__)
 

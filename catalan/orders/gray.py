@@ -69,7 +69,7 @@ def check_order(order: object) -> str:
     >>> check_order("grey")
     Traceback (most recent call last):
     ...
-    catalan.gray.UnknownOrder: unknown order 'grey'; choose one of lex, gray
+    catalan.orders.gray.UnknownOrder: unknown order 'grey'; choose one of lex, gray
     """
     if order not in ORDERS:
         msg = f"unknown order {order!r}; choose one of {', '.join(ORDERS)}"

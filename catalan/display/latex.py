@@ -19,6 +19,7 @@ import re
 from collections.abc import Callable
 from typing import Any
 
+from catalan.display.layout import polygon_points, tree_layout
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -33,7 +34,6 @@ from catalan.families import (
     YoungTableau,
 )
 from catalan.families._base import set_renderer
-from catalan.layout import polygon_points, tree_layout
 
 __all__ = ["register_latex", "to_latex"]
 

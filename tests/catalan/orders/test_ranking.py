@@ -6,9 +6,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import catalan
-import catalan.ranking as ranking
+import catalan.orders.ranking as ranking
 from catalan import FAMILIES, catalan_number, rank, unrank
-from catalan.ranking import _rank_word, _unrank_word, dyck_words_from
+from catalan.orders.ranking import _rank_word, _unrank_word, dyck_words_from
 from catalan.strategies import for_family
 
 SMALL = range(8)
