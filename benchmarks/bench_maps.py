@@ -6,7 +6,7 @@ map of city blocks (fixed seed). Figures are milliseconds per call, medians of r
 - Reading: :meth:`planning.GridMap.from_movingai` against a plain-Python parser of the same
   format (a list of lists of booleans, then one array), both from the file.
 - Grid search: :func:`planning.shortest_grid_path` (the 8-connected optimum, its graph cached
-  per map), and the same with the graph built on every call (:class:`planning.astar.GridGraph`),
+  per map), and the same with the graph built on every call (:class:`planning.search.grid_paths.GridGraph`),
   against :func:`scipy.sparse.csgraph.dijkstra` from the start on the same 8-connected graph
   built here independently (outside the timing: the baseline's figure is the search alone),
   after checking that the two lengths agree. Ours stops early when the goal is near, the
@@ -27,7 +27,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _timing import median_time, report
 
 from planning import GridMap, shortest_grid_path
-from planning.astar import GridGraph
+from planning.search.grid_paths import GridGraph
 
 SHARED = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "movingai"
 

@@ -50,9 +50,9 @@ import numpy as np
 
 import planning
 from planning import GridMap, read_scenarios
-from planning.anyangle import visibility_graph
-from planning.astar import grid_graph
-from planning.sight import SightMap
+from planning.search.anyangle import visibility_graph
+from planning.search.grid_paths import grid_graph
+from planning.search.sight import SightMap
 
 SHARED = Path(os.environ.get(
     "CATALAN_MOVINGAI_DIR", Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "movingai"))
@@ -65,7 +65,7 @@ def load_map(path: Path) -> GridMap:
     try:
         return GridMap.from_movingai(path)
     except planning.MapError:  # older API: the map's own start and goal must be free
-        from planning.mapio import parse_movingai
+        from planning.maps.files import parse_movingai
 
         blocked = parse_movingai(path.read_text())
         y, x = (int(v) for v in np.argwhere(~blocked)[0])

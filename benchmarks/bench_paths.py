@@ -27,7 +27,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _timing import median_time, report
 
 from planning import GridMap, optimal_path, sample_paths
-from planning.paths import _cached_frame
+from planning.lattice.sampler import _cached_frame
 
 N, BATCH, PLAIN = 50, 100_000, 2_000
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"

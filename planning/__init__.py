@@ -12,15 +12,6 @@ programming, ten swarm optimizers behind one ask/tell interface, and the study r
 """
 
 from catalan._version import __version__
-
-# Maps, files and drawing
-from planning.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
-from planning.astar import GridPathResult, shortest_grid_path
-from planning.benchmarks import benchmark_map_descriptions, benchmark_maps
-from planning.drawing import draw_map
-
-# Sampled paths, the objective and the exact baselines
-from planning.encodings import ENCODINGS, Encoding
 from planning.errors import (
     InvalidCell,
     InvalidLeg,
@@ -29,12 +20,17 @@ from planning.errors import (
     PathOptionError,
     ScenarioError,
 )
-from planning.exact import count_paths, optimal_path, sample_feasible
-from planning.geometry import Frame
-from planning.grid import GridMap
-from planning.legs import Leg
-from planning.mapio import Scenario, check_scenario_sizes, read_scenarios, scenario_at
-from planning.objective import PathObjective
+
+# Sampled paths, the objective and the exact baselines
+from planning.lattice.encodings import ENCODINGS, Encoding
+from planning.lattice.exact import count_paths, optimal_path, sample_feasible
+from planning.lattice.frame import Frame
+from planning.lattice.objective import PathObjective
+from planning.lattice.sampler import PathBatch, PathResult, sample_paths
+from planning.maps.drawing import draw_map
+from planning.maps.files import Scenario, check_scenario_sizes, read_scenarios, scenario_at
+from planning.maps.grid import GridMap
+from planning.maps.paper import benchmark_map_descriptions, benchmark_maps
 
 # Optimizers
 from planning.optimizers import (
@@ -57,11 +53,15 @@ from planning.optimizers import (
     register_optimizer,
     unregister_optimizer,
 )
-from planning.paths import PathBatch, PathResult, sample_paths
 
 # Planning and studies
 from planning.planner import PlanResult, plan
-from planning.routes import RouteObjective, pull_string
+from planning.routes.legs import Leg
+from planning.routes.route import RouteObjective, pull_string
+
+# Maps, files and drawing
+from planning.search.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
+from planning.search.grid_paths import GridPathResult, shortest_grid_path
 from planning.study import Study, StudyResult, load_study
 
 __all__ = [

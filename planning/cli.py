@@ -68,8 +68,8 @@ def _load_map(spec: str) -> Any:
 
 def _sampler_arguments(parser: argparse.ArgumentParser) -> None:
     """``--penalty``, ``--offset`` and ``--encoding`` (the objective's reading of the paper)."""
-    from planning.encodings import ENCODINGS
-    from planning.objective import PENALTIES
+    from planning.lattice.encodings import ENCODINGS
+    from planning.lattice.objective import PENALTIES
 
     parser.add_argument("--penalty", default="progress", choices=list(PENALTIES),
                         help="how a colliding path scores (default progress)")
@@ -96,7 +96,7 @@ def _cell_arg(option: str, text: str | None) -> tuple[int, int] | None:
 
 def _scenario_queries(args: argparse.Namespace, grid: Any) -> list[tuple[int, Any]]:
     """The ``(index, Scenario)`` pairs that ``--scen``, ``--index`` and ``--all`` select."""
-    from planning.mapio import check_scenario_sizes, read_scenarios, scenario_at
+    from planning.maps.files import check_scenario_sizes, read_scenarios, scenario_at
 
     if args.start is not None or args.goal is not None:
         msg = "--scen gives the start and goal; drop --start/--goal"
@@ -124,7 +124,7 @@ def _names(values: list[str] | None) -> list[str] | None:
 
 
 def _parser() -> _Parser:
-    from planning.geometry import COLLISIONS
+    from planning.lattice.frame import COLLISIONS
     from planning.optimizers import OPTIMIZERS
 
     parser = _Parser(prog="catalan-plan", description="Obstacle-avoiding lattice paths tuned "

@@ -7,7 +7,7 @@ query option (:class:`PathOptionError`), a bad optimizer method, option or bound
 (:class:`OptimizerError` and its subclasses), a bad study configuration or store
 (:class:`StudyError` and its subclasses). Misuse of the ask/tell protocol is an
 :class:`AskTellError`. The modules that raise them re-export them under their old names
-(``planning.grid.MapError``, ``planning.optimizers.errors.InvalidOption``, ...).
+(``planning.maps.grid.MapError``, ``planning.optimizers.errors.InvalidOption``, ...).
 """
 
 from __future__ import annotations
@@ -63,7 +63,7 @@ class MapFormatError(MapError):
 
 
 class MapTooLarge(MapError):
-    """An image map with more pixels than :data:`planning.mapio.MAX_IMAGE_PIXELS`, refused from its header."""
+    """An image map with more pixels than :data:`planning.maps.files.MAX_IMAGE_PIXELS`, refused from its header."""
 
 
 class MapTypeError(MapError, TypeError):
@@ -84,7 +84,7 @@ class ScenarioError(MapError):
 
     Examples
     --------
-    >>> from planning.mapio import Scenario, scenario_at
+    >>> from planning.maps.files import Scenario, scenario_at
     >>> scenario_at([Scenario(0, "m.map", 4, 3, 0, 2, 3, 0, 3.4)], 1, source="m.scen")
     Traceback (most recent call last):
     ...
@@ -118,7 +118,7 @@ class InvalidLeg(PathOptionError):
 
     Examples
     --------
-    >>> from planning.legs import Leg
+    >>> from planning.routes.legs import Leg
     >>> Leg((0, 0), (2, 4), (1, 1, 1))
     Traceback (most recent call last):
     ...

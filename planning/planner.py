@@ -23,19 +23,19 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from planning._checks import brief_repr, check_choice
-from planning.anyangle import anyangle_reference
-from planning.astar import shortest_grid_path
 from planning.errors import InvalidBounds, PathOptionError
-from planning.exact import optimal_path
-from planning.geometry import COLLISIONS, check_query, path_class_arg
-from planning.legs import Leg
-from planning.objective import PathObjective
+from planning.lattice.exact import optimal_path
+from planning.lattice.frame import COLLISIONS, check_query, path_class_arg
+from planning.lattice.objective import PathObjective
+from planning.lattice.sampler import PathResult
 from planning.optimizers import get_optimizer, minimize
-from planning.paths import PathResult
-from planning.routes import RouteObjective, route_waypoints
+from planning.routes.legs import Leg
+from planning.routes.route import RouteObjective, route_waypoints
+from planning.search.anyangle import anyangle_reference
+from planning.search.grid_paths import shortest_grid_path
 
 if TYPE_CHECKING:
-    from planning.grid import GridMap
+    from planning.maps.grid import GridMap
 
 __all__ = [
     "ALPHA_BOUNDS", "PlanResult", "as_seed_sequence", "check_alpha_bounds", "objective_seed", "plan",
@@ -259,7 +259,7 @@ def plan(
         A name of :data:`planning.OPTIMIZERS` (default ``"sade"``).
     budget : int, optional
         Objective evaluations: default 1000 (the paper's) for a single path, 50 for a route
-        (whose first evaluation is its collision-free seed, see :mod:`planning.routes`).
+        (whose first evaluation is its collision-free seed, see :mod:`planning.routes.route`).
     rng : int, SeedSequence, Generator or None, optional
         The seed (module docstring: how it is split between optimizer and objective).
     popsize : int, optional
@@ -286,14 +286,14 @@ def plan(
         start to goal, alpha tuned (default when neither ``start`` nor ``goal`` is given, so
         the paper's set-up is unchanged). ``"auto"`` (default when a start or goal is given):
         a route of legs from the string-pulled coarse route, every leg's alpha, rotation and
-        inner waypoints tuned (:mod:`planning.routes`); collision free whenever an
+        inner waypoints tuned (:mod:`planning.routes.route`); collision free whenever an
         8-connected walk reaches the goal. A number of legs ``>= 2``, or the inner waypoints
         themselves, give such a route without that guarantee.
     references : sequence of str, optional
         Reference lengths for :attr:`PlanResult.references`: ``"grid"``, the shortest
         8-connected walk without corner cutting (:func:`planning.shortest_grid_path`), and
         ``"any_angle"``, the shortest curve meeting no blocked cell
-        (:func:`planning.anyangle.anyangle_reference`, a visibility graph; a lower bound of
+        (:func:`planning.search.anyangle.anyangle_reference`, a visibility graph; a lower bound of
         every path collision free under the ``"segment"`` model).
     **options
         Options of the optimizer (its class's ``all_defaults()``).
@@ -408,7 +408,7 @@ def _plan_route(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], le
                 cls: Any, *, budget: int, popsize: int, seq: np.random.SeedSequence,
                 preset: str | None, collision: str, exact: bool, references: Sequence[str],
                 options: dict) -> PlanResult:
-    """:func:`plan` for a route of legs (:mod:`planning.routes`)."""
+    """:func:`plan` for a route of legs (:mod:`planning.routes.route`)."""
     collision = check_choice("collision model", collision, COLLISIONS)
     waypoints, walk, reason = route_waypoints(grid, start, goal, legs, collision)
     if waypoints is None:

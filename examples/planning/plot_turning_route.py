@@ -5,9 +5,9 @@ A turning route on a Moving AI map, leg by leg as ordered trees
 Problem 0 of the Moving AI scenario file ``ost003d-random-1.scen`` (a map of the game Baldur's
 Gate II; N. Sturtevant, "Benchmarks for Grid-Based Pathfinding", 2012) asks for a route that
 turns around walls. :func:`planning.plan` with ``start=`` and ``goal=`` plans a route of legs
-joined at waypoints (:mod:`planning.routes`): each leg is a monotone lattice path of its own
+joined at waypoints (:mod:`planning.routes.route`): each leg is a monotone lattice path of its own
 rectangle, drawn by Parque's sampler and converted to an ordered tree by the cycle lemma
-(:meth:`planning.legs.Leg.to_tree`). Left: the route (waypoints in orange) and the 8-connected
+(:meth:`planning.routes.legs.Leg.to_tree`). Left: the route (waypoints in orange) and the 8-connected
 optimum; right: the trees of the first legs.
 
 The data lives outside the repository (``../shared/data/movingai``, or the folder named by

@@ -35,8 +35,8 @@ from typing import Any
 
 import numpy as np
 
-from planning.exact import optimal_path
-from planning.paths import sample_paths
+from planning.lattice.exact import optimal_path
+from planning.lattice.sampler import sample_paths
 from planning.study.compare import write_csv
 from planning.study.seeding import name_key
 from planning.study.store import write_atomic

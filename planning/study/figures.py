@@ -23,9 +23,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from planning.drawing import draw_map
-from planning.exact import optimal_path
-from planning.paths import cached_frame
+from planning.lattice.exact import optimal_path
+from planning.lattice.sampler import cached_frame
+from planning.maps.drawing import draw_map
 from planning.study import statistics
 
 if TYPE_CHECKING:

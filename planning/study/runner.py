@@ -2,7 +2,7 @@
 
 :func:`run_task` builds one batched optimizer per method (``runs`` runs each, seeded by
 :func:`planning.study.seeding.pair_seed`, so run ``r`` is the cell's sequence) and one
-:class:`~planning.objective.BatchObjective` with a slot per (method, run) seeded by the
+:class:`~planning.lattice.objective.BatchObjective` with a slot per (method, run) seeded by the
 cell's objective seed; each generation asks every optimizer, evaluates all candidates of all
 methods and runs in one vectorised call, and tells each optimizer its values (the loop is
 :func:`planning.optimizers.run_lockstep`, the one :func:`planning.minimize` runs too). Cell
@@ -17,10 +17,10 @@ from typing import Any
 
 import numpy as np
 
-from planning.encodings import check_encoding
-from planning.exact import optimal_path
-from planning.grid import GridMap
-from planning.objective import BatchObjective
+from planning.lattice.encodings import check_encoding
+from planning.lattice.exact import optimal_path
+from planning.lattice.objective import BatchObjective
+from planning.maps.grid import GridMap
 from planning.optimizers import Optimizer, get_optimizer, run_lockstep
 from planning.planner import objective_seed
 from planning.study.seeding import cell_seed, pair_seed

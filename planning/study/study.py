@@ -27,8 +27,6 @@ import numpy as np
 from catalan._version import __version__
 from catalan.biased_sampler import check_offset
 from planning._checks import brief_repr, check_choice, check_count
-from planning.benchmarks import benchmark_maps
-from planning.encodings import ENCODINGS
 from planning.errors import (
     ConfigMismatch,
     InvalidBounds,
@@ -39,12 +37,14 @@ from planning.errors import (
     StoreWarning,
     StudyError,
 )
-from planning.geometry import COLLISIONS, SIDES, path_class_arg
-from planning.grid import GridMap
-from planning.mapio import check_scenario_sizes, read_scenarios
-from planning.objective import PENALTIES, RANDOM_MODES
+from planning.lattice.encodings import ENCODINGS
+from planning.lattice.frame import COLLISIONS, SIDES, path_class_arg
+from planning.lattice.objective import PENALTIES, RANDOM_MODES
+from planning.lattice.sampler import PathResult, cached_frame
+from planning.maps.files import check_scenario_sizes, read_scenarios
+from planning.maps.grid import GridMap
+from planning.maps.paper import benchmark_maps
 from planning.optimizers import OPTIMIZERS, PRESETS, Optimizer, get_optimizer
-from planning.paths import PathResult, cached_frame
 from planning.planner import ALPHA_BOUNDS, check_alpha_bounds
 from planning.study import store
 from planning.study.executors import run_tasks
@@ -257,7 +257,7 @@ class Study:
         of ``path_class`` (the configuration stores it under its old key ``"family"``, so
         stored studies stay readable).
     penalty : {"progress", "flat"}, optional
-        How a colliding path scores (:data:`planning.objective.PENALTIES`); default
+        How a colliding path scores (:data:`planning.lattice.objective.PENALTIES`); default
         ``"progress"``.
     offset : {1, 0}, optional
         The reading of the sampler's index (:mod:`catalan.biased_sampler`); default 1.

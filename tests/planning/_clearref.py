@@ -1,4 +1,4 @@
-"""A brute-force reference for the *clear* (limit) segment model of :mod:`planning.sight`.
+"""A brute-force reference for the *clear* (limit) segment model of :mod:`planning.search.sight`.
 
 Loaded by path from the test modules; imports nothing from :mod:`planning`. Points are in
 doubled coordinates (``(2x, 2y)``); cells outside the map are blocked. The open segment is

@@ -20,7 +20,7 @@ import planning
 from planning import OPTIMIZERS, GridMap
 from planning.cli import main
 from planning.errors import AskTellError
-from planning.mapio import parse_movingai
+from planning.maps.files import parse_movingai
 from planning.study.records import check_record
 
 BASE = settings.default.max_examples

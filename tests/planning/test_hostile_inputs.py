@@ -21,7 +21,7 @@ from planning.errors import (
     StudyError,
     UnknownMethod,
 )
-from planning.mapio import MAX_IMAGE_PIXELS, parse_movingai
+from planning.maps.files import MAX_IMAGE_PIXELS, parse_movingai
 
 TINY = GridMap.from_text("...\n...\n...")
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import planning
-import planning.geometry
+import planning.lattice.frame
 
 
 def test_no_public_name_shadows_a_module() -> None:
@@ -29,7 +29,7 @@ def test_path_class_keeps_family_as_an_alias() -> None:
     grid = planning.benchmark_maps()["map03"]
     new = planning.optimal_path(grid, path_class="monotone")
     old = planning.optimal_path(grid, family="monotone")
-    assert new == old and planning.geometry.FAMILIES is planning.geometry.PATH_CLASSES
+    assert new == old and planning.lattice.frame.FAMILIES is planning.lattice.frame.PATH_CLASSES
     frame = planning.Frame.of(grid, family="monotone")
     assert frame.path_class == frame.family == "monotone"
     a = planning.sample_paths(grid, 1.0, size=5, rng=2, path_class="monotone")

@@ -46,7 +46,7 @@ import numpy as np
 
 from planning._checks import cell_problem, check_choice, check_free_cell, parse_cell
 from planning.errors import PathOptionError
-from planning.grid import GridMap, check_grid
+from planning.maps.grid import GridMap, check_grid
 
 __all__ = [
     "COLLISIONS",
@@ -146,7 +146,7 @@ class Frame:
 
     Examples
     --------
-    >>> from planning.grid import GridMap
+    >>> from planning.maps.grid import GridMap
     >>> grid = GridMap.from_array(np.zeros((3, 4), dtype=bool))
     >>> frame = Frame.of(grid, side="below", start=(3, 0), goal=(0, 2))  # up-left, reflected
     >>> frame.a, frame.b, frame.to_map(np.array([[0, 0], [2, 3]])).tolist()
@@ -230,7 +230,7 @@ class Frame:
         """Uniform numbers the sampler draws per path: one per climb, plus the rotation's.
 
         ``a + 1`` for the diagonal family, ``a + 2`` for the monotone one (the last number
-        picks the rotation, see :mod:`planning.paths`). The one definition of the stream's
+        picks the rotation, see :mod:`planning.lattice.sampler`). The one definition of the stream's
         layout used by :func:`~planning.sample_paths` and :class:`~planning.PathObjective`.
         """
         return self.n_entries + (self.path_class == "monotone")
@@ -272,7 +272,7 @@ class Frame:
 
         Examples
         --------
-        >>> from planning.grid import GridMap
+        >>> from planning.maps.grid import GridMap
         >>> frame = Frame.of(GridMap.from_array([[0, 1], [0, 0]]))  # cell (1, 0) blocked
         >>> [bool(frame.transition_free(1, 0, 1, c)) for c in ("node", "staircase", "segment")]
         [True, True, False]
@@ -346,7 +346,7 @@ def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
 
     Examples
     --------
-    >>> from planning.grid import GridMap
+    >>> from planning.maps.grid import GridMap
     >>> grid = GridMap.from_text("..\\n#.")
     >>> check_query(grid, None, None)
     ((0, 0), (1, 1), 'start (0, 0) is a blocked cell')

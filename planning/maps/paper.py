@@ -33,7 +33,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from planning.grid import GridMap
+from planning.maps.grid import GridMap
 
 __all__ = ["benchmark_map_descriptions", "benchmark_maps"]
 

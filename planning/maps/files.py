@@ -293,7 +293,7 @@ def _check_pixels(path: Path) -> None:
         raise MapFormatError(msg) from None
     if width * height > MAX_IMAGE_PIXELS:
         msg = (f"{path}: the image is {width} x {height} = {width * height:,} pixels, over the "
-               f"limit of {MAX_IMAGE_PIXELS:,} (planning.mapio.MAX_IMAGE_PIXELS)")
+               f"limit of {MAX_IMAGE_PIXELS:,} (planning.maps.files.MAX_IMAGE_PIXELS)")
         raise MapTooLarge(msg)
 
 

@@ -1,4 +1,4 @@
-"""Tests of planning.anyangle: the visibility-graph reference is exact, the coarse route is free."""
+"""Tests of planning.search.anyangle: the visibility-graph reference is exact, the coarse route is free."""
 
 from __future__ import annotations
 
@@ -13,20 +13,20 @@ import numpy as np
 import pytest
 
 from planning import GridMap, MapError, shortest_grid_path
-from planning.anyangle import (
+from planning.search.anyangle import (
     VisibilityGraph,
     anyangle_reference,
     coarse_route,
     visibility_graph,
 )
-from planning.sight import SightMap
+from planning.search.sight import SightMap
 
 SHARED = Path(os.environ.get(
-    "CATALAN_MOVINGAI_DIR", Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "movingai"))
+    "CATALAN_MOVINGAI_DIR", Path(__file__).resolve().parents[3] / ".." / "shared" / "data" / "movingai"))
 
 
 def _load(name: str):
-    spec = importlib.util.spec_from_file_location(name, Path(__file__).with_name(f"{name}.py"))
+    spec = importlib.util.spec_from_file_location(name, Path(__file__).parents[1].joinpath(f"{name}.py"))
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module

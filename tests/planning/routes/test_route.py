@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 
 from planning import GridMap, PathOptionError, plan, shortest_grid_path
-from planning.legs import Leg
-from planning.routes import RouteObjective, pull_string
+from planning.routes.legs import Leg
+from planning.routes.route import RouteObjective, pull_string
 
 _spec = importlib.util.spec_from_file_location(
-    "_pathcheck", Path(__file__).with_name("_pathcheck.py"))
+    "_pathcheck", Path(__file__).parents[1].joinpath("_pathcheck.py"))
 oracle = importlib.util.module_from_spec(_spec)  # the independent cell-by-cell checker
 _spec.loader.exec_module(oracle)
 
@@ -26,7 +26,7 @@ def polyline_free(blocked, nodes) -> bool:
                for p, q in zip(pts, pts[1:] or pts, strict=False))
 
 SHARED = Path(os.environ.get("CATALAN_MOVINGAI_DIR",
-                             Path(__file__).resolve().parents[2] / ".." / "shared" / "data"
+                             Path(__file__).resolve().parents[3] / ".." / "shared" / "data"
                              / "movingai"))
 
 

@@ -5,7 +5,7 @@ direction, so its length bounds every monotone grid walk from below. Moves: the 
 neighbours (cost 1) and the four diagonal ones (cost sqrt 2), a diagonal move only when both
 orthogonal cells it passes between are free (no corner cutting, the convention of the Moving AI
 benchmarks, whose published optimal lengths it reproduces). This is exactly the rule that a
-move is a segment free under the ``segment`` collision model (:mod:`planning.sight`): the
+move is a segment free under the ``segment`` collision model (:mod:`planning.search.sight`): the
 closed squares a diagonal step meets are its two end cells and its two side cells.
 
 The graph of the free cells is built with numpy as a CSR matrix (:class:`GridGraph`, cached per
@@ -28,7 +28,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from planning.grid import GridMap, cached_per_map, check_grid, query_cells
+from planning.maps.grid import GridMap, cached_per_map, check_grid, query_cells
 
 __all__ = ["GridGraph", "GridPathResult", "grid_graph", "octile_distance", "shortest_grid_path",
            "walk_back"]

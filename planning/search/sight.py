@@ -2,13 +2,13 @@ r"""Line of sight on a grid under the ``segment`` collision model, many segments
 
 Cell ``(x, y)`` is the closed unit square centred on the integer point ``(x, y)``; cells
 outside the map count as blocked. A straight segment is *free* when no blocked cell's closed
-square meets it: the ``segment`` model of :mod:`planning.geometry`, for segments of any slope
+square meets it: the ``segment`` model of :mod:`planning.lattice.frame`, for segments of any slope
 and length, so a diagonal step needs both side cells free (no corner cutting) and a segment
 may not even touch a blocked cell's corner.
 
 :func:`segments_free` answers this for many segments between lattice points (cell centres).
 :func:`segments_clear` is the limit model used by the any-angle reference of
-:mod:`planning.anyangle`: endpoints may be half-integer points (cell corners) and a segment may
+:mod:`planning.search.anyangle`: endpoints may be half-integer points (cell corners) and a segment may
 touch blocked cells, but not enter their union's interior (no open square, no edge shared by
 two blocked cells) nor pass through a point where two blocked cells meet only diagonally.
 Every segment free in the first sense is clear in the second; a clear segment is a limit of
@@ -217,7 +217,7 @@ def segments_free(blocked: np.ndarray, p: np.ndarray, q: np.ndarray) -> np.ndarr
     """Whether each segment between cell centres ``p`` and ``q`` misses every blocked cell.
 
     Equivalent to ``[not any(blocked cell's closed square meets segment(p_i, q_i))]`` with
-    the cells outside the map blocked: the ``segment`` model of :mod:`planning.geometry`,
+    the cells outside the map blocked: the ``segment`` model of :mod:`planning.lattice.frame`,
     for any slope.
 
     Parameters

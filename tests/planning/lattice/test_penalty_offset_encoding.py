@@ -8,7 +8,7 @@ import pytest
 
 from planning import ENCODINGS, GridMap, PathObjective, benchmark_maps, plan, sample_paths
 from planning.errors import PathOptionError, StudyError
-from planning.objective import BatchObjective
+from planning.lattice.objective import BatchObjective
 from planning.study import Study, load_study
 from planning.study.runner import run_task
 from planning.study.seeding import cell_seed

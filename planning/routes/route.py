@@ -1,6 +1,6 @@
 r"""Routes that turn: chains of Catalan-encoded legs, tuned by the swarm optimizers.
 
-A route from start to goal is a chain of legs (:mod:`planning.legs`) joined at waypoints. The
+A route from start to goal is a chain of legs (:mod:`planning.routes.legs`) joined at waypoints. The
 waypoints come from the map:
 
 1. **Coarse route.** The shortest 8-connected walk without corner cutting
@@ -33,10 +33,10 @@ from typing import Any
 import numpy as np
 
 from planning._checks import check_free_cell
-from planning.astar import shortest_grid_path
 from planning.errors import PathOptionError
-from planning.grid import GridMap
-from planning.legs import Leg, draw_leg_climbs, leg_frames, legs_free
+from planning.maps.grid import GridMap
+from planning.routes.legs import Leg, draw_leg_climbs, leg_frames, legs_free
+from planning.search.grid_paths import shortest_grid_path
 
 __all__ = ["ROUTE_ALPHA_BOUNDS", "RouteObjective", "pull_string", "route_waypoints"]
 

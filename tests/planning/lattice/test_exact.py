@@ -12,7 +12,7 @@ from scipy.stats import chisquare
 from catalan import catalan_number
 from planning import GridMap, PathOptionError, count_paths, optimal_path, sample_feasible
 
-_spec = importlib.util.spec_from_file_location("_pathref", Path(__file__).with_name("_pathref.py"))
+_spec = importlib.util.spec_from_file_location("_pathref", Path(__file__).parents[1].joinpath("_pathref.py"))
 ref = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(ref)
 

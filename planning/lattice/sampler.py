@@ -2,7 +2,7 @@ r"""Tree-sampled lattice paths on grids: Parque's Algorithm 1, vectorised over a
 
 Each path is drawn by the sampler of :mod:`catalan.biased_sampler` (one vectorised numpy step
 per column for the whole batch, also for a vector of alphas), placed in the :class:`Frame` of the
-map (geometry, families and collision models are defined in :mod:`planning.geometry`), and
+map (geometry, families and collision models are defined in :mod:`planning.lattice.frame`), and
 checked for collisions, all paths at once.
 
 **Rectangles.** For a frame of ``a`` column steps and total climb ``b`` the climbs
@@ -26,7 +26,7 @@ meaning: a rotation of a word that hugs the diagonal still hugs it (one flat ste
 and a rotation of an L-shaped word is an axis-parallel Z or L. For non-square frames the
 rotations of diagonal-family words are a proper subset of the monotone paths in general
 (e.g. ``a = 1, b = 2``: the climbs ``(1, 1)`` are never drawn); the exact solvers of
-:mod:`planning.exact` always cover the full family.
+:mod:`planning.lattice.exact` always cover the full family.
 
 **Random stream.** Paths are drawn in blocks of up to 16384; for a block of ``m`` paths the
 sampler draws ``r = rng.random((a + 1, m))`` (``(a + 2, m)`` for ``"monotone"``, the last row
@@ -45,12 +45,12 @@ import numpy as np
 from catalan._checks import check_size
 from catalan.biased_sampler import check_alpha, check_offset, climb_block, factor_table
 from planning._checks import check_choice
-from planning.geometry import COLLISIONS, Frame, path_class_arg
+from planning.lattice.frame import COLLISIONS, Frame, path_class_arg
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
-    from planning.grid import GridMap
+    from planning.maps.grid import GridMap
 
 __all__ = ["PathBatch", "PathResult", "sample_paths"]
 
@@ -113,7 +113,7 @@ class PathResult:
 
         Examples
         --------
-        >>> from planning.grid import GridMap
+        >>> from planning.maps.grid import GridMap
         >>> frame = Frame.of(GridMap.from_array(np.zeros((3, 3), dtype=bool)))
         >>> PathResult.from_climbs(frame, [1, 1, 0]).nodes
         ((0, 0), (1, 1), (2, 2))
@@ -170,7 +170,7 @@ class PathBatch:
 
     Examples
     --------
-    >>> from planning.grid import GridMap
+    >>> from planning.maps.grid import GridMap
     >>> grid = GridMap.from_array(np.zeros((5, 5), dtype=bool))
     >>> batch = sample_paths(grid, 50.0, size=2, rng=1)
     >>> batch.climbs.tolist(), batch.feasible.tolist()
@@ -272,9 +272,9 @@ def sample_paths(
         Passed to :func:`numpy.random.default_rng` (module docstring: order of use).
     side : {"above", "below"}, optional
     collision : {"segment", "node", "staircase"}, optional
-        ``"node"`` is the paper's Algorithm 1; see :mod:`planning.geometry`.
+        ``"node"`` is the paper's Algorithm 1; see :mod:`planning.lattice.frame`.
     path_class : {"diagonal", "monotone"}, optional
-        The paths drawn (:mod:`planning.geometry`); ``family`` is its old name.
+        The paths drawn (:mod:`planning.lattice.frame`); ``family`` is its old name.
     start, goal : tuple of int, optional
         Override the grid's cells; any quadrant (handled by reflection).
     stop_at_collision : bool, optional
@@ -308,7 +308,7 @@ def sample_paths(
 
     Examples
     --------
-    >>> from planning.grid import GridMap
+    >>> from planning.maps.grid import GridMap
     >>> grid = GridMap.from_text('''
     ... ........
     ... ........
@@ -365,7 +365,7 @@ def draw_climbs(frame: Frame, alphas: np.ndarray, r: np.ndarray,
     ``r`` has ``a + 1`` rows (``a + 2`` for the monotone family) and is overwritten. ``on_row``
     is passed to :func:`catalan.biased_sampler.climb_block` (diagonal family only).
     ``factors`` is a ready ``(table, index)`` of factors (an encoding's,
-    :meth:`planning.encodings.Encoding.lambdas`), else they are the paper's for ``alphas``
+    :meth:`planning.lattice.encodings.Encoding.lambdas`), else they are the paper's for ``alphas``
     and ``offset``.
     """
     n = frame.n_entries

@@ -18,7 +18,7 @@ collision-free alphas and gives the optimizers no direction.
 **Sampler options.** ``offset=`` chooses the reading of the sampler's index (1: Algorithm 1,
 ``(x-1)/(a+1)``, the default; 0: equation 13, ``x/(a+1)``; :mod:`catalan.biased_sampler`),
 and ``encoding=`` what a candidate is (:data:`planning.ENCODINGS`: one alpha, the default,
-or a richer parameter vector of the same sampler, :mod:`planning.encodings`).
+or a richer parameter vector of the same sampler, :mod:`planning.lattice.encodings`).
 
 One engine, :class:`BatchObjective`, evaluates ``K`` independent *slots* (one per optimizer
 run of a study) in one vectorised call; :class:`PathObjective`, the objective of a single run,
@@ -34,15 +34,15 @@ import numpy as np
 
 from catalan.biased_sampler import check_alpha, check_offset
 from planning._checks import check_choice, check_count
-from planning.encodings import check_encoding
 from planning.errors import PathOptionError
-from planning.geometry import COLLISIONS, Frame, path_class_arg
-from planning.paths import PathResult, cached_frame, sample_and_check
+from planning.lattice.encodings import check_encoding
+from planning.lattice.frame import COLLISIONS, Frame, path_class_arg
+from planning.lattice.sampler import PathResult, cached_frame, sample_and_check
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
-    from planning.grid import GridMap
+    from planning.maps.grid import GridMap
 
 __all__ = ["PENALTIES", "RANDOM_MODES", "BatchObjective", "PathObjective", "path_scores",
            "penalty_of"]
@@ -416,7 +416,7 @@ class PathObjective:
 
     Examples
     --------
-    >>> from planning.grid import GridMap
+    >>> from planning.maps.grid import GridMap
     >>> import numpy as np
     >>> grid = GridMap.from_array(np.zeros((20, 20), dtype=bool))
     >>> f = PathObjective(grid, random="common", rng=5)

@@ -2,11 +2,11 @@ r"""Exact baselines over a path family: the shortest feasible path, the number o
 and exactly uniform sampling among them.
 
 All three run a dynamic programme over the states (column ``x``, height ``y``) of the
-:class:`~planning.geometry.Frame`: the node :math:`P_x = (x, y)`. A segment
+:class:`~planning.lattice.frame.Frame`: the node :math:`P_x = (x, y)`. A segment
 :math:`P_{x-1} \to P_x` is allowed when it is collision free under the chosen model
 (:meth:`Frame.transition_matrix`, the same definition the sampler uses) and, for the
 ``"diagonal"`` family, when :math:`y \ge \lceil x b / a \rceil`; the ``"monotone"`` family ends
-with a vertical climb in the last column (see :mod:`planning.geometry`). For an ``N x N`` map
+with a vertical climb in the last column (see :mod:`planning.lattice.frame`). For an ``N x N`` map
 the programme has ``N`` columns of ``N x N`` transitions: O(N**3) work, one vectorised numpy
 step per column.
 """
@@ -19,11 +19,11 @@ import numpy as np
 
 from catalan._checks import check_size
 from planning._checks import check_choice
-from planning.geometry import COLLISIONS, SIDES, Frame, check_query, path_class_arg
-from planning.paths import PathResult, cached_frame
+from planning.lattice.frame import COLLISIONS, SIDES, Frame, check_query, path_class_arg
+from planning.lattice.sampler import PathResult, cached_frame
 
 if TYPE_CHECKING:
-    from planning.grid import GridMap
+    from planning.maps.grid import GridMap
 
 __all__ = ["count_paths", "optimal_path", "sample_feasible"]
 
@@ -77,7 +77,7 @@ def optimal_path(
     side : {"above", "below"}, optional
     collision : {"segment", "node", "staircase"}, optional
     path_class : {"diagonal", "monotone"}, optional
-        The paths searched (:mod:`planning.geometry`); ``family`` is its old name.
+        The paths searched (:mod:`planning.lattice.frame`); ``family`` is its old name.
     start, goal : tuple of int, optional
         Override the grid's cells (any quadrant, by reflection).
 
@@ -101,7 +101,7 @@ def optimal_path(
 
     Examples
     --------
-    >>> from planning.grid import GridMap
+    >>> from planning.maps.grid import GridMap
     >>> grid = GridMap.from_text('''
     ... ........
     ... ........
@@ -194,7 +194,7 @@ def count_paths(
 
     Examples
     --------
-    >>> from planning.grid import GridMap
+    >>> from planning.maps.grid import GridMap
     >>> import numpy as np
     >>> from catalan import catalan_number
     >>> empty = GridMap.from_array(np.zeros((30, 30), dtype=bool))
@@ -276,7 +276,7 @@ def sample_feasible(
 
     Examples
     --------
-    >>> from planning.grid import GridMap
+    >>> from planning.maps.grid import GridMap
     >>> import numpy as np
     >>> grid = GridMap.from_array(np.zeros((4, 4), dtype=bool))
     >>> sorted({p.climbs for p in sample_feasible(grid, collision="node", size=200, rng=1)})

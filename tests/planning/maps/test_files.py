@@ -1,4 +1,4 @@
-"""Tests of the map and scenario file formats (planning.mapio and the GridMap methods)."""
+"""Tests of the map and scenario file formats (planning.maps.files and the GridMap methods)."""
 
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ from planning import GridMap, MapError, MapFormatError, Scenario, read_scenarios
 
 #: The shared Moving AI maps; ``CATALAN_MOVINGAI_DIR`` points elsewhere (e.g. from a worktree).
 SHARED = Path(os.environ.get("CATALAN_MOVINGAI_DIR",
-                           Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "movingai"))
+                           Path(__file__).resolve().parents[3] / ".." / "shared" / "data" / "movingai"))
 
 
 def _small_maps() -> list[np.ndarray]:
@@ -56,7 +56,7 @@ def grid_maps(draw: st.DrawFn) -> GridMap:
 @given(grid_maps())
 def test_text_and_movingai_round_trips_property(grid: GridMap) -> None:
     assert GridMap.from_text(grid.to_text(), name="h") == grid
-    from planning.mapio import format_movingai, parse_movingai
+    from planning.maps.files import format_movingai, parse_movingai
 
     assert np.array_equal(parse_movingai(format_movingai(grid.blocked)), grid.blocked)
 
@@ -295,7 +295,7 @@ def _free_corners(blocked: np.ndarray) -> tuple[tuple[int, int], tuple[int, int]
 
 
 def test_real_movingai_maps(shared: Path, tmp_path: Path) -> None:
-    from planning.mapio import parse_movingai
+    from planning.maps.files import parse_movingai
 
     paths = sorted(shared.glob("*.map"))
     assert len(paths) >= 5

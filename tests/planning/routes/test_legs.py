@@ -9,10 +9,10 @@ import pytest
 
 from catalan import OrderedTree
 from planning import GridMap, sample_paths
-from planning.legs import InvalidLeg, Leg, draw_leg_climbs, leg_frames, legs_free
+from planning.routes.legs import InvalidLeg, Leg, draw_leg_climbs, leg_frames, legs_free
 
 _spec = importlib.util.spec_from_file_location(
-    "_pathcheck", Path(__file__).with_name("_pathcheck.py"))
+    "_pathcheck", Path(__file__).parents[1].joinpath("_pathcheck.py"))
 oracle = importlib.util.module_from_spec(_spec)  # the independent cell-by-cell checker
 _spec.loader.exec_module(oracle)
 

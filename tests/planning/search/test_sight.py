@@ -1,4 +1,4 @@
-"""Tests of planning.sight against the independent oracles (closed and clear models)."""
+"""Tests of planning.search.sight against the independent oracles (closed and clear models)."""
 
 from __future__ import annotations
 
@@ -8,13 +8,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from planning.geometry import Frame
-from planning.grid import GridMap
-from planning.sight import SightMap, segments_clear, segments_free
+from planning.lattice.frame import Frame
+from planning.maps.grid import GridMap
+from planning.search.sight import SightMap, segments_clear, segments_free
 
 
 def _load(name: str):
-    spec = importlib.util.spec_from_file_location(name, Path(__file__).with_name(f"{name}.py"))
+    spec = importlib.util.spec_from_file_location(name, Path(__file__).parents[1].joinpath(f"{name}.py"))
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -59,7 +59,7 @@ def test_free_implies_clear() -> None:
 
 def test_long_segments_in_blocks(monkeypatch: pytest.MonkeyPatch) -> None:
     """Many segments of mixed spans are split into blocks; the answers do not change."""
-    import planning.sight as sight
+    import planning.search.sight as sight
 
     rng = np.random.default_rng(3)
     blocked = rng.random((30, 40)) < 0.05
@@ -73,7 +73,7 @@ def test_long_segments_in_blocks(monkeypatch: pytest.MonkeyPatch) -> None:
 
 @pytest.mark.parametrize("seed", range(10))
 def test_agrees_with_the_frame_segment_model(seed: int) -> None:
-    """One-column steps: the same answer as planning.geometry's swept cells (segment model)."""
+    """One-column steps: the same answer as planning.lattice.frame's swept cells (segment model)."""
     rng = np.random.default_rng(50 + seed)
     blocked = rng.random((8, 6)) < 0.25
     blocked[0, 0] = blocked[-1, -1] = False

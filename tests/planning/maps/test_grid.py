@@ -1,4 +1,4 @@
-"""Tests of planning.grid: GridMap construction, validation and value semantics."""
+"""Tests of planning.maps.grid: GridMap construction, validation and value semantics."""
 
 from __future__ import annotations
 

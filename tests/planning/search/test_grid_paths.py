@@ -13,15 +13,15 @@ import numpy as np
 import pytest
 
 from planning import GridMap, GridPathResult, MapError, benchmark_maps, shortest_grid_path
-from planning.astar import GridGraph, grid_graph, octile_distance
+from planning.search.grid_paths import GridGraph, grid_graph, octile_distance
 
 #: The shared Moving AI maps; ``CATALAN_MOVINGAI_DIR`` points elsewhere (e.g. from a worktree).
 SHARED = Path(os.environ.get("CATALAN_MOVINGAI_DIR",
-                           Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "movingai"))
+                           Path(__file__).resolve().parents[3] / ".." / "shared" / "data" / "movingai"))
 
 
 def _load(name: str):
-    spec = importlib.util.spec_from_file_location(name, Path(__file__).with_name(f"{name}.py"))
+    spec = importlib.util.spec_from_file_location(name, Path(__file__).parents[1].joinpath(f"{name}.py"))
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module

@@ -2,7 +2,7 @@ r"""Legs: the straight-ish pieces of a route, each a monotone lattice path of it
 
 A route from a start to a goal is a chain of **legs** joined at waypoints. A leg from
 :math:`W = (s_x, s_y)` to :math:`W' = (g_x, g_y)` is a path of the ``"monotone"`` family of
-:mod:`planning.geometry` in the rectangle spanned by the two cells, seen in the frame that
+:mod:`planning.lattice.frame` in the rectangle spanned by the two cells, seen in the frame that
 puts :math:`W` at ``(0, 0)`` and :math:`W'` at ``(a, b)`` (reflected for the four directions a
 leg may point). The **minor axis**, the one of the shorter displacement, steps by one cell per
 node, and the climbs run along the **major axis**: ``a = min(|dx|, |dy|)``,
@@ -28,7 +28,7 @@ inverts it. For a square leg (``a = b``) nothing is padded: the paper's bijectio
 
 **Collisions** are checked with the cells' free runs in the four directions of the whole map
 (:func:`free_runs`): a segment from ``P`` to ``Q`` under the model's swept extents
-``(e0, e1)`` (:func:`planning.geometry.swept_extents`) is free when the run from ``P`` towards
+``(e0, e1)`` (:func:`planning.lattice.frame.swept_extents`) is free when the run from ``P`` towards
 the leg's goal along the major axis is longer than ``e0`` and the run from ``Q`` backwards is
 longer than ``e1``: the cells of :meth:`planning.Frame.transition_free`, without building a
 frame per leg. Cost: O(1) per segment.
@@ -45,12 +45,12 @@ import numpy as np
 from catalan import OrderedTree
 from planning._checks import parse_cell
 from planning.errors import InvalidLeg
-from planning.geometry import swept_extents
+from planning.lattice.frame import swept_extents
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
-    from planning.grid import GridMap
+    from planning.maps.grid import GridMap
 
 __all__ = ["InvalidLeg", "Leg", "draw_leg_climbs", "free_runs", "leg_frames", "legs_free"]
 
@@ -181,7 +181,7 @@ def free_runs(grid: GridMap) -> np.ndarray:
 
     Examples
     --------
-    >>> from planning.grid import GridMap
+    >>> from planning.maps.grid import GridMap
     >>> runs = free_runs(GridMap.from_text("...\\n.#."))
     >>> runs[:, 0, 0].tolist(), runs[:, 1, 2].tolist()
     ([1, 1, 2, 1], [1, 3, 1, 2])
@@ -215,7 +215,7 @@ def legs_free(grid: GridMap, start: ArrayLike, goal: ArrayLike, climbs: ArrayLik
 
     Examples
     --------
-    >>> from planning.grid import GridMap
+    >>> from planning.maps.grid import GridMap
     >>> grid = GridMap.from_text('''
     ... ....
     ... .#..

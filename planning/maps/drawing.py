@@ -15,7 +15,7 @@ import numpy as np
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-    from planning.grid import GridMap
+    from planning.maps.grid import GridMap
 
 __all__ = ["draw_map"]
 
@@ -40,7 +40,7 @@ def _polylines(paths: Any) -> list[np.ndarray]:
     """Normalise the accepted path inputs to a list of ``(N, 2)`` arrays (see :func:`draw_map`)."""
     if paths is None:
         return []
-    if hasattr(paths, "nodes") and hasattr(paths, "frame"):  # a PathBatch of planning.paths
+    if hasattr(paths, "nodes") and hasattr(paths, "frame"):  # a PathBatch of planning.lattice.sampler
         nodes = np.asarray(paths.nodes)
         feasible = np.asarray(getattr(paths, "feasible", np.ones(len(nodes), dtype=bool)))
         complete = feasible | (not getattr(paths, "stopped", False))
@@ -97,8 +97,8 @@ def draw_map(
     paths : optional
         One path or many: a sequence of ``(x, y)`` node coordinates, an ``(N, 2)`` array, a
         batch array ``(B, N, 2)``, a list of paths (of different lengths too), a
-        :class:`~planning.paths.PathResult` (its ``polyline``) or a
-        :class:`~planning.paths.PathBatch` (its ``nodes``; the final vertical climb to the goal
+        :class:`~planning.lattice.sampler.PathResult` (its ``polyline``) or a
+        :class:`~planning.lattice.sampler.PathBatch` (its ``nodes``; the final vertical climb to the goal
         is added for complete paths). Rows with a negative coordinate (nodes not drawn, as
         after a collision) are skipped.
     ax : matplotlib.axes.Axes, optional

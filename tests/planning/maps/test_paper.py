@@ -1,4 +1,4 @@
-"""Tests of planning.benchmarks (the benchmark maps): structure, determinism, and feasibility proofs.
+"""Tests of planning.maps.paper (the benchmark maps): structure, determinism, and feasibility proofs.
 
 Feasibility is proved by an independent exact dynamic programme over (column, height) written
 here from the geometry of issue 5 (the oracle), whose optimal paths are then re-checked cell by
@@ -17,7 +17,7 @@ import pytest
 
 from planning import GridMap, benchmark_map_descriptions, benchmark_maps
 
-bm_module = importlib.import_module("planning.benchmarks")
+bm_module = importlib.import_module("planning.maps.paper")
 
 MODELS = ("node", "staircase", "segment")
 NARROW = ("map11", "map12", "map13", "map19")
@@ -274,7 +274,7 @@ def test_first_ten_are_found_by_some_alpha(name: str) -> None:
 
 
 def test_docs_table_matches_descriptions() -> None:
-    page = Path(__file__).resolve().parents[2] / "docs" / "planning.rst"
+    page = Path(__file__).resolve().parents[3] / "docs" / "planning.rst"
     text = page.read_text(encoding="utf-8")
     for name, description in benchmark_map_descriptions().items():
         assert f"{name}      {description}\n" in text, name

@@ -2,7 +2,7 @@ r"""Any-angle routes: the exact any-angle reference length and a coarse route of
 
 **The reference** (:func:`anyangle_reference`) is the length of the shortest curve from the
 start cell's centre to the goal's that meets no blocked cell, i.e. the infimum of the lengths of
-all paths collision-free under the ``segment`` model (:mod:`planning.sight`), whatever their
+all paths collision-free under the ``segment`` model (:mod:`planning.search.sight`), whatever their
 vertices. Every path a planner returns under that model is at least this long, so
 ``length / reference >= 1`` measures how far a path is from the best any-angle path.
 
@@ -12,7 +12,7 @@ obstacles, joined by segments that touch but do not enter them. Here the obstacl
 blocked cells (and the outside of the map); the vertices are the cell corners where exactly one
 of the four cells around is blocked, and a segment may run along blocked cells but not enter
 their union nor slip between two cells that meet only at a corner (the *clear* model of
-:mod:`planning.sight`, the limit of free segments). Only edges that are tangent to the
+:mod:`planning.search.sight`, the limit of free segments). Only edges that are tangent to the
 obstacle at both corners can lie on a shortest path (the reduced visibility graph, or tangent
 graph), which cuts the edges to about a quarter. The graph over corners is built once per map
 (:class:`VisibilityGraph`); a query adds the start and the goal and runs
@@ -26,7 +26,7 @@ the closed-square model can only approach, so the reference is the infimum, not 
 attained.
 
 **The coarse route** (:func:`coarse_route`) is the 8-connected optimum of
-:mod:`planning.astar` pulled taut: starting at the start, repeatedly jump to the farthest later
+:mod:`planning.search.grid_paths` pulled taut: starting at the start, repeatedly jump to the farthest later
 cell of that path that is in free line of sight (the closed-square ``segment`` model), until the
 goal. Its waypoints are cells, every leg is a free straight segment, and it is never longer than
 the 8-connected optimum.
@@ -48,9 +48,9 @@ import numpy as np
 from scipy.sparse import coo_matrix, csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from planning.astar import GridPathResult, grid_graph, walk_back
-from planning.grid import GridMap, cached_per_map, query_cells
-from planning.sight import SightMap
+from planning.maps.grid import GridMap, cached_per_map, query_cells
+from planning.search.grid_paths import GridPathResult, grid_graph, walk_back
+from planning.search.sight import SightMap
 
 __all__ = [
     "AnyAngleResult",

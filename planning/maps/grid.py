@@ -28,7 +28,7 @@ import numpy as np
 from planning._checks import brief_repr, check_free_cell
 from planning._checks import parse_cell as parse_cell  # re-export (old import path)
 from planning.errors import InvalidCell, MapError, MapFormatError, MapTypeError
-from planning.mapio import (
+from planning.maps.files import (
     format_movingai,
     format_text,
     parse_movingai,
@@ -265,7 +265,7 @@ class GridMap:
             f"goal={self.goal}, blocked={int(self.blocked.sum())}, name={self.name!r})"
         )
 
-    # -- file formats (implemented in planning.mapio) ----------------------------------------
+    # -- file formats (implemented in planning.maps.files) ----------------------------------------
 
     @classmethod
     def from_text(

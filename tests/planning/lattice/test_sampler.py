@@ -11,9 +11,9 @@ from hypothesis import strategies as st
 
 from catalan import sample_lukasiewicz
 from planning import GridMap, PathOptionError, sample_paths
-from planning.geometry import swept_extents
+from planning.lattice.frame import swept_extents
 
-_spec = importlib.util.spec_from_file_location("_pathref", Path(__file__).with_name("_pathref.py"))
+_spec = importlib.util.spec_from_file_location("_pathref", Path(__file__).parents[1].joinpath("_pathref.py"))
 ref = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(ref)
 
@@ -196,7 +196,7 @@ def test_bad_input():
 @pytest.mark.parametrize("family", ["diagonal", "monotone"])
 @pytest.mark.parametrize("stop", [True, False])
 def test_small_batches_plain_loop_equals_vectorised(monkeypatch, family, stop):
-    import planning.paths as paths_module
+    import planning.lattice.sampler as paths_module
 
     rng = np.random.default_rng(17)
     for trial in range(12):

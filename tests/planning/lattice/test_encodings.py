@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 
 from catalan import sample_lukasiewicz
 from catalan.biased_sampler import climb_block, lukasiewicz_targets
-from planning.encodings import ENCODINGS, _knot_weights, check_encoding
 from planning.errors import PathOptionError
+from planning.lattice.encodings import ENCODINGS, _knot_weights, check_encoding
 
 
 def words_of(enc, x, n, seed=0, offset=1):

@@ -1,0 +1,1 @@
+"""Occupancy grids: the map class, map and scenario files, the paper's 20 maps, drawing."""

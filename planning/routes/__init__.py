@@ -1,0 +1,1 @@
+"""Routes: monotone legs joined at waypoints, string pulling and the route objective."""
