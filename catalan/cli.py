@@ -23,6 +23,7 @@ import argparse
 import io
 import json
 import os
+import re
 import sys
 from collections.abc import Iterator, Sequence
 from itertools import islice
@@ -31,6 +32,17 @@ from typing import Any, NoReturn
 import catalan
 
 __all__ = ["main"]
+
+
+def _int_arg(text: str) -> int:
+    """An integer argument: ASCII digits with an optional minus sign, nothing else.
+
+    ``int()`` would also take ``"٣"`` (Arabic-Indic three), ``" 3 "`` and ``"1_0"``.
+    """
+    if re.fullmatch(r"-?[0-9]+", text, flags=re.ASCII) is None:
+        msg = f"invalid integer {text!r} (ASCII digits only, e.g. 10)"
+        raise argparse.ArgumentTypeError(msg)
+    return int(text)
 
 
 class _UsageError(Exception):
@@ -267,8 +279,8 @@ def _add_statistics_commands(sub: Any, common: _Parser) -> None:
                        help="the exact distribution of a statistic over the objects of size N")
     p.add_argument("family")
     p.add_argument("statistic")
-    p.add_argument("n", type=int)
-    p.add_argument("--max-objects", type=int, default=catalan.statistics.ENUMERATION_LIMIT,
+    p.add_argument("n", type=_int_arg)
+    p.add_argument("--max-objects", type=_int_arg, default=catalan.statistics.ENUMERATION_LIMIT,
                    dest="max_objects", help="refuse to enumerate more objects than this")
     p.set_defaults(func=_cmd_distribution)
 
@@ -276,7 +288,7 @@ def _add_statistics_commands(sub: Any, common: _Parser) -> None:
                        help="which registered statistics a statistic of yours equals")
     p.add_argument("family")
     p.add_argument("statistic", help="module:function, or a Python expression in the object x")
-    p.add_argument("--max-n", type=int, default=7, dest="max_n",
+    p.add_argument("--max-n", type=_int_arg, default=7, dest="max_n",
                    help="the largest size compared (default 7)")
     p.set_defaults(func=_cmd_identify)
 
@@ -291,15 +303,15 @@ def _parser() -> _Parser:
 
     p = sub.add_parser("count", parents=[common], help="the number of objects of size N")
     p.add_argument("family")
-    p.add_argument("n", type=int)
+    p.add_argument("n", type=_int_arg)
     p.set_defaults(func=_cmd_count)
 
     p = sub.add_parser("list", parents=[common], help="the objects of size N, one per line")
     p.add_argument("family")
-    p.add_argument("n", type=int)
+    p.add_argument("n", type=_int_arg)
     p.add_argument("--order", choices=("lex", "gray"), default="lex",
                    help="lex: canonical order (default); gray: minimal-change order")
-    p.add_argument("--limit", type=int, default=None, help="print at most this many")
+    p.add_argument("--limit", type=_int_arg, default=None, help="print at most this many")
     p.set_defaults(func=_cmd_list)
 
     p = sub.add_parser("rank", parents=[common], help="the index of an object in its family")
@@ -309,15 +321,15 @@ def _parser() -> _Parser:
 
     p = sub.add_parser("unrank", parents=[common], help="the object of size N at an index")
     p.add_argument("family")
-    p.add_argument("n", type=int)
-    p.add_argument("index", type=int)
+    p.add_argument("n", type=_int_arg)
+    p.add_argument("index", type=_int_arg)
     p.set_defaults(func=_cmd_unrank)
 
     p = sub.add_parser("sample", parents=[common], help="uniformly random objects of size N")
     p.add_argument("family")
-    p.add_argument("n", type=int)
-    p.add_argument("--seed", type=int, default=None, help="seed for a reproducible draw")
-    p.add_argument("--count", type=int, default=1, help="how many objects (default 1)")
+    p.add_argument("n", type=_int_arg)
+    p.add_argument("--seed", type=_int_arg, default=None, help="seed for a reproducible draw")
+    p.add_argument("--count", type=_int_arg, default=1, help="how many objects (default 1)")
     p.set_defaults(func=_cmd_sample)
 
     p = sub.add_parser("convert", parents=[common], help="map an object to another family")
@@ -337,7 +349,7 @@ def _parser() -> _Parser:
     p.set_defaults(func=_cmd_draw)
 
     p = sub.add_parser("verify", parents=[common], help="check every bijection for n <= N")
-    p.add_argument("--max-n", type=int, required=True, dest="max_n")
+    p.add_argument("--max-n", type=_int_arg, required=True, dest="max_n")
     p.set_defaults(func=_cmd_verify)
     _add_statistics_commands(sub, common)
     return parser

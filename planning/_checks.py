@@ -9,7 +9,8 @@ raise, so a study reports a :class:`~planning.errors.StudyError` and an optimize
 from __future__ import annotations
 
 import numbers
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
+from collections.abc import Set as AbstractSet
 from typing import Any
 
 import numpy as np
@@ -75,7 +76,8 @@ def parse_cell(what: str, cell: Any, error: type[Exception] = InvalidCell) -> tu
     planning.errors.InvalidCell: goal must be a pair of integers (x, y); got (0.5, 1)
     """
     try:
-        if isinstance(cell, (str, bytes)) or len(cell) != 2:
+        # a dict or a set has a length of 2 too, but no order: it is not a pair
+        if isinstance(cell, (str, bytes, Mapping, AbstractSet)) or len(cell) != 2:
             raise TypeError
         x, y = cell
         if isinstance(x, (bool, np.bool_)) or isinstance(y, (bool, np.bool_)):

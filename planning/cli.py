@@ -74,13 +74,26 @@ def _sampler_arguments(parser: argparse.ArgumentParser) -> None:
 
     parser.add_argument("--penalty", default="progress", choices=list(PENALTIES),
                         help="how a colliding path scores (default progress)")
-    parser.add_argument("--offset", type=int, default=1, choices=[1, 0],
+    parser.add_argument("--offset", type=_int_arg, default=1, choices=[1, 0],
                         help="sampler index reading: 1 (i-1)/n (default) or 0 i/n (eq. 13)")
     parser.add_argument("--encoding", default="paper", choices=list(ENCODINGS),
                         help="what the optimizer searches (default paper: one alpha)")
 
 
-_CELL = re.compile(r"^\s*(-?\d+)\s*,\s*(-?\d+)\s*$")
+# ASCII digits and ASCII blanks only: ``\d`` and ``\s`` would take Arabic-Indic digits and
+# no-break spaces as well (issue 23)
+_CELL = re.compile(r"^[ \t]*(-?[0-9]+)[ \t]*,[ \t]*(-?[0-9]+)[ \t]*$", re.ASCII)
+
+
+def _int_arg(text: str) -> int:
+    """An integer option: ASCII digits with an optional minus sign, nothing else.
+
+    ``int()`` would also take ``"٣"``, ``" 3 "`` and ``"1_0"``.
+    """
+    if re.fullmatch(r"-?[0-9]+", text, flags=re.ASCII) is None:
+        msg = f"invalid integer {text!r} (ASCII digits only, e.g. 100)"
+        raise argparse.ArgumentTypeError(msg)
+    return int(text)
 
 
 def _cell_arg(option: str, text: str | None) -> tuple[int, int] | None:
@@ -97,7 +110,12 @@ def _cell_arg(option: str, text: str | None) -> tuple[int, int] | None:
 
 def _scenario_queries(args: argparse.Namespace, grid: Any) -> list[tuple[int, Any]]:
     """The ``(index, Scenario)`` pairs that ``--scen``, ``--index`` and ``--all`` select."""
-    from planning.maps.files import check_scenario_sizes, read_scenarios, scenario_at
+    from planning.maps.files import (
+        check_scenario_map,
+        check_scenario_sizes,
+        read_scenarios,
+        scenario_at,
+    )
 
     if args.start is not None or args.goal is not None:
         msg = "--scen gives the start and goal; drop --start/--goal"
@@ -110,6 +128,7 @@ def _scenario_queries(args: argparse.Namespace, grid: Any) -> list[tuple[int, An
     if not scenarios:
         msg = f"scenario file {args.scen!r} holds no problems"
         raise _Fail(msg)
+    check_scenario_map(scenarios, args.map, source=args.scen)
     check_scenario_sizes(scenarios, grid.width, grid.height, source=args.scen, map_name=args.map)
     if args.all:
         return list(enumerate(scenarios))
@@ -140,14 +159,14 @@ def _parser() -> _Parser:
     solve.add_argument("--scen", help="a Moving AI .scen file: solve its problems (the file's "
                        "top-left origin is converted)")
     pick = solve.add_mutually_exclusive_group()
-    pick.add_argument("--index", type=int, help="with --scen: the problem, from 0 (default 0)")
+    pick.add_argument("--index", type=_int_arg, help="with --scen: the problem, from 0 (default 0)")
     pick.add_argument("--all", action="store_true", help="with --scen: every problem")
     solve.add_argument("--method", default="sade", choices=list(OPTIMIZERS))
-    solve.add_argument("--budget", type=int, help="evaluations (default 1000 for --legs 1, "
+    solve.add_argument("--budget", type=_int_arg, help="evaluations (default 1000 for --legs 1, "
                        "50 for a route)")
     solve.add_argument("--legs", default="auto", help="'auto' (default): a route of legs "
                        "joined at waypoints from the map; 1: the paper's single path; N: N legs")
-    solve.add_argument("--seed", type=int, default=0)
+    solve.add_argument("--seed", type=_int_arg, default=0)
     solve.add_argument("--collision", default="segment", choices=list(COLLISIONS))
     _sampler_arguments(solve)
     solve.add_argument("-o", "--output", help="write a picture of the path (PNG)")
@@ -157,13 +176,13 @@ def _parser() -> _Parser:
                        "a .scen file adds one task per problem (default: the 20 benchmark "
                        "maps)")
     study.add_argument("--methods", nargs="+", help="method names (default: all ten)")
-    study.add_argument("--runs", type=int, default=20)
-    study.add_argument("--budget", type=int, default=1000)
-    study.add_argument("--seed", type=int, default=2026)
+    study.add_argument("--runs", type=_int_arg, default=20)
+    study.add_argument("--budget", type=_int_arg, default=1000)
+    study.add_argument("--seed", type=_int_arg, default=2026)
     study.add_argument("--collision", default="segment", choices=list(COLLISIONS))
     _sampler_arguments(study)
     where = study.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=int, help="local worker processes")
+    where.add_argument("--workers", type=_int_arg, help="local worker processes")
     where.add_argument("--scheduler", help="address of a Dask scheduler (extra 'dask')")
     study.add_argument("--resume", action="store_true", help="continue the study in DIR")
     study.add_argument("--no-report", action="store_true", help="skip figures and report.md")
@@ -173,7 +192,7 @@ def _parser() -> _Parser:
     report = sub.add_parser("report", help="write the figures and report.md of a study folder")
     report.add_argument("folder")
     report.add_argument("--svg", action="store_true", help="also write the figures as SVG")
-    report.add_argument("--workers", type=int, default=2,
+    report.add_argument("--workers", type=_int_arg, default=2,
                         help="processes drawing the figures (default 2)")
 
     maps = sub.add_parser("maps", help="write the 20 benchmark maps (.map, .png) and a figure")

@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from planning._checks import brief_repr, check_choice
+from planning._checks import brief_repr, check_choice, check_count
 from planning.errors import InvalidBounds, PathOptionError
 from planning.lattice.exact import optimal_path
 from planning.lattice.frame import COLLISIONS, check_query, path_class_arg
@@ -30,7 +30,7 @@ from planning.lattice.objective import PathObjective
 from planning.lattice.sampler import PathResult
 from planning.optimizers import get_optimizer, minimize
 from planning.routes.legs import Leg
-from planning.routes.route import RouteObjective, route_waypoints
+from planning.routes.route import RouteObjective, check_legs, route_waypoints
 from planning.search.anyangle import anyangle_reference
 from planning.search.grid_paths import shortest_grid_path
 
@@ -344,6 +344,16 @@ def plan(
     paper = type(legs) is int and legs == 1
     if budget is None:
         budget = 1000 if paper else 50
+    # every option is checked before the query, which may end the call early (issue 23)
+    check_count("budget", budget, 1, PathOptionError)
+    check_count("popsize", popsize, cls.min_popsize, PathOptionError)
+    check_legs(legs)
+    check_choice("collision model", collision, COLLISIONS, PathOptionError)
+    unknown = sorted(set(options) - set(cls.all_defaults()))
+    if unknown:
+        msg = (f"unknown option {unknown[0]!r} for method {cls.name!r}; valid options: "
+               f"{', '.join(sorted(cls.all_defaults()))}")
+        raise PathOptionError(msg)
     if exact is None:
         exact = paper
     wanted = _check_references(references)

@@ -25,7 +25,7 @@ if TYPE_CHECKING:
     from collections.abc import Sequence
     from os import PathLike
 
-__all__ = ["MAX_IMAGE_PIXELS", "SCENARIO_VERSIONS", "Scenario", "check_scenario_sizes",
+__all__ = ["MAX_IMAGE_PIXELS", "SCENARIO_VERSIONS", "Scenario", "check_scenario_map", "check_scenario_sizes",
            "read_scenarios", "scenario_at"]
 
 #: The most pixels an image map may have (4096 x 4096). The size is read from the file's header
@@ -55,6 +55,26 @@ MOVINGAI_CHARACTERS: dict[str, bool] = {
     "T": True,
     "W": True,
 }
+
+
+
+#: The blanks the map and scenario formats know: ASCII space and tab. ``str.split()`` and
+#: ``str.strip()`` would also take a no-break or an ideographic space, and ``str.splitlines()``
+#: would break lines at ``\x0b``, ``\x0c`` or ``\u2028`` (issue 23).
+_BLANKS = " \t"
+
+
+def _ascii_lines(text: str) -> list[str]:
+    """The lines of ``text``, broken at ``\n`` (``\r\n`` too) only, trailing blanks dropped."""
+    lines = text.split("\n")
+    if lines and lines[-1] == "":
+        lines.pop()
+    return [(line[:-1] if line.endswith("\r") else line).rstrip(_BLANKS) for line in lines]
+
+
+def _ascii_split(line: str) -> list[str]:
+    """The words of ``line`` between runs of ASCII spaces and tabs."""
+    return [part for part in re.split(r"[ \t]+", line) if part]
 
 
 def _fail(source: str, line: int, column: int, what: str) -> MapFormatError:
@@ -110,7 +130,7 @@ def parse_text(text: str, *, source: str = "<text>") -> np.ndarray:
            [1, 0]])
     """
     _check_str(text)
-    lines = [line.rstrip() for line in text.splitlines()]
+    lines = _ascii_lines(text)
     numbered = [(i + 1, line) for i, line in enumerate(lines)]
     while numbered and not numbered[0][1]:
         numbered.pop(0)
@@ -143,7 +163,7 @@ def _check_str(text: object) -> None:
 
 
 def _header_value(line: str, key: str, lineno: int, source: str) -> int:
-    parts = line.split()
+    parts = _ascii_split(line)
     if len(parts) != 2 or parts[0] != key:
         msg = f"expected the header line '{key} <positive integer>'; got {line!r}"
         raise _fail(source, lineno, 1, msg)
@@ -171,10 +191,10 @@ def parse_movingai(text: str, *, source: str = "<movingai>") -> np.ndarray:
     planning.errors.MapFormatError: m.map, line 6, column 1: trailing content after the 1 map ...
     """
     _check_str(text)
-    lines = [line.rstrip() for line in text.splitlines()]
+    lines = _ascii_lines(text)
     if not lines or not lines[0]:
         raise _fail(source, 1, 1, "missing header; a Moving AI map starts with 'type octile'")
-    parts = lines[0].split()
+    parts = _ascii_split(lines[0])
     if parts != ["type", "octile"]:
         msg = f"expected the header line 'type octile'; got {lines[0]!r}"
         raise _fail(source, 1, 1, msg)
@@ -187,7 +207,8 @@ def parse_movingai(text: str, *, source: str = "<movingai>") -> np.ndarray:
             msg = f"the file ends inside the header; missing {', '.join(repr(m) for m in missing)}"
             raise _fail(source, lineno, 1, msg)
         line = lines[lineno - 1]
-        key = line.split()[0] if line.split() else ""
+        words = _ascii_split(line)
+        key = words[0] if words else ""
         if key == "map" and line == "map":
             break
         if key in ("height", "width") and key not in sizes:
@@ -373,8 +394,8 @@ def _split_fields(line: str) -> list[tuple[int, str]]:
     sep = "\t" if "\t" in line else " "
     pos = 0
     for part in line.split(sep):
-        if part.strip():
-            out.append((pos + len(part) - len(part.lstrip()) + 1, part.strip()))
+        if part.strip(_BLANKS):
+            out.append((pos + len(part) - len(part.lstrip(_BLANKS)) + 1, part.strip(_BLANKS)))
         pos += len(part) + 1
     return out
 
@@ -414,8 +435,8 @@ def read_scenarios(path: str | PathLike[str]) -> list[Scenario]:
     ('tiny.map', (0, 0), (3, 2), 3.41421356)
     """
     source = str(path)
-    lines = Path(path).read_text(encoding="utf-8", errors="replace").splitlines()
-    first = lines[0].split() if lines else []
+    lines = _ascii_lines(Path(path).read_text(encoding="utf-8", errors="replace"))
+    first = _ascii_split(lines[0]) if lines else []
     if len(first) != 2 or first[0] != "version":
         got = lines[0] if lines else ""
         msg = f"missing version line; expected 'version 1', got {got!r}"
@@ -425,12 +446,12 @@ def read_scenarios(path: str | PathLike[str]) -> list[Scenario]:
         raise _fail(source, 1, lines[0].index(first[1]) + 1, msg)
     scenarios = []
     for index, line in enumerate(lines[1:], start=2):
-        if not line.strip():
+        if not line.strip(_BLANKS):
             continue
-        fields = _split_fields(line.rstrip("\r\n"))
+        fields = _split_fields(line)
         if len(fields) != len(_SCEN_FIELDS):
             too_many = len(fields) > len(_SCEN_FIELDS)
-            column = fields[len(_SCEN_FIELDS)][0] if too_many else len(line.rstrip()) + 1
+            column = fields[len(_SCEN_FIELDS)][0] if too_many else len(line) + 1
             msg = (
                 f"expected {len(_SCEN_FIELDS)} fields ({', '.join(_SCEN_FIELDS)}); "
                 f"got {len(fields)}"
@@ -483,6 +504,38 @@ def scenario_at(scenarios: Sequence[Scenario], index: int, *,
         msg = f"problem {index!r} is out of range: {source} has {n} problems ({valid})"
         raise ScenarioError(msg)
     return scenarios[int(index)]
+
+
+def check_scenario_map(scenarios: Sequence[Scenario], map_path: str | PathLike[str], *,
+                       source: str = "the scenario file") -> None:
+    """Check that every problem names the map it is about to be solved on.
+
+    A scenario line names its map file (``bucket``, ``map``, ...); it is compared with the
+    file name of ``map_path`` without folders and suffix (``arena2`` for
+    ``maps/arena2.map``), so the same problem set read next to another map of the same size
+    is refused instead of solved.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the first problem (from 0) for another map, and both names.
+
+    Examples
+    --------
+    >>> s = Scenario(0, "maps/arena.map", 3, 3, 0, 2, 2, 0, 2.83)
+    >>> check_scenario_map([s], "data/arena.map")
+    >>> check_scenario_map([s], "tiny.txt", source="arena.scen")
+    Traceback (most recent call last):
+    ...
+    planning.errors.ScenarioError: arena.scen: problem 0 names the map 'maps/arena.map', not tiny.txt; solve it on arena.map
+    """
+    want = Path(map_path).stem
+    for k, s in enumerate(scenarios):
+        named = Path(s.map.replace("\\", "/"))
+        if named.stem != want:
+            msg = (f"{source}: problem {k} names the map {s.map!r}, not {Path(map_path).name}; "
+                   f"solve it on {named.name}")
+            raise ScenarioError(msg)
 
 
 def check_scenario_sizes(scenarios: Sequence[Scenario], width: int, height: int, *,

@@ -224,6 +224,35 @@ class RouteObjective:
         return scores
 
 
+def check_legs(legs: Any) -> None:
+    """Check the form of ``legs``: ``"auto"``, an integer >= 1 or a sequence of inner waypoints.
+
+    The check that needs no map, made before any query is answered.
+
+    Raises
+    ------
+    PathOptionError
+        For any other value (a bool, a float, a str other than ``"auto"``, a dict, ...).
+
+    Examples
+    --------
+    >>> check_legs(3)
+    >>> check_legs("x")
+    Traceback (most recent call last):
+    ...
+    planning.errors.PathOptionError: legs must be 'auto', a number of legs or a list of inner waypoints; got 'x'
+    """
+    if not (isinstance(legs, str) and legs == "auto") and not isinstance(legs, (int, Sequence)):
+        msg = f"legs must be 'auto', a number of legs or a list of inner waypoints; got {legs!r}"
+        raise PathOptionError(msg)
+    if isinstance(legs, str) and legs != "auto":
+        msg = f"legs must be 'auto', a number of legs or a list of inner waypoints; got {legs!r}"
+        raise PathOptionError(msg)
+    if isinstance(legs, bool) or (isinstance(legs, int) and legs < 1):
+        msg = f"the number of legs must be an integer >= 1; got {legs!r}"
+        raise PathOptionError(msg)
+
+
 def route_waypoints(grid: GridMap, start: Cell, goal: Cell, legs: Any, collision: str
                     ) -> tuple[list[Cell] | None, tuple[Cell, ...] | None, str]:
     """The waypoints for ``legs`` (``"auto"``, a number, or inner cells) and the coarse walk.
@@ -236,15 +265,7 @@ def route_waypoints(grid: GridMap, start: Cell, goal: Cell, legs: Any, collision
     PathOptionError
         For a bad ``legs`` value or an inner waypoint that is not a free cell.
     """
-    if not (isinstance(legs, str) and legs == "auto") and not isinstance(legs, (int, Sequence)):
-        msg = f"legs must be 'auto', a number of legs or a list of inner waypoints; got {legs!r}"
-        raise PathOptionError(msg)
-    if isinstance(legs, str) and legs != "auto":
-        msg = f"legs must be 'auto', a number of legs or a list of inner waypoints; got {legs!r}"
-        raise PathOptionError(msg)
-    if isinstance(legs, bool) or (isinstance(legs, int) and legs < 1):
-        msg = f"the number of legs must be an integer >= 1; got {legs!r}"
-        raise PathOptionError(msg)
+    check_legs(legs)
     if isinstance(legs, Sequence) and not isinstance(legs, str):
         inner = [check_free_cell(f"waypoint {i}", c, grid.blocked) for i, c in enumerate(legs)]
         walk = _walk(grid, start, goal)
@@ -255,5 +276,10 @@ def route_waypoints(grid: GridMap, start: Cell, goal: Cell, legs: Any, collision
                             f"8-connected walk")
     if legs == "auto":
         return [walk[i] for i in pull_string(grid, walk, collision)], walk, "ok"
-    steps = np.linspace(0, len(walk) - 1, min(legs, max(len(walk) - 1, 1)) + 1)
+    most = max(len(walk) - 1, 1)
+    if legs > most:
+        msg = (f"legs={legs:,} is more than the {most:,} steps of the coarse route from {start} "
+               f"to {goal}; ask for at most {most:,} legs")
+        raise PathOptionError(msg)
+    steps = np.linspace(0, len(walk) - 1, legs + 1)
     return [walk[round(s)] for s in steps], walk, "ok"

@@ -1,0 +1,123 @@
+"""Issue 23's reproducers in planning: typed errors, options checked before the query."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import planning
+from planning.cli import main
+from planning.errors import (
+    InvalidCell,
+    MapFormatError,
+    MapTypeError,
+    PathOptionError,
+    ScenarioError,
+    StudyTypeError,
+)
+from planning.maps.files import check_scenario_map, parse_movingai, parse_text, read_scenarios
+
+MAP01 = planning.benchmark_maps()["map01"]
+
+
+@pytest.mark.parametrize("budget", [-1, 0, True, "x", 2.5])
+def test_plan_refuses_a_bad_budget(budget: object) -> None:
+    with pytest.raises(PathOptionError, match="budget"):
+        planning.plan(MAP01, start=(0, 0), goal=(49, 49), budget=budget)
+
+
+def test_plan_refuses_more_legs_than_the_route_has() -> None:
+    with pytest.raises(PathOptionError, match="at most 57 legs"):
+        planning.plan(MAP01, start=(0, 0), goal=(49, 49), legs=10**20, budget=5)
+
+
+@pytest.mark.parametrize(("options", "fragment"), [
+    ({"budget": "x"}, "budget"),
+    ({"legs": "x"}, "legs"),
+    ({"collision": "bogus"}, "collision"),
+    ({"popsize": 0}, "popsize"),
+    ({"inertia": 1.0}, "unknown option 'inertia'"),
+])
+def test_options_are_checked_even_when_the_query_fails_early(options: dict,
+                                                             fragment: str) -> None:
+    with pytest.raises(PathOptionError, match=fragment):
+        planning.plan(MAP01, start=(-1, 0), **options)
+
+
+@pytest.mark.parametrize("cell", [{0: 0, 1: 0}, {0, 1}, "00", (True, 0), (0.5, 0)])
+def test_a_dict_or_a_set_is_not_a_cell(cell: object) -> None:
+    with pytest.raises((InvalidCell, PathOptionError), match="pair of integers"):
+        planning.plan(MAP01, start=cell, goal=(49, 49), budget=5)
+
+
+def test_solve_with_start_equal_to_goal_reports_a_zero_gap(capsys: pytest.CaptureFixture) -> None:
+    assert main(["solve", "map01", "--start", "3,3", "--goal", "3,3"]) == 0
+    assert "gap 0.00%" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("argv", [
+    ["solve", "map01", "--budget", "\u0663"],
+    ["solve", "map01", "--budget", " 3"],
+    ["solve", "map01", "--budget", "1_0"],
+    ["solve", "map01", "--start", "\u0663,3", "--goal", "4,4"],
+    ["solve", "map01", "--start", "3,3\u00a0", "--goal", "4,4"],
+    ["solve", "map01", "--start", "3,3", "--goal", "4,4", "--legs", "\u0662"],
+])
+def test_the_command_line_takes_ascii_digits_only(argv: list[str],
+                                                  capsys: pytest.CaptureFixture) -> None:
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+
+
+HEADER = "type octile\nheight 1\nwidth 3\nmap\n.T.\n"
+
+
+@pytest.mark.parametrize("text", [
+    HEADER.replace("height 1", "height\u00a01"),
+    HEADER.replace("height 1", "height\u30001"),
+    HEADER.replace("\nheight", "\x0bheight"),
+    HEADER.replace("\nwidth", "\u2028width"),
+    HEADER.replace("height 1", "height +1"),
+    HEADER.replace(".T.", ".T.\u00a0"),
+])
+def test_movingai_headers_take_ascii_blanks_and_newlines_only(text: str) -> None:
+    with pytest.raises(MapFormatError):
+        parse_movingai(text)
+
+
+def test_movingai_and_text_maps_still_read_crlf() -> None:
+    assert parse_movingai(HEADER.replace("\n", "\r\n")).shape == (1, 3)
+    assert parse_text("#.\r\n..\r\n").shape == (2, 2)
+    with pytest.raises(MapFormatError):
+        parse_text("#.\u2028..")
+
+
+@pytest.mark.parametrize("field", ["3\u00a0", "\u0663", "+3", "3.0", "nan"])
+def test_scenario_integer_fields_take_ascii_digits_only(field: str, tmp_path) -> None:
+    path = tmp_path / "t.scen"
+    path.write_text(f"version 1\n0\tt.map\t4\t3\t0\t2\t{field}\t0\t3.4\n", encoding="utf-8")
+    with pytest.raises(MapFormatError, match="goal x"):
+        read_scenarios(path)
+
+
+def test_a_scenario_must_name_the_map_it_is_solved_on(tmp_path, capsys) -> None:
+    (tmp_path / "tiny.txt").write_text("....\n....\n....\n")
+    (tmp_path / "other.scen").write_text("version 1\n0\tother.map\t4\t3\t0\t2\t3\t0\t3.0\n")
+    code = main(["solve", str(tmp_path / "tiny.txt"), "--scen", str(tmp_path / "other.scen")])
+    err = capsys.readouterr().err
+    assert code == 2 and "names the map 'other.map', not tiny.txt" in err
+    [s] = read_scenarios(tmp_path / "other.scen")
+    check_scenario_map([s], tmp_path / "other.map")
+    with pytest.raises(ScenarioError):
+        check_scenario_map([s], tmp_path / "tiny.txt")
+
+
+def test_the_older_leaks_are_typed(tmp_path) -> None:
+    with pytest.raises(StudyTypeError, match="maps must be"):
+        planning.Study(maps=5)
+    grid = planning.GridMap.from_array(np.zeros((4, 4), dtype=bool))
+    grid.to_image(tmp_path / "t.png")
+    for threshold in ("0.5", None, True):
+        with pytest.raises(MapTypeError, match="threshold"):
+            planning.GridMap.from_image(tmp_path / "t.png", threshold=threshold)
