@@ -6,6 +6,7 @@ All functions return exact Python integers. They are the counting side of every 
 
 from __future__ import annotations
 
+import math
 from math import comb
 
 import numpy as np
@@ -45,9 +46,29 @@ def catalan_number(n: int) -> int:
     [1, 1, 2, 5, 14, 42, 132, 429, 1430, 4862]
     """
     n = check_size(n, "n")
-    check_fits(2 * n if n > 2000 else n // 4, f"the Catalan number of {n:,}")
+    check_fits(catalan_number_bytes(n), f"the Catalan number of {n:,}")
     central = comb(2 * n, n) if n <= 2000 else _central_binomial(n)
     return central // (n + 1)
+
+
+def catalan_number_bytes(n: int) -> int:
+    """An upper bound on the peak memory, in bytes, of :func:`catalan_number` at ``n``.
+
+    Above n = 2000: the sieve of the ``2n + 1`` candidates (one byte each), about ten arrays
+    and lists of the primes up to ``2n`` (at most 160 bytes a prime: five int64 arrays and
+    their temporaries, the primes and their powers as Python ints), the product tree and the
+    quotient (``n`` bytes together, the result having ``2n`` bits); the number of primes is
+    bounded by Rosser and Schoenfeld's ``pi(x) < 1.25506 x / ln x`` (Illinois J. Math. 6,
+    1962). Below, :func:`math.comb`'s few copies of the result.
+
+    >>> catalan_number_bytes(10**9) > 5 * 10**9  # the 5.1 GB measured in issue 23
+    True
+    """
+    if n <= 2000:
+        return n + 4096
+    m = 2 * n
+    primes = math.ceil(1.25506 * m / math.log(m))
+    return 3 * n + 160 * primes + 4096
 
 
 def _central_binomial(n: int) -> int:

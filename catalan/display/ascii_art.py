@@ -26,6 +26,7 @@ from catalan.families import (
     YoungTableau,
 )
 from catalan.families._base import set_renderer
+from catalan.limits import check_fits
 
 __all__ = ["ascii_art", "mountain", "register_ascii_art"]
 
@@ -76,6 +77,22 @@ def ascii_art(obj: CatalanObject) -> str:
     return func(obj)
 
 
+def art_bytes(rows: int, columns: int) -> int:
+    """An upper bound on the peak memory of a ``rows x columns`` character picture.
+
+    Each cell is one reference in a list of rows (8 bytes), then one character in the row's
+    string and one in the joined result (ASCII: one byte each, twice while the join runs);
+    each row a list and a string header (about 200 bytes).
+    """
+    return 12 * rows * columns + 200 * rows + 4096
+
+
+def check_art(rows: int, columns: int, what: str) -> None:
+    """Refuse, before it is built, a picture whose :func:`art_bytes` exceed the memory limit."""
+    check_fits(art_bytes(rows, columns),
+               f"the ASCII art of {what} ({rows:,} rows of {columns:,} characters)")
+
+
 def _join(rows: list[list[str]]) -> str:
     return "\n".join("".join(row).rstrip() for row in rows)
 
@@ -100,6 +117,7 @@ def mountain(steps: tuple[int, ...] | list[int]) -> str:
         else:
             height -= 1
             cells.append((height, i, "\\"))
+    check_art(top, len(steps), "a mountain")
     rows = [[" "] * len(steps) for _ in range(top)]
     for h, i, ch in cells:
         rows[top - 1 - h][i] = ch
@@ -119,6 +137,7 @@ def _lattice(obj: LatticePath) -> str:
     n = obj.size
     if not n:
         return "."
+    check_art(n + 1, 2 * n + 1, "a lattice path")
     rows = [[" "] * (2 * n + 1) for _ in range(n + 1)]
     for k in range(n):
         rows[n - k][2 * k + 1] = "."
@@ -143,6 +162,7 @@ def _tree_art(xs: list[float], depth: list[int], parent: list[int]) -> str:
     col = [c - shift for c in col]
     width = max(col) + 1
     levels = max(depth) + 1
+    check_art(2 * levels - 1, width, "a tree")
     rows = [[" "] * width for _ in range(2 * levels - 1)]
     children: dict[int, list[int]] = {}
     for v, p in enumerate(parent):
@@ -187,6 +207,7 @@ def _permutation(obj: AvoidingPermutation) -> str:
     n = obj.size
     if not n:
         return "."
+    check_art(n, 2 * n, "a permutation matrix")
     rows = [["."] * n for _ in range(n)]
     for i, v in enumerate(obj.values):
         rows[n - v][i] = "x"
@@ -206,11 +227,26 @@ def _blocks_art(blocks: tuple[tuple[int, ...], ...], m: int) -> str:
     width = len(str(m)) + 1
     col = [0] + [(k - 1) * width for k in range(1, m + 1)]
     big = sorted((b for b in blocks if len(b) > 1), key=lambda b: b[-1] - b[0])
-    level: dict[tuple[int, ...], int] = {}
-    for b in big:  # inner blocks are shorter, so they come first
-        inner = [level[c] for c in level if b[0] < c[0] and c[-1] < b[-1]]
-        level[b] = 1 + max(inner, default=0)
+    # A block's level is one more than the highest level of the blocks under it. The spans of
+    # noncrossing blocks are nested or disjoint, so one pass with a stack finds them: O(m).
+    found: dict[tuple[int, ...], int] = {}
+    stack: list[list[Any]] = []
+
+    def close() -> None:
+        b, inner = stack.pop()
+        found[b] = 1 + inner
+        if stack:
+            stack[-1][1] = max(stack[-1][1], found[b])
+
+    for b in sorted(big, key=lambda b: (b[0], -b[-1])):
+        while stack and stack[-1][0][-1] < b[0]:
+            close()
+        stack.append([b, 0])
+    while stack:
+        close()
+    level = {b: found[b] for b in big}  # inner blocks are shorter, so they come first
     top = max(level.values(), default=0)
+    check_art(top + 1, col[m] + width, "a noncrossing picture")
     rows = [[" "] * (col[m] + width) for _ in range(top + 1)]
     for k in range(1, m + 1):
         for i, ch in enumerate(str(k)):

@@ -71,6 +71,14 @@ def matching_outer(m: NoncrossingMatching) -> int:
     return count
 
 
+def _openers(m: NoncrossingMatching) -> bytearray:
+    """``out[x - 1] = 1`` if point x opens an arc (its partner is larger), for x in 1..2n; O(n)."""
+    out = bytearray(2 * m.size)
+    for i, _ in m.arcs:
+        out[i - 1] = 1
+    return out
+
+
 @expects(NoncrossingMatching)
 def matching_nestings(m: NoncrossingMatching) -> int:
     """Nestings: pairs of arcs one of which lies under the other (i < k < l < j).
@@ -79,8 +87,8 @@ def matching_nestings(m: NoncrossingMatching) -> int:
     """
     total = 0
     open_arcs = 0
-    for x in range(1, 2 * m.size + 1):
-        if m.partner(x) > x:
+    for x in _openers(m):  # O(n): whether each point 1..2n opens an arc
+        if x:
             total += open_arcs
             open_arcs += 1
         else:
@@ -92,8 +100,8 @@ def matching_nestings(m: NoncrossingMatching) -> int:
 def matching_depth(m: NoncrossingMatching) -> int:
     """Depth: the largest number of arcs nested one under the other."""
     top = depth = 0
-    for x in range(1, 2 * m.size + 1):
-        if m.partner(x) > x:
+    for x in _openers(m):
+        if x:
             depth += 1
             top = max(top, depth)
         else:
