@@ -41,7 +41,14 @@ from catalan.bijections import (
 from catalan.display.ascii_art import ascii_art
 from catalan.display.drawing import draw, to_png, to_svg
 from catalan.display.latex import to_latex
-from catalan.errors import ArgumentTypeError, InvalidObject, TooLarge, UnknownFamily, WrongFamily
+from catalan.errors import (
+    ArgumentTypeError,
+    InvalidObject,
+    InvalidSeed,
+    TooLarge,
+    UnknownFamily,
+    WrongFamily,
+)
 from catalan.facade import (
     FAMILIES,
     count,
@@ -153,6 +160,7 @@ __all__ = [
     "InvalidOrderedTree",
     "InvalidParentheses",
     "InvalidRoute",
+    "InvalidSeed",
     "InvalidStatisticValue",
     "InvalidTriangulation",
     "InvalidYoungTableau",

@@ -9,7 +9,7 @@ from collections.abc import Callable, Iterable, Mapping
 from collections.abc import Set as AbstractSet
 from typing import Any, TypeVar
 
-from catalan.errors import ArgumentTypeError, WrongFamily
+from catalan.errors import ArgumentTypeError, InvalidSeed, WrongFamily
 
 __all__ = [
     "MAX_TOKEN_DIGITS",
@@ -25,6 +25,40 @@ __all__ = [
 ]
 
 _F = TypeVar("_F", bound=Callable[..., Any])
+
+
+def checked_rng(rng: Any) -> Any:
+    """``numpy.random.default_rng(rng)``, numpy's errors about a bad seed as :class:`~catalan.InvalidSeed`.
+
+    >>> checked_rng("x")
+    Traceback (most recent call last):
+    ...
+    catalan.errors.InvalidSeed: rng must be None, an int >= 0, a sequence of them, a SeedSequence or a Generator; got 'x'
+    """
+    import numpy as np
+
+    try:
+        return np.random.default_rng(rng)
+    except (TypeError, ValueError, OverflowError):
+        raise _bad_seed(rng) from None
+
+
+def checked_seed(rng: Any) -> Any:
+    """``numpy.random.SeedSequence(rng)`` (a SeedSequence as is), errors as :class:`~catalan.InvalidSeed`."""
+    import numpy as np
+
+    if isinstance(rng, np.random.SeedSequence):
+        return rng
+    try:
+        return np.random.SeedSequence(rng)
+    except (TypeError, ValueError, OverflowError):
+        raise _bad_seed(rng) from None
+
+
+def _bad_seed(rng: Any) -> InvalidSeed:
+    shown = repr(rng) if len(repr(rng)) <= 60 else repr(rng)[:57] + "..."
+    return InvalidSeed("rng must be None, an int >= 0, a sequence of them, a SeedSequence or a "
+                       f"Generator; got {shown}")
 
 
 def sequence_arg(value: object, what: str) -> tuple[Any, ...]:

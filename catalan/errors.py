@@ -6,7 +6,7 @@ each concern has its own subclass so that callers can be precise.
 
 from __future__ import annotations
 
-__all__ = ["ArgumentTypeError", "InvalidObject", "TooLarge", "UnknownFamily", "WrongFamily"]
+__all__ = ["ArgumentTypeError", "InvalidObject", "InvalidSeed", "TooLarge", "UnknownFamily", "WrongFamily"]
 
 
 class InvalidObject(ValueError):
@@ -29,6 +29,13 @@ class ArgumentTypeError(TypeError):
     """An argument of the wrong type (``None``, a number or a dict where a sequence belongs, ...).
 
     The message names the argument, what was given and what is accepted.
+    """
+
+
+class InvalidSeed(ValueError, TypeError):
+    """An ``rng`` that :func:`numpy.random.default_rng` does not take (a str, a float, -1, ...).
+
+    Both a :class:`ValueError` and a :class:`TypeError`, as numpy raises either.
     """
 
 

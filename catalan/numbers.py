@@ -54,18 +54,19 @@ def catalan_number(n: int) -> int:
 def catalan_number_bytes(n: int) -> int:
     """An upper bound on the peak memory, in bytes, of :func:`catalan_number` at ``n``.
 
-    Above n = 2000: the sieve of the ``2n + 1`` candidates (one byte each), about ten arrays
-    and lists of the primes up to ``2n`` (at most 160 bytes a prime: five int64 arrays and
+    Up to n = 2000, :func:`math.comb` (measured under 1.8 n bytes). Above: the sieve of the
+    ``2n + 1`` candidates (one byte each), about ten arrays and lists of the primes up to
+    ``2n`` (at most 160 bytes a prime: five int64 arrays and
     their temporaries, the primes and their powers as Python ints), the product tree and the
     quotient (``n`` bytes together, the result having ``2n`` bits); the number of primes is
     bounded by Rosser and Schoenfeld's ``pi(x) < 1.25506 x / ln x`` (Illinois J. Math. 6,
-    1962). Below, :func:`math.comb`'s few copies of the result.
+    1962).
 
     >>> catalan_number_bytes(10**9) > 5 * 10**9  # the 5.1 GB measured in issue 23
     True
     """
     if n <= 2000:
-        return n + 4096
+        return 2 * n + 256
     m = 2 * n
     primes = math.ceil(1.25506 * m / math.log(m))
     return 3 * n + 160 * primes + 4096

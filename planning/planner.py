@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from catalan._checks import checked_seed
 from planning._checks import brief_repr, check_choice, check_count
 from planning.errors import InvalidBounds, PathOptionError
 from planning.lattice.exact import optimal_path
@@ -96,7 +97,7 @@ def as_seed_sequence(rng: Any) -> np.random.SeedSequence:
         return rng
     if isinstance(rng, np.random.Generator):
         return np.random.SeedSequence([int(v) for v in rng.integers(0, 2**63, size=4)])
-    return np.random.SeedSequence(rng)
+    return checked_seed(rng)
 
 
 def objective_seed(seq: np.random.SeedSequence) -> np.random.SeedSequence:

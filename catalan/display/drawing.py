@@ -17,6 +17,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from catalan.display.layout import polygon_points, tree_layout
+from catalan.errors import ArgumentTypeError
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -141,6 +142,9 @@ def figure_size(obj: CatalanObject) -> tuple[float, float]:
     >>> figure_size(catalan.DyckPath.parse("1100")), figure_size(catalan.sample("binary_tree", 1000, rng=1))
     ((4.0, 4.0), (24.0, 12.0))
     """
+    if not isinstance(obj, CatalanObject):
+        msg = f"figure_size expects a family object, got {type(obj).__name__}: {obj!r:.60}"
+        raise ArgumentTypeError(msg)
     n = max(obj.size, 1)
     width = min(24.0, max(4.0, 0.6 * n ** 0.75))
     square = isinstance(obj, (LatticePath, LukasiewiczWord, Triangulation, NoncrossingPartition,
@@ -190,8 +194,8 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
     ('110100', 0.5)
     """
     if not isinstance(obj, CatalanObject):
-        msg = f"draw expects a family object, got {type(obj).__name__}: {obj!r}"
-        raise TypeError(msg)
+        msg = f"draw expects a family object, got {type(obj).__name__}: {obj!r:.60}"
+        raise ArgumentTypeError(msg)
     _check_properties(kwargs)
     func = _DRAWERS.get(type(obj), _draw_fallback)
     if ax is None:

@@ -87,7 +87,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import check_optional_size, check_size
+from catalan._checks import check_optional_size, check_size, checked_rng
 from catalan.families.ordered_tree import LukasiewiczWord
 from catalan.limits import check_fits
 
@@ -546,7 +546,7 @@ def sample_lukasiewicz(
         if alphas.ndim != 0:
             msg = f"with size=None alpha must be a scalar; got an array of shape {alphas.shape}"
             raise ValueError(msg)
-        words = _sample_batch(n, alphas.reshape(1), 1, np.random.default_rng(rng), offset)
+        words = _sample_batch(n, alphas.reshape(1), 1, checked_rng(rng), offset)
         return _as_word(words[0])
     try:
         alphas = np.broadcast_to(alphas, (k,))
@@ -555,7 +555,7 @@ def sample_lukasiewicz(
         raise ValueError(msg) from None
     if k == 0:  # no loop over the n entries for no words
         return np.zeros((0, n), dtype=np.int64)
-    return _sample_batch(n, alphas, k, np.random.default_rng(rng), offset)
+    return _sample_batch(n, alphas, k, checked_rng(rng), offset)
 
 
 def _sample_batch(n: int, alphas: np.ndarray, k: int, gen: np.random.Generator,

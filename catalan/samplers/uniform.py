@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import check_optional_size, check_size
+from catalan._checks import check_optional_size, check_size, checked_rng
 from catalan.families import CatalanObject, family_class
 from catalan.limits import check_fits, check_object_size
 
@@ -100,7 +100,7 @@ def sample_array(n: int, *, rng: Any = None, size: int | None = None) -> NDArray
     count = check_optional_size(size)
     check_fits((2 * n + 1) * (1 if count is None else max(count, 1)),  # + 1: a row's work
                f"{'a word' if count is None else f'{count:,} words'} of size {n:,} as uint8 steps")
-    gen = np.random.default_rng(rng)
+    gen = checked_rng(rng)
     if count is None:
         return _one_word(n, gen).astype(np.uint8)
     if count == 0:  # no work arrays of 2n steps for no words
@@ -150,7 +150,7 @@ def sample(family: str | type[CatalanObject], n: int, *, rng: Any = None,
     n = check_size(n, "n")
     count = check_optional_size(size)
     check_object_size(n, 1 if count is None else count)
-    gen = np.random.default_rng(rng)
+    gen = checked_rng(rng)
     if count is None:
         return cls._from_dyck_word(tuple(_one_word(n, gen).tolist()))
     make = cls._from_dyck_word

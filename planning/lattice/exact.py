@@ -17,7 +17,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import check_size
+from catalan._checks import check_size, checked_rng
+from catalan.limits import check_fits
 from planning._checks import check_choice
 from planning.lattice.frame import COLLISIONS, SIDES, Frame, check_query, path_class_arg
 from planning.lattice.sampler import PathResult, cached_frame
@@ -285,7 +286,10 @@ def sample_feasible(
     frame, collision, min_h = _setup(grid, side, collision, path_class_arg(path_class, family),
                                      start, goal)
     k = None if size is None else check_size(size, "size")
-    gen = np.random.default_rng(rng)
+    if k is not None:  # each path holds a + 1 nodes; refused before any is drawn (issue 23)
+        check_fits(k * (120 * (frame.a + 2) + 400),
+                   f"{k:,} sampled paths of {frame.a + 1:,} nodes each")
+    gen = checked_rng(rng)
     table = _forward_counts(frame, collision, min_h)
     final = _final_ok(frame, collision)
     end_weights = [int(c) if f else 0 for c, f in zip(table[-1], final, strict=True)]

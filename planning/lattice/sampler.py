@@ -42,7 +42,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import check_size
+from catalan._checks import check_size, checked_rng
 from catalan.samplers.biased import check_alpha, check_offset, climb_block, factor_table
 from planning._checks import check_choice
 from planning.lattice.frame import COLLISIONS, Frame, path_class_arg
@@ -337,7 +337,7 @@ def sample_paths(
     except ValueError:
         msg = f"alpha of shape {alphas.shape} does not broadcast to size ({k},)"
         raise ValueError(msg) from None
-    gen = np.random.default_rng(rng)
+    gen = checked_rng(rng)
     n = frame.n_entries
     rows = frame.uniforms_per_path
     t = np.empty((n, k), dtype=np.int64)  # entry-major; exposed as the (k, n) view t.T

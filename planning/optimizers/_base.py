@@ -29,6 +29,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
+from catalan._checks import checked_rng, checked_seed
 from planning._checks import (
     brief_repr,
     check_choice,
@@ -63,10 +64,10 @@ def spawn_generators(rng: Any, runs: int | None) -> list[np.random.Generator]:
     True
     """
     if runs is None:
-        return [np.random.default_rng(rng)]
+        return [checked_rng(rng)]
     if isinstance(rng, np.random.Generator):
         return list(rng.spawn(runs))
-    seq = rng if isinstance(rng, np.random.SeedSequence) else np.random.SeedSequence(rng)
+    seq = checked_seed(rng)
     return [np.random.default_rng(child) for child in seq.spawn(runs)]
 
 

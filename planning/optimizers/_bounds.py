@@ -15,10 +15,15 @@ from planning.errors import InvalidBounds, InvalidOption
 if TYPE_CHECKING:
     pass
 
-__all__ = ["BOUND_HANDLING", "parse_bounds", "repair"]
+__all__ = ["BOUND_HANDLING", "MAX_BOUND", "parse_bounds", "repair"]
 
 #: The bound-handling rules, in the order the documentation lists them.
 BOUND_HANDLING = ("clip", "midpoint", "reflect", "resample")
+
+
+#: The largest bound magnitude accepted: squared distances between points stay far below the
+#: float range (``(2 * 1e100) ** 2 * D`` for any practical dimension ``D``).
+MAX_BOUND = 1e100
 
 
 def parse_bounds(bounds: Any) -> tuple[np.ndarray, np.ndarray]:
@@ -39,8 +44,9 @@ def parse_bounds(bounds: Any) -> tuple[np.ndarray, np.ndarray]:
     Raises
     ------
     InvalidBounds
-        If the shape is neither, ``D = 0``, a bound is not finite, ``low >= high`` or the
-        width ``high - low`` overflows to infinity.
+        If the shape is neither, ``D = 0``, a bound is not finite, ``low >= high`` or a
+        bound lies beyond :data:`MAX_BOUND` (``1e100``; the optimizers' arithmetic would
+        overflow).
 
     Examples
     --------
@@ -80,9 +86,10 @@ def parse_bounds(bounds: Any) -> tuple[np.ndarray, np.ndarray]:
             raise InvalidBounds(msg)
         with np.errstate(over="ignore"):
             width = high - low
-        if not np.isfinite(width):
-            msg = (f"bound {i} is ({low}, {high}); its width high - low overflows the float "
-                   f"range (the optimizers draw points as low + u * width), so it is refused")
+        if not np.isfinite(width) or max(abs(low), abs(high)) > MAX_BOUND:
+            msg = (f"bound {i} is ({low}, {high}); bounds beyond +-{MAX_BOUND:g} are refused "
+                   f"(the optimizers draw points as low + u * width and square distances and "
+                   f"velocities, which would overflow the float range); rescale the problem")
             raise InvalidBounds(msg)
     return arr[:, 0].copy(), arr[:, 1].copy()
 

@@ -32,6 +32,7 @@ from typing import Any
 
 import numpy as np
 
+from catalan._checks import checked_rng
 from planning._checks import check_free_cell
 from planning.errors import PathOptionError
 from planning.maps.grid import GridMap
@@ -173,7 +174,7 @@ class RouteObjective:
         self.bounds = np.array([lo, hi]).T
         _, a, _b, _, _ = leg_frames(self.waypoints[:-1], self.waypoints[1:])
         self._rows = int(a.max()) + 4 * SHIFT + 1
-        self._r = np.random.default_rng(rng).random((self._rows, k))
+        self._r = checked_rng(rng).random((self._rows, k))
         self.penalty = float(k * (grid.width + grid.height) + 1)
         self.seed = np.array([np.inf] * k + [0.0] * k + [0.0] * (2 * k - 2))
         self.best_value = math.inf

@@ -32,6 +32,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from catalan._checks import checked_seed
+
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
@@ -453,7 +455,7 @@ def _compute_replicates(result: StudyResult, n_resamples: int, rng: Any
                         ) -> tuple[np.ndarray, np.ndarray]:
     x = _outcomes(result)
     n_h = x.shape[0]
-    seeds = np.random.SeedSequence(rng).spawn(n_h)
+    seeds = checked_seed(rng).spawn(n_h)
     means = np.empty(n_h)
     reps = np.empty((n_h, int(n_resamples)))
     for j in range(n_h):

@@ -81,7 +81,8 @@ def test_draw_writes_a_file(capsys, tmp_path):
 
 @pytest.mark.parametrize("argv, message", [
     (["count", "trees", "3"], "catalan count: error: unknown family 'trees'; choose one of"),
-    (["count", "dyck_path", "x"], "argument n: invalid int value: 'x'"),
+    (["count", "dyck_path", "x"], "argument n: invalid integer 'x' (ASCII digits only"),
+    (["count", "dyck_path", "\u0663"], "argument n: invalid integer '\u0663'"),
     (["list", "dyck_path", "-1"], "catalan list: error: n must be a non-negative integer, got -1"),
     (["list", "dyck_path", "3", "--order", "grey"], "invalid choice: 'grey'"),
     (["list", "dyck_path", "3", "--limit", "-2"], "--limit must be non-negative, got -2"),

@@ -26,7 +26,7 @@ from planning.optimizers import (
 
 def test_issue_23_huge_bounds_are_refused_before_any_evaluation() -> None:
     seen: list[np.ndarray] = []
-    with pytest.raises(InvalidBounds, match="width"):
+    with pytest.raises(InvalidBounds, match="beyond"):
         minimize(lambda x: seen.append(x) or 0.0, [(-1e308, 1e308)], method="pso", budget=20)
     assert seen == []
 
@@ -38,10 +38,10 @@ def test_issue_23_x0_beyond_the_float_range_is_a_bounds_error() -> None:
 
 def test_the_widest_accepted_bounds_give_finite_points_and_a_finite_result() -> None:
     seen: list[np.ndarray] = []
-    res = minimize(lambda x: seen.append(x.copy()) or 0.0, bounds=[(-1e307, 1e307)],
+    res = minimize(lambda x: seen.append(x.copy()) or 0.0, bounds=[(-1e100, 1e100)],
                    method="pso", budget=40, rng=0, callback=lambda r: False)
     pts = np.array(seen)
-    assert np.isfinite(pts).all() and (np.abs(pts) <= 1e307).all()
+    assert np.isfinite(pts).all() and (np.abs(pts) <= 1e100).all()
     assert np.isfinite(res.x).all()
 
 

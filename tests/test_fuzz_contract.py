@@ -1,0 +1,389 @@
+"""A fuzz suite that can fail (issue 23, item 7): the error contract of both packages.
+
+Every target either answers or raises an error of ours: an exception class of :mod:`catalan` or
+:mod:`planning`, or a :class:`ValueError` / :class:`TypeError` raised by our own code (the
+innermost frame of its traceback in one of the two packages) with a non-empty message. A
+foreign exception (an ``AttributeError``, a ``TypeError`` or ``IndexError`` raised inside numpy,
+sympy, networkx or CPython, a ``ZeroDivisionError``, ``OverflowError``, ``RuntimeError``, a
+dependency's error) fails, and so does an example that runs past :data:`TIME_LIMIT` seconds
+(checked with ``SIGALRM``). The parsers are also held to what they accept: an accepted input
+must mean what was generated (a header's ``+2`` or a scenario length ``nan`` is not a value).
+
+Profiles (``FUZZ_PROFILE``):
+
+- ``default``: randomized, a few hundred inputs a target class, seed printed on failure
+  (``FUZZ_SEED=<seed>`` replays it); this is what ``make test`` runs.
+- ``fixed``: the same sizes, derandomized (every run replays the same inputs).
+- ``slow``: randomized, 50 times the default (by hand:
+  ``FUZZ_PROFILE=slow .venv/bin/python -m pytest -p no:cacheprovider tests/test_fuzz_contract.py``).
+
+Each example has a hard time bound (``FUZZ_TIME_LIMIT``, default 20 s: the machine is shared;
+the slowest honest example takes well under a second).
+"""
+
+from __future__ import annotations
+
+import inspect
+import io
+import math
+import os
+import random
+import re
+import signal
+import string
+import sys
+import traceback
+from collections.abc import Callable
+from contextlib import contextmanager, redirect_stderr, redirect_stdout
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, assume, given, seed, settings
+from hypothesis import strategies as st
+
+import catalan
+import planning
+from catalan.cli import main as catalan_main
+from planning.cli import main as plan_main
+from planning.maps.files import parse_movingai, read_scenarios
+
+PROFILE = os.environ.get("FUZZ_PROFILE", "default")
+if PROFILE not in ("default", "fixed", "slow"):  # pragma: no cover - a typo in the variable
+    msg = f"FUZZ_PROFILE must be default, fixed or slow; got {PROFILE!r}"
+    raise ValueError(msg)
+SEED = int(os.environ.get("FUZZ_SEED", random.SystemRandom().randrange(2**32)))
+TIME_LIMIT = float(os.environ.get("FUZZ_TIME_LIMIT", "20"))
+SCALE = {"default": 1, "fixed": 1, "slow": 50}[PROFILE]
+PACKAGES = tuple(str(Path(m.__file__).parent) for m in (catalan, planning))
+COUNT = {"inputs": 0}
+
+
+def fuzz(examples: int) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """The settings of a target: ``examples`` inputs a profile unit, randomized under SEED."""
+    conf = settings(max_examples=examples * SCALE, deadline=None, database=None,
+                    derandomize=PROFILE == "fixed", suppress_health_check=list(HealthCheck),
+                    print_blob=True)
+
+    def decorate(test: Callable[..., Any]) -> Callable[..., Any]:
+        test = conf(test)
+        return test if PROFILE == "fixed" else seed(SEED)(test)
+    return decorate
+
+
+class Stalled(AssertionError):
+    """An example that ran past the time bound."""
+
+
+@contextmanager
+def time_bound(what: str):
+    def alarm(*_: Any) -> None:
+        msg = f"{what} ran past {TIME_LIMIT} s (FUZZ_SEED={SEED} replays it)"
+        raise Stalled(msg)
+    old = signal.signal(signal.SIGALRM, alarm)
+    signal.setitimer(signal.ITIMER_REAL, TIME_LIMIT)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
+def ours(error: BaseException) -> bool:
+    """Whether ``error`` keeps the contract: our class, or a ValueError/TypeError we raised."""
+    module = type(error).__module__.split(".")[0]
+    if module in ("catalan", "planning"):
+        return True
+    if type(error) not in (ValueError, TypeError, KeyError, IndexError):
+        return False
+    frames = traceback.extract_tb(error.__traceback__)
+    return bool(frames) and frames[-1].filename.startswith(PACKAGES)
+
+
+def call(what: str, func: Callable[..., Any], *args: Any, **kwargs: Any) -> tuple[bool, Any]:
+    """``(True, value)`` or ``(False, error)``; fail on a foreign error, a stall or no message.
+
+    A call that does not fit the signature (a missing or unknown argument) is the caller's
+    mistake, not a value: hypothesis drops it.
+    """
+    try:
+        inspect.signature(func).bind(*args, **kwargs)
+    except TypeError:
+        assume(False)
+    except ValueError:  # no signature (a builtin)
+        pass
+    COUNT["inputs"] += 1
+    try:
+        with time_bound(what):
+            return True, func(*args, **kwargs)
+    except Stalled:
+        raise
+    except Exception as error:
+        where = "".join(traceback.format_exception(error)[-3:])
+        assert ours(error), (f"{what}: foreign {type(error).__name__}: {error}\n{where}"
+                             f"(FUZZ_SEED={SEED} replays it)")
+        assert str(error).strip(), f"{what}: {type(error).__name__} without a message"
+        return False, error
+
+
+@pytest.fixture(autouse=True, scope="module")
+def small_memory_limit():
+    """A 64 kB limit, so that every size drawn is refused up front or answered at once."""
+    old = catalan.set_memory_limit(64_000)
+    yield
+    catalan.set_memory_limit(old)
+
+
+def test_print_the_seed(capsys: pytest.CaptureFixture) -> None:
+    with capsys.disabled():
+        print(f"\nfuzz profile {PROFILE}, FUZZ_SEED={SEED}, time bound {TIME_LIMIT} s per example")
+
+
+# -- values of every kind ----------------------------------------------------------------------
+scalars = (st.none() | st.booleans() | st.integers(-5, 40) | st.integers(-(2**70), 2**70)
+           | st.floats() | st.text(max_size=6) | st.binary(max_size=3)
+           | st.sampled_from([np.int64(3), np.float64(0.5), np.bool_(True), 10**400, 10**9, -1,
+                              0, 1, 2, "dyck_path", "area", "tamari", "x:3", 1e308, math.nan]))
+junk = st.recursive(scalars, lambda inner: st.lists(inner, max_size=4)
+                    | st.tuples(inner, inner) | st.dictionaries(st.text(max_size=2), inner,
+                                                               max_size=2)
+                    | st.frozensets(st.integers(-3, 3), max_size=3), max_leaves=8)
+objects = st.builds(lambda fam, n, k: catalan.unrank(fam, n, k % catalan.count(fam, n)),
+                    st.sampled_from(sorted(catalan.FAMILIES)), st.integers(0, 5),
+                    st.integers(0, 10**6))
+arguments = junk | objects | st.sampled_from(sorted(catalan.FAMILIES))
+#: Public functions whose whole purpose is to run long or change global state.
+SKIP = {"set_memory_limit", "register_family", "unregister_family", "register_bijection",
+        "unregister_bijection", "register_automorphism", "unregister_automorphism",
+        "register_lattice", "unregister_lattice", "register_optimizer", "unregister_optimizer",
+        "draw", "draw_bijection_graph", "draw_map", "load_study", "benchmark_maps",
+        "benchmark_map_descriptions"}
+
+
+def _public(pkg: Any) -> list[str]:
+    return [n for n in pkg.__all__ if n not in SKIP and callable(getattr(pkg, n))
+            and not inspect.isclass(getattr(pkg, n))]
+
+
+@fuzz(6)
+@given(name=st.sampled_from(_public(catalan)), args=st.lists(arguments, max_size=3),
+       kwargs=st.dictionaries(st.sampled_from(["n", "via", "size", "rng", "order", "variables",
+                                               "max_objects", "dpi", "start", "stop"]),
+                              arguments, max_size=2))
+def test_every_public_catalan_function(name: str, args: list, kwargs: dict) -> None:
+    call(f"catalan.{name}(*{args!r:.200}, **{kwargs!r:.200})", getattr(catalan, name), *args,
+         **kwargs)
+
+
+TINY = planning.GridMap.from_text("....\n.#..\n....")
+
+
+@fuzz(3)
+@given(name=st.sampled_from(_public(planning)), args=st.lists(junk, max_size=2),
+       kwargs=st.dictionaries(st.sampled_from(["start", "goal", "budget", "legs", "collision",
+                                               "method", "size", "rng", "bounds", "x0",
+                                               "options", "seed", "popsize"]),
+                              junk, max_size=3))
+def test_every_public_planning_function(name: str, args: list, kwargs: dict) -> None:
+    func = getattr(planning, name)
+    if name in ("minimize", "minimize_many"):
+        args = [lambda x: 0.0, *args]
+        kwargs.setdefault("budget", 5) if "options" not in kwargs else None
+    elif name not in ("read_scenarios", "scenario_at", "check_scenario_sizes"):
+        args = [TINY, *args]
+    if isinstance(kwargs.get("budget"), int) and not isinstance(kwargs["budget"], bool):
+        kwargs["budget"] = min(kwargs["budget"], 20)
+    call(f"planning.{name}(*{args!r:.200}, **{kwargs!r:.200})", func, *args, **kwargs)
+
+
+# -- the maps, conversions and statistics refuse another family (item 1) ------------------------
+@fuzz(20)
+@given(obj=objects, target=st.sampled_from(sorted(catalan.FAMILIES)),
+       stat=st.sampled_from([(f, s) for f, d in catalan.STATISTICS.items() for s in d]))
+def test_statistics_and_conversions_of_any_object(obj: Any, target: str, stat: tuple) -> None:
+    ok, value = call(f"statistic{stat}({obj!r})", catalan.statistic(*stat), obj)
+    assert ok == (obj.family == stat[0]), f"{stat} of a {obj.family}: {value!r}"
+    ok, image = call(f"convert({obj!r}, {target})", catalan.convert, obj, target)
+    assert ok and image.family == target and catalan.convert(image, obj.family) == obj
+
+
+@fuzz(20)
+@given(family=st.sampled_from(sorted(catalan.FAMILIES)), n=st.integers(-2, 6) | scalars,
+       stats=st.lists(st.sampled_from(["area", "peaks", "height", "leaves", "blocks", "bogus"]),
+                      min_size=1, max_size=2), variables=st.none() | st.lists(scalars, max_size=2))
+def test_distributions_and_generating_functions(family: str, n: Any, stats: list,
+                                                variables: Any) -> None:
+    call("distribution", catalan.distribution, family, stats[0], n)
+    call("generating_function", catalan.generating_function, family, stats, n,
+         variables=variables)
+
+
+@fuzz(10)
+@given(family=st.sampled_from(sorted(catalan.FAMILIES)), values=junk)
+def test_identify(family: str, values: Any) -> None:
+    call("identify", catalan.identify, values, family)
+
+
+@fuzz(10)
+@given(name=st.sampled_from(["tamari", "stanley", "kreweras", "bogus", 3]), n=st.integers(-1, 5)
+       | scalars, a=objects | junk, b=objects | junk)
+def test_lattices(name: Any, n: Any, a: Any, b: Any) -> None:
+    call("lattice", catalan.lattice, name, n)
+    for func in (catalan.tamari_leq, catalan.stanley_meet, catalan.kreweras_join):
+        call(func.__name__, func, a, b)
+    call("count_intervals", catalan.count_intervals, a)
+
+
+@fuzz(10)
+@given(obj=objects | junk, dpi=st.sampled_from([1, 9, 50, 1e6, True, "x", -3, math.nan]))
+def test_display(obj: Any, dpi: Any) -> None:
+    call("ascii_art", catalan.ascii_art, obj)
+    call("to_latex", catalan.to_latex, obj)
+    call("to_png", catalan.to_png, obj, dpi=dpi)
+
+
+# -- minimize's driver never evaluates a bad point (item 1) ------------------------------------
+@fuzz(15)
+@given(method=st.sampled_from(sorted(planning.OPTIMIZERS)),
+       low=st.floats(-1e100, 1e100) | st.floats(-1e308, 1e308),
+       width=st.floats(1e-300, 1e100) | st.floats(1e-300, 1e308),
+       x0=st.none() | st.lists(st.floats() | st.integers(-(10**400), 10**400), max_size=2))
+def test_minimize_evaluates_only_finite_points_inside_the_bounds(method: str, low: float,
+                                                                 width: float, x0: Any) -> None:
+    high = low + width
+    seen: list[np.ndarray] = []
+
+    def fun(x: np.ndarray) -> float:
+        seen.append(np.array(x, dtype=float))
+        return float(np.sum(x))
+
+    ok, res = call("minimize", planning.minimize, fun, x0, bounds=[(low, high)], method=method,
+                   options={"maxfev": 25}, rng=0)
+    for x in [*seen, *([res.x] if ok else [])]:
+        assert np.isfinite(x).all() and (low <= x).all() and (x <= high).all(), x
+
+
+# -- parsers: valid by construction, accepted only for what they mean (items 4, 7) --------------
+ASCII_BLANKS = " \t"
+ODD_BLANKS = ["\u00a0", "\u3000", "\x0b", "\x0c", "\u2028", "\x85", "\u2009"]
+ODD_DIGITS = ["\u0663", "\u00b2", "\uff13", "+", "_", "-", ".0", "e0", "0x"]
+
+
+def _mutate(text: str, data: st.DataObject) -> str:
+    """``text`` with one odd character inserted (a non-ASCII blank or digit, a sign...)."""
+    where = data.draw(st.integers(0, len(text)))
+    odd = data.draw(st.sampled_from(ODD_BLANKS + ODD_DIGITS))
+    return text[:where] + odd + text[where:]
+
+
+def _movingai(blocked: np.ndarray, sep: str) -> str:
+    rows = "\n".join("".join("@" if b else "." for b in row) for row in blocked[::-1])
+    h, w = blocked.shape
+    return f"type octile\nheight{sep}{h}\nwidth{sep}{w}\nmap\n{rows}\n"
+
+
+grids = st.tuples(st.integers(1, 6), st.integers(1, 6), st.integers(0, 2**36)).map(
+    lambda t: np.random.default_rng(t[2]).random((t[0], t[1])) < 0.3)
+
+
+@fuzz(40)
+@given(blocked=grids, sep=st.text(alphabet=ASCII_BLANKS, min_size=1, max_size=3),
+       data=st.data())
+def test_movingai_accepts_exactly_what_it_means(blocked: np.ndarray, sep: str,
+                                                data: st.DataObject) -> None:
+    text = _movingai(blocked, sep)
+    ok, parsed = call("parse_movingai", parse_movingai, text)
+    assert ok and np.array_equal(parsed, blocked), "a valid map was refused or misread"
+    header, body = text.split("map\n", 1)
+    odd = _mutate(header, data) + "map\n" + body
+    ok, parsed = call("parse_movingai", parse_movingai, odd)
+    if ok:  # an odd character may only land where it changes nothing: it must not
+        msg = f"accepted a header with an odd character: {odd!r}"
+        raise AssertionError(msg)
+
+
+def _scen_line(h: int, w: int, cells: tuple[int, int, int, int], length: str) -> list[str]:
+    sx, sy, gx, gy = cells
+    return ["0", "m.map", str(w), str(h), str(sx), str(sy), str(gx), str(gy), length]
+
+
+@fuzz(40)
+@given(h=st.integers(1, 30), w=st.integers(1, 30), data=st.data(),
+       length=st.floats(0, 1e6) | st.integers(0, 10**6))
+def test_scenarios_accept_exactly_what_they_mean(h: int, w: int, data: st.DataObject,
+                                                 length: float, tmp_path_factory) -> None:
+    cells = (data.draw(st.integers(0, w - 1)), data.draw(st.integers(0, h - 1)),
+             data.draw(st.integers(0, w - 1)), data.draw(st.integers(0, h - 1)))
+    fields = _scen_line(h, w, cells, repr(float(length)) if isinstance(length, float)
+                        else str(length))
+    path = tmp_path_factory.mktemp("scen") / "m.scen"
+    path.write_text("version 1\n" + "\t".join(fields) + "\n", encoding="utf-8")
+    ok, parsed = call("read_scenarios", read_scenarios, path)
+    assert ok, f"a valid scenario was refused: {parsed}"
+    [s] = parsed
+    assert (s.width, s.height, s.optimal_length) == (w, h, float(length))
+    assert (s.start_x, s.goal_x) == (cells[0], cells[2])
+    k = data.draw(st.sampled_from([2, 3, 4, 5, 6, 7, 8]))
+    fields[k] = data.draw(st.sampled_from([_mutate(fields[k], data), "nan", "inf", "-0",
+                                           "1e400", "+1", fields[k] + "\u00a0"]))
+    path.write_text("version 1\n" + "\t".join(fields) + "\n", encoding="utf-8")
+    ok, parsed = call("read_scenarios", read_scenarios, path)
+    if ok:
+        value = parsed[0][k]
+        assert k == 8 and re.fullmatch(r"[0-9]+(\.[0-9]*)?([eE][+-]?[0-9]+)?", fields[k]), (
+            f"accepted field {k} as {value!r} from {fields[k]!r}")
+        assert math.isfinite(value)
+
+
+# -- the command lines: one line, the documented codes, never a traceback (item 5) -------------
+def _run_cli(main: Callable[[list[str]], int], argv: list[str]) -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    with redirect_stdout(out), redirect_stderr(err):
+        code = main(argv)
+    return code, out.getvalue(), err.getvalue()
+
+
+words = st.text(alphabet=string.ascii_letters + string.digits + "-_,.:()[]{} " + "".join(
+    ODD_BLANKS + ODD_DIGITS), max_size=12)
+CATALAN_COMMANDS = ["count", "list", "rank", "unrank", "sample", "convert", "verify",
+                    "distribution", "identify", "--help-x"]
+
+
+@fuzz(40)
+@given(cmd=st.sampled_from(CATALAN_COMMANDS), family=st.sampled_from(sorted(catalan.FAMILIES))
+       | words, rest=st.lists(words | st.sampled_from(["--limit", "--count", "--seed", "--json",
+                                                       "3", "--max-n", "--order", "gray"]),
+                              max_size=4))
+def test_catalan_command_line(cmd: str, family: str, rest: list[str]) -> None:
+    argv = [cmd, family, *rest]
+    if cmd == "verify":
+        small = [r for r in rest if r.isascii() and r.isdigit() and int(r) < 5]
+        argv = [cmd, "--max-n", *(small[:1] or ["3"])]
+    ok, result = call(f"catalan {argv}", _run_cli, catalan_main, argv)
+    assert ok, result
+    code, out, err = result
+    assert code in (0, 1, 2), (argv, code, err)
+    assert "Traceback" not in err and err.count("\n") <= 1, (argv, err)
+    for token in argv:
+        if any(c in token for c in ODD_DIGITS[:3]) and code == 0:
+            assert not token.strip("-").isdigit() or token.isascii(), (argv, out)
+
+
+@fuzz(15)
+@given(args=st.lists(words | st.sampled_from(["--start", "--goal", "--budget", "--legs",
+                                              "--method", "pso", "3,3", "0,0", "5", "auto",
+                                              "--collision", "node", "--index"]), max_size=5))
+def test_catalan_plan_solve(args: list[str]) -> None:
+    argv = ["solve", "map01", "--budget", "20", *args]
+    ok, result = call(f"catalan-plan {argv}", _run_cli, plan_main, argv)
+    assert ok, result
+    code, _, err = result
+    assert code in (0, 1, 2), (argv, code, err)
+    assert "Traceback" not in err and err.count("\n") <= 1, (argv, err)
+
+
+def test_zz_the_number_of_inputs(capsys: pytest.CaptureFixture) -> None:
+    with capsys.disabled():
+        print(f"\nfuzz: {COUNT['inputs']:,} inputs under profile {PROFILE} (FUZZ_SEED={SEED})",
+              file=sys.stderr)
