@@ -91,14 +91,20 @@ def time_bound(what: str):
 
 
 def ours(error: BaseException) -> bool:
-    """Whether ``error`` keeps the contract: our class, or a ValueError/TypeError we raised."""
+    """Whether ``error`` keeps the contract: our class, or a ValueError/TypeError we raised.
+
+    "We raised" means a ``raise`` statement in one of our modules: the innermost frame is
+    ours and its line is a ``raise``. A ``TypeError`` from ``len(None)`` in our code, or one
+    raised inside numpy's C code (which adds no frame), is foreign.
+    """
     module = type(error).__module__.split(".")[0]
     if module in ("catalan", "planning"):
         return True
     if type(error) not in (ValueError, TypeError, KeyError, IndexError):
         return False
     frames = traceback.extract_tb(error.__traceback__)
-    return bool(frames) and frames[-1].filename.startswith(PACKAGES)
+    return (bool(frames) and frames[-1].filename.startswith(PACKAGES)
+            and (frames[-1].line or "").lstrip().startswith("raise"))
 
 
 def call(what: str, func: Callable[..., Any], *args: Any, **kwargs: Any) -> tuple[bool, Any]:
@@ -324,7 +330,7 @@ def test_scenarios_accept_exactly_what_they_mean(h: int, w: int, data: st.DataOb
     [s] = parsed
     assert (s.width, s.height, s.optimal_length) == (w, h, float(length))
     assert (s.start_x, s.goal_x) == (cells[0], cells[2])
-    k = data.draw(st.sampled_from([2, 3, 4, 5, 6, 7, 8]))
+    k = data.draw(st.sampled_from([2, 3, 4, 5, 6, 7, 8, 8, 8]))  # the length most often
     fields[k] = data.draw(st.sampled_from([_mutate(fields[k], data), "nan", "inf", "-0",
                                            "1e400", "+1", fields[k] + "\u00a0"]))
     path.write_text("version 1\n" + "\t".join(fields) + "\n", encoding="utf-8")
