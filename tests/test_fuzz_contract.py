@@ -100,6 +100,8 @@ def ours(error: BaseException) -> bool:
     module = type(error).__module__.split(".")[0]
     if module in ("catalan", "planning"):
         return True
+    if isinstance(error, OSError) and error.filename is not None:  # a missing file, a folder
+        return True
     if type(error) not in (ValueError, TypeError, KeyError, IndexError):
         return False
     frames = traceback.extract_tb(error.__traceback__)
@@ -172,7 +174,7 @@ def _public(pkg: Any) -> list[str]:
             and not inspect.isclass(getattr(pkg, n))]
 
 
-@fuzz(6)
+@fuzz(30)
 @given(name=st.sampled_from(_public(catalan)), args=st.lists(arguments, max_size=3),
        kwargs=st.dictionaries(st.sampled_from(["n", "via", "size", "rng", "order", "variables",
                                                "max_objects", "dpi", "start", "stop"]),
@@ -185,7 +187,7 @@ def test_every_public_catalan_function(name: str, args: list, kwargs: dict) -> N
 TINY = planning.GridMap.from_text("....\n.#..\n....")
 
 
-@fuzz(3)
+@fuzz(8)
 @given(name=st.sampled_from(_public(planning)), args=st.lists(junk, max_size=2),
        kwargs=st.dictionaries(st.sampled_from(["start", "goal", "budget", "legs", "collision",
                                                "method", "size", "rng", "bounds", "x0",
@@ -204,7 +206,7 @@ def test_every_public_planning_function(name: str, args: list, kwargs: dict) -> 
 
 
 # -- the maps, conversions and statistics refuse another family (item 1) ------------------------
-@fuzz(20)
+@fuzz(40)
 @given(obj=objects, target=st.sampled_from(sorted(catalan.FAMILIES)),
        stat=st.sampled_from([(f, s) for f, d in catalan.STATISTICS.items() for s in d]))
 def test_statistics_and_conversions_of_any_object(obj: Any, target: str, stat: tuple) -> None:
@@ -241,12 +243,14 @@ def test_lattices(name: Any, n: Any, a: Any, b: Any) -> None:
     call("count_intervals", catalan.count_intervals, a)
 
 
-@fuzz(10)
-@given(obj=objects | junk, dpi=st.sampled_from([1, 9, 50, 1e6, True, "x", -3, math.nan]))
+@fuzz(60)
+@given(obj=objects | junk, dpi=st.sampled_from([None] * 6 + [1, 9, 50, 1e6, True, "x", -3,
+                                                             math.nan]))
 def test_display(obj: Any, dpi: Any) -> None:
     call("ascii_art", catalan.ascii_art, obj)
     call("to_latex", catalan.to_latex, obj)
-    call("to_png", catalan.to_png, obj, dpi=dpi)
+    if dpi is not None:  # a rendering costs a tenth of a second: one example in four
+        call("to_png", catalan.to_png, obj, dpi=dpi)
 
 
 # -- minimize's driver never evaluates a bad point (item 1) ------------------------------------

@@ -14,6 +14,7 @@ from __future__ import annotations
 import re
 import warnings
 from dataclasses import dataclass
+from os import PathLike
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -23,10 +24,9 @@ from planning.errors import MapError, MapFormatError, MapTooLarge, MapTypeError,
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
-    from os import PathLike
 
-__all__ = ["MAX_IMAGE_PIXELS", "SCENARIO_VERSIONS", "Scenario", "check_scenario_map", "check_scenario_sizes",
-           "read_scenarios", "scenario_at"]
+__all__ = ["MAX_IMAGE_PIXELS", "SCENARIO_VERSIONS", "Scenario", "check_scenario_map",
+           "check_scenario_sizes", "read_scenarios", "scenario_at"]
 
 #: The most pixels an image map may have (4096 x 4096). The size is read from the file's header
 #: and checked before any pixel is decoded: decoding takes about 50 bytes a pixel, so the
@@ -434,6 +434,10 @@ def read_scenarios(path: str | PathLike[str]) -> list[Scenario]:
     >>> s.map, s.start, s.goal, s.optimal_length
     ('tiny.map', (0, 0), (3, 2), 3.41421356)
     """
+    if not isinstance(path, (str, PathLike)):
+        msg = (f"a scenario path must be a str or a path, got {path!r:.60} of type "
+               f"{type(path).__name__}")
+        raise MapTypeError(msg)
     source = str(path)
     lines = _ascii_lines(Path(path).read_text(encoding="utf-8", errors="replace"))
     first = _ascii_split(lines[0]) if lines else []

@@ -33,7 +33,7 @@ from typing import Any
 import numpy as np
 
 from catalan._checks import checked_rng
-from planning._checks import check_free_cell
+from planning._checks import brief_repr, check_free_cell
 from planning.errors import PathOptionError
 from planning.maps.grid import GridMap
 from planning.routes.legs import Leg, draw_leg_climbs, leg_frames, legs_free
@@ -99,7 +99,11 @@ def pull_string(grid: GridMap, cells: Sequence[Cell], collision: str = "segment"
     >>> [walk[i] for i in pull_string(grid, walk)]
     [(0, 0), (2, 0), (2, 2)]
     """
-    pts = np.asarray(cells, dtype=np.int64).reshape(-1, 2)
+    if isinstance(cells, (str, bytes)) or not isinstance(cells, Sequence) or not cells:
+        msg = f"cells must be a non-empty walk, a sequence of (x, y) cells; got {brief_repr(cells)}"
+        raise PathOptionError(msg)
+    pts = np.array([check_free_cell(f"cell {i}", c, grid.blocked) for i, c in enumerate(cells)],
+                   dtype=np.int64).reshape(-1, 2)
     last = len(pts) - 1
     out = [0]
     i = 0
