@@ -16,6 +16,7 @@ from catalan._version import __version__
 # Maps, files and drawing
 from planning.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
 from planning.astar import GridPathResult, shortest_grid_path
+from planning.backbone import AnyAnglePath, anyangle_path, centre_optimum
 from planning.benchmarks import benchmark_map_descriptions, benchmark_maps
 from planning.drawing import draw_map
 
@@ -73,6 +74,7 @@ __all__ = [
     "PSOFER",
     "PSOSP",
     "RBDE",
+    "AnyAnglePath",
     "AnyAngleResult",
     "CoarseRoute",
     "DEBest",
@@ -102,9 +104,11 @@ __all__ = [
     "StudyResult",
     "UMSSaDE",
     "__version__",
+    "anyangle_path",
     "anyangle_reference",
     "benchmark_map_descriptions",
     "benchmark_maps",
+    "centre_optimum",
     "check_scenario_sizes",
     "coarse_route",
     "count_paths",

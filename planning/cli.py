@@ -2,8 +2,9 @@
 
 Usage::
 
-    catalan-plan solve MAP [--start X,Y] [--goal X,Y] [--method M] [--budget B] [--seed S]
-                           [--collision C] [-o PNG]
+    catalan-plan solve MAP [--start X,Y] [--goal X,Y] [--origin bottom|top] [--legs L]
+                           [--references grid,any_angle,centre] [--exact]
+                           [--method M] [--budget B] [--seed S] [--collision C] [-o PNG]
     catalan-plan solve MAP --scen FILE [--index K | --all] [...]
     catalan-plan study [--maps ...] [--methods ...] [--runs R] [--budget B] [--seed S]
                        [--collision C] [--workers N | --scheduler ADDRESS] [--resume] -o DIR
@@ -12,13 +13,16 @@ Usage::
 
 ``MAP`` is a benchmark name (``map01`` .. ``map20``) or a file: ``.map`` (Moving AI), ``.png``
 (dark pixels blocked) or ``.txt`` (``#`` blocked). ``--start``/``--goal`` take cells ``X,Y`` in
-the maps' convention: ``y = 0`` is the *bottom* row (default: the map's corners, the paper's
-set-up). ``--scen`` reads the queries of a Moving AI scenario file instead, in that file's own
+the maps' convention: ``y = 0`` is the *bottom* row (``--origin top``: the top row, as in
+Moving AI files; default: the map's corners, the paper's set-up). A query is answered by the
+any-angle backbone unless ``--legs`` asks for lattice legs; reference lengths and the exact
+optimum only with ``--references`` and ``--exact``. ``--scen`` reads the queries of a Moving AI scenario file instead, in that file's own
 convention (``y = 0`` the top row, converted); ``--index K`` (default 0) picks problem ``K``
 of the file counted from 0, ``--all`` solves every problem. Progress bars appear on a terminal
 only. Exit status: 0 when a collision-free path was found (for ``--all``: for every problem), 1
-when the run found none (the reason is printed and the picture shows the attempted path), 2 for
-bad input or usage, with one line on stderr.
+when the run found none (the goal is unreachable, or a route of fixed legs collides: the
+reason is printed and the picture marks the queried start and goal), 2 for bad input or usage
+(a start or goal outside the map or on a blocked cell included), with one line on stderr.
 """
 
 from __future__ import annotations
@@ -144,8 +148,18 @@ def _parser() -> _Parser:
     solve.add_argument("--method", default="sade", choices=list(OPTIMIZERS))
     solve.add_argument("--budget", type=int, help="evaluations (default 1000 for --legs 1, "
                        "50 for a route)")
-    solve.add_argument("--legs", default="auto", help="'auto' (default): a route of legs "
-                       "joined at waypoints from the map; 1: the paper's single path; N: N legs")
+    solve.add_argument("--legs", help="'any-angle' (default under the segment model): the "
+                       "any-angle backbone; 'auto': a route of lattice legs joined at waypoints "
+                       "from the map (default for the other models); 1: the paper's single "
+                       "path, alpha tuned; N: N legs")
+    solve.add_argument("--origin", default="bottom", choices=["bottom", "top"],
+                       help="which row y = 0 of --start/--goal is (default bottom; top: Moving "
+                       "AI's convention)")
+    solve.add_argument("--references", help="comma-separated reference lengths to compute: "
+                       "grid (8-connected optimum), any_angle (corner visibility graph; slow on "
+                       "large maps), centre (cell-centre optimum, small maps)")
+    solve.add_argument("--exact", action="store_true", help="also compute the exact optimum "
+                       "of the path's family (the paper's DP; for a route, per leg)")
     solve.add_argument("--seed", type=int, default=0)
     solve.add_argument("--collision", default="segment", choices=list(COLLISIONS))
     _sampler_arguments(solve)
@@ -182,6 +196,7 @@ def _parser() -> _Parser:
 
 def _solve(args: argparse.Namespace) -> int:
     import planning
+    from planning.geometry import check_query
 
     grid = _load_map(args.map)
     if args.scen is None:
@@ -195,55 +210,78 @@ def _solve(args: argparse.Namespace) -> int:
         msg = "-o draws one query; drop --all or -o"
         raise _Fail(msg)
     legs: Any = args.legs
-    if legs != "auto":
+    if legs is None:  # a query, the map's corners included: the backbone (segment model)
+        legs = "any-angle" if args.collision == "segment" else "auto"
+    if legs not in ("auto", "any-angle"):
         if not legs.isdigit() or int(legs) < 1:
-            msg = f"--legs {legs!r} is not 'auto' or a number of legs >= 1"
+            msg = f"--legs {legs!r} is not 'any-angle', 'auto' or a number of legs >= 1"
             raise _Fail(msg)
         legs = int(legs)
+    references = _reference_names(args.references)
     if args.budget is not None and args.budget < 1:
         msg = f"--budget must be at least 1; got {args.budget}"
         raise _Fail(msg)
     solved = 0
     for k, (start, goal) in queries:
+        origin = "bottom" if k is not None else args.origin  # scenarios are converted
         res = planning.plan(grid, start=start, goal=goal, method=args.method,
                             budget=args.budget, rng=args.seed, collision=args.collision,
-                            legs=legs, references=("grid", "any_angle"), exact=True,
-                            penalty=args.penalty, offset=args.offset, encoding=args.encoding)
+                            legs=legs, references=references, exact=args.exact,
+                            penalty=args.penalty, offset=args.offset, encoding=args.encoding,
+                            origin=origin)
         solved += res.feasible
         if args.all:
             text = (f"length {res.length:.4f}" if res.feasible else
                     f"no collision-free path ({res.reason})")
             print(f"problem {k}: start {start} goal {goal}: {text}")
             continue
-        _report_solve(args, grid, res, k)
+        query = check_query(grid, start, goal, origin=origin)[:2]
+        _report_solve(args, grid, res, k, query)
     if args.all:
         print(f"{solved} of {len(queries)} problems solved with a collision-free path")
         return 0 if solved == len(queries) else 1
     return 0 if solved else 1
 
 
-def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | None) -> None:
-    """Print one solved query (and draw it with ``-o``)."""
+def _reference_names(text: str | None) -> tuple[str, ...]:
+    from planning.planner import REFERENCES
+
+    names = tuple(v.strip() for v in (text or "").split(",") if v.strip())
+    for name in names:
+        if name not in REFERENCES:
+            msg = f"--references: unknown reference {name!r}; choose among {', '.join(REFERENCES)}"
+            raise _Fail(msg)
+    return names
+
+
+def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | None,
+                  query: tuple[tuple[int, int], tuple[int, int]]) -> None:
+    """Print one solved query (and draw it with ``-o``); ``query``: its start and goal cells."""
     import planning
 
     opt = res.optimum
     nodes = res.nodes
-    where = "" if not nodes else f" from {nodes[0]} to {res.path.goal}"
+    where = f" from {query[0]} to {query[1]}"
     problem = "" if index is None else f", problem {index} of {args.scen}"
     print(f"map {grid.name or args.map} ({grid.width} x {grid.height}){problem}{where}, "
           f"method {res.method}, {res.nfev} evaluations, seed {args.seed}, {args.collision} "
           f"collision model")
-    shape = (f"a route of {len(res.legs)} leg{'s' if len(res.legs) != 1 else ''}"
-             if res.legs else f"best alpha {res.alpha:.6g}")
+    if res.method == "backbone":
+        shape = f"any-angle path of {max(len(nodes) - 1, 0)} segments"
+    elif res.legs:
+        shape = f"a route of {len(res.legs)} leg{'s' if len(res.legs) != 1 else ''}"
+    else:
+        shape = f"best alpha {res.alpha:.6g}"
     if res.feasible:
         print(f"{shape}: collision-free path of length {res.length:.4f}")
     else:
         print(f"no collision-free path found: {res.reason}")
-    grid_length = res.references.get("grid")
-    any_angle = res.references.get("any_angle")
-    if grid_length is not None and math.isfinite(grid_length) and res.feasible:
-        print(f"8-connected optimum {grid_length:.4f} (ratio {res.length / grid_length:.4f}), "
-              f"any-angle shortest {any_angle:.4f} (ratio {res.length / any_angle:.4f})")
+    labels = {"grid": "8-connected optimum", "any_angle": "any-angle shortest (corners)",
+              "centre": "cell-centre any-angle optimum"}
+    for name, value in res.references.items():
+        ratio = (f" (ratio {res.length / value:.4f})"
+                 if res.feasible and math.isfinite(value) and value > 0 else "")
+        print(f"{labels[name]} {value:.4f}{ratio}")
     if opt is not None and opt.feasible:
         gap = f", gap {res.gap:.2%}" if res.feasible else ""
         print(f"exact optimum {opt.length:.4f}{gap}")
@@ -255,15 +293,25 @@ def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | No
         fig = Figure(figsize=(6, 6), layout="constrained")
         ax = fig.subplots()
         routed = bool(res.legs)
-        if opt is not None and opt.feasible and not routed:
-            planning.draw_map(grid, opt, ax=ax, alpha=0.9, color="tab:red", linewidth=1.2)
+        drawn_optimum = opt is not None and opt.feasible and not routed
+        if drawn_optimum:
+            planning.draw_map(grid, opt, ax=ax, alpha=0.9, color="tab:red", linewidth=1.2,
+                              endpoints=False)
         state = (f"length {res.length:.2f}" if res.feasible
-                 else "no collision-free path (attempt drawn)")
-        endpoints = {} if not nodes else {"start": nodes[0], "goal": res.path.goal}
-        note = (f"{len(res.legs)} legs, dots: waypoints" if routed else "red: optimum")
+                 else "no collision-free path" + (" (attempt drawn)" if nodes else ""))
+        notes = [f"{len(res.legs)} legs, dots: waypoints"] if routed else []
+        if drawn_optimum:
+            notes.append("red: optimum")
+        note = f" ({', '.join(notes)})" if notes else ""
         planning.draw_map(grid, res.path if nodes else None, ax=ax, alpha=1.0,
-                          linewidth=2.0, **endpoints, title=f"{grid.name}: {res.method}, {state} "
-                          f"({note})")
+                          linewidth=2.0, start=query[0], goal=query[1],
+                          title=f"{grid.name}: {res.method}, {state}{note}")
+        from matplotlib.lines import Line2D
+
+        marks = [Line2D([], [], marker="o", color="tab:green", linestyle="", label="start"),
+                 Line2D([], [], marker="*", color="tab:red", markersize=11, linestyle="",
+                        label="goal")]
+        fig.legend(handles=marks, loc="outside lower center", ncols=2, frameon=False)
         if len(res.legs) > 1:
             xs, ys = zip(*[leg.goal for leg in res.legs[:-1]], strict=True)
             ax.plot(xs, ys, "o", color="tab:orange", markersize=4, zorder=4)

@@ -19,7 +19,7 @@ import numpy as np
 
 from catalan._checks import check_size
 from planning._checks import check_choice
-from planning.geometry import COLLISIONS, SIDES, Frame, check_query, path_class_arg
+from planning.geometry import COLLISIONS, Frame, check_query, path_class_arg
 from planning.paths import PathResult, cached_frame
 
 if TYPE_CHECKING:
@@ -124,11 +124,7 @@ def optimal_path(
     'no feasible path: no collision-free path of the diagonal family below the diagonal ...'
     """
     path_class = path_class_arg(path_class, family)
-    start, goal, problem = check_query(grid, start, goal)
-    if problem is not None:
-        check_choice("collision model", collision, COLLISIONS)
-        check_choice("side", side, SIDES)
-        return PathResult((), (), float("inf"), False, f"no feasible path: {problem}", goal)
+    start, goal, _ = check_query(grid, start, goal)
     frame, collision, min_h = _setup(grid, side, collision, path_class, start, goal)
     a, b = frame.a, frame.b
     cost = np.full(b + 1, np.inf)

@@ -44,8 +44,8 @@ from typing import Any
 
 import numpy as np
 
-from planning._checks import cell_problem, check_choice, check_free_cell, parse_cell
-from planning.errors import PathOptionError
+from planning._checks import check_choice, check_free_cell, parse_cell
+from planning.errors import InvalidCell, PathOptionError
 from planning.grid import GridMap, check_grid
 
 __all__ = [
@@ -330,17 +330,21 @@ class Frame:
         return self.up_free[self.a, y] > self.b - y
 
 
-def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
-                                                               tuple[int, int], str | None]:
-    """Parse ``start`` and ``goal`` (default: the map's query); say why they cannot be used.
+def check_query(grid: GridMap, start: Any, goal: Any, *, origin: str = "bottom"
+                ) -> tuple[tuple[int, int], tuple[int, int], None]:
+    """Parse and check ``start`` and ``goal`` (default: the map's query): the query contract.
 
-    Returns ``(start, goal, problem)``; ``problem`` is None, or a sentence saying which cell is
-    outside the map or blocked (a normal outcome, reported as ``feasible=False``).
+    A cell outside the map or on a blocked cell is bad input, whichever function is asked:
+    :class:`~planning.errors.InvalidCell` (an unreachable goal, by contrast, is an outcome the
+    planners report as ``feasible=False``). With ``origin="top"`` the given cells count rows
+    from the top, as Moving AI files do (``y`` becomes ``H - 1 - y``); the returned cells are in
+    the maps' convention, ``y = 0`` the bottom row. The third entry is always None (kept for
+    callers of the old signature, which returned a problem sentence there).
 
     Raises
     ------
-    PathOptionError
-        If a cell is not a pair of integers (bad syntax is an error, not an outcome).
+    InvalidCell
+        If a cell is not a pair of integers, outside the map or blocked.
     MapTypeError
         If ``grid`` is not a :class:`~planning.GridMap`.
 
@@ -348,16 +352,31 @@ def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
     --------
     >>> from planning.grid import GridMap
     >>> grid = GridMap.from_text("..\\n#.")
-    >>> check_query(grid, None, None)
-    ((0, 0), (1, 1), 'start (0, 0) is a blocked cell')
     >>> check_query(grid, (1, 0), (0, 1))
     ((1, 0), (0, 1), None)
+    >>> check_query(grid, (1, 0), (0, 0), origin="top")  # (0, 0) from the top is (0, 1)
+    ((1, 1), (0, 1), None)
+    >>> check_query(grid, None, None)
+    Traceback (most recent call last):
+    ...
+    planning.errors.InvalidCell: start (0, 0) is a blocked cell
     """
     check_grid(grid)
-    s = grid.start if start is None else parse_cell("start", start, PathOptionError)
-    g = grid.goal if goal is None else parse_cell("goal", goal, PathOptionError)
-    problem = cell_problem("start", s, grid.blocked) or cell_problem("goal", g, grid.blocked)
-    return s, g, problem
+    origin = check_choice("origin", origin, ("bottom", "top"))
+    cells = []
+    for what, cell, default in (("start", start, grid.start), ("goal", goal, grid.goal)):
+        if cell is None:
+            cells.append(check_free_cell(what, default, grid.blocked))
+            continue
+        x, y = parse_cell(what, cell)
+        if origin == "top":
+            if not 0 <= y < grid.height:
+                msg = (f"{what} {(x, y)} is outside the map; with origin='top' y must be in "
+                       f"0..{grid.height - 1}")
+                raise InvalidCell(msg)
+            y = grid.height - 1 - y
+        cells.append(check_free_cell(what, (x, y), grid.blocked))
+    return cells[0], cells[1], None
 
 
 def _free_runs(blocked: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -25,6 +25,7 @@ import numpy as np
 from planning._checks import brief_repr, check_choice
 from planning.anyangle import anyangle_reference
 from planning.astar import shortest_grid_path
+from planning.backbone import anyangle_path, centre_optimum
 from planning.errors import InvalidBounds, PathOptionError
 from planning.exact import optimal_path
 from planning.geometry import COLLISIONS, check_query, path_class_arg
@@ -240,6 +241,7 @@ def plan(
     exact: bool | None = None,
     legs: Any = None,
     references: Sequence[str] = (),
+    origin: str = "bottom",
     **options: Any,
 ) -> PlanResult:
     """Optimise alpha on ``grid`` with ``method`` and ``budget`` evaluations; return the best path.
@@ -252,9 +254,11 @@ def plan(
     ----------
     grid : GridMap
     start, goal : tuple of int, optional
-        The query's cells ``(x, y)`` (y up, any relative position); default the map's own
-        query (the paper's set-up: corner to corner). A cell outside the map or blocked gives
-        a result with ``feasible=False`` and a :attr:`PlanResult.reason`, not an exception.
+        The query's cells ``(x, y)`` (y = 0 the bottom row unless ``origin="top"``, any
+        relative position); default the map's own query (the paper's set-up: corner to
+        corner). A cell outside the map or blocked is bad input
+        (:class:`~planning.errors.InvalidCell`); an unreachable goal is an outcome
+        (``feasible=False`` and a :attr:`PlanResult.reason`).
     method : str, optional
         A name of :data:`planning.OPTIMIZERS` (default ``"sade"``).
     budget : int, optional
@@ -281,11 +285,14 @@ def plan(
         Compute the exact optimum for :attr:`PlanResult.gap` (a few milliseconds on 50 x 50);
         for a route, that of each leg's family between the route's waypoints. Default: true
         for the paper's single path, false for a route (a reference on request).
-    legs : None, 1, "auto", int or sequence of (int, int), optional
+    legs : None, 1, "any-angle", "auto", int or sequence of (int, int), optional
         ``1``: the paper's single path of the ``path_class`` on the ``side`` of the diagonal from
         start to goal, alpha tuned (default when neither ``start`` nor ``goal`` is given, so
-        the paper's set-up is unchanged). ``"auto"`` (default when a start or goal is given):
-        a route of legs from the string-pulled coarse route, every leg's alpha, rotation and
+        the paper's set-up is unchanged). ``"any-angle"`` (default when a start or goal is
+        given and ``collision="segment"``): the any-angle backbone,
+        :func:`planning.backbone.anyangle_path` (Lazy Theta* and a taut pass; straight free
+        segments between cell centres, no optimizer run). ``"auto"`` (the default for the
+        other collision models): a route of legs from the string-pulled coarse route, every leg's alpha, rotation and
         inner waypoints tuned (:mod:`planning.routes`); collision free whenever an
         8-connected walk reaches the goal. A number of legs ``>= 2``, or the inner waypoints
         themselves, give such a route without that guarantee.
@@ -294,7 +301,13 @@ def plan(
         8-connected walk without corner cutting (:func:`planning.shortest_grid_path`), and
         ``"any_angle"``, the shortest curve meeting no blocked cell
         (:func:`planning.anyangle.anyangle_reference`, a visibility graph; a lower bound of
-        every path collision free under the ``"segment"`` model).
+        every path collision free under the ``"segment"`` model), and ``"centre"``, the
+        shortest path through cell centres (:func:`planning.backbone.centre_optimum`, brute
+        force, small maps only).
+    origin : {"bottom", "top"}, optional
+        Which row ``y = 0`` of ``start`` and ``goal`` is: ``"bottom"`` (default, the maps'
+        convention) or ``"top"`` (Moving AI's files). Results are always in the maps'
+        convention.
     **options
         Options of the optimizer (its class's ``all_defaults()``).
 
@@ -335,16 +348,20 @@ def plan(
     box = check_alpha_bounds(bounds)
     seq = as_seed_sequence(rng)
     if legs is None:
-        legs = 1 if start is None and goal is None else "auto"
+        if start is None and goal is None:
+            legs = 1
+        else:
+            legs = "any-angle" if collision == "segment" else "auto"
     paper = type(legs) is int and legs == 1
     if budget is None:
         budget = 1000 if paper else 50
     if exact is None:
         exact = paper
     wanted = _check_references(references)
-    start, goal, problem = check_query(grid, start, goal)
-    if problem is not None:
-        return _failed(cls.name, goal, f"no path: {problem}")
+    start, goal, _ = check_query(grid, start, goal, origin=origin)
+    if isinstance(legs, str) and legs == "any-angle":
+        return _plan_backbone(grid, start, goal, collision=collision, exact=exact,
+                              references=wanted)
     if not paper:
         return _plan_route(grid, start, goal, legs, cls, budget=budget, popsize=popsize,
                            seq=seq, preset=preset, collision=collision, exact=exact,
@@ -368,7 +385,7 @@ def plan(
                       params=tuple(float(v) for v in objective.best_x))
 
 
-REFERENCES = ("grid", "any_angle")
+REFERENCES = ("grid", "any_angle", "centre")
 
 
 def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
@@ -381,7 +398,29 @@ def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
                         else float(sum(math.dist(p, q) for p, q in pairwise(walk))))
     if "any_angle" in wanted:
         refs["any_angle"] = anyangle_reference(grid, start=start, goal=goal).length
+    if "centre" in wanted:
+        refs["centre"] = centre_optimum(grid, start=start, goal=goal).length
     return refs
+
+
+def _plan_backbone(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], *,
+                   collision: str, exact: bool, references: Sequence[str]) -> PlanResult:
+    """:func:`plan` with ``legs="any-angle"``: the backbone's path (:mod:`planning.backbone`)."""
+    if collision != "segment":
+        msg = (f"legs='any-angle' plans under the 'segment' collision model; got collision="
+               f"{collision!r} (use legs='auto' for a route of lattice legs under it)")
+        raise PathOptionError(msg)
+    found = anyangle_path(grid, start=start, goal=goal)
+    refs = _references(grid, start, goal, references)
+    reason = "ok" if found.feasible else f"no path: {found.reason}"
+    path = PathResult((), found.points, found.length, found.feasible, reason, goal)
+    optimum = None
+    if exact:
+        best = centre_optimum(grid, start=start, goal=goal)
+        optimum = PathResult((), best.points, best.length, best.feasible,
+                             "ok" if best.feasible else f"no path: {best.reason}", goal)
+    return PlanResult(path, math.nan, found.length, math.inf, np.array([found.length]),
+                      optimum, "backbone", 0, references=refs)
 
 
 def _check_references(references: Any) -> tuple[str, ...]:

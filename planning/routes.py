@@ -185,7 +185,8 @@ class RouteObjective:
         p, k = x.shape[0], self.k
         alphas = leg_alpha(x[:, :k])
         rhos = np.clip(x[:, k:2 * k], 0.0, 1.0)
-        shifts = np.rint(x[:, 2 * k:]).astype(np.int64).reshape(p, k - 1, 2)
+        shifts = np.clip(np.rint(x[:, 2 * k:]), -SHIFT, SHIFT).astype(np.int64)  # the box's
+        shifts = shifts.reshape(p, k - 1, 2)  # ends round to SHIFT + 1: clipped, as documented
         pts = np.broadcast_to(self.waypoints, (p, k + 1, 2)).copy()
         pts[:, 1:-1] += shifts
         height, width = self.grid.shape

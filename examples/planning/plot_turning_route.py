@@ -5,7 +5,7 @@ A turning route on a Moving AI map, leg by leg as ordered trees
 Problem 0 of the Moving AI scenario file ``ost003d-random-1.scen`` (a map of the game Baldur's
 Gate II; N. Sturtevant, "Benchmarks for Grid-Based Pathfinding", 2012) asks for a route that
 turns around walls. :func:`planning.plan` with ``start=`` and ``goal=`` plans a route of legs
-joined at waypoints (:mod:`planning.routes`): each leg is a monotone lattice path of its own
+joined at waypoints with ``legs="auto"`` (:mod:`planning.routes`): each leg is a monotone lattice path of its own
 rectangle, drawn by Parque's sampler and converted to an ordered tree by the cycle lemma
 (:meth:`planning.legs.Leg.to_tree`). Left: the route (waypoints in orange) and the 8-connected
 optimum; right: the trees of the first legs.
@@ -40,7 +40,8 @@ else:
     grid = planning.GridMap.from_array(blocked, name="two walls")
     start, goal = (50, 5), (50, 55)
 
-res = planning.plan(grid, start=start, goal=goal, rng=0, references=("grid", "any_angle"))
+res = planning.plan(grid, start=start, goal=goal, rng=0, legs="auto",
+                    references=("grid", "any_angle"))
 walk = planning.shortest_grid_path(grid, start=start, goal=goal)
 print(f"{len(res.legs)} legs, length {res.length:.2f}; 8-connected optimum "
       f"{res.references['grid']:.2f}, any-angle {res.references['any_angle']:.2f}")

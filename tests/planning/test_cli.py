@@ -1,6 +1,8 @@
 """catalan-plan: solve, study, report, maps; every error one line on stderr with exit status 2."""
 
 import json
+import os
+from pathlib import Path
 
 import pytest
 
@@ -13,14 +15,18 @@ TINY = ["--maps", "map11,map03", "--methods", "sade", "pso", "--runs", "2", "--b
 def test_solve_benchmark_and_files(tmp_path, capsys):
     png = tmp_path / "out" / "path.png"
     assert main(["solve", "map03", "--method", "derand", "--budget", "200", "--seed", "3",
-                 "--legs", "1", "-o", str(png)]) == 0
+                 "--legs", "1", "--exact", "-o", str(png)]) == 0
     out = capsys.readouterr().out
     assert "map map03 (50 x 50) from (0, 0) to (49, 49), method derand, 200 evaluations" in out
     assert "exact optimum 72.9652" in out and png.stat().st_size > 1000
     assert main(["solve", "map11", "--method", "sade", "-o", str(png)]) == 0  # the README's
     out = capsys.readouterr().out
-    assert "a route of" in out and "collision-free path of length" in out
-    assert "8-connected optimum 73.3970" in out
+    assert "any-angle path of" in out and "collision-free path of length" in out
+    assert "optimum" not in out  # references only when asked for
+    assert main(["solve", "map11", "--legs", "auto", "--references", "grid", "--budget",
+                 "20"]) == 0
+    out = capsys.readouterr().out
+    assert "a route of" in out and "8-connected optimum 73.3970" in out
     grid = benchmark_maps()["map07"]
     (tmp_path / "m.txt").write_text(grid.to_text())
     grid.to_movingai(tmp_path / "m.map")
@@ -114,15 +120,41 @@ def test_solve_start_goal_and_scenarios(tmp_path, capsys):
 
 
 def test_solve_without_a_path_exits_1_and_draws(tmp_path, capsys):
-    GridMap.from_text("..#\n.#.\n#..").to_movingai(tmp_path / "m.map")  # blocked corners
+    GridMap.from_text("..#..\n..#..").to_movingai(tmp_path / "m.map")  # a wall
     png = tmp_path / "attempt.png"
-    assert main(["solve", str(tmp_path / "m.map"), "--budget", "20", "-o", str(png)]) == 1
+    assert main(["solve", str(tmp_path / "m.map"), "--start", "0,0", "--goal", "4,1",
+                 "-o", str(png)]) == 1
     out = capsys.readouterr().out
-    assert "no collision-free path found: no path: start (0, 0) is a blocked cell" in out
+    assert "no collision-free path found: no path: the goal (4, 1) is not reachable" in out
+    assert "from (0, 0) to (4, 1)" in out
     assert png.stat().st_size > 1000
-    assert main(["solve", str(tmp_path / "m.map"), "--start", "1,0", "--goal", "9,9",
-                 "--budget", "20"]) == 1
-    assert "goal (9, 9) is outside the map" in capsys.readouterr().out
+
+
+def test_solve_bad_cells_exit_2(tmp_path, capsys):
+    GridMap.from_text("..#\n.#.\n#..").to_movingai(tmp_path / "m.map")  # blocked corners
+    assert main(["solve", str(tmp_path / "m.map"), "--budget", "20"]) == 2
+    assert "start (0, 0) is a blocked cell" in capsys.readouterr().err
+    assert main(["solve", str(tmp_path / "m.map"), "--start", "1,0", "--goal", "9,9"]) == 2
+    err = capsys.readouterr().err
+    assert "goal (9, 9) is outside the map" in err and err.count("\n") == 1
+    # --origin top: (1, 2) from the top is (1, 0) from the bottom; (2, 1) is (2, 1)
+    assert main(["solve", str(tmp_path / "m.map"), "--start", "1,2", "--goal", "2,1",
+                 "--origin", "top"]) == 0
+    assert "from (1, 0) to (2, 1)" in capsys.readouterr().out
+
+
+def test_solve_references_only_when_asked(tmp_path, capsys):
+    GridMap.from_text("....\n.##.\n....").to_movingai(tmp_path / "m.map")
+    assert main(["solve", str(tmp_path / "m.map"), "--start", "0,0", "--goal", "3,2"]) == 0
+    out = capsys.readouterr().out
+    assert "optimum" not in out and "any-angle path of" in out
+    assert main(["solve", str(tmp_path / "m.map"), "--start", "0,0", "--goal", "3,2",
+                 "--references", "grid,centre"]) == 0
+    out = capsys.readouterr().out
+    assert "8-connected optimum" in out and "cell-centre any-angle optimum" in out
+    assert main(["solve", str(tmp_path / "m.map"), "--start", "0,0", "--goal", "3,2",
+                 "--references", "nope"]) == 2
+    assert "unknown reference 'nope'" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("extra, fragment", [
@@ -145,3 +177,25 @@ def test_solve_bad_queries_exit_2(extra, fragment, tmp_path, capsys, monkeypatch
     captured = capsys.readouterr()
     assert captured.out == "" and len(captured.err.splitlines()) == 1
     assert fragment in captured.err
+
+
+SHARED = Path(os.environ.get("CATALAN_MOVINGAI_DIR",
+                             Path(__file__).resolve().parents[2] / ".." / "shared" / "data"
+                             / "movingai"))
+
+
+@pytest.mark.skipif(not (SHARED / "ost003d.map").is_file(), reason="no shared Moving AI data")
+def test_the_docs_command_lines_on_ost003d(tmp_path, capsys):
+    """docs/maps.rst's console block: the first query twice (--origin top and the file)."""
+    m, scen = str(SHARED / "ost003d.map"), str(SHARED / "ost003d-random-1.scen")
+    png = tmp_path / "route.png"
+    assert main(["solve", m, "--start", "131,50", "--goal", "129,95", "--origin", "top",
+                 "-o", str(png)]) == 0
+    first = capsys.readouterr().out
+    assert "from (131, 143) to (129, 98)" in first and png.stat().st_size > 1000
+    assert main(["solve", m, "--scen", scen, "--index", "0"]) == 0
+    again = capsys.readouterr().out
+    assert "from (131, 143) to (129, 98)" in again
+    assert first.splitlines()[1] == again.splitlines()[1]  # the same path
+    assert main(["solve", m, "--scen", scen, "--all"]) == 0
+    assert "1000 of 1000 problems solved" in capsys.readouterr().out

@@ -10,7 +10,14 @@ import pytest
 from scipy.stats import chisquare
 
 from catalan import catalan_number
-from planning import GridMap, PathOptionError, count_paths, optimal_path, sample_feasible
+from planning import (
+    GridMap,
+    InvalidCell,
+    PathOptionError,
+    count_paths,
+    optimal_path,
+    sample_feasible,
+)
 
 _spec = importlib.util.spec_from_file_location("_pathref", Path(__file__).with_name("_pathref.py"))
 ref = importlib.util.module_from_spec(_spec)
@@ -173,10 +180,10 @@ def test_unknown_options_raise():
         optimal_path(grid, goal=(5, 5.5))
 
 
-def test_bad_cells_are_an_outcome_of_optimal_path():
+def test_bad_cells_are_bad_input_of_optimal_path():
     grid = GridMap.from_text("...\n.#.\n#..")  # the default start (0, 0) is blocked
-    res = optimal_path(grid)
-    assert not res.feasible and res.reason == "no feasible path: start (0, 0) is a blocked cell"
-    res = optimal_path(grid, start=(1, 0), goal=(7, 0))
-    assert not res.feasible and "goal (7, 0) is outside the map" in res.reason
+    with pytest.raises(InvalidCell, match=r"^start \(0, 0\) is a blocked cell$"):
+        optimal_path(grid)
+    with pytest.raises(InvalidCell, match=r"goal \(7, 0\) is outside the map"):
+        optimal_path(grid, start=(1, 0), goal=(7, 0))
     assert optimal_path(grid, start=(1, 0), path_class="monotone").feasible

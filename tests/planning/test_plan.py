@@ -1,6 +1,7 @@
 """plan(): the documented equivalence with minimize + PathObjective, fields, gap, seeding, errors."""
 
 import math
+import re
 import sys
 
 import numpy as np
@@ -8,6 +9,7 @@ import pytest
 
 from planning import (
     GridMap,
+    InvalidCell,
     PathObjective,
     PathOptionError,
     benchmark_maps,
@@ -109,16 +111,15 @@ def test_bad_alpha_bounds_raise_before_any_run(bounds, monkeypatch):
 
 def test_start_and_goal_are_query_arguments():
     grid = GridMap.from_text("....\n.##.\n#...")  # the default start (0, 0) is blocked
-    res = plan(grid, budget=20, rng=0)
-    assert not res.feasible and res.nfev == 0 and res.nodes == ()
-    assert res.reason == "no path: start (0, 0) is a blocked cell"
+    with pytest.raises(InvalidCell, match=r"^start \(0, 0\) is a blocked cell$"):
+        plan(grid, budget=20, rng=0)
     res = plan(grid, start=(1, 0), goal=(3, 0), budget=20, rng=0, exact=True)
     assert res.feasible and res.nodes[0] == (1, 0) and res.nodes[-1] == (3, 0)
     assert res.optimum.feasible and res.optimum.nodes[0] == (1, 0)
     for start, goal, fragment in [((1, 0), (5, 0), "goal (5, 0) is outside the map"),
                                   ((1, 1), (3, 0), "start (1, 1) is a blocked cell")]:
-        res = plan(grid, start=start, goal=goal, budget=20, rng=0)
-        assert not res.feasible and fragment in res.reason
+        with pytest.raises(InvalidCell, match=re.escape(fragment)):
+            plan(grid, start=start, goal=goal, budget=20, rng=0)
     with pytest.raises(PathOptionError, match="start must be a pair of integers"):
         plan(grid, start=(1.5, 0), budget=20)
 

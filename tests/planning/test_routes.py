@@ -4,12 +4,13 @@ import importlib.util
 import itertools
 import math
 import os
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from planning import GridMap, PathOptionError, plan, shortest_grid_path
+from planning import GridMap, InvalidCell, PathOptionError, plan, shortest_grid_path
 from planning.legs import Leg
 from planning.routes import RouteObjective, pull_string
 
@@ -53,7 +54,7 @@ def test_a_path_whenever_an_8_connected_walk_exists(seed):
     free = np.argwhere(~grid.blocked)[:, ::-1]
     for _ in range(6):
         start, goal = (tuple(int(v) for v in free[i]) for i in rng.integers(0, len(free), 2))
-        res = plan(grid, start=start, goal=goal, budget=30, rng=seed, exact=True)
+        res = plan(grid, start=start, goal=goal, budget=30, rng=seed, exact=True, legs="auto")
         walk = shortest_grid_path(grid, start=start, goal=goal)
         assert res.feasible == walk.feasible, (start, goal, res.reason)
         if res.feasible:
@@ -70,7 +71,8 @@ def test_guarantee_under_every_collision_model(collision):
     free = np.argwhere(~grid.blocked)[:, ::-1]
     for _ in range(5):
         start, goal = (tuple(int(v) for v in free[i]) for i in rng.integers(0, len(free), 2))
-        res = plan(grid, start=start, goal=goal, budget=20, rng=1, collision=collision)
+        res = plan(grid, start=start, goal=goal, budget=20, rng=1, collision=collision,
+                   legs="auto")
         assert res.feasible == shortest_grid_path(grid, start=start, goal=goal).feasible
         if res.feasible and collision == "segment":
             _check_route(grid, res, start, goal)
@@ -84,24 +86,28 @@ def test_a_turning_route_is_shorter_than_the_grid_walk():
         ..........
         ..........
     """.replace(" ", ""))
-    res = plan(grid, start=(0, 1), goal=(0, 3), references=("grid", "any_angle"), rng=0)
+    res = plan(grid, start=(0, 1), goal=(0, 3), references=("grid", "any_angle"), rng=0,
+               legs="auto")
     assert res.feasible and len(res.legs) >= 2
     _check_route(grid, res, (0, 1), (0, 3))
     assert res.references["any_angle"] <= res.length <= res.references["grid"] + 1e-9
 
 
-def test_query_validation_is_an_outcome():
+def test_query_validation():
+    """Outside the map or blocked: bad input (InvalidCell); unreachable: an outcome."""
     grid = GridMap.from_text(".#.\n.#.\n...")
     cases = [((5, 0), (0, 0), "start (5, 0) is outside the map"),
              ((1, 2), (0, 0), "start (1, 2) is a blocked cell"),
              ((0, 0), (1, 1), "goal (1, 1) is a blocked cell")]
     for start, goal, fragment in cases:
-        res = plan(grid, start=start, goal=goal)
-        assert not res.feasible and fragment in res.reason and res.legs == ()
+        for legs in ("any-angle", "auto", 1, 2):
+            with pytest.raises(InvalidCell, match=re.escape(fragment)):
+                plan(grid, start=start, goal=goal, legs=legs)
     walled = GridMap.from_text("..#..\n..#..")
-    res = plan(walled, start=(0, 0), goal=(4, 1), references=("grid",))
-    assert not res.feasible and "not reachable" in res.reason
-    assert res.references["grid"] == math.inf
+    for legs in ("any-angle", "auto"):
+        res = plan(walled, start=(0, 0), goal=(4, 1), references=("grid",), legs=legs)
+        assert not res.feasible and "not reachable" in res.reason and res.nodes == ()
+        assert res.references["grid"] == math.inf
     with pytest.raises(PathOptionError, match="goal must be a pair of integers"):
         plan(grid, start=(0, 0), goal="2,2")
     with pytest.raises(PathOptionError, match="legs must be 'auto'"):
