@@ -1,7 +1,7 @@
 """A textbook Theta* written for the benchmark: the any-angle peer of ``bench_movingai``.
 
 Basic Theta* (A. Nash, K. Daniel, S. Koenig, A. Felner, "Theta*: Any-Angle Path Planning on
-Grids", AAAI 2007), in plain Python, on the same paths as :mod:`planning.backbone`: vertices are
+Grids", AAAI 2007), in plain Python, on the same paths as :mod:`planning.search.backbone`: vertices are
 cell centres, the 8 grid moves never cut a corner, and line of sight is the ``segment`` model
 (no blocked cell's closed square meets the segment; outside the map is blocked). When a
 neighbour ``v`` of the expanded cell ``u`` is in sight of ``u``'s parent, ``v`` is relaxed from

@@ -16,10 +16,10 @@ Methods, all on the same queries in the same process:
 - ``pyastar2d``: a compiled (C++) A* from PyPI, 4-connected (its diagonal moves cost 1 and cut
   corners, so they are not paths of this model); a speed peer, its lengths are 4-connected.
 - ``plan``: :func:`planning.plan` with its defaults for a query (the any-angle backbone,
-  :mod:`planning.backbone`).
+  :mod:`planning.search.backbone`).
 
 Every returned path is re-checked (start, goal, every segment free under the ``segment`` model
-by :class:`planning.sight.SightMap`). Lengths are divided by the *cell-centre any-angle
+by :class:`planning.search.sight.SightMap`). Lengths are divided by the *cell-centre any-angle
 optimum* (:func:`planning.centre_optimum`, exact, on maps of at most 6000 free cells; its
 visibility graph is built once per map outside the timing) and by Theta*'s length on the same
 query. Times are CPU times (``time.process_time``) per query: each query is run ``--repeat``
@@ -52,11 +52,11 @@ import numpy as np
 
 import planning
 from planning import GridMap, read_scenarios
-from planning.astar import grid_graph
-from planning.sight import SightMap
+from planning.search.grid_paths import grid_graph
+from planning.search.sight import SightMap
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _thetastar import ThetaStar  # noqa: E402
+from _thetastar import ThetaStar
 
 SHARED = Path(os.environ.get(
     "CATALAN_MOVINGAI_DIR", Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "movingai"))
