@@ -20,7 +20,7 @@ import numpy as np
 from catalan._checks import check_size, checked_rng
 from catalan.limits import check_fits
 from planning._checks import check_choice
-from planning.lattice.frame import COLLISIONS, SIDES, Frame, check_query, path_class_arg
+from planning.lattice.frame import COLLISIONS, Frame, check_query, path_class_arg
 from planning.lattice.sampler import PathResult, cached_frame
 
 if TYPE_CHECKING:
@@ -125,11 +125,7 @@ def optimal_path(
     'no feasible path: no collision-free path of the diagonal family below the diagonal ...'
     """
     path_class = path_class_arg(path_class, family)
-    start, goal, problem = check_query(grid, start, goal)
-    if problem is not None:
-        check_choice("collision model", collision, COLLISIONS)
-        check_choice("side", side, SIDES)
-        return PathResult((), (), float("inf"), False, f"no feasible path: {problem}", goal)
+    start, goal, _ = check_query(grid, start, goal)
     frame, collision, min_h = _setup(grid, side, collision, path_class, start, goal)
     a, b = frame.a, frame.b
     cost = np.full(b + 1, np.inf)
