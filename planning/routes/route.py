@@ -230,10 +230,11 @@ class RouteObjective:
         return scores
 
 
-def check_legs(legs: Any) -> None:
-    """Check the form of ``legs``: ``"auto"``, an integer >= 1 or a sequence of inner waypoints.
+def check_legs(legs: Any, names: tuple[str, ...] = ("auto",)) -> None:
+    """Check the form of ``legs``: one of ``names``, an integer >= 1 or a sequence of waypoints.
 
-    The check that needs no map, made before any query is answered.
+    The check that needs no map, made before any query is answered (:func:`~planning.plan`
+    also takes ``"any-angle"``).
 
     Raises
     ------
@@ -248,11 +249,9 @@ def check_legs(legs: Any) -> None:
     ...
     planning.errors.PathOptionError: legs must be 'auto', a number of legs or a list of inner waypoints; got 'x'
     """
-    if not (isinstance(legs, str) and legs == "auto") and not isinstance(legs, (int, Sequence)):
-        msg = f"legs must be 'auto', a number of legs or a list of inner waypoints; got {legs!r}"
-        raise PathOptionError(msg)
-    if isinstance(legs, str) and legs != "auto":
-        msg = f"legs must be 'auto', a number of legs or a list of inner waypoints; got {legs!r}"
+    words = " or ".join(repr(n) for n in names)
+    if (isinstance(legs, str) and legs not in names) or not isinstance(legs, (str, int, Sequence)):
+        msg = f"legs must be {words}, a number of legs or a list of inner waypoints; got {legs!r}"
         raise PathOptionError(msg)
     if isinstance(legs, bool) or (isinstance(legs, int) and legs < 1):
         msg = f"the number of legs must be an integer >= 1; got {legs!r}"

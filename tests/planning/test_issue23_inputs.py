@@ -52,7 +52,11 @@ def test_a_dict_or_a_set_is_not_a_cell(cell: object) -> None:
 
 def test_solve_with_start_equal_to_goal_reports_a_zero_gap(capsys: pytest.CaptureFixture) -> None:
     assert main(["solve", "map01", "--start", "3,3", "--goal", "3,3"]) == 0
-    assert "gap 0.00%" in capsys.readouterr().out
+    assert "length 0.0000" in capsys.readouterr().out
+    assert main(["solve", "map01", "--start", "3,3", "--goal", "3,3", "--legs", "auto",
+                 "--exact", "--references", "grid,any_angle"]) == 0
+    out = capsys.readouterr().out
+    assert "gap 0.00%" in out and "8-connected optimum 0.0000" in out
 
 
 @pytest.mark.parametrize("argv", [
