@@ -364,7 +364,7 @@ def plan(
     # every option is checked before the query, which may end the call early (issue 23)
     check_count("budget", budget, 1, PathOptionError)
     check_count("popsize", popsize, cls.min_popsize, PathOptionError)
-    check_legs(legs, ("any-angle", "auto"))
+    check_legs(legs, ("auto", "any-angle"))
     check_choice("collision model", collision, COLLISIONS, PathOptionError)
     unknown = sorted(set(options) - set(cls.all_defaults()))
     if unknown:
