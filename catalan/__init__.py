@@ -44,10 +44,20 @@ from catalan.bijections import (
 from catalan.drawing import draw, to_png, to_svg
 from catalan.errors import InvalidObject, TooLarge, UnknownFamily, WrongFamily
 from catalan.families import (
+    Avoiding123Permutation,
+    Avoiding132Permutation,
+    Avoiding213Permutation,
+    Avoiding312Permutation,
+    Avoiding321Permutation,
     AvoidingPermutation,
     BinaryTree,
     CatalanObject,
     DyckPath,
+    InvalidAvoiding123Permutation,
+    InvalidAvoiding132Permutation,
+    InvalidAvoiding213Permutation,
+    InvalidAvoiding312Permutation,
+    InvalidAvoiding321Permutation,
     InvalidAvoidingPermutation,
     InvalidBinaryTree,
     InvalidDyckPath,
@@ -65,6 +75,7 @@ from catalan.families import (
     NoncrossingPartition,
     OrderedTree,
     Parentheses,
+    PatternAvoidingPermutation,
     Triangulation,
     YoungTableau,
 )
@@ -241,4 +252,18 @@ __all__ = [
     "unregister_lattice",
     "verify",
     "zeta_map",
+]
+
+__all__ += [  # issue 22: the new families
+    "Avoiding123Permutation",
+    "Avoiding132Permutation",
+    "Avoiding213Permutation",
+    "Avoiding312Permutation",
+    "Avoiding321Permutation",
+    "InvalidAvoiding123Permutation",
+    "InvalidAvoiding132Permutation",
+    "InvalidAvoiding213Permutation",
+    "InvalidAvoiding312Permutation",
+    "InvalidAvoiding321Permutation",
+    "PatternAvoidingPermutation",
 ]

@@ -25,6 +25,7 @@ from catalan.families import (
     YoungTableau,
 )
 from catalan.families._base import set_renderer
+from catalan.families.patterns import PATTERN_CLASSES
 from catalan.layout import tree_layout
 
 __all__ = ["ascii_art", "mountain", "register_ascii_art"]
@@ -243,3 +244,8 @@ def _triangulation(obj: Triangulation) -> str:
 
 
 set_renderer("ascii", ascii_art)
+
+
+# The pattern classes of catalan.families.patterns are pictured as the 231 class is.
+for _cls in PATTERN_CLASSES:
+    register_ascii_art(_cls)(_permutation)

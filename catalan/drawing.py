@@ -31,6 +31,7 @@ from catalan.families import (
     YoungTableau,
 )
 from catalan.families._base import set_renderer
+from catalan.families.patterns import PATTERN_CLASSES
 from catalan.layout import polygon_points, tree_layout
 
 if TYPE_CHECKING:
@@ -490,3 +491,8 @@ def _draw_young_tableau(obj: YoungTableau, ax: Axes, style: Style) -> None:
 
 set_renderer("svg", to_svg)
 set_renderer("png", to_png)
+
+
+# The pattern classes of catalan.families.patterns are pictured as the 231 class is.
+for _cls in PATTERN_CLASSES:
+    register_drawer(_cls)(_draw_avoiding_permutation)

@@ -33,6 +33,7 @@ from catalan.families import (
     YoungTableau,
 )
 from catalan.families._base import set_renderer
+from catalan.families.patterns import PATTERN_CLASSES
 from catalan.layout import polygon_points, tree_layout
 
 __all__ = ["register_latex", "to_latex"]
@@ -251,3 +252,8 @@ def _tableau(obj: YoungTableau) -> list[str]:
 
 
 set_renderer("latex", to_latex)
+
+
+# The pattern classes of catalan.families.patterns are pictured as the 231 class is.
+for _cls in PATTERN_CLASSES:
+    register_latex(_cls)(_permutation)

@@ -44,6 +44,14 @@ __all__ += [  # issue 3
     "young_tableaux",
 ]
 
+__all__ += [  # issue 22
+    "avoiding_123_permutations",
+    "avoiding_132_permutations",
+    "avoiding_213_permutations",
+    "avoiding_312_permutations",
+    "avoiding_321_permutations",
+]
+
 DEFAULT_MAX_SIZE = 200
 
 
@@ -144,6 +152,31 @@ def avoiding_permutations(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -
 def young_tableaux(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
     """:class:`~catalan.YoungTableau` objects (standard tableaux of shape (n, n))."""
     return for_family("young_tableau", min_size, max_size)
+
+
+def avoiding_123_permutations(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.Avoiding123Permutation` objects."""
+    return for_family("avoiding_123_permutation", min_size, max_size)
+
+
+def avoiding_132_permutations(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.Avoiding132Permutation` objects."""
+    return for_family("avoiding_132_permutation", min_size, max_size)
+
+
+def avoiding_213_permutations(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.Avoiding213Permutation` objects."""
+    return for_family("avoiding_213_permutation", min_size, max_size)
+
+
+def avoiding_312_permutations(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.Avoiding312Permutation` objects."""
+    return for_family("avoiding_312_permutation", min_size, max_size)
+
+
+def avoiding_321_permutations(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.Avoiding321Permutation` objects."""
+    return for_family("avoiding_321_permutation", min_size, max_size)
 
 
 def families() -> st.SearchStrategy[str]:

@@ -32,6 +32,6 @@ def test_the_reference_lists_only_public_names(package, page):
 def test_readme_family_table_is_the_registry():
     """README's table of families (Markdown, not built by Sphinx) lists each registered family once."""
     readme = (REFERENCE.parent.parent / "README.md").read_text()
-    rows = re.findall(r"^\| `([a-z_]+)` \| `([A-Za-z]+)` \|", readme, flags=re.MULTILINE)
+    rows = re.findall(r"^\| `([a-z0-9_]+)` \| `([A-Za-z][A-Za-z0-9]*)` \|", readme, flags=re.MULTILINE)
     expected = [(name, cls.__name__) for name, cls in catalan.FAMILIES.items()]
     assert sorted(rows) == sorted(expected), "README's family table differs from catalan.FAMILIES"

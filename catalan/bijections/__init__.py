@@ -17,7 +17,7 @@ bijection exhaustively for small sizes. The modules group the maps by theme:
 [('contour', 'ordered_tree', 'dyck_path'), ('biane', 'dyck_path', 'noncrossing_partition')]
 """
 
-from catalan.bijections import dyck, maps, trees, words
+from catalan.bijections import dyck, maps, patterns, trees, words
 from catalan.bijections._graph import (
     BIJECTIONS,
     Bijection,
@@ -86,6 +86,7 @@ __all__ = [
     "lalanne_kreweras",
     "maps",
     "ordered_tree_mirror",
+    "patterns",
     "register_automorphism",
     "register_bijection",
     "route",

@@ -28,6 +28,19 @@ from catalan.families.ordered_tree import (
     LukasiewiczWord,
     OrderedTree,
 )
+from catalan.families.patterns import (
+    Avoiding123Permutation,
+    Avoiding132Permutation,
+    Avoiding213Permutation,
+    Avoiding312Permutation,
+    Avoiding321Permutation,
+    InvalidAvoiding123Permutation,
+    InvalidAvoiding132Permutation,
+    InvalidAvoiding213Permutation,
+    InvalidAvoiding312Permutation,
+    InvalidAvoiding321Permutation,
+    PatternAvoidingPermutation,
+)
 from catalan.families.permutation import AvoidingPermutation, InvalidAvoidingPermutation
 from catalan.families.tableau import InvalidYoungTableau, YoungTableau
 from catalan.families.triangulation import InvalidTriangulation, Triangulation
@@ -42,10 +55,20 @@ from catalan.families.words import (
 
 __all__ = [
     "FAMILIES",
+    "Avoiding123Permutation",
+    "Avoiding132Permutation",
+    "Avoiding213Permutation",
+    "Avoiding312Permutation",
+    "Avoiding321Permutation",
     "AvoidingPermutation",
     "BinaryTree",
     "CatalanObject",
     "DyckPath",
+    "InvalidAvoiding123Permutation",
+    "InvalidAvoiding132Permutation",
+    "InvalidAvoiding213Permutation",
+    "InvalidAvoiding312Permutation",
+    "InvalidAvoiding321Permutation",
     "InvalidAvoidingPermutation",
     "InvalidBinaryTree",
     "InvalidDyckPath",
@@ -63,6 +86,7 @@ __all__ = [
     "NoncrossingPartition",
     "OrderedTree",
     "Parentheses",
+    "PatternAvoidingPermutation",
     "Triangulation",
     "YoungTableau",
     "family_class",
@@ -72,7 +96,8 @@ __all__ = [
 
 for _cls in (DyckPath, Parentheses, LatticePath, OrderedTree, BinaryTree, Triangulation,
              LukasiewiczWord, NoncrossingPartition, NoncrossingMatching, AvoidingPermutation,
-             YoungTableau):
+             YoungTableau, Avoiding123Permutation, Avoiding132Permutation, Avoiding213Permutation,
+             Avoiding312Permutation, Avoiding321Permutation):
     register_family(_cls)
 del _cls
 freeze_builtin_families()

@@ -94,7 +94,7 @@ def family_class(family: str | type[CatalanObject]) -> type[CatalanObject]:
     >>> family_class("dyck")
     Traceback (most recent call last):
     ...
-    catalan.errors.UnknownFamily: unknown family 'dyck'; choose one of avoiding_permutation, binary_tree, dyck_path, lattice_path, lukasiewicz_word, noncrossing_matching, noncrossing_partition, ordered_tree, parentheses, triangulation, young_tableau
+    catalan.errors.UnknownFamily: unknown family 'dyck'; choose one of avoiding_123_permutation, ..., young_tableau
     """
     if isinstance(family, str):
         try:

@@ -12,7 +12,7 @@ live in :mod:`~catalan.statistics.dyck` (Dyck paths, parentheses, lattice paths)
 :mod:`~catalan.statistics.identify` recognises a user's statistic.
 """
 
-from catalan.statistics import dyck, partitions, permutations, trees
+from catalan.statistics import dyck, partitions, patterns, permutations, trees
 from catalan.statistics.base import (
     STATISTICS,
     InvalidStatisticValue,
@@ -60,6 +60,7 @@ __all__ = [
     "joint_distribution",
     "narayana_polynomial",
     "partitions",
+    "patterns",
     "permutations",
     "q_catalan",
     "qt_catalan",

@@ -52,6 +52,64 @@ bijection              source statistic                           target statist
 ``north_east``         dyck_path.height                           lattice_path.height                        equal      n >= 0
 =====================  =========================================  =========================================  =========  =======
 
+The pattern-avoiding permutations (:mod:`catalan.bijections.patterns`): Krattenthaler's 132
+bijection takes fixed points to tunnels (Elizalde, "Fixed points and excedances in restricted
+permutations", 2003), Billey-Jockusch-Stanley takes fixed points to hills, and the symmetries
+swap the longest increasing and decreasing subsequences:
+
+============================  =============================================  =============================================  =========  =======
+bijection                     source statistic                               target statistic                               relation   sizes
+============================  =============================================  =============================================  =========  =======
+``krattenthaler_123``         avoiding_123_permutation.left_to_right_minima  dyck_path.peaks                                equal      n >= 0
+``krattenthaler_132``         avoiding_132_permutation.left_to_right_minima  dyck_path.peaks                                equal      n >= 0
+``krattenthaler_132``         avoiding_132_permutation.fixed_points          dyck_path.tunnels                              equal      n >= 0
+``krattenthaler_132``         avoiding_132_permutation.descents              dyck_path.valleys                              equal      n >= 0
+``krattenthaler_132``         avoiding_132_permutation.saliances             dyck_path.returns                              equal      n >= 0
+``krattenthaler_132``         avoiding_132_permutation.left_to_right_maxima  dyck_path.initial_rises                        equal      n >= 0
+``krattenthaler_132``         avoiding_132_permutation.lis                   dyck_path.height                               equal      n >= 0
+``decreasing_stack_sorting``  avoiding_213_permutation.lds                   dyck_path.peaks                                equal      n >= 0
+``decreasing_stack_sorting``  avoiding_213_permutation.left_to_right_minima  dyck_path.returns                              equal      n >= 0
+``decreasing_stack_sorting``  avoiding_213_permutation.lis                   dyck_path.height                               equal      n >= 0
+``stack_pushes``              avoiding_312_permutation.runs                  dyck_path.peaks                                equal      n >= 0
+``stack_pushes``              avoiding_312_permutation.components            dyck_path.returns                              equal      n >= 0
+``stack_pushes``              avoiding_312_permutation.inversions            dyck_path.area                                 equal      n >= 0
+``stack_pushes``              avoiding_312_permutation.descents              dyck_path.double_rises                         equal      n >= 0
+``stack_pushes``              avoiding_312_permutation.lds                   dyck_path.height                               equal      n >= 0
+``stack_pushes``              avoiding_312_permutation.first_value           dyck_path.initial_rises                        equal      n >= 0
+``stack_pushes``              avoiding_312_permutation.saliances             dyck_path.final_falls                          equal      n >= 0
+``billey_jockusch_stanley``   avoiding_321_permutation.fixed_points          dyck_path.hills                                equal      n >= 0
+``billey_jockusch_stanley``   avoiding_321_permutation.components            dyck_path.returns                              equal      n >= 0
+``billey_jockusch_stanley``   avoiding_321_permutation.left_to_right_maxima  dyck_path.peaks                                equal      n >= 0
+``billey_jockusch_stanley``   avoiding_321_permutation.first_value           dyck_path.initial_rises                        equal      n >= 0
+``simion_schmidt``            avoiding_132_permutation.left_to_right_minima  avoiding_123_permutation.left_to_right_minima  equal      n >= 0
+``simion_schmidt``            avoiding_132_permutation.first_value           avoiding_123_permutation.first_value           equal      n >= 0
+``reverse_231_132``           avoiding_permutation.lis                       avoiding_132_permutation.lds                   equal      n >= 0
+``reverse_231_132``           avoiding_permutation.lds                       avoiding_132_permutation.lis                   equal      n >= 0
+``reverse_231_132``           avoiding_permutation.peaks                     avoiding_132_permutation.peaks                 equal      n >= 0
+``reverse_231_132``           avoiding_permutation.left_to_right_maxima      avoiding_132_permutation.saliances             equal      n >= 0
+``reverse_231_132``           avoiding_permutation.descents                  avoiding_132_permutation.descents              n - 1 - x  n >= 1
+``complement_231_213``        avoiding_permutation.lis                       avoiding_213_permutation.lds                   equal      n >= 0
+``complement_231_213``        avoiding_permutation.lds                       avoiding_213_permutation.lis                   equal      n >= 0
+``complement_231_213``        avoiding_permutation.peaks                     avoiding_213_permutation.valleys               equal      n >= 0
+``complement_231_213``        avoiding_permutation.left_to_right_maxima      avoiding_213_permutation.left_to_right_minima  equal      n >= 0
+``inverse_231_312``           avoiding_permutation.inversions                avoiding_312_permutation.inversions            equal      n >= 0
+``inverse_231_312``           avoiding_permutation.descents                  avoiding_312_permutation.recoils               equal      n >= 0
+``inverse_231_312``           avoiding_permutation.fixed_points              avoiding_312_permutation.fixed_points          equal      n >= 0
+``inverse_231_312``           avoiding_permutation.lis                       avoiding_312_permutation.lis                   equal      n >= 0
+``inverse_231_312``           avoiding_permutation.lds                       avoiding_312_permutation.lds                   equal      n >= 0
+``reverse_213_312``           avoiding_213_permutation.lis                   avoiding_312_permutation.lds                   equal      n >= 0
+``reverse_213_312``           avoiding_213_permutation.lds                   avoiding_312_permutation.lis                   equal      n >= 0
+``reverse_213_312``           avoiding_213_permutation.peaks                 avoiding_312_permutation.peaks                 equal      n >= 0
+``complement_132_312``        avoiding_132_permutation.lis                   avoiding_312_permutation.lds                   equal      n >= 0
+``complement_132_312``        avoiding_132_permutation.lds                   avoiding_312_permutation.lis                   equal      n >= 0
+``complement_132_312``        avoiding_132_permutation.peaks                 avoiding_312_permutation.valleys               equal      n >= 0
+``complement_132_312``        avoiding_132_permutation.left_to_right_minima  avoiding_312_permutation.left_to_right_maxima  equal      n >= 0
+``reverse_123_321``           avoiding_123_permutation.lis                   avoiding_321_permutation.lds                   equal      n >= 0
+``reverse_123_321``           avoiding_123_permutation.lds                   avoiding_321_permutation.lis                   equal      n >= 0
+``reverse_123_321``           avoiding_123_permutation.peaks                 avoiding_321_permutation.peaks                 equal      n >= 0
+``reverse_123_321``           avoiding_123_permutation.left_to_right_maxima  avoiding_321_permutation.saliances             equal      n >= 0
+============================  =============================================  =============================================  =========  =======
+
 Hence the classical equidistributions: Dyck-path peaks, ordered-tree leaves, noncrossing-partition
 blocks, matching short arcs, tableau descents and permutation runs all follow the Narayana
 numbers ``N(n, k)``; Dyck-path returns, ordered-tree root degree, matching outer arcs and
@@ -166,6 +224,55 @@ CARRIED: tuple[Carried, ...] = (
     Carried("north_east", "area", "area"),
     Carried("north_east", "returns", "touches"),
     Carried("north_east", "height", "height"),
+    # the pattern-avoiding permutations (issue 22)
+    Carried("krattenthaler_123", "left_to_right_minima", "peaks"),
+    Carried("krattenthaler_132", "left_to_right_minima", "peaks"),
+    Carried("krattenthaler_132", "fixed_points", "tunnels"),
+    Carried("krattenthaler_132", "descents", "valleys"),
+    Carried("krattenthaler_132", "saliances", "returns"),
+    Carried("krattenthaler_132", "left_to_right_maxima", "initial_rises"),
+    Carried("krattenthaler_132", "lis", "height"),
+    Carried("decreasing_stack_sorting", "lds", "peaks"),
+    Carried("decreasing_stack_sorting", "left_to_right_minima", "returns"),
+    Carried("decreasing_stack_sorting", "lis", "height"),
+    Carried("stack_pushes", "runs", "peaks"),
+    Carried("stack_pushes", "components", "returns"),
+    Carried("stack_pushes", "inversions", "area"),
+    Carried("stack_pushes", "descents", "double_rises"),
+    Carried("stack_pushes", "lds", "height"),
+    Carried("stack_pushes", "first_value", "initial_rises"),
+    Carried("stack_pushes", "saliances", "final_falls"),
+    Carried("billey_jockusch_stanley", "fixed_points", "hills"),
+    Carried("billey_jockusch_stanley", "components", "returns"),
+    Carried("billey_jockusch_stanley", "left_to_right_maxima", "peaks"),
+    Carried("billey_jockusch_stanley", "first_value", "initial_rises"),
+    Carried("simion_schmidt", "left_to_right_minima", "left_to_right_minima"),
+    Carried("simion_schmidt", "first_value", "first_value"),
+    Carried("reverse_231_132", "lis", "lds"),
+    Carried("reverse_231_132", "lds", "lis"),
+    Carried("reverse_231_132", "peaks", "peaks"),
+    Carried("reverse_231_132", "left_to_right_maxima", "saliances"),
+    Carried("reverse_231_132", "descents", "descents", relation="n - 1 - x", min_n=1),
+    Carried("complement_231_213", "lis", "lds"),
+    Carried("complement_231_213", "lds", "lis"),
+    Carried("complement_231_213", "peaks", "valleys"),
+    Carried("complement_231_213", "left_to_right_maxima", "left_to_right_minima"),
+    Carried("inverse_231_312", "inversions", "inversions"),
+    Carried("inverse_231_312", "descents", "recoils"),
+    Carried("inverse_231_312", "fixed_points", "fixed_points"),
+    Carried("inverse_231_312", "lis", "lis"),
+    Carried("inverse_231_312", "lds", "lds"),
+    Carried("reverse_213_312", "lis", "lds"),
+    Carried("reverse_213_312", "lds", "lis"),
+    Carried("reverse_213_312", "peaks", "peaks"),
+    Carried("complement_132_312", "lis", "lds"),
+    Carried("complement_132_312", "lds", "lis"),
+    Carried("complement_132_312", "peaks", "valleys"),
+    Carried("complement_132_312", "left_to_right_minima", "left_to_right_maxima"),
+    Carried("reverse_123_321", "lis", "lds"),
+    Carried("reverse_123_321", "lds", "lis"),
+    Carried("reverse_123_321", "peaks", "peaks"),
+    Carried("reverse_123_321", "left_to_right_maxima", "saliances"),
 )
 
 

@@ -368,7 +368,7 @@ def test_convert_examples_and_routes():
 
 def test_convert_bad_input():
     t = catalan.BinaryTree.parse("[[.,.],.]")
-    with pytest.raises(ValueError, match="unknown family 'tree'; choose one of avoiding_permutation"):
+    with pytest.raises(ValueError, match="unknown family 'tree'; choose one of avoiding_123_permutation"):
         catalan.convert(t, "tree")
     with pytest.raises(InvalidRoute, match=r"unknown route step .LR.; a step is a family .*1L0R"):
         catalan.convert(t, "dyck_path", via="LR")

@@ -321,6 +321,11 @@ PERMUTATION = {
     "first_value": lambda p: p.values[0] if p.values else 0,
 }
 
+PATTERN = {  # the other five pattern classes: the same statistics, and left-to-right minima
+    **PERMUTATION,
+    "left_to_right_minima": lambda p: sum(1 for i in range(p.size) if all(p.values[i] < y for y in p.values[:i])),
+}
+
 PARTITION = {
     "blocks": lambda p: len(str(p).split("},{")) if p.size else 0,
     "singletons": lambda p: sum(1 for b in p.blocks if len(set(b)) == 1),
@@ -351,6 +356,7 @@ ORACLES = {
     "binary_tree": BINARY, "lukasiewicz_word": LUKASIEWICZ, "triangulation": TRIANGULATION,
     "avoiding_permutation": PERMUTATION, "noncrossing_partition": PARTITION,
     "noncrossing_matching": MATCHING, "young_tableau": TABLEAU,
+    **{f"avoiding_{p}_permutation": PATTERN for p in ("123", "132", "213", "312", "321")},
 }
 @cache
 def _objects(family, n):
