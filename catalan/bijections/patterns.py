@@ -25,7 +25,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from catalan.bijections._graph import Bijection, register_bijection
-from catalan.bijections.automorphisms import Automorphism, register_automorphism
+from catalan.bijections.automorphism_registry import Automorphism, register_automorphism
 from catalan.families import (
     Avoiding123Permutation,
     Avoiding132Permutation,
