@@ -52,6 +52,7 @@ from catalan.facade import (
     unregister_family,
 )
 from catalan.families import (
+    AreaSequence,
     Avoiding123Permutation,
     Avoiding132Permutation,
     Avoiding213Permutation,
@@ -73,6 +74,7 @@ from catalan.families import (
     InvalidLukasiewiczWord,
     InvalidNoncrossingMatching,
     InvalidNoncrossingPartition,
+    InvalidOrderedForest,
     InvalidOrderedTree,
     InvalidParentheses,
     InvalidTriangulation,
@@ -81,6 +83,7 @@ from catalan.families import (
     LukasiewiczWord,
     NoncrossingMatching,
     NoncrossingPartition,
+    OrderedForest,
     OrderedTree,
     Parentheses,
     PatternAvoidingPermutation,
@@ -255,6 +258,7 @@ __all__ = [
 ]
 
 __all__ += [  # issue 22: the new families
+    "AreaSequence",
     "Avoiding123Permutation",
     "Avoiding132Permutation",
     "Avoiding213Permutation",
@@ -265,5 +269,7 @@ __all__ += [  # issue 22: the new families
     "InvalidAvoiding213Permutation",
     "InvalidAvoiding312Permutation",
     "InvalidAvoiding321Permutation",
+    "InvalidOrderedForest",
+    "OrderedForest",
     "PatternAvoidingPermutation",
 ]

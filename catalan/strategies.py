@@ -45,11 +45,13 @@ __all__ += [  # issue 3
 ]
 
 __all__ += [  # issue 22
+    "area_sequences",
     "avoiding_123_permutations",
     "avoiding_132_permutations",
     "avoiding_213_permutations",
     "avoiding_312_permutations",
     "avoiding_321_permutations",
+    "ordered_forests",
 ]
 
 DEFAULT_MAX_SIZE = 200
@@ -178,6 +180,16 @@ def avoiding_321_permutations(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZ
     """:class:`~catalan.Avoiding321Permutation` objects."""
     return for_family("avoiding_321_permutation", min_size, max_size)
 
+
+
+def ordered_forests(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.OrderedForest` objects (size = number of nodes)."""
+    return for_family("ordered_forest", min_size, max_size)
+
+
+def area_sequences(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.AreaSequence` objects (Catalan words)."""
+    return for_family("area_sequence", min_size, max_size)
 
 def families() -> st.SearchStrategy[str]:
     """Names of the registered families (handy to parametrise a property over all of them)."""

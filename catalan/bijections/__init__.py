@@ -17,7 +17,7 @@ bijection exhaustively for small sizes. The modules group the maps by theme:
 [('contour', 'ordered_tree', 'dyck_path'), ('biane', 'dyck_path', 'noncrossing_partition')]
 """
 
-from catalan.bijections import dyck, patterns, self_maps, trees, words
+from catalan.bijections import area, dyck, forests, patterns, self_maps, trees, words
 from catalan.bijections._graph import (
     BIJECTIONS,
     Bijection,
@@ -73,6 +73,7 @@ __all__ = [
     "UnknownBijection",
     "VerificationError",
     "VerificationReport",
+    "area",
     "area_sequence_to_dyck_path",
     "bijection_graph",
     "binary_tree_mirror",
@@ -81,6 +82,7 @@ __all__ = [
     "dyck",
     "dyck_path_reverse",
     "dyck_path_to_area_sequence",
+    "forests",
     "kreweras_complement",
     "kreweras_complement_inverse",
     "lalanne_kreweras",

@@ -19,8 +19,8 @@ from catalan.bijections.automorphism_registry import Automorphism, register_auto
 from catalan.bijections.trees import mirror_code
 from catalan.families import BinaryTree, DyckPath, NoncrossingPartition, OrderedTree
 from catalan.families._preorder import tree_links
+from catalan.families.area import InvalidAreaSequence
 from catalan.families.noncrossing import partition_blocks_to_dyck
-from catalan.families.words import InvalidDyckPath
 
 __all__ = [
     "InvalidAreaSequence",
@@ -37,10 +37,6 @@ __all__ = [
 ]
 
 _dyck = DyckPath._from_trusted
-
-
-class InvalidAreaSequence(InvalidDyckPath):
-    """A sequence that is not the area sequence of a Dyck path."""
 
 
 # -- area sequences ------------------------------------------------------------------------------
@@ -95,7 +91,7 @@ def area_sequence_to_dyck_path(sequence: Iterable[int]) -> DyckPath:
     >>> area_sequence_to_dyck_path([0, 2])
     Traceback (most recent call last):
     ...
-    catalan.bijections.self_maps.InvalidAreaSequence: entry 1 of the area sequence (0, 2) is 2; it must lie in 0..1 (one more than the entry before at most)
+    catalan.families.area.InvalidAreaSequence: entry 1 of the area sequence (0, 2) is 2; it must lie in 0..1 (one more than the entry before at most)
     """
     values = tuple(sequence)
     for i, a in enumerate(values):

@@ -13,6 +13,7 @@ from typing import Any
 
 from catalan.display.layout import tree_layout
 from catalan.families import (
+    AreaSequence,
     AvoidingPermutation,
     BinaryTree,
     CatalanObject,
@@ -20,6 +21,7 @@ from catalan.families import (
     LatticePath,
     NoncrossingMatching,
     NoncrossingPartition,
+    OrderedForest,
     OrderedTree,
     Parentheses,
     Triangulation,
@@ -249,3 +251,13 @@ set_renderer("ascii", ascii_art)
 # The pattern classes of catalan.families.patterns are pictured as the 231 class is.
 for _cls in PATTERN_CLASSES:
     register_ascii_art(_cls)(_permutation)
+
+
+@register_ascii_art(OrderedForest)
+def _forest(obj: OrderedForest) -> str:
+    return _tree_art(*tree_layout(obj))
+
+
+@register_ascii_art(AreaSequence)
+def _area_sequence(obj: AreaSequence) -> str:
+    return _lattice(LatticePath._from_dyck_word(obj._dyck_word()))

@@ -16,8 +16,9 @@ import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
-from catalan.display.layout import polygon_points, tree_layout
+from catalan.display.layout import north_east_points, polygon_points, tree_layout
 from catalan.families import (
+    AreaSequence,
     AvoidingPermutation,
     BinaryTree,
     CatalanObject,
@@ -26,6 +27,7 @@ from catalan.families import (
     LukasiewiczWord,
     NoncrossingMatching,
     NoncrossingPartition,
+    OrderedForest,
     OrderedTree,
     Parentheses,
     Triangulation,
@@ -344,17 +346,17 @@ def _draw_lukasiewicz(obj: LukasiewiczWord, ax: Axes, style: Style) -> None:
     _draw_grid_path(ax, points, obj.size, style)
 
 
-def _draw_tree(obj: OrderedTree | BinaryTree, ax: Axes, style: Style) -> None:
+def _draw_tree(obj: OrderedTree | BinaryTree | OrderedForest, ax: Axes, style: Style) -> None:
     from matplotlib.collections import LineCollection
 
     xs, depth, parent = tree_layout(obj)
     if not xs:
-        _empty(ax, "empty tree")
+        _empty(ax, "empty forest" if isinstance(obj, OrderedForest) else "empty tree")
         return
     ax.set_xlim(min(xs) - 0.7, max(xs) + 0.7)
     ax.set_ylim(-max(depth) - 0.6, 0.6)
     _tidy(ax, equal=False)
-    spacing = 0.5 if isinstance(obj, OrderedTree) else 1.0  # ordered trees have half steps
+    spacing = 0.5 if isinstance(obj, (OrderedTree, OrderedForest)) else 1.0  # half steps
     ms, lw = style.sizes(ax, spacing, marker=8, line=1.2)
     segments = [((xs[p], -depth[p]), (xs[v], -depth[v])) for v, p in enumerate(parent) if p >= 0]
     edges = ax.add_collection(LineCollection(segments, colors="0.35", linewidths=lw, zorder=1))
@@ -496,3 +498,10 @@ set_renderer("png", to_png)
 # The pattern classes of catalan.families.patterns are pictured as the 231 class is.
 for _cls in PATTERN_CLASSES:
     register_drawer(_cls)(_draw_avoiding_permutation)
+register_drawer(OrderedForest)(_draw_tree)
+
+
+@register_drawer(AreaSequence)
+def _draw_area_sequence(obj: AreaSequence, ax: Axes, style: Style) -> None:
+    # The north/east path whose row i has a_i whole cells above the diagonal.
+    _draw_grid_path(ax, north_east_points(obj._dyck_word()), obj.size, style)

@@ -19,8 +19,9 @@ import re
 from collections.abc import Callable
 from typing import Any
 
-from catalan.display.layout import polygon_points, tree_layout
+from catalan.display.layout import north_east_points, polygon_points, tree_layout
 from catalan.families import (
+    AreaSequence,
     AvoidingPermutation,
     BinaryTree,
     CatalanObject,
@@ -29,6 +30,7 @@ from catalan.families import (
     LukasiewiczWord,
     NoncrossingMatching,
     NoncrossingPartition,
+    OrderedForest,
     OrderedTree,
     Triangulation,
     YoungTableau,
@@ -168,10 +170,11 @@ def _lukasiewicz(obj: LukasiewiczWord) -> list[str]:
     return _grid_path(points, obj.size)
 
 
-def _tree(obj: OrderedTree | BinaryTree) -> list[str]:
+def _tree(obj: OrderedTree | BinaryTree | OrderedForest) -> list[str]:
     xs, depth, parent = tree_layout(obj)
     if not xs:
-        return ["\\node at (0,0) {empty tree};"]
+        return ["\\node at (0,0) {empty forest};" if isinstance(obj, OrderedForest)
+                else "\\node at (0,0) {empty tree};"]
     lines = [f"\\draw[gray] {_pt(xs[p], -depth[p])} -- {_pt(xs[v], -depth[v])};"
              for v, p in enumerate(parent) if p >= 0]
     lines += [f"\\fill[{_COLOR}] {_pt(x, -d)} circle (4pt);" for x, d in zip(xs, depth)]
@@ -257,3 +260,9 @@ set_renderer("latex", to_latex)
 # The pattern classes of catalan.families.patterns are pictured as the 231 class is.
 for _cls in PATTERN_CLASSES:
     register_latex(_cls)(_permutation)
+register_latex(OrderedForest)(_tree)
+
+
+@register_latex(AreaSequence)
+def _area_sequence(obj: AreaSequence) -> list[str]:
+    return _grid_path(north_east_points(obj._dyck_word()), obj.size)

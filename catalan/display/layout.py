@@ -8,10 +8,11 @@ from __future__ import annotations
 
 import math
 
-from catalan.families import BinaryTree, OrderedTree
+from catalan.families import BinaryTree, OrderedForest, OrderedTree
 from catalan.families._preorder import tree_links
 
-__all__ = ["binary_tree_layout", "ordered_tree_layout", "polygon_points", "tree_layout"]
+__all__ = ["binary_tree_layout", "forest_layout", "north_east_points", "ordered_tree_layout",
+           "polygon_points", "tree_layout"]
 
 
 def ordered_tree_layout(tree: OrderedTree) -> tuple[list[float], list[int], list[int]]:
@@ -72,11 +73,42 @@ def binary_tree_layout(tree: BinaryTree) -> tuple[list[float], list[int], list[i
     return xs, depth, parent
 
 
-def tree_layout(tree: OrderedTree | BinaryTree) -> tuple[list[float], list[int], list[int]]:
-    """:func:`ordered_tree_layout` or :func:`binary_tree_layout`, whichever fits the tree."""
+def forest_layout(forest: OrderedForest) -> tuple[list[float], list[int], list[int]]:
+    """``(x, depth, parent)`` of the nodes of a forest in preorder: the layout of the tree with a
+    root above the forest (:func:`ordered_tree_layout`), without that root (the roots of the
+    trees are at depth 0 with parent -1). O(n).
+
+    >>> forest_layout(OrderedForest.parse("[[]][]"))
+    ([0.0, 0.0, 1.0], [0, 1, 0], [-1, 0, -1])
+    """
+    xs, depth, parent = ordered_tree_layout(forest.to_tree())
+    return xs[1:], [d - 1 for d in depth[1:]], [p - 1 for p in parent[1:]]
+
+
+def tree_layout(tree: OrderedTree | BinaryTree | OrderedForest) -> tuple[list[float], list[int], list[int]]:
+    """:func:`ordered_tree_layout`, :func:`binary_tree_layout` or :func:`forest_layout`, whichever fits."""
     if isinstance(tree, BinaryTree):
         return binary_tree_layout(tree)
+    if isinstance(tree, OrderedForest):
+        return forest_layout(tree)
     return ordered_tree_layout(tree)
+
+
+def north_east_points(steps: tuple[int, ...]) -> list[tuple[int, int]]:
+    """The lattice points of a Dyck word read as a path from (0, 0): 1 north, 0 east. O(n).
+
+    >>> north_east_points((1, 1, 0, 0))
+    [(0, 0), (0, 1), (0, 2), (1, 2), (2, 2)]
+    """
+    x = y = 0
+    points = [(0, 0)]
+    for s in steps:
+        if s:
+            y += 1
+        else:
+            x += 1
+        points.append((x, y))
+    return points
 
 
 def polygon_points(m: int, *, start: float = math.pi / 2, clockwise: bool = False,

@@ -15,7 +15,9 @@ from catalan.families._registry import (
     register_family,
     unregister_family,
 )
+from catalan.families.area import AreaSequence, InvalidAreaSequence
 from catalan.families.binary_tree import BinaryTree, InvalidBinaryTree
+from catalan.families.forest import InvalidOrderedForest, OrderedForest
 from catalan.families.noncrossing import (
     InvalidNoncrossingMatching,
     InvalidNoncrossingPartition,
@@ -55,6 +57,7 @@ from catalan.families.words import (
 
 __all__ = [
     "FAMILIES",
+    "AreaSequence",
     "Avoiding123Permutation",
     "Avoiding132Permutation",
     "Avoiding213Permutation",
@@ -64,6 +67,7 @@ __all__ = [
     "BinaryTree",
     "CatalanObject",
     "DyckPath",
+    "InvalidAreaSequence",
     "InvalidAvoiding123Permutation",
     "InvalidAvoiding132Permutation",
     "InvalidAvoiding213Permutation",
@@ -76,6 +80,7 @@ __all__ = [
     "InvalidLukasiewiczWord",
     "InvalidNoncrossingMatching",
     "InvalidNoncrossingPartition",
+    "InvalidOrderedForest",
     "InvalidOrderedTree",
     "InvalidParentheses",
     "InvalidTriangulation",
@@ -84,6 +89,7 @@ __all__ = [
     "LukasiewiczWord",
     "NoncrossingMatching",
     "NoncrossingPartition",
+    "OrderedForest",
     "OrderedTree",
     "Parentheses",
     "PatternAvoidingPermutation",
@@ -97,7 +103,7 @@ __all__ = [
 for _cls in (DyckPath, Parentheses, LatticePath, OrderedTree, BinaryTree, Triangulation,
              LukasiewiczWord, NoncrossingPartition, NoncrossingMatching, AvoidingPermutation,
              YoungTableau, Avoiding123Permutation, Avoiding132Permutation, Avoiding213Permutation,
-             Avoiding312Permutation, Avoiding321Permutation):
+             Avoiding312Permutation, Avoiding321Permutation, OrderedForest, AreaSequence):
     register_family(_cls)
 del _cls
 freeze_builtin_families()

@@ -12,7 +12,7 @@ live in :mod:`~catalan.statistics.dyck` (Dyck paths, parentheses, lattice paths)
 :mod:`~catalan.statistics.identify` recognises a user's statistic.
 """
 
-from catalan.statistics import dyck, partitions, patterns, permutations, trees
+from catalan.statistics import dyck, partitions, patterns, permutations, sequences, trees
 from catalan.statistics.base import (
     STATISTICS,
     InvalidStatisticValue,
@@ -65,6 +65,7 @@ __all__ = [
     "q_catalan",
     "qt_catalan",
     "register_statistic",
+    "sequences",
     "statistic",
     "trees",
 ]

@@ -52,7 +52,8 @@ bijection              source statistic                           target statist
 ``north_east``         dyck_path.height                           lattice_path.height                        equal      n >= 0
 =====================  =========================================  =========================================  =========  =======
 
-The pattern-avoiding permutations (:mod:`catalan.bijections.patterns`): Krattenthaler's 132
+The pattern-avoiding permutations (:mod:`catalan.bijections.patterns`), ordered forests and area
+sequences: Krattenthaler's 132
 bijection takes fixed points to tunnels (Elizalde, "Fixed points and excedances in restricted
 permutations", 2003), Billey-Jockusch-Stanley takes fixed points to hills, and the symmetries
 swap the longest increasing and decreasing subsequences:
@@ -108,6 +109,14 @@ bijection                     source statistic                               tar
 ``reverse_123_321``           avoiding_123_permutation.lds                   avoiding_321_permutation.lis                   equal      n >= 0
 ``reverse_123_321``           avoiding_123_permutation.peaks                 avoiding_321_permutation.peaks                 equal      n >= 0
 ``reverse_123_321``           avoiding_123_permutation.left_to_right_maxima  avoiding_321_permutation.saliances             equal      n >= 0
+``add_root``                  ordered_forest.trees                           ordered_tree.root_degree                       equal      n >= 0
+``add_root``                  ordered_forest.leaves                          ordered_tree.leaves                            equal      n >= 1
+``natural_correspondence``    ordered_forest.trees                           binary_tree.right_branch                       equal      n >= 0
+``natural_correspondence``    ordered_forest.leaves                          binary_tree.left_children                      n - x      n >= 0
+``area_rows``                 dyck_path.returns                              area_sequence.zeros                            equal      n >= 0
+``area_rows``                 dyck_path.height                               area_sequence.max_entry                        x - 1      n >= 1
+``area_rows``                 dyck_path.area                                 area_sequence.area                             equal      n >= 0
+``area_rows``                 dyck_path.double_rises                         area_sequence.rises                            equal      n >= 0
 ============================  =============================================  =============================================  =========  =======
 
 Hence the classical equidistributions: Dyck-path peaks, ordered-tree leaves, noncrossing-partition
@@ -273,6 +282,16 @@ CARRIED: tuple[Carried, ...] = (
     Carried("reverse_123_321", "lds", "lis"),
     Carried("reverse_123_321", "peaks", "peaks"),
     Carried("reverse_123_321", "left_to_right_maxima", "saliances"),
+
+    # ordered forests and area sequences (issue 22)
+    Carried("add_root", "trees", "root_degree"),
+    Carried("add_root", "leaves", "leaves", min_n=1),
+    Carried("natural_correspondence", "trees", "right_branch"),
+    Carried("natural_correspondence", "leaves", "left_children", relation="n - x"),
+    Carried("area_rows", "returns", "zeros"),
+    Carried("area_rows", "height", "max_entry", relation="x - 1", min_n=1),
+    Carried("area_rows", "area", "area"),
+    Carried("area_rows", "double_rises", "rises"),
 )
 
 

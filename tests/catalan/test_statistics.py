@@ -9,7 +9,7 @@ literally, at whatever cost.
 
 from fractions import Fraction
 from functools import cache
-from itertools import accumulate, combinations
+from itertools import accumulate, combinations, pairwise
 from math import comb, prod
 
 import networkx as nx
@@ -326,6 +326,54 @@ PATTERN = {  # the other five pattern classes: the same statistics, and left-to-
     "left_to_right_minima": lambda p: sum(1 for i in range(p.size) if all(p.values[i] < y for y in p.values[:i])),
 }
 
+def _forest_depths(text):
+    """The depth (1 for a root) of each node of a forest, from its bracket text."""
+    depth, out = 0, []
+    for ch in text:
+        if ch == "[":
+            depth += 1
+            out.append(depth)
+        else:
+            depth -= 1
+    return out
+
+
+FOREST = {
+    "trees": lambda f: len(f.trees),
+    "leaves": lambda f: str(f).count("[]"),
+    "height": lambda f: max(_forest_depths(str(f)), default=0),
+    "max_degree": lambda f: max((t.degree for t in _all_subtrees(f)), default=0),
+}
+
+
+def _all_subtrees(f):
+    stack = list(f.trees)
+    while stack:
+        t = stack.pop()
+        yield t
+        stack.extend(t.children)
+
+
+def _row_cells(steps):
+    """Whole cells between a north/east path and the diagonal: row y holds y - x of them."""
+    x = y = total = 0
+    for s in steps:
+        if s == "N":
+            total += y - x
+            y += 1
+        else:
+            x += 1
+    return total
+
+
+AREA = {
+    "area": lambda a: _row_cells(catalan.convert(a, "lattice_path").steps),
+    "zeros": lambda a: a.values.count(0),
+    "max_entry": lambda a: max(a.values) if a.values else 0,
+    "rises": lambda a: sum(1 for x, y in pairwise(a.values) if y == x + 1),
+    "levels": lambda a: sum(1 for x, y in pairwise(a.values) if y == x),
+}
+
 PARTITION = {
     "blocks": lambda p: len(str(p).split("},{")) if p.size else 0,
     "singletons": lambda p: sum(1 for b in p.blocks if len(set(b)) == 1),
@@ -357,6 +405,7 @@ ORACLES = {
     "avoiding_permutation": PERMUTATION, "noncrossing_partition": PARTITION,
     "noncrossing_matching": MATCHING, "young_tableau": TABLEAU,
     **{f"avoiding_{p}_permutation": PATTERN for p in ("123", "132", "213", "312", "321")},
+    "ordered_forest": FOREST, "area_sequence": AREA,
 }
 @cache
 def _objects(family, n):

@@ -1,0 +1,99 @@
+"""Statistics of ordered forests and of area sequences (Catalan words).
+
+Ordered forests (n nodes): the number of trees, leaves, height (nodes on a longest path from a
+root down) and the largest number of children (Stanley, *Enumerative Combinatorics* 2, exercise
+6.19; Deutsch, "Dyck path enumeration", Discrete Math. 204 (1999), for the Dyck-path
+counterparts). Area sequences ``(a_1, ..., a_n)``: the area (the sum), the zeros, the largest
+entry, and the rises ``a_{i+1} = a_i + 1`` and levels ``a_{i+1} = a_i`` (Baril, Kirgizov and
+Vajnovszki, Discrete Math. 341 (2018), on Catalan words). Each is O(n) and iterative.
+"""
+
+from __future__ import annotations
+
+from catalan.families import AreaSequence, OrderedForest
+from catalan.families._preorder import tree_links
+from catalan.statistics.base import register_statistic
+
+__all__ = [
+    "area_sequence_area",
+    "area_sequence_levels",
+    "area_sequence_max_entry",
+    "area_sequence_rises",
+    "area_sequence_zeros",
+    "forest_height",
+    "forest_leaves",
+    "forest_max_degree",
+    "forest_trees",
+]
+
+
+def forest_trees(f: OrderedForest) -> int:
+    """The number of trees (0 for the empty forest)."""
+    return f._deg[0]
+
+
+def forest_leaves(f: OrderedForest) -> int:
+    """Nodes without children.
+
+    >>> forest_leaves(OrderedForest.parse("[[][]][]"))
+    3
+    """
+    return sum(1 for d in f._deg[1:] if d == 0)
+
+
+def forest_height(f: OrderedForest) -> int:
+    """The number of nodes on a longest path from a root down to a leaf (0 if empty).
+
+    >>> forest_height(OrderedForest.parse("[[[]]][]"))
+    3
+    """
+    _, _, depth = tree_links(f._deg)  # depths in the tree with a root above the forest
+    return max(depth)
+
+
+def forest_max_degree(f: OrderedForest) -> int:
+    """The largest number of children of a node (0 if every node is a leaf or n = 0)."""
+    return max(f._deg[1:], default=0)
+
+
+def area_sequence_area(a: AreaSequence) -> int:
+    """The sum of the entries: the area of the Dyck path (whole cells above the diagonal)."""
+    return sum(a.values)
+
+
+def area_sequence_zeros(a: AreaSequence) -> int:
+    """Entries equal to 0 (the rows where the path touches the diagonal)."""
+    return sum(1 for x in a.values if x == 0)
+
+
+def area_sequence_max_entry(a: AreaSequence) -> int:
+    """The largest entry (0 if n = 0)."""
+    return max(a.values, default=0)
+
+
+def area_sequence_rises(a: AreaSequence) -> int:
+    """Positions i with ``a_{i+1} = a_i + 1``.
+
+    >>> area_sequence_rises(AreaSequence((0, 1, 2, 0, 1)))
+    3
+    """
+    v = a.values
+    return sum(1 for i in range(len(v) - 1) if v[i + 1] == v[i] + 1)
+
+
+def area_sequence_levels(a: AreaSequence) -> int:
+    """Positions i with ``a_{i+1} = a_i``."""
+    v = a.values
+    return sum(1 for i in range(len(v) - 1) if v[i + 1] == v[i])
+
+
+_add = register_statistic
+_add(OrderedForest, "trees", forest_trees, "the number of trees")
+_add(OrderedForest, "leaves", forest_leaves, "nodes without children")
+_add(OrderedForest, "height", forest_height, "nodes on a longest root-to-leaf path")
+_add(OrderedForest, "max_degree", forest_max_degree, "the largest number of children")
+_add(AreaSequence, "area", area_sequence_area, "the sum of the entries")
+_add(AreaSequence, "zeros", area_sequence_zeros, "entries equal to 0")
+_add(AreaSequence, "max_entry", area_sequence_max_entry, "the largest entry (0 if n = 0)")
+_add(AreaSequence, "rises", area_sequence_rises, "positions with a_{i+1} = a_i + 1")
+_add(AreaSequence, "levels", area_sequence_levels, "positions with a_{i+1} = a_i")
