@@ -77,6 +77,7 @@ from catalan.families import (
     InvalidOrderedForest,
     InvalidOrderedTree,
     InvalidParentheses,
+    InvalidSegnerBracketing,
     InvalidTriangulation,
     InvalidYoungTableau,
     LatticePath,
@@ -87,6 +88,7 @@ from catalan.families import (
     OrderedTree,
     Parentheses,
     PatternAvoidingPermutation,
+    SegnerBracketing,
     Triangulation,
     YoungTableau,
 )
@@ -270,6 +272,8 @@ __all__ += [  # issue 22: the new families
     "InvalidAvoiding312Permutation",
     "InvalidAvoiding321Permutation",
     "InvalidOrderedForest",
+    "InvalidSegnerBracketing",
     "OrderedForest",
     "PatternAvoidingPermutation",
+    "SegnerBracketing",
 ]

@@ -52,6 +52,7 @@ __all__ += [  # issue 22
     "avoiding_312_permutations",
     "avoiding_321_permutations",
     "ordered_forests",
+    "segner_bracketings",
 ]
 
 DEFAULT_MAX_SIZE = 200
@@ -190,6 +191,11 @@ def ordered_forests(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.S
 def area_sequences(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
     """:class:`~catalan.AreaSequence` objects (Catalan words)."""
     return for_family("area_sequence", min_size, max_size)
+
+
+def segner_bracketings(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.SegnerBracketing` objects (bracketings of size + 1 letters)."""
+    return for_family("segner_bracketing", min_size, max_size)
 
 def families() -> st.SearchStrategy[str]:
     """Names of the registered families (handy to parametrise a property over all of them)."""

@@ -17,7 +17,7 @@ bijection exhaustively for small sizes. The modules group the maps by theme:
 [('contour', 'ordered_tree', 'dyck_path'), ('biane', 'dyck_path', 'noncrossing_partition')]
 """
 
-from catalan.bijections import area, dyck, forests, patterns, self_maps, trees, words
+from catalan.bijections import area, bracketings, dyck, forests, patterns, self_maps, trees, words
 from catalan.bijections._graph import (
     BIJECTIONS,
     Bijection,
@@ -77,6 +77,7 @@ __all__ = [
     "area_sequence_to_dyck_path",
     "bijection_graph",
     "binary_tree_mirror",
+    "bracketings",
     "convert",
     "draw_bijection_graph",
     "dyck",

@@ -24,6 +24,7 @@ from catalan.families import (
     OrderedForest,
     OrderedTree,
     Parentheses,
+    SegnerBracketing,
     Triangulation,
     YoungTableau,
 )
@@ -261,3 +262,9 @@ def _forest(obj: OrderedForest) -> str:
 @register_ascii_art(AreaSequence)
 def _area_sequence(obj: AreaSequence) -> str:
     return _lattice(LatticePath._from_dyck_word(obj._dyck_word()))
+
+
+@register_ascii_art(SegnerBracketing)
+def _bracketing(obj: SegnerBracketing) -> str:
+    # the full binary tree (a node per bracket pair, a leaf per letter) above the text
+    return f"{_tree_art(*tree_layout(obj))}\n{obj}"

@@ -30,6 +30,7 @@ from catalan.families import (
     OrderedForest,
     OrderedTree,
     Parentheses,
+    SegnerBracketing,
     Triangulation,
     YoungTableau,
 )
@@ -505,3 +506,7 @@ register_drawer(OrderedForest)(_draw_tree)
 def _draw_area_sequence(obj: AreaSequence, ax: Axes, style: Style) -> None:
     # The north/east path whose row i has a_i whole cells above the diagonal.
     _draw_grid_path(ax, north_east_points(obj._dyck_word()), obj.size, style)
+
+
+# A bracketing is drawn as its full binary tree: a node per bracket pair, a leaf per letter.
+register_drawer(SegnerBracketing)(_draw_tree)

@@ -32,6 +32,7 @@ from catalan.families import (
     NoncrossingPartition,
     OrderedForest,
     OrderedTree,
+    SegnerBracketing,
     Triangulation,
     YoungTableau,
 )
@@ -266,3 +267,7 @@ register_latex(OrderedForest)(_tree)
 @register_latex(AreaSequence)
 def _area_sequence(obj: AreaSequence) -> list[str]:
     return _grid_path(north_east_points(obj._dyck_word()), obj.size)
+
+
+# A bracketing is drawn as its full binary tree: a node per bracket pair, a leaf per letter.
+register_latex(SegnerBracketing)(_tree)

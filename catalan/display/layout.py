@@ -8,11 +8,11 @@ from __future__ import annotations
 
 import math
 
-from catalan.families import BinaryTree, OrderedForest, OrderedTree
+from catalan.families import BinaryTree, OrderedForest, OrderedTree, SegnerBracketing
 from catalan.families._preorder import tree_links
 
-__all__ = ["binary_tree_layout", "forest_layout", "north_east_points", "ordered_tree_layout",
-           "polygon_points", "tree_layout"]
+__all__ = ["binary_tree_layout", "bracketing_layout", "forest_layout", "north_east_points",
+           "ordered_tree_layout", "polygon_points", "tree_layout"]
 
 
 def ordered_tree_layout(tree: OrderedTree) -> tuple[list[float], list[int], list[int]]:
@@ -85,10 +85,53 @@ def forest_layout(forest: OrderedForest) -> tuple[list[float], list[int], list[i
     return xs[1:], [d - 1 for d in depth[1:]], [p - 1 for p in parent[1:]]
 
 
-def tree_layout(tree: OrderedTree | BinaryTree | OrderedForest) -> tuple[list[float], list[int], list[int]]:
-    """:func:`ordered_tree_layout`, :func:`binary_tree_layout` or :func:`forest_layout`, whichever fits."""
+def bracketing_layout(bracketing: SegnerBracketing) -> tuple[list[float], list[int], list[int]]:
+    """``(x, depth, parent)`` of the full binary tree of a bracketing, in preorder: a node per
+    bracket pair and a leaf per letter, the letters at x = 0, 1, ..., n and each product midway
+    between its two factors. O(n), iterative.
+
+    >>> bracketing_layout(SegnerBracketing("((xx)x)"))
+    ([1.25, 0.5, 0.0, 1.0, 2.0], [0, 1, 2, 2, 1], [-1, 0, 1, 1, 0])
+    """
+    code = bracketing._code()
+    m = len(code)
+    parent = [-1] * m
+    depth = [0] * m
+    right = [-1] * m  # the second factor of each product
+    open_pairs: list[list[int]] = []  # [node, factors seen]
+    for v, entry in enumerate(code):
+        if open_pairs:
+            top = open_pairs[-1]
+            parent[v] = top[0]
+            depth[v] = depth[top[0]] + 1
+            if top[1] == 1:
+                right[top[0]] = v
+            top[1] += 1
+        if entry:
+            open_pairs.append([v, 0])
+        else:
+            while open_pairs and open_pairs[-1][1] == 2:
+                open_pairs.pop()
+    xs = [0.0] * m
+    letter = 0
+    for v, entry in enumerate(code):
+        if not entry:
+            xs[v] = float(letter)
+            letter += 1
+    for v in range(m - 1, -1, -1):
+        if code[v]:
+            xs[v] = (xs[v + 1] + xs[right[v]]) / 2
+    return xs, depth, parent
+
+
+def tree_layout(tree: OrderedTree | BinaryTree | OrderedForest | SegnerBracketing
+                ) -> tuple[list[float], list[int], list[int]]:
+    """The layout that fits the object: :func:`ordered_tree_layout`, :func:`binary_tree_layout`,
+    :func:`forest_layout` or :func:`bracketing_layout`."""
     if isinstance(tree, BinaryTree):
         return binary_tree_layout(tree)
+    if isinstance(tree, SegnerBracketing):
+        return bracketing_layout(tree)
     if isinstance(tree, OrderedForest):
         return forest_layout(tree)
     return ordered_tree_layout(tree)

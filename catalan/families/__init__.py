@@ -17,6 +17,7 @@ from catalan.families._registry import (
 )
 from catalan.families.area import AreaSequence, InvalidAreaSequence
 from catalan.families.binary_tree import BinaryTree, InvalidBinaryTree
+from catalan.families.bracketing import InvalidSegnerBracketing, SegnerBracketing
 from catalan.families.forest import InvalidOrderedForest, OrderedForest
 from catalan.families.noncrossing import (
     InvalidNoncrossingMatching,
@@ -83,6 +84,7 @@ __all__ = [
     "InvalidOrderedForest",
     "InvalidOrderedTree",
     "InvalidParentheses",
+    "InvalidSegnerBracketing",
     "InvalidTriangulation",
     "InvalidYoungTableau",
     "LatticePath",
@@ -93,6 +95,7 @@ __all__ = [
     "OrderedTree",
     "Parentheses",
     "PatternAvoidingPermutation",
+    "SegnerBracketing",
     "Triangulation",
     "YoungTableau",
     "family_class",
@@ -103,7 +106,8 @@ __all__ = [
 for _cls in (DyckPath, Parentheses, LatticePath, OrderedTree, BinaryTree, Triangulation,
              LukasiewiczWord, NoncrossingPartition, NoncrossingMatching, AvoidingPermutation,
              YoungTableau, Avoiding123Permutation, Avoiding132Permutation, Avoiding213Permutation,
-             Avoiding312Permutation, Avoiding321Permutation, OrderedForest, AreaSequence):
+             Avoiding312Permutation, Avoiding321Permutation, OrderedForest, AreaSequence,
+             SegnerBracketing):
     register_family(_cls)
 del _cls
 freeze_builtin_families()

@@ -52,8 +52,8 @@ bijection              source statistic                           target statist
 ``north_east``         dyck_path.height                           lattice_path.height                        equal      n >= 0
 =====================  =========================================  =========================================  =========  =======
 
-The pattern-avoiding permutations (:mod:`catalan.bijections.patterns`), ordered forests and area
-sequences: Krattenthaler's 132
+The pattern-avoiding permutations (:mod:`catalan.bijections.patterns`), ordered forests, area
+sequences and Segner bracketings: Krattenthaler's 132
 bijection takes fixed points to tunnels (Elizalde, "Fixed points and excedances in restricted
 permutations", 2003), Billey-Jockusch-Stanley takes fixed points to hills, and the symmetries
 swap the longest increasing and decreasing subsequences:
@@ -117,6 +117,9 @@ bijection                     source statistic                               tar
 ``area_rows``                 dyck_path.height                               area_sequence.max_entry                        x - 1      n >= 1
 ``area_rows``                 dyck_path.area                                 area_sequence.area                             equal      n >= 0
 ``area_rows``                 dyck_path.double_rises                         area_sequence.rises                            equal      n >= 0
+``products``                  segner_bracketing.depth                        binary_tree.height                             equal      n >= 0
+``products``                  segner_bracketing.letter_pairs                 binary_tree.leaves                             equal      n >= 0
+``products``                  segner_bracketing.leading_brackets             binary_tree.left_branch                        equal      n >= 0
 ============================  =============================================  =============================================  =========  =======
 
 Hence the classical equidistributions: Dyck-path peaks, ordered-tree leaves, noncrossing-partition
@@ -292,6 +295,9 @@ CARRIED: tuple[Carried, ...] = (
     Carried("area_rows", "height", "max_entry", relation="x - 1", min_n=1),
     Carried("area_rows", "area", "area"),
     Carried("area_rows", "double_rises", "rises"),
+    Carried("products", "depth", "height"),
+    Carried("products", "letter_pairs", "leaves"),
+    Carried("products", "leading_brackets", "left_branch"),
 )
 
 

@@ -1,16 +1,18 @@
-"""Statistics of ordered forests and of area sequences (Catalan words).
+"""Statistics of ordered forests, area sequences (Catalan words) and Segner bracketings.
 
 Ordered forests (n nodes): the number of trees, leaves, height (nodes on a longest path from a
 root down) and the largest number of children (Stanley, *Enumerative Combinatorics* 2, exercise
 6.19; Deutsch, "Dyck path enumeration", Discrete Math. 204 (1999), for the Dyck-path
 counterparts). Area sequences ``(a_1, ..., a_n)``: the area (the sum), the zeros, the largest
 entry, and the rises ``a_{i+1} = a_i + 1`` and levels ``a_{i+1} = a_i`` (Baril, Kirgizov and
-Vajnovszki, Discrete Math. 341 (2018), on Catalan words). Each is O(n) and iterative.
+Vajnovszki, Discrete Math. 341 (2018), on Catalan words). Bracketings: the nesting depth, the
+products of two letters and the brackets before the first letter (the height, leaves and left
+branch of the binary tree). Each is O(n) and iterative.
 """
 
 from __future__ import annotations
 
-from catalan.families import AreaSequence, OrderedForest
+from catalan.families import AreaSequence, OrderedForest, SegnerBracketing
 from catalan.families._preorder import tree_links
 from catalan.statistics.base import register_statistic
 
@@ -20,6 +22,9 @@ __all__ = [
     "area_sequence_max_entry",
     "area_sequence_rises",
     "area_sequence_zeros",
+    "bracketing_depth",
+    "bracketing_leading_brackets",
+    "bracketing_letter_pairs",
     "forest_height",
     "forest_leaves",
     "forest_max_degree",
@@ -97,3 +102,44 @@ _add(AreaSequence, "zeros", area_sequence_zeros, "entries equal to 0")
 _add(AreaSequence, "max_entry", area_sequence_max_entry, "the largest entry (0 if n = 0)")
 _add(AreaSequence, "rises", area_sequence_rises, "positions with a_{i+1} = a_i + 1")
 _add(AreaSequence, "levels", area_sequence_levels, "positions with a_{i+1} = a_i")
+
+
+def bracketing_depth(b: SegnerBracketing) -> int:
+    """The largest number of bracket pairs around a letter (0 for the single letter).
+
+    >>> bracketing_depth(SegnerBracketing("((xx)(xx))"))
+    2
+    """
+    depth = best = 0
+    for ch in str(b):
+        if ch == "(":
+            depth += 1
+            best = max(best, depth)
+        elif ch == ")":
+            depth -= 1
+    return best
+
+
+def bracketing_letter_pairs(b: SegnerBracketing) -> int:
+    """Bracket pairs whose two factors are both letters, ``(xx)``.
+
+    >>> bracketing_letter_pairs(SegnerBracketing("((xx)(xx))"))
+    2
+    """
+    code = b._code()
+    return sum(1 for i in range(len(code) - 2) if code[i] == 1 and code[i + 1] == 0 == code[i + 2])
+
+
+def bracketing_leading_brackets(b: SegnerBracketing) -> int:
+    """Opening brackets before the first letter (the nesting of the first letter)."""
+    code = b._code()
+    count = 0
+    while code[count]:
+        count += 1
+    return count
+
+
+_add(SegnerBracketing, "depth", bracketing_depth, "the largest number of bracket pairs around a letter")
+_add(SegnerBracketing, "letter_pairs", bracketing_letter_pairs, "bracket pairs of two letters, (xx)")
+_add(SegnerBracketing, "leading_brackets", bracketing_leading_brackets,
+     "opening brackets before the first letter")

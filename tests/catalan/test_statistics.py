@@ -366,6 +366,21 @@ def _row_cells(steps):
     return total
 
 
+def _bracket_depths(text):
+    depth, out = 0, [0]
+    for ch in text:
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        out.append(depth)
+    return out
+
+
+BRACKETING = {
+    "depth": lambda b: max(_bracket_depths(str(b))),
+    "letter_pairs": lambda b: str(b).count("(xx)"),
+    "leading_brackets": lambda b: len(str(b)) - len(str(b).lstrip("(")),
+}
+
+
 AREA = {
     "area": lambda a: _row_cells(catalan.convert(a, "lattice_path").steps),
     "zeros": lambda a: a.values.count(0),
@@ -405,7 +420,7 @@ ORACLES = {
     "avoiding_permutation": PERMUTATION, "noncrossing_partition": PARTITION,
     "noncrossing_matching": MATCHING, "young_tableau": TABLEAU,
     **{f"avoiding_{p}_permutation": PATTERN for p in ("123", "132", "213", "312", "321")},
-    "ordered_forest": FOREST, "area_sequence": AREA,
+    "ordered_forest": FOREST, "area_sequence": AREA, "segner_bracketing": BRACKETING,
 }
 @cache
 def _objects(family, n):
