@@ -90,7 +90,8 @@ def test_messages_stay_short_for_huge_objects():
     big = catalan.DyckPath((1, 0) * 50_000)
     with pytest.raises(catalan.UnknownFamily) as info:
         catalan.family_class(big)
-    assert len(str(info.value)) < 400
+    # the object is cut to 80 characters; the rest is the list of the registered families
+    assert len(str(info.value)) < 160 + len(", ".join(catalan.FAMILIES))
     with pytest.raises(catalan.InvalidDyckPath) as info:
         catalan.DyckPath((1, 0) * 50_000 + (0,))
     assert len(str(info.value)) < 200
