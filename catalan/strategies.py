@@ -51,6 +51,8 @@ __all__ += [  # issue 22
     "avoiding_213_permutations",
     "avoiding_312_permutations",
     "avoiding_321_permutations",
+    "nonnesting_matchings",
+    "nonnesting_partitions",
     "ordered_forests",
     "segner_bracketings",
 ]
@@ -196,6 +198,16 @@ def area_sequences(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.Se
 def segner_bracketings(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
     """:class:`~catalan.SegnerBracketing` objects (bracketings of size + 1 letters)."""
     return for_family("segner_bracketing", min_size, max_size)
+
+
+def nonnesting_partitions(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.NonnestingPartition` objects."""
+    return for_family("nonnesting_partition", min_size, max_size)
+
+
+def nonnesting_matchings(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.NonnestingMatching` objects."""
+    return for_family("nonnesting_matching", min_size, max_size)
 
 def families() -> st.SearchStrategy[str]:
     """Names of the registered families (handy to parametrise a property over all of them)."""

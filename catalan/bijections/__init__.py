@@ -17,7 +17,17 @@ bijection exhaustively for small sizes. The modules group the maps by theme:
 [('contour', 'ordered_tree', 'dyck_path'), ('biane', 'dyck_path', 'noncrossing_partition')]
 """
 
-from catalan.bijections import area, bracketings, dyck, forests, patterns, self_maps, trees, words
+from catalan.bijections import (
+    area,
+    bracketings,
+    dyck,
+    forests,
+    nonnesting,
+    patterns,
+    self_maps,
+    trees,
+    words,
+)
 from catalan.bijections._graph import (
     BIJECTIONS,
     Bijection,
@@ -88,6 +98,7 @@ __all__ = [
     "kreweras_complement_inverse",
     "lalanne_kreweras",
     "maps",
+    "nonnesting",
     "ordered_tree_mirror",
     "patterns",
     "register_automorphism",

@@ -21,6 +21,8 @@ from catalan.families import (
     LatticePath,
     NoncrossingMatching,
     NoncrossingPartition,
+    NonnestingMatching,
+    NonnestingPartition,
     OrderedForest,
     OrderedTree,
     Parentheses,
@@ -202,18 +204,28 @@ def _parentheses(obj: Parentheses) -> str:
     return f"{mountain(obj._dyck_word())}\n{obj.text}" if obj.text else "."
 
 
-def _blocks_art(blocks: tuple[tuple[int, ...], ...], m: int) -> str:
+def _blocks_art(blocks: tuple[tuple[int, ...], ...], m: int, *, nested: bool = True) -> str:
     """Elements 1..m on the bottom line; each block of two or more elements is a bar above its
-    elements, blocks nested inside it drawn lower (noncrossing, so bars never cross)."""
+    elements, blocks nested inside it drawn lower (noncrossing, so bars never cross). With
+    ``nested=False`` (blocks that may cross), each bar takes the lowest row free over its span."""
     if not m:
         return "."
     width = len(str(m)) + 1
     col = [0] + [(k - 1) * width for k in range(1, m + 1)]
-    big = sorted((b for b in blocks if len(b) > 1), key=lambda b: b[-1] - b[0])
     level: dict[tuple[int, ...], int] = {}
-    for b in big:  # inner blocks are shorter, so they come first
-        inner = [level[c] for c in level if b[0] < c[0] and c[-1] < b[-1]]
-        level[b] = 1 + max(inner, default=0)
+    if nested:
+        big = sorted((b for b in blocks if len(b) > 1), key=lambda b: b[-1] - b[0])
+        for b in big:  # inner blocks are shorter, so they come first
+            inner = [level[c] for c in level if b[0] < c[0] and c[-1] < b[-1]]
+            level[b] = 1 + max(inner, default=0)
+    else:
+        ends: list[int] = []  # the last element covered on each row so far
+        for b in sorted(b for b in blocks if len(b) > 1):
+            row = next((r for r, e in enumerate(ends) if e < b[0]), len(ends))
+            if row == len(ends):
+                ends.append(0)
+            ends[row] = b[-1]
+            level[b] = row + 1
     top = max(level.values(), default=0)
     rows = [[" "] * (col[m] + width) for _ in range(top + 1)]
     for k in range(1, m + 1):
@@ -268,3 +280,13 @@ def _area_sequence(obj: AreaSequence) -> str:
 def _bracketing(obj: SegnerBracketing) -> str:
     # the full binary tree (a node per bracket pair, a leaf per letter) above the text
     return f"{_tree_art(*tree_layout(obj))}\n{obj}"
+
+
+@register_ascii_art(NonnestingPartition)
+def _nonnesting_partition(obj: NonnestingPartition) -> str:
+    return _blocks_art(obj.blocks, obj.size, nested=False)
+
+
+@register_ascii_art(NonnestingMatching)
+def _nonnesting_matching(obj: NonnestingMatching) -> str:
+    return _blocks_art(obj.arcs, 2 * obj.size, nested=False)

@@ -27,6 +27,8 @@ from catalan.families import (
     LukasiewiczWord,
     NoncrossingMatching,
     NoncrossingPartition,
+    NonnestingMatching,
+    NonnestingPartition,
     OrderedForest,
     OrderedTree,
     Parentheses,
@@ -510,3 +512,8 @@ def _draw_area_sequence(obj: AreaSequence, ax: Axes, style: Style) -> None:
 
 # A bracketing is drawn as its full binary tree: a node per bracket pair, a leaf per letter.
 register_drawer(SegnerBracketing)(_draw_tree)
+
+
+# The nonnesting families are pictured as the noncrossing ones: blocks on a circle, arcs on a line.
+register_drawer(NonnestingPartition)(_draw_noncrossing_partition)
+register_drawer(NonnestingMatching)(_draw_noncrossing_matching)

@@ -30,6 +30,8 @@ from catalan.families import (
     LukasiewiczWord,
     NoncrossingMatching,
     NoncrossingPartition,
+    NonnestingMatching,
+    NonnestingPartition,
     OrderedForest,
     OrderedTree,
     SegnerBracketing,
@@ -271,3 +273,8 @@ def _area_sequence(obj: AreaSequence) -> list[str]:
 
 # A bracketing is drawn as its full binary tree: a node per bracket pair, a leaf per letter.
 register_latex(SegnerBracketing)(_tree)
+
+
+# The nonnesting families are pictured as the noncrossing ones: blocks on a circle, arcs on a line.
+register_latex(NonnestingPartition)(_partition)
+register_latex(NonnestingMatching)(_matching)

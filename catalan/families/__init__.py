@@ -25,6 +25,12 @@ from catalan.families.noncrossing import (
     NoncrossingMatching,
     NoncrossingPartition,
 )
+from catalan.families.nonnesting import (
+    InvalidNonnestingMatching,
+    InvalidNonnestingPartition,
+    NonnestingMatching,
+    NonnestingPartition,
+)
 from catalan.families.ordered_tree import (
     InvalidLukasiewiczWord,
     InvalidOrderedTree,
@@ -81,6 +87,8 @@ __all__ = [
     "InvalidLukasiewiczWord",
     "InvalidNoncrossingMatching",
     "InvalidNoncrossingPartition",
+    "InvalidNonnestingMatching",
+    "InvalidNonnestingPartition",
     "InvalidOrderedForest",
     "InvalidOrderedTree",
     "InvalidParentheses",
@@ -91,6 +99,8 @@ __all__ = [
     "LukasiewiczWord",
     "NoncrossingMatching",
     "NoncrossingPartition",
+    "NonnestingMatching",
+    "NonnestingPartition",
     "OrderedForest",
     "OrderedTree",
     "Parentheses",
@@ -107,7 +117,7 @@ for _cls in (DyckPath, Parentheses, LatticePath, OrderedTree, BinaryTree, Triang
              LukasiewiczWord, NoncrossingPartition, NoncrossingMatching, AvoidingPermutation,
              YoungTableau, Avoiding123Permutation, Avoiding132Permutation, Avoiding213Permutation,
              Avoiding312Permutation, Avoiding321Permutation, OrderedForest, AreaSequence,
-             SegnerBracketing):
+             SegnerBracketing, NonnestingPartition, NonnestingMatching):
     register_family(_cls)
 del _cls
 freeze_builtin_families()

@@ -27,9 +27,13 @@ __all__ = [
     "InvalidNoncrossingPartition",
     "NoncrossingMatching",
     "NoncrossingPartition",
+    "check_perfect_matching",
+    "check_set_partition",
     "dyck_to_matching_arcs",
     "dyck_to_partition_blocks",
     "matching_arcs_to_dyck",
+    "parse_arcs",
+    "parse_blocks",
     "partition_blocks_to_dyck",
 ]
 
@@ -130,6 +134,136 @@ def dyck_to_matching_arcs(steps: Sequence[int]) -> tuple[tuple[int, int], ...]:
     return tuple((i, partner[i]) for i in range(1, len(steps) + 1) if partner[i])
 
 
+# -- shared checks of set partitions and perfect matchings (also used by the nonnesting ones) -----
+def check_set_partition(blocks: Iterable[Iterable[int]], error: type[ValueError]
+                        ) -> tuple[tuple[int, ...], ...]:
+    """The blocks sorted (each increasing, blocks by least element) if they partition 1..n.
+
+    Raises ``error`` naming the block (by its input position) and entry: not an iterable, empty,
+    a non-integer, an element out of 1..n, or one in two blocks. O(n log n).
+
+    >>> check_set_partition([(3, 1), (2,)], ValueError)
+    ((1, 3), (2,))
+    """
+    raw = []
+    for k, block in enumerate(blocks):
+        try:
+            items = tuple(block)
+        except TypeError:
+            msg = f"block {k} is {block!r}, not an iterable of integers"
+            raise error(msg) from None
+        if not items:
+            msg = f"block {k} is empty; blocks are non-empty"
+            raise error(msg)
+        for j, x in enumerate(items):
+            if not is_integer(x):
+                msg = f"entry {j} of block {k} is {x!r}; elements are integers 1..n"
+                raise error(msg)
+        raw.append(tuple(sorted(int(x) for x in items)))
+    n = sum(len(b) for b in raw)
+    owner = [-1] * (n + 1)
+    for k, block in enumerate(raw):
+        for x in block:
+            if not 1 <= x <= n:
+                msg = (f"block {k} contains {x}; the blocks have {n} elements in all, so they "
+                       f"must partition 1..{n}")
+                raise error(msg)
+            if owner[x] >= 0:
+                msg = f"{x} is in block {owner[x]} and in block {k}; blocks are disjoint"
+                raise error(msg)
+            owner[x] = k
+    return tuple(sorted(raw))
+
+
+def parse_blocks(text: str, error: type[ValueError]) -> list[list[int]]:
+    """The blocks of ``"{1,3},{2},{4}"`` (spaces allowed), or ``error`` naming the position.
+
+    >>> parse_blocks("{1, 3} {2}", ValueError)
+    [[1, 3], [2]]
+    """
+    blocks = []
+    pos = 0
+    for k, match in enumerate(_BLOCK.finditer(text)):
+        gap = text[pos : match.start()]
+        if gap.replace(",", "").strip():
+            msg = f"unexpected {gap.strip()!r} at position {pos} of {text!r}; write blocks as {{1,3}}"
+            raise error(msg)
+        pos = match.end()
+        tokens = match.group(1).replace(",", " ").split()
+        block = []
+        for j, token in enumerate(tokens):
+            value = natural_token_value(token)
+            if value is None:
+                msg = f"entry {j} of block {k} in {text!r} is {token!r}; elements are positive integers (ASCII digits, at most {MAX_TOKEN_DIGITS} of them)"
+                raise error(msg)
+            block.append(value)
+        blocks.append(block)
+    rest = text[pos:]
+    if rest.replace(",", "").strip():
+        msg = f"unexpected {rest.strip()!r} at position {pos} of {text!r}; write blocks as {{1,3}}"
+        raise error(msg)
+    return blocks
+
+
+def check_perfect_matching(arcs: Iterable[tuple[int, int]], error: type[ValueError]
+                           ) -> tuple[tuple[int, int], ...]:
+    """The arcs as sorted pairs ``(i, j)``, ``i < j``, if they match 1..2n perfectly.
+
+    Raises ``error`` naming the arc (by its input position): not a pair of integers, a loop, an
+    end out of 1..2n, or a point in two arcs. O(n log n).
+
+    >>> check_perfect_matching([(4, 1), (2, 3)], ValueError)
+    ((1, 4), (2, 3))
+    """
+    pairs = []
+    for k, item in enumerate(arcs):
+        try:
+            i, j = item
+        except (TypeError, ValueError):
+            msg = f"arc {k} is {item!r}, not a pair (i, j) of integers"
+            raise error(msg) from None
+        if not (is_integer(i) and is_integer(j)):
+            msg = f"arc {k} is {item!r}; its ends must be integers"
+            raise error(msg)
+        if i == j:
+            msg = f"arc {k} is {item!r}; an arc joins two different points"
+            raise error(msg)
+        pairs.append((int(min(i, j)), int(max(i, j))))
+    m = 2 * len(pairs)
+    partner = [0] * (m + 1)
+    for k, (i, j) in enumerate(pairs):
+        for x in (i, j):
+            if not 1 <= x <= m:
+                msg = f"arc {k} {(i, j)} has the end {x}, outside 1..{m} ({len(pairs)} arcs)"
+                raise error(msg)
+            if partner[x]:
+                msg = f"the point {x} is an end of two arcs ({x}, {partner[x]}) and {(i, j)}"
+                raise error(msg)
+        partner[i] = j
+        partner[j] = i
+    return tuple(sorted(pairs))
+
+
+def parse_arcs(text: str, error: type[ValueError]) -> list[tuple[int, int]]:
+    """The arcs of ``"1-4 2-3 5-6"`` (separated by spaces and/or commas), or ``error``.
+
+    >>> parse_arcs("1-2, 3-4", ValueError)
+    [(1, 2), (3, 4)]
+    """
+    arcs = []
+    for k, token in enumerate(text.replace(",", " ").split()):
+        match = _ARC.match(token)
+        if match is None:
+            msg = f"arc {k} of {text!r} is {token!r}; write arcs as i-j"
+            raise error(msg)
+        i, j = natural_token_value(match.group(1)), natural_token_value(match.group(2))
+        if i is None or j is None:
+            msg = f"arc {k} of {text!r} has an end of more than {MAX_TOKEN_DIGITS} digits"
+            raise error(msg)
+        arcs.append((i, j))
+    return arcs
+
+
 # -- noncrossing partitions -----------------------------------------------------------------------
 class NoncrossingPartition(CatalanObject):
     """A noncrossing partition of {1, ..., n}: no a < b < c < d with a, c in one block, b, d in another.
@@ -180,34 +314,8 @@ class NoncrossingPartition(CatalanObject):
     _word: tuple[int, ...]
 
     def __init__(self, blocks: Iterable[Iterable[int]] = ()) -> None:
-        raw = []
-        for k, block in enumerate(blocks):
-            try:
-                items = tuple(block)
-            except TypeError:
-                msg = f"block {k} is {block!r}, not an iterable of integers"
-                raise InvalidNoncrossingPartition(msg) from None
-            if not items:
-                msg = f"block {k} is empty; blocks are non-empty"
-                raise InvalidNoncrossingPartition(msg)
-            for j, x in enumerate(items):
-                if not is_integer(x):
-                    msg = f"entry {j} of block {k} is {x!r}; elements are integers 1..n"
-                    raise InvalidNoncrossingPartition(msg)
-            raw.append(tuple(sorted(int(x) for x in items)))
-        n = sum(len(b) for b in raw)
-        owner = [-1] * (n + 1)
-        for k, block in enumerate(raw):
-            for x in block:
-                if not 1 <= x <= n:
-                    msg = (f"block {k} contains {x}; the blocks have {n} elements in all, so they "
-                           f"must partition 1..{n}")
-                    raise InvalidNoncrossingPartition(msg)
-                if owner[x] >= 0:
-                    msg = f"{x} is in block {owner[x]} and in block {k}; blocks are disjoint"
-                    raise InvalidNoncrossingPartition(msg)
-                owner[x] = k
-        canonical = tuple(sorted(raw))
+        canonical = check_set_partition(blocks, InvalidNoncrossingPartition)
+        n = sum(len(b) for b in canonical)
         # Scan 1..n with the stack of open blocks: an element must close into the innermost one.
         index = [0] * (n + 1)  # position of each element inside its block
         for block in canonical:
@@ -283,28 +391,7 @@ class NoncrossingPartition(CatalanObject):
         catalan.families.noncrossing.InvalidNoncrossingPartition: entry 1 of block 0 in '{1,x}' is 'x'; elements are positive integers (ASCII digits, at most 20 of them)
         """
         text = cls._check_text(text)
-        blocks = []
-        pos = 0
-        for k, match in enumerate(_BLOCK.finditer(text)):
-            gap = text[pos : match.start()]
-            if gap.replace(",", "").strip():
-                msg = f"unexpected {gap.strip()!r} at position {pos} of {text!r}; write blocks as {{1,3}}"
-                raise InvalidNoncrossingPartition(msg)
-            pos = match.end()
-            tokens = match.group(1).replace(",", " ").split()
-            block = []
-            for j, token in enumerate(tokens):
-                value = natural_token_value(token)
-                if value is None:
-                    msg = f"entry {j} of block {k} in {text!r} is {token!r}; elements are positive integers (ASCII digits, at most {MAX_TOKEN_DIGITS} of them)"
-                    raise InvalidNoncrossingPartition(msg)
-                block.append(value)
-            blocks.append(block)
-        rest = text[pos:]
-        if rest.replace(",", "").strip():
-            msg = f"unexpected {rest.strip()!r} at position {pos} of {text!r}; write blocks as {{1,3}}"
-            raise InvalidNoncrossingPartition(msg)
-        return cls(blocks)
+        return cls(parse_blocks(text, InvalidNoncrossingPartition))
 
     @classmethod
     def iterate(cls, n: int) -> Iterator[NoncrossingPartition]:
@@ -360,32 +447,11 @@ class NoncrossingMatching(CatalanObject):
     _word: tuple[int, ...]
 
     def __init__(self, arcs: Iterable[tuple[int, int]] = ()) -> None:
-        pairs = []
-        for k, item in enumerate(arcs):
-            try:
-                i, j = item
-            except (TypeError, ValueError):
-                msg = f"arc {k} is {item!r}, not a pair (i, j) of integers"
-                raise InvalidNoncrossingMatching(msg) from None
-            if not (is_integer(i) and is_integer(j)):
-                msg = f"arc {k} is {item!r}; its ends must be integers"
-                raise InvalidNoncrossingMatching(msg)
-            if i == j:
-                msg = f"arc {k} is {item!r}; an arc joins two different points"
-                raise InvalidNoncrossingMatching(msg)
-            pairs.append((int(min(i, j)), int(max(i, j))))
-        m = 2 * len(pairs)
+        canonical = check_perfect_matching(arcs, InvalidNoncrossingMatching)
+        m = 2 * len(canonical)
         partner = [0] * (m + 1)
-        for k, (i, j) in enumerate(pairs):
-            for x in (i, j):
-                if not 1 <= x <= m:
-                    msg = f"arc {k} {(i, j)} has the end {x}, outside 1..{m} ({len(pairs)} arcs)"
-                    raise InvalidNoncrossingMatching(msg)
-                if partner[x]:
-                    msg = f"the point {x} is an end of two arcs ({x}, {partner[x]}) and {(i, j)}"
-                    raise InvalidNoncrossingMatching(msg)
-            partner[i] = j
-            partner[j] = i
+        for i, j in canonical:
+            partner[i], partner[j] = j, i
         stack: list[int] = []
         for x in range(1, m + 1):
             y = partner[x]
@@ -396,7 +462,6 @@ class NoncrossingMatching(CatalanObject):
             if top != y:
                 msg = f"the arcs {(y, x)} and {(top, partner[top])} cross: {y} < {top} < {x} < {partner[top]}"
                 raise InvalidNoncrossingMatching(msg)
-        canonical = tuple(sorted(pairs))
         object.__setattr__(self, "arcs", canonical)
         object.__setattr__(self, "_word", matching_arcs_to_dyck(canonical))
 
@@ -448,18 +513,7 @@ class NoncrossingMatching(CatalanObject):
         ((1, 2), (3, 4))
         """
         text = cls._check_text(text)
-        arcs = []
-        for k, token in enumerate(text.replace(",", " ").split()):
-            match = _ARC.match(token)
-            if match is None:
-                msg = f"arc {k} of {text!r} is {token!r}; write arcs as i-j"
-                raise InvalidNoncrossingMatching(msg)
-            i, j = natural_token_value(match.group(1)), natural_token_value(match.group(2))
-            if i is None or j is None:
-                msg = f"arc {k} of {text!r} has an end of more than {MAX_TOKEN_DIGITS} digits"
-                raise InvalidNoncrossingMatching(msg)
-            arcs.append((i, j))
-        return cls(arcs)
+        return cls(parse_arcs(text, InvalidNoncrossingMatching))
 
     @classmethod
     def iterate(cls, n: int) -> Iterator[NoncrossingMatching]:

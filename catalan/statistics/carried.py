@@ -53,7 +53,8 @@ bijection              source statistic                           target statist
 =====================  =========================================  =========================================  =========  =======
 
 The pattern-avoiding permutations (:mod:`catalan.bijections.patterns`), ordered forests, area
-sequences and Segner bracketings: Krattenthaler's 132
+sequences, Segner bracketings and
+the nonnesting families (the crossings of a nonnesting matching are the area of its Dyck path): Krattenthaler's 132
 bijection takes fixed points to tunnels (Elizalde, "Fixed points and excedances in restricted
 permutations", 2003), Billey-Jockusch-Stanley takes fixed points to hills, and the symmetries
 swap the longest increasing and decreasing subsequences:
@@ -120,6 +121,12 @@ bijection                     source statistic                               tar
 ``products``                  segner_bracketing.depth                        binary_tree.height                             equal      n >= 0
 ``products``                  segner_bracketing.letter_pairs                 binary_tree.leaves                             equal      n >= 0
 ``products``                  segner_bracketing.leading_brackets             binary_tree.left_branch                        equal      n >= 0
+``queue_arcs``                nonnesting_matching.short_arcs                 dyck_path.hills                                equal      n >= 0
+``queue_arcs``                nonnesting_matching.crossings                  dyck_path.area                                 equal      n >= 0
+``queue_arcs``                nonnesting_matching.first_arc                  dyck_path.initial_rises                        equal      n >= 0
+``same_ends_matching``        noncrossing_matching.nestings                  nonnesting_matching.crossings                  equal      n >= 0
+``same_ends_partition``       noncrossing_partition.blocks                   nonnesting_partition.blocks                    equal      n >= 0
+``same_ends_partition``       noncrossing_partition.singletons               nonnesting_partition.singletons                equal      n >= 0
 ============================  =============================================  =============================================  =========  =======
 
 Hence the classical equidistributions: Dyck-path peaks, ordered-tree leaves, noncrossing-partition
@@ -298,6 +305,12 @@ CARRIED: tuple[Carried, ...] = (
     Carried("products", "depth", "height"),
     Carried("products", "letter_pairs", "leaves"),
     Carried("products", "leading_brackets", "left_branch"),
+    Carried("queue_arcs", "short_arcs", "hills"),
+    Carried("queue_arcs", "crossings", "area"),
+    Carried("queue_arcs", "first_arc", "initial_rises"),
+    Carried("same_ends_matching", "nestings", "crossings"),
+    Carried("same_ends_partition", "blocks", "blocks"),
+    Carried("same_ends_partition", "singletons", "singletons"),
 )
 
 

@@ -1,4 +1,5 @@
-"""Statistics of ordered forests, area sequences (Catalan words) and Segner bracketings.
+"""Statistics of ordered forests, area sequences (Catalan words), Segner bracketings and the
+nonnesting partitions and matchings.
 
 Ordered forests (n nodes): the number of trees, leaves, height (nodes on a longest path from a
 root down) and the largest number of children (Stanley, *Enumerative Combinatorics* 2, exercise
@@ -7,14 +8,26 @@ counterparts). Area sequences ``(a_1, ..., a_n)``: the area (the sum), the zeros
 entry, and the rises ``a_{i+1} = a_i + 1`` and levels ``a_{i+1} = a_i`` (Baril, Kirgizov and
 Vajnovszki, Discrete Math. 341 (2018), on Catalan words). Bracketings: the nesting depth, the
 products of two letters and the brackets before the first letter (the height, leaves and left
-branch of the binary tree). Each is O(n) and iterative.
+branch of the binary tree). Nonnesting partitions: the statistics of the noncrossing ones, and
+the crossings of their arcs; nonnesting matchings: short arcs, crossings and the arc at 1
+(Chen, Deng, Du, Stanley and Yan, Trans. Amer. Math. Soc. 359 (2007): crossings of nonnesting
+and nestings of noncrossing diagrams with the same ends are equidistributed). Each is O(n) or
+O(n log n) and iterative.
 """
 
 from __future__ import annotations
 
-from catalan.families import AreaSequence, OrderedForest, SegnerBracketing
+from catalan.families import (
+    AreaSequence,
+    NoncrossingPartition,
+    NonnestingMatching,
+    NonnestingPartition,
+    OrderedForest,
+    SegnerBracketing,
+)
 from catalan.families._preorder import tree_links
-from catalan.statistics.base import register_statistic
+from catalan.statistics import partitions  # noqa: F401 - registers the statistics reused below
+from catalan.statistics.base import STATISTICS, register_statistic
 
 __all__ = [
     "area_sequence_area",
@@ -29,6 +42,9 @@ __all__ = [
     "forest_leaves",
     "forest_max_degree",
     "forest_trees",
+    "nonnesting_crossings",
+    "nonnesting_first_arc",
+    "nonnesting_short_arcs",
 ]
 
 
@@ -143,3 +159,53 @@ _add(SegnerBracketing, "depth", bracketing_depth, "the largest number of bracket
 _add(SegnerBracketing, "letter_pairs", bracketing_letter_pairs, "bracket pairs of two letters, (xx)")
 _add(SegnerBracketing, "leading_brackets", bracketing_leading_brackets,
      "opening brackets before the first letter")
+
+
+def nonnesting_crossings(obj: NonnestingMatching | NonnestingPartition) -> int:
+    """Pairs of crossing arcs ``i < k < j < l`` (for a partition, its arcs between consecutive
+    block elements). O(n log n): a Fenwick tree counts the open arcs that close inside each arc.
+
+    >>> nonnesting_crossings(NonnestingMatching.parse("1-4 2-5 3-6"))
+    3
+    """
+    arcs = obj.arcs if isinstance(obj, NonnestingMatching) else obj.arcs()
+    m = max((j for _, j in arcs), default=0)
+    tree = [0] * (m + 1)
+    total = 0
+    # arcs by left end; an earlier arc (a, b) crosses (i, j) when i < b < j
+    for i, j in sorted(arcs, reverse=True):
+        # count the later-starting arcs already seen whose left end lies in (i, j): they start
+        # inside (i, j) and, the diagram being nonnesting, end after j
+        k, inside = j - 1, 0
+        while k > 0:
+            inside += tree[k]
+            k -= k & -k
+        k = i
+        while k > 0:
+            inside -= tree[k]
+            k -= k & -k
+        total += inside
+        k = i
+        while k <= m:
+            tree[k] += 1
+            k += k & -k
+    return total
+
+
+def nonnesting_short_arcs(m: NonnestingMatching) -> int:
+    """Arcs ``(i, i + 1)`` joining neighbours."""
+    return sum(1 for i, j in m.arcs if j == i + 1)
+
+
+def nonnesting_first_arc(m: NonnestingMatching) -> int:
+    """The other end of the arc at 1, less one (0 for the empty matching)."""
+    return m.arcs[0][1] - 1 if m.arcs else 0
+
+
+for _name in ("blocks", "singletons", "largest_block", "block_of_1"):
+    _stat = STATISTICS[NoncrossingPartition.family][_name]
+    _add(NonnestingPartition, _name, _stat.func, _stat.description)
+_add(NonnestingPartition, "crossings", nonnesting_crossings, "pairs of crossing arcs")
+_add(NonnestingMatching, "short_arcs", nonnesting_short_arcs, "arcs (i, i + 1) joining neighbours")
+_add(NonnestingMatching, "crossings", nonnesting_crossings, "pairs of crossing arcs")
+_add(NonnestingMatching, "first_arc", nonnesting_first_arc, "the other end of the arc at 1, less one")

@@ -381,6 +381,21 @@ BRACKETING = {
 }
 
 
+def _crossings(arcs):
+    return sum(1 for (a, b), (c, d) in combinations(sorted(arcs), 2) if a < c < b < d)
+
+
+def _partition_arcs(p):
+    return [(x, y) for b in p.blocks for x, y in pairwise(b)]
+
+
+NONNESTING_MATCHING = {
+    "short_arcs": lambda m: sum(1 for a, b in m.arcs if b - a == 1),
+    "crossings": lambda m: _crossings(m.arcs),
+    "first_arc": lambda m: dict(m.arcs)[1] - 1 if m.arcs else 0,
+}
+
+
 AREA = {
     "area": lambda a: _row_cells(catalan.convert(a, "lattice_path").steps),
     "zeros": lambda a: a.values.count(0),
@@ -414,6 +429,12 @@ TABLEAU = {
     "major_index": lambda t: sum(i for i in range(1, 2 * t.size) if i in t.rows[0] and i + 1 in t.rows[1]),
 }
 
+NONNESTING_PARTITION = {
+    **{name: PARTITION[name] for name in ("blocks", "singletons", "largest_block", "block_of_1")},
+    "crossings": lambda p: _crossings(_partition_arcs(p)),
+}
+
+
 ORACLES = {
     "dyck_path": DYCK, "parentheses": PARENTHESES, "lattice_path": LATTICE, "ordered_tree": ORDERED,
     "binary_tree": BINARY, "lukasiewicz_word": LUKASIEWICZ, "triangulation": TRIANGULATION,
@@ -421,6 +442,7 @@ ORACLES = {
     "noncrossing_matching": MATCHING, "young_tableau": TABLEAU,
     **{f"avoiding_{p}_permutation": PATTERN for p in ("123", "132", "213", "312", "321")},
     "ordered_forest": FOREST, "area_sequence": AREA, "segner_bracketing": BRACKETING,
+    "nonnesting_partition": NONNESTING_PARTITION, "nonnesting_matching": NONNESTING_MATCHING,
 }
 @cache
 def _objects(family, n):
