@@ -54,6 +54,7 @@ __all__ += [  # issue 22
     "nonnesting_matchings",
     "nonnesting_partitions",
     "ordered_forests",
+    "parallelogram_polyominoes",
     "segner_bracketings",
 ]
 
@@ -208,6 +209,11 @@ def nonnesting_partitions(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -
 def nonnesting_matchings(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
     """:class:`~catalan.NonnestingMatching` objects."""
     return for_family("nonnesting_matching", min_size, max_size)
+
+
+def parallelogram_polyominoes(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.ParallelogramPolyomino` objects (size = semiperimeter - 1)."""
+    return for_family("parallelogram_polyomino", min_size, max_size)
 
 def families() -> st.SearchStrategy[str]:
     """Names of the registered families (handy to parametrise a property over all of them)."""

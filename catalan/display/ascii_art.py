@@ -25,6 +25,7 @@ from catalan.families import (
     NonnestingPartition,
     OrderedForest,
     OrderedTree,
+    ParallelogramPolyomino,
     Parentheses,
     SegnerBracketing,
     Triangulation,
@@ -290,3 +291,15 @@ def _nonnesting_partition(obj: NonnestingPartition) -> str:
 @register_ascii_art(NonnestingMatching)
 def _nonnesting_matching(obj: NonnestingMatching) -> str:
     return _blocks_art(obj.arcs, 2 * obj.size, nested=False)
+
+
+@register_ascii_art(ParallelogramPolyomino)
+def _polyomino(obj: ParallelogramPolyomino) -> str:
+    # "#" per cell, the top row first.
+    if not obj.columns:
+        return "."
+    rows = [[" "] * obj.width for _ in range(obj.height)]
+    for i, (b, t) in enumerate(obj.columns):
+        for y in range(b, t + 1):
+            rows[obj.height - 1 - y][i] = "#"
+    return _join(rows)

@@ -31,6 +31,7 @@ from catalan.families import (
     NonnestingPartition,
     OrderedForest,
     OrderedTree,
+    ParallelogramPolyomino,
     Parentheses,
     SegnerBracketing,
     Triangulation,
@@ -517,3 +518,21 @@ register_drawer(SegnerBracketing)(_draw_tree)
 # The nonnesting families are pictured as the noncrossing ones: blocks on a circle, arcs on a line.
 register_drawer(NonnestingPartition)(_draw_noncrossing_partition)
 register_drawer(NonnestingMatching)(_draw_noncrossing_matching)
+
+
+@register_drawer(ParallelogramPolyomino)
+def _draw_polyomino(obj: ParallelogramPolyomino, ax: Axes, style: Style) -> None:
+    # One unit square per cell: column i holds rows bottom..top.
+    from matplotlib.patches import Rectangle
+
+    if not obj.columns:
+        _empty(ax, "empty polyomino")
+        return
+    ax.set_xlim(-0.3, obj.width + 0.3)
+    ax.set_ylim(-0.3, obj.height + 0.3)
+    _tidy(ax)
+    _, lw = style.sizes(ax, line=1.0)
+    cells = [ax.add_patch(Rectangle((i, y), 1, 1, facecolor=style.color, alpha=0.35,
+                                    edgecolor=style.color, lw=lw))
+             for i, (b, t) in enumerate(obj.columns) for y in range(b, t + 1)]
+    style.apply(*cells)

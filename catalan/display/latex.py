@@ -34,6 +34,7 @@ from catalan.families import (
     NonnestingPartition,
     OrderedForest,
     OrderedTree,
+    ParallelogramPolyomino,
     SegnerBracketing,
     Triangulation,
     YoungTableau,
@@ -278,3 +279,11 @@ register_latex(SegnerBracketing)(_tree)
 # The nonnesting families are pictured as the noncrossing ones: blocks on a circle, arcs on a line.
 register_latex(NonnestingPartition)(_partition)
 register_latex(NonnestingMatching)(_matching)
+
+
+@register_latex(ParallelogramPolyomino)
+def _polyomino(obj: ParallelogramPolyomino) -> list[str]:
+    if not obj.columns:
+        return ["\\node at (0,0) {empty polyomino};"]
+    return [f"\\filldraw[fill={_COLOR}!30, draw={_COLOR}] {_pt(i, y)} rectangle {_pt(i + 1, y + 1)};"
+            for i, (b, t) in enumerate(obj.columns) for y in range(b, t + 1)]

@@ -51,6 +51,7 @@ from catalan.families.patterns import (
     PatternAvoidingPermutation,
 )
 from catalan.families.permutation import AvoidingPermutation, InvalidAvoidingPermutation
+from catalan.families.polyomino import InvalidParallelogramPolyomino, ParallelogramPolyomino
 from catalan.families.tableau import InvalidYoungTableau, YoungTableau
 from catalan.families.triangulation import InvalidTriangulation, Triangulation
 from catalan.families.words import (
@@ -91,6 +92,7 @@ __all__ = [
     "InvalidNonnestingPartition",
     "InvalidOrderedForest",
     "InvalidOrderedTree",
+    "InvalidParallelogramPolyomino",
     "InvalidParentheses",
     "InvalidSegnerBracketing",
     "InvalidTriangulation",
@@ -103,6 +105,7 @@ __all__ = [
     "NonnestingPartition",
     "OrderedForest",
     "OrderedTree",
+    "ParallelogramPolyomino",
     "Parentheses",
     "PatternAvoidingPermutation",
     "SegnerBracketing",
@@ -117,7 +120,7 @@ for _cls in (DyckPath, Parentheses, LatticePath, OrderedTree, BinaryTree, Triang
              LukasiewiczWord, NoncrossingPartition, NoncrossingMatching, AvoidingPermutation,
              YoungTableau, Avoiding123Permutation, Avoiding132Permutation, Avoiding213Permutation,
              Avoiding312Permutation, Avoiding321Permutation, OrderedForest, AreaSequence,
-             SegnerBracketing, NonnestingPartition, NonnestingMatching):
+             SegnerBracketing, NonnestingPartition, NonnestingMatching, ParallelogramPolyomino):
     register_family(_cls)
 del _cls
 freeze_builtin_families()

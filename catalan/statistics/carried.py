@@ -54,7 +54,8 @@ bijection              source statistic                           target statist
 
 The pattern-avoiding permutations (:mod:`catalan.bijections.patterns`), ordered forests, area
 sequences, Segner bracketings and
-the nonnesting families (the crossings of a nonnesting matching are the area of its Dyck path): Krattenthaler's 132
+the nonnesting families (the crossings of a nonnesting matching are the area of its Dyck path)
+and parallelogram polyominoes (their area is the sum of the peak heights): Krattenthaler's 132
 bijection takes fixed points to tunnels (Elizalde, "Fixed points and excedances in restricted
 permutations", 2003), Billey-Jockusch-Stanley takes fixed points to hills, and the symmetries
 swap the longest increasing and decreasing subsequences:
@@ -127,6 +128,10 @@ bijection                     source statistic                               tar
 ``same_ends_matching``        noncrossing_matching.nestings                  nonnesting_matching.crossings                  equal      n >= 0
 ``same_ends_partition``       noncrossing_partition.blocks                   nonnesting_partition.blocks                    equal      n >= 0
 ``same_ends_partition``       noncrossing_partition.singletons               nonnesting_partition.singletons                equal      n >= 0
+``column_heights``            parallelogram_polyomino.width                  dyck_path.peaks                                equal      n >= 0
+``column_heights``            parallelogram_polyomino.area                   dyck_path.peak_heights                         equal      n >= 0
+``column_heights``            parallelogram_polyomino.first_column           dyck_path.initial_rises                        equal      n >= 0
+``column_heights``            parallelogram_polyomino.last_column            dyck_path.final_falls                          equal      n >= 0
 ============================  =============================================  =============================================  =========  =======
 
 Hence the classical equidistributions: Dyck-path peaks, ordered-tree leaves, noncrossing-partition
@@ -311,6 +316,10 @@ CARRIED: tuple[Carried, ...] = (
     Carried("same_ends_matching", "nestings", "crossings"),
     Carried("same_ends_partition", "blocks", "blocks"),
     Carried("same_ends_partition", "singletons", "singletons"),
+    Carried("column_heights", "width", "peaks"),
+    Carried("column_heights", "area", "peak_heights"),
+    Carried("column_heights", "first_column", "initial_rises"),
+    Carried("column_heights", "last_column", "final_falls"),
 )
 
 

@@ -1,5 +1,6 @@
-"""Statistics of ordered forests, area sequences (Catalan words), Segner bracketings and the
-nonnesting partitions and matchings.
+"""Statistics of ordered forests, area sequences (Catalan words), Segner bracketings, the
+nonnesting partitions and matchings, and parallelogram polyominoes (width, height, area, and the
+heights of the first and last columns).
 
 Ordered forests (n nodes): the number of trees, leaves, height (nodes on a longest path from a
 root down) and the largest number of children (Stanley, *Enumerative Combinatorics* 2, exercise
@@ -23,6 +24,7 @@ from catalan.families import (
     NonnestingMatching,
     NonnestingPartition,
     OrderedForest,
+    ParallelogramPolyomino,
     SegnerBracketing,
 )
 from catalan.families._preorder import tree_links
@@ -45,6 +47,11 @@ __all__ = [
     "nonnesting_crossings",
     "nonnesting_first_arc",
     "nonnesting_short_arcs",
+    "polyomino_area",
+    "polyomino_first_column",
+    "polyomino_height",
+    "polyomino_last_column",
+    "polyomino_width",
 ]
 
 
@@ -209,3 +216,35 @@ _add(NonnestingPartition, "crossings", nonnesting_crossings, "pairs of crossing 
 _add(NonnestingMatching, "short_arcs", nonnesting_short_arcs, "arcs (i, i + 1) joining neighbours")
 _add(NonnestingMatching, "crossings", nonnesting_crossings, "pairs of crossing arcs")
 _add(NonnestingMatching, "first_arc", nonnesting_first_arc, "the other end of the arc at 1, less one")
+
+
+def polyomino_width(p: ParallelogramPolyomino) -> int:
+    """The number of columns."""
+    return p.width
+
+
+def polyomino_height(p: ParallelogramPolyomino) -> int:
+    """The number of rows."""
+    return p.height
+
+
+def polyomino_area(p: ParallelogramPolyomino) -> int:
+    """The number of cells."""
+    return p.area
+
+
+def polyomino_first_column(p: ParallelogramPolyomino) -> int:
+    """The height of the first column (0 if empty)."""
+    return p.columns[0][1] + 1 if p.columns else 0
+
+
+def polyomino_last_column(p: ParallelogramPolyomino) -> int:
+    """The height of the last column (0 if empty)."""
+    return p.columns[-1][1] - p.columns[-1][0] + 1 if p.columns else 0
+
+
+_add(ParallelogramPolyomino, "width", polyomino_width, "the number of columns")
+_add(ParallelogramPolyomino, "height", polyomino_height, "the number of rows")
+_add(ParallelogramPolyomino, "area", polyomino_area, "the number of cells")
+_add(ParallelogramPolyomino, "first_column", polyomino_first_column, "the height of the first column")
+_add(ParallelogramPolyomino, "last_column", polyomino_last_column, "the height of the last column")

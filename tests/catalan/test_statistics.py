@@ -396,6 +396,19 @@ NONNESTING_MATCHING = {
 }
 
 
+def _cells(p):
+    return {(x, y) for x, (b, t) in enumerate(p.columns) for y in range(b, t + 1)}
+
+
+POLYOMINO = {
+    "width": lambda p: len({x for x, _ in _cells(p)}),
+    "height": lambda p: len({y for _, y in _cells(p)}),
+    "area": lambda p: len(_cells(p)),
+    "first_column": lambda p: sum(1 for x, _ in _cells(p) if x == 0),
+    "last_column": lambda p: sum(1 for x, _ in _cells(p) if x == len(p.columns) - 1),
+}
+
+
 AREA = {
     "area": lambda a: _row_cells(catalan.convert(a, "lattice_path").steps),
     "zeros": lambda a: a.values.count(0),
@@ -443,6 +456,7 @@ ORACLES = {
     **{f"avoiding_{p}_permutation": PATTERN for p in ("123", "132", "213", "312", "321")},
     "ordered_forest": FOREST, "area_sequence": AREA, "segner_bracketing": BRACKETING,
     "nonnesting_partition": NONNESTING_PARTITION, "nonnesting_matching": NONNESTING_MATCHING,
+    "parallelogram_polyomino": POLYOMINO,
 }
 @cache
 def _objects(family, n):
