@@ -124,6 +124,8 @@ def reverse_permutation(permutation: Any) -> Any:
 
     An involution on the six classes: 231 and 132 swap, 213 and 312, 123 and 321.
 
+    Reference: Simion and Schmidt, European J. Combin. 6 (1985) (the symmetries of the square).
+
     >>> str(reverse_permutation(AvoidingPermutation((2, 1, 3))))
     '3,1,2'
     >>> type(reverse_permutation(Avoiding123Permutation((3, 1, 2)))).__name__
@@ -136,6 +138,8 @@ def complement_permutation(permutation: Any) -> Any:
     """The complement of an avoider of p, as an object of the class that avoids p complemented. O(n).
 
     An involution on the six classes: 231 and 213 swap, 132 and 312, 123 and 321.
+
+    Reference: Simion and Schmidt, European J. Combin. 6 (1985) (the symmetries of the square).
 
     >>> str(complement_permutation(AvoidingPermutation((2, 1, 3))))
     '2,3,1'
@@ -151,6 +155,8 @@ def inverse_permutation(permutation: Any) -> Any:
     An involution: 231 and 312 swap; 123, 132, 213 and 321 are involutions, so the inverse
     stays in their class.
 
+    Reference: Simion and Schmidt, European J. Combin. 6 (1985) (the symmetries of the square).
+
     >>> str(inverse_permutation(AvoidingPermutation((3, 1, 2))))
     '2,3,1'
     >>> str(inverse_permutation(Avoiding132Permutation((2, 3, 1))))
@@ -163,6 +169,8 @@ def reverse_complement_permutation(permutation: Any) -> Any:
     """``pi(i) -> n + 1 - pi(n + 1 - i)``, within the class (for 123 and 321, their own reverse
     complements; 231 and 312 swap, 132 and 213). O(n).
 
+    Reference: Simion and Schmidt, European J. Combin. 6 (1985) (the symmetries of the square).
+
     >>> str(reverse_complement_permutation(Avoiding123Permutation((2, 3, 1))))
     '3,1,2'
     """
@@ -172,6 +180,9 @@ def reverse_complement_permutation(permutation: Any) -> Any:
 
 def permutation_to_dyck_path(permutation: PatternAvoidingPermutation) -> DyckPath:
     """The Dyck path of the permutation's code (the class's bijection, see the table above). O(n).
+
+    Reference: see the module docstring (Krattenthaler 2001; Knuth 1968; Billey, Jockusch and
+    Stanley 1993).
 
     >>> str(permutation_to_dyck_path(Avoiding312Permutation((2, 1, 3))))
     '110010'

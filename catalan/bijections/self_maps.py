@@ -14,12 +14,16 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from catalan._checks import is_integer
 from catalan.bijections.automorphism_registry import Automorphism, register_automorphism
 from catalan.bijections.trees import mirror_code
 from catalan.families import BinaryTree, DyckPath, NoncrossingPartition, OrderedTree
 from catalan.families._preorder import tree_links
-from catalan.families.area import InvalidAreaSequence
+from catalan.families.area import (
+    InvalidAreaSequence,
+    area_to_dyck_word,
+    check_area_sequence,
+    dyck_word_to_area,
+)
 from catalan.families.noncrossing import partition_blocks_to_dyck
 
 __all__ = [
@@ -57,15 +61,7 @@ def dyck_path_to_area_sequence(path: DyckPath) -> tuple[int, ...]:
     >>> dyck_path_to_area_sequence(DyckPath.parse("11010100"))
     (0, 1, 1, 1)
     """
-    out = []
-    height = 0
-    for step in path.steps:
-        if step:
-            out.append(height)
-            height += 1
-        else:
-            height -= 1
-    return tuple(out)
+    return dyck_word_to_area(path.steps)
 
 
 def area_sequence_to_dyck_path(sequence: Iterable[int]) -> DyckPath:
@@ -93,22 +89,7 @@ def area_sequence_to_dyck_path(sequence: Iterable[int]) -> DyckPath:
     ...
     catalan.families.area.InvalidAreaSequence: entry 1 of the area sequence (0, 2) is 2; it must lie in 0..1 (one more than the entry before at most)
     """
-    values = tuple(sequence)
-    for i, a in enumerate(values):
-        if not is_integer(a):
-            msg = f"entry {i} of the area sequence {values!r} is {a!r}; entries are integers"
-            raise InvalidAreaSequence(msg)
-        top = values[i - 1] + 1 if i else 0
-        if not 0 <= a <= top:
-            rule = "the first entry is 0" if not i else "one more than the entry before at most"
-            msg = f"entry {i} of the area sequence {values!r} is {a}; it must lie in 0..{top} ({rule})"
-            raise InvalidAreaSequence(msg)
-    steps: list[int] = []
-    for i, a in enumerate(values):
-        after = values[i + 1] if i + 1 < len(values) else 0
-        steps.append(1)
-        steps.extend((0,) * (a + 1 - after))
-    return _dyck(tuple(steps))
+    return _dyck(area_to_dyck_word(check_area_sequence(tuple(sequence))))
 
 
 # -- the zeta map --------------------------------------------------------------------------------

@@ -8,7 +8,8 @@ from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value
 from catalan.families._base import CatalanObject
 from catalan.families.words import InvalidDyckPath, balanced_words
 
-__all__ = ["AreaSequence", "InvalidAreaSequence", "area_to_dyck_word", "dyck_word_to_area"]
+__all__ = ["AreaSequence", "InvalidAreaSequence", "area_to_dyck_word", "check_area_sequence",
+           "dyck_word_to_area"]
 
 
 class InvalidAreaSequence(InvalidDyckPath):
