@@ -3,7 +3,8 @@ to enumerate them.
 
 For each family Sage has, the set of our objects of size n equals Sage's for every n up to
 ``--max-n`` (default 9): the permutations avoiding each pattern of S_3 (``Permutations(n,
-avoiding=...)``), Dyck words (``DyckWords``), their area sequences
+avoiding=...)``; at n = 0 with ``Permutations(0)``, as Sage's avoiding class of size 0 is
+empty although the empty permutation avoids every pattern), Dyck words (``DyckWords``), their area sequences
 (``DyckWord.to_area_sequence``), binary trees (``BinaryTrees``), ordered trees and forests
 (``OrderedTrees(n + 1)``; a forest is the list of the root's subtrees), Segner bracketings (the
 binary trees, a letter per leaf). Where Sage names a bijection we also have, the two are compared
@@ -95,7 +96,10 @@ def check_sets(sage: dict, max_n: int) -> list[str]:
     perms, dyck = sage["Permutations"], sage["DyckWords"]
     for n in range(max_n + 1):
         for pattern, family in PATTERNS.items():
-            theirs = {tuple(int(v) for v in p) for p in perms(n, avoiding=[list(pattern)])}
+            # Sage's Permutations(0, avoiding=...) is empty, though the empty permutation (the
+            # one element of Permutations(0)) avoids every pattern; compare n = 0 with the latter
+            source = perms(0) if n == 0 else perms(n, avoiding=[list(pattern)])
+            theirs = {tuple(int(v) for v in p) for p in source}
             if theirs != _ours(family, n, lambda x: x.values):
                 failures.append(f"{family} n={n}")
         words = [tuple(int(s) for s in w) for w in dyck(n)]
@@ -195,6 +199,9 @@ def main(argv: list[str] | None = None) -> None:
         print("  all equal" if not failures else f"  DIFFER: {', '.join(failures)}")
         return
     start = time.perf_counter()
+    empty = len(list(sage["Permutations"](0, avoiding=[[1, 2, 3]])))
+    print(f"  note: Sage's Permutations(0, avoiding=[[1, 2, 3]]) has {empty} element(s), "
+          f"Permutations(0) has {len(list(sage['Permutations'](0)))}; n = 0 is compared with the latter")
     failures = check_sets(sage, args.max_n)
     print(f"  sets equal to Sage's for n <= {args.max_n}: "
           f"{'all 11 families' if not failures else 'NO: ' + ', '.join(failures)} "

@@ -94,7 +94,7 @@ def family_class(family: str | type[CatalanObject]) -> type[CatalanObject]:
     >>> family_class("dyck")
     Traceback (most recent call last):
     ...
-    catalan.errors.UnknownFamily: unknown family 'dyck'; choose one of avoiding_123_permutation, ..., young_tableau
+    catalan.errors.UnknownFamily: unknown family 'dyck'; choose one of area_sequence, ..., young_tableau
     """
     if isinstance(family, str):
         try:

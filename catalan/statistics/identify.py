@@ -192,7 +192,7 @@ def identify(stat: Callable[[Any], int] | Mapping[Any, int] | Statistic | str,
     ...     return sum(1 for a, b in zip(c, c[1:]) if a and not b)
     >>> report = identify(empty_left, "binary_tree")
     >>> [str(m) for m in report.matches if m.family == "dyck_path" and m.relation == "equal"]
-    ['dyck_path.peaks via 1L0R', 'dyck_path.peaks via rotation -> contour']
+    ['dyck_path.peaks via 1L0R', 'dyck_path.peaks via rotation -> contour', 'dyck_path.peaks via natural_correspondence -> add_root -> contour']
     >>> str(report.matches[1])
     'binary_tree.canopy_zeros via itself  [user = n - x with x = that statistic]'
     >>> "avoiding_permutation.runs" in [f"{m.family}.{m.statistic}" for m in report.matches]

@@ -368,13 +368,14 @@ def test_convert_examples_and_routes():
 
 def test_convert_bad_input():
     t = catalan.BinaryTree.parse("[[.,.],.]")
-    with pytest.raises(ValueError, match="unknown family 'tree'; choose one of avoiding_123_permutation"):
+    with pytest.raises(ValueError, match="unknown family 'tree'; choose one of area_sequence, avoiding_123_permutation"):
         catalan.convert(t, "tree")
     with pytest.raises(InvalidRoute, match=r"unknown route step .LR.; a step is a family .*1L0R"):
         catalan.convert(t, "dyck_path", via="LR")
     with pytest.raises(InvalidRoute, match="no bijection joins 'binary_tree' and 'young_tableau'; "
                                            "from 'binary_tree' one can go to: dyck_path, "
-                                           "ordered_tree, triangulation"):
+                                           "ordered_forest, ordered_tree, segner_bracketing, "
+                                           "triangulation"):
         catalan.convert(t, "dyck_path", via=["young_tableau"])
     with pytest.raises(InvalidRoute, match="'stack_sorting' joins 'avoiding_permutation' and "
                                            "'dyck_path'; it cannot be applied to a 'binary_tree'"):
