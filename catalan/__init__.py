@@ -242,3 +242,17 @@ __all__ = [
     "verify",
     "zeta_map",
 ]
+
+# The module paths that moved in 0.2.0, as attributes (``catalan.ranking``): importing the old path
+# warns and gives the new module (:mod:`catalan._moved`).
+_MOVED_MODULES = frozenset({"arrays", "ascii_art", "biased_sampler", "drawing", "gray", "latex",
+                            "layout", "paper_sampler", "ranking", "registry", "sampling"})
+
+
+def __getattr__(name: str) -> object:
+    if name in _MOVED_MODULES:
+        import importlib
+
+        return importlib.import_module(f"catalan.{name}")
+    msg = f"module 'catalan' has no attribute {name!r}"
+    raise AttributeError(msg)

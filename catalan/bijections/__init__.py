@@ -7,7 +7,10 @@ cheapest chain of default bijections, or follows a named route; :func:`verify` c
 bijection exhaustively for small sizes. The modules group the maps by theme:
 :mod:`~catalan.bijections.words` (letter-by-letter recodings), :mod:`~catalan.bijections.trees`
 (contour, preorder degrees, rotation, ``1L0R``/``1R0L``, dual tree) and
-:mod:`~catalan.bijections.dyck` (matchings, tableaux, noncrossing partitions, stack sorting).
+:mod:`~catalan.bijections.dyck` (matchings, tableaux, noncrossing partitions, stack sorting). The
+maps of a family onto itself (zeta map, Kreweras complement, involutions) are in
+:mod:`~catalan.bijections.self_maps`, registered in :data:`AUTOMORPHISMS`
+(:mod:`~catalan.bijections.automorphism_registry`).
 
 >>> import catalan
 >>> t = catalan.OrderedTree.parse("[[[]][]]")
@@ -84,7 +87,6 @@ __all__ = [
     "kreweras_complement",
     "kreweras_complement_inverse",
     "lalanne_kreweras",
-    "maps",
     "ordered_tree_mirror",
     "register_automorphism",
     "register_bijection",
@@ -99,7 +101,17 @@ __all__ = [
     "zeta_map_inverse",
 ]
 
-maps = self_maps  # the module's name before it was renamed for what it holds
+
+def __getattr__(name: str) -> object:
+    # The modules renamed in 0.2.0 (maps -> self_maps, automorphisms -> automorphism_registry):
+    # importing the old path warns and gives the new module (catalan._moved).
+    if name in ("maps", "automorphisms"):
+        import importlib
+
+        return importlib.import_module(f"catalan.bijections.{name}")
+    msg = f"module 'catalan.bijections' has no attribute {name!r}"
+    raise AttributeError(msg)
+
 
 freeze_builtin_bijections()
 freeze_builtin_automorphisms()

@@ -222,7 +222,7 @@ def test_paper_sampler_is_a_deprecated_alias(monkeypatch):
     import catalan.samplers.biased as new
 
     monkeypatch.delitem(sys.modules, "catalan.paper_sampler", raising=False)
-    with pytest.warns(DeprecationWarning, match=r"renamed catalan\.samplers\.biased"):
+    with pytest.warns(DeprecationWarning, match=r"moved to catalan\.samplers\.biased"):
         old = importlib.import_module("catalan.paper_sampler")
     assert old.__all__ and all(getattr(old, name) is getattr(new, name) for name in old.__all__)
 

@@ -1,0 +1,9 @@
+"""Deprecated path of :mod:`catalan.display.latex` (moved in catalan 0.2.0; removed in 0.3.0).
+
+Importing ``catalan.latex`` warns (:class:`DeprecationWarning`) and gives the module
+:mod:`catalan.display.latex` itself; import from there, or the public names from :mod:`catalan`.
+"""
+
+from catalan._moved import moved_module
+
+moved_module(__name__, "catalan.display.latex")
