@@ -41,7 +41,7 @@ from catalan.bijections import (
 from catalan.display.ascii_art import ascii_art
 from catalan.display.drawing import draw, to_png, to_svg
 from catalan.display.latex import to_latex
-from catalan.errors import InvalidObject, TooLarge, UnknownFamily, WrongFamily
+from catalan.errors import CatalanError, InvalidObject, TooLarge, UnknownFamily, WrongFamily
 from catalan.facade import (
     FAMILIES,
     count,
@@ -136,6 +136,7 @@ __all__ = [
     "AvoidingPermutation",
     "Bijection",
     "BinaryTree",
+    "CatalanError",
     "CatalanObject",
     "DistributionTooCostly",
     "DyckPath",

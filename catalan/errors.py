@@ -1,15 +1,37 @@
 """The exception hierarchy of :mod:`catalan`.
 
-Every error about bad data is a :class:`ValueError`, so ``except ValueError`` catches them all;
-each concern has its own subclass so that callers can be precise.
+Every exception :mod:`catalan` defines subclasses :class:`CatalanError` (so that
+``except catalan.CatalanError`` catches them all) *and* the builtin that matches its concern, so
+code written against the builtins keeps working:
+
+- bad data is a :class:`ValueError` (:class:`InvalidObject`, :class:`UnknownFamily`, ...);
+- an object of the wrong family is a :class:`TypeError` (:class:`WrongFamily`);
+- a size or count over a limit is a :class:`TooLarge`, both a :class:`ValueError` and a
+  :class:`MemoryError`, raised before any work starts (:class:`~catalan.ArrayTooLarge`,
+  :class:`~catalan.LatticeTooLarge`, :class:`~catalan.DistributionTooCostly`; the planning
+  layer's limits too);
+- a failed verification is an :class:`AssertionError` (:class:`~catalan.VerificationError`).
+
+>>> import catalan
+>>> try:
+...     catalan.family_class("dyck")
+... except catalan.CatalanError as err:
+...     print(type(err).__name__, isinstance(err, ValueError))
+UnknownFamily True
+>>> issubclass(catalan.LatticeTooLarge, catalan.TooLarge) and issubclass(catalan.TooLarge, MemoryError)
+True
 """
 
 from __future__ import annotations
 
-__all__ = ["InvalidObject", "TooLarge", "UnknownFamily", "WrongFamily"]
+__all__ = ["CatalanError", "InvalidObject", "TooLarge", "UnknownFamily", "WrongFamily"]
 
 
-class InvalidObject(ValueError):
+class CatalanError(Exception):
+    """The root of every exception :mod:`catalan` defines (each also subclasses a builtin)."""
+
+
+class InvalidObject(CatalanError, ValueError):
     """Data that does not describe an object of the family it was given to.
 
     Each family has its own subclass (:class:`~catalan.InvalidDyckPath`, ...), raised by its
@@ -17,16 +39,18 @@ class InvalidObject(ValueError):
     """
 
 
-class UnknownFamily(ValueError):
+class UnknownFamily(CatalanError, ValueError):
     """A family name (or class) that is not registered in :data:`catalan.FAMILIES`."""
 
 
-class WrongFamily(TypeError):
+class WrongFamily(CatalanError, TypeError):
     """An object of another family than the one the function or statistic was made for."""
 
 
-class TooLarge(ValueError):
-    """A size or count whose result cannot fit in the memory limit (:func:`catalan.set_memory_limit`).
+class TooLarge(CatalanError, ValueError, MemoryError):
+    """A size or count whose work or result cannot fit a limit (:func:`catalan.set_memory_limit`).
 
-    Raised before any work starts; the message quotes the estimate and the limit.
+    The one root of the limits, in :mod:`catalan` and in the layers built on it: a
+    :class:`ValueError` (the argument is too large) and a :class:`MemoryError` (what it asks for
+    would not fit). Raised before any work starts; the message quotes the estimate and the limit.
     """

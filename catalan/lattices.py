@@ -34,6 +34,7 @@ from catalan.bijections.self_maps import (
     kreweras_complement_inverse,
 )
 from catalan.display.layout import binary_tree_layout
+from catalan.errors import CatalanError, TooLarge
 from catalan.families import BinaryTree, CatalanObject, DyckPath, NoncrossingPartition, family_class
 from catalan.families._preorder import tree_links
 
@@ -70,15 +71,15 @@ __all__ = [
 LATTICE_MAX_SIZE = 11
 
 
-class UnknownLattice(ValueError):
+class UnknownLattice(CatalanError, ValueError):
     """A lattice name that is not registered in :data:`LATTICES`."""
 
 
-class LatticeTooLarge(ValueError):
+class LatticeTooLarge(TooLarge):
     """A Hasse diagram larger than :data:`LATTICE_MAX_SIZE` allows."""
 
 
-class SizeMismatch(ValueError):
+class SizeMismatch(CatalanError, ValueError):
     """Two objects of different sizes given to a lattice's comparison, meet or join."""
 
 

@@ -15,6 +15,7 @@ from itertools import pairwise
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
+from catalan.errors import CatalanError
 from catalan.families import FAMILIES, CatalanObject, family_class
 from catalan.families._registry import add_unregister_guard
 
@@ -37,11 +38,11 @@ __all__ = [
 ]
 
 
-class UnknownBijection(ValueError):
+class UnknownBijection(CatalanError, ValueError):
     """A bijection name that is not registered in :data:`BIJECTIONS`."""
 
 
-class InvalidRoute(ValueError):
+class InvalidRoute(CatalanError, ValueError):
     """A ``via`` route of :func:`convert` that is not a path of the bijection graph."""
 
 

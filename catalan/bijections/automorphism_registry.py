@@ -16,6 +16,7 @@ from types import MappingProxyType
 from typing import Any
 
 from catalan.bijections._graph import BIJECTIONS
+from catalan.errors import CatalanError
 from catalan.families import family_class
 from catalan.families._registry import add_unregister_guard
 
@@ -30,7 +31,7 @@ __all__ = [
 ]
 
 
-class UnknownAutomorphism(ValueError):
+class UnknownAutomorphism(CatalanError, ValueError):
     """A map name that is not registered in :data:`AUTOMORPHISMS`."""
 
 

@@ -21,12 +21,13 @@ from dataclasses import dataclass
 from catalan._checks import check_size
 from catalan.bijections._graph import BIJECTIONS, Bijection, UnknownBijection
 from catalan.bijections.automorphism_registry import AUTOMORPHISMS, Automorphism
+from catalan.errors import CatalanError
 from catalan.families import family_class
 
 __all__ = ["BijectionCheck", "Counterexample", "VerificationError", "VerificationReport", "verify"]
 
 
-class VerificationError(AssertionError):
+class VerificationError(CatalanError, AssertionError):
     """Raised by :func:`verify` (when asked) if a bijection fails a check."""
 
 

@@ -40,6 +40,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from typing import Any
 
+from catalan.errors import CatalanError
 from catalan.families import (
     BinaryTree,
     CatalanObject,
@@ -57,7 +58,7 @@ __all__ = ["ORDERS", "UnknownOrder", "iter_binary_tree_rotations", "iter_dyck_gr
 ORDERS = ("lex", "gray")
 
 
-class UnknownOrder(ValueError):
+class UnknownOrder(CatalanError, ValueError):
     """An ``order`` name that is not one of :data:`ORDERS`."""
 
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
 
-from catalan.errors import WrongFamily
+from catalan.errors import CatalanError, WrongFamily
 from catalan.families import CatalanObject, family_class
 
 __all__ = [
@@ -26,11 +26,11 @@ __all__ = [
 ]
 
 
-class UnknownStatistic(ValueError):
+class UnknownStatistic(CatalanError, ValueError):
     """A statistic name that the family does not have, or a statistic of another family."""
 
 
-class InvalidStatisticValue(ValueError):
+class InvalidStatisticValue(CatalanError, ValueError):
     """A user's statistic that returned something other than an integer (see ``identify``)."""
 
 

@@ -20,6 +20,7 @@ import sympy
 
 from catalan._checks import check_size
 from catalan.bijections import BIJECTIONS
+from catalan.errors import TooLarge
 from catalan.families import CatalanObject, family_class
 from catalan.limits import check_fits
 from catalan.numbers import catalan_number, narayana_number
@@ -59,7 +60,7 @@ _QT_PAIRS = {("area", "bounce"): False, ("bounce", "area"): True,
              ("dinv", "area"): False, ("area", "dinv"): True}
 
 
-class DistributionTooCostly(ValueError):
+class DistributionTooCostly(TooLarge):
     """A distribution that only enumeration can compute, beyond the enumeration limit."""
 
 
