@@ -120,7 +120,9 @@ from catalan.statistics import (
     narayana_polynomial,
     q_catalan,
     qt_catalan,
+    register_statistic,
     statistic,
+    unregister_statistic,
 )
 
 __all__ = [
@@ -217,6 +219,7 @@ __all__ = [
     "register_bijection",
     "register_family",
     "register_lattice",
+    "register_statistic",
     "route",
     "sample",
     "sample_array",
@@ -240,9 +243,14 @@ __all__ = [
     "unregister_bijection",
     "unregister_family",
     "unregister_lattice",
+    "unregister_statistic",
     "verify",
     "zeta_map",
 ]
+
+# Installed plug-ins (entry-point group "catalan.families") load once catalan is whole, the first
+# time the families are listed or a name is missed (catalan.plugins).
+FAMILIES.enable_entry_points()
 
 # The module paths that moved in 0.2.0, as attributes (``catalan.ranking``): importing the old path
 # warns and gives the new module (:mod:`catalan._moved`).

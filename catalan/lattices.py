@@ -24,7 +24,6 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from itertools import combinations, pairwise
-from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from catalan._checks import check_size
@@ -37,6 +36,7 @@ from catalan.display.layout import binary_tree_layout
 from catalan.errors import CatalanError, TooLarge
 from catalan.families import BinaryTree, CatalanObject, DyckPath, NoncrossingPartition, family_class
 from catalan.families._preorder import tree_links
+from catalan.plugins import Registry
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -373,10 +373,10 @@ class Lattice:
     reference: str = ""
 
 
-_LATTICES: dict[str, Lattice] = {}
 
 #: Read-only mapping from each lattice name to its :class:`Lattice`, in registration order.
-LATTICES = MappingProxyType(_LATTICES)
+LATTICES: Registry[Lattice] = Registry("lattice", unknown=UnknownLattice)
+_LATTICES = LATTICES.entries  # the live table
 
 
 def register_lattice(spec: Lattice) -> Lattice:
@@ -396,7 +396,7 @@ def register_lattice(spec: Lattice) -> Lattice:
         msg = f"the lattice name {spec.name!r} is already registered"
         raise ValueError(msg)
     family_class(spec.family)  # raises UnknownFamily, listing the families
-    _LATTICES[spec.name] = spec
+    LATTICES.register(spec.name, spec)
     return spec
 
 
@@ -410,20 +410,11 @@ def unregister_lattice(name: str) -> Lattice:
     ValueError
         For a built-in lattice.
     """
-    spec = _get(name)
-    if name in _BUILTIN:
-        msg = f"{name!r} is a built-in lattice and cannot be unregistered"
-        raise ValueError(msg)
-    del _LATTICES[name]
-    return spec
+    return LATTICES.unregister(name)
 
 
 def _get(name: str) -> Lattice:
-    try:
-        return _LATTICES[name]
-    except (KeyError, TypeError):
-        msg = f"unknown lattice {name!r}; choose one of {', '.join(sorted(_LATTICES))}"
-        raise UnknownLattice(msg) from None
+    return LATTICES.lookup(name)
 
 
 register_lattice(Lattice(
@@ -435,7 +426,7 @@ register_lattice(Lattice(
 register_lattice(Lattice(
     "kreweras", "noncrossing_partition", kreweras_leq, kreweras_meet, kreweras_join,
     _kreweras_covers, "Kreweras, Discrete Math. 1 (1972)"))
-_BUILTIN = frozenset(_LATTICES)
+LATTICES.freeze_builtins()
 
 
 def lattice(name: str, n: int) -> nx.DiGraph:

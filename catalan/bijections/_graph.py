@@ -9,15 +9,15 @@ cheapest chain of default bijections (Dijkstra on ``cost``) or follows a named r
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from itertools import pairwise
-from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from catalan.errors import CatalanError
 from catalan.families import FAMILIES, CatalanObject, family_class
 from catalan.families._registry import add_unregister_guard
+from catalan.plugins import Registry
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -106,10 +106,9 @@ class Bijection:
                          self.cost, self.convention, self.reference, self.default)
 
 
-_BIJECTIONS: dict[str, Bijection] = {}
-
 #: Read-only mapping from each bijection name to its :class:`Bijection`, in registration order.
-BIJECTIONS: Mapping[str, Bijection] = MappingProxyType(_BIJECTIONS)
+BIJECTIONS: Registry[Bijection] = Registry("bijection", unknown=UnknownBijection)
+_BIJECTIONS = BIJECTIONS.entries  # the live table, read by the graph code below
 
 _GRAPH: list[Any] = [None]  # the cached DiGraph, rebuilt after each registration
 _ROUTES: dict[tuple[str, str], tuple[Callable[[Any], Any], ...]] = {}
@@ -154,7 +153,7 @@ def register_bijection(bijection: Bijection) -> Bijection:
                        f"{bijection.source!r} and {bijection.target!r}; register "
                        f"{bijection.name!r} with default=False")
                 raise ValueError(msg)
-    _BIJECTIONS[bijection.name] = bijection
+    BIJECTIONS.register(bijection.name, bijection)
     _invalidate()
     return bijection
 
@@ -171,22 +170,14 @@ def unregister_bijection(name: str) -> Bijection:
     ValueError
         For a built-in bijection.
     """
-    bijection = get_bijection(name)
-    if name in _BUILTIN:
-        msg = f"{name!r} is a built-in bijection and cannot be unregistered"
-        raise ValueError(msg)
-    del _BIJECTIONS[name]
+    bijection = BIJECTIONS.unregister(name)
     _invalidate()
     return bijection
 
 
-_BUILTIN: frozenset[str] = frozenset()
-
-
 def freeze_builtin_bijections() -> None:
     """Record the bijections registered so far as built in (called once, by :mod:`catalan.bijections`)."""
-    global _BUILTIN
-    _BUILTIN = frozenset(_BIJECTIONS)
+    BIJECTIONS.freeze_builtins()
 
 
 def _users(family: str) -> str | None:
@@ -209,11 +200,7 @@ def get_bijection(name: str) -> Bijection:
     UnknownBijection
         If no bijection has that name (the message lists them).
     """
-    try:
-        return _BIJECTIONS[name]
-    except KeyError:
-        msg = f"unknown bijection {name!r}; choose one of {', '.join(sorted(_BIJECTIONS))}"
-        raise UnknownBijection(msg) from None
+    return BIJECTIONS.lookup(name)
 
 
 def _graph() -> nx.DiGraph:

@@ -10,15 +10,15 @@ an involution).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass
-from types import MappingProxyType
 from typing import Any
 
 from catalan.bijections._graph import BIJECTIONS
 from catalan.errors import CatalanError
 from catalan.families import family_class
 from catalan.families._registry import add_unregister_guard
+from catalan.plugins import Registry
 
 __all__ = [
     "AUTOMORPHISMS",
@@ -88,12 +88,9 @@ class Automorphism:
         return self.family
 
 
-_AUTOMORPHISMS: dict[str, Automorphism] = {}
-
 #: Read-only mapping from each map name to its :class:`Automorphism`, in registration order.
-AUTOMORPHISMS: Mapping[str, Automorphism] = MappingProxyType(_AUTOMORPHISMS)
-
-_BUILTIN: set[str] = set()
+AUTOMORPHISMS: Registry[Automorphism] = Registry("map", unknown=UnknownAutomorphism)
+_AUTOMORPHISMS = AUTOMORPHISMS.entries  # the live table
 
 
 def register_automorphism(automorphism: Automorphism) -> Automorphism:
@@ -118,8 +115,7 @@ def register_automorphism(automorphism: Automorphism) -> Automorphism:
     if order is not None and (not isinstance(order, int) or isinstance(order, bool) or order < 1):
         msg = f"order must be an integer >= 1 or None, got {order!r}"
         raise ValueError(msg)
-    _AUTOMORPHISMS[automorphism.name] = automorphism
-    return automorphism
+    return AUTOMORPHISMS.register(automorphism.name, automorphism)
 
 
 def unregister_automorphism(name: str) -> Automorphism:
@@ -132,12 +128,7 @@ def unregister_automorphism(name: str) -> Automorphism:
     ValueError
         For a map that ships with :mod:`catalan`.
     """
-    automorphism = get_automorphism(name)
-    if name in _BUILTIN:
-        msg = f"{name!r} is a built-in map and cannot be unregistered"
-        raise ValueError(msg)
-    del _AUTOMORPHISMS[name]
-    return automorphism
+    return AUTOMORPHISMS.unregister(name)
 
 
 def get_automorphism(name: str) -> Automorphism:
@@ -150,11 +141,7 @@ def get_automorphism(name: str) -> Automorphism:
     ...
     catalan.bijections.automorphism_registry.UnknownAutomorphism: unknown map 'zeta_map'; choose one of ...
     """
-    try:
-        return _AUTOMORPHISMS[name]
-    except KeyError:
-        msg = f"unknown map {name!r}; choose one of {', '.join(sorted(_AUTOMORPHISMS))}"
-        raise UnknownAutomorphism(msg) from None
+    return AUTOMORPHISMS.lookup(name)
 
 
 def _users(family: str) -> str | None:
@@ -171,4 +158,4 @@ add_unregister_guard(_users)
 
 def freeze_builtin_automorphisms() -> None:
     """Record the maps registered at import time as built in (called once by the package)."""
-    _BUILTIN.update(_AUTOMORPHISMS)
+    AUTOMORPHISMS.freeze_builtins()

@@ -11,27 +11,36 @@ still in use without importing that layer.
 from __future__ import annotations
 
 from collections.abc import Callable
-from types import MappingProxyType
 
 from catalan.errors import UnknownFamily
 from catalan.families._base import CatalanObject
+from catalan.plugins import Registry
 
 __all__ = ["FAMILIES", "add_unregister_guard", "family_class", "freeze_builtin_families",
            "register_family", "unregister_family"]
 
-_FAMILIES: dict[str, type[CatalanObject]] = {}
 
-#: Read-only mapping from each family name to its class, in registration order.
-FAMILIES = MappingProxyType(_FAMILIES)
+def _adopt(name: str, cls: object) -> None:
+    """Register the class an entry point of group ``catalan.families`` names, under its name."""
+    if getattr(cls, "family", None) != name:
+        msg = (f"the entry point {name!r} names {cls!r}, whose family name is "
+               f"{getattr(cls, 'family', None)!r}; the two must agree")
+        raise ValueError(msg)
+    register_family(cls)  # type: ignore[arg-type]
 
-_BUILTIN: frozenset[str] = frozenset()
 
-# Each guard returns why a family cannot be unregistered (a sentence), or None.
-_GUARDS: list[Callable[[str], str | None]] = []
+#: Read-only mapping from each family name to its class, in registration order; it includes the
+#: families that installed plug-ins declare in the entry-point group ``catalan.families``.
+FAMILIES: Registry[type[CatalanObject]] = Registry("family", unknown=UnknownFamily,
+                                                   group="catalan.families", adopt=_adopt)
 
 
 def register_family(cls: type[CatalanObject]) -> type[CatalanObject]:
     """Add a family class to :data:`FAMILIES` under its ``family`` name (usable as a decorator).
+
+    An installed distribution can declare its families in the entry-point group
+    ``catalan.families`` (``my_family = my_package.module:MyFamily``); they are registered the
+    first time the families are listed or a name is not found.
 
     Raises
     ------
@@ -43,22 +52,21 @@ def register_family(cls: type[CatalanObject]) -> type[CatalanObject]:
     if not (isinstance(cls, type) and issubclass(cls, CatalanObject) and isinstance(name, str)):
         msg = f"{cls!r} is not a CatalanObject subclass with a 'family' name"
         raise ValueError(msg)
-    if _FAMILIES.get(name, cls) is not cls:
-        msg = f"the family name {name!r} is already registered for {_FAMILIES[name].__name__}"
+    other = FAMILIES.entries.get(name, cls)
+    if other is not cls:
+        msg = f"the family name {name!r} is already registered for {other.__name__}"
         raise ValueError(msg)
-    _FAMILIES[name] = cls
-    return cls
+    return FAMILIES.register(name, cls)
 
 
 def freeze_builtin_families() -> None:
     """Record the families registered so far as built in (called once, by :mod:`catalan.families`)."""
-    global _BUILTIN
-    _BUILTIN = frozenset(_FAMILIES)
+    FAMILIES.freeze_builtins()
 
 
 def add_unregister_guard(guard: Callable[[str], str | None]) -> None:
     """Make :func:`unregister_family` ask ``guard(name)`` first: a sentence refuses, None allows."""
-    _GUARDS.append(guard)
+    FAMILIES.add_unregister_guard(guard)
 
 
 def unregister_family(family: str | type[CatalanObject]) -> type[CatalanObject]:
@@ -74,16 +82,7 @@ def unregister_family(family: str | type[CatalanObject]) -> type[CatalanObject]:
     ValueError
         For a built-in family or one still used by a bijection.
     """
-    cls = family_class(family)
-    if cls.family in _BUILTIN:
-        msg = f"{cls.family!r} is a built-in family and cannot be unregistered"
-        raise ValueError(msg)
-    for guard in _GUARDS:
-        reason = guard(cls.family)
-        if reason is not None:
-            raise ValueError(reason)
-    del _FAMILIES[cls.family]
-    return cls
+    return FAMILIES.unregister(family_class(family).family)
 
 
 def family_class(family: str | type[CatalanObject]) -> type[CatalanObject]:
@@ -97,13 +96,7 @@ def family_class(family: str | type[CatalanObject]) -> type[CatalanObject]:
     catalan.errors.UnknownFamily: unknown family 'dyck'; choose one of avoiding_permutation, binary_tree, dyck_path, lattice_path, lukasiewicz_word, noncrossing_matching, noncrossing_partition, ordered_tree, parentheses, triangulation, young_tableau
     """
     if isinstance(family, str):
-        try:
-            return _FAMILIES[family]
-        except KeyError:
-            msg = f"unknown family {family!r}; choose one of {', '.join(sorted(_FAMILIES))}"
-            raise UnknownFamily(msg) from None
-    if isinstance(family, type) and family in _FAMILIES.values():
+        return FAMILIES.lookup(family)
+    if isinstance(family, type) and family in FAMILIES.entries.values():
         return family
-    shown = repr(family) if len(repr(family)) <= 80 else f"{repr(family)[:77]}..."
-    msg = f"unknown family {shown}; choose one of {', '.join(sorted(_FAMILIES))}"
-    raise UnknownFamily(msg)
+    raise UnknownFamily(FAMILIES.unknown_message(family))

@@ -18,8 +18,10 @@ from catalan.statistics.base import (
     InvalidStatisticValue,
     Statistic,
     UnknownStatistic,
+    freeze_builtin_statistics,
     register_statistic,
     statistic,
+    unregister_statistic,
 )
 from catalan.statistics.carried import CARRIED, RELATIONS, Carried, Relation, carried_from
 from catalan.statistics.distributions import (
@@ -66,4 +68,7 @@ __all__ = [
     "register_statistic",
     "statistic",
     "trees",
+    "unregister_statistic",
 ]
+
+freeze_builtin_statistics()

@@ -15,14 +15,18 @@ from typing import Any
 
 from catalan.errors import CatalanError, WrongFamily
 from catalan.families import CatalanObject, family_class
+from catalan.families._registry import add_unregister_guard
+from catalan.plugins import Registry
 
 __all__ = [
     "STATISTICS",
     "InvalidStatisticValue",
     "Statistic",
     "UnknownStatistic",
+    "freeze_builtin_statistics",
     "register_statistic",
     "statistic",
+    "unregister_statistic",
 ]
 
 
@@ -89,10 +93,21 @@ class Statistic:
         return (self.func.__doc__ or self.description).strip()
 
 
-_TABLE: dict[str, dict[str, Statistic]] = {}
+# family name -> the registry of its statistics (a catalan.plugins.Registry each)
+_TABLE: dict[str, Registry[Statistic]] = {}
 
 #: Read-only mapping ``family name -> statistic name -> Statistic``, in registration order.
 STATISTICS: Mapping[str, Mapping[str, Statistic]] = MappingProxyType(_TABLE)
+
+
+def _table(family: str) -> Registry[Statistic]:
+    table = _TABLE.get(family)
+    if table is None:
+        table = _TABLE[family] = Registry(
+            f"statistic of {family}", unknown=UnknownStatistic,
+            unknown_message=lambda name, choices: (f"{family} has no statistic {name!r}; choose "
+                                                   f"one of {', '.join(choices) or 'none registered'}"))
+    return table
 
 
 def register_statistic(family: str | type[CatalanObject], name: str, func: Callable[[Any], int],
@@ -110,13 +125,55 @@ def register_statistic(family: str | type[CatalanObject], name: str, func: Calla
     if not (isinstance(name, str) and name.isidentifier()):
         msg = f"a statistic name must be an identifier, got {name!r}"
         raise ValueError(msg)
-    table = _TABLE.setdefault(fam, {})
-    if name in table:
+    table = _table(fam)
+    if name in table.entries:
         msg = f"{fam} already has a statistic named {name!r}"
         raise ValueError(msg)
-    stat = Statistic(fam, name, func, description)
-    table[name] = stat
-    return stat
+    return table.register(name, Statistic(fam, name, func, description))
+
+
+def unregister_statistic(family: str | type[CatalanObject], name: str) -> Statistic:
+    """Remove a statistic added by :func:`register_statistic` and return it (built-ins stay).
+
+    Raises
+    ------
+    catalan.UnknownFamily
+        If the family is not registered.
+    UnknownStatistic
+        If the family has no such statistic (the message lists those it has).
+    ValueError
+        For a statistic that ships with :mod:`catalan`.
+
+    Examples
+    --------
+    >>> import catalan
+    >>> s = catalan.register_statistic("dyck_path", "first_up_run", lambda p: p.steps.index(0),
+    ...                                "up steps before the first down step")
+    >>> catalan.unregister_statistic("dyck_path", "first_up_run") is s
+    True
+    >>> "first_up_run" in catalan.STATISTICS["dyck_path"]
+    False
+    """
+    fam = family_class(family).family
+    return _table(fam).unregister(name)
+
+
+def freeze_builtin_statistics() -> None:
+    """Record the statistics registered so far as built in (called once by the package)."""
+    for table in _TABLE.values():
+        table.freeze_builtins()
+
+
+def _users(family: str) -> str | None:
+    """Why ``family`` cannot be unregistered: the statistics registered on it (or None)."""
+    names = list(_TABLE.get(family, {}))
+    if not names:
+        return None
+    return (f"the family {family!r} still has the statistic(s) {', '.join(names)}; unregister "
+            "them first (catalan.unregister_statistic)")
+
+
+add_unregister_guard(_users)
 
 
 def statistic(family: str | type[CatalanObject], name: str | Statistic) -> Statistic:
@@ -146,10 +203,4 @@ def statistic(family: str | type[CatalanObject], name: str | Statistic) -> Stati
                    f"{fam} has: {', '.join(sorted(_TABLE.get(fam, {}))) or 'none'}")
             raise UnknownStatistic(msg)
         return name
-    stats = _TABLE.get(fam, {})
-    try:
-        return stats[name]
-    except (KeyError, TypeError):
-        names = ", ".join(sorted(stats)) or "none registered"
-        msg = f"{fam} has no statistic {name!r}; choose one of {names}"
-        raise UnknownStatistic(msg) from None
+    return _table(fam).lookup(name)

@@ -157,7 +157,7 @@ def test_verify_reports_missed_target():
 
     bijection = Bijection("half", "dyck_path", "parentheses", _to_paren, _from_paren)
     with pytest.MonkeyPatch.context() as patch:
-        patch.setitem(registry._FAMILIES, "dyck_path", Half)
+        patch.setitem(registry.FAMILIES.entries, "dyck_path", Half)
         report = catalan.verify(3, [bijection])
     ce = report.failures[0].counterexample
     assert (ce.n, ce.check) == (2, "onto") and str(ce.obj) == "(())"
