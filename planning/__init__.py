@@ -11,7 +11,7 @@ programming, ten swarm optimizers behind one ask/tell interface, and the study r
 (True, 72.97)
 """
 
-from catalan._version import __version__
+from catalan import __version__
 from planning.errors import (
     InvalidCell,
     InvalidLeg,

@@ -94,7 +94,10 @@ from catalan.limits import check_fits
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
-__all__ = ["OFFSETS", "LukasiewiczState", "check_offset", "sample_lukasiewicz"]
+# check_alpha, check_offset, factor_table, climb_block and lukasiewicz_targets are public: the
+# planning layer's path sampler runs the same climb (planning.lattice.sampler).
+__all__ = ["OFFSETS", "LukasiewiczState", "check_alpha", "check_offset", "climb_block",
+           "factor_table", "lukasiewicz_targets", "sample_lukasiewicz"]
 
 #: The two readings of the sampler's index (module docstring): ``1`` uses ``(i - 1)/n``
 #: (Algorithm 1, the default), ``0`` uses ``i/n`` (equation 13 with ``x_i = i``).

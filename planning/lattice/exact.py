@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import check_size
+from catalan.checks import check_size
 from planning._checks import check_choice
 from planning.lattice.frame import COLLISIONS, SIDES, Frame, check_query, path_class_arg
 from planning.lattice.sampler import PathResult, cached_frame

@@ -42,7 +42,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import check_size
+from catalan.checks import check_size
 from catalan.samplers.biased import check_alpha, check_offset, climb_block, factor_table
 from planning._checks import check_choice
 from planning.lattice.frame import COLLISIONS, Frame, path_class_arg

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from catalan._version import __version__
+from catalan import __version__
 from planning.study import statistics
 from planning.study.store import write_atomic
 

@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from catalan._version import __version__
+from catalan import __version__
 from catalan.samplers.biased import check_offset
 from planning._checks import brief_repr, check_choice, check_count
 from planning.errors import (
