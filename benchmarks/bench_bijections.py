@@ -22,7 +22,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import numpy as np
-from _timing import median_time, report
+from _timing import median_time, report, sized
 
 import catalan
 
@@ -80,7 +80,7 @@ def main() -> None:
     dyck_word = _sage()
     if dyck_word is None:
         print("passagemath-combinat is not importable: printing our figures alone")
-    for n, count in ((10, 20), (1000, 5)):
+    for n, count in sized(((10, 20), (1000, 5)), ((10, 2), (40, 1))):
         paths = _random_paths(n, count, seed=n)
         words = None if dyck_word is None else [dyck_word(list(p.steps)) for p in paths]
         if words is not None:

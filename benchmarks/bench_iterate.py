@@ -12,12 +12,13 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from _timing import median_time, report
+from _timing import median_time, report, sized
 
 import catalan
 
 CASES = [("dyck_path", 12, "DyckWords", 12), ("ordered_tree", 11, "OrderedTrees", 12),
          ("binary_tree", 10, "BinaryTrees", 10)]
+CASES = sized(CASES, [(family, 4, name, 4) for family, _, name, _ in CASES])
 
 
 def _sage():

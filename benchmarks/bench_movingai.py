@@ -48,6 +48,9 @@ from pathlib import Path
 
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _timing import QUICK
+
 import planning
 from planning import GridMap, read_scenarios
 from planning.search.anyangle import visibility_graph
@@ -259,13 +262,19 @@ def main(argv: list[str] | None = None) -> None:
         return
     began = time.perf_counter()
     count = args.queries if args.queries is not None else (20 if args.quick else 100)
+    if QUICK:  # run_all.py --quick: two scenarios and one query on one other map
+        count = 1
     names = ("pathfinding A*", "grid optimum", "coarse route", "plan", "any-angle ref.")
     scenarios = read_scenarios(SHARED / SCENARIO)
     ost = load_map(SHARED / scenarios[0].map)
     chosen = scenarios[::10] if args.quick else scenarios
+    if QUICK:
+        chosen = scenarios[:2]
     groups = [(f"ost003d, {len(chosen)} .scen", [(ost, [(s.start, s.goal, s.optimal_length)
                                                         for s in chosen])])]
     others = sorted(p for p in SHARED.glob("*.map") if p.name != scenarios[0].map)
+    if QUICK:
+        others = others[:1]
     seeds = np.random.SeedSequence(SEED).spawn(len(others))
     jobs = []
     for path, seed in zip(others, seeds, strict=True):

@@ -20,11 +20,11 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _timing import median_time, report
+from _timing import median_time, report, sized
 
 from planning import OPTIMIZERS, minimize, minimize_many
 
-RUNS, BUDGET, POP = 20, 1000, 10
+RUNS, BUDGET, POP = sized((20, 1000, 10), (2, 40, 10))
 BOUNDS = [(-5.0, 5.0)]
 
 

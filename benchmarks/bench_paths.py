@@ -24,12 +24,12 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _timing import median_time, report
+from _timing import QUICK, median_time, report, sized
 
 from planning import GridMap, optimal_path, sample_paths
 from planning.lattice.sampler import _cached_frame
 
-N, BATCH, PLAIN = 50, 100_000, 2_000
+N, BATCH, PLAIN = sized((50, 100_000, 2_000), (50, 200, 10))
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 BERLIN = SHARED / "data" / "movingai" / "Berlin_1_256.map"
 
@@ -118,6 +118,8 @@ def main() -> None:
     bench_sampling("empty map, alpha=1: every path complete", empty, 1.0, rng)
 
     report_optimal(f"optimal_path N={N} segment", grid, label, goal_ms=10)
+    if QUICK:
+        return  # (the 256 x 256 maps take seconds even once)
     blocked, start, goal, label = map256()
     big = GridMap.from_array(blocked, start=start, goal=goal)
     report_optimal("optimal_path 256 x 256 segment", big, label, goal_ms=2000)
@@ -126,16 +128,16 @@ def main() -> None:
 
 
 def report_optimal(title: str, grid: GridMap, label: str, *, goal_ms: float,
-                   family: str = "diagonal") -> None:
+                   path_class: str = "diagonal") -> None:
     """Cold (the map's tables built in the call) and warm (cached tables) timings."""
     def cold() -> None:
         _cached_frame.cache_clear()
-        optimal_path(grid, path_class=family)
+        optimal_path(grid, path_class=path_class)
 
     cold_ms = median_time(cold, repeat=5) * 1e3
-    optimal_path(grid, path_class=family)
-    warm_ms = median_time(lambda: optimal_path(grid, path_class=family), repeat=5) * 1e3
-    best = optimal_path(grid, path_class=family)
+    optimal_path(grid, path_class=path_class)
+    warm_ms = median_time(lambda: optimal_path(grid, path_class=path_class), repeat=5) * 1e3
+    best = optimal_path(grid, path_class=path_class)
     outcome = f"length {best.length:.3f}" if best.feasible else best.reason
     print(f"{title}: {cold_ms:.1f} ms cold, {warm_ms:.1f} ms warm (goal <= {goal_ms} ms)\n"
           f"  ({label}, start {grid.start}, goal {grid.goal}; {outcome})")

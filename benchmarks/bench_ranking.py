@@ -23,7 +23,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import numpy as np
-from _timing import median_time, report
+from _timing import median_time, report, sized
 
 import catalan
 
@@ -45,7 +45,7 @@ def _consume(iterable) -> int:
 
 def _rank_unrank(sage) -> None:
     print("rank / unrank of Dyck paths, microseconds per call (median over the same indices)")
-    for n in (10, 1000):
+    for n in sized((10, 1000), (10, 40)):
         total = catalan.catalan_number(n)
         rng = np.random.default_rng(n)
         if n == 10:
@@ -79,7 +79,7 @@ def _rank_unrank(sage) -> None:
             for label, value in (("unrank", ours_unrank), ("rank", ours_rank)):
                 print(f"{label + f' dyck_path n={n}':<48} ours {value:>14,.1f} us/call    "
                       "Sage: not run (it iterates up to the index)")
-    n = 10_000
+    n = sized(10_000, 50)
     index = catalan.catalan_number(n) // 3
     path = catalan.unrank("dyck_path", n, index)
     t_unrank = median_time(lambda: catalan.unrank("dyck_path", n, index), repeat=3)
@@ -90,13 +90,13 @@ def _rank_unrank(sage) -> None:
 
 def _arrays(sage) -> None:
     print("enumerate_array: Dyck words per second (the whole packed uint64 array)")
-    for n in (14, 15, 16):
+    for n in sized((14, 15, 16), (6,)):
         total = catalan.catalan_number(n)
         ours = total / median_time(lambda n=n: catalan.enumerate_array("dyck_path", n), repeat=3)
         theirs = None
         if sage is not None:
             parent = sage[1](n)
-            k = 50_000
+            k = sized(50_000, 100)
             theirs = k / median_time(lambda p=parent, k=k: _consume(islice(iter(p), k)), repeat=3)
         report(f"enumerate_array dyck_path n={n}", ours, theirs, unit="words/s",
                higher_is_better=True, baseline_name="Sage iterate DyckWords")
@@ -104,7 +104,7 @@ def _arrays(sage) -> None:
 
 def _gray() -> None:
     print("Gray-order iteration, objects per second (no Sage counterpart; ours alone)")
-    n = 13
+    n = sized(13, 5)
     total = catalan.catalan_number(n)
     cases = [
         ("dyck cool-lex, reused buffer", lambda: _consume(catalan.iter_dyck_gray(n, reuse=True))),
@@ -117,7 +117,7 @@ def _gray() -> None:
     for label, func in cases:
         rate = total / median_time(func, repeat=3)
         print(f"{label + f' n={n}':<48} ours {rate:>14,.1f} obj/s")
-    m = 12
+    m = sized(12, 5)
     rate = catalan.catalan_number(m) / median_time(
         lambda: _consume(catalan.iterate("binary_tree", m, order="gray")), repeat=3)
     print(f"{f'binary_tree rotations, order=gray n={m}':<48} ours {rate:>14,.1f} obj/s")
@@ -127,7 +127,7 @@ def _gray() -> None:
 
 def _sample(sage) -> None:
     print("uniform sampling, milliseconds per object")
-    n = 10_000
+    n = sized(10_000, 50)
     rng = np.random.default_rng(0)
     ours = median_time(lambda: catalan.sample("dyck_path", n, rng=rng), repeat=7, number=5) * 1e3
     theirs = None
@@ -136,10 +136,10 @@ def _sample(sage) -> None:
         theirs = median_time(parent.random_element, repeat=5) * 1e3
     report(f"sample dyck_path n={n}", ours, theirs, unit="ms", higher_is_better=False,
            baseline_name="Sage random_element")
-    big = 10**6
+    big = sized(10**6, 100)
     t = median_time(lambda: catalan.sample("dyck_path", big, rng=rng), repeat=3)
     print(f"{'sample dyck_path n=10^6':<48} ours {t * 1e3:,.1f} ms (no baseline)")
-    t = median_time(lambda: catalan.sample_array(10, rng=rng, size=100_000), repeat=3)
+    t = median_time(lambda: catalan.sample_array(10, rng=rng, size=sized(100_000, 100)), repeat=3)
     print(f"{'sample_array n=10, 100,000 words':<48} ours {100_000 / t:,.0f} words/s (no baseline)")
 
 

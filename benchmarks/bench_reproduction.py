@@ -19,16 +19,24 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _timing import median_time
+from _timing import QUICK, median_time
 
 from planning import ENCODINGS
 from planning.cli import main as cli_main
 from planning.study import Study, write_report
 from planning.study.compare import best_method
 
+# --quick (run_all.py): one map, one run, a tiny budget; the full study otherwise
+SMALL = {"maps": ["map01"], "runs": 1, "budget": 20} if QUICK else {}
+SMALL_ARGS = ["--maps", "map01", "--runs", "1", "--budget", "20", "--no-report", "--workers", "1"] if QUICK else []
+
 
 def report_times() -> None:
-    result = Study().run(workers=2)
+    result = Study(**SMALL).run(workers=1 if QUICK else 2)
+    if QUICK:  # the report's figures take most of a quick run: written once, in one process
+        with tempfile.TemporaryDirectory() as tmp:
+            write_report(result, tmp, progress=False, workers=1)
+        return
     with tempfile.TemporaryDirectory() as tmp:
         two = median_time(lambda: write_report(result, tmp, progress=False, workers=2),
                           repeat=3)
@@ -41,7 +49,7 @@ def report_times() -> None:
 def command_time() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         start = time.perf_counter()
-        cli_main(["study", "--workers", "2", "-o", str(Path(tmp) / "s")])
+        cli_main(["study", "--workers", "2", "-o", str(Path(tmp) / "s"), *SMALL_ARGS])
         wall = time.perf_counter() - start
     print(f"catalan-plan study --workers 2 (compute and report): {wall:.1f} s (goal <= 30 s)")
 
@@ -49,7 +57,7 @@ def command_time() -> None:
 def encodings() -> None:
     rows = []
     for name in ENCODINGS:
-        result = Study(encoding=name).run(workers=2)
+        result = Study(encoding=name, **SMALL).run(workers=1 if QUICK else 2)
         method, solved, median, worst = best_method(result)
         rows.append((name, method, solved, median, worst))
         print(f"encoding {name!r}: best method {method}, {solved}/20 maps solved in every run, "

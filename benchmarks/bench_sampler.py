@@ -16,11 +16,11 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _timing import median_time, report
+from _timing import median_time, report, sized
 
 from catalan import sample_lukasiewicz
 
-N, BATCH, PLAIN = 50, 100_000, 2_000
+N, BATCH, PLAIN = sized((50, 100_000, 2_000), (50, 200, 10))
 
 
 def plain_words(count: int, alpha: float, rng: np.random.Generator) -> list[list[int]]:

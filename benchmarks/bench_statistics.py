@@ -24,7 +24,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from _timing import median_time, report
+from _timing import median_time, report, sized
 
 import catalan
 from catalan.statistics import distribution_method
@@ -98,7 +98,7 @@ def main(argv: list[str] | None = None) -> None:
     if "--stats" in argv:
         k = argv.index("--stats")
         names, argv = argv[k + 1:], argv[:k]
-    sizes = [int(a) for a in argv] or list(range(10, 15))
+    sizes = [int(a) for a in argv] or sized(list(range(10, 15)), [5])
     sage = _sage()
     if sage is None:
         print("SageMath (passagemath-combinat) is not installed: timing ours only")

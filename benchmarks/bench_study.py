@@ -22,15 +22,15 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _timing import median_time, report
+from _timing import QUICK, median_time, report, sized
 
 from planning import benchmark_maps, plan, sample_paths
 from planning.planner import ALPHA_BOUNDS
 from planning.study import Study
 from planning.study.seeding import cell_seed
 
-MAPS = ["map01", "map07", "map11", "map20"]
-RUNS, BUDGET = 20, 1000
+MAPS = sized(["map01", "map07", "map11", "map20"], ["map01"])
+RUNS, BUDGET = sized((20, 1000), (1, 20))
 
 
 def per_eval_study(**run_options: object) -> float:
@@ -42,7 +42,7 @@ def per_eval_study(**run_options: object) -> float:
 def per_path_sampling() -> float:
     maps = benchmark_maps()
     rng = np.random.default_rng(0)
-    size = 200_000
+    size = sized(200_000, 100)
     alphas = rng.uniform(*ALPHA_BOUNDS, size=size)
 
     def sample() -> None:
@@ -55,7 +55,7 @@ def per_path_sampling() -> float:
 def per_eval_plan() -> float:
     maps = benchmark_maps()
     methods = list(Study().methods)
-    runs = 2
+    runs = sized(2, 1)
 
     def one_at_a_time() -> None:
         for name in MAPS:
@@ -81,6 +81,8 @@ def main() -> None:
     report("plan(), one run at a time", single * 1e6, bare * 1e6, unit="us/eval",
            higher_is_better=False, baseline_name="bare sample_paths")
     print(f"(cost ratio study / bare sample_paths: {ours / bare:.2f}x, goal <= 3x)")
+    if QUICK:
+        return  # (the full study takes tens of seconds)
     study = Study()
     start = time.perf_counter()
     study.run(workers=2)

@@ -3,17 +3,26 @@
 Each benchmark times our code and its named baseline in the same process run and prints both
 figures and their ratio (medians of repeated timings). ``python benchmarks/run_all.py NAME ...``
 runs only the modules whose name contains one of the given words.
+
+``--quick`` runs every benchmark end to end at tiny sizes with one timing per figure (seconds in
+all; baselines that are not installed are skipped as in a full run): the figures mean nothing,
+but a benchmark that no longer runs fails. ``make test`` runs it (tests/test_benchmarks.py).
+``make bench`` runs the full suite.
 """
 
 from __future__ import annotations
 
 import importlib.util
+import os
 import sys
 import time
 from pathlib import Path
 
 
 def main(argv: list[str]) -> int:
+    if "--quick" in argv:
+        argv = [a for a in argv if a != "--quick"]
+        os.environ["CATALAN_BENCH_QUICK"] = "1"  # read by _timing when the first module loads
     here = Path(__file__).resolve().parent
     for path in sorted(here.glob("bench_*.py")):
         if argv and not any(word in path.stem for word in argv):
