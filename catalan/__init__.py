@@ -11,6 +11,9 @@ statistics and drawings.
 '4-gon: 0-2'
 """
 
+import sys
+import types
+
 from catalan._version import __version__
 from catalan.bijections import (
     AUTOMORPHISMS,
@@ -254,8 +257,8 @@ FAMILIES.enable_entry_points()
 
 # The module paths that moved in 0.2.0, as attributes (``catalan.ranking``): importing the old path
 # warns and gives the new module (:mod:`catalan._moved`).
-_MOVED_MODULES = frozenset({"arrays", "ascii_art", "biased_sampler", "drawing", "gray", "latex",
-                            "layout", "paper_sampler", "ranking", "registry", "sampling"})
+_MOVED_MODULES = frozenset({"arrays", "biased_sampler", "drawing", "gray", "latex", "layout",
+                            "paper_sampler", "ranking", "registry", "sampling"})
 
 
 def __getattr__(name: str) -> object:
@@ -265,3 +268,17 @@ def __getattr__(name: str) -> object:
         return importlib.import_module(f"catalan.{name}")
     msg = f"module 'catalan' has no attribute {name!r}"
     raise AttributeError(msg)
+
+
+class _Package(types.ModuleType):
+    """catalan's module type: ``import catalan.ascii_art`` (the deprecated module path) must not
+    replace the function :func:`catalan.ascii_art` with the module, as the import system does
+    for a submodule it loads."""
+
+    def __setattr__(self, name: str, value: object) -> None:
+        if name == "ascii_art" and isinstance(value, types.ModuleType):
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package

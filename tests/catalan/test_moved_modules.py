@@ -29,7 +29,7 @@ MOVED = {
 def _forget(monkeypatch, old):
     monkeypatch.delitem(sys.modules, old, raising=False)
     parent, _, child = old.rpartition(".")
-    if child in vars(sys.modules[parent]):  # (hasattr would import the old path)
+    if isinstance(vars(sys.modules[parent]).get(child), type(sys)):  # (hasattr would import it)
         monkeypatch.delattr(sys.modules[parent], child)
 
 
@@ -49,6 +49,13 @@ def test_the_old_path_as_an_attribute_warns(monkeypatch, old):
     with pytest.warns(DeprecationWarning, match=rf"moved to {MOVED[old]}"):
         module = getattr(sys.modules[parent], child)
     assert module is importlib.import_module(MOVED[old])
+
+
+def test_importing_the_old_ascii_art_module_keeps_the_function(monkeypatch):
+    _forget(monkeypatch, "catalan.ascii_art")
+    with pytest.warns(DeprecationWarning, match="catalan.display.ascii_art"):
+        import catalan.ascii_art
+    assert callable(catalan.ascii_art) and catalan.ascii_art is sys.modules["catalan.display.ascii_art"].ascii_art
 
 
 def test_names_from_the_old_path(monkeypatch):
