@@ -19,10 +19,12 @@ What counts as an edge ``a -> b``:
   take part in an import cycle at run time.
 
 **No private name across modules**: a name with a leading underscore is private to the module
-that defines it; a helper that several modules use is a public name of the module that owns it
-(private modules such as ``catalan.families._base`` are fine: the rule is about names). The
-trusted constructors are class attributes (``cls._from_trusted``, documented on
-:class:`catalan.families.CatalanObject`), not imported names.
+that defines it; a helper that several modules use is a public name of the module that owns it.
+Caught however it is reached: imported (absolutely or relatively) or read as an attribute of a
+module (``grid._validate_blocked``). A private module is private to its package root: within
+catalan, ``catalan.families._base`` is fine; planning may not import any private module of
+catalan (``catalan._checks``), nor the reverse. The trusted constructors are class attributes
+(``cls._from_trusted``, documented on :class:`catalan.families.CatalanObject`), not module names.
 """
 
 from __future__ import annotations
@@ -138,35 +140,146 @@ def test_no_import_cycle(package: str) -> None:
         pytest.fail(msg)
 
 
-def private_imports(package: str, root: Path = ROOT) -> list[str]:
-    """``"module:line imports _name from origin"`` for each underscore name a module of
-    ``package`` imports from a module of catalan or planning (private modules excepted)."""
+def _is_private(name: str) -> bool:
+    return name.startswith("_") and not name.startswith("__")
+
+
+def _origin(node: ast.ImportFrom, module: str, is_package: bool) -> str:
+    """The absolute module a ``from ... import`` reads from (relative imports resolved)."""
+    if not node.level:
+        return node.module or ""
+    base = module.split(".")
+    if not is_package:
+        base.pop()
+    base = base[:len(base) - (node.level - 1)]
+    return ".".join([*base, node.module] if node.module else base)
+
+
+def _private_part(module: str) -> bool:
+    """Whether a dotted module name has a private component (``catalan._checks``, ``p._x.m``)."""
+    return any(_is_private(part) for part in module.split("."))
+
+
+def _root(module: str) -> str:
+    return module.split(".")[0]
+
+
+def _dotted(node: ast.expr, bound: dict[str, str]) -> str | None:
+    """``a.b.c`` as a dotted name when its head is a name bound to one of our modules."""
+    parts = []
+    while isinstance(node, ast.Attribute):
+        parts.append(node.attr)
+        node = node.value
+    if not isinstance(node, ast.Name) or node.id not in bound:
+        return None
+    return ".".join([bound[node.id], *reversed(parts)])
+
+
+def private_uses(package: str, root: Path = ROOT) -> list[str]:
+    """``"module:line ..."`` for each private name or module a module of ``package`` reaches in
+    another module of catalan or planning.
+
+    Caught: ``from m import _name`` (absolute or relative), ``m._name`` on a module bound by an
+    import (``import p.m as m``, ``from p import m``, ``import p`` then ``p.m._name``), and any
+    import of a private module of the other package (``from catalan._checks import x`` in
+    planning). Private modules are fine within their own package (``catalan.families._base``
+    used across catalan): the rule for modules is about package roots.
+    """
     ours = {**_module_names("catalan", root), **_module_names("planning", root)}
     found = []
     for module, path in _module_names(package, root).items():
+        is_package = path.name == "__init__.py"
         tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+        bound: dict[str, str] = {}  # local name -> our module it is bound to
         for node in _imports(tree):
-            if not isinstance(node, ast.ImportFrom) or node.level or node.module not in ours:
+            if isinstance(node, ast.Import):
+                for alias in node.names:
+                    if alias.name not in ours:
+                        continue
+                    if alias.asname:
+                        bound[alias.asname] = alias.name
+                    else:
+                        bound[alias.name.split(".")[0]] = alias.name.split(".")[0]
+                    if _root(alias.name) != package and _private_part(alias.name):
+                        found.append(f"{module}:{node.lineno} imports the private module "
+                                     f"{alias.name}")
                 continue
+            origin = _origin(node, module, is_package)
+            if origin not in ours:
+                continue
+            if _root(origin) != package and _private_part(origin):
+                found.append(f"{module}:{node.lineno} imports from the private module {origin}")
             for alias in node.names:
-                name = alias.name
-                private = name.startswith("_") and not name.startswith("__")
-                if private and f"{node.module}.{name}" not in ours:
-                    found.append(f"{module}:{node.lineno} imports {name} from {node.module}")
-    return found
+                sub = f"{origin}.{alias.name}"
+                if sub in ours:  # a module
+                    bound[alias.asname or alias.name] = sub
+                    if _root(sub) != package and _private_part(sub):
+                        found.append(f"{module}:{node.lineno} imports the private module {sub}")
+                elif _is_private(alias.name) and origin != module:
+                    found.append(f"{module}:{node.lineno} imports {alias.name} from {origin}")
+        for node in ast.walk(tree):
+            if not (isinstance(node, ast.Attribute) and _is_private(node.attr)):
+                continue
+            owner = _dotted(node.value, bound)
+            if owner is None or owner not in ours or owner == module:
+                continue
+            target = f"{owner}.{node.attr}"
+            if target in ours and _root(target) == package:
+                continue  # a private module of our own package
+            found.append(f"{module}:{node.lineno} uses {target}")
+    return sorted(set(found))
+
+
+def private_imports(package: str, root: Path = ROOT) -> list[str]:
+    """The :func:`private_uses` of ``package`` (kept under its earlier name)."""
+    return private_uses(package, root)
 
 
 @pytest.mark.parametrize("package", DECLARED)
 def test_no_private_name_is_imported_across_modules(package: str) -> None:
-    found = private_imports(package)
+    found = private_uses(package)
     assert not found, ("private names used across modules (make them public names of the "
                        "module that owns them):\n  " + "\n  ".join(found))
 
 
 def test_planning_uses_no_private_catalan_name() -> None:
-    found = [f for f in private_imports("planning") if f.endswith(tuple(
-        f"from {m}" for m in _module_names("catalan", ROOT)))]
+    found = [f for f in private_uses("planning") if " catalan." in f or "from catalan." in f]
     assert not found, "planning reaches into catalan's private names:\n  " + "\n  ".join(found)
+
+
+def test_the_private_checker_sees_relative_attribute_and_cross_package_uses(tmp_path: Path) -> None:
+    """Each way of reaching a private name is caught; the allowed ways are not."""
+    for package in ("catalan", "planning"):
+        (tmp_path / package).mkdir()
+    (tmp_path / "catalan" / "__init__.py").write_text("")
+    (tmp_path / "catalan" / "_checks.py").write_text("def check(): ...\n")
+    (tmp_path / "catalan" / "grid.py").write_text("def _validate(): ...\ndef ok(): ...\n")
+    (tmp_path / "catalan" / "user.py").write_text(
+        "from . import grid\n"
+        "from .grid import _validate\n"           # relative import of a private name
+        "from catalan._checks import check\n"     # a private module of our own package: fine
+        "import catalan.grid as g\n"
+        "def f():\n"
+        "    grid._validate()\n"                  # attribute access on a module
+        "    g._validate()\n"
+        "    return g.ok, _validate\n")
+    (tmp_path / "planning" / "__init__.py").write_text("")
+    (tmp_path / "planning" / "use.py").write_text(
+        "import catalan\n"
+        "from catalan._checks import check\n"     # a private module of the other package
+        "from catalan import _checks\n"
+        "def f():\n"
+        "    return catalan.grid._validate, check, _checks\n")
+    assert private_uses("catalan", tmp_path) == [
+        "catalan.user:2 imports _validate from catalan.grid",
+        "catalan.user:6 uses catalan.grid._validate",
+        "catalan.user:7 uses catalan.grid._validate",
+    ]
+    assert private_uses("planning", tmp_path) == [
+        "planning.use:2 imports from the private module catalan._checks",
+        "planning.use:3 imports the private module catalan._checks",
+        "planning.use:5 uses catalan.grid._validate",
+    ]
 
 
 def test_the_checker_sees_function_level_and_relative_imports(tmp_path: Path) -> None:
