@@ -44,7 +44,6 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Callable, Iterator, Mapping
-from importlib import metadata
 from typing import Generic, TypeVar
 
 __all__ = ["PluginWarning", "Registry"]
@@ -206,6 +205,8 @@ class Registry(Mapping[str, V], Generic[V]):
         """
         if self.group is None:
             return []
+        from importlib import metadata  # (not on the import path of the package: it is slow)
+
         self._pending = False
         added = []
         for point in metadata.entry_points(group=self.group):
