@@ -20,6 +20,7 @@ def _exceptions():
             continue
         for obj in vars(module).values():
             if (inspect.isclass(obj) and issubclass(obj, BaseException)
+                    and not issubclass(obj, Warning)  # (catalan.plugins.PluginWarning)
                     and obj.__module__.startswith("catalan") and not obj.__name__.startswith("_")):
                 found[obj.__qualname__] = obj
     return sorted(found.items())
