@@ -100,13 +100,16 @@ _TABLE: dict[str, Registry[Statistic]] = {}
 STATISTICS: Mapping[str, Mapping[str, Statistic]] = MappingProxyType(_TABLE)
 
 
-def _table(family: str) -> Registry[Statistic]:
+def _table(family: str, *, create: bool = False) -> Registry[Statistic]:
+    """The registry of ``family``'s statistics (an empty one, not stored, unless ``create``)."""
     table = _TABLE.get(family)
     if table is None:
-        table = _TABLE[family] = Registry(
+        table = Registry(
             f"statistic of {family}", unknown=UnknownStatistic,
             unknown_message=lambda name, choices: (f"{family} has no statistic {name!r}; choose "
                                                    f"one of {', '.join(choices) or 'none registered'}"))
+        if create:
+            _TABLE[family] = table
     return table
 
 
@@ -125,7 +128,7 @@ def register_statistic(family: str | type[CatalanObject], name: str, func: Calla
     if not (isinstance(name, str) and name.isidentifier()):
         msg = f"a statistic name must be an identifier, got {name!r}"
         raise ValueError(msg)
-    table = _table(fam)
+    table = _table(fam, create=True)
     if name in table.entries:
         msg = f"{fam} already has a statistic named {name!r}"
         raise ValueError(msg)
@@ -155,7 +158,12 @@ def unregister_statistic(family: str | type[CatalanObject], name: str) -> Statis
     False
     """
     fam = family_class(family).family
-    return _table(fam).unregister(name)
+    table = _table(fam)
+    try:
+        return table.unregister(name)
+    finally:
+        if not table.entries:  # STATISTICS lists the families that have statistics
+            _TABLE.pop(fam, None)
 
 
 def freeze_builtin_statistics() -> None:

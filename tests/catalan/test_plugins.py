@@ -82,6 +82,10 @@ def test_a_family_with_statistics_cannot_be_unregistered():
         with pytest.raises(ValueError, match=r"'test_solo' still has the statistic.*test_size"):
             catalan.unregister_family(Solo)
         catalan.unregister_statistic(Solo, "test_size")
+        assert "test_solo" not in catalan.STATISTICS
+        with pytest.raises(catalan.UnknownStatistic, match="test_solo has no statistic 'x'"):
+            catalan.statistic(Solo, "x")
+        assert "test_solo" not in catalan.STATISTICS  # a lookup adds no empty table
     finally:
         assert catalan.unregister_family(Solo) is Solo
 
