@@ -32,7 +32,8 @@ faster than pathfinding).
 only) and one end-to-end ``catalan-plan solve`` of a query on it in a fresh process (wall and
 CPU time, peak resident memory).
 
-``python benchmarks/bench_movingai.py [--quick] [--queries N] [--repeat R] [--large]``
+``python benchmarks/bench_movingai.py [--quick] [--queries N] [--repeat R] [--scen-every K]
+[--large]``
 """
 
 from __future__ import annotations
@@ -255,8 +256,10 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--quick", action="store_true", help="a tenth of the scenarios, 20 queries per map")
     parser.add_argument("--queries", type=int, default=None, help="generated queries per other map")
     parser.add_argument("--repeat", type=int, default=3, help="timed runs per query and method")
+    parser.add_argument("--scen-every", type=int, default=None, metavar="K",
+                        help="every K-th scenario of the .scen file (default 1, --quick 10)")
     parser.add_argument("--large", action="store_true", help="add the 1024 x 1024 map and solve")
-    args = parser.parse_args(sys.argv[1:] if argv is None else argv)
+    args = parser.parse_args([] if argv is None else argv)
     if not (SHARED / SCENARIO).is_file():
         print(f"skipped: the Moving AI data is not at {SHARED} (set CATALAN_MOVINGAI_DIR)")
         return
@@ -264,7 +267,8 @@ def main(argv: list[str] | None = None) -> None:
     count = args.queries if args.queries is not None else (20 if args.quick else 100)
     names = ("pathfinding A*", "Theta*", "pyastar2d", "plan")
     scenarios = read_scenarios(SHARED / SCENARIO)
-    chosen = scenarios[::10] if args.quick else scenarios
+    every = args.scen_every if args.scen_every is not None else (10 if args.quick else 1)
+    chosen = scenarios[::every]
     jobs = [(GridMap.from_movingai(SHARED / scenarios[0].map),
              [(s.start, s.goal) for s in chosen], f"{len(chosen)} .scen")]
     others = sorted(p for p in SHARED.glob("*.map") if p.name != scenarios[0].map)
@@ -294,4 +298,4 @@ def main(argv: list[str] | None = None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    main(sys.argv[1:])

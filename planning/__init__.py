@@ -56,6 +56,7 @@ from planning.optimizers import (
 
 # Planning and studies
 from planning.planner import PlanResult, plan
+from planning.queries import plan_many
 from planning.routes.legs import Leg
 from planning.routes.route import RouteObjective, pull_string
 
@@ -118,6 +119,7 @@ __all__ = [
     "minimize_many",
     "optimal_path",
     "plan",
+    "plan_many",
     "pull_string",
     "read_scenarios",
     "register_optimizer",

@@ -5,7 +5,7 @@ Usage::
     catalan-plan solve MAP [--start X,Y] [--goal X,Y] [--origin bottom|top] [--legs L]
                            [--references grid,any_angle,centre] [--exact]
                            [--method M] [--budget B] [--seed S] [--collision C] [-o PNG]
-    catalan-plan solve MAP --scen FILE [--index K | --all] [...]
+    catalan-plan solve MAP --scen FILE [--index K | --all [--workers N]] [...]
     catalan-plan study [--maps ...] [--methods ...] [--runs R] [--budget B] [--seed S]
                        [--collision C] [--workers N | --scheduler ADDRESS] [--resume] -o DIR
     catalan-plan report DIR
@@ -145,7 +145,13 @@ def _parser() -> _Parser:
     pick = solve.add_mutually_exclusive_group()
     pick.add_argument("--index", type=int, help="with --scen: the problem, from 0 (default 0)")
     pick.add_argument("--all", action="store_true", help="with --scen: every problem")
-    solve.add_argument("--method", default="sade", choices=list(OPTIMIZERS))
+    solve.add_argument("--workers", type=int, help="with --scen --all: local worker "
+                       "processes (results do not depend on it)")
+    solve.add_argument("--method", choices=[*OPTIMIZERS, "local"],
+                       help="optimizer (default sade; with --cost: local, the waypoint descent)")
+    solve.add_argument("--cost", default="length", choices=["length", "clearance", "turns"],
+                       help="what the route minimises (default length; others bend the "
+                       "backbone's path by a waypoint search)")
     solve.add_argument("--budget", type=int, help="evaluations (default 1000 for --legs 1, "
                        "50 for a route)")
     solve.add_argument("--legs", help="'any-angle' (default under the segment model): the "
@@ -221,26 +227,30 @@ def _solve(args: argparse.Namespace) -> int:
     if args.budget is not None and args.budget < 1:
         msg = f"--budget must be at least 1; got {args.budget}"
         raise _Fail(msg)
-    solved = 0
-    for k, (start, goal) in queries:
-        origin = "bottom" if k is not None else args.origin  # scenarios are converted
-        res = planning.plan(grid, start=start, goal=goal, method=args.method,
-                            budget=args.budget, rng=args.seed, collision=args.collision,
-                            legs=legs, references=references, exact=args.exact,
-                            penalty=args.penalty, offset=args.offset, encoding=args.encoding,
-                            origin=origin)
-        solved += res.feasible
-        if args.all:
+    options = {"method": args.method, "budget": args.budget, "collision": args.collision,
+               "cost": args.cost,
+               "legs": legs, "references": references, "exact": args.exact,
+               "penalty": args.penalty, "offset": args.offset, "encoding": args.encoding}
+    if args.workers is not None and (not args.all or args.workers < 1):
+        msg = ("--workers needs --scen FILE --all" if not args.all
+               else f"--workers must be at least 1; got {args.workers}")
+        raise _Fail(msg)
+    if args.all:  # problem k seeded by the k-th child of --seed, on any backend
+        results = planning.plan_many(grid, [q for _, q in queries], rng=args.seed,
+                                     workers=args.workers, **options)
+        for (k, (start, goal)), res in zip(queries, results, strict=True):
             text = (f"length {res.length:.4f}" if res.feasible else
                     f"no collision-free path ({res.reason})")
             print(f"problem {k}: start {start} goal {goal}: {text}")
-            continue
-        query = check_query(grid, start, goal, origin=origin)[:2]
-        _report_solve(args, grid, res, k, query)
-    if args.all:
+        solved = sum(res.feasible for res in results)
         print(f"{solved} of {len(queries)} problems solved with a collision-free path")
         return 0 if solved == len(queries) else 1
-    return 0 if solved else 1
+    ((k, (start, goal)),) = queries
+    origin = "bottom" if k is not None else args.origin  # scenarios are converted
+    res = planning.plan(grid, start=start, goal=goal, rng=args.seed, origin=origin, **options)
+    query = check_query(grid, start, goal, origin=origin)[:2]
+    _report_solve(args, grid, res, k, query)
+    return 0 if res.feasible else 1
 
 
 def _reference_names(text: str | None) -> tuple[str, ...]:
@@ -266,14 +276,15 @@ def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | No
     print(f"map {grid.name or args.map} ({grid.width} x {grid.height}){problem}{where}, "
           f"method {res.method}, {res.nfev} evaluations, seed {args.seed}, {args.collision} "
           f"collision model")
-    if res.method == "backbone":
+    if res.method.startswith("backbone"):
         shape = f"any-angle path of {max(len(nodes) - 1, 0)} segments"
     elif res.legs:
         shape = f"a route of {len(res.legs)} leg{'s' if len(res.legs) != 1 else ''}"
     else:
         shape = f"best alpha {res.alpha:.6g}"
     if res.feasible:
-        print(f"{shape}: collision-free path of length {res.length:.4f}")
+        extra = "" if args.cost == "length" else f", {args.cost} cost {res.cost:.4f}"
+        print(f"{shape}: collision-free path of length {res.length:.4f}{extra}")
     else:
         print(f"no collision-free path found: {res.reason}")
     labels = {"grid": "8-connected optimum", "any_angle": "any-angle shortest (corners)",

@@ -33,6 +33,8 @@ from planning.routes.legs import Leg
 from planning.routes.route import RouteObjective, route_waypoints
 from planning.search.anyangle import anyangle_reference
 from planning.search.backbone import anyangle_path, centre_optimum
+from planning.search.cost_search import improve_path
+from planning.search.costs import check_cost, path_cost
 from planning.search.grid_paths import shortest_grid_path
 
 if TYPE_CHECKING:
@@ -168,6 +170,7 @@ class PlanResult:
     legs: tuple[Leg, ...] = ()
     references: Mapping[str, float] = field(default_factory=dict)
     params: tuple[float, ...] = ()
+    cost: float = math.nan
 
     @property
     def feasible(self) -> bool:
@@ -223,7 +226,7 @@ def plan(
     *,
     start: tuple[int, int] | None = None,
     goal: tuple[int, int] | None = None,
-    method: str = "sade",
+    method: str | None = None,
     budget: int | None = None,
     rng: Any = None,
     popsize: int = 10,
@@ -242,6 +245,7 @@ def plan(
     legs: Any = None,
     references: Sequence[str] = (),
     origin: str = "bottom",
+    cost: Any = "length",
     **options: Any,
 ) -> PlanResult:
     """Optimise alpha on ``grid`` with ``method`` and ``budget`` evaluations; return the best path.
@@ -260,7 +264,8 @@ def plan(
         (:class:`~planning.errors.InvalidCell`); an unreachable goal is an outcome
         (``feasible=False`` and a :attr:`PlanResult.reason`).
     method : str, optional
-        A name of :data:`planning.OPTIMIZERS` (default ``"sade"``).
+        A name of :data:`planning.OPTIMIZERS` (default ``"sade"``), or ``"local"`` for the
+        waypoint search of a ``cost`` (its default, :mod:`planning.search.cost_search`).
     budget : int, optional
         Objective evaluations: default 1000 (the paper's) for a single path, 50 for a route
         (whose first evaluation is its collision-free seed, see :mod:`planning.routes.route`).
@@ -308,6 +313,12 @@ def plan(
         Which row ``y = 0`` of ``start`` and ``goal`` is: ``"bottom"`` (default, the maps'
         convention) or ``"top"`` (Moving AI's files). Results are always in the maps'
         convention.
+    cost : {"length", "clearance", "turns"} or callable, optional
+        What the returned route minimises (:mod:`planning.search.costs`; a callable takes the
+        ``(n, 2)`` array of vertices). ``"length"`` (default): the backbone's path. Otherwise
+        the backbone's path is bent by a waypoint search (``method``, default ``"local"``;
+        ``budget`` default 300), never ending worse than the backbone's path for that cost;
+        :attr:`PlanResult.cost` holds the cost. Only with ``legs="any-angle"``.
     **options
         Options of the optimizer (its class's ``all_defaults()``).
 
@@ -343,7 +354,9 @@ def plan(
     >>> again.alpha == res.alpha and bool((again.history == res.history).all())
     True
     """
-    cls = get_optimizer(method)
+    cost = check_cost(cost)
+    local = method == "local" or (method is None and cost != "length")
+    cls = get_optimizer("sade" if method is None or local else method)
     path_class = path_class_arg(path_class, family)
     box = check_alpha_bounds(bounds)
     seq = as_seed_sequence(rng)
@@ -353,15 +366,21 @@ def plan(
         else:
             legs = "any-angle" if collision == "segment" else "auto"
     paper = type(legs) is int and legs == 1
+    if cost != "length" and legs != "any-angle":
+        msg = (f"cost={cost!r} is searched around the any-angle backbone (legs='any-angle'); "
+               f"got legs={legs!r}")
+        raise PathOptionError(msg)
     if budget is None:
-        budget = 1000 if paper else 50
+        budget = 1000 if paper else (300 if cost != "length" else 50)
     if exact is None:
         exact = paper
     wanted = _check_references(references)
     start, goal, _ = check_query(grid, start, goal, origin=origin)
     if isinstance(legs, str) and legs == "any-angle":
+        search = None if cost == "length" else ("local" if local else cls.name)
         return _plan_backbone(grid, start, goal, collision=collision, exact=exact,
-                              references=wanted)
+                              references=wanted, cost=cost, search=search, budget=budget,
+                              seq=seq)
     if not paper:
         return _plan_route(grid, start, goal, legs, cls, budget=budget, popsize=popsize,
                            seq=seq, preset=preset, collision=collision, exact=exact,
@@ -404,7 +423,9 @@ def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
 
 
 def _plan_backbone(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], *,
-                   collision: str, exact: bool, references: Sequence[str]) -> PlanResult:
+                   collision: str, exact: bool, references: Sequence[str], cost: Any = "length",
+                   search: str | None = None, budget: int = 0,
+                   seq: np.random.SeedSequence | None = None) -> PlanResult:
     """:func:`plan` with ``legs="any-angle"``: the backbone's path (:mod:`planning.search.backbone`)."""
     if collision != "segment":
         msg = (f"legs='any-angle' plans under the 'segment' collision model; got collision="
@@ -413,14 +434,22 @@ def _plan_backbone(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
     found = anyangle_path(grid, start=start, goal=goal)
     refs = _references(grid, start, goal, references)
     reason = "ok" if found.feasible else f"no path: {found.reason}"
-    path = PathResult((), found.points, found.length, found.feasible, reason, goal)
+    points, length, nfev, method = found.points, found.length, 0, "backbone"
+    value = path_cost(grid, points, cost) if found.feasible else math.inf
+    if search is not None and found.feasible and len(points) > 1:
+        best, value, nfev = improve_path(grid, points, cost, method=search, budget=budget,
+                                         rng=seq)
+        points = tuple(map(tuple, best.tolist()))
+        length = float(sum(math.dist(p, q) for p, q in pairwise(points)))
+        method = f"backbone+{search}"
+    path = PathResult((), points, length, found.feasible, reason, goal)
     optimum = None
     if exact:
         best = centre_optimum(grid, start=start, goal=goal)
         optimum = PathResult((), best.points, best.length, best.feasible,
                              "ok" if best.feasible else f"no path: {best.reason}", goal)
-    return PlanResult(path, math.nan, found.length, math.inf, np.array([found.length]),
-                      optimum, "backbone", 0, references=refs)
+    return PlanResult(path, math.nan, length, math.inf, np.array([length]), optimum, method,
+                      nfev, references=refs, cost=value)
 
 
 def _check_references(references: Any) -> tuple[str, ...]:

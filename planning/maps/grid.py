@@ -256,8 +256,12 @@ class GridMap:
         return hash((self.blocked.shape, self.blocked.tobytes(), self.start, self.goal, self.name))
 
     def __reduce__(self) -> tuple[Any, ...]:
-        # rebuild through the constructor, so that unpickled maps are validated and read-only
-        return (type(self), (self.blocked, self.start, self.goal, self.name))
+        # rebuild through the constructor, so that unpickled maps are validated and read-only;
+        # the default corners go as None (they may be blocked, which an explicit cell may not)
+        height, width = self.blocked.shape
+        start = None if self.start == (0, 0) else self.start
+        goal = None if self.goal == (width - 1, height - 1) else self.goal
+        return (type(self), (self.blocked, start, goal, self.name))
 
     def __repr__(self) -> str:
         return (

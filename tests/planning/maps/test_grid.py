@@ -150,6 +150,10 @@ def test_pickle_and_copy_keep_the_array_read_only() -> None:
     for other in (pickle.loads(pickle.dumps(grid)), copy.deepcopy(grid), copy.copy(grid)):
         assert other == grid and hash(other) == hash(grid)
         assert other.blocked.flags.writeable is False
+    corners = GridMap.from_text(".#\n#.")  # blocked default corners pickle too
+    assert pickle.loads(pickle.dumps(corners)) == corners
+    moved = GridMap.from_text("..\n..", start=(1, 0), goal=(0, 0))
+    assert pickle.loads(pickle.dumps(moved)) == moved
 
 
 def test_replace_revalidates() -> None:
