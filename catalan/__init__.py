@@ -44,7 +44,16 @@ from catalan.bijections import (
 from catalan.display.ascii_art import ascii_art
 from catalan.display.drawing import draw, to_png, to_svg
 from catalan.display.latex import to_latex
-from catalan.errors import CatalanError, InvalidObject, TooLarge, UnknownFamily, WrongFamily
+from catalan.errors import (
+    ArgumentTypeError,
+    CatalanError,
+    IndexOutOfRange,
+    InvalidArgument,
+    InvalidObject,
+    TooLarge,
+    UnknownFamily,
+    WrongFamily,
+)
 from catalan.facade import (
     FAMILIES,
     count,
@@ -136,6 +145,7 @@ __all__ = [
     "LATTICES",
     "LATTICE_MAX_SIZE",
     "STATISTICS",
+    "ArgumentTypeError",
     "ArrayTooLarge",
     "Automorphism",
     "AvoidingPermutation",
@@ -146,7 +156,9 @@ __all__ = [
     "DistributionTooCostly",
     "DyckPath",
     "IdentifyReport",
+    "IndexOutOfRange",
     "InvalidAreaSequence",
+    "InvalidArgument",
     "InvalidAvoidingPermutation",
     "InvalidBinaryTree",
     "InvalidDyckPath",

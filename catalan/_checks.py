@@ -5,6 +5,8 @@ from __future__ import annotations
 import numbers
 import operator
 
+from catalan.errors import ArgumentTypeError, InvalidArgument
+
 __all__ = ["MAX_TOKEN_DIGITS", "check_index_arg", "check_optional_size", "check_size", "is_integer",
            "is_natural_token", "natural_token_value"]
 
@@ -61,16 +63,16 @@ def check_size(value: object, name: str = "n") -> int:
     >>> check_size(-1)
     Traceback (most recent call last):
     ...
-    ValueError: n must be a non-negative integer, got -1
+    catalan.errors.InvalidArgument: n must be a non-negative integer, got -1
     >>> check_size(2.0, "k")
     Traceback (most recent call last):
     ...
-    TypeError: k must be an integer, got 2.0 of type float
+    catalan.errors.ArgumentTypeError: k must be an integer, got 2.0 of type float
     """
     result = check_index_arg(value, name)
     if result < 0:
         msg = f"{name} must be a non-negative integer, got {result}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return result
 
 
@@ -78,12 +80,12 @@ def check_index_arg(value: object, name: str) -> int:
     """Return ``value`` as an ``int`` (any sign), refusing booleans and non-integers."""
     if isinstance(value, bool):
         msg = f"{name} must be an integer, got {value!r} of type bool"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     try:
         return operator.index(value)  # type: ignore[arg-type]
     except TypeError:
         msg = f"{name} must be an integer, got {value!r} of type {type(value).__name__}"
-        raise TypeError(msg) from None
+        raise ArgumentTypeError(msg) from None
 
 
 def check_optional_size(value: object, name: str = "size") -> int | None:

@@ -9,7 +9,7 @@ naming the argument; a package built on :mod:`catalan` uses these rather than it
 >>> check_size(True, "n_nodes")
 Traceback (most recent call last):
 ...
-TypeError: n_nodes must be an integer, got True of type bool
+catalan.errors.ArgumentTypeError: n_nodes must be an integer, got True of type bool
 """
 
 from catalan._checks import check_index_arg, check_optional_size, check_size, is_integer

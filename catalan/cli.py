@@ -29,6 +29,7 @@ from itertools import islice
 from typing import Any, NoReturn
 
 import catalan
+from catalan.errors import ArgumentTypeError, InvalidArgument
 
 __all__ = ["main"]
 
@@ -62,7 +63,7 @@ def _cmd_list(args: argparse.Namespace) -> int:
     cls = catalan.family_class(args.family)
     if args.limit is not None and args.limit < 0:
         msg = f"--limit must be non-negative, got {args.limit}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     if args.order == "lex" and args.limit is not None:
         objects = catalan.iterate(cls, args.n, start=0, stop=args.limit)
     else:
@@ -123,7 +124,7 @@ def _cmd_sample(args: argparse.Namespace) -> int:
     cls = catalan.family_class(args.family)
     if args.count < 0:
         msg = f"--count must be non-negative, got {args.count}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     objects = catalan.sample(cls, args.n, rng=args.seed, size=args.count)
     texts = [str(obj) for obj in objects]  # type: ignore[union-attr]
     _emit(args, {"family": cls.family, "n": args.n, "seed": args.seed, "objects": texts}, texts)
@@ -164,7 +165,7 @@ def _cmd_draw(args: argparse.Namespace) -> int:
             out.write(data)
     except OSError as exc:
         msg = f"cannot write the drawing to {args.output!r}: {exc}"
-        raise ValueError(msg) from None
+        raise InvalidArgument(msg) from None
     _emit(args, {"family": obj.family, "object": str(obj), "file": args.output, "format": fmt},
           [f"wrote {args.output}"])
     return 0
@@ -179,12 +180,12 @@ def _draw_format(args: argparse.Namespace) -> str:
         return str(args.format)
     if args.output is None:
         msg = "give --format (png, svg, pdf or tex) to write to stdout, or -o FILE"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     ext = os.path.splitext(args.output)[1].lstrip(".").lower()
     if ext not in _DRAW_FORMATS:
         msg = (f"the output file {args.output!r} needs an extension that names the format "
                f"({', '.join('.' + f for f in _DRAW_FORMATS)}), or give --format")
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return ext
 
 
@@ -222,24 +223,24 @@ def _user_statistic(spec: str) -> Any:
             func = getattr(importlib.import_module(module), name)
         except (ImportError, AttributeError) as exc:
             msg = f"cannot load the statistic {spec!r}: {exc}"
-            raise ValueError(msg) from None
+            raise InvalidArgument(msg) from None
         if not callable(func):
             msg = f"{spec!r} is not a function"
-            raise TypeError(msg)
+            raise ArgumentTypeError(msg)
         return func
     try:
         code = compile(spec, "<statistic>", "eval")
     except SyntaxError as exc:
         msg = (f"the statistic {spec!r} is neither module:function nor a Python expression in x "
                f"({exc.msg})")
-        raise ValueError(msg) from None
+        raise InvalidArgument(msg) from None
 
     def evaluate(x: Any) -> Any:
         try:
             return eval(code, {"catalan": catalan}, {"x": x})  # the user's own expression
         except Exception as exc:  # report the object it failed on
             msg = f"the statistic {spec!r} raised {type(exc).__name__}: {exc} on {x!r}"
-            raise ValueError(msg) from None
+            raise InvalidArgument(msg) from None
 
     return evaluate
 

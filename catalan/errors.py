@@ -4,8 +4,11 @@ Every exception :mod:`catalan` defines subclasses :class:`CatalanError` (so that
 ``except catalan.CatalanError`` catches them all) *and* the builtin that matches its concern, so
 code written against the builtins keeps working:
 
-- bad data is a :class:`ValueError` (:class:`InvalidObject`, :class:`UnknownFamily`, ...);
-- an object of the wrong family is a :class:`TypeError` (:class:`WrongFamily`);
+- bad data is a :class:`ValueError` (:class:`InvalidObject`, :class:`UnknownFamily`,
+  :class:`InvalidArgument`, ...);
+- an argument of the wrong type is a :class:`TypeError` (:class:`ArgumentTypeError`, and
+  :class:`WrongFamily` for an object of another family);
+- a rank out of range is an :class:`IndexError` (:class:`IndexOutOfRange`);
 - a size or count over a limit is a :class:`TooLarge`, both a :class:`ValueError` and a
   :class:`MemoryError`, raised before any work starts (:class:`~catalan.ArrayTooLarge`,
   :class:`~catalan.LatticeTooLarge`, :class:`~catalan.DistributionTooCostly`; the planning
@@ -24,11 +27,25 @@ True
 
 from __future__ import annotations
 
-__all__ = ["CatalanError", "InvalidObject", "TooLarge", "UnknownFamily", "WrongFamily"]
+__all__ = ["ArgumentTypeError", "CatalanError", "IndexOutOfRange", "InvalidArgument", "InvalidObject",
+           "TooLarge", "UnknownFamily", "WrongFamily"]
 
 
 class CatalanError(Exception):
     """The root of every exception :mod:`catalan` defines (each also subclasses a builtin)."""
+
+
+class InvalidArgument(CatalanError, ValueError):
+    """An argument value a function does not accept (a negative size, an option outside its
+    choices, start/stop with the Gray order...); the message names the argument and the value."""
+
+
+class ArgumentTypeError(CatalanError, TypeError):
+    """An argument of a type a function does not accept (a float or a bool for a size, ...)."""
+
+
+class IndexOutOfRange(CatalanError, IndexError):
+    """A rank outside ``0 <= index < count`` (:func:`catalan.unrank` and its relatives)."""
 
 
 class InvalidObject(CatalanError, ValueError):

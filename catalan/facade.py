@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from catalan.errors import InvalidArgument
 from catalan.families import (
     FAMILIES,
     CatalanObject,
@@ -79,7 +80,7 @@ def iterate(family: str | type[CatalanObject], n: int, *, order: str = "lex",
         if start is not None or stop is not None:
             msg = (f"start/stop address ranks of the canonical order; they cannot be combined "
                    f"with order={order!r} (got start={start!r}, stop={stop!r})")
-            raise ValueError(msg)
+            raise InvalidArgument(msg)
         return iterate_gray(cls, n)
     if start is None and stop is None:
         return cls.iterate(n)

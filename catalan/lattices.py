@@ -33,7 +33,7 @@ from catalan.bijections.self_maps import (
     kreweras_complement_inverse,
 )
 from catalan.display.layout import binary_tree_layout
-from catalan.errors import CatalanError, TooLarge
+from catalan.errors import ArgumentTypeError, CatalanError, InvalidArgument, TooLarge
 from catalan.families import BinaryTree, CatalanObject, DyckPath, NoncrossingPartition, family_class
 from catalan.families._preorder import tree_links
 from catalan.plugins import Registry
@@ -87,7 +87,7 @@ def _same_size(a: CatalanObject, b: CatalanObject, cls: type, what: str) -> int:
     for x in (a, b):
         if type(x) is not cls:
             msg = f"{what} takes two {cls.__name__} objects, got {type(x).__name__}: {x!r}"
-            raise TypeError(msg)
+            raise ArgumentTypeError(msg)
     if a.size != b.size:
         msg = f"{what} compares objects of one size; got sizes {a.size} and {b.size}"
         raise SizeMismatch(msg)
@@ -391,10 +391,10 @@ def register_lattice(spec: Lattice) -> Lattice:
     """
     if not isinstance(spec, Lattice):
         msg = f"register_lattice expects a Lattice, got {type(spec).__name__}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     if spec.name in _LATTICES:
         msg = f"the lattice name {spec.name!r} is already registered"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     family_class(spec.family)  # raises UnknownFamily, listing the families
     LATTICES.register(spec.name, spec)
     return spec
@@ -547,7 +547,7 @@ def count_intervals(graph: nx.DiGraph) -> int:
         order = list(nx.topological_sort(graph))
     except nx.NetworkXUnfeasible:
         msg = "the graph has a cycle, so it is not the Hasse diagram of an order"
-        raise ValueError(msg) from None
+        raise InvalidArgument(msg) from None
     index = {v: i for i, v in enumerate(order)}
     up = [0] * len(order)
     for v in reversed(order):

@@ -15,6 +15,8 @@ family's order isomorphism with Dyck words. Requires the ``test`` extra (hypothe
 
 from __future__ import annotations
 
+from catalan.errors import InvalidArgument
+
 try:
     from hypothesis import strategies as st
 except ImportError as exc:  # pragma: no cover - exercised in a subprocess test
@@ -72,7 +74,7 @@ def dyck_words(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.Search
     """Dyck words (tuples of 1 up / 0 down) with between ``min_size`` and ``max_size`` up steps."""
     if not 0 <= min_size <= max_size:
         msg = f"need 0 <= min_size <= max_size, got min_size={min_size}, max_size={max_size}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return st.lists(st.booleans(), max_size=2 * max_size).map(
         lambda bits: _word_from_booleans(bits, min_size, max_size)
     )

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from itertools import pairwise
 from typing import TYPE_CHECKING, Any
 
-from catalan.errors import CatalanError
+from catalan.errors import ArgumentTypeError, CatalanError, InvalidArgument
 from catalan.families import FAMILIES, CatalanObject, family_class
 from catalan.families._registry import add_unregister_guard
 from catalan.plugins import Registry
@@ -136,15 +136,15 @@ def register_bijection(bijection: Bijection) -> Bijection:
     """
     if not isinstance(bijection, Bijection):
         msg = f"register_bijection expects a Bijection, got {type(bijection).__name__}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     if bijection.name in _BIJECTIONS:
         msg = f"the bijection name {bijection.name!r} is already registered"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     for end in (bijection.source, bijection.target):
         family_class(end)  # raises UnknownFamily, listing the families
     if bijection.source == bijection.target:
         msg = f"bijection {bijection.name!r} maps {bijection.source!r} to itself; the graph has no loops"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     if bijection.default:
         pair = {bijection.source, bijection.target}
         for other in _BIJECTIONS.values():
@@ -152,7 +152,7 @@ def register_bijection(bijection: Bijection) -> Bijection:
                 msg = (f"{other.name!r} is already the default bijection between "
                        f"{bijection.source!r} and {bijection.target!r}; register "
                        f"{bijection.name!r} with default=False")
-                raise ValueError(msg)
+                raise InvalidArgument(msg)
     BIJECTIONS.register(bijection.name, bijection)
     _invalidate()
     return bijection
@@ -411,7 +411,7 @@ def convert(obj: CatalanObject, to: str | type[CatalanObject],
             return obj
     if not isinstance(obj, CatalanObject) or type(obj) not in FAMILIES.values():
         msg = f"convert expects an object of a registered family, got {type(obj).__name__}: {obj!r}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     src = obj.family
     dst = family_class(to).family
     if via is None:

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from catalan.bijections._graph import BIJECTIONS
-from catalan.errors import CatalanError
+from catalan.errors import ArgumentTypeError, CatalanError, InvalidArgument
 from catalan.families import family_class
 from catalan.families._registry import add_unregister_guard
 from catalan.plugins import Registry
@@ -106,15 +106,15 @@ def register_automorphism(automorphism: Automorphism) -> Automorphism:
     """
     if not isinstance(automorphism, Automorphism):
         msg = f"register_automorphism expects an Automorphism, got {type(automorphism).__name__}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     if automorphism.name in _AUTOMORPHISMS or automorphism.name in BIJECTIONS:
         msg = f"the name {automorphism.name!r} is already registered"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     family_class(automorphism.family)  # raises UnknownFamily, listing the families
     order = automorphism.order
     if order is not None and (not isinstance(order, int) or isinstance(order, bool) or order < 1):
         msg = f"order must be an integer >= 1 or None, got {order!r}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return AUTOMORPHISMS.register(automorphism.name, automorphism)
 
 

@@ -12,6 +12,7 @@ from collections.abc import Callable
 from typing import Any
 
 from catalan.display.layout import tree_layout
+from catalan.errors import ArgumentTypeError
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -69,7 +70,7 @@ def ascii_art(obj: CatalanObject) -> str:
     """
     if not isinstance(obj, CatalanObject):
         msg = f"ascii_art expects a family object, got {type(obj).__name__}: {obj!r}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     func = _ART.get(type(obj))
     if func is None:
         return mountain(obj._dyck_word())

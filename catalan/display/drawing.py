@@ -17,6 +17,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from catalan.display.layout import polygon_points, tree_layout
+from catalan.errors import ArgumentTypeError
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -100,7 +101,7 @@ class Style:
             except AttributeError as exc:
                 msg = (f"draw: {type(artist).__name__} has no property among "
                        f"{', '.join(sorted(self.kwargs))}: {exc}")
-                raise TypeError(msg) from None
+                raise ArgumentTypeError(msg) from None
 
 
 def _check_properties(kwargs: dict[str, Any]) -> None:
@@ -117,7 +118,7 @@ def _check_properties(kwargs: dict[str, Any]) -> None:
         msg = (f"unknown style option(s) {', '.join(unknown)}: no matplotlib line, patch or "
                "collection has such a property (valid: color, title, markersize, linewidth, "
                "and artist properties such as alpha, zorder, linestyle, label)")
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
 
 
 def _points_per_unit(ax: Axes) -> float:
@@ -190,7 +191,7 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
     """
     if not isinstance(obj, CatalanObject):
         msg = f"draw expects a family object, got {type(obj).__name__}: {obj!r}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     _check_properties(kwargs)
     func = _DRAWERS.get(type(obj), _draw_fallback)
     if ax is None:

@@ -20,6 +20,7 @@ from collections.abc import Callable
 from typing import Any
 
 from catalan.display.layout import polygon_points, tree_layout
+from catalan.errors import ArgumentTypeError
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -83,7 +84,7 @@ def to_latex(obj: CatalanObject, *, document: bool = False) -> str:
     """
     if not isinstance(obj, CatalanObject):
         msg = f"to_latex expects a family object, got {type(obj).__name__}: {obj!r}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     func = _TIKZ.get(type(obj))
     lines = func(obj) if func is not None else _mountain(obj._dyck_word())
     body = "\n".join([f"\\begin{{tikzpicture}}[scale={_num(_fit_scale(lines))}]",

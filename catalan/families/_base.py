@@ -13,7 +13,7 @@ from collections.abc import Callable, Iterable, Iterator
 from itertools import chain, repeat
 from typing import Any, ClassVar, TypeVar
 
-from catalan.errors import InvalidObject
+from catalan.errors import ArgumentTypeError, InvalidObject
 from catalan.limits import check_object_size
 from catalan.numbers import catalan_number
 
@@ -176,7 +176,7 @@ class CatalanObject:
     def _check_text(cls, text: object) -> str:
         if not isinstance(text, str):
             msg = f"{cls.__name__}.parse expects a str, got {type(text).__name__}: {text!r}"
-            raise TypeError(msg)
+            raise ArgumentTypeError(msg)
         return text
 
     @staticmethod

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from catalan.errors import UnknownFamily
+from catalan.errors import InvalidArgument, UnknownFamily
 from catalan.families._base import CatalanObject
 from catalan.plugins import Registry
 
@@ -25,7 +25,7 @@ def _adopt(name: str, cls: object) -> None:
     if getattr(cls, "family", None) != name:
         msg = (f"the entry point {name!r} names {cls!r}, whose family name is "
                f"{getattr(cls, 'family', None)!r}; the two must agree")
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     register_family(cls)  # type: ignore[arg-type]
 
 
@@ -51,11 +51,11 @@ def register_family(cls: type[CatalanObject]) -> type[CatalanObject]:
     name = getattr(cls, "family", None)
     if not (isinstance(cls, type) and issubclass(cls, CatalanObject) and isinstance(name, str)):
         msg = f"{cls!r} is not a CatalanObject subclass with a 'family' name"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     other = FAMILIES.entries.get(name, cls)
     if other is not cls:
         msg = f"the family name {name!r} is already registered for {other.__name__}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return FAMILIES.register(name, cls)
 
 

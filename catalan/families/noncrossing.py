@@ -18,7 +18,7 @@ import re
 from collections.abc import Iterable, Iterator, Sequence
 
 from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value
-from catalan.errors import InvalidObject
+from catalan.errors import InvalidArgument, InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
 from catalan.families.words import balanced_words
 
@@ -432,7 +432,7 @@ class NoncrossingMatching(CatalanObject):
             if point == j:
                 return i
         msg = f"point {point!r} is not in 1..{2 * self.size}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
 
     def __str__(self) -> str:
         return " ".join(f"{i}-{j}" for i, j in self.arcs)

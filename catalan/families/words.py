@@ -10,7 +10,7 @@ from collections.abc import Iterable, Iterator
 from itertools import chain
 
 from catalan._checks import is_integer
-from catalan.errors import InvalidObject
+from catalan.errors import ArgumentTypeError, InvalidObject
 from catalan.families._base import CatalanObject, batch_factory
 from catalan.orders._lexwords import lex_blocks
 
@@ -217,7 +217,7 @@ class Parentheses(CatalanObject):
     def __init__(self, text: str = "") -> None:
         if not isinstance(text, str):
             msg = f"Parentheses expects a str, got {type(text).__name__}: {text!r}"
-            raise TypeError(msg)
+            raise ArgumentTypeError(msg)
         depth = 0
         for i, ch in enumerate(text):
             if ch == "(":
@@ -308,7 +308,7 @@ class LatticePath(CatalanObject):
     def __init__(self, steps: str = "") -> None:
         if not isinstance(steps, str):
             msg = f"LatticePath expects a str of N and E, got {type(steps).__name__}: {steps!r}"
-            raise TypeError(msg)
+            raise ArgumentTypeError(msg)
         x = y = 0
         for i, ch in enumerate(steps):
             if ch == "N":

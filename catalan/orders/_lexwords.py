@@ -14,6 +14,8 @@ from collections.abc import Callable, Hashable, Iterator, Sequence
 from functools import cache
 from itertools import chain, islice
 
+from catalan.errors import InvalidArgument
+
 __all__ = ["lex_blocks", "lex_words"]
 
 Moves = Callable[[Hashable, int], Sequence[tuple[object, Hashable]]]
@@ -85,7 +87,7 @@ def lex_blocks(
                     break
             else:
                 msg = f"{first!r} is not a word of this enumeration (letter {depth})"
-                raise ValueError(msg)
+                raise InvalidArgument(msg)
             if depth + 1 < head:
                 prefix.append(unit)
                 stack.append(children(state, length - depth - 1))
@@ -170,7 +172,7 @@ def _position(table: tuple, suffix: tuple | str, word: tuple | str) -> int:
         return table.index(suffix)
     except ValueError:
         msg = f"{word!r} is not a word of this enumeration"
-        raise ValueError(msg) from None
+        raise InvalidArgument(msg) from None
 
 
 def _chunks(words: Iterator, total: int, chunk: int) -> Iterator[list]:

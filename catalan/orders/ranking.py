@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from catalan._checks import check_index_arg, check_size
+from catalan.errors import ArgumentTypeError, IndexOutOfRange, InvalidArgument
 from catalan.families import CatalanObject, InvalidDyckPath, family_class
 from catalan.families.words import viable_height
 from catalan.limits import check_object_size
@@ -168,7 +169,7 @@ def _check_index(cls: type[CatalanObject], n: int, index: object, total: int) ->
     if not 0 <= i < total:
         msg = (f"index {index} is out of range for {cls.family} of size {n}: valid indices are "
                f"0 to {total - 1} (or -{total} to -1 from the end)")
-        raise IndexError(msg)
+        raise IndexOutOfRange(msg)
     return i
 
 
@@ -203,7 +204,7 @@ def rank(obj: CatalanObject) -> int:
     """
     if not isinstance(obj, CatalanObject):
         msg = f"rank expects a Catalan family object, got {type(obj).__name__}: {obj!r}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     word = obj._dyck_word()
     r = _rank_word(word)
     if type(obj)._dyck_order == -1:
@@ -247,7 +248,7 @@ def unrank(family: str | type[CatalanObject], n: int, index: int) -> CatalanObje
     >>> unrank("binary_tree", 3, 5)
     Traceback (most recent call last):
     ...
-    IndexError: index 5 is out of range for binary_tree of size 3: valid indices are 0 to 4 (or -5 to -1 from the end)
+    catalan.errors.IndexOutOfRange: index 5 is out of range for binary_tree of size 3: valid indices are 0 to 4 (or -5 to -1 from the end)
     """
     cls = family_class(family)
     n = check_object_size(n)
@@ -285,7 +286,7 @@ def dyck_words_from(n: int, index: int, *, reverse: bool = False) -> Iterator[tu
     total = catalan_number(n)
     if not 0 <= index < total:
         msg = f"index {index} is out of range for Dyck words of size {n}: valid indices are 0 to {total - 1}"
-        raise IndexError(msg)
+        raise IndexOutOfRange(msg)
     # The lexicographic engine of the families, restarted at the unranked word; the reversed
     # order is the lexicographic order of the reversed alphabet (up before down).
     moves = _up_first if reverse else _down_first
@@ -354,7 +355,7 @@ def check_array_size(n: object) -> int:
     if n > ARRAY_MAX_SIZE:
         msg = (f"n = {n} is too large for uint64 ranks and packed words (2n steps do not fit in "
                f"uint64); the array functions take n <= {ARRAY_MAX_SIZE}")
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return n
 
 
@@ -366,30 +367,30 @@ def _as_bits(words: ArrayLike, n: int) -> NDArray[np.uint8]:
     if arr.ndim == 1:
         if arr.dtype.kind not in "ui":
             msg = f"packed words must be an integer array, got dtype {arr.dtype}"
-            raise TypeError(msg)
+            raise ArgumentTypeError(msg)
         if arr.dtype.kind == "i" and (arr < 0).any():
             row = int(np.flatnonzero(arr < 0)[0])
             msg = f"packed word {row} is negative ({int(arr[row])}); words are non-negative"
-            raise ValueError(msg)
+            raise InvalidArgument(msg)
         packed = arr.astype(np.uint64)
         if 2 * n < 64 and (packed >> np.uint64(2 * n)).any():
             row = int(np.flatnonzero(packed >> np.uint64(2 * n))[0])
             msg = (f"packed word {row} ({int(packed[row])}) has bits above the {2 * n} steps of "
                    f"a size-{n} word")
-            raise ValueError(msg)
+            raise InvalidArgument(msg)
         shifts = np.arange(2 * n - 1, -1, -1, dtype=np.uint64)
         return ((packed[:, None] >> shifts) & np.uint64(1)).astype(np.uint8)
     if arr.ndim != 2 or arr.shape[1] != 2 * n:
         msg = (f"words must be a 1-d array of packed integers or a 2-d array of shape (k, {2 * n}); "
                f"got shape {arr.shape}")
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     if arr.dtype.kind not in "uib":
         msg = f"0/1 rows must be an integer or boolean array, got dtype {arr.dtype}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     if arr.size and not np.isin(arr, (0, 1)).all():
         row = int(np.nonzero(~np.isin(arr, (0, 1)).all(axis=1))[0][0])
         msg = f"row {row} of the words has entries other than 0 and 1: {arr[row].tolist()}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return arr.astype(np.uint8)
 
 
@@ -495,13 +496,13 @@ def unrank_array(family: str | type[CatalanObject], n: int, ranks: ArrayLike, *,
     raw = np.asarray(ranks)
     if raw.dtype.kind not in "ui" and raw.size:
         msg = f"ranks must be integers, got dtype {raw.dtype}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     raw = raw.reshape(-1)
     outside = (raw < 0) | (raw >= total) if raw.dtype.kind == "i" else raw >= total
     if outside.any():
         bad = raw[int(np.argmax(outside))]
         msg = f"rank {bad} is out of range for {cls.family} of size {n}: valid ranks are 0 to {total - 1}"
-        raise IndexError(msg)
+        raise IndexOutOfRange(msg)
     r = raw.astype(np.uint64)
     if cls._dyck_order == -1:
         r = np.uint64(total - 1) - r
@@ -531,4 +532,4 @@ def check_layout(layout: object) -> None:
     """Refuse a ``layout`` that is not one of :data:`LAYOUTS` (shared with :mod:`catalan.orders.arrays`)."""
     if layout not in LAYOUTS:
         msg = f"unknown layout {layout!r}; choose one of {', '.join(LAYOUTS)}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)

@@ -88,6 +88,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan._checks import check_optional_size, check_size
+from catalan.errors import ArgumentTypeError, InvalidArgument
 from catalan.families.ordered_tree import LukasiewiczWord
 from catalan.limits import check_fits
 
@@ -116,17 +117,17 @@ def check_alpha(alpha: Any, name: str = "alpha") -> np.ndarray:
         arr = np.asarray(alpha, dtype=np.float64)
     except (TypeError, ValueError):
         msg = f"{name} must be a non-negative real number or an array of them; got {alpha!r}"
-        raise TypeError(msg) from None
+        raise ArgumentTypeError(msg) from None
     if isinstance(alpha, (bool, np.bool_)) or np.asarray(alpha).dtype == np.bool_:
         msg = f"{name} must be a non-negative real number, not a boolean; got {alpha!r}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     bad = np.isnan(arr) | (arr < 0)
     if bad.any():
         where = np.argwhere(np.atleast_1d(bad))[0]
         value = np.atleast_1d(arr)[tuple(where)]
         pos = "" if arr.ndim == 0 else f" at index {tuple(int(w) for w in where)}"
         msg = f"{name} must be >= 0 (inf allowed, NaN not); got {float(value)!r}{pos}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return arr
 
 
@@ -140,14 +141,14 @@ def check_offset(offset: Any) -> int:
     >>> check_offset(2)
     Traceback (most recent call last):
     ...
-    ValueError: offset must be 0 (equation 13: x_i = i) or 1 (Algorithm 1: i - 1); got 2
+    catalan.errors.InvalidArgument: offset must be 0 (equation 13: x_i = i) or 1 (Algorithm 1: i - 1); got 2
     """
     if isinstance(offset, (bool, np.bool_)) or not isinstance(offset, (int, np.integer)):
         msg = f"offset must be the integer 0 or 1; got {offset!r}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     if int(offset) not in OFFSETS:
         msg = f"offset must be 0 (equation 13: x_i = i) or 1 (Algorithm 1: i - 1); got {offset!r}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return int(offset)
 
 
@@ -155,7 +156,7 @@ def _check_nodes(n_nodes: Any) -> int:
     n = check_size(n_nodes, "n_nodes")
     if n < 1:
         msg = f"n_nodes must be at least 1 (a tree has a root); got {n}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return n
 
 
@@ -204,7 +205,7 @@ class LukasiewiczState:
     >>> state.advance(0)
     Traceback (most recent call last):
     ...
-    ValueError: the word of 4 nodes is complete; no entry 5 to advance
+    catalan.errors.InvalidArgument: the word of 4 nodes is complete; no entry 5 to advance
     """
 
     n_nodes: int
@@ -227,7 +228,7 @@ class LukasiewiczState:
                 f"n_nodes - position, both >= 0, or the complete state position=n_nodes+1, "
                 f"excess=-1, remaining=0)"
             )
-            raise ValueError(msg)
+            raise InvalidArgument(msg)
         object.__setattr__(self, "remaining", remaining)
 
     @classmethod
@@ -265,7 +266,7 @@ class LukasiewiczState:
         """
         if self.done:
             msg = f"the word of {self.n_nodes} nodes is complete; it has no entry {self.position}"
-            raise ValueError(msg)
+            raise InvalidArgument(msg)
         upper = int(self.remaining)  # type: ignore[arg-type]
         lower = min(1 if self.excess == 0 else 0, upper)
         return lower, upper
@@ -307,10 +308,10 @@ class LukasiewiczState:
         """
         if isinstance(r, bool) or not isinstance(r, (int, float, np.floating, np.integer)):
             msg = f"r must be a real number in [0, 1); got {r!r}"
-            raise TypeError(msg)
+            raise ArgumentTypeError(msg)
         if not 0.0 <= r < 1.0:
             msg = f"r must be in [0, 1); got {r!r}"
-            raise ValueError(msg)
+            raise InvalidArgument(msg)
         lower, upper = self.bounds()
         if not (type(alpha) is float and alpha >= 0.0):  # the common case needs no numpy
             alpha = float(check_alpha(alpha))
@@ -330,20 +331,20 @@ class LukasiewiczState:
         >>> LukasiewiczState.start(3).advance(0)
         Traceback (most recent call last):
         ...
-        ValueError: entry 1 must be in [1, 2]; got 0
+        catalan.errors.InvalidArgument: entry 1 must be in [1, 2]; got 0
         """
         if self.done:
             msg = (f"the word of {self.n_nodes} nodes is complete; "
                    f"no entry {self.position} to advance")
-            raise ValueError(msg)
+            raise InvalidArgument(msg)
         if isinstance(t, (bool, np.bool_)) or not isinstance(t, (int, np.integer)):
             msg = f"entry {self.position} must be an integer; got {t!r}"
-            raise TypeError(msg)
+            raise ArgumentTypeError(msg)
         t = int(t)
         lower, upper = self.bounds()
         if not lower <= t <= upper:
             msg = f"entry {self.position} must be in [{lower}, {upper}]; got {t!r}"
-            raise ValueError(msg)
+            raise InvalidArgument(msg)
         return LukasiewiczState(
             self.n_nodes, self.position + 1, self.excess + t - 1,
             int(self.remaining) - t,  # type: ignore[arg-type]
@@ -537,7 +538,7 @@ def sample_lukasiewicz(
     >>> sample_lukasiewicz(0, 1.0)
     Traceback (most recent call last):
     ...
-    ValueError: n_nodes must be at least 1 (a tree has a root); got 0
+    catalan.errors.InvalidArgument: n_nodes must be at least 1 (a tree has a root); got 0
     """
     n = _check_nodes(n_nodes)
     k = check_optional_size(size)
@@ -548,14 +549,14 @@ def sample_lukasiewicz(
     if k is None:
         if alphas.ndim != 0:
             msg = f"with size=None alpha must be a scalar; got an array of shape {alphas.shape}"
-            raise ValueError(msg)
+            raise InvalidArgument(msg)
         words = _sample_batch(n, alphas.reshape(1), 1, np.random.default_rng(rng), offset)
         return _as_word(words[0])
     try:
         alphas = np.broadcast_to(alphas, (k,))
     except ValueError:
         msg = f"alpha of shape {alphas.shape} does not broadcast to size ({k},)"
-        raise ValueError(msg) from None
+        raise InvalidArgument(msg) from None
     if k == 0:  # no loop over the n entries for no words
         return np.zeros((0, n), dtype=np.int64)
     return _sample_batch(n, alphas, k, np.random.default_rng(rng), offset)

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
 
-from catalan.errors import CatalanError, WrongFamily
+from catalan.errors import CatalanError, InvalidArgument, WrongFamily
 from catalan.families import CatalanObject, family_class
 from catalan.families._registry import add_unregister_guard
 from catalan.plugins import Registry
@@ -127,11 +127,11 @@ def register_statistic(family: str | type[CatalanObject], name: str, func: Calla
     fam = family_class(family).family
     if not (isinstance(name, str) and name.isidentifier()):
         msg = f"a statistic name must be an identifier, got {name!r}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     table = _table(fam, create=True)
     if name in table.entries:
         msg = f"{fam} already has a statistic named {name!r}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return table.register(name, Statistic(fam, name, func, description))
 
 

@@ -20,7 +20,7 @@ import sympy
 
 from catalan._checks import check_size
 from catalan.bijections import BIJECTIONS
-from catalan.errors import TooLarge
+from catalan.errors import InvalidArgument, TooLarge
 from catalan.families import CatalanObject, family_class
 from catalan.limits import check_fits
 from catalan.numbers import catalan_number, narayana_number
@@ -126,7 +126,7 @@ def _resolve(family: str | type[CatalanObject], statistics: str | Statistic | Se
     items = [statistics] if isinstance(statistics, (str, Statistic)) else list(statistics)
     if not items:
         msg = f"give at least one statistic of {fam}; choose from {', '.join(sorted(STATISTICS.get(fam, {})))}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return fam, [statistic(fam, s) for s in items]
 
 
@@ -278,7 +278,7 @@ def generating_function(family: str | type[CatalanObject],
                f"({', '.join(s.name for s in stats)}), got variables={list(names)!r}"
                if variables is not None else
                f"at most {len(VARIABLES)} statistics at once, got {len(stats)}")
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     joint = joint_distribution(fam, stats, n, max_objects=max_objects)
     gens = sympy.symbols(names)
     return sympy.Poly.from_dict(joint, *gens, domain="ZZ")

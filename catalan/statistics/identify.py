@@ -16,7 +16,7 @@ from typing import Any
 
 from catalan._checks import check_size, is_integer
 from catalan.bijections import BIJECTIONS
-from catalan.errors import WrongFamily
+from catalan.errors import ArgumentTypeError, InvalidArgument, WrongFamily
 from catalan.families import FAMILIES, CatalanObject, family_class
 from catalan.statistics.base import (
     STATISTICS,
@@ -130,7 +130,7 @@ def _user_values(stat: Callable[[Any], Any] | Mapping[Any, Any] | Statistic | st
     else:
         msg = (f"a statistic is a function of an object, a mapping from objects to integers or "
                f"a statistic name of {fam}; got {type(stat).__name__}")
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     values = {}
     for x in objects:
         v = func(x)
@@ -206,7 +206,7 @@ def identify(stat: Callable[[Any], int] | Mapping[Any, int] | Statistic | str,
     max_n = check_size(max_n, "max_n")
     if max_n > IDENTIFY_MAX_N:
         msg = f"max_n = {max_n} is more than identify compares (at most {IDENTIFY_MAX_N})"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     values = _user_values(stat, fam, max_n)
     sizes = tuple(sorted({x.size for x in values}))
     by_size: dict[int, Counter[int]] = {n: Counter() for n in sizes}
