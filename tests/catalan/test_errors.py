@@ -9,7 +9,7 @@ import catalan
 import catalan.bijections
 import catalan.statistics
 
-BUILTINS = (ValueError, TypeError, AssertionError, MemoryError)
+BUILTINS = (ValueError, TypeError, IndexError, AssertionError, MemoryError)
 
 
 def _exceptions():
@@ -60,3 +60,13 @@ def test_raised_errors_are_caught_by_the_root_and_the_builtin():
     with pytest.raises(TypeError) as info:
         catalan.statistic("dyck_path", "peaks")(catalan.BinaryTree.parse("[.,.]"))
     assert isinstance(info.value, catalan.CatalanError)
+
+
+def test_bad_arguments_are_catalan_errors_and_builtins():
+    with pytest.raises(catalan.InvalidArgument, match="n must be a non-negative integer"):
+        catalan.count("dyck_path", -1)
+    with pytest.raises(catalan.ArgumentTypeError, match="must be an integer"):
+        catalan.count("dyck_path", 2.0)
+    with pytest.raises(catalan.IndexOutOfRange, match="out of range"):
+        catalan.unrank("dyck_path", 3, 5)
+    assert issubclass(catalan.IndexOutOfRange, IndexError)
