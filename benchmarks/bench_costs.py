@@ -28,6 +28,7 @@ from planning.search.cost_search import improve_path
 from planning.search.costs import path_cost
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _timing import QUICK
 from bench_movingai import SEED, SHARED, generated_queries
 
 SEARCHES = ("local", "sade", "pso")
@@ -39,10 +40,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--queries", type=int, default=20)
     parser.add_argument("--budget", type=int, default=300)
     args = parser.parse_args([] if argv is None else argv)
+    if QUICK:  # run_all.py --quick: one query on one map, a tiny budget
+        args.queries, args.budget = 1, 20
     if not SHARED.is_dir():
         print(f"skipped: the Moving AI data is not at {SHARED} (set CATALAN_MOVINGAI_DIR)")
         return
-    paths = sorted(SHARED.glob("*.map"))
+    paths = sorted(SHARED.glob("*.map"))[:1] if QUICK else sorted(SHARED.glob("*.map"))
     stats = {(c, m): {"better": [], "ratio": [], "time": []} for c in COSTS for m in SEARCHES}
     for path, seed in zip(paths, np.random.SeedSequence([SEED, 1]).spawn(len(paths)),
                           strict=True):
