@@ -279,7 +279,9 @@ def lalanne_kreweras(path: DyckPath) -> DyckPath:
 
     Reference: G. Kreweras, "Sur les eventails de segments", Cahiers du BURO 15 (1970);
     J.-C. Lalanne, "Une involution sur les chemins de Dyck", European J. Combin. 13 (1992);
-    SageMath's ``DyckWord.lalanne_kreweras_involution``.
+    FindStat's map Mp00120 ("Lalanne-Kreweras involution"). The SageMath method of that name is
+    not in passagemath's ``DyckWord``; the tests check that this map is an involution taking p
+    peaks to n + 1 - p.
 
     >>> str(lalanne_kreweras(DyckPath.parse("101010")))
     '111000'

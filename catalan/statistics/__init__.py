@@ -24,6 +24,7 @@ from catalan.statistics.base import (
 from catalan.statistics.carried import CARRIED, RELATIONS, Carried, Relation, carried_from
 from catalan.statistics.distributions import (
     ENUMERATION_LIMIT,
+    Q_CATALAN_KINDS,
     VARIABLES,
     DistributionTooCostly,
     distribution,
@@ -40,6 +41,7 @@ __all__ = [
     "CARRIED",
     "ENUMERATION_LIMIT",
     "IDENTIFY_MAX_N",
+    "Q_CATALAN_KINDS",
     "RELATIONS",
     "STATISTICS",
     "VARIABLES",

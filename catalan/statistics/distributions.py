@@ -11,30 +11,45 @@ the C_n objects, and refuse up front beyond :data:`ENUMERATION_LIMIT` objects.
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from itertools import product
-from math import prod
+from math import lgamma, log
+from typing import Any
 
 import numpy as np
 import sympy
 
-from catalan._checks import check_size
+from catalan._checks import check_size, is_integer
 from catalan.bijections import BIJECTIONS
 from catalan.families import CatalanObject, family_class
 from catalan.limits import check_fits
-from catalan.numbers import catalan_number, narayana_number
-from catalan.statistics.base import STATISTICS, Statistic, statistic
+from catalan.numbers import catalan_number
+from catalan.statistics.base import (
+    STATISTICS,
+    InvalidStatisticValue,
+    Statistic,
+    UnknownStatistic,
+    statistic,
+)
 from catalan.statistics.carried import Relation, carried_from
 from catalan.statistics.recurrences import (
     LOCAL,
+    RECURRENCE_BYTES,
     RECURRENCES,
     dyck_local_counts,
+    local_counts_bytes,
+    macmahon_bytes,
+    macmahon_coefficients,
+    narayana_row,
+    q_catalan_bytes,
     q_catalan_coefficients,
-    qt_catalan_coefficients,
+    qt_catalan_bytes,
+    qt_catalan_counts,
 )
 
 __all__ = [
     "ENUMERATION_LIMIT",
+    "Q_CATALAN_KINDS",
     "VARIABLES",
     "DistributionTooCostly",
     "distribution",
@@ -59,6 +74,10 @@ _QT_PAIRS = {("area", "bounce"): False, ("bounce", "area"): True,
              ("dinv", "area"): False, ("area", "dinv"): True}
 
 
+#: What names a statistic: its name, a :class:`Statistic`, or a function ``obj -> int``.
+StatisticLike = str | Statistic | Callable[[Any], int]
+
+
 class DistributionTooCostly(ValueError):
     """A distribution that only enumeration can compute, beyond the enumeration limit."""
 
@@ -74,24 +93,24 @@ def _array_to_counts(arr: np.ndarray) -> dict[tuple[int, ...], int]:
 def _direct_method(family: str, names: tuple[str, ...]):
     """``(evaluator n -> {values: count}, bytes(n))`` of a polynomial-time method, or None.
 
-    ``bytes(n)`` is a lower bound on the memory the method's arrays take at size n.
+    ``bytes(n)`` estimates the peak memory of the method's work at size n from the true sizes
+    of its coefficients (:data:`~catalan.statistics.recurrences.RECURRENCE_BYTES`).
     """
     if len(names) == 1 and (family, names[0]) in RECURRENCES:
         func = RECURRENCES[family, names[0]]
-        if names[0] in ("area", "bounce", "dinv"):  # Carlitz: n arrays of n^2 / 2 coefficients
-            return (lambda n: _array_to_counts(func(n))), lambda n: 8 * n**3 // 6
-        return (lambda n: _array_to_counts(func(n))), lambda n: 8 * (n + 1) ** 2
+        return (lambda n: _array_to_counts(func(n))), RECURRENCE_BYTES[family, names[0]]
     if family != "dyck_path":
         return None
     if all(name in LOCAL for name in names):
-        def need(n: int) -> int:  # one array per height: (n + 1) times the product of the ranges
-            return 8 * (n + 1) * prod(LOCAL[name][1](n) + 1 for name in names)
-        return (lambda n: _array_to_counts(dyck_local_counts(list(names), n))), need
+        return ((lambda n: _array_to_counts(dyck_local_counts(list(names), n))),
+                lambda n: local_counts_bytes(names, n))
     if names in _QT_PAIRS:
         transpose = _QT_PAIRS[names]
-        # Haglund's table: the matrices of C_(m,k), m <= n, k <= m, of (m^2 / 2)^2 entries
-        return (lambda n: _array_to_counts(qt_catalan_coefficients(n).T if transpose
-                                           else qt_catalan_coefficients(n))), lambda n: n**6 // 12
+
+        def evaluate(n: int) -> dict[tuple[int, ...], int]:
+            counts = qt_catalan_counts(n)
+            return {(b, a) if transpose else (a, b): c for (a, b), c in counts.items()}
+        return evaluate, qt_catalan_bytes
     return None
 
 
@@ -119,18 +138,60 @@ def _plan(family: str, names: tuple[str, ...], n: int):
     return None, None, None
 
 
-def _resolve(family: str | type[CatalanObject], statistics: str | Statistic | Sequence[str | Statistic]
-             ) -> tuple[str, list[Statistic]]:
+def _user_statistic(fam: str, func: Callable[[Any], Any]) -> Statistic:
+    """A user's callable as an (unregistered) statistic that checks each value is an integer."""
+    name = getattr(func, "__name__", type(func).__name__)
+
+    def checked(obj: CatalanObject) -> int:
+        value = func(obj)
+        if not is_integer(value):
+            msg = (f"the statistic {name} returned {value!r} ({type(value).__name__}) on "
+                   f"{obj!r}; it must return integers")
+            raise InvalidStatisticValue(msg)
+        return int(value)
+    return Statistic(fam, name, checked, f"the user's function {name}")
+
+
+def _resolve(family: str | type[CatalanObject],
+             statistics: StatisticLike | Sequence[StatisticLike]) -> tuple[str, list[Statistic]]:
     fam = family_class(family).family
-    items = [statistics] if isinstance(statistics, (str, Statistic)) else list(statistics)
+    single = isinstance(statistics, (str, Statistic)) or callable(statistics)
+    items = [statistics] if single else list(statistics)  # type: ignore[arg-type]
     if not items:
         msg = f"give at least one statistic of {fam}; choose from {', '.join(sorted(STATISTICS.get(fam, {})))}"
         raise ValueError(msg)
-    return fam, [statistic(fam, s) for s in items]
+    return fam, [statistic(fam, s) if isinstance(s, (str, Statistic)) or not callable(s) else
+                 _user_statistic(fam, s) for s in items]
+
+
+def _registered(stat: Statistic) -> bool:
+    return STATISTICS.get(stat.family, {}).get(stat.name) is stat
+
+
+def _registered_plan(fam: str, stats: list[Statistic], n: int):
+    """:func:`_plan` for registered statistics; a user's callable is only enumerated."""
+    if all(_registered(s) for s in stats):
+        return _plan(fam, tuple(s.name for s in stats), n)
+    return None, None, None
+
+
+def _catalan_text(n: int) -> str:
+    """``C_n`` written out, or its order of magnitude past n = 2000 (no 4300-digit string)."""
+    if n <= 2000:
+        return f"{catalan_number(n):,}"
+    digits = (lgamma(2 * n + 1) - 2 * lgamma(n + 1) - log(n + 1)) / log(10)
+    return f"about 10^{int(digits)}"
+
+
+def _over(n: int, max_objects: int) -> bool:
+    """Whether C_n > max_objects, without computing C_n when it is plainly larger (C_n >= 2^n, n >= 5)."""
+    if n >= 5 and max_objects.bit_length() <= n:  # max_objects < 2^n
+        return True
+    return catalan_number(n) > max_objects
 
 
 def distribution_method(family: str | type[CatalanObject],
-                        statistics: str | Statistic | Sequence[str | Statistic], n: int) -> str:
+                        statistics: StatisticLike | Sequence[StatisticLike], n: int) -> str:
     """How :func:`joint_distribution` computes these statistics at size n, with the cost.
 
     >>> distribution_method("dyck_path", "area", 30)
@@ -139,22 +200,25 @@ def distribution_method(family: str | type[CatalanObject],
     'recurrence for dyck_path peaks, carried from dyck_path by biane (polynomial time)'
     >>> distribution_method("dyck_path", "tunnels", 5)
     'enumeration of C_5 = 42 objects'
+    >>> distribution_method("dyck_path", "tunnels", 10**6)
+    'enumeration of C_1000000 = about 10^602050 objects'
     """
     n = check_size(n)
     fam, stats = _resolve(family, statistics)
-    desc, _, _ = _plan(fam, tuple(s.name for s in stats), n)
+    desc, _, _ = _registered_plan(fam, stats, n)
     if desc is not None:
         return f"{desc} (polynomial time)"
-    return f"enumeration of C_{n} = {catalan_number(n):,} objects"
+    return f"enumeration of C_{n} = {_catalan_text(n)} objects"
 
 
 def joint_distribution(family: str | type[CatalanObject],
-                       statistics: str | Statistic | Sequence[str | Statistic], n: int, *,
+                       statistics: StatisticLike | Sequence[StatisticLike], n: int, *,
                        max_objects: int = ENUMERATION_LIMIT) -> dict[tuple[int, ...], int]:
     """The joint distribution of statistics over the objects of size n: ``{values: count}``.
 
     Equivalent to ``Counter(tuple(s(x) for s in stats) for x in iterate(family, n))``, keys
-    sorted. Uses a recurrence when :func:`distribution_method` finds one.
+    sorted. Uses a recurrence when :func:`distribution_method` finds one. Each statistic is a
+    name, a :class:`Statistic` or a function ``obj -> int`` (enumerated).
 
     Raises
     ------
@@ -164,15 +228,20 @@ def joint_distribution(family: str | type[CatalanObject],
         If the recurrence's arrays would not fit in the memory limit (checked before any work).
     catalan.statistics.UnknownStatistic, catalan.UnknownFamily
         Naming the valid choices.
+    TypeError
+        If ``max_objects`` is not an integer (booleans, floats and strings are refused).
 
     Examples
     --------
     >>> joint_distribution("dyck_path", ["peaks", "returns"], 3)
     {(1, 1): 1, (2, 1): 1, (2, 2): 2, (3, 3): 1}
+    >>> joint_distribution("dyck_path", [lambda p: p.steps[0], "returns"], 2)
+    {(1, 1): 1, (1, 2): 1}
     """
     n = check_size(n)
+    max_objects = check_size(max_objects, "max_objects")
     fam, stats = _resolve(family, statistics)
-    desc, method, relations = _plan(fam, tuple(s.name for s in stats), n)
+    desc, method, relations = _registered_plan(fam, stats, n)
     if method is not None:
         func, need = method
         check_fits(need(n), f"the {desc} at n = {n}")
@@ -180,13 +249,12 @@ def joint_distribution(family: str | type[CatalanObject],
         for values, c in func(n).items():
             counts[tuple(r(v, n) for r, v in zip(relations, values, strict=True))] += c
         return dict(sorted(counts.items()))
-    total = catalan_number(n)
-    if total > max_objects:
+    if _over(n, max_objects):
         fast = sorted(name for name in STATISTICS.get(fam, {})
                       if _plan(fam, (name,), n)[1] is not None)
         msg = (f"the distribution of {', '.join(s.qualname for s in stats)} at n = {n} needs "
-               f"enumerating C_{n} = {total:,} objects, more than max_objects = {max_objects:,}; "
-               f"statistics of {fam} with a recurrence: {', '.join(fast) or 'none'}")
+               f"enumerating C_{n} = {_catalan_text(n)} objects, more than max_objects = "
+               f"{max_objects:,}; statistics of {fam} with a recurrence: {', '.join(fast) or 'none'}")
         raise DistributionTooCostly(msg)
     funcs = [s.func for s in stats]
     cls = family_class(fam)
@@ -198,7 +266,7 @@ def joint_distribution(family: str | type[CatalanObject],
     return dict(sorted(counts.items()))
 
 
-def distribution(family: str | type[CatalanObject], statistic_name: str | Statistic, n: int, *,
+def distribution(family: str | type[CatalanObject], statistic_name: StatisticLike, n: int, *,
                  max_objects: int = ENUMERATION_LIMIT) -> dict[int, int]:
     """The exact distribution of a statistic over the objects of size ``n``: ``{value: count}``.
 
@@ -209,8 +277,8 @@ def distribution(family: str | type[CatalanObject], statistic_name: str | Statis
     ----------
     family : str or type
         A registered family.
-    statistic_name : str or Statistic
-        One of ``STATISTICS[family]``.
+    statistic_name : str, Statistic or callable
+        One of ``STATISTICS[family]``, or a function ``obj -> int`` (then enumerated).
     n : int
         The size.
     max_objects : int
@@ -245,13 +313,15 @@ def distribution(family: str | type[CatalanObject], statistic_name: str | Statis
     {1: 5, 2: 5, 3: 3, 4: 1}
     >>> sum(distribution("dyck_path", "area", 30).values())
     3814986502092304
+    >>> distribution("binary_tree", lambda t: t.code().count(1), 3)  # a callable is enumerated
+    {3: 5}
     """
     joint = joint_distribution(family, statistic_name, n, max_objects=max_objects)
     return {k[0]: v for k, v in joint.items()}
 
 
 def generating_function(family: str | type[CatalanObject],
-                        statistics: str | Statistic | Sequence[str | Statistic], n: int, *,
+                        statistics: StatisticLike | Sequence[StatisticLike], n: int, *,
                         variables: Sequence[str] | None = None,
                         max_objects: int = ENUMERATION_LIMIT) -> sympy.Poly:
     """``sum over objects x of size n of q^s1(x) t^s2(x) ...`` as a :class:`sympy.Poly`.
@@ -283,18 +353,54 @@ def generating_function(family: str | type[CatalanObject],
     return sympy.Poly.from_dict(joint, *gens, domain="ZZ")
 
 
-def q_catalan(n: int) -> sympy.Poly:
-    """The q-Catalan number ``C_n(q) = sum q^area`` over Dyck paths of semilength n.
+#: The kinds of :func:`q_catalan`: the statistic each one counts.
+Q_CATALAN_KINDS = {"carlitz": "area", "macmahon": "major_index"}
 
-    Carlitz and Riordan's recurrence ``C_(n+1)(q) = sum_k q^k C_k(q) C_(n-k)(q)`` (Duke Math.
-    J. 31, 1964); O(n^4), exact.
 
+def q_catalan(n: int, kind: str = "carlitz") -> sympy.Poly:
+    """A q-Catalan number: ``sum q^area`` (Carlitz) or ``sum q^maj`` (MacMahon) over Dyck paths.
+
+    Parameters
+    ----------
+    n : int
+        The semilength.
+    kind : {"carlitz", "macmahon"}
+        ``"carlitz"`` (default): Carlitz and Riordan's ``C_n(q) = sum q^area``, with
+        ``C_(n+1)(q) = sum_k q^k C_k(q) C_(n-k)(q)`` (Duke Math. J. 31, 1964), computed by the
+        area-sequence program of :func:`~catalan.statistics.recurrences.q_catalan_coefficients`.
+        ``"macmahon"``: MacMahon's ``sum q^maj = [2n choose n]_q / [n + 1]_q``, the major index
+        of the valleys (SageMath's ``q_catalan_number``; MacMahon, *Combinatory Analysis*, 1915).
+
+    Raises
+    ------
+    catalan.TooLarge
+        If the work would not fit in the memory limit (estimated from the coefficient sizes,
+        before any work).
+    catalan.statistics.UnknownStatistic
+        For another ``kind``, naming the choices.
+
+    Examples
+    --------
     >>> q_catalan(3)
     Poly(q**3 + q**2 + 2*q + 1, q, domain='ZZ')
+    >>> q_catalan(3, kind="macmahon")
+    Poly(q**6 + q**4 + q**3 + q**2 + 1, q, domain='ZZ')
+    >>> all(q_catalan(n) == generating_function("dyck_path", "area", n) for n in range(8))
+    True
+    >>> all(q_catalan(n, kind="macmahon") == generating_function("dyck_path", "major_index", n)
+    ...     for n in range(8))
+    True
     """
     n = check_size(n)
-    check_fits(8 * n**3 // 6, f"the q-Catalan recurrence at n = {n}")
-    coeffs = q_catalan_coefficients(n)
+    if kind not in Q_CATALAN_KINDS:
+        msg = f"q_catalan has no kind {kind!r}; choose one of {', '.join(map(repr, Q_CATALAN_KINDS))}"
+        raise UnknownStatistic(msg)
+    if kind == "carlitz":
+        check_fits(q_catalan_bytes(n), f"the q-Catalan (area) program at n = {n}")
+        coeffs = q_catalan_coefficients(n)
+    else:
+        check_fits(macmahon_bytes(n), f"MacMahon's q-Catalan at n = {n}")
+        coeffs = macmahon_coefficients(n)
     return sympy.Poly.from_dict({(i,): int(c) for i, c in enumerate(coeffs) if c},
                                 sympy.Symbol("q"), domain="ZZ")
 
@@ -303,28 +409,42 @@ def qt_catalan(n: int) -> sympy.Poly:
     """The q,t-Catalan number ``C_n(q, t) = sum q^area t^bounce`` over Dyck paths (Haglund).
 
     Haglund's recurrence (*The q,t-Catalan numbers and the space of diagonal harmonics*, 2008,
-    Theorem 3.10). The polynomial is symmetric in q and t and equals ``sum q^dinv t^area``
-    (Garsia and Haglund 2002; Haglund 2008, Corollary 3.4); the tests check both.
+    Theorem 3.10) on FLINT's bivariate polynomials. The polynomial is symmetric in q and t and
+    equals ``sum q^dinv t^area`` (Garsia and Haglund 2002; Haglund 2008, Corollary 3.4); the
+    tests check both.
+
+    Raises
+    ------
+    catalan.TooLarge
+        If Haglund's table would not fit in the memory limit (estimated from its term counts
+        and coefficient sizes, before any work).
 
     >>> qt_catalan(3).as_expr()
     q**3 + q**2*t + q*t**2 + q*t + t**3
     """
     n = check_size(n)
-    check_fits(n**6 // 12, f"Haglund's recurrence at n = {n}")
-    mat = qt_catalan_coefficients(n)
+    check_fits(qt_catalan_bytes(n), f"Haglund's recurrence at n = {n}")
     q, t = sympy.symbols("q t")
-    return sympy.Poly.from_dict(_array_to_counts(mat), q, t, domain="ZZ")
+    return sympy.Poly.from_dict(qt_catalan_counts(n), q, t, domain="ZZ")
 
 
 def narayana_polynomial(n: int) -> sympy.Poly:
     """The Narayana polynomial ``N_n(t) = sum_k N(n, k) t^k``: Dyck paths by their peaks.
 
-    ``N(n, k) = binomial(n, k) binomial(n, k - 1) / n`` (Narayana 1955); ``N_0 = 1``.
+    ``N(n, k) = binomial(n, k) binomial(n, k - 1) / n`` (Narayana 1955); ``N_0 = 1``. The
+    coefficients follow from their ratios, O(n) multiplications.
+
+    Raises
+    ------
+    catalan.TooLarge
+        If the n + 1 coefficients of up to 2n bits would not fit in the memory limit (checked
+        before any work).
 
     >>> narayana_polynomial(3)
     Poly(t**3 + 3*t**2 + t, t, domain='ZZ')
     """
     n = check_size(n)
+    check_fits(3 * (n + 1) * (2 * n + 64) // 8, f"the Narayana polynomial of degree {n:,}")
     t = sympy.Symbol("t")
-    return sympy.Poly.from_dict({(k,): narayana_number(n, k) for k in range(n + 1)
-                                 if narayana_number(n, k)}, t, domain="ZZ")
+    return sympy.Poly.from_dict({(k,): c for k, c in enumerate(narayana_row(n)) if c}, t,
+                                domain="ZZ")

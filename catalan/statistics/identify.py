@@ -18,6 +18,7 @@ from catalan._checks import check_size, is_integer
 from catalan.bijections import BIJECTIONS
 from catalan.errors import WrongFamily
 from catalan.families import FAMILIES, CatalanObject, family_class
+from catalan.numbers import catalan_number
 from catalan.statistics.base import (
     STATISTICS,
     InvalidStatisticValue,
@@ -117,6 +118,11 @@ def _user_values(stat: Callable[[Any], Any] | Mapping[Any, Any] | Statistic | st
                        f"identify compares statistics of {fam}")
                 raise WrongFamily(msg)
         sizes = sorted({key.size for key in stat})
+        if sizes and sizes[-1] > IDENTIFY_MAX_N:
+            msg = (f"the mapping has an object of size {sizes[-1]}; identify compares whole sizes "
+                   f"up to {IDENTIFY_MAX_N} (C_{sizes[-1]} = {catalan_number(sizes[-1]):,} objects "
+                   f"would be needed at size {sizes[-1]})")
+            raise ValueError(msg)
         objects = [x for n in sizes for x in cls.iterate(n)]
         missing = [x for x in objects if x not in stat]
         if missing:

@@ -1,23 +1,36 @@
 """Distributions of Dyck-path statistics in polynomial time, by recurrences and dynamic programming.
 
-Coefficient arrays are exact: numpy ``int64`` while the Catalan number fits (every coefficient
-is at most C_n), Python integers (``dtype=object``) beyond.
+Coefficients are exact at every size. The dynamic programs hold each coefficient array packed
+into one Python integer (:mod:`catalan.statistics.kronecker`), so additions and shifts run in C
+whatever the size of the coefficients; the q,t-Catalan recurrence and the q-binomials use
+FLINT's polynomials (python-flint's ``fmpz_mpoly`` and ``fmpz_poly``). Arrays are returned as
+numpy ``int64`` while every entry fits, Python integers (``dtype=object``) beyond.
 
-- area, bounce and dinv: Carlitz and Riordan's recurrence for the q-Catalan numbers
-  ``C_(n+1)(q) = sum_k q^k C_k(q) C_(n-k)(q)`` (first-return decomposition ``1 A 0 B``, area
-  ``area(A) + |A| + area(B)``); bounce and dinv are equidistributed with area because
-  ``sum q^area t^bounce = sum q^dinv t^area`` is symmetric in q and t (Haglund 2008,
-  Theorem 3.10 and Corollary 3.4).
-- area and bounce jointly: Haglund's recurrence for the q,t-Catalan numbers (below).
+- area, bounce and dinv: Dyck paths of semilength n are their area sequences
+  ``a_1 = 0, 0 <= a_(i+1) <= a_i + 1`` (the heights before the up steps), and the area is
+  ``sum a_i``; a program over the last entry with suffix sums gives ``C_n(q) = sum q^area``,
+  Carlitz and Riordan's q-Catalan number, in O(n^2) packed additions. Bounce and dinv are
+  equidistributed with area because ``sum q^area t^bounce = sum q^dinv t^area`` is symmetric in
+  q and t (Haglund 2008, Theorem 3.10 and Corollary 3.4).
+- major index: MacMahon's ``sum q^maj = [2n choose n]_q / [n + 1]_q`` (MacMahon, *Combinatory
+  Analysis* (1915), Vol. I, Sect. III; Fürlinger and Hofbauer, "q-Catalan numbers", J. Combin.
+  Theory Ser. A 40 (1985)), an exact division of FLINT polynomials.
+- area and bounce jointly: Haglund's recurrence for the q,t-Catalan numbers (below) on FLINT's
+  sparse bivariate polynomials.
 - local statistics (peaks, valleys, returns, hills, double rises and falls, initial rises,
-  major index, area, the heights of the peaks), one at a time or jointly: a transfer-matrix
-  dynamic program over (height, previous step, still in the first run) whose cells hold
-  coefficient arrays, O(n^2) cells of size the product of the value ranges.
+  area, the heights of the peaks), one at a time or jointly: a transfer-matrix dynamic program
+  over (height, previous step, still in the first run) whose cells hold packed coefficient
+  arrays, O(n^2) cells of size the product of the value ranges.
 - height: paths that stay below each bound h, by the same kind of program, O(n^3).
 - first return: ``C_(k-1) C_(n-k)`` paths return first at 2k.
 - binary trees: leaves by Touchard's identity, height by the series of bounded height.
-- final falls: equidistributed with initial rises (reversing the path and swapping the steps
-  is an involution taking one to the other).
+- peaks, valleys, double rises and falls: the Narayana numbers (valleys are peaks minus one,
+  double rises and double falls n minus the peaks); returns, initial rises and final falls: the
+  ballot numbers (reversing the path and swapping the steps takes initial rises to final falls;
+  Deutsch 1999, Sect. 6, for returns and initial rises). O(n) multiplications.
+
+Each method has a memory estimate from the true sizes of its packed arrays
+(:data:`RECURRENCE_BYTES`), checked before any work starts.
 
 References: L. Carlitz and J. Riordan, "Two element lattice permutation numbers and their
 q-generalization", Duke Math. J. 31 (1964); J. Haglund, *The q,t-Catalan numbers and the space of
@@ -30,21 +43,37 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from math import comb
 
+import flint
 import numpy as np
 
 from catalan.numbers import catalan_number
+from catalan.statistics.kronecker import count_bits, packed_bytes, strides, unpack
 
 __all__ = [
     "LOCAL",
+    "QT_ROW_FILL",
     "RECURRENCES",
+    "RECURRENCE_BYTES",
+    "ballot_row",
     "binary_height_counts",
     "binary_leaf_counts",
+    "dyck_double_rise_counts",
     "dyck_first_return_counts",
     "dyck_height_counts",
     "dyck_local_counts",
+    "dyck_peak_counts",
+    "dyck_return_counts",
+    "dyck_valley_counts",
+    "local_counts_bytes",
+    "macmahon_bytes",
+    "macmahon_coefficients",
+    "narayana_row",
     "q_binomial",
+    "q_catalan_bytes",
     "q_catalan_coefficients",
+    "qt_catalan_bytes",
     "qt_catalan_coefficients",
+    "qt_catalan_counts",
 ]
 
 _INT64_SAFE = 2**62
@@ -54,93 +83,183 @@ def _dtype(n: int) -> type | np.dtype:
     return np.int64 if catalan_number(n + 1) < _INT64_SAFE else object
 
 
+def _area_max(n: int) -> int:
+    return n * (n - 1) // 2 if n else 0
+
+
 def q_catalan_coefficients(n: int) -> np.ndarray:
-    """Coefficients of ``sum q^area`` over Dyck paths of semilength n (Carlitz-Riordan). O(n^4).
+    """Coefficients of ``sum q^area`` over Dyck paths of semilength n (Carlitz-Riordan).
+
+    The area-sequence program: ``cell[a]`` packs the generating function of the sequences
+    ``a_1..a_i`` ending at ``a``; the next entry ``a'`` may follow any ``a >= a' - 1``, so
+    ``cell'[a'] = q^(a') * (cell[a' - 1] + cell[a'] + ...)``, suffix sums. O(n^2) additions of
+    packed integers of at most ``n^2 / 2`` slots.
 
     >>> q_catalan_coefficients(3).tolist()
     [1, 2, 1, 1]
     """
-    dtype = _dtype(n)
-    polys = [np.ones(1, dtype=dtype)]
-    for m in range(n):
-        out = np.zeros(m * (m + 1) // 2 + 1, dtype=dtype)
-        for k in range(m + 1):
-            prod = np.convolve(polys[k], polys[m - k]) if dtype is np.int64 else _convolve(
-                polys[k], polys[m - k])
-            out[k:k + len(prod)] += prod
-        polys.append(out)
-    return polys[n]
+    if n == 0:
+        return np.ones(1, dtype=np.int64)
+    bits = count_bits(n)
+    cells = [1]  # a_1 = 0
+    for _ in range(1, n):
+        new = [0] * (len(cells) + 1)
+        acc = 0
+        for a in range(len(cells) - 1, -1, -1):  # acc = cells[a] + cells[a + 1] + ...
+            acc += cells[a]
+            cells[a] = 0  # free as we go: two generations at most
+            new[a + 1] = acc << (bits * (a + 1))
+        new[0] = acc
+        cells = new
+    return unpack(sum(cells), (_area_max(n) + 1,), bits)
 
 
-def _convolve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Exact convolution of object (Python int) arrays."""
-    out = np.zeros(len(a) + len(b) - 1, dtype=object)
-    for i, x in enumerate(a):
-        if x:
-            out[i:i + len(b)] += x * b
-    return out
+def q_catalan_bytes(n: int) -> int:
+    """Peak bytes of :func:`q_catalan_coefficients`: two generations of n packed cells.
+
+    Each cell holds at most ``n(n - 1)/2 + 1`` slots of :func:`~catalan.statistics.kronecker.count_bits`
+    bits; the count is an upper bound (a cell's integer is only as long as its top coefficient).
+
+    >>> q_catalan_bytes(100)
+    32003264
+    """
+    return 2 * (n + 1) * packed_bytes((_area_max(n) + 1,), count_bits(n))
+
+
+def _fmpz_q_binomial(m: int, r: int) -> flint.fmpz_poly:
+    """``[m choose r]_q`` as a FLINT polynomial: ``prod (1 - q^(m-i)) / (1 - q^(i+1))``, exact."""
+    if r < 0 or r > m:
+        return flint.fmpz_poly(0)
+    r = min(r, m - r)
+    num = flint.fmpz_poly([1])
+    den = flint.fmpz_poly([1])
+    for i in range(r):
+        num *= flint.fmpz_poly([1, *[0] * (m - i - 1), -1])
+        den *= flint.fmpz_poly([1, *[0] * i, -1])
+    return num // den
 
 
 def q_binomial(m: int, r: int) -> list[int]:
-    """Coefficients of the Gaussian binomial ``[m choose r]_q`` (Pascal's q-recurrence).
+    """Coefficients of the Gaussian binomial ``[m choose r]_q`` (exact FLINT division).
 
     >>> q_binomial(4, 2)
     [1, 1, 2, 1, 1]
+    >>> q_binomial(3, 5)
+    [0]
     """
-    if r < 0 or r > m:
-        return [0]
-    rows = [[1]]  # [j choose i]_q for the current j, i = 0..j
-    for j in range(1, m + 1):
-        new = [[1]]
-        for i in range(1, j):
-            # [j, i] = [j-1, i-1] + q^i [j-1, i]
-            a, b = rows[i - 1], rows[i]
-            size = max(len(a), len(b) + i)
-            c = [0] * size
-            for e, x in enumerate(a):
-                c[e] += x
-            for e, x in enumerate(b):
-                c[e + i] += x
-            new.append(c)
-        new.append([1])
-        rows = new
-    return rows[r]
+    return [int(c) for c in _fmpz_q_binomial(m, r).coeffs()] or [0]
+
+
+def macmahon_coefficients(n: int) -> np.ndarray:
+    """Coefficients of ``sum q^maj`` over Dyck paths: ``[2n choose n]_q / [n + 1]_q`` (MacMahon).
+
+    The major index is the sum of the positions of the valleys (a down step followed by an up
+    step, counted at the down step); this is SageMath's ``q_catalan_number``.
+
+    >>> macmahon_coefficients(3).tolist()
+    [1, 0, 1, 1, 1, 0, 1]
+    """
+    quotient = _fmpz_q_binomial(2 * n, n) // flint.fmpz_poly([1] * (n + 1))
+    coeffs = [int(c) for c in quotient.coeffs()]
+    size = n * (n - 1) + 1 if n else 1
+    coeffs += [0] * (size - len(coeffs))
+    return np.array(coeffs, dtype=_dtype(n) if n < 34 else object)
+
+
+def macmahon_bytes(n: int) -> int:
+    """Bytes of the q-binomials of :func:`macmahon_coefficients`: ``n^2 + 1`` coefficients of 2n bits."""
+    return 4 * (n * n + 1) * count_bits(n) // 8
+
+
+def _qt_context() -> flint.fmpz_mpoly_ctx:
+    return flint.fmpz_mpoly_ctx.get(("q", "t"), "lex")
+
+
+def qt_catalan_counts(n: int) -> dict[tuple[int, int], int]:
+    """``{(area, bounce): count}`` over Dyck paths of semilength n, by Haglund's recurrence.
+
+    With ``C_(n,n) = q^(n(n-1)/2)``,
+    ``C_(n,k) = t^(n-k) q^(k(k-1)/2) sum_(r=1)^(n-k) [r+k-1 choose r]_q C_(n-k,r)`` and
+    ``C_n = sum_k C_(n,k)`` (Haglund 2008, Theorem 3.10), on FLINT's sparse bivariate
+    polynomials (``fmpz_mpoly``). O(n^3) products.
+
+    >>> sorted(qt_catalan_counts(3).items())
+    [((0, 3), 1), ((1, 1), 1), ((1, 2), 1), ((2, 1), 1), ((3, 0), 1)]
+    """
+    if n == 0:
+        return {(0, 0): 1}
+    ctx = _qt_context()
+    q, t = ctx.gens()
+    zero = ctx.from_dict({})
+    qbin: dict[tuple[int, int], flint.fmpz_mpoly] = {}
+
+    def binomial(m: int, r: int) -> flint.fmpz_mpoly:
+        if (m, r) not in qbin:
+            coeffs = _fmpz_q_binomial(m, r).coeffs()
+            qbin[m, r] = ctx.from_dict({(i, 0): int(c) for i, c in enumerate(coeffs) if c})
+        return qbin[m, r]
+
+    # table[m][k] = C_(m,k); the rows m > n - 1 - ... are freed once no longer needed
+    table: list[list[flint.fmpz_mpoly | None]] = [[None] * (m + 1) for m in range(n + 1)]
+    for m in range(1, n + 1):
+        for k in range(1, m + 1):
+            if k == m:
+                table[m][k] = q ** (k * (k - 1) // 2)
+                continue
+            acc = zero
+            for r in range(1, m - k + 1):
+                acc += binomial(r + k - 1, r) * table[m - k][r]
+            table[m][k] = acc * (t ** (m - k) * q ** (k * (k - 1) // 2))
+    total = zero
+    for k in range(1, n + 1):
+        total += table[n][k]
+    return {(int(e[0]), int(e[1])): int(c) for e, c in total.to_dict().items()}
+
+
+#: Haglund's row m (the polynomials ``C_(m,k)``, k = 1..m) has about this fraction of the
+#: ``m (D + 1)(D + 2) / 2`` monomials that bound it (D = m(m-1)/2, area + bounce <= D): measured
+#: 0.12 to 0.175 for m <= 30, growing slowly; 0.3 leaves room (tests/catalan/test_flint_recurrences.py
+#: holds the peak memory under the estimate).
+QT_ROW_FILL = 0.3
+
+
+def qt_catalan_bytes(n: int) -> int:
+    """An estimate of the peak bytes of :func:`qt_catalan_counts` at size n, from the true sizes.
+
+    Row m of Haglund's table holds about ``QT_ROW_FILL * m * (D + 1)(D + 2) / 2`` terms
+    (:data:`QT_ROW_FILL`); a term takes 16 bytes (packed exponents and a FLINT integer) plus,
+    past 62 bits, a GMP integer of ``2m + 1`` bits and its header; the result's dictionary and
+    polynomial take about 250 bytes a term.
+
+    >>> qt_catalan_bytes(10) < 10**7 < qt_catalan_bytes(40)
+    True
+    """
+    def term_bytes(m: int) -> int:
+        bits = 2 * m + 1
+        return 16 if bits <= 62 else 16 + 24 + 8 * ((bits + 63) // 64)
+
+    def tri(m: int) -> int:
+        d = _area_max(m)
+        return (d + 1) * (d + 2) // 2
+
+    rows = sum(int(QT_ROW_FILL * m * tri(m)) * term_bytes(m) for m in range(1, min(n, 2000) + 1))
+    if n > 2000:  # each further row is at most the last one
+        rows += (n - 2000) * int(QT_ROW_FILL * n * tri(n)) * term_bytes(n)
+    return rows + 250 * tri(n)
 
 
 def qt_catalan_coefficients(n: int) -> np.ndarray:
     """The matrix ``M[a, b]`` = Dyck paths of semilength n with area a and bounce b.
 
-    Haglund's recurrence (Haglund 2008, Theorem 3.10): with ``C_(n,n) = q^(n(n-1)/2)``,
-    ``C_(n,k) = t^(n-k) q^(k(k-1)/2) sum_(r=1)^(n-k) [r+k-1 choose r]_q C_(n-k,r)`` and
-    ``C_n = sum_k C_(n,k)``. O(n^6) arithmetic at worst; n = 12 takes milliseconds.
+    Haglund's recurrence, :func:`qt_catalan_counts`, as a dense square array.
 
     >>> qt_catalan_coefficients(3).tolist()
     [[0, 0, 0, 1], [0, 1, 1, 0], [0, 1, 0, 0], [1, 0, 0, 0]]
     """
-    dtype = _dtype(n)
-    size = n * (n - 1) // 2 + 1 if n else 1
-    # table[m][k]: the matrix of C_(m,k), shape (size_m, size_m)
-    table: list[list[np.ndarray | None]] = [[None] * (m + 1) for m in range(n + 1)]
-    for m in range(1, n + 1):
-        sm = m * (m - 1) // 2 + 1
-        for k in range(1, m + 1):
-            mat = np.zeros((sm, sm), dtype=dtype)
-            qk = k * (k - 1) // 2
-            if k == m:
-                mat[qk, 0] = 1
-            else:
-                for r in range(1, m - k + 1):
-                    sub = table[m - k][r]
-                    rows, cols = sub.shape
-                    for e, c in enumerate(q_binomial(r + k - 1, r)):
-                        if c:
-                            mat[qk + e:qk + e + rows, m - k:m - k + cols] += c * sub
-            table[m][k] = mat
-    if n == 0:
-        return np.ones((1, 1), dtype=dtype)
-    out = np.zeros((size, size), dtype=dtype)
-    for k in range(1, n + 1):
-        out += table[n][k]
+    size = _area_max(n) + 1
+    out = np.zeros((size, size), dtype=_dtype(n))
+    for (a, b), c in qt_catalan_counts(n).items():
+        out[a, b] = c
     return out
 
 
@@ -166,75 +285,163 @@ LOCAL: dict[str, tuple[Increment, Callable[[int], int]]] = {
 }
 
 
+def _local_shape(names: Sequence[str], n: int) -> tuple[int, ...]:
+    return tuple(LOCAL[name][1](n) + 1 for name in names)
+
+
 def dyck_local_counts(names: Sequence[str], n: int) -> np.ndarray:
     """The joint distribution of local statistics as an array ``A[v_1, ..., v_k]``.
 
     ``A[v]`` is the number of Dyck paths of semilength n whose statistics ``names`` take the
-    values ``v``. O(n^2) cells, each an array of the product of the value ranges.
+    values ``v``. O(n^2) cells, each a packed array of the product of the value ranges, so a
+    step's contribution is one shift and one addition of a Python integer.
 
     >>> dyck_local_counts(["peaks"], 4).tolist()
     [0, 1, 6, 6, 1]
+    >>> dyck_local_counts(["peaks", "returns"], 2).tolist()
+    [[0, 0, 0], [0, 1, 0], [0, 0, 1]]
     """
     rules = [LOCAL[name] for name in names]
-    shape = tuple(bound(n) + 1 for _, bound in rules)
-    dtype = _dtype(n)
-    start = np.zeros(shape, dtype=dtype)
-    start[(0,) * len(shape)] = 1
-    cells: dict[tuple[int, int | None, bool], np.ndarray] = {(0, None, True): start}
+    shape = _local_shape(names, n)
+    bits = count_bits(n)
+    step = strides(shape, bits)
+    cells: dict[tuple[int, int | None, bool], int] = {(0, None, True): 1}
     for t in range(2 * n):
-        new: dict[tuple[int, int | None, bool], np.ndarray] = {}
+        new: dict[tuple[int, int | None, bool], int] = {}
         left = 2 * n - t - 1  # steps after this one
-        for (h, prev, ini), arr in cells.items():
+        for (h, prev, ini), packed in cells.items():
             for cur in (1, 0):
                 h2 = h + 1 if cur else h - 1
                 if h2 < 0 or h2 > left:
                     continue
-                shift = tuple(inc(t, h, prev, cur, ini) for inc, _ in rules)
-                moved = _shift(arr, shift)
+                shift = sum(inc(t, h, prev, cur, ini) * s for (inc, _), s in zip(rules, step, strict=True))
                 key = (h2, cur, ini and cur == 1)
-                if key in new:
-                    new[key] += moved
-                else:
-                    new[key] = moved
+                new[key] = new.get(key, 0) + (packed << shift)
         cells = new
-    total = np.zeros(shape, dtype=dtype)
-    for arr in cells.values():
-        total += arr
-    return total
+    return unpack(sum(cells.values()), shape, bits)
 
 
-def _shift(arr: np.ndarray, shift: tuple[int, ...]) -> np.ndarray:
-    if not any(shift):
-        return arr.copy()
-    out = np.zeros_like(arr)
-    dst = tuple(slice(d, None) for d in shift)
-    src = tuple(slice(0, s - d) for s, d in zip(arr.shape, shift, strict=True))
-    out[dst] = arr[src]
-    return out
+def local_counts_bytes(names: Sequence[str], n: int) -> int:
+    """Peak bytes of :func:`dyck_local_counts`: two generations of at most ``2n + 4`` packed cells.
+
+    >>> local_counts_bytes(["peaks"], 10)
+    4224
+    """
+    return 2 * (2 * n + 4) * packed_bytes(_local_shape(names, n), count_bits(n))
 
 
 def dyck_height_counts(n: int) -> np.ndarray:
-    """``A[h]``: Dyck paths of semilength n with largest height h. O(n^3).
+    """``A[h]``: Dyck paths of semilength n with largest height h. O(n^3) slot operations.
+
+    For each bound h the walks on ``0..h`` are one packed integer of h + 1 slots (one per height),
+    moved up and down by shifts.
 
     >>> dyck_height_counts(4).tolist()
     [0, 1, 7, 5, 1]
     """
-    dtype = _dtype(n)
+    bits = count_bits(n)
     below = []  # below[h]: paths of height at most h
     for h in range(n + 1):
-        row = np.zeros(h + 1, dtype=dtype)
-        row[0] = 1
+        mask = (1 << (bits * (h + 1))) - 1
+        row = 1
         for _ in range(2 * n):
-            nxt = np.zeros_like(row)
-            nxt[1:] += row[:-1]
-            nxt[:-1] += row[1:]
-            row = nxt
-        below.append(row[0])
-    out = np.zeros(n + 1, dtype=dtype)
+            row = ((row << bits) & mask) + (row >> bits)
+        below.append(row & ((1 << bits) - 1))
+    out = np.zeros(n + 1, dtype=_dtype(n))
     out[0] = 1 if n == 0 else 0
     for h in range(1, n + 1):
         out[h] = below[h] - below[h - 1]
     return out
+
+
+def narayana_row(n: int) -> list[int]:
+    """``[N(n, 0), ..., N(n, n)]``, the Narayana numbers, by their ratio: O(n) small multiplications.
+
+    ``N(n, k+1) / N(n, k) = (n - k)(n - k + 1) / (k (k + 1))`` (Narayana 1955); each step's
+    division is exact.
+
+    >>> narayana_row(4)
+    [0, 1, 6, 6, 1]
+    """
+    if n == 0:
+        return [1]
+    row = [0, 1]
+    for k in range(1, n):
+        row.append(row[-1] * (n - k) * (n - k + 1) // (k * (k + 1)))
+    return row
+
+
+def ballot_row(n: int) -> list[int]:
+    """``A[k]``: Dyck paths of semilength n with k returns, ``k/(2n - k) binomial(2n - k, n)``.
+
+    The same numbers count the paths by their first run of up steps (Deutsch 1999, Sect. 6);
+    computed by their ratio, O(n) small multiplications.
+
+    >>> ballot_row(4)
+    [0, 5, 5, 3, 1]
+    """
+    if n == 0:
+        return [1]
+    out = [0] * (n + 1)
+    value = comb(2 * n - 1, n)  # k = 1: binomial(2n - 1, n) / (2n - 1)
+    b = value  # binomial(2n - k, n)
+    for k in range(1, n + 1):
+        out[k] = k * b // (2 * n - k)
+        if k < n:  # binomial(2n-k-1, n) = binomial(2n-k, n) (n - k) / (2n - k)
+            b = b * (n - k) // (2 * n - k)
+    return out
+
+
+def _array(values: list[int], n: int) -> np.ndarray:
+    return np.array(values, dtype=_dtype(n))
+
+
+def _shifted(values: list[int], by: int, size: int, n: int) -> np.ndarray:
+    """``out[k + by] = values[k]`` inside ``0..size-1`` (``by`` may be negative)."""
+    out = [0] * size
+    for k, v in enumerate(values):
+        if v and 0 <= k + by < size:
+            out[k + by] = v
+    return _array(out, n)
+
+
+def dyck_peak_counts(n: int) -> np.ndarray:
+    """``A[k]``: Dyck paths with k peaks, the Narayana numbers (:func:`narayana_row`).
+
+    >>> dyck_peak_counts(3).tolist()
+    [0, 1, 3, 1]
+    """
+    return _array(narayana_row(n), n)
+
+
+def dyck_valley_counts(n: int) -> np.ndarray:
+    """``A[k]``: paths with k valleys; a nonempty path has one valley fewer than peaks.
+
+    >>> dyck_valley_counts(3).tolist()
+    [1, 3, 1, 0]
+    """
+    return _shifted(narayana_row(n), -1 if n else 0, n + 1, n)
+
+
+def dyck_double_rise_counts(n: int) -> np.ndarray:
+    """``A[k]``: paths with k double rises: an up step is followed by an up step or is a peak,
+    so double rises are n minus the peaks (the same numbers, reversed, and the Narayana numbers
+    are symmetric: ``N(n, k) = N(n, n + 1 - k)``).
+
+    >>> dyck_double_rise_counts(3).tolist()
+    [1, 3, 1, 0]
+    """
+    row = narayana_row(n)
+    return _array([row[n - k] if n - k >= 0 else 0 for k in range(n + 1)], n)
+
+
+def dyck_return_counts(n: int) -> np.ndarray:
+    """``A[k]``: paths with k returns (:func:`ballot_row`).
+
+    >>> dyck_return_counts(3).tolist()
+    [0, 2, 2, 1]
+    """
+    return _array(ballot_row(n), n)
 
 
 def dyck_first_return_counts(n: int) -> np.ndarray:
@@ -249,10 +456,6 @@ def dyck_first_return_counts(n: int) -> np.ndarray:
     for k in range(1, n + 1):
         out[k] = catalan_number(k - 1) * catalan_number(n - k)
     return out
-
-
-def _final_falls(n: int) -> np.ndarray:
-    return dyck_local_counts(["initial_rises"], n)
 
 
 def binary_leaf_counts(n: int) -> np.ndarray:
@@ -283,17 +486,14 @@ def binary_height_counts(n: int) -> np.ndarray:
     >>> binary_height_counts(3).tolist()
     [0, 0, 1, 4]
     """
-    dtype = _dtype(n)
-    series = np.zeros(n + 1, dtype=dtype)
-    series[0] = 1  # B_0: the empty tree only
-    at_most = [int(series[n])]
+    bits = count_bits(n)
+    slot = (1 << bits) - 1
+    mask = (1 << (bits * (n + 1))) - 1  # degrees 0..n
+    series = 1  # B_0: the empty tree only (packed, one slot per degree)
+    at_most = [(series >> (bits * n)) & slot]
     for _ in range(n):
-        square = (np.convolve(series, series) if dtype is np.int64
-                  else _convolve(series, series))[:n]
-        series = np.zeros(n + 1, dtype=dtype)
-        series[0] = 1
-        series[1:] = square
-        at_most.append(int(series[n]))
+        series = (1 + ((series * series) << bits)) & mask
+        at_most.append((series >> (bits * n)) & slot)
     out = np.zeros(n + 1, dtype=object)
     out[0] = at_most[0]
     for h in range(1, n + 1):
@@ -308,9 +508,32 @@ RECURRENCES: dict[tuple[str, str], Callable[[int], np.ndarray]] = {
     ("dyck_path", "dinv"): q_catalan_coefficients,
     ("dyck_path", "height"): dyck_height_counts,
     ("dyck_path", "first_return"): dyck_first_return_counts,
-    ("dyck_path", "final_falls"): _final_falls,
     **{("dyck_path", name): (lambda n, name=name: dyck_local_counts([name], n)) for name in LOCAL
-       if name != "area"},
+       if name not in ("area", "major_index")},
+    ("dyck_path", "peaks"): dyck_peak_counts,
+    ("dyck_path", "valleys"): dyck_valley_counts,
+    ("dyck_path", "double_rises"): dyck_double_rise_counts,
+    ("dyck_path", "double_falls"): dyck_double_rise_counts,
+    ("dyck_path", "returns"): dyck_return_counts,
+    ("dyck_path", "initial_rises"): dyck_return_counts,
+    ("dyck_path", "final_falls"): dyck_return_counts,
+    ("dyck_path", "major_index"): macmahon_coefficients,
     ("binary_tree", "leaves"): binary_leaf_counts,
     ("binary_tree", "height"): binary_height_counts,
+}
+
+#: Peak-memory estimates of the methods of :data:`RECURRENCES`: (family, name) -> (n -> bytes).
+RECURRENCE_BYTES: dict[tuple[str, str], Callable[[int], int]] = {
+    **{key: (lambda n: 2 * 8 * (n + 1) ** 2) for key in RECURRENCES},
+    ("dyck_path", "area"): q_catalan_bytes,
+    ("dyck_path", "bounce"): q_catalan_bytes,
+    ("dyck_path", "dinv"): q_catalan_bytes,
+    ("dyck_path", "major_index"): macmahon_bytes,
+    ("dyck_path", "height"): lambda n: 4 * (n + 1) * count_bits(n) // 8 + 8 * (n + 1) ** 2,
+    ("binary_tree", "height"): lambda n: 4 * (n + 1) ** 2 * (count_bits(n) // 8 + 40),
+    **{("dyck_path", name): (lambda n, name=name: local_counts_bytes([name], n))
+       for name in LOCAL if name not in ("area", "major_index")},
+    **{("dyck_path", name): (lambda n: 3 * (n + 1) * count_bits(n) // 8)
+       for name in ("peaks", "valleys", "double_rises", "double_falls", "returns",
+                    "initial_rises", "final_falls")},
 }

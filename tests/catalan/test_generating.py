@@ -143,7 +143,7 @@ def test_recurrences_check_the_memory_limit_first():
         catalan.distribution("dyck_path", "peaks", 10**6)
     with pytest.raises(catalan.TooLarge, match="carried from dyck_path by contour"):
         catalan.distribution("ordered_tree", "leaves", 10**6)
-    with pytest.raises(catalan.TooLarge, match="q-Catalan recurrence at n = 100000"):
+    with pytest.raises(catalan.TooLarge, match=r"q-Catalan \(area\) program at n = 100000"):
         catalan.q_catalan(10**5)
     with pytest.raises(catalan.TooLarge, match="Haglund's recurrence at n = 1000"):
         catalan.qt_catalan(1000)

@@ -1,0 +1,83 @@
+"""Exact coefficient arrays packed into one big integer (Kronecker substitution).
+
+A polynomial with non-negative integer coefficients below ``2^bits`` is stored as its value at
+``q = 2^bits``: coefficient ``c_i`` occupies the bits ``[i bits, (i + 1) bits)``. Adding two
+packed polynomials adds them, and multiplying by ``q^k`` is a left shift by ``k bits``, so the
+dynamic programs of :mod:`catalan.statistics.recurrences` run on Python integers (GMP-like
+linear-time additions and shifts in C) instead of arrays of Python objects, with no size cliff
+when the coefficients outgrow 64 bits. Several variables pack in mixed radix: variable ``j`` of
+an array of shape ``(s_1, ..., s_k)`` has stride ``bits * s_(j+1) * ... * s_k``.
+
+The caller chooses ``bits`` from a bound on the final coefficients; every intermediate value of
+a counting program is a partial count, at most the final one, so no slot ever carries into the
+next (Kronecker 1882; see also D. Harvey, "Faster polynomial multiplication via multipoint
+Kronecker substitution", J. Symbolic Comput. 44 (2009)).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from math import prod
+
+import numpy as np
+
+__all__ = ["count_bits", "packed_bytes", "strides", "unpack"]
+
+
+def count_bits(n: int) -> int:
+    """Slot width for counts of Catalan objects of size n: a multiple of 64 above ``2n + 1`` bits.
+
+    Every count is at most ``C_n < 4^n``, so ``2n + 1`` bits hold it with a spare bit.
+
+    >>> count_bits(3), count_bits(31), count_bits(32), count_bits(100)
+    (64, 64, 128, 256)
+    """
+    return 64 * ((2 * n + 1 + 63) // 64)
+
+
+def strides(shape: Sequence[int], bits: int) -> tuple[int, ...]:
+    """The shift, in bits, of one step along each axis of a packed array of ``shape``.
+
+    >>> strides((3, 4), 64)
+    (256, 64)
+    """
+    out = []
+    step = bits
+    for size in reversed(shape):
+        out.append(step)
+        step *= size
+    return tuple(reversed(out))
+
+
+def packed_bytes(shape: Sequence[int], bits: int) -> int:
+    """The bytes a packed array of ``shape`` takes at most (its integer's size).
+
+    >>> packed_bytes((10,), 64)
+    80
+    """
+    return prod(shape) * bits // 8
+
+
+def unpack(value: int, shape: Sequence[int], bits: int) -> np.ndarray:
+    """The array of ``shape`` packed in ``value`` with slots of ``bits`` bits (a multiple of 64).
+
+    ``int64`` when every entry fits, Python integers (``dtype=object``) otherwise.
+
+    >>> unpack(3 + (5 << 64), (2,), 64).tolist()
+    [3, 5]
+    >>> unpack(1 << 128, (1, 2), 128).tolist()
+    [[0, 1]]
+    """
+    size = prod(shape)
+    raw = value.to_bytes(size * bits // 8, "little")
+    limbs = np.frombuffer(raw, dtype="<u8").reshape(size, bits // 64)
+    if bits == 64 or not limbs[:, 1:].any():
+        low = limbs[:, 0]
+        if not (low >> np.uint64(63)).any():
+            return low.astype(np.int64).reshape(shape)
+        return np.array([int(x) for x in low], dtype=object).reshape(shape)
+    width = bits // 8
+    out = np.empty(size, dtype=object)
+    for i in range(size):
+        out[i] = int.from_bytes(raw[i * width:(i + 1) * width], "little")
+    return out.reshape(shape)
