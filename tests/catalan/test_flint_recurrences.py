@@ -157,7 +157,7 @@ def test_distribution_accepts_callables():
     assert sum(joint.values()) == 14
     gf = catalan.generating_function("dyck_path", [ups_first_half], 4)
     assert gf.eval(1) == 14
-    with pytest.raises(catalan.statistics.InvalidStatisticValue, match="returned 0.5"):
+    with pytest.raises(catalan.statistics.InvalidStatisticValue, match=r"returned 0\.5"):
         catalan.distribution("dyck_path", lambda p: 0.5, 2)
 
 
