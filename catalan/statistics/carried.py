@@ -95,15 +95,41 @@ class Relation:
         return f"{self.a}*x + {self.b}*n + {self.c}"
 
 
-#: The relations a claim may state, by name.
-RELATIONS: dict[str, Relation] = {
-    "equal": Relation(1, 0, 0),
-    "n - x": Relation(-1, 1, 0),
-    "x + n": Relation(1, 1, 0),
-    "x - n": Relation(1, -1, 0),
-    "n - 1 - x": Relation(-1, 1, -1),
-    "x - 1": Relation(1, 0, -1),
-}
+def _relation_name(a: int, b: int, c: int) -> str:
+    """``"x + 1"``, ``"n + 1 - x"``, ``"2n - x"``, ...: the name of ``x -> a x + b n + c``."""
+    if (a, b, c) == (1, 0, 0):
+        return "equal"
+
+    def n_term(k: int) -> str:
+        return "n" if k == 1 else f"{k}n"
+
+    if a == 1:
+        out = "x"
+        if b:
+            out += f" {'+' if b > 0 else '-'} {n_term(abs(b))}"
+        if c:
+            out += f" {'+' if c > 0 else '-'} {abs(c)}"
+        return out
+    head = n_term(b) if b else ""
+    if c:
+        head = f"{head} {'+' if c > 0 else '-'} {abs(c)}" if head else str(c)
+    return f"{head} - x"
+
+
+def _relations() -> dict[str, Relation]:
+    """Every ``a x + b n + c`` with a = +-1, b and c in -2..2 (b >= 0 when a = -1), simplest first."""
+    forms = [(a, b, c) for a in (1, -1) for b in range(-2, 3) for c in range(-2, 3)
+             if not (a == -1 and (b < 0 or (b == 0 and c <= 0)))]
+    # cost: one per unit of |b| and |c|, one for a reflection, but "n - x" (the complement) costs 1
+    forms.sort(key=lambda f: (abs(f[1]) + abs(f[2]) + (f[0] == -1) - (f[0] == -1 and f[1] == 1),
+                              f[0] == -1, abs(f[1]), -f[1], -f[2]))
+    return {_relation_name(a, b, c): Relation(a, b, c) for a, b, c in forms}
+
+
+#: The relations a claim may state and :func:`~catalan.statistics.identify` tries, by name, simplest
+#: first: ``x -> a x + b n + c`` with ``a = +-1`` and b, c in -2..2 ("equal", "x + 1", "x - 1",
+#: "n - x", "x + n", "n + 1 - x", "n - 1 - x", "2n - x", ...).
+RELATIONS: dict[str, Relation] = _relations()
 
 
 @dataclass(frozen=True, slots=True)

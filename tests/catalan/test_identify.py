@@ -23,7 +23,10 @@ def test_area_is_found_and_bounce_dinv_are_only_equidistributed():
     assert ("avoiding_permutation", "inversions", "equal") in found  # stack sorting
     assert ("noncrossing_matching", "nestings", "equal") in found
     assert ("ordered_tree", "path_length", "x - n") in found
-    assert {"dyck_path.bounce", "dyck_path.dinv"} <= set(report.equidistributed)
+    # the zeta map takes (dinv, area) to (area, bounce): both are now matched through it
+    routes = {(m.statistic, m.route) for m in report.matches if m.family == "dyck_path"}
+    assert any(stat == "bounce" and "zeta" in "".join(route) for stat, route in routes)
+    assert any(stat == "dinv" and "zeta" in "".join(route) for stat, route in routes)
     assert report.sizes == tuple(range(7))
     assert report.distribution[3] == {0: 1, 1: 2, 2: 1, 3: 1}
     assert "dyck_path.area via itself" in str(report)
@@ -38,10 +41,9 @@ def test_every_match_holds_on_every_object():
     for m in report.matches:
         target = catalan.statistic(m.family, m.statistic)
         rel = catalan.statistics.RELATIONS[m.relation]
-        for n in range(7):
+        for n in range(0 if m.at_zero else 1, 7):
             for x in catalan.iterate("ordered_tree", n):
-                y = catalan.convert(x, m.family, via=list(m.route)) if m.route else x
-                assert leaves(x) == rel(target(y), n)
+                assert leaves(x) == rel(target(m.apply(x)), n)
 
 
 def test_mapping_and_registered_names():
@@ -72,3 +74,66 @@ def test_identify_errors():
         identify(len, "dyck")
     with pytest.raises(TypeError, match="a statistic is a function of an object"):
         identify(3, "dyck_path")
+
+
+# -- planted statistics (issue 22 item 3) -----------------------------------------------------
+def _dyck(name):
+    return catalan.statistic("dyck_path", name).func
+
+
+PLANTED = [  # (user statistic, the registered one it is built from, the relation)
+    (lambda p: _dyck("peaks")(p) + 1, "peaks", "x + 1"),
+    (lambda p: _dyck("returns")(p) - 1, "returns", "x - 1"),
+    (lambda p: p.size - _dyck("double_rises")(p), "double_rises", "n - x"),
+    (lambda p: p.size + 1 - _dyck("hills")(p), "hills", "n + 1 - x"),
+    (lambda p: 2 * p.size - _dyck("height")(p), "height", "2n - x"),
+    (lambda p: _dyck("area")(p) + p.size, "area", "x + n"),
+]
+
+
+@pytest.mark.parametrize(("func", "name", "relation"), PLANTED)
+def test_identify_finds_each_planted_relation(func, name, relation):
+    report = identify(func, "dyck_path", max_n=5)
+    assert catalan.statistics.Match("dyck_path", name, relation, ()) in {
+        catalan.statistics.Match(m.family, m.statistic, m.relation, m.route) for m in report.matches}
+    for m in report.matches:  # every reported match holds on every object compared
+        target = catalan.statistic(m.family, m.statistic)
+        rel = catalan.statistics.RELATIONS[m.relation]
+        for n in range(0 if m.at_zero else 1, 6):
+            for x in catalan.iterate("dyck_path", n):
+                assert func(x) == rel(target(m.apply(x)), n)
+
+
+def test_identify_finds_a_chain_of_two_maps():
+    def planted(t):  # peak heights of the reversed contour path of an ordered tree
+        path = catalan.convert(t, "dyck_path", via=["contour"])
+        return _dyck("peak_heights")(catalan.AUTOMORPHISMS["dyck_reverse"].forward(path))
+
+    report = identify(planted, "ordered_tree", max_n=6)
+    assert any(m.route == ("contour", "dyck_reverse") and m.statistic == "peak_heights"
+               and m.relation == "equal" for m in report.matches)
+    ranks = [(list(catalan.statistics.RELATIONS).index(m.relation), len(m.route))
+             for m in report.matches]
+    assert ranks == sorted(ranks)  # ranked: simpler relation, then shorter chain
+
+
+def test_size_zero_is_reported_apart():
+    # ordered_tree.leaves is 1 at size 0 where Dyck-path peaks are 0: equal for n >= 1 only
+    report = identify("leaves", "ordered_tree", max_n=6)
+    contour = [m for m in report.matches if m.family == "dyck_path" and m.statistic == "peaks"
+               and m.route == ("contour",)]
+    assert contour and contour[0].relation == "equal" and contour[0].at_zero is False
+    assert "(not at size 0)" in str(contour[0])
+    zeros = identify("zeros", "lukasiewicz_word", max_n=6)
+    assert any(m.family == "dyck_path" and m.statistic == "peaks" and m.relation == "equal"
+               for m in zeros.matches)
+
+
+def test_identify_matches_pairs_jointly():
+    peaks_plus_one = PLANTED[0][0]
+    report = identify((peaks_plus_one, "returns"), "dyck_path", max_n=6)
+    assert catalan.statistics.Match("dyck_path", "peaks & returns", "x + 1 & equal", ()) in {
+        catalan.statistics.Match(m.family, m.statistic, m.relation, m.route) for m in report.matches}
+    assert report.distribution[2] == {(2, 1): 1, (3, 2): 1}
+    with pytest.raises(ValueError, match="a pair of two"):
+        identify(("peaks", "returns", "area"), "dyck_path")
