@@ -46,6 +46,12 @@ from catalan.statistics.recurrences import (
     qt_catalan_bytes,
     qt_catalan_counts,
 )
+from catalan.statistics.vectorised import (
+    VECTORISED,
+    VECTORISED_LIMIT,
+    vectorised_bytes,
+    vectorised_distribution,
+)
 
 __all__ = [
     "ENUMERATION_LIMIT",
@@ -175,6 +181,10 @@ def _registered_plan(fam: str, stats: list[Statistic], n: int):
     return None, None, None
 
 
+def _vectorised(fam: str, stats: list[Statistic]) -> bool:
+    return all(_registered(s) and (fam, s.name) in VECTORISED for s in stats)
+
+
 def _catalan_text(n: int) -> str:
     """``C_n`` written out, or its order of magnitude past n = 2000 (no 4300-digit string)."""
     if n <= 2000:
@@ -199,8 +209,8 @@ def distribution_method(family: str | type[CatalanObject],
     >>> distribution_method("noncrossing_partition", "blocks", 20)
     'recurrence for dyck_path peaks, carried from dyck_path by biane (polynomial time)'
     >>> distribution_method("dyck_path", "tunnels", 5)
-    'enumeration of C_5 = 42 objects'
-    >>> distribution_method("dyck_path", "tunnels", 10**6)
+    'vectorised enumeration of C_5 = 42 packed words'
+    >>> distribution_method("binary_tree", "path_length", 10**6)
     'enumeration of C_1000000 = about 10^602050 objects'
     """
     n = check_size(n)
@@ -208,6 +218,8 @@ def distribution_method(family: str | type[CatalanObject],
     desc, _, _ = _registered_plan(fam, stats, n)
     if desc is not None:
         return f"{desc} (polynomial time)"
+    if _vectorised(fam, stats):
+        return f"vectorised enumeration of C_{n} = {_catalan_text(n)} packed words"
     return f"enumeration of C_{n} = {_catalan_text(n)} objects"
 
 
@@ -249,6 +261,14 @@ def joint_distribution(family: str | type[CatalanObject],
         for values, c in func(n).items():
             counts[tuple(r(v, n) for r, v in zip(relations, values, strict=True))] += c
         return dict(sorted(counts.items()))
+    if _vectorised(fam, stats):
+        if _over(n, VECTORISED_LIMIT):
+            msg = (f"the distribution of {', '.join(s.qualname for s in stats)} at n = {n} needs "
+                   f"C_{n} = {_catalan_text(n)} packed words, more than the vectorised path's "
+                   f"limit of {VECTORISED_LIMIT:,}")
+            raise DistributionTooCostly(msg)
+        check_fits(vectorised_bytes(n, len(stats)), f"the vectorised enumeration at n = {n}")
+        return vectorised_distribution(fam, [s.name for s in stats], n)
     if _over(n, max_objects):
         fast = sorted(name for name in STATISTICS.get(fam, {})
                       if _plan(fam, (name,), n)[1] is not None)
