@@ -11,7 +11,7 @@ programming, ten swarm optimizers behind one ask/tell interface, and the study r
 (True, 72.97)
 """
 
-from catalan._version import __version__
+from catalan import __version__
 from planning.errors import (
     InvalidCell,
     InvalidLeg,
@@ -56,11 +56,13 @@ from planning.optimizers import (
 
 # Planning and studies
 from planning.planner import PlanResult, plan
+from planning.queries import plan_many
 from planning.routes.legs import Leg
 from planning.routes.route import RouteObjective, pull_string
 
 # Maps, files and drawing
 from planning.search.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
+from planning.search.backbone import AnyAnglePath, anyangle_path, centre_optimum
 from planning.search.grid_paths import GridPathResult, shortest_grid_path
 from planning.study import Study, StudyResult, load_study
 
@@ -73,6 +75,7 @@ __all__ = [
     "PSOFER",
     "PSOSP",
     "RBDE",
+    "AnyAnglePath",
     "AnyAngleResult",
     "CoarseRoute",
     "DEBest",
@@ -102,9 +105,11 @@ __all__ = [
     "StudyResult",
     "UMSSaDE",
     "__version__",
+    "anyangle_path",
     "anyangle_reference",
     "benchmark_map_descriptions",
     "benchmark_maps",
+    "centre_optimum",
     "check_scenario_sizes",
     "coarse_route",
     "count_paths",
@@ -114,6 +119,7 @@ __all__ = [
     "minimize_many",
     "optimal_path",
     "plan",
+    "plan_many",
     "pull_string",
     "read_scenarios",
     "register_optimizer",

@@ -32,6 +32,9 @@ from planning.optimizers import get_optimizer, minimize
 from planning.routes.legs import Leg
 from planning.routes.route import RouteObjective, route_waypoints
 from planning.search.anyangle import anyangle_reference
+from planning.search.backbone import anyangle_path, centre_optimum
+from planning.search.cost_search import improve_path
+from planning.search.costs import check_cost, path_cost
 from planning.search.grid_paths import shortest_grid_path
 
 if TYPE_CHECKING:
@@ -167,6 +170,7 @@ class PlanResult:
     legs: tuple[Leg, ...] = ()
     references: Mapping[str, float] = field(default_factory=dict)
     params: tuple[float, ...] = ()
+    cost: float = math.nan
 
     @property
     def feasible(self) -> bool:
@@ -222,7 +226,7 @@ def plan(
     *,
     start: tuple[int, int] | None = None,
     goal: tuple[int, int] | None = None,
-    method: str = "sade",
+    method: str | None = None,
     budget: int | None = None,
     rng: Any = None,
     popsize: int = 10,
@@ -240,6 +244,8 @@ def plan(
     exact: bool | None = None,
     legs: Any = None,
     references: Sequence[str] = (),
+    origin: str = "bottom",
+    cost: Any = "length",
     **options: Any,
 ) -> PlanResult:
     """Optimise alpha on ``grid`` with ``method`` and ``budget`` evaluations; return the best path.
@@ -252,11 +258,14 @@ def plan(
     ----------
     grid : GridMap
     start, goal : tuple of int, optional
-        The query's cells ``(x, y)`` (y up, any relative position); default the map's own
-        query (the paper's set-up: corner to corner). A cell outside the map or blocked gives
-        a result with ``feasible=False`` and a :attr:`PlanResult.reason`, not an exception.
+        The query's cells ``(x, y)`` (y = 0 the bottom row unless ``origin="top"``, any
+        relative position); default the map's own query (the paper's set-up: corner to
+        corner). A cell outside the map or blocked is bad input
+        (:class:`~planning.errors.InvalidCell`); an unreachable goal is an outcome
+        (``feasible=False`` and a :attr:`PlanResult.reason`).
     method : str, optional
-        A name of :data:`planning.OPTIMIZERS` (default ``"sade"``).
+        A name of :data:`planning.OPTIMIZERS` (default ``"sade"``), or ``"local"`` for the
+        waypoint search of a ``cost`` (its default, :mod:`planning.search.cost_search`).
     budget : int, optional
         Objective evaluations: default 1000 (the paper's) for a single path, 50 for a route
         (whose first evaluation is its collision-free seed, see :mod:`planning.routes.route`).
@@ -281,11 +290,14 @@ def plan(
         Compute the exact optimum for :attr:`PlanResult.gap` (a few milliseconds on 50 x 50);
         for a route, that of each leg's family between the route's waypoints. Default: true
         for the paper's single path, false for a route (a reference on request).
-    legs : None, 1, "auto", int or sequence of (int, int), optional
+    legs : None, 1, "any-angle", "auto", int or sequence of (int, int), optional
         ``1``: the paper's single path of the ``path_class`` on the ``side`` of the diagonal from
         start to goal, alpha tuned (default when neither ``start`` nor ``goal`` is given, so
-        the paper's set-up is unchanged). ``"auto"`` (default when a start or goal is given):
-        a route of legs from the string-pulled coarse route, every leg's alpha, rotation and
+        the paper's set-up is unchanged). ``"any-angle"`` (default when a start or goal is
+        given and ``collision="segment"``): the any-angle backbone,
+        :func:`planning.search.backbone.anyangle_path` (Lazy Theta* and a taut pass; straight free
+        segments between cell centres, no optimizer run). ``"auto"`` (the default for the
+        other collision models): a route of legs from the string-pulled coarse route, every leg's alpha, rotation and
         inner waypoints tuned (:mod:`planning.routes.route`); collision free whenever an
         8-connected walk reaches the goal. A number of legs ``>= 2``, or the inner waypoints
         themselves, give such a route without that guarantee.
@@ -294,7 +306,19 @@ def plan(
         8-connected walk without corner cutting (:func:`planning.shortest_grid_path`), and
         ``"any_angle"``, the shortest curve meeting no blocked cell
         (:func:`planning.search.anyangle.anyangle_reference`, a visibility graph; a lower bound of
-        every path collision free under the ``"segment"`` model).
+        every path collision free under the ``"segment"`` model), and ``"centre"``, the
+        shortest path through cell centres (:func:`planning.search.backbone.centre_optimum`, brute
+        force, small maps only).
+    origin : {"bottom", "top"}, optional
+        Which row ``y = 0`` of ``start`` and ``goal`` is: ``"bottom"`` (default, the maps'
+        convention) or ``"top"`` (Moving AI's files). Results are always in the maps'
+        convention.
+    cost : {"length", "clearance", "turns"} or callable, optional
+        What the returned route minimises (:mod:`planning.search.costs`; a callable takes the
+        ``(n, 2)`` array of vertices). ``"length"`` (default): the backbone's path. Otherwise
+        the backbone's path is bent by a waypoint search (``method``, default ``"local"``;
+        ``budget`` default 300), never ending worse than the backbone's path for that cost;
+        :attr:`PlanResult.cost` holds the cost. Only with ``legs="any-angle"``.
     **options
         Options of the optimizer (its class's ``all_defaults()``).
 
@@ -330,21 +354,33 @@ def plan(
     >>> again.alpha == res.alpha and bool((again.history == res.history).all())
     True
     """
-    cls = get_optimizer(method)
+    cost = check_cost(cost)
+    local = method == "local" or (method is None and cost != "length")
+    cls = get_optimizer("sade" if method is None or local else method)
     path_class = path_class_arg(path_class, family)
     box = check_alpha_bounds(bounds)
     seq = as_seed_sequence(rng)
     if legs is None:
-        legs = 1 if start is None and goal is None else "auto"
+        if start is None and goal is None:
+            legs = 1
+        else:
+            legs = "any-angle" if collision == "segment" else "auto"
     paper = type(legs) is int and legs == 1
+    if cost != "length" and legs != "any-angle":
+        msg = (f"cost={cost!r} is searched around the any-angle backbone (legs='any-angle'); "
+               f"got legs={legs!r}")
+        raise PathOptionError(msg)
     if budget is None:
-        budget = 1000 if paper else 50
+        budget = 1000 if paper else (300 if cost != "length" else 50)
     if exact is None:
         exact = paper
     wanted = _check_references(references)
-    start, goal, problem = check_query(grid, start, goal)
-    if problem is not None:
-        return _failed(cls.name, goal, f"no path: {problem}")
+    start, goal, _ = check_query(grid, start, goal, origin=origin)
+    if isinstance(legs, str) and legs == "any-angle":
+        search = None if cost == "length" else ("local" if local else cls.name)
+        return _plan_backbone(grid, start, goal, collision=collision, exact=exact,
+                              references=wanted, cost=cost, search=search, budget=budget,
+                              seq=seq)
     if not paper:
         return _plan_route(grid, start, goal, legs, cls, budget=budget, popsize=popsize,
                            seq=seq, preset=preset, collision=collision, exact=exact,
@@ -368,7 +404,7 @@ def plan(
                       params=tuple(float(v) for v in objective.best_x))
 
 
-REFERENCES = ("grid", "any_angle")
+REFERENCES = ("grid", "any_angle", "centre")
 
 
 def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
@@ -381,7 +417,39 @@ def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
                         else float(sum(math.dist(p, q) for p, q in pairwise(walk))))
     if "any_angle" in wanted:
         refs["any_angle"] = anyangle_reference(grid, start=start, goal=goal).length
+    if "centre" in wanted:
+        refs["centre"] = centre_optimum(grid, start=start, goal=goal).length
     return refs
+
+
+def _plan_backbone(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], *,
+                   collision: str, exact: bool, references: Sequence[str], cost: Any = "length",
+                   search: str | None = None, budget: int = 0,
+                   seq: np.random.SeedSequence | None = None) -> PlanResult:
+    """:func:`plan` with ``legs="any-angle"``: the backbone's path (:mod:`planning.search.backbone`)."""
+    if collision != "segment":
+        msg = (f"legs='any-angle' plans under the 'segment' collision model; got collision="
+               f"{collision!r} (use legs='auto' for a route of lattice legs under it)")
+        raise PathOptionError(msg)
+    found = anyangle_path(grid, start=start, goal=goal)
+    refs = _references(grid, start, goal, references)
+    reason = "ok" if found.feasible else f"no path: {found.reason}"
+    points, length, nfev, method = found.points, found.length, 0, "backbone"
+    value = path_cost(grid, points, cost) if found.feasible else math.inf
+    if search is not None and found.feasible and len(points) > 1:
+        best, value, nfev = improve_path(grid, points, cost, method=search, budget=budget,
+                                         rng=seq)
+        points = tuple(map(tuple, best.tolist()))
+        length = float(sum(math.dist(p, q) for p, q in pairwise(points)))
+        method = f"backbone+{search}"
+    path = PathResult((), points, length, found.feasible, reason, goal)
+    optimum = None
+    if exact:
+        best = centre_optimum(grid, start=start, goal=goal)
+        optimum = PathResult((), best.points, best.length, best.feasible,
+                             "ok" if best.feasible else f"no path: {best.reason}", goal)
+    return PlanResult(path, math.nan, length, math.inf, np.array([length]), optimum, method,
+                      nfev, references=refs, cost=value)
 
 
 def _check_references(references: Any) -> tuple[str, ...]:

@@ -21,6 +21,7 @@ import sympy
 
 from catalan._checks import check_size, is_integer
 from catalan.bijections import BIJECTIONS
+from catalan.errors import TooLarge
 from catalan.families import CatalanObject, family_class
 from catalan.limits import check_fits
 from catalan.numbers import catalan_number
@@ -84,7 +85,7 @@ _QT_PAIRS = {("area", "bounce"): False, ("bounce", "area"): True,
 StatisticLike = str | Statistic | Callable[[Any], int]
 
 
-class DistributionTooCostly(ValueError):
+class DistributionTooCostly(TooLarge):
     """A distribution that only enumeration can compute, beyond the enumeration limit."""
 
 

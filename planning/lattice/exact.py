@@ -17,9 +17,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import check_size
+from catalan.checks import check_size
 from planning._checks import check_choice
-from planning.lattice.frame import COLLISIONS, SIDES, Frame, check_query, path_class_arg
+from planning.lattice.frame import COLLISIONS, Frame, check_query, path_class_arg
 from planning.lattice.sampler import PathResult, cached_frame
 
 if TYPE_CHECKING:
@@ -124,11 +124,7 @@ def optimal_path(
     'no feasible path: no collision-free path of the diagonal family below the diagonal ...'
     """
     path_class = path_class_arg(path_class, family)
-    start, goal, problem = check_query(grid, start, goal)
-    if problem is not None:
-        check_choice("collision model", collision, COLLISIONS)
-        check_choice("side", side, SIDES)
-        return PathResult((), (), float("inf"), False, f"no feasible path: {problem}", goal)
+    start, goal, _ = check_query(grid, start, goal)
     frame, collision, min_h = _setup(grid, side, collision, path_class, start, goal)
     a, b = frame.a, frame.b
     cost = np.full(b + 1, np.inf)
