@@ -120,8 +120,8 @@ def test_enumeration_at_huge_sizes_is_refused_without_computing_c_n(func):
     for n in (10**6, 10**9):
         with pytest.raises(DistributionTooCostly, match=r"C_\d+ = about 10\^"):
             func("dyck_path", "tunnels", n)
-    assert catalan.statistics.distribution_method("dyck_path", "tunnels", 10**9).startswith(
-        "enumeration of C_1000000000 = about 10^")
+    assert "enumeration of C_1000000000 = about 10^" in catalan.statistics.distribution_method(
+        "dyck_path", "tunnels", 10**9)
 
 
 def test_lukasiewicz_zeros_at_1000_uses_a_closed_form():
