@@ -21,7 +21,7 @@ import sympy
 
 from catalan._checks import check_size, is_integer
 from catalan.bijections import BIJECTIONS
-from catalan.errors import TooLarge
+from catalan.errors import InvalidArgument, TooLarge
 from catalan.families import CatalanObject, family_class
 from catalan.limits import check_fits
 from catalan.numbers import catalan_number
@@ -166,7 +166,7 @@ def _resolve(family: str | type[CatalanObject],
     items = [statistics] if single else list(statistics)  # type: ignore[arg-type]
     if not items:
         msg = f"give at least one statistic of {fam}; choose from {', '.join(sorted(STATISTICS.get(fam, {})))}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return fam, [statistic(fam, s) if isinstance(s, (str, Statistic)) or not callable(s) else
                  _user_statistic(fam, s) for s in items]
 
@@ -368,7 +368,7 @@ def generating_function(family: str | type[CatalanObject],
                f"({', '.join(s.name for s in stats)}), got variables={list(names)!r}"
                if variables is not None else
                f"at most {len(VARIABLES)} statistics at once, got {len(stats)}")
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     joint = joint_distribution(fam, stats, n, max_objects=max_objects)
     gens = sympy.symbols(names)
     return sympy.Poly.from_dict(joint, *gens, domain="ZZ")

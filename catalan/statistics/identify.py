@@ -22,7 +22,7 @@ from typing import Any
 
 from catalan._checks import check_size, is_integer
 from catalan.bijections import AUTOMORPHISMS, BIJECTIONS
-from catalan.errors import WrongFamily
+from catalan.errors import ArgumentTypeError, InvalidArgument, WrongFamily
 from catalan.families import CatalanObject, family_class
 from catalan.numbers import catalan_number
 from catalan.statistics.base import (
@@ -178,7 +178,7 @@ def _user_values(stat: Callable[[Any], Any] | Mapping[Any, Any] | Statistic | st
             msg = (f"the mapping has an object of size {sizes[-1]}; identify compares whole sizes "
                    f"up to {IDENTIFY_MAX_N} (C_{sizes[-1]} = {catalan_number(sizes[-1]):,} objects "
                    f"would be needed at size {sizes[-1]})")
-            raise ValueError(msg)
+            raise InvalidArgument(msg)
         objects = [x for n in sizes for x in cls.iterate(n)]
         missing = [x for x in objects if x not in stat]
         if missing:
@@ -192,7 +192,7 @@ def _user_values(stat: Callable[[Any], Any] | Mapping[Any, Any] | Statistic | st
     else:
         msg = (f"a statistic is a function of an object, a mapping from objects to integers or "
                f"a statistic name of {fam}; got {type(stat).__name__}")
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     values = {}
     for x in objects:
         v = func(x)
@@ -272,12 +272,12 @@ def identify(stat: Callable[[Any], int] | Mapping[Any, int] | Statistic | str | 
     max_n = check_size(max_n, "max_n")
     if max_n > IDENTIFY_MAX_N:
         msg = f"max_n = {max_n} is more than identify compares (at most {IDENTIFY_MAX_N})"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     pair = isinstance(stat, (tuple, list))
     if pair:
         if len(stat) != 2:
             msg = f"identify matches one statistic or a pair of two; got {len(stat)} statistics"
-            raise ValueError(msg)
+            raise InvalidArgument(msg)
         first, second = (_user_values(s, fam, max_n) for s in stat)
         if set(first) != set(second):
             msg = "the two statistics of the pair must be given on the same objects"
