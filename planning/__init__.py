@@ -32,6 +32,7 @@ from planning.errors import (
 from planning.exact import count_paths, optimal_path, sample_feasible
 from planning.geometry import Frame
 from planning.grid import GridMap
+from planning.lattice.reachable import ReachableTable, reachable_table, sample_reachable
 from planning.legs import Leg
 from planning.mapio import Scenario, check_scenario_sizes, read_scenarios, scenario_at
 from planning.objective import PathObjective
@@ -94,6 +95,7 @@ __all__ = [
     "PathOptionError",
     "PathResult",
     "PlanResult",
+    "ReachableTable",
     "RouteObjective",
     "SaDE",
     "Scenario",
@@ -115,10 +117,12 @@ __all__ = [
     "optimal_path",
     "plan",
     "pull_string",
+    "reachable_table",
     "read_scenarios",
     "register_optimizer",
     "sample_feasible",
     "sample_paths",
+    "sample_reachable",
     "scenario_at",
     "shortest_grid_path",
     "unregister_optimizer",

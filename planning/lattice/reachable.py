@@ -1,0 +1,340 @@
+r"""The reachable set and the feasibility-preserving tree sampler: every draw is collision free.
+
+**The reachable table.** For a :class:`~planning.geometry.Frame` (start ``(0, 0)``, goal
+``(a, b)``), a path class and a collision model, node ``(x, y)`` is *reachable* when some
+collision-free path of the class goes from it to the goal:
+
+.. math::
+
+    R_a(y) = [y \ge m_a] \wedge \mathrm{final}(y), \qquad
+    R_{x-1}(y_0) = [y_0 \ge m_{x-1}] \wedge
+        \exists\, y_1 \ge y_0 : \mathrm{free}_x(y_0, y_1) \wedge R_x(y_1),
+
+with :math:`m_x` the class's lowest height in column ``x`` (:meth:`Frame.min_heights`:
+:math:`\lceil x b / a \rceil` for the diagonal class, 0 for the monotone one),
+:math:`\mathrm{free}_x` the segment test of :meth:`Frame.transition_matrix` and
+:math:`\mathrm{final}` the final climb's (:meth:`Frame.final_free`; the diagonal class ends at
+``y = b``). One backward pass, O(a b**2) time (one vectorised ``(b+1) x (b+1)`` step per
+column, a few milliseconds for a 50 x 50 map) and O(a b) memory for the table; the allowed
+transitions are then stored column by column in compressed rows (at most
+``a (b + 1)(b + 2) / 2`` entries). :func:`reachable_table` caches the table per frame and
+collision model, and frames are cached per (map, side, class, start, goal), so a study or a
+route computes it once per map and specification.
+
+**The sampler.** The paper draws climb ``x`` as :math:`s_x = \lfloor L_x + \lambda_x
+(U_x - L_x) + \frac12 \rfloor`, i.e. it picks the element of rank
+:math:`\lfloor \lambda_x (k - 1) + \frac12 \rfloor` of the ``k = U_x - L_x + 1`` heights
+:math:`Y_{x-1} + L_x, \dots, Y_{x-1} + U_x` (the same integer; the two roundings agree).
+The restricted sampler makes the same pick among the *allowed* heights only,
+
+.. math::
+
+    A_x(y_0) = \{\, y_1 \in [y_0, b] : \mathrm{free}_x(y_0, y_1) \wedge R_x(y_1) \,\},
+    \qquad Y_x = \text{the element of rank }
+        \lfloor \lambda_x (|A_x(Y_{x-1})| - 1) + \tfrac12 \rfloor \text{ of } A_x(Y_{x-1}),
+
+and ends with the forced final climb :math:`b - Y_a`. Where nothing is blocked
+:math:`A_x(y_0)` is exactly the paper's range, so the draw is the paper's; elsewhere the
+lambdas keep their meaning (small: the lowest allowed height, large: the highest).
+
+**Every lambda vector yields a feasible path (proof sketch).** Suppose :math:`R_0(0)` holds.
+Invariant: :math:`R_{x-1}(Y_{x-1})`. It holds for ``x = 1``. If it holds at ``x``, the
+definition of :math:`R_{x-1}` gives some :math:`y_1` in :math:`A_x(Y_{x-1})`, so the set is not
+empty; every rank :math:`\lfloor \lambda (k-1) + \frac12 \rfloor` with
+:math:`\lambda \in [0, 1]` lies in :math:`[0, k-1]`, so a height is picked, the segment to it is
+free, and :math:`R_x(Y_x)` holds. At ``x = a``, :math:`R_a(Y_a)` says the final climb is free
+and :math:`Y_a \ge m_a`; every :math:`Y_x \ge m_x`, so the climbs form a word of the class
+(for a square frame and the diagonal class, a Lukasiewicz word) and every segment is collision
+free. Conversely every feasible path is drawn by some lambda vector (pick
+:math:`\lambda_x = j / (k - 1)` for its rank ``j``), so the sampler's support under the
+encodings of :mod:`planning.encodings` that set the lambdas freely is exactly the feasible
+words. When :math:`R_0(0)` fails the class has no feasible path at all; the sampler then
+uses the paper's unrestricted ranges (and every path collides).
+
+Cost: O(a) vectorised steps per batch of paths (one gather per column), after the table.
+
+Examples
+--------
+>>> import numpy as np
+>>> from planning.grid import GridMap
+>>> from planning.geometry import Frame
+>>> from planning.paths import sample_paths
+>>> grid = GridMap.from_text('''
+... ......
+... ......
+... ..##..
+... ..##..
+... ......
+... ......
+... ''')
+>>> table = reachable_table(Frame.of(grid), "segment")
+>>> table.feasible, table.reach[1].astype(int).tolist()  # column 1: only y >= 3 gets round
+(True, [0, 0, 0, 1, 1, 1])
+>>> alphas = [0.0, 1.0, 5.0, 50.0]
+>>> sample_paths(grid, alphas, size=4, rng=0).feasible.tolist()  # the paper's sampler
+[True, False, False, False]
+>>> batch = sample_reachable(grid, alphas, size=4, rng=0)
+>>> batch.feasible.tolist(), batch.climbs[3].tolist()
+([True, True, True, True], [3, 2, 0, 0, 0, 0])
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from catalan._checks import check_size
+from catalan.biased_sampler import check_alpha, check_offset, factor_table
+from planning._checks import check_choice
+from planning.geometry import COLLISIONS, Frame, path_class_arg
+from planning.paths import PathBatch, cached_frame
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+    from planning.grid import GridMap
+
+__all__ = ["ReachableTable", "check_climbs", "reachable_table", "sample_reachable"]
+
+_BLOCK_PATHS = 16384
+#: Above this many allowed transitions over all columns, the compressed rows are rebuilt per
+#: call instead of kept (a long leg on a large map).
+_MAX_CACHED_ENTRIES = 2**25
+
+
+@dataclass(frozen=True, eq=False)
+class ReachableTable:
+    """The reachable heights of a frame under a collision model, and the restricted sampler.
+
+    Built by :func:`reachable_table` (module docstring for the definitions).
+
+    Attributes
+    ----------
+    frame : Frame
+    collision : str
+    reach : ndarray of bool, shape (a + 1, b + 1)
+        ``reach[x, y]``: a collision-free path of the class goes from ``(x, y)`` to the goal.
+        Read-only.
+    """
+
+    frame: Frame
+    collision: str
+    reach: np.ndarray
+    _rows: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def feasible(self) -> bool:
+        """Whether the class has a collision-free path from the start at all (``reach[0, 0]``)."""
+        return bool(self.reach[0, 0])
+
+    def allowed(self, x: int) -> np.ndarray:
+        """``ok[y0, y1]``: the heights the sampler may step to in column ``x`` (``1 <= x <= a``).
+
+        The free segments into reachable heights (:math:`A_x(y_0)`), or, on a map without a
+        feasible path, the class's unrestricted range. Shape ``(b + 1, b + 1)``; O(b**2).
+        """
+        frame = self.frame
+        if self.feasible:
+            return frame.transition_matrix(x, self.collision) & self.reach[x][None, :]
+        ys = np.arange(frame.b + 1)
+        low = max(int(frame.min_heights()[x]), 0)
+        return (ys[None, :] >= ys[:, None]) & (ys[None, :] >= low)
+
+    def _column(self, x: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Compressed rows of :meth:`allowed`: ``(start, count, heights)`` for column ``x``."""
+        rows = self._rows.get(x)
+        if rows is not None:
+            return rows
+        rows_of, heights = np.nonzero(self.allowed(x))
+        count = np.bincount(rows_of, minlength=self.frame.b + 1)
+        start = np.concatenate([[0], np.cumsum(count)[:-1]])
+        rows = (start, count, heights)
+        frame = self.frame
+        if frame.a * (frame.b + 1) * (frame.b + 2) // 2 <= _MAX_CACHED_ENTRIES:
+            self._rows[x] = rows
+        return rows
+
+    def climbs(self, lam: np.ndarray) -> np.ndarray:
+        r"""The climbs drawn for the lambdas ``lam`` (``(n, m)`` or more rows, values in [0, 1]).
+
+        Row ``x - 1`` of ``lam`` sets climb ``x`` of each of the ``m`` paths (module
+        docstring); the last climb is forced, so only rows ``0 .. a - 1`` are read.
+        Returns int64 ``(a + 1, m)``. On a feasible table every column of the result is a
+        collision-free path of the class. Runtime complexity: O(a m) after the table.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from planning.grid import GridMap
+        >>> from planning.geometry import Frame
+        >>> grid = GridMap.from_text("...\n.#.\n...")  # the centre is blocked
+        >>> table = reachable_table(Frame.of(grid, path_class="monotone"), "node")
+        >>> lam = np.array([[0.0, 0.5, 1.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]])
+        >>> table.climbs(lam).T.tolist()  # column 1 may rise 0 or 2, not 1
+        [[0, 0, 2], [2, 0, 0], [2, 0, 0]]
+        """
+        frame = self.frame
+        m = lam.shape[1]
+        out = np.empty((frame.a + 1, m), dtype=np.int64)
+        y = np.zeros(m, dtype=np.int64)
+        for x in range(1, frame.a + 1):
+            start, count, heights = self._column(x)
+            k = count[y]
+            rank = np.floor(lam[x - 1] * (k - 1) + 0.5).astype(np.int64)
+            np.clip(rank, 0, np.maximum(k - 1, 0), out=rank)
+            nxt = heights[np.minimum(start[y] + rank, heights.size - 1)] if heights.size else y
+            out[x - 1] = nxt - y
+            y = nxt
+        out[frame.a] = frame.b - y
+        return out
+
+
+@lru_cache(maxsize=16)
+def _cached_table(frame: Frame, collision: str) -> ReachableTable:
+    a, b = frame.a, frame.b
+    ys = np.arange(b + 1)
+    low = frame.min_heights()
+    reach = np.zeros((a + 1, b + 1), dtype=bool)
+    reach[a] = frame.final_free(ys, collision) & (ys >= low[a])
+    for x in range(a, 0, -1):
+        step = frame.transition_matrix(x, collision) & reach[x][None, :]
+        reach[x - 1] = step.any(axis=1) & (ys >= low[x - 1])
+    reach.setflags(write=False)
+    return ReachableTable(frame, collision, reach)
+
+
+def reachable_table(frame: Frame, collision: str = "segment") -> ReachableTable:
+    """The reachable table of ``frame`` under ``collision`` (module docstring), cached.
+
+    Cached for the last 16 (frame, collision model) pairs; frames themselves are cached per
+    map and specification by :func:`planning.paths.cached_frame`, so a study computes the table
+    once per map. Runtime complexity: O(a b**2) on first use, O(1) after.
+
+    Raises
+    ------
+    PathOptionError
+        For an unknown collision model.
+    """
+    return _cached_table(frame, check_choice("collision model", collision, COLLISIONS))
+
+
+def check_climbs(frame: Frame, climbs: np.ndarray, collision: str
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The first colliding segment, the length and the collisions of paths given by climbs.
+
+    ``climbs`` is ``(a + 1, m)`` (entry-major, as the samplers produce them). Returns
+    ``(first, lengths, count)``: ``first`` the 1-based first colliding segment (``a + 1`` for
+    the final climb, ``-1`` when the path is free, as :attr:`planning.PathBatch.first_collision`),
+    the length of the whole path (the segment lengths added in order, then the final climb),
+    and the number of colliding segments. Checked with :meth:`Frame.transition_free`,
+    independently of the reachable table. Runtime complexity: O(a m).
+
+    Examples
+    --------
+    >>> from planning.grid import GridMap
+    >>> frame = Frame.of(GridMap.from_text("...\\n.#.\\n..."))
+    >>> first, lengths, count = check_climbs(frame, np.array([[1, 2], [1, 0], [0, 0]]), "node")
+    >>> first.tolist(), count.tolist()
+    ([1, -1], [1, 0])
+    """
+    a = frame.a
+    m = climbs.shape[1]
+    first = np.full(m, -1, dtype=np.int64)
+    count = np.zeros(m, dtype=np.int64)
+    lengths = np.zeros(m)
+    y = np.zeros(m, dtype=np.int64)
+    for x in range(1, a + 1):
+        nxt = y + climbs[x - 1]
+        bad = ~frame.transition_free(x, y, nxt, collision)
+        first[(first < 0) & bad] = x
+        count += bad
+        lengths += np.sqrt(1.0 + climbs[x - 1].astype(np.float64) ** 2)
+        y = nxt
+    bad = ~frame.final_free(y, collision)
+    first[(first < 0) & bad] = a + 1
+    count += bad
+    lengths += climbs[a]
+    return first, lengths, count
+
+
+def sample_reachable(
+    grid: GridMap,
+    alpha: float | ArrayLike,
+    *,
+    size: int,
+    rng: np.random.Generator | int | None = None,
+    side: str = "above",
+    collision: str = "segment",
+    path_class: str | None = None,
+    start: tuple[int, int] | None = None,
+    goal: tuple[int, int] | None = None,
+    offset: int = 1,
+) -> PathBatch:
+    r"""Draw ``size`` paths with the paper's sampler restricted to the reachable set.
+
+    The lambdas are the paper's, :math:`\lambda_x = r_x ((x - o)/(a+1))^\alpha`
+    (:func:`planning.sample_paths`, same options and the same random stream: per block of
+    ``m`` paths ``rng.random((rows, m))``, row ``x - 1`` for climb ``x``); each climb is then
+    picked among the collision-free heights that still reach the goal (module docstring), so
+    every path is collision free whenever the class has a feasible path at all.
+
+    Returns
+    -------
+    PathBatch
+        With ``stopped=False`` and ``collisions`` counted (all zero on a feasible map).
+
+    Raises
+    ------
+    PathOptionError
+        For an unknown side, collision model or path class, or a bad start or goal.
+
+    Notes
+    -----
+    Runtime complexity: O(a b**2) once per map and specification for the table
+    (:func:`reachable_table`), then O(size a).
+
+    Examples
+    --------
+    >>> from planning import benchmark_maps
+    >>> batch = sample_reachable(benchmark_maps()["map11"], 1.0, size=1000, rng=1)
+    >>> bool(batch.feasible.all())
+    True
+    """
+    collision = check_choice("collision model", collision, COLLISIONS)
+    frame = cached_frame(grid, side, path_class_arg(path_class), start, goal)
+    table = reachable_table(frame, collision)
+    k = check_size(size, "size")
+    offset = check_offset(offset)
+    alphas = check_alpha(alpha)
+    try:
+        alphas = np.ascontiguousarray(np.broadcast_to(alphas, (k,)))
+    except ValueError:
+        msg = f"alpha of shape {alphas.shape} does not broadcast to size ({k},)"
+        raise ValueError(msg) from None
+    gen = np.random.default_rng(rng)
+    n = frame.n_entries
+    climbs = np.empty((n, k), dtype=np.int64)
+    first = np.empty(k, dtype=np.int64)
+    lengths = np.empty(k)
+    counts = np.empty(k, dtype=np.int64)
+    for lo in range(0, k, _BLOCK_PATHS):
+        hi = min(k, lo + _BLOCK_PATHS)
+        r = gen.random((frame.uniforms_per_path, hi - lo))
+        lam = lambdas_of(r[:n], factor_table(n, n, alphas[lo:hi], offset))
+        climbs[:, lo:hi] = table.climbs(lam)
+        first[lo:hi], lengths[lo:hi], counts[lo:hi] = check_climbs(frame, climbs[:, lo:hi],
+                                                                   collision)
+    feasible = first < 0
+    for arr in (climbs, alphas, feasible, first, lengths, counts):
+        arr.setflags(write=False)
+    return PathBatch(climbs.T, alphas, feasible, first, lengths, counts, frame, collision,
+                     stopped=False)
+
+
+def lambdas_of(r: np.ndarray, factors: tuple[np.ndarray, Any]) -> np.ndarray:
+    """``r * table[:, index]``: the lambdas of :func:`catalan.biased_sampler.climb_block`."""
+    table, index = factors
+    return r * (table[:, :1] if index is None else table[:, index])

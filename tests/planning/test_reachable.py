@@ -1,0 +1,201 @@
+"""The reachable table against brute force, and the restricted sampler's feasibility guarantee."""
+
+from __future__ import annotations
+
+import importlib.util
+import itertools
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from planning import GridMap, benchmark_maps, count_paths, sample_paths
+from planning.geometry import COLLISIONS, Frame
+from planning.lattice.reachable import check_climbs, reachable_table, sample_reachable
+
+
+def _load(name: str):
+    spec = importlib.util.spec_from_file_location(name, Path(__file__).with_name(f"{name}.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+_pathcheck = _load("_pathcheck")
+
+CLASSES = ("diagonal", "monotone")
+
+
+def _compositions(total: int, parts: int):
+    """Every tuple of ``parts`` non-negative integers summing to ``total``."""
+    for cuts in itertools.combinations_with_replacement(range(total + 1), parts - 1):
+        bounds = (0, *cuts, total)
+        yield tuple(bounds[i + 1] - bounds[i] for i in range(parts))
+
+
+def _suffix_free(frame: Frame, collision: str, x: int, y: int, climbs: tuple[int, ...]) -> bool:
+    """Whether the climbs from node ``(x, y)`` to the goal form a free path of the class."""
+    low = frame.min_heights()
+    if y < low[x]:
+        return False
+    for step, s in enumerate(climbs[:-1], start=x + 1):
+        if not frame.transition_free(step, y, y + s, collision) or y + s < low[step]:
+            return False
+        y += s
+    if frame.path_class == "diagonal" and frame.a > 0 and y != frame.b:
+        return False
+    return bool(frame.final_free(np.array([y]), collision)[0])
+
+
+def _brute_reach(frame: Frame, collision: str) -> np.ndarray:
+    reach = np.zeros((frame.a + 1, frame.b + 1), dtype=bool)
+    for x in range(frame.a + 1):
+        for y in range(frame.b + 1):
+            reach[x, y] = any(_suffix_free(frame, collision, x, y, c)
+                              for c in _compositions(frame.b - y, frame.a - x + 1))
+    return reach
+
+
+def _random_map(rng: np.random.Generator) -> GridMap:
+    h, w = (int(v) for v in rng.integers(2, 6, size=2))
+    blocked = rng.random((h, w)) < rng.uniform(0.1, 0.45)
+    start = (int(rng.integers(w)), int(rng.integers(h)))
+    goal = (int(rng.integers(w)), int(rng.integers(h)))
+    blocked[start[1], start[0]] = blocked[goal[1], goal[0]] = False
+    return GridMap(blocked, start, goal)
+
+
+def _feasible_words(frame: Frame, collision: str) -> set[tuple[int, ...]]:
+    return {c for c in _compositions(frame.b, frame.a + 1)
+            if _suffix_free(frame, collision, 0, 0, c)}
+
+
+@pytest.mark.parametrize("collision", COLLISIONS)
+def test_reach_equals_brute_force_on_random_maps(collision):
+    rng = np.random.default_rng(19)
+    checked = 0
+    for _ in range(40):
+        grid = _random_map(rng)
+        for side, path_class in itertools.product(("above", "below"), CLASSES):
+            frame = Frame.of(grid, side=side, path_class=path_class)
+            table = reachable_table(frame, collision)
+            assert table.reach.tolist() == _brute_reach(frame, collision).tolist()
+            n = count_paths(grid, side=side, collision=collision, path_class=path_class)
+            assert table.feasible == (n > 0)
+            checked += table.feasible
+    assert checked > 20  # the maps are not all infeasible
+
+
+def _all_rank_vectors(frame: Frame) -> np.ndarray:
+    """Lambda vectors reaching every rank of every allowed set (sets have at most b + 1)."""
+    step = 1.0 / np.lcm.reduce(np.arange(1, frame.b + 1)) if frame.b else 1.0
+    grid = np.arange(0.0, 1.0 + step / 2, step)
+    vectors = np.array(list(itertools.product(grid, repeat=frame.a)))
+    if frame.a == 0:
+        vectors = np.zeros((1, 0))
+    return np.vstack([vectors.T, np.zeros((1, vectors.shape[0]))])
+
+
+@pytest.mark.parametrize("collision", COLLISIONS)
+def test_every_vector_is_feasible_and_every_feasible_word_is_reached(collision):
+    """Exhaustive on tiny maps: the restricted sampler's support is exactly the feasible words."""
+    rng = np.random.default_rng(5)
+    tried = 0
+    while tried < 25:
+        grid = _random_map(rng)
+        for path_class in CLASSES:
+            frame = Frame.of(grid, path_class=path_class)
+            if frame.a > 3 or frame.b > 4:
+                continue
+            table = reachable_table(frame, collision)
+            if not table.feasible:
+                continue
+            tried += 1
+            climbs = table.climbs(_all_rank_vectors(frame))
+            first, _, count = check_climbs(frame, climbs, collision)
+            assert (first == -1).all() and (count == 0).all()
+            drawn = {tuple(int(v) for v in col) for col in climbs.T}
+            assert drawn == _feasible_words(frame, collision)
+
+
+def _polyline(frame: Frame, climbs: np.ndarray) -> list[tuple[int, int]]:
+    heights = np.concatenate([[0], np.cumsum(climbs[:-1])])
+    pts = frame.to_map(np.stack([np.arange(heights.size), heights], axis=-1))
+    points = [tuple(int(v) for v in p) for p in pts]
+    if points[-1] != frame.goal:
+        points.append(frame.goal)
+    return points
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), size=st.integers(3, 14),
+       density=st.floats(0.0, 0.4), collision=st.sampled_from(COLLISIONS),
+       path_class=st.sampled_from(CLASSES), side=st.sampled_from(("above", "below")))
+def test_hypothesis_every_lambda_vector_gives_a_collision_free_path(
+        seed, size, density, collision, path_class, side):
+    rng = np.random.default_rng(seed)
+    blocked = rng.random((size, size)) < density
+    blocked[0, 0] = blocked[-1, -1] = False
+    grid = GridMap(blocked, (0, 0), (size - 1, size - 1))
+    frame = Frame.of(grid, side=side, path_class=path_class)
+    table = reachable_table(frame, collision)
+    lam = rng.random((frame.a + 1, 50)) ** rng.uniform(0.2, 5.0)
+    lam[:, 0], lam[:, 1] = 0.0, 1.0  # the box's corners
+    climbs = table.climbs(lam)
+    assert (climbs >= 0).all() and (climbs.sum(axis=0) == frame.b).all()
+    first, _, _ = check_climbs(frame, climbs, collision)
+    if not table.feasible:
+        assert count_paths(grid, side=side, collision=collision, path_class=path_class) == 0
+        return
+    assert (first == -1).all()
+    low = frame.min_heights()
+    heights = np.cumsum(climbs[:-1], axis=0)
+    assert (heights >= low[1:, None]).all()
+    if collision == "segment":  # the independent exact check of the swept cells
+        for col in climbs.T[:5]:
+            _pathcheck.check_path(grid.blocked, _polyline(frame, col), grid.start, grid.goal)
+
+
+def test_sample_reachable_is_the_paper_sampler_on_an_empty_map():
+    grid = GridMap.from_array(np.zeros((20, 20), dtype=bool))
+    for alpha in (0.0, 0.3, 1.0, 4.0):
+        ours = sample_reachable(grid, alpha, size=500, rng=3)
+        paper = sample_paths(grid, alpha, size=500, rng=3)
+        assert np.array_equal(ours.climbs, paper.climbs)
+        assert np.allclose(ours.lengths, paper.lengths, rtol=1e-12)
+
+
+def test_sample_reachable_is_feasible_on_every_benchmark_map():
+    for name, grid in benchmark_maps().items():
+        for collision in COLLISIONS:
+            batch = sample_reachable(grid, np.repeat([0.0, 0.5, 2.0, 10.0], 100), size=400, rng=1,
+                                     collision=collision)
+            assert batch.feasible.all(), (name, collision)
+            assert (batch.collisions == 0).all()
+            path = batch.path(3)
+            assert path.feasible and path.polyline[-1] == grid.goal
+
+
+def test_table_is_cached_per_frame_and_collision():
+    grid = benchmark_maps()["map11"]
+    frame = Frame.of(grid)
+    assert reachable_table(frame, "segment") is reachable_table(frame, "segment")
+    assert reachable_table(frame, "node") is not reachable_table(frame, "segment")
+
+
+def test_no_feasible_path_falls_back_to_the_paper_range():
+    grid = GridMap.from_text("..\n#.\n..")
+    frame = Frame.of(grid, side="below")
+    table = reachable_table(frame, "segment")
+    assert not table.feasible
+    climbs = table.climbs(np.array([[0.0, 1.0], [0.0, 1.0], [0.0, 0.0]]))
+    first, _, _ = check_climbs(frame, climbs, "segment")
+    assert (first > 0).all()
+
+
+def test_unknown_collision_model_is_refused():
+    from planning.errors import PathOptionError
+    with pytest.raises(PathOptionError, match="collision model"):
+        reachable_table(Frame.of(GridMap.from_text("..\n..")), "corner")
