@@ -25,7 +25,19 @@ the family), and every word is reached by some sequence. An *encoding* maps a pa
     The path is a deterministic function of ``x`` (the objective's uniforms are drawn, so the
     stream keeps its layout, but only the monotone family's rotation uses them).
 
+``"reachable"`` (``D = 1``)
+    The paper's one alpha, each climb restricted to the heights that are collision free and
+    still reach the goal (:mod:`planning.lattice.reachable`): every draw is a collision-free
+    path of the family, for every alpha and every uniform. The lambdas are the paper's.
+``"reachable-knots"`` (``D = 10``)
+    Ten knots as in ``"knots"`` (interpolated, cubed, :math:`\lambda_i = u(i)^3`), decoded
+    through the reachable set: a deterministic, always collision-free path per vector.
+
 Each encoding is searched by the same ten optimizers over its box (:meth:`Encoding.bounds`).
+The two ``reachable`` encodings are *feasibility preserving*: on a map whose family has a
+feasible path, every parameter vector yields one (the proof is in
+:mod:`planning.lattice.reachable`); the reachable table is computed once per map and
+specification (cached).
 
 Examples
 --------
@@ -63,11 +75,14 @@ class Encoding:
     kind : str
         ``"alpha"`` (one alpha), ``"segments"`` (one alpha per run of columns) or
         ``"knots"`` (optimised uniforms).
+    reachable : bool
+        Whether the climbs are drawn through the reachable set (feasibility preserving).
     """
 
     name: str
     dim: int
     kind: str
+    reachable: bool = False
 
     def bounds(self, alpha_bounds: tuple[float, float]) -> list[tuple[float, float]]:
         """The search box: the alpha box per alpha coordinate, ``[0, 1]`` per knot.
@@ -167,6 +182,8 @@ ENCODINGS = {
     "paper": Encoding("paper", 1, "alpha"),
     "segments": Encoding("segments", 5, "segments"),
     "knots": Encoding("knots", 6, "knots"),
+    "reachable": Encoding("reachable", 1, "alpha", reachable=True),
+    "reachable-knots": Encoding("reachable-knots", 10, "knots", reachable=True),
 }
 
 
@@ -185,7 +202,7 @@ def check_encoding(name: Any) -> Encoding:
     >>> check_encoding("spline")
     Traceback (most recent call last):
     ...
-    planning.errors.PathOptionError: unknown encoding 'spline'; choose one of knots, paper, segments
+    planning.errors.PathOptionError: unknown encoding 'spline'; choose one of knots, paper, reachable, reachable-knots, segments
     """
     if isinstance(name, str) and name in ENCODINGS:
         return ENCODINGS[name]

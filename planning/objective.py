@@ -32,11 +32,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan.biased_sampler import check_alpha, check_offset
+from catalan.biased_sampler import check_alpha, check_offset, factor_table
 from planning._checks import check_choice, check_count
 from planning.encodings import check_encoding
 from planning.errors import PathOptionError
 from planning.geometry import COLLISIONS, Frame, path_class_arg
+from planning.lattice.reachable import check_climbs, lambdas_of, reachable_table
 from planning.paths import PathResult, cached_frame, sample_and_check
 
 if TYPE_CHECKING:
@@ -295,6 +296,8 @@ class BatchObjective:
 
     def _sample(self, per_path: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, Any]:
         """Sample and check the paths of the candidates ``per_path`` (one per path) from ``r``."""
+        if self.encoding.reachable:
+            return self._sample_reachable(per_path, r)
         if self.encoding.kind == "alpha":
             alphas = per_path if per_path.ndim == 1 else per_path[:, 0]
             return sample_and_check(self.frame, alphas, r, self.collision, stop=True,
@@ -305,6 +308,27 @@ class BatchObjective:
             r[:n] = values
         return sample_and_check(self.frame, np.zeros(per_path.shape[0]), r, self.collision,
                                 stop=True, factors=(table, index))
+
+    def _sample_reachable(self, per_path: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, Any]:
+        """:meth:`_sample` for a feasibility-preserving encoding (:mod:`planning.lattice.reachable`).
+
+        The climbs are decoded through the reachable table and checked independently; as with
+        the other encodings a colliding path (only on a map without a feasible path) keeps
+        ``-1`` from its first colliding climb on.
+        """
+        n = self.frame.n_entries
+        if self.encoding.kind == "alpha":
+            alphas = per_path if per_path.ndim == 1 else per_path[:, 0]
+            lam = lambdas_of(r[:n], factor_table(n, n, alphas, self.offset))
+        else:
+            lam, _, _ = self.encoding.lambdas(per_path, r, n, offset=self.offset)
+        climbs = reachable_table(self.frame, self.collision).climbs(lam)
+        first, length, count = check_climbs(self.frame, climbs, self.collision)
+        bad = np.flatnonzero(first > 0)
+        if bad.size:
+            rows = np.arange(n)[:, None]
+            climbs[:, bad] = np.where(rows >= first[bad][None, :] - 1, -1, climbs[:, bad])
+        return climbs, _Checked(first, length, count)
 
     def _track(self, sizes: np.ndarray, scores: np.ndarray, per_path: np.ndarray,
                climbs: np.ndarray, first: np.ndarray) -> None:
@@ -351,6 +375,13 @@ class BatchObjective:
         j = int(np.argmin(path_scores(self.frame, checker.first, checker.length,
                                       self.penalty_mode)))
         return PathResult.from_climbs(self.frame, climbs[:, j], int(checker.first[j]))
+
+
+class _Checked:
+    """The outcome of a reachable draw, read like the sampler's checker."""
+
+    def __init__(self, first: np.ndarray, length: np.ndarray, count: np.ndarray) -> None:
+        self.first, self.length, self.count = first, length, count
 
 
 class PathObjective:

@@ -25,7 +25,7 @@ import numpy as np
 from planning._checks import brief_repr, check_choice
 from planning.anyangle import anyangle_reference
 from planning.astar import shortest_grid_path
-from planning.errors import InvalidBounds, PathOptionError
+from planning.errors import InvalidBounds, PathOptionError, UnknownMethod
 from planning.exact import optimal_path
 from planning.geometry import COLLISIONS, check_query, path_class_arg
 from planning.legs import Leg
@@ -331,6 +331,10 @@ def plan(
     True
     """
     cls = get_optimizer(method)
+    if getattr(cls, "samples_paths", False):
+        msg = (f"method {cls.name!r} is a study baseline that samples paths (no parameters "
+               f"to optimise); use it in planning.Study")
+        raise UnknownMethod(msg)
     path_class = path_class_arg(path_class, family)
     box = check_alpha_bounds(bounds)
     seq = as_seed_sequence(rng)

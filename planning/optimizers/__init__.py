@@ -28,6 +28,7 @@ from planning.optimizers._base import Optimizer, run_lockstep, spawn_generators
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds, repair
 from planning.optimizers._minimize import minimize, minimize_many
 from planning.optimizers._registry import (
+    BASELINES,
     OPTIMIZERS,
     PRESETS,
     get_optimizer,
@@ -42,11 +43,13 @@ from planning.optimizers.dps import DPS
 from planning.optimizers.pso import PSO
 from planning.optimizers.psofer import PSOFER
 from planning.optimizers.psosp import PSOSP
+from planning.optimizers.random_search import RandomSearch, UniformFeasible
 from planning.optimizers.rbde import RBDE
 from planning.optimizers.sade import SaDE
 from planning.optimizers.umssade import UMSSaDE
 
 __all__ = [
+    "BASELINES",
     "BOUND_HANDLING",
     "DPS",
     "OPTIMIZERS",
@@ -64,8 +67,10 @@ __all__ = [
     "OptimizeResult",
     "Optimizer",
     "OptimizerError",
+    "RandomSearch",
     "SaDE",
     "UMSSaDE",
+    "UniformFeasible",
     "UnknownMethod",
     "get_optimizer",
     "minimize",

@@ -6,7 +6,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from planning._checks import check_count
-from planning.errors import InvalidOption
+from planning.errors import InvalidOption, UnknownMethod
 from planning.optimizers._base import Optimizer
 from planning.optimizers._registry import get_optimizer
 from planning.optimizers._result import OptimizeResult
@@ -20,6 +20,10 @@ __all__ = ["minimize", "minimize_many"]
 def _check_front_end(method: str | type[Optimizer], budget: Any) -> type[Optimizer]:
     """The optimizer class, after checking that the run has a budget (else it never ends)."""
     cls = get_optimizer(method)
+    if getattr(cls, "samples_paths", False):
+        msg = (f"method {cls.name!r} is a study baseline that samples paths (no parameters "
+               f"to optimise); use it in planning.Study")
+        raise UnknownMethod(msg)
     if budget is None:
         msg = ("budget is None: minimize runs until the budget is used, so it needs an integer "
                ">= 1 (an Optimizer without budget is for ask/tell loops that stop themselves)")

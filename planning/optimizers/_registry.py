@@ -21,11 +21,12 @@ from planning.optimizers.dps import DPS
 from planning.optimizers.pso import PSO
 from planning.optimizers.psofer import PSOFER
 from planning.optimizers.psosp import PSOSP
+from planning.optimizers.random_search import RandomSearch, UniformFeasible
 from planning.optimizers.rbde import RBDE
 from planning.optimizers.sade import SaDE
 from planning.optimizers.umssade import UMSSaDE
 
-__all__ = ["OPTIMIZERS", "PRESETS", "get_optimizer", "register_optimizer",
+__all__ = ["BASELINES", "OPTIMIZERS", "PRESETS", "get_optimizer", "register_optimizer",
            "unregister_optimizer"]
 
 _OPTIMIZERS: dict[str, type[Optimizer]] = {}
@@ -33,6 +34,15 @@ _OPTIMIZERS: dict[str, type[Optimizer]] = {}
 #: The registered optimizers by name (a live read-only view), the paper's ten first in the
 #: paper's order, then those added by :func:`register_optimizer`.
 OPTIMIZERS: Mapping[str, type[Optimizer]] = MappingProxyType(_OPTIMIZERS)
+
+
+#: Baseline methods known by name to :func:`get_optimizer` (so to ``plan``, ``minimize`` and
+#: ``Study``) but not among :data:`OPTIMIZERS` (not in a default study): ``"random"``, uniform
+#: random search of the same box (:class:`~planning.optimizers.random_search.RandomSearch`),
+#: and ``"uniform"``, the shortest of ``budget`` uniformly drawn feasible paths (study only,
+#: :class:`~planning.optimizers.random_search.UniformFeasible`).
+BASELINES: Mapping[str, type[Optimizer]] = MappingProxyType(
+    {"random": RandomSearch, "uniform": UniformFeasible})
 
 
 def register_optimizer(cls: type[Optimizer]) -> type[Optimizer]:
@@ -77,6 +87,9 @@ def register_optimizer(cls: type[Optimizer]) -> type[Optimizer]:
     if not (isinstance(cls, type) and issubclass(cls, Optimizer) and isinstance(name, str)
             and name):
         msg = f"{cls!r} is not an Optimizer subclass with a non-empty 'name'"
+        raise InvalidOption(msg)
+    if name in BASELINES and BASELINES[name] is not cls:
+        msg = f"the method name {name!r} is taken by the baseline {BASELINES[name].__name__}"
         raise InvalidOption(msg)
     if _OPTIMIZERS.get(name, cls) is not cls:
         msg = f"the method name {name!r} is already registered for {_OPTIMIZERS[name].__name__}"
@@ -129,6 +142,8 @@ def get_optimizer(method: str | type[Optimizer]) -> type[Optimizer]:
     try:
         return _OPTIMIZERS[method]
     except (KeyError, TypeError):
+        if isinstance(method, str) and method in BASELINES:
+            return BASELINES[method]
         msg = f"unknown method {method!r}; choose one of {', '.join(sorted(_OPTIMIZERS))}"
         raise UnknownMethod(msg) from None
 

@@ -7,7 +7,7 @@ this study: copied from another study, written by a buggy tool, or edited and re
 
 The checks: ``map``, ``method`` and ``run`` name a cell of the study; ``seed`` is that cell's
 :func:`~planning.study.seeding.cell_seed` under the manifest's seed; ``alpha`` is a finite number
-within the study's bounds; ``value`` a number (not NaN); ``feasible`` a boolean, with
+within the study's bounds (``null`` for the ``uniform`` baseline, which has none); ``value`` a number (not NaN); ``feasible`` a boolean, with
 ``length`` a finite non-negative number when feasible and ``null`` otherwise, and
 ``first_collision`` -1 exactly when feasible; ``gap`` and ``optimum`` numbers or ``null``;
 ``climbs`` a list of integers; ``nfev`` equal to the budget; ``history`` change points
@@ -23,7 +23,10 @@ from typing import Any
 
 from planning.study.seeding import cell_seed
 
-__all__ = ["check_record"]
+__all__ = ["PATH_SAMPLING_BASELINES", "check_record"]
+
+#: Methods whose cells draw paths directly (no alpha; ``alpha`` is ``null``).
+PATH_SAMPLING_BASELINES = ("uniform",)
 
 
 def _is_int(value: Any) -> bool:
@@ -78,7 +81,9 @@ def _check_seed(record: Mapping[str, Any], config: Mapping[str, Any]) -> str | N
 def _check_values(record: Mapping[str, Any], config: Mapping[str, Any]) -> str | None:
     low, high = (float(b) for b in config["bounds"])
     alpha, value, feasible = record["alpha"], record["value"], record["feasible"]
-    if not _is_number(alpha) or not low <= alpha <= high:
+    if alpha is None and record["method"] in PATH_SAMPLING_BASELINES:
+        pass  # a baseline that draws paths directly has no alpha
+    elif not _is_number(alpha) or not low <= alpha <= high:
         return f"alpha is {_show(alpha)}; expected a number in [{low}, {high}]"
     if not _is_number(value) or math.isnan(value):
         return f"value is {_show(value)}; expected a number"

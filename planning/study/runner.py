@@ -20,8 +20,11 @@ import numpy as np
 from planning.encodings import check_encoding
 from planning.exact import optimal_path
 from planning.grid import GridMap
-from planning.objective import BatchObjective
+from planning.lattice.reachable import check_climbs
+from planning.lattice.uniform import uniform_climbs
+from planning.objective import BatchObjective, penalty_of
 from planning.optimizers import Optimizer, get_optimizer, run_lockstep
+from planning.paths import cached_frame
 from planning.planner import objective_seed
 from planning.study.seeding import cell_seed, pair_seed
 
@@ -90,7 +93,9 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
     bounds = encoding.bounds(tuple(config["bounds"]))
     options = config.get("options", {})
     optimizers, seeds = [], []
-    classes = [get_optimizer(m) for m in methods]
+    every = [get_optimizer(m) for m in methods]
+    sampled = [cls for cls in every if getattr(cls, "samples_paths", False)]
+    classes = [cls for cls in every if not getattr(cls, "samples_paths", False)]
     methods = [cls.name for cls in classes]
     for cls, method in zip(classes, methods, strict=True):
         optimizers.append(cls(bounds, popsize=int(config["popsize"]), budget=int(config["budget"]),
@@ -119,7 +124,8 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
         scores = objective.evaluate(alphas)
         return [np.stack(scores[j * runs:(j + 1) * runs]) for j in active]
 
-    run_lockstep(optimizers, evaluate)
+    if optimizers:
+        run_lockstep(optimizers, evaluate)
     optimum = optimal_path(grid, side=config["side"], collision=config["collision"],
                            path_class=config["family"])
     opt_length = float(optimum.length) if optimum.feasible else None
@@ -145,4 +151,45 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
                 "climbs": [int(c) for c in objective.best_climbs[k]],
                 "nfev": int(res.nfev), "history": compress_history(res.history), **extra,
             })
+    for cls in sampled:
+        records.extend(_sampled_records(grid, config, cls.name, opt_length))
+    order = {m.name: i for i, m in enumerate(every)}
+    records.sort(key=lambda rec: order[rec["method"]])  # stable: the runs stay in order
+    return records
+
+
+def _sampled_records(grid: GridMap, config: Mapping[str, Any], method: str,
+                     opt_length: float | None) -> list[dict]:
+    """The cells of the ``uniform`` baseline: the shortest of ``budget`` uniform feasible paths.
+
+    Run ``r`` draws from the cell's objective seed (as an optimizer's objective would); its
+    history is the running minimum of the drawn lengths. Without a feasible path every run
+    scores the flat penalty ``a + b + 1 + a + 1`` (:func:`planning.objective.path_scores`).
+    """
+    name, runs, seed = grid.name, int(config["runs"]), int(config["seed"])
+    budget, collision = int(config["budget"]), config["collision"]
+    frame = cached_frame(grid, config["side"], config["family"], None, None)
+    records = []
+    for r in range(runs):
+        seq = cell_seed(seed, name, method, r)
+        climbs, count = uniform_climbs(frame, collision, budget, objective_seed(seq))
+        if count:
+            _, lengths, _ = check_climbs(frame, climbs, collision)
+            j = int(np.argmin(lengths))
+            value, best, first = float(lengths[j]), climbs[:, j], -1
+            history = np.minimum.accumulate(lengths)
+        else:
+            value = penalty_of(frame) + frame.a + 1
+            best, first, history = np.empty(0, dtype=np.int64), 1, np.full(budget, value)
+        feasible = first < 0
+        length = value if feasible else None
+        records.append({
+            "map": name, "method": method, "run": r,
+            "seed": {"entropy": seq.entropy, "spawn_key": list(seq.spawn_key)},
+            "alpha": None, "value": value, "feasible": feasible, "length": length,
+            "gap": (length / opt_length - 1.0) if feasible and opt_length else None,
+            "optimum": opt_length, "first_collision": first,
+            "climbs": [int(c) for c in best], "nfev": budget,
+            "history": compress_history(history),
+        })
     return records

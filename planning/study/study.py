@@ -43,7 +43,7 @@ from planning.geometry import COLLISIONS, SIDES, path_class_arg
 from planning.grid import GridMap
 from planning.mapio import check_scenario_sizes, read_scenarios
 from planning.objective import PENALTIES, RANDOM_MODES
-from planning.optimizers import OPTIMIZERS, PRESETS, Optimizer, get_optimizer
+from planning.optimizers import BASELINES, OPTIMIZERS, PRESETS, Optimizer, get_optimizer
 from planning.paths import PathResult, cached_frame
 from planning.planner import ALPHA_BOUNDS, check_alpha_bounds
 from planning.study import store
@@ -153,8 +153,8 @@ def _resolve_methods(methods: list[Any]) -> dict[str, type[Optimizer]]:
                        f"registered {OPTIMIZERS[name].__name__}; give it another name")
                 raise StudyError(msg)
         else:
-            name = _choice("method", m, tuple(OPTIMIZERS))
-            m = OPTIMIZERS[name]
+            name = _choice("method", m, (*OPTIMIZERS, *BASELINES))
+            m = get_optimizer(name)
         if name in classes:
             msg = f"methods must be unique; {name!r} appears twice"
             raise StudyError(msg)
@@ -696,7 +696,8 @@ class CellResult:
         hist = expand_history(rec["history"], rec["nfev"])
         hist.setflags(write=False)
         return cls(rec["map"], rec["method"], int(rec["run"]),
-                   tuple(int(k) for k in rec["seed"]["spawn_key"]), float(rec["alpha"]),
+                   tuple(int(k) for k in rec["seed"]["spawn_key"]),
+                   math.nan if rec["alpha"] is None else float(rec["alpha"]),
                    float(rec["value"]), feasible, length, gap, opt,
                    int(rec["first_collision"]), tuple(int(c) for c in rec["climbs"]),
                    int(rec["nfev"]), hist, MappingProxyType(dict(rec)))

@@ -89,8 +89,8 @@ def test_encodings_through_plan_and_objective(encoding):
     hi = [b[1] for b in enc.bounds((0.0, 10.0))]
     assert all(lo[i] <= v <= hi[i] for i, v in enumerate(res.params))
     # the best parameter vector redraws the best path (deterministic encodings)
-    if encoding == "knots":
-        f = PathObjective(grid, encoding="knots", rng=0)
+    if encoding in ("knots", "reachable-knots"):
+        f = PathObjective(grid, encoding=encoding, rng=0)
         assert f(np.array(res.params)) == pytest.approx(res.value)
     # batches of vectors and single vectors agree (fresh stream, path by path)
     x = np.array([b[0] + 0.3 * (b[1] - b[0]) for b in enc.bounds((0.0, 10.0))])
@@ -115,7 +115,8 @@ def test_encoding_errors():
 
 
 @pytest.mark.parametrize("kwargs", [{"penalty": "flat"}, {"offset": 0}, {"encoding": "knots"},
-                                    {"encoding": "segments"}])
+                                    {"encoding": "segments"}, {"encoding": "reachable"},
+                                    {"encoding": "reachable-knots"}])
 def test_study_options_cells_are_plan_runs(kwargs, tmp_path):
     study = Study(maps=["map12"], methods=["derand", "pso"], runs=2, budget=80, **kwargs)
     result = study.run(tmp_path / "s")
@@ -126,7 +127,7 @@ def test_study_options_cells_are_plan_runs(kwargs, tmp_path):
         ref = plan(study.maps["map12"], method=cell.method, budget=80,
                    rng=cell_seed(2026, "map12", cell.method, cell.run), exact=False, **kwargs)
         assert ref.value == cell.value and np.array_equal(ref.history, cell.history)
-        if kwargs.get("encoding", "paper") != "paper":
+        if ENCODINGS[kwargs.get("encoding", "paper")].dim > 1:
             assert tuple(cell.record["params"]) == ref.params
         else:
             assert "params" not in cell.record
