@@ -160,6 +160,10 @@ def _parser() -> _Parser:
     study.add_argument("--budget", type=int, default=1000)
     study.add_argument("--seed", type=int, default=2026)
     study.add_argument("--collision", default="segment", choices=list(COLLISIONS))
+    study.add_argument("--paired", action="store_true",
+                       help="common random numbers: run r of every method shares its seed")
+    study.add_argument("--reliability", type=int, default=0, metavar="DRAWS",
+                       help="re-evaluate each run's parameters on DRAWS fresh draws (default 0)")
     _sampler_arguments(study)
     where = study.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, help="local worker processes")
@@ -280,7 +284,8 @@ def _study(args: argparse.Namespace) -> int:
                                           for m in maps_arg]
     study = Study(maps, _names(args.methods), runs=args.runs, budget=args.budget,
                   seed=args.seed, collision=args.collision, penalty=args.penalty,
-                  offset=args.offset, encoding=args.encoding)
+                  offset=args.offset, encoding=args.encoding, paired=args.paired,
+                  reliability=args.reliability)
     executor, client = None, None
     if args.scheduler:
         try:

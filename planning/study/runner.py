@@ -26,9 +26,14 @@ from planning.objective import BatchObjective, penalty_of
 from planning.optimizers import Optimizer, get_optimizer, run_lockstep
 from planning.paths import cached_frame
 from planning.planner import objective_seed
-from planning.study.seeding import cell_seed, pair_seed
+from planning.study.seeding import (
+    cell_seed,
+    pair_seed,
+    paired_objective_seed,
+    reliability_seed,
+)
 
-__all__ = ["compress_history", "expand_history", "run_task"]
+__all__ = ["add_reliability", "compress_history", "expand_history", "run_task"]
 
 
 def compress_history(history: np.ndarray) -> list[list[float]]:
@@ -101,7 +106,7 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
         optimizers.append(cls(bounds, popsize=int(config["popsize"]), budget=int(config["budget"]),
                               rng=pair_seed(seed, name, method), runs=runs,
                               preset=config["preset"], **options.get(method, {})))
-        seeds.extend(objective_seed(cell_seed(seed, name, method, r)) for r in range(runs))
+        seeds.extend(_objective_seed(config, name, method, r) for r in range(runs))
     objective = BatchObjective(grid, seeds, side=config["side"], collision=config["collision"],
                                path_class=config["family"], random=config["random"],
                                n_samples=int(config["n_samples"]),
@@ -153,9 +158,67 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
             })
     for cls in sampled:
         records.extend(_sampled_records(grid, config, cls.name, opt_length))
+    draws = int(config.get("reliability", 0))
+    if draws:
+        add_reliability(grid, config, records, draws)
     order = {m.name: i for i, m in enumerate(every)}
     records.sort(key=lambda rec: order[rec["method"]])  # stable: the runs stay in order
     return records
+
+
+def _objective_seed(config: Mapping[str, Any], name: str, method: str,
+                    run: int) -> np.random.SeedSequence:
+    """The seed of a cell's objective: its own (default) or the map's paired seed of the run."""
+    seed = int(config["seed"])
+    if config.get("paired", False):
+        return paired_objective_seed(seed, name, run)
+    return objective_seed(cell_seed(seed, name, method, run))
+
+
+def add_reliability(grid: GridMap, config: Mapping[str, Any], records: list[dict],
+                    draws: int) -> None:
+    """Add ``"reliability"`` to each record: its best parameters on ``draws`` fresh draws.
+
+    A cell's parameters (``params``, else ``alpha``) are evaluated ``draws`` times by an
+    objective of the study's options seeded by :func:`~planning.study.seeding.reliability_seed`
+    of the cell (fresh uniforms, ``n_samples`` paths per evaluation as in the run; all cells of
+    the map in one batched call). The ``uniform`` baseline's "parameters" are the sampler
+    itself: ``draws`` fresh uniform feasible paths. Stored: ``draws``, ``feasible_share``
+    (the share of draws whose path is collision free) and ``median_length`` (over those
+    draws; ``null`` when none is free).
+    """
+    encoding = check_encoding(config.get("encoding", "paper"))
+    searched = [rec for rec in records if rec["alpha"] is not None]
+    seqs = [reliability_seed(cell_seed(int(config["seed"]), rec["map"], rec["method"],
+                                       rec["run"])) for rec in records]
+    by_id = {id(rec): seq for rec, seq in zip(records, seqs, strict=True)}
+    if searched:
+        objective = BatchObjective(grid, [by_id[id(rec)] for rec in searched],
+                                   side=config["side"], collision=config["collision"],
+                                   path_class=config["family"], random="fresh",
+                                   n_samples=int(config["n_samples"]),
+                                   penalty=config.get("penalty", "progress"),
+                                   offset=int(config.get("offset", 1)), encoding=encoding.name)
+        xs = []
+        for rec in searched:
+            x = np.asarray(rec.get("params", [rec["alpha"]]), dtype=float)
+            xs.append(np.repeat(x[None, :], draws, axis=0) if encoding.dim > 1
+                      else np.full(draws, x[0]))
+        for rec, scores in zip(searched, objective.evaluate(xs), strict=True):
+            rec["reliability"] = _reliability(scores, objective.penalty, draws)
+    frame = cached_frame(grid, config["side"], config["family"], None, None)
+    for rec in records:
+        if rec["alpha"] is None:
+            climbs, count = uniform_climbs(frame, config["collision"], draws, by_id[id(rec)])
+            lengths = (check_climbs(frame, climbs, config["collision"])[1] if count
+                       else np.full(draws, np.inf))
+            rec["reliability"] = _reliability(lengths, penalty_of(frame), draws)
+
+
+def _reliability(scores: np.ndarray, penalty: float, draws: int) -> dict[str, Any]:
+    free = scores[scores < penalty]
+    return {"draws": draws, "feasible_share": float(free.size / draws),
+            "median_length": float(np.median(free)) if free.size else None}
 
 
 def _sampled_records(grid: GridMap, config: Mapping[str, Any], method: str,
@@ -172,7 +235,8 @@ def _sampled_records(grid: GridMap, config: Mapping[str, Any], method: str,
     records = []
     for r in range(runs):
         seq = cell_seed(seed, name, method, r)
-        climbs, count = uniform_climbs(frame, collision, budget, objective_seed(seq))
+        climbs, count = uniform_climbs(frame, collision, budget,
+                                       _objective_seed(config, name, method, r))
         if count:
             _, lengths, _ = check_climbs(frame, climbs, collision)
             j = int(np.argmin(lengths))

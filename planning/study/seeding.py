@@ -20,7 +20,10 @@ import hashlib
 
 import numpy as np
 
-__all__ = ["cell_seed", "name_key", "pair_seed"]
+__all__ = ["cell_seed", "name_key", "pair_seed", "paired_objective_seed", "reliability_seed"]
+
+#: The method key of the objective seeds shared by all methods in a paired study.
+PAIRED_KEY = "<paired>"
 
 
 def name_key(name: str) -> int:
@@ -57,3 +60,34 @@ def cell_seed(seed: int, map_name: str, method: str, run: int) -> np.random.Seed
     4
     """
     return np.random.SeedSequence(seed, spawn_key=(name_key(map_name), name_key(method), run))
+
+
+def paired_objective_seed(seed: int, map_name: str, run: int) -> np.random.SeedSequence:
+    """The objective seed of run ``run`` of *every* method of a map in a paired study.
+
+    ``SeedSequence(seed, spawn_key=(name_key(map), name_key("<paired>"), run, 0))``: the
+    objective seed :func:`planning.planner.objective_seed` of a cell of the pseudo-method
+    ``"<paired>"`` (not a valid method name, so it is no cell's own seed).
+
+    Examples
+    --------
+    >>> paired_objective_seed(1, "map01", 3).spawn_key[-2:]
+    (3, 0)
+    """
+    return np.random.SeedSequence(seed, spawn_key=(name_key(map_name), name_key(PAIRED_KEY),
+                                                   run, 0))
+
+
+def reliability_seed(seq: np.random.SeedSequence) -> np.random.SeedSequence:
+    """The seed of a cell's reliability draws: the second child of the cell's sequence.
+
+    The first child (spawn key ``... , 0``) seeds the objective; this one (``..., 1``) is used
+    by nothing else, so the fresh draws are independent of the run.
+
+    Examples
+    --------
+    >>> reliability_seed(cell_seed(1, "map01", "pso", 4)).spawn_key[-2:]
+    (4, 1)
+    """
+    return np.random.SeedSequence(seq.entropy, spawn_key=(*seq.spawn_key, 1),
+                                  pool_size=seq.pool_size)

@@ -267,6 +267,19 @@ class Study:
         they existed reads as the defaults.
     options : mapping of str to mapping, optional
         Extra options per method, e.g. ``{"pso": {"constriction": True}}``.
+    paired : bool, optional
+        Common random numbers across methods (default False): run ``r`` of every method of a
+        map draws its objective's uniforms from one seed,
+        :func:`~planning.study.seeding.paired_objective_seed`, so the runs of two methods are
+        paired by seed (the decisive tables then use signed-rank tests). The optimizers keep
+        their own seeds. With ``random="common"`` the paired runs see the very same paths for
+        the same parameters.
+    reliability : int, optional
+        Fresh draws per cell for the reliability of the returned parameters (default 0: off):
+        each cell's best parameters are evaluated again ``reliability`` times on fresh random
+        numbers from :func:`~planning.study.seeding.reliability_seed` and the record gains
+        ``"reliability": {"draws", "feasible_share", "median_length"}`` (median over the
+        feasible draws, ``null`` when none is).
 
     Raises
     ------
@@ -304,6 +317,8 @@ class Study:
         penalty: str = "progress",
         offset: int = 1,
         encoding: str = "paper",
+        paired: bool = False,
+        reliability: int = 0,
     ) -> None:
         self._maps = _resolve_maps(maps)
         if isinstance(methods, str):
@@ -342,6 +357,8 @@ class Study:
             "penalty": _choice("penalty", penalty, PENALTIES),
             "offset": _offset(offset),
             "encoding": _choice("encoding", encoding, tuple(ENCODINGS)),
+            "paired": _flag("paired", paired),
+            "reliability": _positive("reliability", reliability, 0),
         }
         for m, cls in classes.items():  # let each optimizer validate its options now
             try:
@@ -561,7 +578,15 @@ def _offset(offset: Any) -> int:
 
 
 #: Configuration keys added with their defaults: a manifest without them is read as these.
-_SAMPLER_DEFAULTS = {"penalty": "progress", "offset": 1, "encoding": "paper"}
+_SAMPLER_DEFAULTS = {"penalty": "progress", "offset": 1, "encoding": "paper", "paired": False,
+                     "reliability": 0}
+
+
+def _flag(name: str, value: Any) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        msg = f"{name} must be True or False, got {value!r}"
+        raise StudyError(msg)
+    return bool(value)
 
 
 def _stored_cells(folder: Path, doc: Mapping[str, Any]

@@ -1,0 +1,272 @@
+"""The decisive comparisons of a study: every method against random search, with effect sizes.
+
+The paper's claims, stated as hypotheses each tested once (issue 19):
+
+- **H1 (learning)**: an optimizer finds shorter paths than random search of the same box with
+  the same budget. Per map, the runs' final scores (the length, or the penalised score of a
+  failed run) of the optimizer and of ``random`` are compared by Wilcoxon's signed-rank test
+  when the study pairs runs by seed (``paired=True``) and by the tie-corrected Mann-Whitney
+  test otherwise (:mod:`.inference`); the effect size is Vargha-Delaney's
+  :math:`A = P(\\text{optimizer's run shorter}) + \\frac12 P(\\text{tie})`. An optimizer
+  *beats* random search on a map when the Holm-corrected p-value is below 0.05 and its
+  median is lower. Holm runs over the family a headline sums: every (method, map) pair of the
+  table for the wins count, the (method, hard map) pairs for the verdict on the hard maps.
+- **H2 (across maps)**: Friedman's test of the methods' median scores over the maps, then
+  each method against ``random`` on its average rank (Holm, Demšar 2006).
+- Success ratios with exact Clopper-Pearson intervals; the reliability of the returned
+  parameters (fresh draws) when the study stored it.
+
+:func:`decisive_tables` returns the markdown; :func:`learning_verdict` the one sentence.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from planning.study import statistics
+from planning.study.inference import (
+    a12,
+    clopper_pearson,
+    friedman,
+    friedman_posthoc,
+    paired_test,
+    unpaired_test,
+)
+
+if TYPE_CHECKING:
+    from planning.study.study import StudyResult
+
+__all__ = ["HARD_MAPS", "Comparison", "compare_to_control", "decisive_tables",
+           "learning_verdict"]
+
+#: The maps the paper and the issue call hard (narrow passages).
+HARD_MAPS = ("map11", "map12", "map13", "map19", "map20")
+
+LEVEL = 0.05
+#: Vargha and Delaney's threshold of a medium effect.
+MEDIUM_EFFECT = 0.64
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """Every method against a control, per map (arrays ``(methods, maps)``, study order).
+
+    Attributes
+    ----------
+    control : str
+    methods, maps : tuple of str
+        ``methods`` excludes the control.
+    pvalues : ndarray
+        Raw two-sided p-values (signed-rank when paired, else Mann-Whitney).
+    effect : ndarray
+        A12: the probability that a run of the method scores lower than one of the control
+        (ties count half).
+    better : ndarray of bool
+        Whether the method's median score is lower than the control's.
+    paired : bool
+    """
+
+    control: str
+    methods: tuple[str, ...]
+    maps: tuple[str, ...]
+    pvalues: np.ndarray
+    effect: np.ndarray
+    better: np.ndarray
+    paired: bool
+
+    def holm(self, maps: tuple[str, ...] | None = None) -> np.ndarray:
+        """Holm-adjusted p-values over the (method, map) pairs of ``maps`` (default all).
+
+        Columns outside ``maps`` are NaN.
+        """
+        cols = [i for i, m in enumerate(self.maps) if maps is None or m in maps]
+        out = np.full(self.pvalues.shape, np.nan)
+        if cols and self.methods:
+            out[:, cols] = statistics.holm(self.pvalues[:, cols])
+        return out
+
+    def wins(self, maps: tuple[str, ...] | None = None) -> np.ndarray:
+        """Per method, the maps of ``maps`` where it beats the control (Holm over them)."""
+        adj = self.holm(maps)
+        return ((adj < LEVEL) & self.better).sum(axis=1)
+
+
+def compare_to_control(result: StudyResult, control: str = "random") -> Comparison:
+    """Compare every method of ``result`` with ``control`` on every map (module docstring).
+
+    Raises
+    ------
+    ValueError
+        If ``control`` is not a method of the study.
+
+    Examples
+    --------
+    >>> from planning.study import Study
+    >>> res = Study(maps=["map03"], methods=["pso", "random"], runs=6, budget=60).run()
+    >>> cmp = compare_to_control(res)
+    >>> cmp.methods, cmp.pvalues.shape, bool(0 <= cmp.effect[0, 0] <= 1)
+    (('pso',), (1, 1), True)
+    """
+    methods = list(result.methods)
+    if control not in methods:
+        msg = f"control {control!r} is not a method of the study; methods: {', '.join(methods)}"
+        raise ValueError(msg)
+    values = statistics.final_values(result)  # (methods, maps, runs)
+    c = methods.index(control)
+    others = [i for i in range(len(methods)) if i != c]
+    paired = bool(result.config.get("paired", False))
+    test = paired_test if paired else unpaired_test
+    n_maps = values.shape[1]
+    p = np.ones((len(others), n_maps))
+    eff = np.full((len(others), n_maps), 0.5)
+    better = np.zeros((len(others), n_maps), dtype=bool)
+    for row, i in enumerate(others):
+        for k in range(n_maps):
+            x, y = values[i, k], values[c, k]
+            p[row, k] = test(x, y)
+            eff[row, k] = a12(y, x)
+            better[row, k] = np.median(x) < np.median(y)
+    return Comparison(control, tuple(methods[i] for i in others), tuple(result.map_names), p,
+                      eff, better, paired)
+
+
+def _fmt_p(p: float) -> str:
+    return "<0.001" if p < 0.001 else f"{p:.3f}"
+
+
+def learning_verdict(result: StudyResult, control: str = "random",
+                     hard: tuple[str, ...] = HARD_MAPS) -> str:
+    """One sentence: does any optimizer beat ``control`` on the hard maps (Holm, A12 >= 0.64)?
+
+    An optimizer counts when, on some hard map, its Holm-corrected p-value (over every
+    (method, hard map) pair) is below 0.05, its median is lower and A12 >= 0.64.
+    """
+    cmp = compare_to_control(result, control)
+    hard = tuple(m for m in hard if m in cmp.maps)
+    if not hard:
+        return "No hard map is in this study."
+    adj = cmp.holm(hard)
+    cols = [cmp.maps.index(m) for m in hard]
+    found = []
+    for row, method in enumerate(cmp.methods):
+        if method == "uniform":
+            continue
+        maps = [cmp.maps[k] for k in cols if adj[row, k] < LEVEL and cmp.better[row, k]
+                and cmp.effect[row, k] >= MEDIUM_EFFECT]
+        if maps:
+            found.append(f"{method} ({', '.join(maps)})")
+    if found:
+        return (f"Beating {control} search on a hard map (Holm p < 0.05 over "
+                f"{adj[:, cols].size} tests, A12 >= {MEDIUM_EFFECT}): " + "; ".join(found) + ".")
+    return (f"No optimizer beats {control} search on the hard maps ({', '.join(hard)}): no "
+            f"Holm-corrected p < 0.05 with A12 >= {MEDIUM_EFFECT} among "
+            f"{adj[:, cols].size} tests.")
+
+
+def _table(header: list[str], rows: list[list[str]]) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    lines += ["| " + " | ".join(row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def _reliability(result: StudyResult) -> dict[tuple[str, str], tuple[float, float]] | None:
+    """Per (method, map): median over runs of the feasible share and of the median length."""
+    if not all("reliability" in c.record for c in result.cells):
+        return None
+    groups: dict[tuple[str, str], list[Any]] = {}
+    for cell in result.cells:
+        groups.setdefault((cell.method, cell.map), []).append(cell.record["reliability"])
+    out = {}
+    for key, recs in groups.items():
+        share = float(np.median([r["feasible_share"] for r in recs]))
+        lengths = [r["median_length"] for r in recs if r["median_length"] is not None]
+        out[key] = (share, float(np.median(lengths)) if lengths else float("inf"))
+    return out
+
+
+def decisive_tables(result: StudyResult, control: str = "random",
+                    hard: tuple[str, ...] = HARD_MAPS) -> str:
+    """The markdown of the decisive comparisons (module docstring) for a study with ``control``.
+
+    Examples
+    --------
+    >>> from planning.study import Study
+    >>> res = Study(maps=["map03", "map11"], methods=["pso", "sade", "random"], runs=4,
+    ...             budget=60).run()
+    >>> text = decisive_tables(res)
+    >>> "A12" in text and "Friedman" in text
+    True
+    """
+    cmp = compare_to_control(result, control)
+    success = statistics.success_ratios(result)
+    gaps = statistics.gaps(result)
+    runs = int(result.config["runs"])
+    methods = list(result.methods)
+    reliability = _reliability(result)
+    parts = [learning_verdict(result, control, hard), ""]
+
+    rows = []
+    for i, method in enumerate(methods):
+        k = int(np.rint((success[i] * runs).sum()))
+        total = runs * len(result.map_names)
+        lo, hi = clopper_pearson(k, total)
+        all_maps = int((success[i] == 1.0).sum())
+        med = np.median(gaps[i], axis=1)
+        worst = float(np.max(med))
+        row = [method, f"{k}/{total}", f"[{lo:.3f}, {hi:.3f}]", str(all_maps),
+               "inf" if not np.isfinite(worst) else f"{100 * worst:.2f}",
+               str(int((med <= 0.005).sum()))]
+        if reliability is not None:
+            shares = [reliability[(method, m)][0] for m in result.map_names]
+            row.append(f"{100 * min(shares):.1f}")
+        rows.append(row)
+    header = ["method", "successful runs", "95% exact interval", "maps with 20/20" if runs == 20
+              else f"maps with {runs}/{runs}", "worst median gap %", "maps with median gap <= 0.5%"]
+    if reliability is not None:
+        header.append("lowest median feasible share % (fresh draws)")
+    parts += ["### Success, gap and reliability per method", "", _table(header, rows), ""]
+
+    adj_all = cmp.holm()
+    hard_in = tuple(m for m in hard if m in cmp.maps)
+    adj_hard = cmp.holm(hard_in) if hard_in else None
+    rows = []
+    for row, method in enumerate(cmp.methods):
+        line = [method, str(int(cmp.wins()[row])),
+                str(int(((adj_all[row] < LEVEL) & ~cmp.better[row]).sum())),
+                f"{np.median(cmp.effect[row]):.2f}",
+                f"{cmp.effect[row].min():.2f}-{cmp.effect[row].max():.2f}"]
+        if adj_hard is not None:
+            cols = [cmp.maps.index(m) for m in hard_in]
+            line.append(", ".join(
+                f"{cmp.maps[k][3:]}: {cmp.effect[row, k]:.2f} (p {_fmt_p(adj_hard[row, k])})"
+                for k in cols))
+        rows.append(line)
+    test = "Wilcoxon signed-rank (runs paired by seed)" if cmp.paired else \
+        "Mann-Whitney U, tie corrected"
+    header = ["method", f"maps better than {control}", f"maps worse than {control}",
+              "median A12", "A12 range"]
+    if adj_hard is not None:
+        header.append("hard maps: A12 (Holm p over the hard-map family)")
+    parts += [f"### Every method against {control} search", "",
+              f"{test}; Holm over all {adj_all.size} (method, map) pairs for the counts. "
+              f"A12 is the probability that a run of the method is shorter than a run of "
+              f"{control} (0.5: no difference, >= 0.64: medium effect).", "",
+              _table(header, rows), ""]
+
+    med = np.median(statistics.final_values(result), axis=2).T  # (maps, methods)
+    if len(methods) >= 3 and med.shape[0] >= 2:
+        fr = friedman(med)
+        post = friedman_posthoc(fr, control=methods.index(control))
+        rows = [[m, f"{fr.mean_ranks[i]:.2f}",
+                 "-" if m == control else _fmt_p(float(post[i]))]
+                for i, m in enumerate(methods)]
+        parts += ["### Across maps (Friedman)", "",
+                  f"Friedman's test on the median score per map: chi2 = {fr.statistic:.2f}, "
+                  f"p = {_fmt_p(fr.pvalue)} ({len(methods)} methods, {med.shape[0]} maps); "
+                  f"average ranks (1 = shortest) and each method against {control} "
+                  f"(Holm, Demšar 2006).", "",
+                  _table(["method", "average rank", f"p vs {control}"], rows), ""]
+    return "\n".join(parts)
