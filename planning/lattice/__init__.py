@@ -1,5 +1,4 @@
-"""The lattice layer of :mod:`planning`: frames, collision models, the samplers, the exact DP.
-
-Modules are moved here by the architecture issue; :mod:`planning.lattice.reachable` holds the
-reachable table and the feasibility-preserving sampler.
-"""
+"""Lattice paths in a frame: collision models, path classes, the sampler, encodings, the exact
+dynamic programme, the objective f(alpha), and the reachable set with its feasibility-preserving
+sampler (:mod:`planning.lattice.reachable`) and the uniform feasible sampler
+(:mod:`planning.lattice.uniform`)."""

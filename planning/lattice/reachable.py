@@ -1,6 +1,6 @@
 r"""The reachable set and the feasibility-preserving tree sampler: every draw is collision free.
 
-**The reachable table.** For a :class:`~planning.geometry.Frame` (start ``(0, 0)``, goal
+**The reachable table.** For a :class:`~planning.lattice.frame.Frame` (start ``(0, 0)``, goal
 ``(a, b)``), a path class and a collision model, node ``(x, y)`` is *reachable* when some
 collision-free path of the class goes from it to the goal:
 
@@ -47,7 +47,7 @@ and :math:`Y_a \ge m_a`; every :math:`Y_x \ge m_x`, so the climbs form a word of
 (for a square frame and the diagonal class, a Lukasiewicz word) and every segment is collision
 free. Conversely every feasible path is drawn by some lambda vector (pick
 :math:`\lambda_x = j / (k - 1)` for its rank ``j``), so the sampler's support under the
-encodings of :mod:`planning.encodings` that set the lambdas freely is exactly the feasible
+encodings of :mod:`planning.lattice.encodings` that set the lambdas freely is exactly the feasible
 words. When :math:`R_0(0)` fails the class has no feasible path at all; the sampler then
 uses the paper's unrestricted ranges (and every path collides).
 
@@ -56,9 +56,9 @@ Cost: O(a) vectorised steps per batch of paths (one gather per column), after th
 Examples
 --------
 >>> import numpy as np
->>> from planning.grid import GridMap
->>> from planning.geometry import Frame
->>> from planning.paths import sample_paths
+>>> from planning.maps.grid import GridMap
+>>> from planning.lattice.frame import Frame
+>>> from planning.lattice.sampler import sample_paths
 >>> grid = GridMap.from_text('''
 ... ......
 ... ......
@@ -89,13 +89,13 @@ import numpy as np
 from catalan._checks import check_size
 from catalan.biased_sampler import check_alpha, check_offset, factor_table
 from planning._checks import check_choice
-from planning.geometry import COLLISIONS, Frame, path_class_arg
-from planning.paths import PathBatch, cached_frame
+from planning.lattice.frame import COLLISIONS, Frame, path_class_arg
+from planning.lattice.sampler import PathBatch, cached_frame
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
-    from planning.grid import GridMap
+    from planning.maps.grid import GridMap
 
 __all__ = ["ReachableTable", "check_climbs", "reachable_table", "sample_reachable"]
 
@@ -168,8 +168,8 @@ class ReachableTable:
         Examples
         --------
         >>> import numpy as np
-        >>> from planning.grid import GridMap
-        >>> from planning.geometry import Frame
+        >>> from planning.maps.grid import GridMap
+        >>> from planning.lattice.frame import Frame
         >>> grid = GridMap.from_text("...\n.#.\n...")  # the centre is blocked
         >>> table = reachable_table(Frame.of(grid, path_class="monotone"), "node")
         >>> lam = np.array([[0.0, 0.5, 1.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]])
@@ -210,7 +210,7 @@ def reachable_table(frame: Frame, collision: str = "segment") -> ReachableTable:
     """The reachable table of ``frame`` under ``collision`` (module docstring), cached.
 
     Cached for the last 16 (frame, collision model) pairs; frames themselves are cached per
-    map and specification by :func:`planning.paths.cached_frame`, so a study computes the table
+    map and specification by :func:`planning.lattice.sampler.cached_frame`, so a study computes the table
     once per map. Runtime complexity: O(a b**2) on first use, O(1) after.
 
     Raises
@@ -234,7 +234,7 @@ def check_climbs(frame: Frame, climbs: np.ndarray, collision: str
 
     Examples
     --------
-    >>> from planning.grid import GridMap
+    >>> from planning.maps.grid import GridMap
     >>> frame = Frame.of(GridMap.from_text("...\\n.#.\\n..."))
     >>> first, lengths, count = check_climbs(frame, np.array([[1, 2], [1, 0], [0, 0]]), "node")
     >>> first.tolist(), count.tolist()

@@ -25,7 +25,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from planning.geometry import Frame
+from planning.lattice.frame import Frame
 
 __all__ = ["uniform_climbs"]
 
@@ -72,7 +72,7 @@ def uniform_climbs(frame: Frame, collision: str, size: int,
 
     Examples
     --------
-    >>> from planning.grid import GridMap
+    >>> from planning.maps.grid import GridMap
     >>> frame = Frame.of(GridMap.from_array(np.zeros((4, 4), dtype=bool)))
     >>> climbs, count = uniform_climbs(frame, "node", 2000, rng=1)
     >>> count, len({tuple(c) for c in climbs.T.tolist()})  # C_3 = 5 words, all drawn

@@ -2,7 +2,7 @@
 
 :func:`run_task` builds one batched optimizer per method (``runs`` runs each, seeded by
 :func:`planning.study.seeding.pair_seed`, so run ``r`` is the cell's sequence) and one
-:class:`~planning.objective.BatchObjective` with a slot per (method, run) seeded by the
+:class:`~planning.lattice.objective.BatchObjective` with a slot per (method, run) seeded by the
 cell's objective seed; each generation asks every optimizer, evaluates all candidates of all
 methods and runs in one vectorised call, and tells each optimizer its values (the loop is
 :func:`planning.optimizers.run_lockstep`, the one :func:`planning.minimize` runs too). Cell
@@ -17,14 +17,14 @@ from typing import Any
 
 import numpy as np
 
-from planning.encodings import check_encoding
-from planning.exact import optimal_path
-from planning.grid import GridMap
+from planning.lattice.encodings import check_encoding
+from planning.lattice.exact import optimal_path
+from planning.lattice.objective import BatchObjective, penalty_of
 from planning.lattice.reachable import check_climbs
+from planning.lattice.sampler import cached_frame
 from planning.lattice.uniform import uniform_climbs
-from planning.objective import BatchObjective, penalty_of
+from planning.maps.grid import GridMap
 from planning.optimizers import Optimizer, get_optimizer, run_lockstep
-from planning.paths import cached_frame
 from planning.planner import objective_seed
 from planning.study.seeding import (
     cell_seed,
@@ -227,7 +227,7 @@ def _sampled_records(grid: GridMap, config: Mapping[str, Any], method: str,
 
     Run ``r`` draws from the cell's objective seed (as an optimizer's objective would); its
     history is the running minimum of the drawn lengths. Without a feasible path every run
-    scores the flat penalty ``a + b + 1 + a + 1`` (:func:`planning.objective.path_scores`).
+    scores the flat penalty ``a + b + 1 + a + 1`` (:func:`planning.lattice.objective.path_scores`).
     """
     name, runs, seed = grid.name, int(config["runs"]), int(config["seed"])
     budget, collision = int(config["budget"]), config["collision"]
