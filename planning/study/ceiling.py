@@ -30,6 +30,7 @@ import json
 import math
 import sys
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -41,7 +42,8 @@ from planning.study.compare import write_csv
 from planning.study.seeding import name_key
 from planning.study.store import write_atomic
 
-__all__ = ["CEILING_ALPHAS", "CEILING_ALPHAS_LARGE", "ceiling_table", "ceiling_values", "main", "sampler_ceiling"]
+__all__ = ["CEILING_ALPHAS", "CEILING_ALPHAS_LARGE", "FairCeiling", "ceiling_table",
+           "ceiling_values", "fair_ceiling", "fair_ceiling_table", "main", "sampler_ceiling"]
 
 #: The alpha grid: steps of 0.05 up to 3 (every collision-free window of the 20 maps starts
 #: below 3), then steps of 0.5 to 10, the box's end.
@@ -106,6 +108,111 @@ def sampler_ceiling(
     return best, best_alpha
 
 
+@dataclass(frozen=True)
+class FairCeiling:
+    """The fair ceiling of one map (:func:`fair_ceiling`).
+
+    Attributes
+    ----------
+    alpha : float
+        The alpha an oracle picks: the lowest median run over the grid, on selection draws.
+    median_run, best_run : float
+        The median and the best of ``runs`` fresh runs of ``budget`` samples at that alpha
+        (``inf`` when a run has no feasible sample).
+    success : float
+        The share of those runs with a feasible sample.
+    """
+
+    alpha: float
+    median_run: float
+    best_run: float
+    success: float
+
+
+def _runs_at(grid: Any, alpha: float, budget: int, runs: int, seq: np.random.SeedSequence,
+             **options: Any) -> np.ndarray:
+    """The shortest feasible length of each of ``runs`` runs of ``budget`` samples."""
+    gen = np.random.default_rng(seq)
+    batch = sample_paths(grid, float(alpha), size=budget * runs, rng=gen, **options)
+    lengths = np.where(batch.feasible, batch.lengths, np.inf).reshape(runs, budget)
+    return lengths.min(axis=1)
+
+
+def fair_ceiling(
+    grid: Any,
+    *,
+    budget: int = 1000,
+    runs: int = 20,
+    alphas: Sequence[float] | np.ndarray = CEILING_ALPHAS,
+    seed: int = 2026,
+    collision: str = "segment",
+) -> FairCeiling:
+    """The ceiling compared on the study's terms: runs of ``budget`` samples, median over runs.
+
+    A run of the study evaluates ``budget`` candidates with one path each, and the study
+    reports 20 runs. The fair ceiling gives the oracle exactly that: for every alpha of the
+    grid, ``runs`` runs of ``budget`` paths (one sample per evaluation, as a run gets) on
+    *selection* draws; the oracle picks the alpha with the lowest median run; then ``runs``
+    fresh runs at that alpha, on independent draws, give the values reported (so the
+    selection's luck is not counted, unlike :func:`sampler_ceiling`'s minimum over the grid).
+    Compare ``median_run`` with a method's median run and ``best_run`` with its best.
+
+    Seeds: alpha ``k`` selects from ``SeedSequence(seed, spawn_key=(name_key(map), 1, k))``,
+    the fresh runs from ``(name_key(map), 2)``. Cost: ``(len(alphas) + 1) * runs * budget``
+    samples (1.5 million per map with the defaults).
+
+    Examples
+    --------
+    >>> from planning import benchmark_maps
+    >>> fc = fair_ceiling(benchmark_maps()["map03"], budget=100, runs=4, alphas=[0.0, 2.0])
+    >>> fc.alpha in (0.0, 2.0), fc.best_run <= fc.median_run
+    (True, True)
+    """
+    key = name_key(grid.name or "map")
+    grid_alphas = np.asarray(alphas, dtype=float)
+    options = {"collision": collision}
+    medians = [float(np.median(_runs_at(grid, a, budget, runs,
+                                        np.random.SeedSequence(seed, spawn_key=(key, 1, k)),
+                                        **options)))
+               for k, a in enumerate(grid_alphas)]
+    pick = float(grid_alphas[int(np.argmin(medians))])
+    fresh = _runs_at(grid, pick, budget, runs, np.random.SeedSequence(seed, spawn_key=(key, 2)),
+                     **options)
+    return FairCeiling(pick, float(np.median(fresh)), float(fresh.min()),
+                       float(np.isfinite(fresh).mean()))
+
+
+def fair_ceiling_table(maps: Any = None, *, studies: Sequence[tuple[str, str | Path]] = (),
+                       budget: int = 1000, runs: int = 20, seed: int = 2026
+                       ) -> tuple[list[str], list[list[str]]]:
+    """Per map: the optimum, the fair ceiling (:func:`fair_ceiling`) and each study's methods.
+
+    For each study ``(name, folder)``: the lowest median run over its methods (and which
+    method) and how many of its methods have a median run at or below the fair ceiling's.
+    """
+    from planning.maps.paper import benchmark_maps
+    from planning.study.study import load_study
+
+    grids = benchmark_maps() if maps is None else dict(maps)
+    loaded = [(name, load_study(folder)) for name, folder in studies]
+    header = ["map", "optimum", "fair ceiling: alpha", "median run", "best run", "success"]
+    for name, _ in loaded:
+        header += [f"{name}: lowest median run", "method", "methods at or below"]
+    rows = []
+    for mp, grid in grids.items():
+        fc = fair_ceiling(grid, budget=budget, runs=runs, seed=seed)
+        row = [mp, f"{optimal_path(grid).length:.2f}", f"{fc.alpha:g}", f"{fc.median_run:.2f}",
+               f"{fc.best_run:.2f}", f"{fc.success:.2f}"]
+        for _, result in loaded:
+            meds = {h: float(np.median([c.length for c in result.group(mp, h)]))
+                    for h in result.methods}
+            best = min(meds, key=meds.get)
+            row += [f"{meds[best]:.2f}", best,
+                    str(sum(v <= fc.median_run for v in meds.values()))]
+        rows.append(row)
+    return header, rows
+
+
 def _study_columns(folder: str | Path) -> dict[str, tuple[float, float]]:
     """Per map: the best and the median final length over every run of the study in ``folder``
     (infeasible runs count as ``inf`` in the median)."""
@@ -126,7 +233,7 @@ def ceiling_values(maps: Any = None, *, budget: int = 1000, factor: int = 100,
 
     Values are ``{"optimum", "small", "small_alpha", "large", "large_alpha"}`` floats.
     """
-    from planning.benchmark_maps import benchmark_maps
+    from planning.maps.paper import benchmark_maps
 
     grids = benchmark_maps() if maps is None else dict(maps)
     out = {}
@@ -187,6 +294,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=2026)
     parser.add_argument("--study", action="append", default=[], metavar="NAME=FOLDER",
                         help="a study folder whose best and median lengths to add")
+    parser.add_argument("--fair", action="store_true",
+                        help="the fair ceiling (runs of BUDGET samples, median over 20 runs)")
     args = parser.parse_args(argv)
     studies = []
     for item in args.study:
@@ -196,6 +305,13 @@ def main(argv: list[str] | None = None) -> int:
                   f"{item!r}", file=sys.stderr)
             return 2
         studies.append((name, folder))
+    if args.fair:
+        header, rows = fair_ceiling_table(studies=studies, budget=args.budget, seed=args.seed)
+        out = Path(args.output)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        write_csv(out, header, rows)
+        print(f"fair ceiling table of {len(rows)} maps written to {out.resolve()}")
+        return 0
     params = {"budget": args.budget, "factor": args.factor, "seed": args.seed,
               "alphas": CEILING_ALPHAS.tolist(), "alphas_large": CEILING_ALPHAS_LARGE.tolist(), "large_adds_small_best": True}
     cache = Path(args.output).with_suffix(".json")

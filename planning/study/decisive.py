@@ -39,8 +39,8 @@ from planning.study.inference import (
 if TYPE_CHECKING:
     from planning.study.study import StudyResult
 
-__all__ = ["HARD_MAPS", "Comparison", "compare_to_control", "decisive_tables",
-           "learning_verdict"]
+__all__ = ["HARD_MAPS", "Comparison", "compare_to_control", "decisive_rows", "decisive_tables",
+           "learning_verdict", "main"]
 
 #: The maps the paper and the issue call hard (narrow passages).
 HARD_MAPS = ("map11", "map12", "map13", "map19", "map20")
@@ -187,6 +187,76 @@ def _reliability(result: StudyResult) -> dict[tuple[str, str], tuple[float, floa
     return out
 
 
+def decisive_rows(result: StudyResult, control: str = "random",
+                  hard: tuple[str, ...] = HARD_MAPS) -> dict[str, tuple[list[str], list[list[str]]]]:
+    """The three tables of :func:`decisive_tables` as ``{name: (header, rows)}``.
+
+    ``"methods"`` (success with its exact interval, gaps, reliability), ``"control"`` (every
+    method against ``control``) and ``"friedman"`` (average ranks; absent with fewer than three
+    methods or two maps).
+    """
+    cmp = compare_to_control(result, control)
+    success = statistics.success_ratios(result)
+    gaps = statistics.gaps(result)
+    runs = int(result.config["runs"])
+    methods = list(result.methods)
+    n_maps = len(result.map_names)
+    reliability = _reliability(result)
+    tables = {}
+
+    rows = []
+    for i, method in enumerate(methods):
+        k = int(np.rint((success[i] * runs).sum()))
+        lo, hi = clopper_pearson(k, runs * n_maps)
+        med = np.median(gaps[i], axis=1)
+        worst = float(np.max(med))
+        row = [method, f"{k}/{runs * n_maps}", f"[{lo:.3f}, {hi:.3f}]",
+               str(int((success[i] == 1.0).sum())),
+               "inf" if not np.isfinite(worst) else f"{100 * worst:.2f}",
+               str(int((med <= 0.005).sum()))]
+        if reliability is not None:
+            shares = [reliability[(method, m)][0] for m in result.map_names]
+            row.append(f"{100 * min(shares):.1f}")
+        rows.append(row)
+    header = ["method", "successful runs", "95% exact interval", f"maps with {runs}/{runs}",
+              "worst median gap %", "maps with median gap <= 0.5%"]
+    if reliability is not None:
+        header.append("lowest median feasible share % (fresh draws)")
+    tables["methods"] = (header, rows)
+
+    adj_all = cmp.holm()
+    hard_in = tuple(m for m in hard if m in cmp.maps)
+    adj_hard = cmp.holm(hard_in) if hard_in else None
+    wins = cmp.wins()
+    rows = []
+    for row, method in enumerate(cmp.methods):
+        line = [method, str(int(wins[row])),
+                str(int(((adj_all[row] < LEVEL) & ~cmp.better[row]).sum())),
+                f"{np.median(cmp.effect[row]):.2f}",
+                f"{cmp.effect[row].min():.2f}-{cmp.effect[row].max():.2f}"]
+        if adj_hard is not None:
+            line.append("; ".join(
+                f"{cmp.maps[k][3:]}: {cmp.effect[row, k]:.2f} (p {_fmt_p(adj_hard[row, k])})"
+                for k in (cmp.maps.index(m) for m in hard_in)))
+        rows.append(line)
+    header = ["method", f"maps better than {control}", f"maps worse than {control}",
+              "median A12", "A12 range"]
+    if adj_hard is not None:
+        header.append("hard maps: A12 (Holm p over the hard-map family)")
+    tables["control"] = (header, rows)
+
+    med = np.median(statistics.final_values(result), axis=2).T  # (maps, methods)
+    if len(methods) >= 3 and med.shape[0] >= 2:
+        fr = friedman(med)
+        post = friedman_posthoc(fr, control=methods.index(control))
+        rows = [[m, f"{fr.mean_ranks[i]:.2f}", "-" if m == control else _fmt_p(float(post[i]))]
+                for i, m in enumerate(methods)]
+        tables["friedman"] = (["method", "average rank", f"p vs {control} (Holm)"], rows)
+        tables["friedman_test"] = (["statistic", "pvalue"],
+                                   [[f"{fr.statistic:.2f}", _fmt_p(fr.pvalue)]])
+    return tables
+
+
 def decisive_tables(result: StudyResult, control: str = "random",
                     hard: tuple[str, ...] = HARD_MAPS) -> str:
     """The markdown of the decisive comparisons (module docstring) for a study with ``control``.
@@ -200,73 +270,56 @@ def decisive_tables(result: StudyResult, control: str = "random",
     >>> "A12" in text and "Friedman" in text
     True
     """
-    cmp = compare_to_control(result, control)
-    success = statistics.success_ratios(result)
-    gaps = statistics.gaps(result)
-    runs = int(result.config["runs"])
-    methods = list(result.methods)
-    reliability = _reliability(result)
-    parts = [learning_verdict(result, control, hard), ""]
-
-    rows = []
-    for i, method in enumerate(methods):
-        k = int(np.rint((success[i] * runs).sum()))
-        total = runs * len(result.map_names)
-        lo, hi = clopper_pearson(k, total)
-        all_maps = int((success[i] == 1.0).sum())
-        med = np.median(gaps[i], axis=1)
-        worst = float(np.max(med))
-        row = [method, f"{k}/{total}", f"[{lo:.3f}, {hi:.3f}]", str(all_maps),
-               "inf" if not np.isfinite(worst) else f"{100 * worst:.2f}",
-               str(int((med <= 0.005).sum()))]
-        if reliability is not None:
-            shares = [reliability[(method, m)][0] for m in result.map_names]
-            row.append(f"{100 * min(shares):.1f}")
-        rows.append(row)
-    header = ["method", "successful runs", "95% exact interval", "maps with 20/20" if runs == 20
-              else f"maps with {runs}/{runs}", "worst median gap %", "maps with median gap <= 0.5%"]
-    if reliability is not None:
-        header.append("lowest median feasible share % (fresh draws)")
-    parts += ["### Success, gap and reliability per method", "", _table(header, rows), ""]
-
-    adj_all = cmp.holm()
-    hard_in = tuple(m for m in hard if m in cmp.maps)
-    adj_hard = cmp.holm(hard_in) if hard_in else None
-    rows = []
-    for row, method in enumerate(cmp.methods):
-        line = [method, str(int(cmp.wins()[row])),
-                str(int(((adj_all[row] < LEVEL) & ~cmp.better[row]).sum())),
-                f"{np.median(cmp.effect[row]):.2f}",
-                f"{cmp.effect[row].min():.2f}-{cmp.effect[row].max():.2f}"]
-        if adj_hard is not None:
-            cols = [cmp.maps.index(m) for m in hard_in]
-            line.append(", ".join(
-                f"{cmp.maps[k][3:]}: {cmp.effect[row, k]:.2f} (p {_fmt_p(adj_hard[row, k])})"
-                for k in cols))
-        rows.append(line)
-    test = "Wilcoxon signed-rank (runs paired by seed)" if cmp.paired else \
-        "Mann-Whitney U, tie corrected"
-    header = ["method", f"maps better than {control}", f"maps worse than {control}",
-              "median A12", "A12 range"]
-    if adj_hard is not None:
-        header.append("hard maps: A12 (Holm p over the hard-map family)")
-    parts += [f"### Every method against {control} search", "",
-              f"{test}; Holm over all {adj_all.size} (method, map) pairs for the counts. "
-              f"A12 is the probability that a run of the method is shorter than a run of "
-              f"{control} (0.5: no difference, >= 0.64: medium effect).", "",
-              _table(header, rows), ""]
-
-    med = np.median(statistics.final_values(result), axis=2).T  # (maps, methods)
-    if len(methods) >= 3 and med.shape[0] >= 2:
-        fr = friedman(med)
-        post = friedman_posthoc(fr, control=methods.index(control))
-        rows = [[m, f"{fr.mean_ranks[i]:.2f}",
-                 "-" if m == control else _fmt_p(float(post[i]))]
-                for i, m in enumerate(methods)]
+    tables = decisive_rows(result, control, hard)
+    paired = bool(result.config.get("paired", False))
+    test = ("Wilcoxon signed-rank (runs paired by seed)" if paired
+            else "Mann-Whitney U, tie corrected")
+    n_tests = len(tables["control"][1]) * len(result.map_names)
+    parts = [learning_verdict(result, control, hard), "",
+             "### Success, gap and reliability per method", "", _table(*tables["methods"]), "",
+             f"### Every method against {control} search", "",
+             f"{test}; Holm over all {n_tests} (method, map) pairs for the counts. A12 is the "
+             f"probability that a run of the method is shorter than a run of {control} "
+             f"(0.5: no difference, >= 0.64: medium effect).", "",
+             _table(*tables["control"]), ""]
+    if "friedman" in tables:
+        (stat, p), = tables["friedman_test"][1]
         parts += ["### Across maps (Friedman)", "",
-                  f"Friedman's test on the median score per map: chi2 = {fr.statistic:.2f}, "
-                  f"p = {_fmt_p(fr.pvalue)} ({len(methods)} methods, {med.shape[0]} maps); "
-                  f"average ranks (1 = shortest) and each method against {control} "
-                  f"(Holm, Demšar 2006).", "",
-                  _table(["method", "average rank", f"p vs {control}"], rows), ""]
+                  f"Friedman's test on the median score per map: chi2 = {stat}, p = {p}; "
+                  f"average ranks (1 = shortest) and each method against {control} on its "
+                  f"average rank (Holm, Demšar 2006).", "", _table(*tables["friedman"]), ""]
     return "\n".join(parts)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m planning.study.decisive FOLDER [-o DIR --prefix P]``: print or write the tables."""
+    import argparse
+    from pathlib import Path
+
+    from planning.study.compare import write_csv
+    from planning.study.study import load_study
+
+    parser = argparse.ArgumentParser(prog="python -m planning.study.decisive",
+                                     description=__doc__.splitlines()[0])
+    parser.add_argument("folder")
+    parser.add_argument("-o", "--output", help="write CSV tables and verdict.txt into this folder")
+    parser.add_argument("--prefix", default="", help="file name prefix")
+    parser.add_argument("--control", default="random")
+    args = parser.parse_args(argv)
+    result = load_study(args.folder)
+    if args.output is None:
+        print(decisive_tables(result, args.control))
+        return 0
+    out = Path(args.output)
+    out.mkdir(parents=True, exist_ok=True)
+    for name, (header, rows) in decisive_rows(result, args.control).items():
+        write_csv(out / f"{args.prefix}{name}.csv", header, rows)
+    (out / f"{args.prefix}verdict.txt").write_text(learning_verdict(result, args.control) + "\n")
+    print(f"decisive tables written to {out.resolve()}")
+    return 0
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.exit(main())
