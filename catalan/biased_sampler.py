@@ -34,7 +34,8 @@ evaluate as 1, so at exactly :math:`\alpha = 0` the first entry is drawn freely
 :math:`\lambda = 0`, so :math:`t_1 = 1` always) nor the limit :math:`\alpha \to 0^+`
 (:math:`t_1 = 1`). It is kept because the default must reproduce the published study bit for
 bit, and that study depends on it: the swarms clip at the box edge alpha = 0, where this
-convention gives the L-shaped paths that are almost always collision free. With
+convention gives the L-shaped paths (collision free on some maps, on others never: see the
+planning docs' study page). With
 ``offset=0`` no :math:`0^0` arises: :math:`\lambda_i = r_i` at :math:`\alpha = 0` is the
 limit :math:`\alpha \to 0^+`, and :math:`\lambda` is continuous in alpha.
 

@@ -30,8 +30,12 @@ the family), and every word is reached by some sequence. An *encoding* maps a pa
     still reach the goal (:mod:`planning.lattice.reachable`): every draw is a collision-free
     path of the family, for every alpha and every uniform. The lambdas are the paper's.
 ``"reachable-knots"`` (``D = 10``)
-    Ten knots as in ``"knots"`` (interpolated, cubed, :math:`\lambda_i = u(i)^3`), decoded
-    through the reachable set: a deterministic, always collision-free path per vector.
+    Ten knots :math:`u_1..u_{10} \in [0, 1]` at evenly spaced columns, interpolated
+    linearly, give each column ``x`` a target height :math:`T_x = m_x + u(x) (b - m_x)`
+    (:math:`m_x` the class's lowest height: the knot is the share of the room above it);
+    the path follows the targets through the reachable set
+    (:meth:`planning.lattice.reachable.ReachableTable.follow`): a deterministic, always
+    collision-free path per vector, and every feasible path is the image of some targets.
 
 Each encoding is searched by the same ten optimizers over its box (:meth:`Encoding.bounds`).
 The two ``reachable`` encodings are *feasibility preserving*: on a map whose family has a
@@ -156,6 +160,19 @@ class Encoding:
         np.power(values, 3, out=values)
         np.clip(values, 0.0, 1.0, out=values)
         return values, np.ones((n, 1)), None
+
+
+    def targets(self, x: np.ndarray, n: int) -> np.ndarray:
+        """The knots of ``x`` (``(m, D)``) interpolated linearly at the ``n`` entries, ``(n, m)``.
+
+        Used by ``reachable-knots`` as shares of the room above the lowest height.
+
+        Examples
+        --------
+        >>> ENCODINGS["reachable-knots"].targets(np.linspace(0, 1, 10)[None, :], 4).ravel()
+        array([0.        , 0.33333333, 0.66666667, 1.        ])
+        """
+        return _knot_weights(n, self.dim) @ x.T
 
 
 def _knot_weights(n: int, k: int) -> np.ndarray:

@@ -317,12 +317,14 @@ class BatchObjective:
         ``-1`` from its first colliding climb on.
         """
         n = self.frame.n_entries
+        table = reachable_table(self.frame, self.collision)
         if self.encoding.kind == "alpha":
             alphas = per_path if per_path.ndim == 1 else per_path[:, 0]
-            lam = lambdas_of(r[:n], factor_table(n, n, alphas, self.offset))
-        else:
-            lam, _, _ = self.encoding.lambdas(per_path, r, n, offset=self.offset)
-        climbs = reachable_table(self.frame, self.collision).climbs(lam)
+            climbs = table.climbs(lambdas_of(r[:n], factor_table(n, n, alphas, self.offset)))
+        else:  # knots: target heights, the share of the room above the class's lowest height
+            low = self.frame.min_heights()[1:].astype(np.float64)[:, None]
+            share = self.encoding.targets(per_path, n)[1:]
+            climbs = table.follow(low + share * (self.frame.b - low))
         first, length, count = check_climbs(self.frame, climbs, self.collision)
         bad = np.flatnonzero(first > 0)
         if bad.size:

@@ -51,6 +51,12 @@ encodings of :mod:`planning.lattice.encodings` that set the lambdas freely is ex
 words. When :math:`R_0(0)` fails the class has no feasible path at all; the sampler then
 uses the paper's unrestricted ranges (and every path collides).
 
+**Following target heights.** :meth:`ReachableTable.follow` decodes target heights instead
+of lambdas: each column takes the allowed height nearest to its target. The same invariant
+makes every output feasible, and every feasible path is decoded from its own heights, so the
+targets too reach exactly the feasible paths. The ``reachable-knots`` encoding
+(:mod:`planning.lattice.encodings`) sets the targets by ten interpolated knots.
+
 Cost: O(a) vectorised steps per batch of paths (one gather per column), after the table.
 
 Examples
@@ -189,6 +195,51 @@ class ReachableTable:
             out[x - 1] = nxt - y
             y = nxt
         out[frame.a] = frame.b - y
+        return out
+
+
+    def follow(self, targets: np.ndarray) -> np.ndarray:
+        r"""The climbs of the path that follows the target heights as closely as it can.
+
+        ``targets`` is ``(a, m)`` (or more rows; row ``x - 1`` is the target height of column
+        ``x``, any real numbers). From :math:`Y_0 = 0`, each column takes the allowed height
+        (:math:`A_x(Y_{x-1})`, module docstring) nearest to its target, the lower one on a tie;
+        the last climb is forced. The same invariant as :meth:`climbs` makes every result a
+        collision-free path of the class on a feasible table, and every feasible path is the
+        result for its own heights as targets (its next height is allowed, at distance 0), so
+        the targets reach exactly the feasible paths. Returns int64 ``(a + 1, m)``.
+        Runtime complexity: O(a m log b) after the table.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from planning.maps.grid import GridMap
+        >>> from planning.lattice.frame import Frame
+        >>> grid = GridMap.from_text("...\n.#.\n...")  # the centre is blocked
+        >>> table = reachable_table(Frame.of(grid, path_class="monotone"), "node")
+        >>> table.follow(np.array([[0.9, 1.2], [2.0, 1.0]])).T.tolist()  # 1 is blocked
+        [[0, 2, 0], [2, 0, 0]]
+        """
+        frame = self.frame
+        a, b = frame.a, frame.b
+        m = targets.shape[1]
+        out = np.empty((a + 1, m), dtype=np.int64)
+        y = np.zeros(m, dtype=np.int64)
+        for x in range(1, a + 1):
+            start, count, heights = self._column(x)
+            if heights.size == 0:  # pragma: no cover - a feasible table always has heights
+                out[x - 1] = 0
+                continue
+            key = np.repeat(np.arange(b + 1), count) * (b + 1) + heights  # sorted
+            target = np.clip(targets[x - 1], 0.0, float(b))
+            pos = np.searchsorted(key, y * (b + 1) + target)
+            lo, hi = start[y], start[y] + np.maximum(count[y], 1) - 1
+            above = heights[np.clip(pos, lo, hi)]
+            below = heights[np.clip(pos - 1, lo, hi)]
+            nxt = np.where(np.abs(below - target) <= np.abs(above - target), below, above)
+            out[x - 1] = nxt - y
+            y = nxt
+        out[a] = b - y
         return out
 
 

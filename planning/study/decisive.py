@@ -192,8 +192,10 @@ def decisive_rows(result: StudyResult, control: str = "random",
     """The three tables of :func:`decisive_tables` as ``{name: (header, rows)}``.
 
     ``"methods"`` (success with its exact interval, gaps, reliability), ``"control"`` (every
-    method against ``control``) and ``"friedman"`` (average ranks; absent with fewer than three
-    methods or two maps).
+    method against ``control``), ``"reliability"`` (per map and method: the success ratio of
+    the runs, once found, and the median over the runs of the feasible share of fresh draws at
+    the returned parameters; only when the study stored it) and ``"friedman"`` (average ranks;
+    absent with fewer than three methods or two maps).
     """
     cmp = compare_to_control(result, control)
     success = statistics.success_ratios(result)
@@ -245,6 +247,12 @@ def decisive_rows(result: StudyResult, control: str = "random",
         header.append("hard maps: A12 (Holm p over the hard-map family)")
     tables["control"] = (header, rows)
 
+    if reliability is not None:
+        rows = [[mp] + [f"{success[i, k]:.2f} / {reliability[(h, mp)][0]:.2f}"
+                        for i, h in enumerate(methods)]
+                for k, mp in enumerate(result.map_names)]
+        tables["reliability"] = (["map", *methods], rows)
+
     med = np.median(statistics.final_values(result), axis=2).T  # (maps, methods)
     if len(methods) >= 3 and med.shape[0] >= 2:
         fr = friedman(med)
@@ -282,6 +290,12 @@ def decisive_tables(result: StudyResult, control: str = "random",
              f"probability that a run of the method is shorter than a run of {control} "
              f"(0.5: no difference, >= 0.64: medium effect).", "",
              _table(*tables["control"]), ""]
+    if "reliability" in tables:
+        parts += ["### Reliability of the returned parameters", "",
+                  "Per map and method: success ratio (a collision-free path was once drawn) / "
+                  f"median over the runs of the feasible share of "
+                  f"{result.config.get('reliability')} fresh draws at the returned parameters.",
+                  "", _table(*tables["reliability"]), ""]
     if "friedman" in tables:
         (stat, p), = tables["friedman_test"][1]
         parts += ["### Across maps (Friedman)", "",

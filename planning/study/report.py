@@ -7,7 +7,9 @@ and :func:`interval_table` return markdown tables alone (the demo prints the fir
 The report states its uncertainty: bootstrap 95 % intervals of every success ratio and of
 each method's mean success, the pairwise differences of mean success with their intervals
 (an ordering *survives* when its interval excludes 0), and the rank-sum wins under no
-correction, Holm per map and Holm overall (:mod:`.statistics`).
+correction, Holm per map and Holm overall (:mod:`.statistics`). A study with the ``random``
+baseline also gets the decisive comparisons of :mod:`.decisive` (every method against random
+search, effect sizes, Holm over the family each count sums, Friedman across maps).
 """
 
 from __future__ import annotations
@@ -376,6 +378,11 @@ def write_report(result: StudyResult, folder: str | Path | None = None, *,
             f"![gap]({fig.format('gap')}){svg.format('gap')}",
             "",
         ]
+        if "random" in result.methods:  # the baselines' comparisons (planning.study.decisive)
+            from planning.study.decisive import decisive_tables
+
+            parts += ["## Decisive comparisons: every method against random search", "",
+                      decisive_tables(result), ""]
         return "\n".join(parts)
 
     written = save_figures(result, target / "figures", formats=formats, dpi=dpi,

@@ -199,3 +199,45 @@ def test_unknown_collision_model_is_refused():
     from planning.errors import PathOptionError
     with pytest.raises(PathOptionError, match="collision model"):
         reachable_table(Frame.of(GridMap.from_text("..\n..")), "corner")
+
+
+@pytest.mark.parametrize("collision", COLLISIONS)
+def test_follow_reaches_exactly_the_feasible_paths(collision):
+    """Exhaustive on tiny maps: each feasible path follows its own heights; targets stay feasible."""
+    rng = np.random.default_rng(8)
+    tried = 0
+    while tried < 20:
+        grid = _random_map(rng)
+        for path_class in CLASSES:
+            frame = Frame.of(grid, path_class=path_class)
+            if frame.a > 4 or frame.b > 5 or frame.a == 0:
+                continue
+            table = reachable_table(frame, collision)
+            if not table.feasible:
+                continue
+            tried += 1
+            words = sorted(_feasible_words(frame, collision))
+            heights = np.array([np.cumsum(w[:-1]) for w in words], dtype=float).T
+            climbs = table.follow(heights.reshape(frame.a, -1))
+            assert [tuple(int(v) for v in c) for c in climbs.T] == words
+            noisy = table.follow(rng.uniform(-2, frame.b + 2, size=(frame.a, 200)))
+            first, _, _ = check_climbs(frame, noisy, collision)
+            assert (first == -1).all()
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), size=st.integers(3, 16), density=st.floats(0.0, 0.4),
+       collision=st.sampled_from(COLLISIONS), path_class=st.sampled_from(CLASSES))
+def test_hypothesis_every_target_vector_gives_a_collision_free_path(
+        seed, size, density, collision, path_class):
+    rng = np.random.default_rng(seed)
+    blocked = rng.random((size, size)) < density
+    blocked[0, 0] = blocked[-1, -1] = False
+    grid = GridMap(blocked, (0, 0), (size - 1, size - 1))
+    frame = Frame.of(grid, path_class=path_class)
+    table = reachable_table(frame, collision)
+    if not table.feasible:
+        return
+    climbs = table.follow(rng.uniform(-1, size + 1, size=(frame.a, 30)))
+    first, _, _ = check_climbs(frame, climbs, collision)
+    assert (first == -1).all()
