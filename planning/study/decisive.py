@@ -46,6 +46,8 @@ __all__ = ["HARD_MAPS", "Comparison", "compare_to_control", "decisive_rows", "de
 HARD_MAPS = ("map11", "map12", "map13", "map19", "map20")
 
 LEVEL = 0.05
+#: The baselines: compared with the control in the tables, never counted as optimizers.
+BASELINE_NAMES = ("random", "uniform")
 #: Vargha and Delaney's threshold of a medium effect.
 MEDIUM_EFFECT = 0.64
 
@@ -77,15 +79,17 @@ class Comparison:
     better: np.ndarray
     paired: bool
 
-    def holm(self, maps: tuple[str, ...] | None = None) -> np.ndarray:
-        """Holm-adjusted p-values over the (method, map) pairs of ``maps`` (default all).
+    def holm(self, maps: tuple[str, ...] | None = None,
+             methods: tuple[str, ...] | None = None) -> np.ndarray:
+        """Holm-adjusted p-values over the (method, map) pairs of ``methods`` x ``maps``.
 
-        Columns outside ``maps`` are NaN.
+        Default: every method and map. Entries outside the family are NaN.
         """
         cols = [i for i, m in enumerate(self.maps) if maps is None or m in maps]
+        rows = [i for i, h in enumerate(self.methods) if methods is None or h in methods]
         out = np.full(self.pvalues.shape, np.nan)
-        if cols and self.methods:
-            out[:, cols] = statistics.holm(self.pvalues[:, cols])
+        if cols and rows:
+            out[np.ix_(rows, cols)] = statistics.holm(self.pvalues[np.ix_(rows, cols)])
         return out
 
     def wins(self, maps: tuple[str, ...] | None = None) -> np.ndarray:
@@ -148,22 +152,25 @@ def learning_verdict(result: StudyResult, control: str = "random",
     hard = tuple(m for m in hard if m in cmp.maps)
     if not hard:
         return "No hard map is in this study."
-    adj = cmp.holm(hard)
+    optimizers = tuple(h for h in cmp.methods if h not in BASELINE_NAMES)
+    adj = cmp.holm(hard, optimizers)
     cols = [cmp.maps.index(m) for m in hard]
+    n_tests = len(optimizers) * len(cols)
     found = []
     for row, method in enumerate(cmp.methods):
-        if method == "uniform":
+        if method not in optimizers:
             continue
         maps = [cmp.maps[k] for k in cols if adj[row, k] < LEVEL and cmp.better[row, k]
                 and cmp.effect[row, k] >= MEDIUM_EFFECT]
         if maps:
             found.append(f"{method} ({', '.join(maps)})")
     if found:
-        return (f"Beating {control} search on a hard map (Holm p < 0.05 over "
-                f"{adj[:, cols].size} tests, A12 >= {MEDIUM_EFFECT}): " + "; ".join(found) + ".")
+        return (f"Beating {control} search on a hard map (Holm p < 0.05 over the {n_tests} "
+                f"(optimizer, hard map) tests, A12 >= {MEDIUM_EFFECT}): " + "; ".join(found)
+                + ".")
     return (f"No optimizer beats {control} search on the hard maps ({', '.join(hard)}): no "
-            f"Holm-corrected p < 0.05 with A12 >= {MEDIUM_EFFECT} among "
-            f"{adj[:, cols].size} tests.")
+            f"Holm-corrected p < 0.05 with A12 >= {MEDIUM_EFFECT} among the {n_tests} "
+            f"(optimizer, hard map) tests.")
 
 
 def _table(header: list[str], rows: list[list[str]]) -> str:
@@ -228,7 +235,8 @@ def decisive_rows(result: StudyResult, control: str = "random",
 
     adj_all = cmp.holm()
     hard_in = tuple(m for m in hard if m in cmp.maps)
-    adj_hard = cmp.holm(hard_in) if hard_in else None
+    optimizers = tuple(h for h in cmp.methods if h not in BASELINE_NAMES)
+    adj_hard = cmp.holm(hard_in, optimizers) if hard_in else None
     wins = cmp.wins()
     rows = []
     for row, method in enumerate(cmp.methods):
@@ -238,13 +246,14 @@ def decisive_rows(result: StudyResult, control: str = "random",
                 f"{cmp.effect[row].min():.2f}-{cmp.effect[row].max():.2f}"]
         if adj_hard is not None:
             line.append("; ".join(
-                f"{cmp.maps[k][3:]}: {cmp.effect[row, k]:.2f} (p {_fmt_p(adj_hard[row, k])})"
+                f"{cmp.maps[k][3:]}: {cmp.effect[row, k]:.2f}"
+                + ("" if np.isnan(adj_hard[row, k]) else f" (p {_fmt_p(adj_hard[row, k])})")
                 for k in (cmp.maps.index(m) for m in hard_in)))
         rows.append(line)
     header = ["method", f"maps better than {control}", f"maps worse than {control}",
               "median A12", "A12 range"]
     if adj_hard is not None:
-        header.append("hard maps: A12 (Holm p over the hard-map family)")
+        header.append("hard maps: A12 (Holm p over the optimizers x hard maps)")
     tables["control"] = (header, rows)
 
     if reliability is not None:

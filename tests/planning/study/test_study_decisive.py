@@ -88,3 +88,17 @@ def test_fair_ceiling_uses_independent_runs_of_the_budget():
     assert fc.best_run <= fc.median_run and 0.0 <= fc.success <= 1.0
     again = fair_ceiling(MAPS["map07"], budget=200, runs=5, alphas=[0.0, 0.3, 3.0])
     assert again == fc
+
+
+def test_cli_study_with_baselines_pairing_and_reliability(tmp_path, capsys):
+    from planning.cli import main
+
+    out = tmp_path / "s"
+    code = main(["study", "--maps", "map03", "--methods", "pso", "random", "uniform", "--runs",
+                 "2", "--budget", "40", "--paired", "--reliability", "50",
+                 "--encoding", "reachable", "--no-report", "-o", str(out)])
+    assert code == 0
+    result = load_study(out)
+    assert result.config["paired"] is True and result.config["reliability"] == 50
+    assert result.methods == ("pso", "random", "uniform")
+    assert all(c.record["reliability"]["feasible_share"] == 1.0 for c in result.cells)
