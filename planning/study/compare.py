@@ -21,8 +21,6 @@ The first variant orders the rows. Every number is recomputed from the stored ce
 from __future__ import annotations
 
 import argparse
-import csv
-import io
 import itertools
 import sys
 from collections.abc import Mapping
@@ -33,19 +31,10 @@ import numpy as np
 
 from planning.study import statistics
 from planning.study.report import format_percent
-from planning.study.store import write_atomic
+from planning.study.store import write_csv
 
 __all__ = ["FIELDS", "best_method", "main", "maps_rows", "methods_rows", "ordering_rows",
            "write_csv"]
-
-
-def write_csv(path: str | Path, header: list[str], rows: list[list[str]]) -> None:
-    """Write ``header`` and ``rows`` to the CSV file ``path`` (ASCII), atomically."""
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(header)
-    writer.writerows(rows)
-    write_atomic(Path(path), buffer.getvalue())
 
 
 #: The columns :func:`methods_rows` can give per variant, in this order.

@@ -319,8 +319,9 @@ def main(argv: list[str] | None = None) -> int:
     import argparse
     from pathlib import Path
 
-    from planning.study.compare import write_csv
+    from planning.study.store import write_csv
     from planning.study.study import load_study
+
 
     parser = argparse.ArgumentParser(prog="python -m planning.study.decisive",
                                      description=__doc__.splitlines()[0])

@@ -36,7 +36,9 @@ line (refuse, or set it aside and recompute) is the caller's decision (:mod:`.st
 
 from __future__ import annotations
 
+import csv
 import hashlib
+import io
 import json
 import os
 import tempfile
@@ -58,6 +60,7 @@ __all__ = [
     "repair",
     "rewrite_cells",
     "write_atomic",
+    "write_csv",
 ]
 
 MANIFEST = "manifest.json"
@@ -318,3 +321,12 @@ def append_cells(folder: Path, records: Iterable[Mapping[str, Any]]) -> None:
         handle.write(text.encode("utf-8"))
         handle.flush()
         os.fsync(handle.fileno())
+
+
+def write_csv(path: str | Path, header: list[str], rows: list[list[str]]) -> None:
+    """Write ``header`` and ``rows`` to the CSV file ``path`` (ASCII), atomically."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(header)
+    writer.writerows(rows)
+    write_atomic(Path(path), buffer.getvalue())
