@@ -93,7 +93,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan._checks import check_size
-from catalan.biased_sampler import check_alpha, check_offset, factor_table
+from catalan.samplers.biased import check_alpha, check_offset, factor_table
 from planning._checks import check_choice
 from planning.lattice.frame import COLLISIONS, Frame, path_class_arg
 from planning.lattice.sampler import PathBatch, cached_frame
@@ -386,6 +386,6 @@ def sample_reachable(
 
 
 def lambdas_of(r: np.ndarray, factors: tuple[np.ndarray, Any]) -> np.ndarray:
-    """``r * table[:, index]``: the lambdas of :func:`catalan.biased_sampler.climb_block`."""
+    """``r * table[:, index]``: the lambdas of :func:`catalan.samplers.biased.climb_block`."""
     table, index = factors
     return r * (table[:, :1] if index is None else table[:, index])
