@@ -62,6 +62,7 @@ from planning.routes.route import RouteObjective, pull_string
 
 # Maps, files and drawing
 from planning.search.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
+from planning.search.backbone import AnyAnglePath, anyangle_path, centre_optimum
 from planning.search.grid_paths import GridPathResult, shortest_grid_path
 from planning.study import Study, StudyResult, load_study
 
@@ -74,6 +75,7 @@ __all__ = [
     "PSOFER",
     "PSOSP",
     "RBDE",
+    "AnyAnglePath",
     "AnyAngleResult",
     "CoarseRoute",
     "DEBest",
@@ -104,9 +106,11 @@ __all__ = [
     "StudyResult",
     "UMSSaDE",
     "__version__",
+    "anyangle_path",
     "anyangle_reference",
     "benchmark_map_descriptions",
     "benchmark_maps",
+    "centre_optimum",
     "check_scenario_sizes",
     "coarse_route",
     "count_paths",
