@@ -92,7 +92,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import check_size
+from catalan.checks import check_size
 from catalan.samplers.biased import check_alpha, check_offset, factor_table
 from planning._checks import check_choice
 from planning.lattice.frame import COLLISIONS, Frame, path_class_arg
