@@ -26,6 +26,7 @@ from planning.lattice.encodings import ENCODINGS, Encoding
 from planning.lattice.exact import count_paths, optimal_path, sample_feasible
 from planning.lattice.frame import Frame
 from planning.lattice.objective import PathObjective
+from planning.lattice.reachable import ReachableTable, reachable_table, sample_reachable
 from planning.lattice.sampler import PathBatch, PathResult, sample_paths
 from planning.maps.drawing import draw_map
 from planning.maps.files import Scenario, check_scenario_sizes, read_scenarios, scenario_at
@@ -97,6 +98,7 @@ __all__ = [
     "PathOptionError",
     "PathResult",
     "PlanResult",
+    "ReachableTable",
     "RouteObjective",
     "SaDE",
     "Scenario",
@@ -121,10 +123,12 @@ __all__ = [
     "plan",
     "plan_many",
     "pull_string",
+    "reachable_table",
     "read_scenarios",
     "register_optimizer",
     "sample_feasible",
     "sample_paths",
+    "sample_reachable",
     "scenario_at",
     "shortest_grid_path",
     "unregister_optimizer",

@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from planning._checks import brief_repr, check_choice
-from planning.errors import InvalidBounds, PathOptionError
+from planning.errors import InvalidBounds, PathOptionError, UnknownMethod
 from planning.lattice.exact import optimal_path
 from planning.lattice.frame import COLLISIONS, check_query, path_class_arg
 from planning.lattice.objective import PathObjective
@@ -357,6 +357,10 @@ def plan(
     cost = check_cost(cost)
     local = method == "local" or (method is None and cost != "length")
     cls = get_optimizer("sade" if method is None or local else method)
+    if getattr(cls, "samples_paths", False):
+        msg = (f"method {cls.name!r} is a study baseline that samples paths (no parameters "
+               f"to optimise); use it in planning.Study")
+        raise UnknownMethod(msg)
     path_class = path_class_arg(path_class, family)
     box = check_alpha_bounds(bounds)
     seq = as_seed_sequence(rng)

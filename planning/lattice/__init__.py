@@ -1,2 +1,4 @@
 """Lattice paths in a frame: collision models, path classes, the sampler, encodings, the exact
-dynamic programme and the objective f(alpha)."""
+dynamic programme, the objective f(alpha), and the reachable set with its feasibility-preserving
+sampler (:mod:`planning.lattice.reachable`) and the uniform feasible sampler
+(:mod:`planning.lattice.uniform`)."""
