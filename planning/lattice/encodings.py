@@ -25,7 +25,23 @@ the family), and every word is reached by some sequence. An *encoding* maps a pa
     The path is a deterministic function of ``x`` (the objective's uniforms are drawn, so the
     stream keeps its layout, but only the monotone family's rotation uses them).
 
+``"reachable"`` (``D = 1``)
+    The paper's one alpha, each climb restricted to the heights that are collision free and
+    still reach the goal (:mod:`planning.lattice.reachable`): every draw is a collision-free
+    path of the family, for every alpha and every uniform. The lambdas are the paper's.
+``"reachable-knots"`` (``D = 10``)
+    Ten knots :math:`u_1..u_{10} \in [0, 1]` at evenly spaced columns, interpolated
+    linearly, give each column ``x`` a target height :math:`T_x = m_x + u(x) (b - m_x)`
+    (:math:`m_x` the class's lowest height: the knot is the share of the room above it);
+    the path follows the targets through the reachable set
+    (:meth:`planning.lattice.reachable.ReachableTable.follow`): a deterministic, always
+    collision-free path per vector, and every feasible path is the image of some targets.
+
 Each encoding is searched by the same ten optimizers over its box (:meth:`Encoding.bounds`).
+The two ``reachable`` encodings are *feasibility preserving*: on a map whose family has a
+feasible path, every parameter vector yields one (the proof is in
+:mod:`planning.lattice.reachable`); the reachable table is computed once per map and
+specification (cached).
 
 Examples
 --------
@@ -63,11 +79,14 @@ class Encoding:
     kind : str
         ``"alpha"`` (one alpha), ``"segments"`` (one alpha per run of columns) or
         ``"knots"`` (optimised uniforms).
+    reachable : bool
+        Whether the climbs are drawn through the reachable set (feasibility preserving).
     """
 
     name: str
     dim: int
     kind: str
+    reachable: bool = False
 
     def bounds(self, alpha_bounds: tuple[float, float]) -> list[tuple[float, float]]:
         """The search box: the alpha box per alpha coordinate, ``[0, 1]`` per knot.
@@ -143,6 +162,19 @@ class Encoding:
         return values, np.ones((n, 1)), None
 
 
+    def targets(self, x: np.ndarray, n: int) -> np.ndarray:
+        """The knots of ``x`` (``(m, D)``) interpolated linearly at the ``n`` entries, ``(n, m)``.
+
+        Used by ``reachable-knots`` as shares of the room above the lowest height.
+
+        Examples
+        --------
+        >>> ENCODINGS["reachable-knots"].targets(np.linspace(0, 1, 10)[None, :], 4).ravel()
+        array([0.        , 0.33333333, 0.66666667, 1.        ])
+        """
+        return _knot_weights(n, self.dim) @ x.T
+
+
 def _knot_weights(n: int, k: int) -> np.ndarray:
     """``(n, k)`` weights of linear interpolation between ``k`` evenly spaced knots.
 
@@ -167,6 +199,8 @@ ENCODINGS = {
     "paper": Encoding("paper", 1, "alpha"),
     "segments": Encoding("segments", 5, "segments"),
     "knots": Encoding("knots", 6, "knots"),
+    "reachable": Encoding("reachable", 1, "alpha", reachable=True),
+    "reachable-knots": Encoding("reachable-knots", 10, "knots", reachable=True),
 }
 
 
@@ -185,7 +219,7 @@ def check_encoding(name: Any) -> Encoding:
     >>> check_encoding("spline")
     Traceback (most recent call last):
     ...
-    planning.errors.PathOptionError: unknown encoding 'spline'; choose one of knots, paper, segments
+    planning.errors.PathOptionError: unknown encoding 'spline'; choose one of knots, paper, reachable, reachable-knots, segments
     """
     if isinstance(name, str) and name in ENCODINGS:
         return ENCODINGS[name]
