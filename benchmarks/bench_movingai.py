@@ -24,12 +24,13 @@ optimum* (:func:`planning.centre_optimum`, exact, on maps of at most 6000 free c
 visibility graph is built once per map outside the timing) and by Theta*'s length on the same
 query. Times are CPU times (``time.process_time``) per query: each query is run ``--repeat``
 times (default 3) with the methods in an order that alternates between repeats and rotates
-between queries, and the median of the repeats is kept; the table shows the median over the
+between queries, and the median of the repeats is kept (Theta*, the slow length peer, runs once
+per query unless ``--theta-repeats``); the table shows the median over the
 map's queries and the median over queries of pathfinding's time over the method's (above 1:
 faster than pathfinding).
 
-``--large`` adds Berlin_1_256 tiled 4 x 4 (1024 x 1024; 20 queries, ``plan`` and pathfinding
-only) and one end-to-end ``catalan-plan solve`` of a query on it in a fresh process (wall and
+``--large`` adds Berlin_1_256 tiled 4 x 4 (1024 x 1024; ``--large-queries``, default 5,
+``plan`` and pathfinding only, one run each) and one end-to-end ``catalan-plan solve`` of a query on it in a fresh process (wall and
 CPU time, peak resident memory).
 
 ``python benchmarks/bench_movingai.py [--quick] [--queries N] [--repeat R] [--scen-every K]
@@ -144,7 +145,7 @@ def path_ok(sight: SightMap, points, start, goal) -> bool:
     return bool(sight.free(cells[:-1], cells[1:]).all())
 
 
-def run_map(grid: GridMap, queries, names, repeat: int) -> dict:
+def run_map(grid: GridMap, queries, names, repeat: int, theta_repeats: bool = False) -> dict:
     """Per method: ok flags, lengths over the centre optimum and over Theta*, times, ratios."""
     methods = methods_for(grid, names)
     live = [n for n in names if methods.get(n) is not None]
@@ -161,6 +162,8 @@ def run_map(grid: GridMap, queries, names, repeat: int) -> dict:
         for r in range(repeat):
             order = live[k % len(live):] + live[:k % len(live)]
             for name in (order if r % 2 == 0 else order[::-1]):
+                if r and name == "Theta*" and not theta_repeats:
+                    continue
                 t0 = time.process_time()
                 points = methods[name](start, goal)
                 times[name].append(time.process_time() - t0)
@@ -259,6 +262,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--scen-every", type=int, default=None, metavar="K",
                         help="every K-th scenario of the .scen file (default 1, --quick 10)")
     parser.add_argument("--large", action="store_true", help="add the 1024 x 1024 map and solve")
+    parser.add_argument("--large-queries", type=int, default=5, help="queries on the large map")
+    parser.add_argument("--theta-repeats", action="store_true",
+                        help="time Theta* --repeat times too (default once per query)")
     args = parser.parse_args([] if argv is None else argv)
     if not (SHARED / SCENARIO).is_file():
         print(f"skipped: the Moving AI data is not at {SHARED} (set CATALAN_MOVINGAI_DIR)")
@@ -277,13 +283,13 @@ def main(argv: list[str] | None = None) -> None:
         jobs.append((grid, generated_queries(grid, count, np.random.default_rng(seed)), ""))
     lines = []
     for grid, queries, note in jobs:
-        rows = run_map(grid, queries, names, args.repeat)
+        rows = run_map(grid, queries, names, args.repeat, args.theta_repeats)
         label = grid.name + (f" ({note})" if note else "")
         lines += table_rows(label, f"{grid.width}x{grid.height}", rows, names)
         print(f"done {label}", file=sys.stderr)
     if args.large:
         grid = large_map()
-        queries = generated_queries(grid, 20, np.random.default_rng(SEED))
+        queries = generated_queries(grid, args.large_queries, np.random.default_rng(SEED))
         rows = run_map(grid, queries, ("pathfinding A*", "plan"), 1)
         lines += table_rows(grid.name, f"{grid.width}x{grid.height}", rows,
                             ("pathfinding A*", "plan"))

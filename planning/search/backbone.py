@@ -34,7 +34,7 @@ expansion costing one sight test of O(segment length) and 8 neighbours, with a b
 O(n log n); the work arrays are reused through a generation stamp, so nothing of size
 ``H W`` is cleared per query. The taut pass costs O(m (2 radius + 1)^4 skip) sight tests for
 ``m`` vertices. Both loops are compiled with numba (``cache=True``): interpreted, the same code
-is about 100 times slower (``benchmarks/bench_movingai.py --interpreted``).
+is much slower (``benchmarks/bench_backbone_jit.py`` measures the ratio).
 
 References: A. Nash, S. Koenig, C. Tovey, "Lazy Theta*: Any-Angle Path Planning and Path
 Length Analysis in 3D", AAAI 2010; A. Nash, K. Daniel, S. Koenig, A. Felner, "Theta*:

@@ -19,7 +19,7 @@ def test_solve_benchmark_and_files(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "map map03 (50 x 50) from (0, 0) to (49, 49), method derand, 200 evaluations" in out
     assert "exact optimum 72.9652" in out and png.stat().st_size > 1000
-    assert main(["solve", "map11", "--method", "sade", "-o", str(png)]) == 0  # the README's
+    assert main(["solve", "map11", "-o", str(png)]) == 0  # the README's
     out = capsys.readouterr().out
     assert "any-angle path of" in out and "collision-free path of length" in out
     assert "optimum" not in out  # references only when asked for
