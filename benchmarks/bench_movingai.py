@@ -42,7 +42,6 @@ from __future__ import annotations
 import argparse
 import math
 import os
-import resource
 import subprocess
 import sys
 import tempfile
@@ -239,19 +238,20 @@ def large_map() -> GridMap:
 
 
 def solve_end_to_end(grid: GridMap, start, goal) -> tuple[float, float, float]:
-    """Wall s, CPU s and peak RSS MB of ``catalan-plan solve`` of one query in a fresh process."""
+    """Wall s, CPU s and peak RSS MB of ``catalan-plan solve`` of one query in a fresh process.
+
+    Measured by ``/usr/bin/time`` (a small process, so the child's peak memory does not include
+    a copy of this benchmark's own, as ``RUSAGE_CHILDREN`` of a fork from here would).
+    """
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "large.map"
         grid.to_movingai(path)
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "planning.cli", "solve", str(path), "--start",
-                        f"{start[0]},{start[1]}", "--goal", f"{goal[0]},{goal[1]}"],
-                       check=True, capture_output=True)
-        wall = time.perf_counter() - t0
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    return wall, cpu, after.ru_maxrss / 1024
+        command = [sys.executable, "-m", "planning.cli", "solve", str(path), "--start",
+                   f"{start[0]},{start[1]}", "--goal", f"{goal[0]},{goal[1]}"]
+        done = subprocess.run(["/usr/bin/time", "-f", "%e %U %S %M", *command], check=True,
+                              capture_output=True, text=True)
+    wall, user, system, kbytes = (float(v) for v in done.stderr.split()[-4:])
+    return wall, user + system, kbytes / 1024
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -263,6 +263,8 @@ def main(argv: list[str] | None = None) -> None:
                         help="every K-th scenario of the .scen file (default 1, --quick 10)")
     parser.add_argument("--large", action="store_true", help="add the 1024 x 1024 map and solve")
     parser.add_argument("--large-queries", type=int, default=5, help="queries on the large map")
+    parser.add_argument("--solve-only", action="store_true",
+                        help="only the end-to-end solve on the large map")
     parser.add_argument("--theta-repeats", action="store_true",
                         help="time Theta* --repeat times too (default once per query)")
     args = parser.parse_args([] if argv is None else argv)
@@ -270,6 +272,13 @@ def main(argv: list[str] | None = None) -> None:
         print(f"skipped: the Moving AI data is not at {SHARED} (set CATALAN_MOVINGAI_DIR)")
         return
     began = time.process_time()
+    if args.solve_only:
+        grid = large_map()
+        (start, goal), = generated_queries(grid, 1, np.random.default_rng(SEED))
+        wall, cpu, rss = solve_end_to_end(grid, start, goal)
+        print(f"catalan-plan solve, one query on {grid.name} (1024 x 1024), fresh process: "
+              f"{wall:.2f} s wall, {cpu:.2f} s CPU, peak RSS {rss:.0f} MB")
+        return
     count = args.queries if args.queries is not None else (20 if args.quick else 100)
     names = ("pathfinding A*", "Theta*", "pyastar2d", "plan")
     scenarios = read_scenarios(SHARED / SCENARIO)
