@@ -30,7 +30,7 @@ from planning.search.costs import path_cost
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_movingai import SEED, SHARED, generated_queries
 
-SEARCHES = ("local", "sade", "pso")
+SEARCHES = ("descent", "sade", "pso")
 COSTS = ("clearance", "turns")
 
 

@@ -147,8 +147,8 @@ def _parser() -> _Parser:
     pick.add_argument("--all", action="store_true", help="with --scen: every problem")
     solve.add_argument("--workers", type=int, help="with --scen --all: local worker "
                        "processes (results do not depend on it)")
-    solve.add_argument("--method", choices=[*OPTIMIZERS, "local"],
-                       help="optimizer (default sade; with --cost: local, the waypoint descent)")
+    solve.add_argument("--method", choices=[*OPTIMIZERS, "descent"],
+                       help="optimizer (default sade; with --cost: descent, the waypoint descent)")
     solve.add_argument("--cost", default="length", choices=["length", "clearance", "turns"],
                        help="what the route minimises (default length; others bend the "
                        "backbone's path by a waypoint search)")

@@ -264,7 +264,7 @@ def plan(
         (:class:`~planning.errors.InvalidCell`); an unreachable goal is an outcome
         (``feasible=False`` and a :attr:`PlanResult.reason`).
     method : str, optional
-        A name of :data:`planning.OPTIMIZERS` (default ``"sade"``), or ``"local"`` for the
+        A name of :data:`planning.OPTIMIZERS` (default ``"sade"``), or ``"descent"`` for the
         waypoint search of a ``cost`` (its default, :mod:`planning.search.cost_search`).
     budget : int, optional
         Objective evaluations: default 1000 (the paper's) for a single path, 50 for a route
@@ -316,7 +316,7 @@ def plan(
     cost : {"length", "clearance", "turns"} or callable, optional
         What the returned route minimises (:mod:`planning.search.costs`; a callable takes the
         ``(n, 2)`` array of vertices). ``"length"`` (default): the backbone's path. Otherwise
-        the backbone's path is bent by a waypoint search (``method``, default ``"local"``;
+        the backbone's path is bent by a waypoint search (``method``, default ``"descent"``;
         ``budget`` default 300), never ending worse than the backbone's path for that cost;
         :attr:`PlanResult.cost` holds the cost. Only with ``legs="any-angle"``.
     **options
@@ -355,8 +355,11 @@ def plan(
     True
     """
     cost = check_cost(cost)
-    local = method == "local" or (method is None and cost != "length")
-    cls = get_optimizer("sade" if method is None or local else method)
+    if method == "descent" and cost == "length":
+        msg = "method='descent' is the waypoint search of a cost; give cost='clearance', ..."
+        raise PathOptionError(msg)
+    local = cost != "length" and method in (None, "descent")
+    cls = get_optimizer("sade" if method in (None, "descent") else method)
     path_class = path_class_arg(path_class, family)
     box = check_alpha_bounds(bounds)
     seq = as_seed_sequence(rng)
@@ -377,7 +380,7 @@ def plan(
     wanted = _check_references(references)
     start, goal, _ = check_query(grid, start, goal, origin=origin)
     if isinstance(legs, str) and legs == "any-angle":
-        search = None if cost == "length" else ("local" if local else cls.name)
+        search = None if cost == "length" else ("descent" if local else cls.name)
         return _plan_backbone(grid, start, goal, collision=collision, exact=exact,
                               references=wanted, cost=cost, search=search, budget=budget,
                               seq=seq)

@@ -9,7 +9,7 @@ cost when every vertex is a free cell and every segment is free under the ``segm
 else a penalty above every feasible score plus the number of bad segments. The start path is
 scored first and the best candidate is kept, so the result is never worse than the start.
 
-Two searches share that objective: ``method="local"``, a first-improvement descent that moves
+Two searches share that objective: ``method="descent"``, a first-improvement descent that moves
 one point by one cell at a time (the 8 moves of every point in turn, until a full sweep finds
 nothing or the budget is spent); or any optimizer of :data:`planning.OPTIMIZERS`, through the
 ask/tell protocol on the box of offsets (vectorised batches). docs/maps.rst reports which one
@@ -133,7 +133,7 @@ def _local_search(objective: CostObjective, budget: int) -> None:
                     break
 
 
-def improve_path(grid: GridMap, points: Any, cost: str | Callable, *, method: str = "local",
+def improve_path(grid: GridMap, points: Any, cost: str | Callable, *, method: str = "descent",
                  budget: int = 300, rng: Any = None, radius: int = 3, piece: float = 6.0,
                  max_points: int = 24, weight: float = 1.0) -> tuple[np.ndarray, float, int]:
     """The best path found near ``points`` for ``cost``: ``(points, cost, evaluations)``.
@@ -163,7 +163,7 @@ def improve_path(grid: GridMap, points: Any, cost: str | Callable, *, method: st
     objective.score_points(start)
     if objective.dimension and budget > 1:
         objective.score_points(objective.base)
-        if method == "local":
+        if method == "descent":
             _local_search(objective, budget)
         else:
             minimize(objective, objective.bounds, method=method, budget=budget - 2, rng=rng,

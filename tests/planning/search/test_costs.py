@@ -41,7 +41,7 @@ def test_clearance_by_hand():
         path_cost(OPEN, [(0, 0)], "short")
 
 
-@pytest.mark.parametrize("method", ["local", "pso"])
+@pytest.mark.parametrize("method", ["descent", "pso"])
 def test_cost_search_never_worse_and_never_collides(method):
     rng = np.random.default_rng(4)
     for _ in range(6):
@@ -63,7 +63,7 @@ def test_plan_with_a_cost():
     shortest = plan(grid, start=(0, 0), goal=(12, 0))  # along the bottom row, D = 1
     assert shortest.nodes == ((0, 0), (12, 0)) and shortest.cost == 12.0
     res = plan(grid, start=(0, 0), goal=(12, 0), cost="clearance")
-    assert res.method == "backbone+local" and res.feasible
+    assert res.method == "backbone+descent" and res.feasible
     assert res.cost < path_cost(grid, shortest.nodes, "clearance") == 24.0
     assert res.cost == pytest.approx(path_cost(grid, res.nodes, "clearance"))
     assert res.length > shortest.length
