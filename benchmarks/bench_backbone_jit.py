@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _timing import QUICK
 from bench_movingai import SEED, SHARED, generated_queries
 
 MAPS = ("arena", "random-64-64-20")
@@ -46,6 +47,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--queries", type=int, default=10)
     parser.add_argument("--child", help=argparse.SUPPRESS)
     args = parser.parse_args([] if argv is None else argv)
+    if QUICK and not args.child:  # run_all.py --quick: two queries on each map
+        args.queries = 2
     if args.child:
         print(json.dumps(_times(args.child, args.queries)))
         return

@@ -51,6 +51,9 @@ from pathlib import Path
 
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _timing import QUICK
+
 import planning
 from planning import GridMap, read_scenarios
 from planning.search.grid_paths import grid_graph
@@ -280,19 +283,25 @@ def main(argv: list[str] | None = None) -> None:
               f"{wall:.2f} s wall, {cpu:.2f} s CPU, peak RSS {rss:.0f} MB")
         return
     count = args.queries if args.queries is not None else (20 if args.quick else 100)
+    if QUICK:  # run_all.py --quick: two scenarios and one query on one other map
+        count = 1
     names = ("pathfinding A*", "Theta*", "pyastar2d", "plan")
     scenarios = read_scenarios(SHARED / SCENARIO)
     every = args.scen_every if args.scen_every is not None else (10 if args.quick else 1)
     chosen = scenarios[::every]
+    if QUICK:
+        chosen = scenarios[:2]
     jobs = [(GridMap.from_movingai(SHARED / scenarios[0].map),
              [(s.start, s.goal) for s in chosen], f"{len(chosen)} .scen")]
     others = sorted(p for p in SHARED.glob("*.map") if p.name != scenarios[0].map)
+    if QUICK:
+        others = others[:1]
     for path, seed in zip(others, np.random.SeedSequence(SEED).spawn(len(others)), strict=True):
         grid = GridMap.from_movingai(path)
         jobs.append((grid, generated_queries(grid, count, np.random.default_rng(seed)), ""))
     lines = []
     for grid, queries, note in jobs:
-        rows = run_map(grid, queries, names, args.repeat, args.theta_repeats)
+        rows = run_map(grid, queries, names, 1 if QUICK else args.repeat, args.theta_repeats)
         label = grid.name + (f" ({note})" if note else "")
         lines += table_rows(label, f"{grid.width}x{grid.height}", rows, names)
         print(f"done {label}", file=sys.stderr)

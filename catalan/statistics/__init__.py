@@ -18,12 +18,15 @@ from catalan.statistics.base import (
     InvalidStatisticValue,
     Statistic,
     UnknownStatistic,
+    freeze_builtin_statistics,
     register_statistic,
     statistic,
+    unregister_statistic,
 )
 from catalan.statistics.carried import CARRIED, RELATIONS, Carried, Relation, carried_from
 from catalan.statistics.distributions import (
     ENUMERATION_LIMIT,
+    Q_CATALAN_KINDS,
     VARIABLES,
     DistributionTooCostly,
     distribution,
@@ -40,6 +43,7 @@ __all__ = [
     "CARRIED",
     "ENUMERATION_LIMIT",
     "IDENTIFY_MAX_N",
+    "Q_CATALAN_KINDS",
     "RELATIONS",
     "STATISTICS",
     "VARIABLES",
@@ -66,4 +70,7 @@ __all__ = [
     "register_statistic",
     "statistic",
     "trees",
+    "unregister_statistic",
 ]
+
+freeze_builtin_statistics()
