@@ -55,6 +55,7 @@ __all__ = [
     "RECURRENCES",
     "RECURRENCE_BYTES",
     "ballot_row",
+    "binary_full_node_counts",
     "binary_height_counts",
     "binary_leaf_counts",
     "dyck_double_rise_counts",
@@ -477,6 +478,25 @@ def binary_leaf_counts(n: int) -> np.ndarray:
     return out
 
 
+def binary_full_node_counts(n: int) -> np.ndarray:
+    """``A[k]``: binary trees with n nodes and k nodes of two children: the leaves minus one.
+
+    In a nonempty binary tree the nodes with two children are one fewer than the leaves (count
+    the edges two ways: ``n - 1 = 2 f + u`` and ``n = f + u + l`` give ``f = l - 1``), so this is
+    :func:`binary_leaf_counts` shifted by one. O(n).
+
+    >>> binary_full_node_counts(3).tolist()
+    [4, 1, 0, 0]
+    """
+    leaves = binary_leaf_counts(n)
+    out = np.zeros(n + 1, dtype=object)
+    if n == 0:
+        out[0] = 1
+        return out
+    out[:n] = leaves[1:]
+    return out
+
+
 def binary_height_counts(n: int) -> np.ndarray:
     """``A[h]``: binary trees with n nodes and h nodes on a longest root path. O(n^3).
 
@@ -520,6 +540,7 @@ RECURRENCES: dict[tuple[str, str], Callable[[int], np.ndarray]] = {
     ("dyck_path", "major_index"): macmahon_coefficients,
     ("binary_tree", "leaves"): binary_leaf_counts,
     ("binary_tree", "height"): binary_height_counts,
+    ("binary_tree", "full_nodes"): binary_full_node_counts,
 }
 
 #: Peak-memory estimates of the methods of :data:`RECURRENCES`: (family, name) -> (n -> bytes).
