@@ -252,12 +252,12 @@ def _cmd_identify(args: argparse.Namespace) -> int:
         print(json.dumps({
             "family": report.family, "sizes": list(report.sizes),
             "matches": [{"family": m.family, "statistic": m.statistic, "relation": m.relation,
-                         "route": list(m.route)} for m in report.matches],
+                         "route": list(m.route), "at_zero": m.at_zero} for m in report.matches],
             "equidistributed": list(report.equidistributed)}))
     else:
         print(report)
     if not report.matches:
-        print(f"catalan identify: no registered statistic equals it through the named bijections "
+        print(f"catalan identify: no registered statistic equals it through the named maps "
               f"for n <= {report.sizes[-1]}", file=sys.stderr)
         return 1
     return 0

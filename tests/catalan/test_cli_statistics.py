@@ -43,7 +43,8 @@ def test_identify_expression_and_module(capsys):
     assert main(["identify", "ordered_tree", "catalan.statistics.trees:tree_height", "--json",
                  "--max-n", "5"]) == 0
     data = json.loads(capsys.readouterr().out)
-    assert {"family": "dyck_path", "statistic": "height", "relation": "equal", "route": ["contour"]} in data["matches"]
+    assert {"family": "dyck_path", "statistic": "height", "relation": "equal", "route": ["contour"],
+            "at_zero": True} in data["matches"]
     assert data["sizes"] == [0, 1, 2, 3, 4, 5]
 
 
