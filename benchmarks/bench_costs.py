@@ -31,7 +31,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _timing import QUICK
 from bench_movingai import SEED, SHARED, generated_queries
 
-SEARCHES = ("local", "sade", "pso")
+SEARCHES = ("descent", "sade", "pso")
 COSTS = ("clearance", "turns")
 
 
