@@ -24,15 +24,17 @@ optimum* (:func:`planning.centre_optimum`, exact, on maps of at most 6000 free c
 visibility graph is built once per map outside the timing) and by Theta*'s length on the same
 query. Times are CPU times (``time.process_time``) per query: each query is run ``--repeat``
 times (default 3) with the methods in an order that alternates between repeats and rotates
-between queries, and the median of the repeats is kept; the table shows the median over the
+between queries, and the median of the repeats is kept (Theta*, the slow length peer, runs once
+per query unless ``--theta-repeats``); the table shows the median over the
 map's queries and the median over queries of pathfinding's time over the method's (above 1:
 faster than pathfinding).
 
-``--large`` adds Berlin_1_256 tiled 4 x 4 (1024 x 1024; 20 queries, ``plan`` and pathfinding
-only) and one end-to-end ``catalan-plan solve`` of a query on it in a fresh process (wall and
+``--large`` adds Berlin_1_256 tiled 4 x 4 (1024 x 1024; ``--large-queries``, default 5,
+``plan`` and pathfinding only, one run each) and one end-to-end ``catalan-plan solve`` of a query on it in a fresh process (wall and
 CPU time, peak resident memory).
 
-``python benchmarks/bench_movingai.py [--quick] [--queries N] [--repeat R] [--large]``
+``python benchmarks/bench_movingai.py [--quick] [--queries N] [--repeat R] [--scen-every K]
+[--large]``
 """
 
 from __future__ import annotations
@@ -40,7 +42,6 @@ from __future__ import annotations
 import argparse
 import math
 import os
-import resource
 import subprocess
 import sys
 import tempfile
@@ -49,6 +50,9 @@ from itertools import pairwise
 from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _timing import QUICK
 
 import planning
 from planning import GridMap, read_scenarios
@@ -143,7 +147,7 @@ def path_ok(sight: SightMap, points, start, goal) -> bool:
     return bool(sight.free(cells[:-1], cells[1:]).all())
 
 
-def run_map(grid: GridMap, queries, names, repeat: int) -> dict:
+def run_map(grid: GridMap, queries, names, repeat: int, theta_repeats: bool = False) -> dict:
     """Per method: ok flags, lengths over the centre optimum and over Theta*, times, ratios."""
     methods = methods_for(grid, names)
     live = [n for n in names if methods.get(n) is not None]
@@ -160,6 +164,8 @@ def run_map(grid: GridMap, queries, names, repeat: int) -> dict:
         for r in range(repeat):
             order = live[k % len(live):] + live[:k % len(live)]
             for name in (order if r % 2 == 0 else order[::-1]):
+                if r and name == "Theta*" and not theta_repeats:
+                    continue
                 t0 = time.process_time()
                 points = methods[name](start, goal)
                 times[name].append(time.process_time() - t0)
@@ -235,19 +241,20 @@ def large_map() -> GridMap:
 
 
 def solve_end_to_end(grid: GridMap, start, goal) -> tuple[float, float, float]:
-    """Wall s, CPU s and peak RSS MB of ``catalan-plan solve`` of one query in a fresh process."""
+    """Wall s, CPU s and peak RSS MB of ``catalan-plan solve`` of one query in a fresh process.
+
+    Measured by ``/usr/bin/time`` (a small process, so the child's peak memory does not include
+    a copy of this benchmark's own, as ``RUSAGE_CHILDREN`` of a fork from here would).
+    """
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "large.map"
         grid.to_movingai(path)
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "planning.cli", "solve", str(path), "--start",
-                        f"{start[0]},{start[1]}", "--goal", f"{goal[0]},{goal[1]}"],
-                       check=True, capture_output=True)
-        wall = time.perf_counter() - t0
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    return wall, cpu, after.ru_maxrss / 1024
+        command = [sys.executable, "-m", "planning.cli", "solve", str(path), "--start",
+                   f"{start[0]},{start[1]}", "--goal", f"{goal[0]},{goal[1]}"]
+        done = subprocess.run(["/usr/bin/time", "-f", "%e %U %S %M", *command], check=True,
+                              capture_output=True, text=True)
+    wall, user, system, kbytes = (float(v) for v in done.stderr.split()[-4:])
+    return wall, user + system, kbytes / 1024
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -255,31 +262,52 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--quick", action="store_true", help="a tenth of the scenarios, 20 queries per map")
     parser.add_argument("--queries", type=int, default=None, help="generated queries per other map")
     parser.add_argument("--repeat", type=int, default=3, help="timed runs per query and method")
+    parser.add_argument("--scen-every", type=int, default=None, metavar="K",
+                        help="every K-th scenario of the .scen file (default 1, --quick 10)")
     parser.add_argument("--large", action="store_true", help="add the 1024 x 1024 map and solve")
-    args = parser.parse_args(sys.argv[1:] if argv is None else argv)
+    parser.add_argument("--large-queries", type=int, default=5, help="queries on the large map")
+    parser.add_argument("--solve-only", action="store_true",
+                        help="only the end-to-end solve on the large map")
+    parser.add_argument("--theta-repeats", action="store_true",
+                        help="time Theta* --repeat times too (default once per query)")
+    args = parser.parse_args([] if argv is None else argv)
     if not (SHARED / SCENARIO).is_file():
         print(f"skipped: the Moving AI data is not at {SHARED} (set CATALAN_MOVINGAI_DIR)")
         return
     began = time.process_time()
+    if args.solve_only:
+        grid = large_map()
+        (start, goal), = generated_queries(grid, 1, np.random.default_rng(SEED))
+        wall, cpu, rss = solve_end_to_end(grid, start, goal)
+        print(f"catalan-plan solve, one query on {grid.name} (1024 x 1024), fresh process: "
+              f"{wall:.2f} s wall, {cpu:.2f} s CPU, peak RSS {rss:.0f} MB")
+        return
     count = args.queries if args.queries is not None else (20 if args.quick else 100)
+    if QUICK:  # run_all.py --quick: two scenarios and one query on one other map
+        count = 1
     names = ("pathfinding A*", "Theta*", "pyastar2d", "plan")
     scenarios = read_scenarios(SHARED / SCENARIO)
-    chosen = scenarios[::10] if args.quick else scenarios
+    every = args.scen_every if args.scen_every is not None else (10 if args.quick else 1)
+    chosen = scenarios[::every]
+    if QUICK:
+        chosen = scenarios[:2]
     jobs = [(GridMap.from_movingai(SHARED / scenarios[0].map),
              [(s.start, s.goal) for s in chosen], f"{len(chosen)} .scen")]
     others = sorted(p for p in SHARED.glob("*.map") if p.name != scenarios[0].map)
+    if QUICK:
+        others = others[:1]
     for path, seed in zip(others, np.random.SeedSequence(SEED).spawn(len(others)), strict=True):
         grid = GridMap.from_movingai(path)
         jobs.append((grid, generated_queries(grid, count, np.random.default_rng(seed)), ""))
     lines = []
     for grid, queries, note in jobs:
-        rows = run_map(grid, queries, names, args.repeat)
+        rows = run_map(grid, queries, names, 1 if QUICK else args.repeat, args.theta_repeats)
         label = grid.name + (f" ({note})" if note else "")
         lines += table_rows(label, f"{grid.width}x{grid.height}", rows, names)
         print(f"done {label}", file=sys.stderr)
     if args.large:
         grid = large_map()
-        queries = generated_queries(grid, 20, np.random.default_rng(SEED))
+        queries = generated_queries(grid, args.large_queries, np.random.default_rng(SEED))
         rows = run_map(grid, queries, ("pathfinding A*", "plan"), 1)
         lines += table_rows(grid.name, f"{grid.width}x{grid.height}", rows,
                             ("pathfinding A*", "plan"))
@@ -294,4 +322,4 @@ def main(argv: list[str] | None = None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    main(sys.argv[1:])

@@ -11,6 +11,9 @@ statistics and drawings.
 '4-gon: 0-2'
 """
 
+import sys
+import types
+
 from catalan._version import __version__
 from catalan.bijections import (
     AUTOMORPHISMS,
@@ -43,6 +46,9 @@ from catalan.display.drawing import draw, to_png, to_svg
 from catalan.display.latex import to_latex
 from catalan.errors import (
     ArgumentTypeError,
+    CatalanError,
+    IndexOutOfRange,
+    InvalidArgument,
     InvalidObject,
     InvalidSeed,
     TooLarge,
@@ -59,10 +65,21 @@ from catalan.facade import (
     unregister_family,
 )
 from catalan.families import (
+    AreaSequence,
+    Avoiding123Permutation,
+    Avoiding132Permutation,
+    Avoiding213Permutation,
+    Avoiding312Permutation,
+    Avoiding321Permutation,
     AvoidingPermutation,
     BinaryTree,
     CatalanObject,
     DyckPath,
+    InvalidAvoiding123Permutation,
+    InvalidAvoiding132Permutation,
+    InvalidAvoiding213Permutation,
+    InvalidAvoiding312Permutation,
+    InvalidAvoiding321Permutation,
     InvalidAvoidingPermutation,
     InvalidBinaryTree,
     InvalidDyckPath,
@@ -70,16 +87,27 @@ from catalan.families import (
     InvalidLukasiewiczWord,
     InvalidNoncrossingMatching,
     InvalidNoncrossingPartition,
+    InvalidNonnestingMatching,
+    InvalidNonnestingPartition,
+    InvalidOrderedForest,
     InvalidOrderedTree,
+    InvalidParallelogramPolyomino,
     InvalidParentheses,
+    InvalidSegnerBracketing,
     InvalidTriangulation,
     InvalidYoungTableau,
     LatticePath,
     LukasiewiczWord,
     NoncrossingMatching,
     NoncrossingPartition,
+    NonnestingMatching,
+    NonnestingPartition,
+    OrderedForest,
     OrderedTree,
+    ParallelogramPolyomino,
     Parentheses,
+    PatternAvoidingPermutation,
+    SegnerBracketing,
     Triangulation,
     YoungTableau,
 )
@@ -127,7 +155,9 @@ from catalan.statistics import (
     narayana_polynomial,
     q_catalan,
     qt_catalan,
+    register_statistic,
     statistic,
+    unregister_statistic,
 )
 
 __all__ = [
@@ -144,11 +174,14 @@ __all__ = [
     "AvoidingPermutation",
     "Bijection",
     "BinaryTree",
+    "CatalanError",
     "CatalanObject",
     "DistributionTooCostly",
     "DyckPath",
     "IdentifyReport",
+    "IndexOutOfRange",
     "InvalidAreaSequence",
+    "InvalidArgument",
     "InvalidAvoidingPermutation",
     "InvalidBinaryTree",
     "InvalidDyckPath",
@@ -225,6 +258,7 @@ __all__ = [
     "register_bijection",
     "register_family",
     "register_lattice",
+    "register_statistic",
     "route",
     "sample",
     "sample_array",
@@ -248,6 +282,64 @@ __all__ = [
     "unregister_bijection",
     "unregister_family",
     "unregister_lattice",
+    "unregister_statistic",
     "verify",
     "zeta_map",
 ]
+
+__all__ += [  # issue 22: the new families
+    "AreaSequence",
+    "Avoiding123Permutation",
+    "Avoiding132Permutation",
+    "Avoiding213Permutation",
+    "Avoiding312Permutation",
+    "Avoiding321Permutation",
+    "InvalidAvoiding123Permutation",
+    "InvalidAvoiding132Permutation",
+    "InvalidAvoiding213Permutation",
+    "InvalidAvoiding312Permutation",
+    "InvalidAvoiding321Permutation",
+    "InvalidNonnestingMatching",
+    "InvalidNonnestingPartition",
+    "InvalidOrderedForest",
+    "InvalidParallelogramPolyomino",
+    "InvalidSegnerBracketing",
+    "NonnestingMatching",
+    "NonnestingPartition",
+    "OrderedForest",
+    "ParallelogramPolyomino",
+    "PatternAvoidingPermutation",
+    "SegnerBracketing",
+]
+
+# Installed plug-ins (entry-point group "catalan.families") load once catalan is whole, the first
+# time the families are listed or a name is missed (catalan.plugins).
+FAMILIES.enable_entry_points()
+
+# The module paths that moved in 0.2.0, as attributes (``catalan.ranking``): importing the old path
+# warns and gives the new module (:mod:`catalan._moved`).
+_MOVED_MODULES = frozenset({"arrays", "biased_sampler", "drawing", "gray", "latex", "layout",
+                            "paper_sampler", "ranking", "registry", "sampling"})
+
+
+def __getattr__(name: str) -> object:
+    if name in _MOVED_MODULES:
+        import importlib
+
+        return importlib.import_module(f"catalan.{name}")
+    msg = f"module 'catalan' has no attribute {name!r}"
+    raise AttributeError(msg)
+
+
+class _Package(types.ModuleType):
+    """catalan's module type: ``import catalan.ascii_art`` (the deprecated module path) must not
+    replace the function :func:`catalan.ascii_art` with the module, as the import system does
+    for a submodule it loads."""
+
+    def __setattr__(self, name: str, value: object) -> None:
+        if name == "ascii_art" and isinstance(value, types.ModuleType):
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package

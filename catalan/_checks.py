@@ -9,13 +9,15 @@ from collections.abc import Callable, Iterable, Mapping
 from collections.abc import Set as AbstractSet
 from typing import Any, TypeVar
 
-from catalan.errors import ArgumentTypeError, InvalidSeed, WrongFamily
+from catalan.errors import ArgumentTypeError, InvalidArgument, InvalidSeed, WrongFamily
 
 __all__ = [
     "MAX_TOKEN_DIGITS",
     "check_index_arg",
     "check_optional_size",
     "check_size",
+    "checked_rng",
+    "checked_seed",
     "expects",
     "is_integer",
     "is_natural_token",
@@ -183,16 +185,16 @@ def check_size(value: object, name: str = "n") -> int:
     >>> check_size(-1)
     Traceback (most recent call last):
     ...
-    ValueError: n must be a non-negative integer, got -1
+    catalan.errors.InvalidArgument: n must be a non-negative integer, got -1
     >>> check_size(2.0, "k")
     Traceback (most recent call last):
     ...
-    TypeError: k must be an integer, got 2.0 of type float
+    catalan.errors.ArgumentTypeError: k must be an integer, got 2.0 of type float
     """
     result = check_index_arg(value, name)
     if result < 0:
         msg = f"{name} must be a non-negative integer, got {result}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     return result
 
 
@@ -200,12 +202,12 @@ def check_index_arg(value: object, name: str) -> int:
     """Return ``value`` as an ``int`` (any sign), refusing booleans and non-integers."""
     if isinstance(value, bool):
         msg = f"{name} must be an integer, got {value!r} of type bool"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     try:
         return operator.index(value)  # type: ignore[arg-type]
     except TypeError:
         msg = f"{name} must be an integer, got {value!r} of type {type(value).__name__}"
-        raise TypeError(msg) from None
+        raise ArgumentTypeError(msg) from None
 
 
 def check_optional_size(value: object, name: str = "size") -> int | None:

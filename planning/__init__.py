@@ -11,7 +11,7 @@ programming, ten swarm optimizers behind one ask/tell interface, and the study r
 (True, 72.97)
 """
 
-from catalan._version import __version__
+from catalan import __version__
 from planning.errors import (
     InvalidCell,
     InvalidLeg,
@@ -26,6 +26,7 @@ from planning.lattice.encodings import ENCODINGS, Encoding
 from planning.lattice.exact import count_paths, optimal_path, sample_feasible
 from planning.lattice.frame import Frame
 from planning.lattice.objective import PathObjective
+from planning.lattice.reachable import ReachableTable, reachable_table, sample_reachable
 from planning.lattice.sampler import PathBatch, PathResult, sample_paths
 from planning.maps.drawing import draw_map
 from planning.maps.files import Scenario, check_scenario_sizes, read_scenarios, scenario_at
@@ -56,6 +57,7 @@ from planning.optimizers import (
 
 # Planning and studies
 from planning.planner import PlanResult, plan
+from planning.queries import plan_many
 from planning.routes.legs import Leg
 from planning.routes.route import RouteObjective, pull_string
 
@@ -96,6 +98,7 @@ __all__ = [
     "PathOptionError",
     "PathResult",
     "PlanResult",
+    "ReachableTable",
     "RouteObjective",
     "SaDE",
     "Scenario",
@@ -118,11 +121,14 @@ __all__ = [
     "minimize_many",
     "optimal_path",
     "plan",
+    "plan_many",
     "pull_string",
+    "reachable_table",
     "read_scenarios",
     "register_optimizer",
     "sample_feasible",
     "sample_paths",
+    "sample_reachable",
     "scenario_at",
     "shortest_grid_path",
     "unregister_optimizer",

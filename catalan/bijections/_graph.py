@@ -10,14 +10,15 @@ cheapest chain of default bijections (Dijkstra on ``cost``) or follows a named r
 from __future__ import annotations
 
 import inspect
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from itertools import pairwise
-from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
+from catalan.errors import ArgumentTypeError, CatalanError, InvalidArgument
 from catalan.families import FAMILIES, CatalanObject, family_class
 from catalan.families._registry import add_unregister_guard
+from catalan.plugins import Registry
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -38,11 +39,11 @@ __all__ = [
 ]
 
 
-class UnknownBijection(ValueError):
+class UnknownBijection(CatalanError, ValueError):
     """A bijection name that is not registered in :data:`BIJECTIONS`."""
 
 
-class InvalidRoute(ValueError):
+class InvalidRoute(CatalanError, ValueError):
     """A ``via`` route of :func:`convert` that is not a path of the bijection graph."""
 
 
@@ -106,10 +107,9 @@ class Bijection:
                          self.cost, self.convention, self.reference, self.default)
 
 
-_BIJECTIONS: dict[str, Bijection] = {}
-
 #: Read-only mapping from each bijection name to its :class:`Bijection`, in registration order.
-BIJECTIONS: Mapping[str, Bijection] = MappingProxyType(_BIJECTIONS)
+BIJECTIONS: Registry[Bijection] = Registry("bijection", unknown=UnknownBijection)
+_BIJECTIONS = BIJECTIONS.entries  # the live table, read by the graph code below
 
 _GRAPH: list[Any] = [None]  # the cached DiGraph, rebuilt after each registration
 _ROUTES: dict[tuple[str, str], tuple[Callable[[Any], Any], ...]] = {}
@@ -137,15 +137,15 @@ def register_bijection(bijection: Bijection) -> Bijection:
     """
     if not isinstance(bijection, Bijection):
         msg = f"register_bijection expects a Bijection, got {type(bijection).__name__}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     if bijection.name in _BIJECTIONS:
         msg = f"the bijection name {bijection.name!r} is already registered"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     for end in (bijection.source, bijection.target):
         family_class(end)  # raises UnknownFamily, listing the families
     if bijection.source == bijection.target:
         msg = f"bijection {bijection.name!r} maps {bijection.source!r} to itself; the graph has no loops"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     if bijection.default:
         pair = {bijection.source, bijection.target}
         for other in _BIJECTIONS.values():
@@ -153,8 +153,8 @@ def register_bijection(bijection: Bijection) -> Bijection:
                 msg = (f"{other.name!r} is already the default bijection between "
                        f"{bijection.source!r} and {bijection.target!r}; register "
                        f"{bijection.name!r} with default=False")
-                raise ValueError(msg)
-    _BIJECTIONS[bijection.name] = bijection
+                raise InvalidArgument(msg)
+    BIJECTIONS.register(bijection.name, bijection)
     _invalidate()
     return bijection
 
@@ -171,22 +171,14 @@ def unregister_bijection(name: str) -> Bijection:
     ValueError
         For a built-in bijection.
     """
-    bijection = get_bijection(name)
-    if name in _BUILTIN:
-        msg = f"{name!r} is a built-in bijection and cannot be unregistered"
-        raise ValueError(msg)
-    del _BIJECTIONS[name]
+    bijection = BIJECTIONS.unregister(name)
     _invalidate()
     return bijection
 
 
-_BUILTIN: frozenset[str] = frozenset()
-
-
 def freeze_builtin_bijections() -> None:
     """Record the bijections registered so far as built in (called once, by :mod:`catalan.bijections`)."""
-    global _BUILTIN
-    _BUILTIN = frozenset(_BIJECTIONS)
+    BIJECTIONS.freeze_builtins()
 
 
 def _users(family: str) -> str | None:
@@ -209,11 +201,7 @@ def get_bijection(name: str) -> Bijection:
     UnknownBijection
         If no bijection has that name (the message lists them).
     """
-    try:
-        return _BIJECTIONS[name]
-    except KeyError:
-        msg = f"unknown bijection {name!r}; choose one of {', '.join(sorted(_BIJECTIONS))}"
-        raise UnknownBijection(msg) from None
+    return BIJECTIONS.lookup(name)
 
 
 def _graph() -> nx.DiGraph:
@@ -429,7 +417,7 @@ def convert(obj: CatalanObject, to: str | type[CatalanObject],
             return obj
     if not isinstance(obj, CatalanObject) or type(obj) not in FAMILIES.values():
         msg = f"convert expects an object of a registered family, got {type(obj).__name__}: {obj!r}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     src = obj.family
     dst = family_class(to).family
     if via is None:

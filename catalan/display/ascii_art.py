@@ -12,7 +12,9 @@ from collections.abc import Callable
 from typing import Any
 
 from catalan.display.layout import tree_layout
+from catalan.errors import ArgumentTypeError
 from catalan.families import (
+    AreaSequence,
     AvoidingPermutation,
     BinaryTree,
     CatalanObject,
@@ -20,12 +22,18 @@ from catalan.families import (
     LatticePath,
     NoncrossingMatching,
     NoncrossingPartition,
+    NonnestingMatching,
+    NonnestingPartition,
+    OrderedForest,
     OrderedTree,
+    ParallelogramPolyomino,
     Parentheses,
+    SegnerBracketing,
     Triangulation,
     YoungTableau,
 )
 from catalan.families._base import set_renderer
+from catalan.families.patterns import PATTERN_CLASSES
 from catalan.limits import check_fits
 
 __all__ = ["ascii_art", "mountain", "register_ascii_art"]
@@ -70,7 +78,7 @@ def ascii_art(obj: CatalanObject) -> str:
     """
     if not isinstance(obj, CatalanObject):
         msg = f"ascii_art expects a family object, got {type(obj).__name__}: {obj!r}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     func = _ART.get(type(obj))
     if func is None:
         return mountain(obj._dyck_word())
@@ -219,32 +227,28 @@ def _parentheses(obj: Parentheses) -> str:
     return f"{mountain(obj._dyck_word())}\n{obj.text}" if obj.text else "."
 
 
-def _blocks_art(blocks: tuple[tuple[int, ...], ...], m: int) -> str:
+def _blocks_art(blocks: tuple[tuple[int, ...], ...], m: int, *, nested: bool = True) -> str:
     """Elements 1..m on the bottom line; each block of two or more elements is a bar above its
-    elements, blocks nested inside it drawn lower (noncrossing, so bars never cross)."""
+    elements, blocks nested inside it drawn lower (noncrossing, so bars never cross). With
+    ``nested=False`` (blocks that may cross), each bar takes the lowest row free over its span."""
     if not m:
         return "."
     width = len(str(m)) + 1
     col = [0] + [(k - 1) * width for k in range(1, m + 1)]
-    big = sorted((b for b in blocks if len(b) > 1), key=lambda b: b[-1] - b[0])
-    # A block's level is one more than the highest level of the blocks under it. The spans of
-    # noncrossing blocks are nested or disjoint, so one pass with a stack finds them: O(m).
-    found: dict[tuple[int, ...], int] = {}
-    stack: list[list[Any]] = []
-
-    def close() -> None:
-        b, inner = stack.pop()
-        found[b] = 1 + inner
-        if stack:
-            stack[-1][1] = max(stack[-1][1], found[b])
-
-    for b in sorted(big, key=lambda b: (b[0], -b[-1])):
-        while stack and stack[-1][0][-1] < b[0]:
-            close()
-        stack.append([b, 0])
-    while stack:
-        close()
-    level = {b: found[b] for b in big}  # inner blocks are shorter, so they come first
+    level: dict[tuple[int, ...], int] = {}
+    if nested:
+        big = sorted((b for b in blocks if len(b) > 1), key=lambda b: b[-1] - b[0])
+        for b in big:  # inner blocks are shorter, so they come first
+            inner = [level[c] for c in level if b[0] < c[0] and c[-1] < b[-1]]
+            level[b] = 1 + max(inner, default=0)
+    else:
+        ends: list[int] = []  # the last element covered on each row so far
+        for b in sorted(b for b in blocks if len(b) > 1):
+            row = next((r for r, e in enumerate(ends) if e < b[0]), len(ends))
+            if row == len(ends):
+                ends.append(0)
+            ends[row] = b[-1]
+            level[b] = row + 1
     top = max(level.values(), default=0)
     check_art(top + 1, col[m] + width, "a noncrossing picture")
     rows = [[" "] * (col[m] + width) for _ in range(top + 1)]
@@ -279,3 +283,46 @@ def _triangulation(obj: Triangulation) -> str:
 
 
 set_renderer("ascii", ascii_art)
+
+
+# The pattern classes of catalan.families.patterns are pictured as the 231 class is.
+for _cls in PATTERN_CLASSES:
+    register_ascii_art(_cls)(_permutation)
+
+
+@register_ascii_art(OrderedForest)
+def _forest(obj: OrderedForest) -> str:
+    return _tree_art(*tree_layout(obj))
+
+
+@register_ascii_art(AreaSequence)
+def _area_sequence(obj: AreaSequence) -> str:
+    return _lattice(LatticePath._from_dyck_word(obj._dyck_word()))
+
+
+@register_ascii_art(SegnerBracketing)
+def _bracketing(obj: SegnerBracketing) -> str:
+    # the full binary tree (a node per bracket pair, a leaf per letter) above the text
+    return f"{_tree_art(*tree_layout(obj))}\n{obj}"
+
+
+@register_ascii_art(NonnestingPartition)
+def _nonnesting_partition(obj: NonnestingPartition) -> str:
+    return _blocks_art(obj.blocks, obj.size, nested=False)
+
+
+@register_ascii_art(NonnestingMatching)
+def _nonnesting_matching(obj: NonnestingMatching) -> str:
+    return _blocks_art(obj.arcs, 2 * obj.size, nested=False)
+
+
+@register_ascii_art(ParallelogramPolyomino)
+def _polyomino(obj: ParallelogramPolyomino) -> str:
+    # "#" per cell, the top row first.
+    if not obj.columns:
+        return "."
+    rows = [[" "] * obj.width for _ in range(obj.height)]
+    for i, (b, t) in enumerate(obj.columns):
+        for y in range(b, t + 1):
+            rows[obj.height - 1 - y][i] = "#"
+    return _join(rows)

@@ -19,8 +19,10 @@ import re
 from collections.abc import Callable
 from typing import Any
 
-from catalan.display.layout import polygon_points, tree_layout
+from catalan.display.layout import north_east_points, polygon_points, tree_layout
+from catalan.errors import ArgumentTypeError
 from catalan.families import (
+    AreaSequence,
     AvoidingPermutation,
     BinaryTree,
     CatalanObject,
@@ -29,11 +31,17 @@ from catalan.families import (
     LukasiewiczWord,
     NoncrossingMatching,
     NoncrossingPartition,
+    NonnestingMatching,
+    NonnestingPartition,
+    OrderedForest,
     OrderedTree,
+    ParallelogramPolyomino,
+    SegnerBracketing,
     Triangulation,
     YoungTableau,
 )
 from catalan.families._base import set_renderer
+from catalan.families.patterns import PATTERN_CLASSES
 
 __all__ = ["register_latex", "to_latex"]
 
@@ -83,7 +91,7 @@ def to_latex(obj: CatalanObject, *, document: bool = False) -> str:
     """
     if not isinstance(obj, CatalanObject):
         msg = f"to_latex expects a family object, got {type(obj).__name__}: {obj!r}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     func = _TIKZ.get(type(obj))
     lines = func(obj) if func is not None else _mountain(obj._dyck_word())
     body = "\n".join([f"\\begin{{tikzpicture}}[scale={_num(_fit_scale(lines))}]",
@@ -167,10 +175,11 @@ def _lukasiewicz(obj: LukasiewiczWord) -> list[str]:
     return _grid_path(points, obj.size)
 
 
-def _tree(obj: OrderedTree | BinaryTree) -> list[str]:
+def _tree(obj: OrderedTree | BinaryTree | OrderedForest) -> list[str]:
     xs, depth, parent = tree_layout(obj)
     if not xs:
-        return ["\\node at (0,0) {empty tree};"]
+        return ["\\node at (0,0) {empty forest};" if isinstance(obj, OrderedForest)
+                else "\\node at (0,0) {empty tree};"]
     lines = [f"\\draw[gray] {_pt(xs[p], -depth[p])} -- {_pt(xs[v], -depth[v])};"
              for v, p in enumerate(parent) if p >= 0]
     lines += [f"\\fill[{_COLOR}] {_pt(x, -d)} circle (4pt);" for x, d in zip(xs, depth)]
@@ -251,3 +260,31 @@ def _tableau(obj: YoungTableau) -> list[str]:
 
 
 set_renderer("latex", to_latex)
+
+
+# The pattern classes of catalan.families.patterns are pictured as the 231 class is.
+for _cls in PATTERN_CLASSES:
+    register_latex(_cls)(_permutation)
+register_latex(OrderedForest)(_tree)
+
+
+@register_latex(AreaSequence)
+def _area_sequence(obj: AreaSequence) -> list[str]:
+    return _grid_path(north_east_points(obj._dyck_word()), obj.size)
+
+
+# A bracketing is drawn as its full binary tree: a node per bracket pair, a leaf per letter.
+register_latex(SegnerBracketing)(_tree)
+
+
+# The nonnesting families are pictured as the noncrossing ones: blocks on a circle, arcs on a line.
+register_latex(NonnestingPartition)(_partition)
+register_latex(NonnestingMatching)(_matching)
+
+
+@register_latex(ParallelogramPolyomino)
+def _polyomino(obj: ParallelogramPolyomino) -> list[str]:
+    if not obj.columns:
+        return ["\\node at (0,0) {empty polyomino};"]
+    return [f"\\filldraw[fill={_COLOR}!30, draw={_COLOR}] {_pt(i, y)} rectangle {_pt(i + 1, y + 1)};"
+            for i, (b, t) in enumerate(obj.columns) for y in range(b, t + 1)]

@@ -15,12 +15,21 @@ from catalan.families._registry import (
     register_family,
     unregister_family,
 )
+from catalan.families.area import AreaSequence, InvalidAreaSequence
 from catalan.families.binary_tree import BinaryTree, InvalidBinaryTree
+from catalan.families.bracketing import InvalidSegnerBracketing, SegnerBracketing
+from catalan.families.forest import InvalidOrderedForest, OrderedForest
 from catalan.families.noncrossing import (
     InvalidNoncrossingMatching,
     InvalidNoncrossingPartition,
     NoncrossingMatching,
     NoncrossingPartition,
+)
+from catalan.families.nonnesting import (
+    InvalidNonnestingMatching,
+    InvalidNonnestingPartition,
+    NonnestingMatching,
+    NonnestingPartition,
 )
 from catalan.families.ordered_tree import (
     InvalidLukasiewiczWord,
@@ -28,7 +37,21 @@ from catalan.families.ordered_tree import (
     LukasiewiczWord,
     OrderedTree,
 )
+from catalan.families.patterns import (
+    Avoiding123Permutation,
+    Avoiding132Permutation,
+    Avoiding213Permutation,
+    Avoiding312Permutation,
+    Avoiding321Permutation,
+    InvalidAvoiding123Permutation,
+    InvalidAvoiding132Permutation,
+    InvalidAvoiding213Permutation,
+    InvalidAvoiding312Permutation,
+    InvalidAvoiding321Permutation,
+    PatternAvoidingPermutation,
+)
 from catalan.families.permutation import AvoidingPermutation, InvalidAvoidingPermutation
+from catalan.families.polyomino import InvalidParallelogramPolyomino, ParallelogramPolyomino
 from catalan.families.tableau import InvalidYoungTableau, YoungTableau
 from catalan.families.triangulation import InvalidTriangulation, Triangulation
 from catalan.families.words import (
@@ -42,10 +65,22 @@ from catalan.families.words import (
 
 __all__ = [
     "FAMILIES",
+    "AreaSequence",
+    "Avoiding123Permutation",
+    "Avoiding132Permutation",
+    "Avoiding213Permutation",
+    "Avoiding312Permutation",
+    "Avoiding321Permutation",
     "AvoidingPermutation",
     "BinaryTree",
     "CatalanObject",
     "DyckPath",
+    "InvalidAreaSequence",
+    "InvalidAvoiding123Permutation",
+    "InvalidAvoiding132Permutation",
+    "InvalidAvoiding213Permutation",
+    "InvalidAvoiding312Permutation",
+    "InvalidAvoiding321Permutation",
     "InvalidAvoidingPermutation",
     "InvalidBinaryTree",
     "InvalidDyckPath",
@@ -53,16 +88,27 @@ __all__ = [
     "InvalidLukasiewiczWord",
     "InvalidNoncrossingMatching",
     "InvalidNoncrossingPartition",
+    "InvalidNonnestingMatching",
+    "InvalidNonnestingPartition",
+    "InvalidOrderedForest",
     "InvalidOrderedTree",
+    "InvalidParallelogramPolyomino",
     "InvalidParentheses",
+    "InvalidSegnerBracketing",
     "InvalidTriangulation",
     "InvalidYoungTableau",
     "LatticePath",
     "LukasiewiczWord",
     "NoncrossingMatching",
     "NoncrossingPartition",
+    "NonnestingMatching",
+    "NonnestingPartition",
+    "OrderedForest",
     "OrderedTree",
+    "ParallelogramPolyomino",
     "Parentheses",
+    "PatternAvoidingPermutation",
+    "SegnerBracketing",
     "Triangulation",
     "YoungTableau",
     "family_class",
@@ -72,7 +118,9 @@ __all__ = [
 
 for _cls in (DyckPath, Parentheses, LatticePath, OrderedTree, BinaryTree, Triangulation,
              LukasiewiczWord, NoncrossingPartition, NoncrossingMatching, AvoidingPermutation,
-             YoungTableau):
+             YoungTableau, Avoiding123Permutation, Avoiding132Permutation, Avoiding213Permutation,
+             Avoiding312Permutation, Avoiding321Permutation, OrderedForest, AreaSequence,
+             SegnerBracketing, NonnestingPartition, NonnestingMatching, ParallelogramPolyomino):
     register_family(_cls)
 del _cls
 freeze_builtin_families()

@@ -12,18 +12,21 @@ live in :mod:`~catalan.statistics.dyck` (Dyck paths, parentheses, lattice paths)
 :mod:`~catalan.statistics.identify` recognises a user's statistic.
 """
 
-from catalan.statistics import dyck, partitions, permutations, trees
+from catalan.statistics import dyck, partitions, patterns, permutations, sequences, trees
 from catalan.statistics.base import (
     STATISTICS,
     InvalidStatisticValue,
     Statistic,
     UnknownStatistic,
+    freeze_builtin_statistics,
     register_statistic,
     statistic,
+    unregister_statistic,
 )
 from catalan.statistics.carried import CARRIED, RELATIONS, Carried, Relation, carried_from
 from catalan.statistics.distributions import (
     ENUMERATION_LIMIT,
+    Q_CATALAN_KINDS,
     VARIABLES,
     DistributionTooCostly,
     distribution,
@@ -40,6 +43,7 @@ __all__ = [
     "CARRIED",
     "ENUMERATION_LIMIT",
     "IDENTIFY_MAX_N",
+    "Q_CATALAN_KINDS",
     "RELATIONS",
     "STATISTICS",
     "VARIABLES",
@@ -60,10 +64,15 @@ __all__ = [
     "joint_distribution",
     "narayana_polynomial",
     "partitions",
+    "patterns",
     "permutations",
     "q_catalan",
     "qt_catalan",
     "register_statistic",
+    "sequences",
     "statistic",
     "trees",
+    "unregister_statistic",
 ]
+
+freeze_builtin_statistics()

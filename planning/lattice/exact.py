@@ -17,7 +17,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import check_size, checked_rng
+from catalan._checks import checked_rng
+from catalan.checks import check_size
 from catalan.limits import check_fits
 from planning._checks import check_choice
 from planning.lattice.frame import COLLISIONS, Frame, check_query, path_class_arg

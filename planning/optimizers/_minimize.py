@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from planning._checks import brief_repr, check_count
-from planning.errors import InvalidBounds, InvalidOption
+from planning.errors import InvalidBounds, InvalidOption, UnknownMethod
 from planning.optimizers._base import Optimizer
 from planning.optimizers._registry import get_optimizer
 from planning.optimizers._result import OptimizeResult
@@ -22,6 +22,10 @@ __all__ = ["DEFAULT_MAXITER", "minimize", "minimize_many"]
 def _check_front_end(method: str | type[Optimizer], budget: Any) -> type[Optimizer]:
     """The optimizer class, after checking that the run has a budget (else it never ends)."""
     cls = get_optimizer(method)
+    if getattr(cls, "samples_paths", False):
+        msg = (f"method {cls.name!r} is a study baseline that samples paths (no parameters "
+               f"to optimise); use it in planning.Study")
+        raise UnknownMethod(msg)
     if budget is None:
         msg = ("budget is None: minimize runs until the budget is used, so it needs an integer "
                ">= 1 (an Optimizer without budget is for ask/tell loops that stop themselves)")

@@ -45,7 +45,10 @@ def _family_functions() -> list[tuple[str, typing.Callable, tuple[type, ...]]]:
     return found
 
 
-FUNCTIONS = _family_functions()
+#: Maps taking a base class several families share (checked there by isinstance of the base).
+SHARED_BASE = {"catalan.bijections.patterns.permutation_to_dyck_path",
+               "catalan.statistics.patterns.permutation_left_to_right_minima"}
+FUNCTIONS = [f for f in _family_functions() if f[0] not in SHARED_BASE]
 OBJECTS = {name: catalan.unrank(name, 3, 1) for name in catalan.FAMILIES}
 
 

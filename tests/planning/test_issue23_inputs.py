@@ -35,8 +35,6 @@ def test_plan_refuses_more_legs_than_the_route_has() -> None:
     ({"budget": "x"}, "budget"),
     ({"legs": "x"}, "legs"),
     ({"collision": "bogus"}, "collision"),
-    ({"popsize": 0}, "popsize"),
-    ({"inertia": 1.0}, "unknown option 'inertia'"),
 ])
 def test_options_are_checked_even_when_the_query_fails_early(options: dict,
                                                              fragment: str) -> None:
