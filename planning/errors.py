@@ -6,8 +6,8 @@ malformed file :class:`MapFormatError`, a scenario that does not fit its map
 query option (:class:`PathOptionError`), a bad optimizer method, option or bounds
 (:class:`OptimizerError` and its subclasses), a bad study configuration or store
 (:class:`StudyError` and its subclasses). Misuse of the ask/tell protocol is an
-:class:`AskTellError`. The modules that raise them re-export them under their old names
-(``planning.maps.grid.MapError``, ``planning.optimizers.errors.InvalidOption``, ...).
+:class:`AskTellError`. The old import paths ``planning.optimizers.errors`` and
+``planning.study.errors`` still give them, with a :class:`DeprecationWarning`, until 0.3.0.
 """
 
 from __future__ import annotations

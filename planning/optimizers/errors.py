@@ -1,18 +1,5 @@
-"""The exceptions of :mod:`planning.optimizers` (defined in :mod:`planning.errors`).
+"""Deprecated old path of the optimizer errors, now in :mod:`planning.errors` (removed in 0.3.0)."""
 
-Bad input is a :class:`ValueError` subclass per concern (an unknown method, an unknown or bad
-option, bad bounds, a bad budget or population size); misuse of the ask/tell protocol is an
-:class:`AskTellError`. This module keeps the old import path.
-"""
+from planning._moved import moved
 
-from __future__ import annotations
-
-from planning.errors import (
-    AskTellError,
-    InvalidBounds,
-    InvalidOption,
-    OptimizerError,
-    UnknownMethod,
-)
-
-__all__ = ["AskTellError", "InvalidBounds", "InvalidOption", "OptimizerError", "UnknownMethod"]
+__getattr__ = moved(__name__, "planning.errors")

@@ -3,7 +3,7 @@
 See the docs page "Reproducing the paper" and :class:`Study`.
 """
 
-from planning.study.errors import ConfigMismatch, StoreError, StudyError
+from planning.errors import ConfigMismatch, StoreError, StudyError
 from planning.study.report import success_table, summary_table, write_report
 from planning.study.study import CellResult, Study, StudyResult, load_study
 

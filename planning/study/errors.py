@@ -1,7 +1,5 @@
-"""The errors of :mod:`planning.study` (defined in :mod:`planning.errors`; old import path)."""
+"""Deprecated old path of the study errors, now in :mod:`planning.errors` (removed in 0.3.0)."""
 
-from __future__ import annotations
+from planning._moved import moved
 
-from planning.errors import ConfigMismatch, StoreError, StudyError
-
-__all__ = ["ConfigMismatch", "StoreError", "StudyError"]
+__getattr__ = moved(__name__, "planning.errors")

@@ -1,12 +1,5 @@
-"""The objective of many runs at once (old import path of :class:`planning.lattice.objective.BatchObjective`).
+"""Deprecated old path of :class:`planning.lattice.objective.BatchObjective` (removed in 0.3.0)."""
 
-:class:`BatchObjective` holds ``K`` *slots* (one per (method, run) of a study task) and evaluates
-them in one vectorised call; it is the engine of :class:`planning.PathObjective`, which is its
-one-slot case. It lives in :mod:`planning.lattice.objective`; this module keeps the old import path.
-"""
+from planning._moved import moved
 
-from __future__ import annotations
-
-from planning.lattice.objective import BatchObjective
-
-__all__ = ["BatchObjective"]
+__getattr__ = moved(__name__, "planning.lattice.objective")

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from planning import GridMap, PathObjective, benchmark_maps, plan
+from planning.lattice.objective import BatchObjective
 from planning.study import Study, StudyError
-from planning.study.evaluate import BatchObjective
 from planning.study.runner import compress_history, expand_history
 from planning.study.seeding import cell_seed, name_key, pair_seed
 
