@@ -124,7 +124,7 @@ def _names(values: list[str] | None) -> list[str] | None:
 
 
 def _parser() -> _Parser:
-    from planning.lattice.frame import COLLISIONS
+    from planning.lattice.collision import COLLISIONS
     from planning.optimizers import OPTIMIZERS
 
     parser = _Parser(prog="catalan-plan", description="Obstacle-avoiding lattice paths tuned "

@@ -24,10 +24,12 @@ import numpy as np
 
 from planning._checks import brief_repr, check_choice
 from planning.errors import InvalidBounds, PathOptionError
+from planning.lattice.collision import COLLISIONS
 from planning.lattice.exact import optimal_path
-from planning.lattice.frame import COLLISIONS, check_query, path_class_arg
 from planning.lattice.objective import PathObjective
+from planning.lattice.path_class import path_class_arg
 from planning.lattice.sampler import PathResult
+from planning.maps.grid import check_query
 from planning.optimizers import get_optimizer, minimize
 from planning.routes.legs import Leg
 from planning.routes.route import RouteObjective, route_waypoints

@@ -22,7 +22,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import planning
-from planning.lattice.frame import swept_extents
+from planning.lattice.collision import swept_extents
 
 t = np.array([3, 0, 2, 1, 0, 1, 0, 0])
 heights = np.concatenate([[0], np.cumsum(t[:-1])])
@@ -34,7 +34,7 @@ grid = planning.GridMap.from_array(blocked)
 
 
 def occupied(model):
-    """The cells a model checks, from planning.lattice.frame.swept_extents."""
+    """The cells a model checks, from planning.lattice.collision.swept_extents."""
     cells = {(0, 0)}
     rise = np.diff(heights)
     e0, e1 = swept_extents(rise, model)
@@ -46,7 +46,7 @@ def occupied(model):
 
 
 fig, axes = plt.subplots(1, 3, figsize=(13, 4.6))
-for ax, model in zip(axes, planning.lattice.frame.COLLISIONS):
+for ax, model in zip(axes, planning.lattice.collision.COLLISIONS):
     cells = occupied(model)
     hits = [c for c in cells if not grid.is_free(*c)]
     planning.draw_map(grid, nodes, ax=ax, alpha=1.0, color="black", cells=cells,

@@ -19,8 +19,11 @@ import numpy as np
 
 from catalan._checks import check_size
 from planning._checks import check_choice
-from planning.lattice.frame import COLLISIONS, SIDES, Frame, check_query, path_class_arg
+from planning.lattice.collision import COLLISIONS
+from planning.lattice.frame import Frame
+from planning.lattice.path_class import SIDES, path_class_arg
 from planning.lattice.sampler import PathResult, cached_frame
+from planning.maps.grid import check_query
 
 if TYPE_CHECKING:
     from planning.maps.grid import GridMap

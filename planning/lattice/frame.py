@@ -1,4 +1,4 @@
-r"""The geometry shared by the path sampler and the exact solvers: frames, families, swept cells.
+r"""The frame shared by the path sampler and the exact solvers: a map seen from start to goal.
 
 **Frame.** Paths run from the start cell to the goal cell. A :class:`Frame` crops the map to the
 box spanned by start and goal, reflects it so that the goal is up-right of the start (other
@@ -12,114 +12,23 @@ when :math:`s_{a+1} > 0`. For an ``N x N`` map with the default corners this is 
 word :math:`t_1..t_N` of issue 5: :math:`P_x = (x, t_1 + \dots + t_x)` and, above the diagonal,
 :math:`t_N = 0`.
 
-**Families.** ``"diagonal"`` (the paper): every node lies weakly on the ``side`` of the straight
-line from start to goal, :math:`a Y_x \ge b x` in the frame. For a square frame the climbs are
-then exactly the Lukasiewicz words of ``N = a + 1`` nodes (:math:`C_{N-1}` paths); for an
-``a x b`` frame they are the rational ballot paths (:math:`\binom{a+b}{a}/(a+b)` of them when
-``gcd(a, b) = 1``). ``"monotone"``: every sequence of climbs, i.e. every weak composition of
-``b`` into the ``a + 1`` columns (:math:`\binom{a+b}{a}` paths, all monotone lattice paths).
-``side`` then only chooses whether columns (``"above"``) or rows (``"below"``) carry the climbs.
-
-**Collision models** for the segment from :math:`P_{x-1} = (x-1, y_0)` to :math:`P_x = (x, y_1)`,
-rise :math:`h = y_1 - y_0`; each model checks the run of rows :math:`[y_0, y_0 + e_0]` in column
-``x - 1`` and :math:`[y_1 - e_1, y_1]` in column ``x`` (:func:`swept_extents`):
-
-- ``"node"`` (Algorithm 1 of the paper): only the node :math:`P_x` (:math:`e_1 = 0`, and
-  :math:`e_0 = -1`: nothing in column ``x - 1``);
-- ``"staircase"`` (the lattice path, up first): :math:`e_0 = h`, :math:`e_1 = 0`;
-- ``"segment"`` (every cell whose *closed* unit square, centred on the cell's integer
-  coordinates, meets the segment; no corner cutting): :math:`e_0 = e_1 = \lfloor (h+1)/2 \rfloor`.
-  The segment is in column ``x - 1`` for the first half of its run, where it rises
-  :math:`h/2`, touching rows up to :math:`\lfloor y_0 + h/2 + 1/2 \rfloor`; symmetrically in
-  column ``x``. A diagonal step thus also needs its two side neighbours free.
-
-The final vertical climb checks column ``a`` rows :math:`[Y_a, b]` under ``"staircase"`` and
-``"segment"``; under ``"node"`` only the goal, which is free by construction.
+The path classes are in :mod:`planning.lattice.path_class`, the collision models (which cells a
+segment sweeps) in :mod:`planning.lattice.collision`.
 """
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 
-from planning._checks import cell_problem, check_choice, check_free_cell, parse_cell
-from planning.errors import PathOptionError
+from planning._checks import check_choice, check_free_cell
+from planning.lattice.collision import swept_extents
+from planning.lattice.path_class import SIDES, path_class_arg
 from planning.maps.grid import GridMap, check_grid
 
-__all__ = [
-    "COLLISIONS",
-    "FAMILIES",
-    "PATH_CLASSES",
-    "SIDES",
-    "Frame",
-    "PathOptionError",
-    "check_query",
-    "path_class_arg",
-    "swept_extents",
-]
-
-COLLISIONS = ("node", "staircase", "segment")
-SIDES = ("above", "below")
-#: The path classes: ``"diagonal"`` (the paper: the nodes stay on one side of the diagonal) and
-#: ``"monotone"`` (every monotone lattice path); see the module docstring.
-PATH_CLASSES = ("diagonal", "monotone")
-#: Old name of :data:`PATH_CLASSES` (kept for older code; "family" means a Catalan family in
-#: :mod:`catalan`).
-FAMILIES = PATH_CLASSES
-
-
-#: Old name of :func:`planning._checks.check_choice`, kept for code written against it.
-_choose = check_choice
-
-
-def path_class_arg(path_class: str | None = None, family: str | None = None) -> str:
-    """The path class given as ``path_class`` or by its old keyword ``family`` (default diagonal).
-
-    Every function that takes ``path_class=`` also takes ``family=``, its old name.
-
-    Raises
-    ------
-    PathOptionError
-        For an unknown class, or two different values under both names.
-
-    Examples
-    --------
-    >>> path_class_arg(), path_class_arg("monotone"), path_class_arg(family="monotone")
-    ('diagonal', 'monotone', 'monotone')
-    """
-    if path_class is not None and family is not None and path_class != family:
-        msg = f"path_class={path_class!r} and its old name family={family!r} disagree; give one"
-        raise PathOptionError(msg)
-    value = path_class if path_class is not None else family
-    return check_choice("path class", "diagonal" if value is None else value, PATH_CLASSES)
-
-
-def swept_extents(rise: np.ndarray, collision: str) -> tuple[np.ndarray, np.ndarray]:
-    """The extents ``(e0, e1)`` of the row runs a segment of rise ``h`` sweeps (module docstring).
-
-    Examples
-    --------
-    >>> h = np.arange(5)
-    >>> [e.tolist() for e in swept_extents(h, "segment")]
-    [[0, 1, 1, 2, 2], [0, 1, 1, 2, 2]]
-    >>> [e.tolist() for e in swept_extents(h, "staircase")]
-    [[0, 1, 2, 3, 4], [0, 0, 0, 0, 0]]
-    >>> [e.tolist() for e in swept_extents(h, "node")]
-    [[-1, -1, -1, -1, -1], [0, 0, 0, 0, 0]]
-    """
-    rise = np.asarray(rise)
-    if collision == "segment":
-        e = (rise + 1) // 2
-        return e, e
-    zero = np.zeros_like(rise)
-    if collision == "staircase":
-        return rise, zero
-    if collision == "node":
-        return zero - 1, zero  # -1: nothing to check in column x - 1
-    check_choice("collision model", collision, COLLISIONS)
-    raise AssertionError  # pragma: no cover
+__all__ = ["Frame", "free_runs"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -138,7 +47,7 @@ class Frame:
     start, goal : tuple of int
         The map cells.
     side, path_class : str
-        ``path_class`` is also readable as ``family`` (its old name).
+        ``path_class`` is also readable as ``family`` (its old name, deprecated).
     up_free, down_free : ndarray of int, shape (a + 1, b + 1)
         ``up_free[x, y]``: number of consecutive free cells from ``(x, y)`` upwards (0 if
         blocked); ``down_free`` downwards. A run of rows ``[lo, hi]`` of column ``x`` is free iff
@@ -202,7 +111,7 @@ class Frame:
         box = np.ascontiguousarray(box)
         box.setflags(write=False)
         b, a = box.shape[0] - 1, box.shape[1] - 1
-        up, down = _free_runs(box)
+        up, down = free_runs(box)
         return cls(box, a, b, start, goal, side, path_class, up, down)
 
     @property
@@ -217,7 +126,9 @@ class Frame:
 
     @property
     def family(self) -> str:
-        """Old name of :attr:`path_class`."""
+        """Deprecated old name of :attr:`path_class` (removed in 0.3.0)."""
+        warnings.warn("Frame.family is deprecated: read Frame.path_class (family is removed in "
+                      "0.3.0)", DeprecationWarning, stacklevel=2)
         return self.path_class
 
     @property
@@ -330,38 +241,18 @@ class Frame:
         return self.up_free[self.a, y] > self.b - y
 
 
-def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
-                                                               tuple[int, int], str | None]:
-    """Parse ``start`` and ``goal`` (default: the map's query); say why they cannot be used.
+def free_runs(blocked: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(up, down)`` free-run lengths of a ``[y, x]`` occupancy array, indexed ``[x, y]``.
 
-    Returns ``(start, goal, problem)``; ``problem`` is None, or a sentence saying which cell is
-    outside the map or blocked (a normal outcome, reported as ``feasible=False``).
-
-    Raises
-    ------
-    PathOptionError
-        If a cell is not a pair of integers (bad syntax is an error, not an outcome).
-    MapTypeError
-        If ``grid`` is not a :class:`~planning.GridMap`.
+    ``up[x, y]``: consecutive free cells from ``(x, y)`` upwards (0 if blocked); ``down``
+    downwards (see :class:`Frame`).
 
     Examples
     --------
-    >>> from planning.maps.grid import GridMap
-    >>> grid = GridMap.from_text("..\\n#.")
-    >>> check_query(grid, None, None)
-    ((0, 0), (1, 1), 'start (0, 0) is a blocked cell')
-    >>> check_query(grid, (1, 0), (0, 1))
-    ((1, 0), (0, 1), None)
+    >>> up, down = free_runs(np.array([[False, True], [False, False]]))
+    >>> up.tolist(), down.tolist()
+    ([[2, 1], [0, 1]], [[1, 2], [0, 1]])
     """
-    check_grid(grid)
-    s = grid.start if start is None else parse_cell("start", start, PathOptionError)
-    g = grid.goal if goal is None else parse_cell("goal", goal, PathOptionError)
-    problem = cell_problem("start", s, grid.blocked) or cell_problem("goal", g, grid.blocked)
-    return s, g, problem
-
-
-def _free_runs(blocked: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``(up, down)`` free-run lengths, indexed ``[x, y]`` (see :class:`Frame`)."""
     free = ~blocked.T  # [x, y]
     cols, rows = free.shape
     up = np.zeros((cols, rows), dtype=np.int64)

@@ -35,8 +35,10 @@ import numpy as np
 from catalan.biased_sampler import check_alpha, check_offset
 from planning._checks import check_choice, check_count
 from planning.errors import PathOptionError
+from planning.lattice.collision import COLLISIONS
 from planning.lattice.encodings import check_encoding
-from planning.lattice.frame import COLLISIONS, Frame, path_class_arg
+from planning.lattice.frame import Frame
+from planning.lattice.path_class import path_class_arg
 from planning.lattice.sampler import PathResult, cached_frame, sample_and_check
 
 if TYPE_CHECKING:
@@ -446,7 +448,7 @@ class PathObjective:
         encoding: str = "paper",
     ) -> None:
         self.engine = BatchObjective(grid, [rng], side=side, collision=collision,
-                                     path_class=path_class, family=family, random=random,
+                                     path_class=path_class_arg(path_class, family), random=random,
                                      n_samples=n_samples, start=start, goal=goal,
                                      penalty=penalty, offset=offset, encoding=encoding)
 

@@ -45,7 +45,9 @@ import numpy as np
 from catalan._checks import check_size
 from catalan.biased_sampler import check_alpha, check_offset, climb_block, factor_table
 from planning._checks import check_choice
-from planning.lattice.frame import COLLISIONS, Frame, path_class_arg
+from planning.lattice.collision import COLLISIONS
+from planning.lattice.frame import Frame
+from planning.lattice.path_class import path_class_arg
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike

@@ -25,9 +25,9 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 
-from planning._checks import brief_repr, check_free_cell
+from planning._checks import brief_repr, cell_problem, check_free_cell
 from planning._checks import parse_cell as parse_cell  # re-export (old import path)
-from planning.errors import InvalidCell, MapError, MapFormatError, MapTypeError
+from planning.errors import InvalidCell, MapError, MapFormatError, MapTypeError, PathOptionError
 from planning.maps.files import (
     format_movingai,
     format_text,
@@ -43,7 +43,7 @@ if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
 __all__ = ["GridMap", "InvalidCell", "MapError", "MapFormatError", "cached_per_map", "check_grid",
-           "query_cells"]
+           "check_query", "query_cells"]
 
 
 def _validate_blocked(array: ArrayLike) -> np.ndarray:
@@ -537,3 +537,32 @@ def cached_per_map(
         return of_contents(blocked.shape, blocked.tobytes())
 
     return cached
+
+
+def check_query(grid: GridMap, start: Any, goal: Any) -> tuple[tuple[int, int],
+                                                               tuple[int, int], str | None]:
+    """Parse ``start`` and ``goal`` (default: the map's query); say why they cannot be used.
+
+    Returns ``(start, goal, problem)``; ``problem`` is None, or a sentence saying which cell is
+    outside the map or blocked (a normal outcome, reported as ``feasible=False``).
+
+    Raises
+    ------
+    PathOptionError
+        If a cell is not a pair of integers (bad syntax is an error, not an outcome).
+    MapTypeError
+        If ``grid`` is not a :class:`~planning.GridMap`.
+
+    Examples
+    --------
+    >>> grid = GridMap.from_text("..\\n#.")
+    >>> check_query(grid, None, None)
+    ((0, 0), (1, 1), 'start (0, 0) is a blocked cell')
+    >>> check_query(grid, (1, 0), (0, 1))
+    ((1, 0), (0, 1), None)
+    """
+    check_grid(grid)
+    s = grid.start if start is None else parse_cell("start", start, PathOptionError)
+    g = grid.goal if goal is None else parse_cell("goal", goal, PathOptionError)
+    problem = cell_problem("start", s, grid.blocked) or cell_problem("goal", g, grid.blocked)
+    return s, g, problem

@@ -28,7 +28,7 @@ inverts it. For a square leg (``a = b``) nothing is padded: the paper's bijectio
 
 **Collisions** are checked with the cells' free runs in the four directions of the whole map
 (:func:`free_runs`): a segment from ``P`` to ``Q`` under the model's swept extents
-``(e0, e1)`` (:func:`planning.lattice.frame.swept_extents`) is free when the run from ``P`` towards
+``(e0, e1)`` (:func:`planning.lattice.collision.swept_extents`) is free when the run from ``P`` towards
 the leg's goal along the major axis is longer than ``e0`` and the run from ``Q`` backwards is
 longer than ``e1``: the cells of :meth:`planning.Frame.transition_free`, without building a
 frame per leg. Cost: O(1) per segment.
@@ -45,7 +45,7 @@ import numpy as np
 from catalan import OrderedTree
 from planning._checks import parse_cell
 from planning.errors import InvalidLeg
-from planning.lattice.frame import swept_extents
+from planning.lattice.collision import swept_extents
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike

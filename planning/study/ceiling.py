@@ -97,7 +97,7 @@ def sampler_ceiling(
         while left > 0:
             size = min(left, _CHUNK)
             batch = sample_paths(grid, float(alpha), size=size, rng=gen, side=side,
-                                 collision=collision, family=family, offset=offset)
+                                 collision=collision, path_class=family, offset=offset)
             if batch.feasible.any():
                 shortest = float(batch.lengths[batch.feasible].min())
                 if shortest < best:

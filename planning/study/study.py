@@ -37,9 +37,10 @@ from planning.errors import (
     StoreWarning,
     StudyError,
 )
+from planning.lattice.collision import COLLISIONS
 from planning.lattice.encodings import ENCODINGS
-from planning.lattice.frame import COLLISIONS, SIDES, path_class_arg
 from planning.lattice.objective import PENALTIES, RANDOM_MODES
+from planning.lattice.path_class import SIDES, path_class_arg
 from planning.lattice.sampler import PathResult, cached_frame
 from planning.maps.files import check_scenario_sizes, read_scenarios
 from planning.maps.grid import GridMap
@@ -414,8 +415,9 @@ class Study:
                                                     name=entry["name"], source=str(path))
         config = {**_SAMPLER_DEFAULTS, **config}  # older manifests: the defaults
         keys = ("runs", "budget", "seed", "popsize", "bounds", "preset", "collision", "side",
-                "family", "random", "n_samples", "options", *_SAMPLER_DEFAULTS)
-        study = cls(maps, config["methods"], **{k: config[k] for k in keys})
+                "random", "n_samples", "options", *_SAMPLER_DEFAULTS)
+        study = cls(maps, config["methods"], path_class=config["family"],
+                    **{k: config[k] for k in keys})
         _compare(study.config, config, folder)
         return study
 

@@ -15,7 +15,8 @@ MOVED = {
     "planning.astar": "planning.search.grid_paths",
     "planning.sight": "planning.search.sight",
     "planning.anyangle": "planning.search.anyangle",
-    "planning.geometry": "planning.lattice.frame",
+    "planning.geometry": ("planning.lattice.frame", "planning.lattice.collision",
+                          "planning.lattice.path_class"),
     "planning.paths": "planning.lattice.sampler",
     "planning.encodings": "planning.lattice.encodings",
     "planning.exact": "planning.lattice.exact",
@@ -34,10 +35,28 @@ def _public(module_name: str) -> list[str]:
 
 
 @pytest.mark.parametrize("old, new", sorted(MOVED.items()))
-def test_old_path_warns_and_forwards(old: str, new: str) -> None:
+def test_old_path_warns_and_forwards(old: str, new: str | tuple[str, ...]) -> None:
+    shim = importlib.import_module(old)  # importing alone does not warn
+    for part in (new,) if isinstance(new, str) else new:
+        _check_forwarded(shim, old, part)
+
+
+def test_old_geometry_keeps_its_query_check_and_families() -> None:
+    import planning.geometry as old
+    from planning.lattice.path_class import PATH_CLASSES
+    from planning.maps.grid import check_query
+    with pytest.warns(DeprecationWarning, match="planning.maps.grid"):
+        assert old.check_query is check_query
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        assert old.FAMILIES is PATH_CLASSES
+    assert {w.category for w in caught} == {DeprecationWarning}
+    assert any("FAMILIES is deprecated" in str(w.message) for w in caught)
+
+
+def _check_forwarded(shim, old: str, new: str) -> None:
     names = _public(new)
     assert names, new
-    shim = importlib.import_module(old)  # importing alone does not warn
     for name in names:
         with pytest.warns(DeprecationWarning, match=rf"{old} is deprecated: import {name} "
                           rf"from {new} \({old} is removed in 0\.3\.0\)"):

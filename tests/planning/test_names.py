@@ -28,12 +28,18 @@ def test_climbs_keep_the_paper_name_as_an_alias() -> None:
 def test_path_class_keeps_family_as_an_alias() -> None:
     grid = planning.benchmark_maps()["map03"]
     new = planning.optimal_path(grid, path_class="monotone")
-    old = planning.optimal_path(grid, family="monotone")
-    assert new == old and planning.lattice.frame.FAMILIES is planning.lattice.frame.PATH_CLASSES
-    frame = planning.Frame.of(grid, family="monotone")
-    assert frame.path_class == frame.family == "monotone"
+    with pytest.warns(DeprecationWarning, match="family= is deprecated"):
+        old = planning.optimal_path(grid, family="monotone")
+    assert new == old
+    with pytest.warns(DeprecationWarning, match="FAMILIES is deprecated"):
+        assert planning.lattice.path_class.FAMILIES is planning.lattice.path_class.PATH_CLASSES
+    with pytest.warns(DeprecationWarning, match="family= is deprecated"):
+        frame = planning.Frame.of(grid, family="monotone")
+    with pytest.warns(DeprecationWarning, match="Frame.family is deprecated"):
+        assert frame.path_class == frame.family == "monotone"
     a = planning.sample_paths(grid, 1.0, size=5, rng=2, path_class="monotone")
-    b = planning.sample_paths(grid, 1.0, size=5, rng=2, family="monotone")
+    with pytest.warns(DeprecationWarning, match="family= is deprecated"):
+        b = planning.sample_paths(grid, 1.0, size=5, rng=2, family="monotone")
     assert np.array_equal(a.climbs, b.climbs)
     with pytest.raises(planning.PathOptionError, match="disagree"):
         planning.sample_paths(grid, 1.0, size=5, path_class="monotone", family="diagonal")

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from catalan import sample_lukasiewicz
 from planning import GridMap, PathOptionError, sample_paths
-from planning.lattice.frame import swept_extents
+from planning.lattice.collision import swept_extents
 
 _spec = importlib.util.spec_from_file_location("_pathref", Path(__file__).parents[1].joinpath("_pathref.py"))
 ref = importlib.util.module_from_spec(_spec)
