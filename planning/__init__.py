@@ -12,21 +12,28 @@ programming, ten swarm optimizers behind one ask/tell interface, and the study r
 """
 
 from catalan._version import __version__
+
+# Errors (every one a PlanningError)
 from planning.errors import (
     InvalidCell,
     InvalidLeg,
     MapError,
     MapFormatError,
+    OptionNotApplicable,
     PathOptionError,
+    PlanningError,
     ScenarioError,
 )
 
-# Sampled paths, the objective and the exact baselines
+# Lattice paths: the specification, sampler, objective and exact baselines
 from planning.lattice.encodings import ENCODINGS, Encoding
 from planning.lattice.exact import count_paths, optimal_path, sample_feasible
 from planning.lattice.frame import Frame
 from planning.lattice.objective import PathObjective
 from planning.lattice.sampler import PathBatch, PathResult, sample_paths
+from planning.lattice.spec import PathSpec
+
+# Maps, files and drawing
 from planning.maps.drawing import draw_map
 from planning.maps.files import Scenario, check_scenario_sizes, read_scenarios, scenario_at
 from planning.maps.grid import GridMap
@@ -54,12 +61,12 @@ from planning.optimizers import (
     unregister_optimizer,
 )
 
-# Planning and studies
+# Planning, routes and studies
 from planning.planner import PlanResult, plan
 from planning.routes.legs import Leg
 from planning.routes.route import RouteObjective, pull_string
 
-# Maps, files and drawing
+# Grid searches
 from planning.search.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
 from planning.search.grid_paths import GridPathResult, shortest_grid_path
 from planning.study import Study, StudyResult, load_study
@@ -89,11 +96,14 @@ __all__ = [
     "MapFormatError",
     "OptimizeResult",
     "Optimizer",
+    "OptionNotApplicable",
     "PathBatch",
     "PathObjective",
     "PathOptionError",
     "PathResult",
+    "PathSpec",
     "PlanResult",
+    "PlanningError",
     "RouteObjective",
     "SaDE",
     "Scenario",

@@ -69,14 +69,20 @@ def _load_map(spec: str) -> Any:
 def _sampler_arguments(parser: argparse.ArgumentParser) -> None:
     """``--penalty``, ``--offset`` and ``--encoding`` (the objective's reading of the paper)."""
     from planning.lattice.encodings import ENCODINGS
-    from planning.lattice.objective import PENALTIES
+    from planning.lattice.spec import PENALTIES
 
-    parser.add_argument("--penalty", default="progress", choices=list(PENALTIES),
+    parser.add_argument("--penalty", choices=list(PENALTIES),
                         help="how a colliding path scores (default progress)")
-    parser.add_argument("--offset", type=int, default=1, choices=[1, 0],
+    parser.add_argument("--offset", type=int, choices=[1, 0],
                         help="sampler index reading: 1 (i-1)/n (default) or 0 i/n (eq. 13)")
-    parser.add_argument("--encoding", default="paper", choices=list(ENCODINGS),
+    parser.add_argument("--encoding", choices=list(ENCODINGS),
                         help="what the optimizer searches (default paper: one alpha)")
+
+
+def _sampler_options(args: argparse.Namespace) -> dict[str, Any]:
+    """The ``--penalty``, ``--offset`` and ``--encoding`` given (the others keep the defaults)."""
+    return {k: getattr(args, k) for k in ("penalty", "offset", "encoding")
+            if getattr(args, k) is not None}
 
 
 _CELL = re.compile(r"^\s*(-?\d+)\s*,\s*(-?\d+)\s*$")
@@ -208,7 +214,7 @@ def _solve(args: argparse.Namespace) -> int:
         res = planning.plan(grid, start=start, goal=goal, method=args.method,
                             budget=args.budget, rng=args.seed, collision=args.collision,
                             legs=legs, references=("grid", "any_angle"), exact=True,
-                            penalty=args.penalty, offset=args.offset, encoding=args.encoding)
+                            **_sampler_options(args))
         solved += res.feasible
         if args.all:
             text = (f"length {res.length:.4f}" if res.feasible else
@@ -279,8 +285,7 @@ def _study(args: argparse.Namespace) -> int:
     maps = None if maps_arg is None else [Path(m) if m.endswith(".scen") else _load_map(m)
                                           for m in maps_arg]
     study = Study(maps, _names(args.methods), runs=args.runs, budget=args.budget,
-                  seed=args.seed, collision=args.collision, penalty=args.penalty,
-                  offset=args.offset, encoding=args.encoding)
+                  seed=args.seed, collision=args.collision, **_sampler_options(args))
     executor, client = None, None
     if args.scheduler:
         try:

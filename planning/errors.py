@@ -25,7 +25,9 @@ __all__ = [
     "MapTypeError",
     "ObjectiveValueError",
     "OptimizerError",
+    "OptionNotApplicable",
     "PathOptionError",
+    "PlanningError",
     "ScenarioError",
     "StoreError",
     "StoreLocked",
@@ -35,8 +37,26 @@ __all__ = [
 ]
 
 
+class PlanningError(Exception):
+    """The root of every exception :mod:`planning` raises (like networkx's ``NetworkXException``).
+
+    Each error also subclasses the matching builtin (:class:`ValueError` for bad input,
+    :class:`TypeError` for a value of the wrong type, :class:`RuntimeError` for a misused
+    protocol), so ``except ValueError`` keeps working.
+
+    Examples
+    --------
+    >>> import planning
+    >>> try:
+    ...     planning.PathObjective(planning.benchmark_maps()["map01"], collision="fuzzy")
+    ... except planning.PlanningError as exc:
+    ...     print(type(exc).__name__, isinstance(exc, ValueError))
+    PathOptionError True
+    """
+
+
 # -- maps and path queries --------------------------------------------------------------------
-class MapError(ValueError):
+class MapError(PlanningError, ValueError):
     """Bad map data: an array that is not a 2-D boolean grid, or a bad start or goal cell.
 
     Examples
@@ -92,8 +112,22 @@ class ScenarioError(MapError):
     """
 
 
-class PathOptionError(ValueError):
+class PathOptionError(PlanningError, ValueError):
     """An unknown side, collision model, path shape or random mode, or a bad path option."""
+
+
+class OptionNotApplicable(PathOptionError):
+    """A path option given to a mode that does not use it (:meth:`planning.PathSpec.check_applies`).
+
+    Examples
+    --------
+    >>> import planning
+    >>> grid = planning.benchmark_maps()["map05"]
+    >>> planning.plan(grid, start=(0, 0), goal=(49, 49), legs=2, encoding="knots")
+    Traceback (most recent call last):
+    ...
+    planning.errors.OptionNotApplicable: encoding='knots' does not apply to a route of legs ...
+    """
 
 
 class InvalidCell(MapError, PathOptionError):
@@ -126,7 +160,7 @@ class InvalidLeg(PathOptionError):
     """
 
 
-class OptimizerError(ValueError):
+class OptimizerError(PlanningError, ValueError):
     """Base class of the bad-input errors of :mod:`planning.optimizers`."""
 
 
@@ -169,7 +203,7 @@ class InvalidBounds(OptimizerError):
     """
 
 
-class ObjectiveValueError(TypeError):
+class ObjectiveValueError(PlanningError, TypeError):
     """An objective that returned something other than a real number (a bool, a str, None, ...).
 
     Examples
@@ -182,7 +216,7 @@ class ObjectiveValueError(TypeError):
     """
 
 
-class AskTellError(RuntimeError):
+class AskTellError(PlanningError, RuntimeError):
     """The ask/tell protocol was not followed (tell without ask, wrong shapes, budget used).
 
     Examples
@@ -196,7 +230,7 @@ class AskTellError(RuntimeError):
 
 
 # -- studies ----------------------------------------------------------------------------------
-class StudyError(ValueError):
+class StudyError(PlanningError, ValueError):
     """A bad study configuration: unknown map or method, bad runs, budget, seed or option.
 
     Examples

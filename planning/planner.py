@@ -22,17 +22,16 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from planning._checks import brief_repr, check_choice
+from planning._checks import brief_repr
 from planning.errors import InvalidBounds, PathOptionError
-from planning.lattice.collision import COLLISIONS
 from planning.lattice.exact import optimal_path
 from planning.lattice.objective import PathObjective
-from planning.lattice.path_class import path_class_arg
 from planning.lattice.sampler import PathResult
+from planning.lattice.spec import PathSpec
 from planning.maps.grid import check_query
 from planning.optimizers import get_optimizer, minimize
 from planning.routes.legs import Leg
-from planning.routes.route import RouteObjective, route_waypoints
+from planning.routes.route import ROUTE_OPTIONS, RouteObjective, route_waypoints
 from planning.search.anyangle import anyangle_reference
 from planning.search.grid_paths import shortest_grid_path
 
@@ -47,6 +46,9 @@ __all__ = [
 #: optimizers searched; on the 20 benchmark maps every collision-free alpha region we measured
 #: starts below 3, and alpha = 10 already hugs the diagonal (what maps 7 and 18 reward).
 ALPHA_BOUNDS = (0.0, 10.0)
+
+#: The keywords of :func:`plan` that are path options (the rest go to the optimizer).
+_PATH_OPTIONS = (*PathSpec.fields(), "family")
 
 
 def check_alpha_bounds(bounds: Any) -> tuple[float, float]:
@@ -221,6 +223,7 @@ def _failed(method: str, goal: tuple[int, int], reason: str) -> PlanResult:
 
 def plan(
     grid: GridMap,
+    spec: PathSpec | None = None,
     *,
     start: tuple[int, int] | None = None,
     goal: tuple[int, int] | None = None,
@@ -230,15 +233,6 @@ def plan(
     popsize: int = 10,
     bounds: tuple[float, float] = ALPHA_BOUNDS,
     preset: str | None = "paper",
-    collision: str = "segment",
-    side: str = "above",
-    path_class: str | None = None,
-    family: str | None = None,
-    random: str = "fresh",
-    n_samples: int = 1,
-    penalty: str = "progress",
-    offset: int = 1,
-    encoding: str = "paper",
     exact: bool | None = None,
     legs: Any = None,
     references: Sequence[str] = (),
@@ -253,6 +247,11 @@ def plan(
     Parameters
     ----------
     grid : GridMap
+    spec : PathSpec, optional
+        What a path is (:class:`planning.PathSpec`): built once from ``spec`` and the path
+        options given as keywords (``start``, ``goal``, ``side``, ``collision``,
+        ``path_class``, ``random``, ``n_samples``, ``penalty``, ``offset``, ``encoding``),
+        which override its fields, then passed down unchanged.
     start, goal : tuple of int, optional
         The query's cells ``(x, y)`` (y up, any relative position); default the map's own
         query (the paper's set-up: corner to corner). A cell outside the map or blocked gives
@@ -272,7 +271,10 @@ def plan(
         Optimizer preset (default ``"paper"``, the paper's settings).
     collision, side, path_class, random, n_samples
         Options of :class:`planning.PathObjective` (defaults: the paper's set-up with the
-        ``"segment"`` collision model); ``family`` is the old name of ``path_class``.
+        ``"segment"`` collision model); ``family`` is the deprecated old name of
+        ``path_class``. A route of legs uses ``collision`` only: any other of these options,
+        and ``penalty``, ``offset`` and ``encoding``, given with ``legs`` other than 1 raise
+        :class:`~planning.errors.OptionNotApplicable` naming them.
     penalty, offset
         Options of :class:`planning.PathObjective` (defaults ``"progress"`` and 1).
     encoding : str, optional
@@ -298,7 +300,8 @@ def plan(
         (:func:`planning.search.anyangle.anyangle_reference`, a visibility graph; a lower bound of
         every path collision free under the ``"segment"`` model).
     **options
-        Options of the optimizer (its class's ``all_defaults()``).
+        The path options above, and the options of the optimizer (its class's
+        ``all_defaults()``).
 
     Returns
     -------
@@ -312,6 +315,8 @@ def plan(
         For ``bounds`` that are not two numbers with ``0 <= low < high < inf``.
     PathOptionError
         For a bad objective option.
+    OptionNotApplicable
+        For a path option that the mode asked for does not use (a route's ``encoding``, ...).
 
     Notes
     -----
@@ -333,28 +338,31 @@ def plan(
     True
     """
     cls = get_optimizer(method)
-    path_class = path_class_arg(path_class, family)
+    path_options = {k: options.pop(k) for k in list(options) if k in _PATH_OPTIONS}
+    given = [k for k, v in path_options.items() if v is not None]
+    spec = PathSpec.of(spec, start=start, goal=goal, **path_options)
     box = check_alpha_bounds(bounds)
     seq = as_seed_sequence(rng)
     if legs is None:
-        legs = 1 if start is None and goal is None else "auto"
+        legs = 1 if spec.start is None and spec.goal is None else "auto"
     paper = type(legs) is int and legs == 1
+    if not paper:
+        spec.check_applies(ROUTE_OPTIONS, "a route of legs",
+                           given=["path_class" if k == "family" else k for k in given])
     if budget is None:
         budget = 1000 if paper else 50
     if exact is None:
         exact = paper
     wanted = _check_references(references)
-    start, goal, problem = check_query(grid, start, goal)
+    start, goal, problem = check_query(grid, spec.start, spec.goal)
     if problem is not None:
         return _failed(cls.name, goal, f"no path: {problem}")
+    spec = spec.replace(start=start, goal=goal)
     if not paper:
-        return _plan_route(grid, start, goal, legs, cls, budget=budget, popsize=popsize,
-                           seq=seq, preset=preset, collision=collision, exact=exact,
-                           references=wanted, options=options)
-    objective = PathObjective(grid, side=side, collision=collision, path_class=path_class,
-                              random=random, n_samples=n_samples, rng=objective_seed(seq),
-                              start=start, goal=goal, penalty=penalty, offset=offset,
-                              encoding=encoding)
+        return _plan_route(grid, spec, legs, cls, budget=budget, popsize=popsize,
+                           seq=seq, preset=preset, exact=exact, references=wanted,
+                           options=options)
+    objective = PathObjective(grid, spec, rng=objective_seed(seq))
     res = minimize(objective, objective.encoding.bounds(box), method=cls, budget=budget,
                    popsize=popsize,
                    rng=seq, vectorized=True, preset=preset, **options)
@@ -362,8 +370,7 @@ def plan(
     if best is None:  # pragma: no cover - minimize evaluates at least once
         msg = "no evaluation was made"
         raise RuntimeError(msg)
-    optimum = (optimal_path(grid, side=side, collision=collision, path_class=path_class,
-                            start=start, goal=goal) if exact else None)
+    optimum = optimal_path(grid, spec) if exact else None
     refs = _references(grid, start, goal, wanted)
     return PlanResult(best, float(objective.best_alpha), float(res.fun), objective.penalty,
                       res.history, optimum, cls.name, int(res.nfev), references=refs,
@@ -406,12 +413,11 @@ def _join(pieces: Sequence[Sequence[tuple[int, int]]]) -> tuple[tuple[int, int],
     return tuple(out)
 
 
-def _plan_route(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], legs: Any,
-                cls: Any, *, budget: int, popsize: int, seq: np.random.SeedSequence,
-                preset: str | None, collision: str, exact: bool, references: Sequence[str],
-                options: dict) -> PlanResult:
-    """:func:`plan` for a route of legs (:mod:`planning.routes.route`)."""
-    collision = check_choice("collision model", collision, COLLISIONS)
+def _plan_route(grid: GridMap, spec: PathSpec, legs: Any, cls: Any, *, budget: int,
+                popsize: int, seq: np.random.SeedSequence, preset: str | None, exact: bool,
+                references: Sequence[str], options: dict) -> PlanResult:
+    """:func:`plan` for a route of legs (:mod:`planning.routes.route`); ``spec`` has its cells."""
+    start, goal, collision = spec.start, spec.goal, spec.collision
     waypoints, walk, reason = route_waypoints(grid, start, goal, legs, collision)
     if waypoints is None:
         refs = {name: math.inf for name in references}
@@ -424,7 +430,8 @@ def _plan_route(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], le
         path = PathResult((), (start,), 0.0, True, "ok", goal)
         return PlanResult(path, math.nan, 0.0, 1.0, np.zeros(1), path if exact else None,
                           cls.name, 1, (leg,), refs)
-    objective = RouteObjective(grid, waypoints, collision=collision, rng=objective_seed(seq))
+    objective = RouteObjective(grid, waypoints, PathSpec(collision=collision),
+                               rng=objective_seed(seq))
     history = objective(objective.seed[None, :])
     if budget > 1:
         res = minimize(objective, objective.bounds, method=cls, budget=budget - 1,

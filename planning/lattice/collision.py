@@ -23,7 +23,7 @@ import numpy as np
 
 from planning._checks import check_choice
 
-__all__ = ["COLLISIONS", "swept_extents"]
+__all__ = ["COLLISIONS", "check_collision", "swept_extents"]
 
 COLLISIONS = ("node", "staircase", "segment")
 
@@ -50,5 +50,25 @@ def swept_extents(rise: np.ndarray, collision: str) -> tuple[np.ndarray, np.ndar
         return rise, zero
     if collision == "node":
         return zero - 1, zero  # -1: nothing to check in column x - 1
-    check_choice("collision model", collision, COLLISIONS)
+    check_collision(collision)
     raise AssertionError  # pragma: no cover
+
+
+def check_collision(name: object) -> str:
+    """The collision model ``name`` if it is one of :data:`COLLISIONS`; the one check of it.
+
+    Raises
+    ------
+    PathOptionError
+        For an unknown model, listing the choices.
+
+    Examples
+    --------
+    >>> check_collision("node")
+    'node'
+    >>> check_collision("fuzzy")
+    Traceback (most recent call last):
+    ...
+    planning.errors.PathOptionError: unknown collision model 'fuzzy'; choose one of 'node', 'staircase', 'segment'
+    """
+    return check_choice("collision model", name, COLLISIONS)

@@ -32,14 +32,11 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan.biased_sampler import check_alpha, check_offset
-from planning._checks import check_choice, check_count
+from catalan.biased_sampler import check_alpha
 from planning.errors import PathOptionError
-from planning.lattice.collision import COLLISIONS
-from planning.lattice.encodings import check_encoding
 from planning.lattice.frame import Frame
-from planning.lattice.path_class import path_class_arg
 from planning.lattice.sampler import PathResult, cached_frame, sample_and_check
+from planning.lattice.spec import PENALTIES, RANDOM_MODES, PathSpec
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -49,12 +46,7 @@ if TYPE_CHECKING:
 __all__ = ["PENALTIES", "RANDOM_MODES", "BatchObjective", "PathObjective", "path_scores",
            "penalty_of"]
 
-#: The random modes of the objective: ``"fresh"`` uniforms per evaluation (the paper) or
-#: ``"common"`` random numbers reused by every evaluation.
-RANDOM_MODES = ("fresh", "common")
-
-#: How a colliding path scores (module docstring): ``"progress"`` (default) or ``"flat"``.
-PENALTIES = ("progress", "flat")
+# RANDOM_MODES and PENALTIES are defined with the specification (planning.lattice.spec).
 
 
 def penalty_of(frame: Frame) -> float:
@@ -127,8 +119,11 @@ class BatchObjective:
     grid : GridMap
     rngs : sequence of SeedSequence, Generator, int or None
         One per slot: the slot's generator is ``default_rng(rngs[k])``.
-    side, collision, path_class, random, n_samples, start, goal, penalty, offset, encoding
-        As in :class:`PathObjective`.
+    spec : PathSpec, optional
+        What a path is (:class:`planning.PathSpec`); default the paper's set-up.
+    **options
+        Options of :class:`~planning.PathSpec` (side, collision, path_class, random,
+        n_samples, start, goal, penalty, offset, encoding), overriding ``spec``'s.
 
     Attributes
     ----------
@@ -169,33 +164,16 @@ class BatchObjective:
     True
     """
 
-    def __init__(
-        self,
-        grid: GridMap,
-        rngs: Sequence[Any],
-        *,
-        side: str = "above",
-        collision: str = "segment",
-        path_class: str | None = None,
-        family: str | None = None,
-        random: str = "fresh",
-        n_samples: int = 1,
-        start: tuple[int, int] | None = None,
-        goal: tuple[int, int] | None = None,
-        penalty: str = "progress",
-        offset: int = 1,
-        encoding: str = "paper",
-    ) -> None:
-        self.collision = check_choice("collision model", collision, COLLISIONS)
-        self.penalty_mode = check_choice("penalty", penalty, PENALTIES)
-        try:
-            self.offset = check_offset(offset)
-        except (TypeError, ValueError) as exc:
-            raise PathOptionError(str(exc)) from None
-        self.encoding = check_encoding(encoding)
-        self.random = check_choice("random mode", random, RANDOM_MODES)
-        self.frame = cached_frame(grid, side, path_class_arg(path_class, family), start, goal)
-        self.n_samples = check_count("n_samples", n_samples, 1, PathOptionError)
+    def __init__(self, grid: GridMap, rngs: Sequence[Any], spec: PathSpec | None = None,
+                 **options: Any) -> None:
+        spec = self.spec = PathSpec.of(spec, **options)
+        self.collision = spec.collision
+        self.penalty_mode = spec.penalty
+        self.offset = spec.offset
+        self.encoding = spec.encoder
+        self.random = spec.random
+        self.frame = cached_frame(grid, spec.side, spec.path_class, spec.start, spec.goal)
+        self.n_samples = spec.n_samples
         self.rows = self.frame.uniforms_per_path
         self.gens = [np.random.default_rng(r) for r in rngs]
         self.common = ([_path_major(g, self.rows, self.n_samples) for g in self.gens]
@@ -361,6 +339,9 @@ class PathObjective:
     Parameters
     ----------
     grid : GridMap
+    spec : PathSpec, optional
+        What a path is (:class:`planning.PathSpec`); the options below, given as keywords,
+        override its fields (default: the paper's set-up).
     side, collision, path_class, start, goal
         As in :func:`planning.sample_paths` (defaults ``"above"``, ``"segment"``,
         ``"diagonal"``, the grid's cells).
@@ -430,29 +411,12 @@ class PathObjective:
     (5, 26.8701, True)
     """
 
-    def __init__(
-        self,
-        grid: GridMap,
-        *,
-        side: str = "above",
-        collision: str = "segment",
-        path_class: str | None = None,
-        family: str | None = None,
-        random: str = "fresh",
-        rng: np.random.Generator | int | None = None,
-        n_samples: int = 1,
-        start: tuple[int, int] | None = None,
-        goal: tuple[int, int] | None = None,
-        penalty: str = "progress",
-        offset: int = 1,
-        encoding: str = "paper",
-    ) -> None:
-        self.engine = BatchObjective(grid, [rng], side=side, collision=collision,
-                                     path_class=path_class_arg(path_class, family), random=random,
-                                     n_samples=n_samples, start=start, goal=goal,
-                                     penalty=penalty, offset=offset, encoding=encoding)
+    def __init__(self, grid: GridMap, spec: PathSpec | None = None, *,
+                 rng: np.random.Generator | int | None = None, **options: Any) -> None:
+        self.engine = BatchObjective(grid, [rng], PathSpec.of(spec, **options))
 
     # The one slot's state, read from the engine.
+    spec = property(lambda self: self.engine.spec)
     collision = property(lambda self: self.engine.collision)
     random = property(lambda self: self.engine.random)
     frame = property(lambda self: self.engine.frame)

@@ -43,11 +43,9 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan._checks import check_size
-from catalan.biased_sampler import check_alpha, check_offset, climb_block, factor_table
-from planning._checks import check_choice
-from planning.lattice.collision import COLLISIONS
+from catalan.biased_sampler import check_alpha, climb_block, factor_table
 from planning.lattice.frame import Frame
-from planning.lattice.path_class import path_class_arg
+from planning.lattice.spec import PathSpec
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -242,24 +240,20 @@ def cached_frame(grid: GridMap, side: str, path_class: str, start: Any, goal: An
         return Frame.of(grid, side=side, path_class=path_class, start=start, goal=goal)
 
 
-#: Old name of :func:`cached_frame`, kept for code written against it.
-_frame = cached_frame
+
+#: The options of :class:`~planning.PathSpec` the sampler uses (the others concern the objective).
+SAMPLER_OPTIONS = ("start", "goal", "side", "path_class", "collision", "offset")
 
 
 def sample_paths(
     grid: GridMap,
     alpha: float | ArrayLike,
+    spec: PathSpec | None = None,
     *,
     size: int,
     rng: np.random.Generator | int | None = None,
-    side: str = "above",
-    collision: str = "segment",
-    path_class: str | None = None,
-    family: str | None = None,
-    start: tuple[int, int] | None = None,
-    goal: tuple[int, int] | None = None,
     stop_at_collision: bool = True,
-    offset: int = 1,
+    **options: Any,
 ) -> PathBatch:
     """Draw ``size`` paths from start to goal with Parque's sampler and check them for collisions.
 
@@ -272,6 +266,9 @@ def sample_paths(
         Number of paths.
     rng : numpy.random.Generator or int or None, optional
         Passed to :func:`numpy.random.default_rng` (module docstring: order of use).
+    spec : PathSpec, optional
+        What a path is (:class:`planning.PathSpec`): the sampler uses its query, side, path
+        class, collision model and offset. The keyword options below override them.
     side : {"above", "below"}, optional
     collision : {"segment", "node", "staircase"}, optional
         ``"node"`` is the paper's Algorithm 1; see :mod:`planning.lattice.frame`.
@@ -329,10 +326,10 @@ def sample_paths(
     >>> batch.climbs[3].tolist()  # alpha = 50 hugs the diagonal and stops in the block
     [1, 1, -1, -1, -1, -1, -1, -1]
     """
-    collision = check_choice("collision model", collision, COLLISIONS)
-    frame = cached_frame(grid, side, path_class_arg(path_class, family), start, goal)
+    spec = PathSpec.for_call("sample_paths", spec, options, SAMPLER_OPTIONS)
+    collision, offset = spec.collision, spec.offset
+    frame = cached_frame(grid, spec.side, spec.path_class, spec.start, spec.goal)
     k = check_size(size, "size")
-    offset = check_offset(offset)
     alphas = check_alpha(alpha)
     try:
         alphas = np.ascontiguousarray(np.broadcast_to(alphas, (k,)))

@@ -34,6 +34,7 @@ import numpy as np
 
 from planning._checks import check_free_cell
 from planning.errors import PathOptionError
+from planning.lattice.spec import PathSpec
 from planning.maps.grid import GridMap
 from planning.routes.legs import Leg, draw_leg_climbs, leg_frames, legs_free
 from planning.search.grid_paths import shortest_grid_path
@@ -45,6 +46,10 @@ __all__ = ["ROUTE_ALPHA_BOUNDS", "RouteObjective", "pull_string", "route_waypoin
 #: of up to about 1000 columns). A log scale, since the end of a leg of ``a`` columns still
 #: wanders for alphas of order ``a``.
 ROUTE_ALPHA_BOUNDS = (0.0, 4.0)
+
+#: The options of :class:`~planning.PathSpec` a route uses (each leg is a monotone path of its
+#: own rectangle; side, class, encoding, penalty, offset and the random mode are the route's own).
+ROUTE_OPTIONS = ("start", "goal", "collision")
 
 
 def leg_alpha(exponent: np.ndarray) -> np.ndarray:
@@ -126,7 +131,11 @@ class RouteObjective:
     grid : GridMap
     waypoints : sequence of (int, int)
         The route's start, inner waypoints and goal (``k + 1`` cells for ``k`` legs).
+    spec : PathSpec, optional
+        What a path is: a route uses only its collision model (and query); any other option
+        set in it raises :class:`~planning.errors.OptionNotApplicable`.
     collision : str, optional
+        Overrides the spec's collision model (default ``"segment"``).
     rng : numpy.random.Generator or int or None, optional
         The common uniforms of the legs are drawn once from it.
 
@@ -157,10 +166,13 @@ class RouteObjective:
     [((0, 0), (3, 0)), ((3, 0), (3, 2))]
     """
 
-    def __init__(self, grid: GridMap, waypoints: Sequence[Cell], *,
-                 collision: str = "segment", rng: Any = None) -> None:
+    def __init__(self, grid: GridMap, waypoints: Sequence[Cell], spec: PathSpec | None = None, *,
+                 collision: str | None = None, rng: Any = None) -> None:
+        spec = PathSpec.of(spec, collision=collision)
+        spec.check_applies(ROUTE_OPTIONS, "a route of legs")
+        self.spec = spec
         self.grid = grid
-        self.collision = collision
+        self.collision = spec.collision
         self.waypoints = np.asarray(waypoints, dtype=np.int64).reshape(-1, 2)
         k = len(self.waypoints) - 1
         if k < 1:

@@ -17,15 +17,30 @@ from typing import Any
 
 import numpy as np
 
-from planning.lattice.encodings import check_encoding
 from planning.lattice.exact import optimal_path
 from planning.lattice.objective import BatchObjective
+from planning.lattice.spec import PathSpec
 from planning.maps.grid import GridMap
 from planning.optimizers import Optimizer, get_optimizer, run_lockstep
 from planning.planner import objective_seed
 from planning.study.seeding import cell_seed, pair_seed
 
-__all__ = ["compress_history", "expand_history", "run_task"]
+__all__ = ["compress_history", "expand_history", "run_task", "study_spec"]
+
+
+def study_spec(config: Mapping[str, Any]) -> PathSpec:
+    """The :class:`PathSpec` a study configuration (:attr:`Study.config`) stores.
+
+    Examples
+    --------
+    >>> from planning.study import Study
+    >>> study_spec(Study(maps=["map03"], methods=["pso"], collision="node").config).collision
+    'node'
+    """
+    return PathSpec(side=config["side"], path_class=config["family"],
+                    collision=config["collision"], encoding=config.get("encoding", "paper"),
+                    penalty=config.get("penalty", "progress"), offset=int(config.get("offset", 1)),
+                    random=config["random"], n_samples=int(config["n_samples"]))
 
 
 def compress_history(history: np.ndarray) -> list[list[float]]:
@@ -86,7 +101,8 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
     [('derand', 0, 50), ('derand', 1, 50)]
     """
     name, runs, seed = grid.name, int(config["runs"]), int(config["seed"])
-    encoding = check_encoding(config.get("encoding", "paper"))
+    spec = study_spec(config)
+    encoding = spec.encoder
     bounds = encoding.bounds(tuple(config["bounds"]))
     options = config.get("options", {})
     optimizers, seeds = [], []
@@ -97,11 +113,7 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
                               rng=pair_seed(seed, name, method), runs=runs,
                               preset=config["preset"], **options.get(method, {})))
         seeds.extend(objective_seed(cell_seed(seed, name, method, r)) for r in range(runs))
-    objective = BatchObjective(grid, seeds, side=config["side"], collision=config["collision"],
-                               path_class=config["family"], random=config["random"],
-                               n_samples=int(config["n_samples"]),
-                               penalty=config.get("penalty", "progress"),
-                               offset=int(config.get("offset", 1)), encoding=encoding.name)
+    objective = BatchObjective(grid, seeds, spec)
     empty = np.empty(0)
 
     def evaluate(active: list[int], asked: list[np.ndarray]) -> list[np.ndarray]:
@@ -120,8 +132,7 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
         return [np.stack(scores[j * runs:(j + 1) * runs]) for j in active]
 
     run_lockstep(optimizers, evaluate)
-    optimum = optimal_path(grid, side=config["side"], collision=config["collision"],
-                           path_class=config["family"])
+    optimum = optimal_path(grid, spec)
     opt_length = float(optimum.length) if optimum.feasible else None
     records = []
     for j, method in enumerate(methods):

@@ -25,7 +25,6 @@ from typing import Any
 import numpy as np
 
 from catalan._version import __version__
-from catalan.biased_sampler import check_offset
 from planning._checks import brief_repr, check_choice, check_count
 from planning.errors import (
     ConfigMismatch,
@@ -37,11 +36,8 @@ from planning.errors import (
     StoreWarning,
     StudyError,
 )
-from planning.lattice.collision import COLLISIONS
-from planning.lattice.encodings import ENCODINGS
-from planning.lattice.objective import PENALTIES, RANDOM_MODES
-from planning.lattice.path_class import SIDES, path_class_arg
 from planning.lattice.sampler import PathResult, cached_frame
+from planning.lattice.spec import PathSpec
 from planning.maps.files import check_scenario_sizes, read_scenarios
 from planning.maps.grid import GridMap
 from planning.maps.paper import benchmark_maps
@@ -126,11 +122,19 @@ def scenario_tasks(path: str | PurePath) -> list[tuple[str, GridMap]]:
     return out
 
 
-def _path_class(path_class: str | None, family: str | None) -> str:
+#: The options of :class:`~planning.PathSpec` a study takes (each map gives its own query).
+STUDY_OPTIONS = ("side", "path_class", "collision", "encoding", "penalty", "offset", "random",
+                 "n_samples")
+
+
+def _study_spec(spec: Any, options: Mapping[str, Any]) -> PathSpec:
+    """The study's :class:`PathSpec` from ``spec`` and the keyword options, or a StudyError."""
     try:
-        return path_class_arg(path_class, family)
+        spec = PathSpec.for_call("Study", spec, options, STUDY_OPTIONS)
+        spec.check_applies(STUDY_OPTIONS, "a study (each map gives its own start and goal)")
     except PathOptionError as exc:
         raise StudyError(str(exc)) from None
+    return spec
 
 
 def _resolve_methods(methods: list[Any]) -> dict[str, type[Optimizer]]:
@@ -252,11 +256,14 @@ class Study:
         The search box of alpha, default :data:`planning.planner.ALPHA_BOUNDS`.
     preset : str or None, optional
         Optimizer preset, default ``"paper"``.
+    spec : PathSpec, optional
+        What a path is in every cell (:class:`planning.PathSpec`, without start and goal:
+        each map gives its query); the options below, given as keywords, override its fields.
     collision, side, path_class, random, n_samples
         Objective options (:class:`planning.PathObjective`); defaults ``"segment"``,
-        ``"above"``, ``"diagonal"``, ``"fresh"`` (the paper's), 1. ``family`` is the old name
-        of ``path_class`` (the configuration stores it under its old key ``"family"``, so
-        stored studies stay readable).
+        ``"above"``, ``"diagonal"``, ``"fresh"`` (the paper's), 1. ``family`` is the
+        deprecated old name of ``path_class`` (the configuration stores it under its old key
+        ``"family"``, so stored studies stay readable).
     penalty : {"progress", "flat"}, optional
         How a colliding path scores (:data:`planning.lattice.objective.PENALTIES`); default
         ``"progress"``.
@@ -295,16 +302,9 @@ class Study:
         popsize: int = 10,
         bounds: tuple[float, float] = ALPHA_BOUNDS,
         preset: str | None = "paper",
-        collision: str = "segment",
-        side: str = "above",
-        path_class: str | None = None,
-        family: str | None = None,
-        random: str = "fresh",
-        n_samples: int = 1,
         options: Mapping[str, Mapping[str, Any]] | None = None,
-        penalty: str = "progress",
-        offset: int = 1,
-        encoding: str = "paper",
+        spec: PathSpec | None = None,
+        **path_options: Any,
     ) -> None:
         self._maps = _resolve_maps(maps)
         if isinstance(methods, str):
@@ -319,6 +319,7 @@ class Study:
             msg = f"unknown preset {preset!r}; choose one of {', '.join(PRESETS)} or None"
             raise StudyError(msg)
         options = _check_options(options)
+        spec = _study_spec(spec, path_options)
         for m in options:
             if m not in methods:
                 msg = f"options given for {m!r}, which is not among the methods {methods}"
@@ -334,15 +335,15 @@ class Study:
             "popsize": _positive("popsize", popsize),
             "bounds": [lo, hi],
             "preset": preset,
-            "collision": _choice("collision model", collision, COLLISIONS),
-            "side": _choice("side", side, SIDES),
-            "family": _path_class(path_class, family),
-            "random": _choice("random mode", random, RANDOM_MODES),
-            "n_samples": _positive("n_samples", n_samples),
+            "collision": spec.collision,
+            "side": spec.side,
+            "family": spec.path_class,
+            "random": spec.random,
+            "n_samples": spec.n_samples,
             "options": options,
-            "penalty": _choice("penalty", penalty, PENALTIES),
-            "offset": _offset(offset),
-            "encoding": _choice("encoding", encoding, tuple(ENCODINGS)),
+            "penalty": spec.penalty,
+            "offset": spec.offset,
+            "encoding": spec.encoding,
         }
         for m, cls in classes.items():  # let each optimizer validate its options now
             try:
@@ -352,12 +353,18 @@ class Study:
                 raise StudyError(str(exc)) from None
         self._config = config
         self._classes = classes
+        self._spec = spec
 
     # -- configuration -------------------------------------------------------------------------
     @property
     def config(self) -> Mapping[str, Any]:
         """The full configuration as JSON-ready data (stored in ``manifest.json``)."""
         return MappingProxyType(self._config)
+
+    @property
+    def spec(self) -> PathSpec:
+        """What a path is in every cell (:class:`planning.PathSpec`; the maps give the queries)."""
+        return self._spec
 
     @property
     def maps(self) -> Mapping[str, GridMap]:
@@ -553,13 +560,6 @@ class Study:
         if bad:
             _set_aside(folder, bad, done)
         return done
-
-
-def _offset(offset: Any) -> int:
-    try:
-        return check_offset(offset)
-    except (TypeError, ValueError) as exc:
-        raise StudyError(str(exc)) from None
 
 
 #: Configuration keys added with their defaults: a manifest without them is read as these.

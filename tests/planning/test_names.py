@@ -31,8 +31,9 @@ def test_path_class_keeps_family_as_an_alias() -> None:
     with pytest.warns(DeprecationWarning, match="family= is deprecated"):
         old = planning.optimal_path(grid, family="monotone")
     assert new == old
+    path_class = importlib.import_module("planning.lattice.path_class")
     with pytest.warns(DeprecationWarning, match="FAMILIES is deprecated"):
-        assert planning.lattice.path_class.FAMILIES is planning.lattice.path_class.PATH_CLASSES
+        assert path_class.FAMILIES is path_class.PATH_CLASSES
     with pytest.warns(DeprecationWarning, match="family= is deprecated"):
         frame = planning.Frame.of(grid, family="monotone")
     with pytest.warns(DeprecationWarning, match="Frame.family is deprecated"):
