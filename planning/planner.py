@@ -225,14 +225,9 @@ def plan(
     grid: GridMap,
     spec: PathSpec | None = None,
     *,
-    start: tuple[int, int] | None = None,
-    goal: tuple[int, int] | None = None,
     method: str = "sade",
     budget: int | None = None,
     rng: Any = None,
-    popsize: int = 10,
-    bounds: tuple[float, float] = ALPHA_BOUNDS,
-    preset: str | None = "paper",
     exact: bool | None = None,
     legs: Any = None,
     references: Sequence[str] = (),
@@ -264,11 +259,12 @@ def plan(
     rng : int, SeedSequence, Generator or None, optional
         The seed (module docstring: how it is split between optimizer and objective).
     popsize : int, optional
-        Population size (default 10, the paper's).
+        Population size (default 10, the paper's); a keyword of ``**options``.
     bounds : (float, float), optional
-        The search box of alpha (default :data:`ALPHA_BOUNDS`).
+        The search box of alpha (default :data:`ALPHA_BOUNDS`); a keyword of ``**options``.
     preset : str or None, optional
-        Optimizer preset (default ``"paper"``, the paper's settings).
+        Optimizer preset (default ``"paper"``, the paper's settings); a keyword of
+        ``**options``.
     collision, side, path_class, random, n_samples
         Options of :class:`planning.PathObjective` (defaults: the paper's set-up with the
         ``"segment"`` collision model); ``family`` is the deprecated old name of
@@ -300,8 +296,8 @@ def plan(
         (:func:`planning.search.anyangle.anyangle_reference`, a visibility graph; a lower bound of
         every path collision free under the ``"segment"`` model).
     **options
-        The path options above, and the options of the optimizer (its class's
-        ``all_defaults()``).
+        The path options above (``start``, ``goal``, ``side``, ...), ``popsize``, ``bounds``
+        and ``preset``, and the options of the optimizer (its class's ``all_defaults()``).
 
     Returns
     -------
@@ -339,9 +335,11 @@ def plan(
     """
     cls = get_optimizer(method)
     path_options = {k: options.pop(k) for k in list(options) if k in _PATH_OPTIONS}
-    given = [k for k, v in path_options.items() if v is not None]
-    spec = PathSpec.of(spec, start=start, goal=goal, **path_options)
-    box = check_alpha_bounds(bounds)
+    given = [k for k, v in path_options.items() if v is not None and k not in ("start", "goal")]
+    spec = PathSpec.of(spec, **path_options)
+    popsize = options.pop("popsize", 10)
+    preset = options.pop("preset", "paper")
+    box = check_alpha_bounds(options.pop("bounds", ALPHA_BOUNDS))
     seq = as_seed_sequence(rng)
     if legs is None:
         legs = 1 if spec.start is None and spec.goal is None else "auto"
@@ -359,9 +357,9 @@ def plan(
         return _failed(cls.name, goal, f"no path: {problem}")
     spec = spec.replace(start=start, goal=goal)
     if not paper:
-        return _plan_route(grid, spec, legs, cls, budget=budget, popsize=popsize,
-                           seq=seq, preset=preset, exact=exact, references=wanted,
-                           options=options)
+        run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset,
+               "exact": exact, "references": wanted, "options": options}
+        return _plan_route(grid, spec, legs, cls, run)
     objective = PathObjective(grid, spec, rng=objective_seed(seq))
     res = minimize(objective, objective.encoding.bounds(box), method=cls, budget=budget,
                    popsize=popsize,
@@ -413,11 +411,15 @@ def _join(pieces: Sequence[Sequence[tuple[int, int]]]) -> tuple[tuple[int, int],
     return tuple(out)
 
 
-def _plan_route(grid: GridMap, spec: PathSpec, legs: Any, cls: Any, *, budget: int,
-                popsize: int, seq: np.random.SeedSequence, preset: str | None, exact: bool,
-                references: Sequence[str], options: dict) -> PlanResult:
-    """:func:`plan` for a route of legs (:mod:`planning.routes.route`); ``spec`` has its cells."""
+def _plan_route(grid: GridMap, spec: PathSpec, legs: Any, cls: Any,
+                run: Mapping[str, Any]) -> PlanResult:
+    """:func:`plan` for a route of legs (:mod:`planning.routes.route`); ``spec`` has its cells.
+
+    ``run``: the budget, popsize, seed sequence, preset, exact flag, references and optimizer
+    options of the call."""
     start, goal, collision = spec.start, spec.goal, spec.collision
+    budget, popsize, seq, preset = run["budget"], run["popsize"], run["seq"], run["preset"]
+    exact, references, options = run["exact"], run["references"], run["options"]
     waypoints, walk, reason = route_waypoints(grid, start, goal, legs, collision)
     if waypoints is None:
         refs = {name: math.inf for name in references}

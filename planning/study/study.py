@@ -275,6 +275,8 @@ class Study:
         they existed reads as the defaults.
     options : mapping of str to mapping, optional
         Extra options per method, e.g. ``{"pso": {"constriction": True}}``.
+    **settings
+        ``popsize``, ``bounds``, ``preset`` and the path options above, as keywords.
 
     Raises
     ------
@@ -299,13 +301,14 @@ class Study:
         runs: int = 20,
         budget: int = 1000,
         seed: int = 2026,
-        popsize: int = 10,
-        bounds: tuple[float, float] = ALPHA_BOUNDS,
-        preset: str | None = "paper",
         options: Mapping[str, Mapping[str, Any]] | None = None,
         spec: PathSpec | None = None,
-        **path_options: Any,
+        **settings: Any,
     ) -> None:
+        popsize = settings.pop("popsize", 10)
+        bounds = settings.pop("bounds", ALPHA_BOUNDS)
+        preset = settings.pop("preset", "paper")
+        path_options = settings
         self._maps = _resolve_maps(maps)
         if isinstance(methods, str):
             methods = [methods]
