@@ -22,7 +22,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from catalan.biased_sampler import check_offset
+from catalan.samplers.biased import check_offset
 from planning._checks import check_choice, check_count, parse_cell
 from planning.errors import OptionNotApplicable, PathOptionError
 from planning.lattice.collision import check_collision
@@ -63,7 +63,7 @@ class PathSpec:
     penalty : {"progress", "flat"}, optional
         How a colliding path scores (default ``"progress"``).
     offset : {1, 0}, optional
-        The reading of the sampler's index (:mod:`catalan.biased_sampler`; default 1).
+        The reading of the sampler's index (:mod:`catalan.samplers.biased`; default 1).
     random : {"fresh", "common"}, optional
         Fresh uniforms per evaluation (default, the paper's) or one common block.
     n_samples : int, optional
