@@ -124,9 +124,7 @@ def optimal_path(grid: GridMap, spec: PathSpec | None = None, **options: Any) ->
     'no feasible path: no collision-free path of the diagonal family below the diagonal ...'
     """
     spec = PathSpec.for_call("optimal_path", spec, options, EXACT_OPTIONS)
-    start, goal, problem = check_query(grid, spec.start, spec.goal)
-    if problem is not None:
-        return PathResult((), (), float("inf"), False, f"no feasible path: {problem}", goal)
+    start, goal, _ = check_query(grid, spec.start, spec.goal)
     frame, collision, min_h = _setup(grid, spec, start, goal)
     a, b = frame.a, frame.b
     cost = np.full(b + 1, np.inf)
