@@ -26,7 +26,13 @@ from planning.errors import (
 )
 
 # Lattice paths: the specification, sampler, objective and exact baselines
-from planning.lattice.encodings import ENCODINGS, Encoding
+from planning.lattice.collision import (
+    COLLISIONS,
+    CollisionModel,
+    register_collision,
+    unregister_collision,
+)
+from planning.lattice.encodings import ENCODINGS, Encoding, register_encoding, unregister_encoding
 from planning.lattice.exact import count_paths, optimal_path, sample_feasible
 from planning.lattice.frame import Frame
 from planning.lattice.objective import PathObjective
@@ -73,6 +79,7 @@ from planning.search.grid_paths import GridPathResult, shortest_grid_path
 from planning.study import Study, StudyResult, load_study
 
 __all__ = [
+    "COLLISIONS",
     "DPS",
     "ENCODINGS",
     "OPTIMIZERS",
@@ -84,6 +91,7 @@ __all__ = [
     "AnyAnglePath",
     "AnyAngleResult",
     "CoarseRoute",
+    "CollisionModel",
     "DEBest",
     "DERand",
     "DESim",
@@ -130,10 +138,14 @@ __all__ = [
     "plan",
     "pull_string",
     "read_scenarios",
+    "register_collision",
+    "register_encoding",
     "register_optimizer",
     "sample_feasible",
     "sample_paths",
     "scenario_at",
     "shortest_grid_path",
+    "unregister_collision",
+    "unregister_encoding",
     "unregister_optimizer",
 ]

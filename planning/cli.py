@@ -202,7 +202,7 @@ def _parser() -> _Parser:
 
 def _solve(args: argparse.Namespace) -> int:
     import planning
-    from planning.lattice.frame import check_query
+    from planning.maps.grid import check_query
 
     grid = _load_map(args.map)
     if args.scen is None:

@@ -15,17 +15,152 @@ rise :math:`h = y_1 - y_0`; each model checks the run of rows :math:`[y_0, y_0 +
 
 The final vertical climb checks column ``a`` rows :math:`[Y_a, b]` under ``"staircase"`` and
 ``"segment"``; under ``"node"`` only the goal, which is free by construction.
+
+**More models.** A model is a :class:`CollisionModel`: its ``extents`` function and whether it
+checks the final climb. :func:`register_collision` adds one to :data:`COLLISIONS`; the sampler,
+the objective, the exact solvers, the legs of a route, :func:`~planning.plan` and
+:class:`~planning.Study` then accept its name (docs/tutorials/extending.rst shows one).
 """
 
 from __future__ import annotations
 
+import re
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+
 import numpy as np
 
 from planning._checks import check_choice
+from planning.errors import PathOptionError
 
-__all__ = ["COLLISIONS", "check_collision", "swept_extents"]
+__all__ = ["COLLISIONS", "CollisionModel", "check_collision", "collision_model",
+           "register_collision", "swept_extents", "unregister_collision"]
 
-COLLISIONS = ("node", "staircase", "segment")
+Extents = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
+
+
+@dataclass(frozen=True)
+class CollisionModel:
+    """A collision model: the row runs a segment of rise ``h`` sweeps (module docstring).
+
+    Parameters
+    ----------
+    name : str
+        Its name in :data:`COLLISIONS` (letters, digits, ``_``, ``-``, ``.``).
+    extents : callable
+        ``extents(rise) -> (e0, e1)``: for an integer array of rises ``h >= 0``, two integer
+        arrays of its shape; the segment ``(x-1, y0) -> (x, y0 + h)`` is free when rows
+        ``[y0, y0 + e0]`` of column ``x - 1`` and ``[y1 - e1, y1]`` of column ``x`` are free
+        (``e0 >= -1``: -1 checks nothing in column ``x - 1``; ``e1 >= 0``).
+    final_climb : bool, optional
+        Whether the final vertical climb to the goal is checked (default True).
+    description : str, optional
+
+    Examples
+    --------
+    >>> wide = CollisionModel("wide", lambda h: ((h + 1) // 2 + 1, (h + 1) // 2 + 1))
+    >>> [e.tolist() for e in wide.extents(np.arange(3))]
+    [[1, 2, 2], [1, 2, 2]]
+    """
+
+    name: str
+    extents: Extents
+    final_climb: bool = True
+    description: str = ""
+
+
+def _node(rise: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    zero = np.zeros_like(rise)
+    return zero - 1, zero  # -1: nothing to check in column x - 1
+
+
+def _staircase(rise: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    return rise, np.zeros_like(rise)
+
+
+def _segment(rise: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    e = (rise + 1) // 2
+    return e, e
+
+
+_BUILT_IN = (
+    CollisionModel("node", _node, final_climb=False,
+                   description="the node only (Algorithm 1 of the paper)"),
+    CollisionModel("staircase", _staircase, description="the lattice path, up first"),
+    CollisionModel("segment", _segment, description="every cell the straight segment meets"),
+)
+_MODELS: dict[str, CollisionModel] = {m.name: m for m in _BUILT_IN}
+
+#: The collision models by name (a read-only view: add one with :func:`register_collision`);
+#: iterating gives the names, the paper's three first.
+COLLISIONS: Mapping[str, CollisionModel] = MappingProxyType(_MODELS)
+
+_NAME = re.compile(r"^[A-Za-z0-9_.-]+$")
+
+
+def register_collision(model: CollisionModel) -> CollisionModel:
+    """Add ``model`` to :data:`COLLISIONS`; every function taking ``collision=`` then accepts it.
+
+    The model's extents are tried on the rises 0..7 first.
+
+    Raises
+    ------
+    PathOptionError
+        For a name already registered or not made of letters, digits, ``_``, ``-``, ``.``,
+        or extents that do not return two integer arrays of the rises' shape with
+        ``e0 >= -1`` and ``e1 >= 0``.
+
+    Examples
+    --------
+    >>> wide = CollisionModel("wide", lambda h: ((h + 1) // 2 + 1, (h + 1) // 2 + 1))
+    >>> register_collision(wide) is wide, "wide" in COLLISIONS
+    (True, True)
+    >>> unregister_collision("wide") is wide, "wide" in COLLISIONS
+    (True, False)
+    """
+    if not isinstance(model, CollisionModel):
+        msg = f"register_collision takes a CollisionModel, not {type(model).__name__}"
+        raise PathOptionError(msg)
+    if not isinstance(model.name, str) or not _NAME.match(model.name):
+        msg = f"collision model name {model.name!r} must be letters, digits, '_', '.' or '-'"
+        raise PathOptionError(msg)
+    if model.name in _MODELS:
+        msg = f"collision model {model.name!r} is already registered"
+        raise PathOptionError(msg)
+    rise = np.arange(8, dtype=np.int64)
+    try:
+        e0, e1 = (np.asarray(e) for e in model.extents(rise))
+        ok = (e0.shape == e1.shape == rise.shape and e0.dtype.kind in "iu"
+              and e1.dtype.kind in "iu" and bool((e0 >= -1).all()) and bool((e1 >= 0).all()))
+    except Exception:  # any failure of user code is a bad model
+        ok = False
+    if not ok:
+        msg = (f"collision model {model.name!r}: extents(rise) must return two integer arrays "
+               f"(e0 >= -1, e1 >= 0) of the rises' shape")
+        raise PathOptionError(msg)
+    _MODELS[model.name] = model
+    return model
+
+
+def unregister_collision(name: str) -> CollisionModel:
+    """Remove the registered model ``name`` (not a built-in one) and return it.
+
+    Raises
+    ------
+    PathOptionError
+        For an unknown name or one of the paper's three models.
+    """
+    check_collision(name)
+    if name in {m.name for m in _BUILT_IN}:
+        msg = f"collision model {name!r} is built in and cannot be unregistered"
+        raise PathOptionError(msg)
+    return _MODELS.pop(name)  # frames key their cached tables by the model object
+
+
+def collision_model(name: object) -> CollisionModel:
+    """The registered :class:`CollisionModel` called ``name`` (:func:`check_collision`)."""
+    return _MODELS[check_collision(name)]
 
 
 def swept_extents(rise: np.ndarray, collision: str) -> tuple[np.ndarray, np.ndarray]:
@@ -41,21 +176,11 @@ def swept_extents(rise: np.ndarray, collision: str) -> tuple[np.ndarray, np.ndar
     >>> [e.tolist() for e in swept_extents(h, "node")]
     [[-1, -1, -1, -1, -1], [0, 0, 0, 0, 0]]
     """
-    rise = np.asarray(rise)
-    if collision == "segment":
-        e = (rise + 1) // 2
-        return e, e
-    zero = np.zeros_like(rise)
-    if collision == "staircase":
-        return rise, zero
-    if collision == "node":
-        return zero - 1, zero  # -1: nothing to check in column x - 1
-    check_collision(collision)
-    raise AssertionError  # pragma: no cover
+    return collision_model(collision).extents(np.asarray(rise))
 
 
 def check_collision(name: object) -> str:
-    """The collision model ``name`` if it is one of :data:`COLLISIONS`; the one check of it.
+    """The collision model ``name`` if it is registered in :data:`COLLISIONS`; the one check.
 
     Raises
     ------
@@ -71,4 +196,4 @@ def check_collision(name: object) -> str:
     ...
     planning.errors.PathOptionError: unknown collision model 'fuzzy'; choose one of 'node', 'staircase', 'segment'
     """
-    return check_choice("collision model", name, COLLISIONS)
+    return check_choice("collision model", name, _MODELS)

@@ -48,7 +48,7 @@ import numpy as np
 from catalan.samplers.biased import factor_table
 from planning.errors import PathOptionError
 
-__all__ = ["ENCODINGS", "Encoding", "check_encoding"]
+__all__ = ["ENCODINGS", "Encoding", "check_encoding", "register_encoding", "unregister_encoding"]
 
 
 @dataclass(frozen=True)
@@ -62,12 +62,25 @@ class Encoding:
         The dimension ``D`` of a parameter vector.
     kind : str
         ``"alpha"`` (one alpha), ``"segments"`` (one alpha per run of columns) or
-        ``"knots"`` (optimised uniforms).
+        ``"knots"`` (optimised uniforms); any other word for a user's encoding.
+
+    Notes
+    -----
+    A new encoding is a subclass overriding :meth:`lambdas` (and :meth:`bounds`, :meth:`check`
+    or :attr:`sets_uniforms` where they differ), added with :func:`register_encoding`; every
+    objective, :func:`~planning.plan` and :class:`~planning.Study` then take its name
+    (docs/tutorials/extending.rst shows one).
     """
 
     name: str
     dim: int
     kind: str
+
+    @property
+    def sets_uniforms(self) -> bool:
+        """Whether :meth:`lambdas` returns the numbers ``r`` themselves (they replace the
+        objective's uniforms in the stream), as ``"knots"`` does."""
+        return self.kind == "knots"
 
     def bounds(self, alpha_bounds: tuple[float, float]) -> list[tuple[float, float]]:
         """The search box: the alpha box per alpha coordinate, ``[0, 1]`` per knot.
@@ -162,12 +175,62 @@ def _knot_weights(n: int, k: int) -> np.ndarray:
     return out
 
 
-#: The encodings by name (module docstring); ``"paper"`` is the default everywhere.
+#: The encodings by name (module docstring); ``"paper"`` is the default everywhere. Add one
+#: with :func:`register_encoding`.
 ENCODINGS = {
     "paper": Encoding("paper", 1, "alpha"),
     "segments": Encoding("segments", 5, "segments"),
     "knots": Encoding("knots", 6, "knots"),
 }
+
+
+_BUILT_IN = tuple(ENCODINGS)
+
+
+def register_encoding(encoding: Encoding) -> Encoding:
+    """Add ``encoding`` to :data:`ENCODINGS` under its name, and return it.
+
+    Raises
+    ------
+    PathOptionError
+        For a name already registered, or an object that is not an :class:`Encoding` of
+        dimension >= 1.
+
+    Examples
+    --------
+    >>> extra = register_encoding(Encoding("alpha2", 1, "alpha"))
+    >>> "alpha2" in ENCODINGS, unregister_encoding("alpha2") is extra
+    (True, True)
+    """
+    if not isinstance(encoding, Encoding):
+        msg = f"register_encoding takes an Encoding, not {type(encoding).__name__}"
+        raise PathOptionError(msg)
+    if not isinstance(encoding.name, str) or not encoding.name:
+        msg = f"an encoding needs a non-empty name; got {encoding.name!r}"
+        raise PathOptionError(msg)
+    if encoding.name in ENCODINGS:
+        msg = f"encoding {encoding.name!r} is already registered"
+        raise PathOptionError(msg)
+    if isinstance(encoding.dim, bool) or not isinstance(encoding.dim, int) or encoding.dim < 1:
+        msg = f"encoding {encoding.name!r}: dim must be an integer >= 1; got {encoding.dim!r}"
+        raise PathOptionError(msg)
+    ENCODINGS[encoding.name] = encoding
+    return encoding
+
+
+def unregister_encoding(name: str) -> Encoding:
+    """Remove the registered encoding ``name`` (not a built-in one) and return it.
+
+    Raises
+    ------
+    PathOptionError
+        For an unknown name or a built-in encoding.
+    """
+    check_encoding(name)
+    if name in _BUILT_IN:
+        msg = f"encoding {name!r} is built in and cannot be unregistered"
+        raise PathOptionError(msg)
+    return ENCODINGS.pop(name)
 
 
 def check_encoding(name: Any) -> Encoding:

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from planning._checks import check_choice, check_free_cell
-from planning.lattice.collision import swept_extents
+from planning.lattice.collision import collision_model, swept_extents
 from planning.lattice.path_class import SIDES, path_class_arg
 from planning.maps.grid import GridMap, check_grid
 
@@ -209,14 +209,14 @@ class Frame:
         Byte ``(x - 1) (b + 1)**2 + y0 (b + 1) + y1`` is 1 for a free segment; ``None`` when
         the table is too large to cache. For fast look-ups from plain Python.
         """
-        key = ("bytes", collision)
+        key = ("bytes", collision_model(collision))  # the model itself: a name may be reused
         if key not in self._cache:
             table = self._table(collision)
             self._cache[key] = None if table is None else table.tobytes()
         return self._cache[key]
 
     def _table(self, collision: str) -> np.ndarray | None:
-        key = ("table", collision)
+        key = ("table", collision_model(collision))
         if key not in self._cache:
             if self.a * (self.b + 1) ** 2 > 2**25:
                 self._cache[key] = None
@@ -236,7 +236,7 @@ class Frame:
     def final_free(self, y: np.ndarray, collision: str) -> np.ndarray:
         """Whether the final vertical climb from ``(a, y)`` to the goal ``(a, b)`` is free."""
         y = np.asarray(y)
-        if collision == "node":
+        if not collision_model(collision).final_climb:
             return np.ones(y.shape, dtype=bool)
         return self.up_free[self.a, y] > self.b - y
 

@@ -281,7 +281,7 @@ class BatchObjective:
                                     offset=self.offset)
         n = self.frame.n_entries
         values, table, index = self.encoding.lambdas(per_path, r, n, offset=self.offset)
-        if self.encoding.kind == "knots":  # the optimised numbers replace the uniforms
+        if self.encoding.sets_uniforms:  # the optimised numbers replace the uniforms
             r[:n] = values
         return sample_and_check(self.frame, np.zeros(per_path.shape[0]), r, self.collision,
                                 stop=True, factors=(table, index))

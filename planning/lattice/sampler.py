@@ -240,7 +240,6 @@ def cached_frame(grid: GridMap, side: str, path_class: str, start: Any, goal: An
         return Frame.of(grid, side=side, path_class=path_class, start=start, goal=goal)
 
 
-
 #: The options of :class:`~planning.PathSpec` the sampler uses (the others concern the objective).
 SAMPLER_OPTIONS = ("start", "goal", "side", "path_class", "collision", "offset")
 

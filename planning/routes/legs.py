@@ -45,7 +45,7 @@ import numpy as np
 from catalan import OrderedTree
 from planning._checks import parse_cell
 from planning.errors import InvalidLeg
-from planning.lattice.collision import swept_extents
+from planning.lattice.collision import collision_model, swept_extents
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -251,7 +251,8 @@ def legs_free(grid: GridMap, start: ArrayLike, goal: ArrayLike, climbs: ArrayLik
     bad = np.where(seg, ~ok, False).sum(axis=0)
     final = t[a, np.arange(t.shape[1])]
     last = pts[a, np.arange(t.shape[1])]
-    final_ok = run(forward, g) > 0 if collision == "node" else run(forward, last) > final
+    final_ok = (run(forward, last) > final if collision_model(collision).final_climb
+                else run(forward, g) > 0)
     bad = bad + (~final_ok)
     seglen = np.where(seg, np.sqrt(1.0 + rise.astype(np.float64) ** 2), 0.0).sum(axis=0)
     return bad.astype(np.int64), seglen + final
