@@ -11,6 +11,9 @@ statistics and drawings.
 '4-gon: 0-2'
 """
 
+import sys
+import types
+
 from catalan._version import __version__
 from catalan.bijections import (
     AUTOMORPHISMS,
@@ -41,7 +44,7 @@ from catalan.bijections import (
 from catalan.display.ascii_art import ascii_art
 from catalan.display.drawing import draw, to_png, to_svg
 from catalan.display.latex import to_latex
-from catalan.errors import InvalidObject, TooLarge, UnknownFamily, WrongFamily
+from catalan.errors import CatalanError, InvalidObject, TooLarge, UnknownFamily, WrongFamily
 from catalan.facade import (
     FAMILIES,
     count,
@@ -120,7 +123,9 @@ from catalan.statistics import (
     narayana_polynomial,
     q_catalan,
     qt_catalan,
+    register_statistic,
     statistic,
+    unregister_statistic,
 )
 
 __all__ = [
@@ -136,6 +141,7 @@ __all__ = [
     "AvoidingPermutation",
     "Bijection",
     "BinaryTree",
+    "CatalanError",
     "CatalanObject",
     "DistributionTooCostly",
     "DyckPath",
@@ -216,6 +222,7 @@ __all__ = [
     "register_bijection",
     "register_family",
     "register_lattice",
+    "register_statistic",
     "route",
     "sample",
     "sample_array",
@@ -239,6 +246,39 @@ __all__ = [
     "unregister_bijection",
     "unregister_family",
     "unregister_lattice",
+    "unregister_statistic",
     "verify",
     "zeta_map",
 ]
+
+# Installed plug-ins (entry-point group "catalan.families") load once catalan is whole, the first
+# time the families are listed or a name is missed (catalan.plugins).
+FAMILIES.enable_entry_points()
+
+# The module paths that moved in 0.2.0, as attributes (``catalan.ranking``): importing the old path
+# warns and gives the new module (:mod:`catalan._moved`).
+_MOVED_MODULES = frozenset({"arrays", "biased_sampler", "drawing", "gray", "latex", "layout",
+                            "paper_sampler", "ranking", "registry", "sampling"})
+
+
+def __getattr__(name: str) -> object:
+    if name in _MOVED_MODULES:
+        import importlib
+
+        return importlib.import_module(f"catalan.{name}")
+    msg = f"module 'catalan' has no attribute {name!r}"
+    raise AttributeError(msg)
+
+
+class _Package(types.ModuleType):
+    """catalan's module type: ``import catalan.ascii_art`` (the deprecated module path) must not
+    replace the function :func:`catalan.ascii_art` with the module, as the import system does
+    for a submodule it loads."""
+
+    def __setattr__(self, name: str, value: object) -> None:
+        if name == "ascii_art" and isinstance(value, types.ModuleType):
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package

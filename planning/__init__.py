@@ -11,7 +11,7 @@ programming, ten swarm optimizers behind one ask/tell interface, and the study r
 (True, 72.97)
 """
 
-from catalan._version import __version__
+from catalan import __version__
 
 # Errors (every one a PlanningError)
 from planning.errors import (
@@ -69,6 +69,7 @@ from planning.optimizers import (
 
 # Planning, routes and studies
 from planning.planner import PlanResult, plan
+from planning.queries import plan_many
 from planning.routes.legs import Leg
 from planning.routes.route import RouteObjective, pull_string
 
@@ -136,6 +137,7 @@ __all__ = [
     "minimize_many",
     "optimal_path",
     "plan",
+    "plan_many",
     "pull_string",
     "read_scenarios",
     "register_collision",

@@ -34,6 +34,8 @@ from planning.routes.legs import Leg
 from planning.routes.route import ROUTE_OPTIONS, RouteObjective, route_waypoints
 from planning.search.anyangle import anyangle_reference
 from planning.search.backbone import anyangle_path, centre_optimum
+from planning.search.cost_search import improve_path
+from planning.search.costs import check_cost, path_cost
 from planning.search.grid_paths import shortest_grid_path
 
 if TYPE_CHECKING:
@@ -172,6 +174,7 @@ class PlanResult:
     legs: tuple[Leg, ...] = ()
     references: Mapping[str, float] = field(default_factory=dict)
     params: tuple[float, ...] = ()
+    cost: float = math.nan
 
     @property
     def feasible(self) -> bool:
@@ -226,7 +229,7 @@ def plan(
     grid: GridMap,
     spec: PathSpec | None = None,
     *,
-    method: str = "sade",
+    method: str | None = None,
     budget: int | None = None,
     rng: Any = None,
     exact: bool | None = None,
@@ -255,7 +258,8 @@ def plan(
         (:class:`~planning.errors.InvalidCell`); an unreachable goal is an outcome
         (``feasible=False`` and a :attr:`PlanResult.reason`).
     method : str, optional
-        A name of :data:`planning.OPTIMIZERS` (default ``"sade"``).
+        A name of :data:`planning.OPTIMIZERS` (default ``"sade"``), or ``"local"`` for the
+        waypoint search of a ``cost`` (its default, :mod:`planning.search.cost_search`).
     budget : int, optional
         Objective evaluations: default 1000 (the paper's) for a single path, 50 for a route
         (whose first evaluation is its collision-free seed, see :mod:`planning.routes.route`).
@@ -307,6 +311,13 @@ def plan(
         Which row ``y = 0`` of ``start`` and ``goal`` is: ``"bottom"`` (default, the maps'
         convention) or ``"top"`` (Moving AI's files). Results are always in the maps'
         convention. A keyword of ``**options``.
+    cost : {"length", "clearance", "turns"} or callable, optional
+        What the returned route minimises (:mod:`planning.search.costs`; a callable takes the
+        ``(n, 2)`` array of vertices). ``"length"`` (default): the backbone's path. Otherwise
+        the backbone's path is bent by a waypoint search (``method``, default ``"local"``;
+        ``budget`` default 300), never ending worse than the backbone's path for that cost;
+        :attr:`PlanResult.cost` holds the cost. Only with ``legs="any-angle"``. A keyword of
+        ``**options``.
     **options
         The path options above (``start``, ``goal``, ``side``, ...), ``popsize``, ``bounds``,
         ``preset`` and ``origin``, and the options of the optimizer (its class's
@@ -346,14 +357,16 @@ def plan(
     >>> again.alpha == res.alpha and bool((again.history == res.history).all())
     True
     """
-    cls = get_optimizer(method)
+    cost = check_cost(options.pop("cost", "length"))
+    origin = options.pop("origin", "bottom")
+    local = method == "local" or (method is None and cost != "length")
+    cls = get_optimizer("sade" if method is None or local else method)
     path_options = {k: options.pop(k) for k in list(options) if k in _PATH_OPTIONS}
     given = [k for k, v in path_options.items() if v is not None and k not in ("start", "goal")]
     spec = PathSpec.of(spec, **path_options)
     popsize = options.pop("popsize", 10)
     preset = options.pop("preset", "paper")
     box = check_alpha_bounds(options.pop("bounds", ALPHA_BOUNDS))
-    origin = options.pop("origin", "bottom")
     seq = as_seed_sequence(rng)
     if legs is None:
         if spec.start is None and spec.goal is None:
@@ -361,19 +374,25 @@ def plan(
         else:
             legs = "any-angle" if spec.collision == "segment" else "auto"
     paper = type(legs) is int and legs == 1
+    if cost != "length" and legs != "any-angle":
+        msg = (f"cost={cost!r} is searched around the any-angle backbone (legs='any-angle'); "
+               f"got legs={legs!r}")
+        raise PathOptionError(msg)
     if not paper:
         spec.check_applies(ROUTE_OPTIONS, "a route of legs",
                            given=["path_class" if k == "family" else k for k in given])
     if budget is None:
-        budget = 1000 if paper else 50
+        budget = 1000 if paper else (300 if cost != "length" else 50)
     if exact is None:
         exact = paper
     wanted = _check_references(references)
     start, goal, _ = check_query(grid, spec.start, spec.goal, origin=origin)
     spec = spec.replace(start=start, goal=goal)
     if isinstance(legs, str) and legs == "any-angle":
+        search = None if cost == "length" else ("local" if local else cls.name)
         return _plan_backbone(grid, start, goal, collision=spec.collision, exact=exact,
-                              references=wanted)
+                              references=wanted, cost=cost, search=search, budget=budget,
+                              seq=seq)
     if not paper:
         run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset,
                "exact": exact, "references": wanted, "options": options}
@@ -411,8 +430,10 @@ def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
     return refs
 
 
-def _plan_backbone(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], *,
-                   collision: str, exact: bool, references: Sequence[str]) -> PlanResult:
+def _plan_backbone(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], *,  # noqa: PLR0913
+                   collision: str, exact: bool, references: Sequence[str], cost: Any = "length",
+                   search: str | None = None, budget: int = 0,
+                   seq: np.random.SeedSequence | None = None) -> PlanResult:
     """:func:`plan` with ``legs="any-angle"``: the backbone's path (:mod:`planning.search.backbone`)."""
     if collision != "segment":
         msg = (f"legs='any-angle' plans under the 'segment' collision model; got collision="
@@ -421,14 +442,22 @@ def _plan_backbone(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
     found = anyangle_path(grid, start=start, goal=goal)
     refs = _references(grid, start, goal, references)
     reason = "ok" if found.feasible else f"no path: {found.reason}"
-    path = PathResult((), found.points, found.length, found.feasible, reason, goal)
+    points, length, nfev, method = found.points, found.length, 0, "backbone"
+    value = path_cost(grid, points, cost) if found.feasible else math.inf
+    if search is not None and found.feasible and len(points) > 1:
+        best, value, nfev = improve_path(grid, points, cost, method=search, budget=budget,
+                                         rng=seq)
+        points = tuple(map(tuple, best.tolist()))
+        length = float(sum(math.dist(p, q) for p, q in pairwise(points)))
+        method = f"backbone+{search}"
+    path = PathResult((), points, length, found.feasible, reason, goal)
     optimum = None
     if exact:
         best = centre_optimum(grid, start=start, goal=goal)
         optimum = PathResult((), best.points, best.length, best.feasible,
                              "ok" if best.feasible else f"no path: {best.reason}", goal)
-    return PlanResult(path, math.nan, found.length, math.inf, np.array([found.length]),
-                      optimum, "backbone", 0, references=refs)
+    return PlanResult(path, math.nan, length, math.inf, np.array([length]), optimum, method,
+                      nfev, references=refs, cost=value)
 
 
 def _check_references(references: Any) -> tuple[str, ...]:

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import check_size
+from catalan.checks import check_size
 from planning.lattice.frame import Frame
 from planning.lattice.sampler import PathResult, cached_frame
 from planning.lattice.spec import PathSpec
