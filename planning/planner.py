@@ -359,7 +359,9 @@ def plan(
     """
     cost = check_cost(options.pop("cost", "length"))
     origin = options.pop("origin", "bottom")
-    local = method == "local" or (method is None and cost != "length")
+    # the waypoint search's "local" descent exists only for a cost other than length; otherwise
+    # "local" is an optimizer's name like any other (the extending tutorial registers one)
+    local = cost != "length" and method in (None, "local")
     cls = get_optimizer("sade" if method is None or local else method)
     path_options = {k: options.pop(k) for k in list(options) if k in _PATH_OPTIONS}
     given = [k for k, v in path_options.items() if v is not None and k not in ("start", "goal")]

@@ -17,8 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from planning.lattice.frame import check_query
-from planning.maps.grid import GridMap, check_grid
+from planning.maps.grid import GridMap, check_grid, check_query
 from planning.planner import PlanResult, as_seed_sequence, plan
 from planning.study.executors import run_tasks
 

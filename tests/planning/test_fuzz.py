@@ -151,7 +151,7 @@ def test_planners(grid, start, side, collision, bounds):
 
 
 STUDY_KEY = st.sampled_from(["runs", "budget", "seed", "popsize", "bounds", "preset",
-                             "collision", "side", "family", "random", "n_samples", "options"])
+                             "collision", "side", "path_class", "random", "n_samples", "options"])
 
 
 @FUZZ_SLOW
