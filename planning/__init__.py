@@ -36,6 +36,7 @@ from planning.lattice.encodings import ENCODINGS, Encoding, register_encoding, u
 from planning.lattice.exact import count_paths, optimal_path, sample_feasible
 from planning.lattice.frame import Frame
 from planning.lattice.objective import PathObjective
+from planning.lattice.reachable import ReachableTable, reachable_table, sample_reachable
 from planning.lattice.sampler import PathBatch, PathResult, sample_paths
 from planning.lattice.spec import PathSpec
 
@@ -115,6 +116,7 @@ __all__ = [
     "PathSpec",
     "PlanResult",
     "PlanningError",
+    "ReachableTable",
     "RouteObjective",
     "SaDE",
     "Scenario",
@@ -139,12 +141,14 @@ __all__ = [
     "plan",
     "plan_many",
     "pull_string",
+    "reachable_table",
     "read_scenarios",
     "register_collision",
     "register_encoding",
     "register_optimizer",
     "sample_feasible",
     "sample_paths",
+    "sample_reachable",
     "scenario_at",
     "shortest_grid_path",
     "unregister_collision",

@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from planning._checks import brief_repr
-from planning.errors import InvalidBounds, PathOptionError
+from planning.errors import InvalidBounds, PathOptionError, UnknownMethod
 from planning.lattice.exact import optimal_path
 from planning.lattice.objective import PathObjective
 from planning.lattice.sampler import PathResult
@@ -363,6 +363,10 @@ def plan(
     # "local" is an optimizer's name like any other (the extending tutorial registers one)
     local = cost != "length" and method in (None, "local")
     cls = get_optimizer("sade" if method is None or local else method)
+    if getattr(cls, "samples_paths", False):
+        msg = (f"method {cls.name!r} is a study baseline that samples paths (no parameters "
+               f"to optimise); use it in planning.Study")
+        raise UnknownMethod(msg)
     path_options = {k: options.pop(k) for k in list(options) if k in _PATH_OPTIONS}
     given = [k for k, v in path_options.items() if v is not None and k not in ("start", "goal")]
     spec = PathSpec.of(spec, **path_options)

@@ -32,9 +32,10 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan.samplers.biased import check_alpha
+from catalan.samplers.biased import check_alpha, factor_table
 from planning.errors import PathOptionError
 from planning.lattice.frame import Frame
+from planning.lattice.reachable import check_climbs, lambdas_of, reachable_table
 from planning.lattice.sampler import PathResult, cached_frame, sample_and_check
 from planning.lattice.spec import PENALTIES, RANDOM_MODES, PathSpec
 
@@ -275,6 +276,8 @@ class BatchObjective:
 
     def _sample(self, per_path: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, Any]:
         """Sample and check the paths of the candidates ``per_path`` (one per path) from ``r``."""
+        if self.encoding.reachable:
+            return self._sample_reachable(per_path, r)
         if self.encoding.kind == "alpha":
             alphas = per_path if per_path.ndim == 1 else per_path[:, 0]
             return sample_and_check(self.frame, alphas, r, self.collision, stop=True,
@@ -285,6 +288,29 @@ class BatchObjective:
             r[:n] = values
         return sample_and_check(self.frame, np.zeros(per_path.shape[0]), r, self.collision,
                                 stop=True, factors=(table, index))
+
+    def _sample_reachable(self, per_path: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, Any]:
+        """:meth:`_sample` for a feasibility-preserving encoding (:mod:`planning.lattice.reachable`).
+
+        The climbs are decoded through the reachable table and checked independently; as with
+        the other encodings a colliding path (only on a map without a feasible path) keeps
+        ``-1`` from its first colliding climb on.
+        """
+        n = self.frame.n_entries
+        table = reachable_table(self.frame, self.collision)
+        if self.encoding.kind == "alpha":
+            alphas = per_path if per_path.ndim == 1 else per_path[:, 0]
+            climbs = table.climbs(lambdas_of(r[:n], factor_table(n, n, alphas, self.offset)))
+        else:  # knots: target heights, the share of the room above the class's lowest height
+            low = self.frame.min_heights()[1:].astype(np.float64)[:, None]
+            share = self.encoding.targets(per_path, n)[1:]
+            climbs = table.follow(low + share * (self.frame.b - low))
+        first, length, count = check_climbs(self.frame, climbs, self.collision)
+        bad = np.flatnonzero(first > 0)
+        if bad.size:
+            rows = np.arange(n)[:, None]
+            climbs[:, bad] = np.where(rows >= first[bad][None, :] - 1, -1, climbs[:, bad])
+        return climbs, _Checked(first, length, count)
 
     def _track(self, sizes: np.ndarray, scores: np.ndarray, per_path: np.ndarray,
                climbs: np.ndarray, first: np.ndarray) -> None:
@@ -331,6 +357,13 @@ class BatchObjective:
         j = int(np.argmin(path_scores(self.frame, checker.first, checker.length,
                                       self.penalty_mode)))
         return PathResult.from_climbs(self.frame, climbs[:, j], int(checker.first[j]))
+
+
+class _Checked:
+    """The outcome of a reachable draw, read like the sampler's checker."""
+
+    def __init__(self, first: np.ndarray, length: np.ndarray, count: np.ndarray) -> None:
+        self.first, self.length, self.count = first, length, count
 
 
 class PathObjective:

@@ -122,8 +122,8 @@ def test_large_sizes_are_exact():
 
 
 def test_enumeration_limit_is_checked_first():
-    with pytest.raises(DistributionTooCostly, match=r"C_16 = 35,357,670 objects.*recurrence: area"):
-        catalan.distribution("dyck_path", "tunnels", 16)
+    with pytest.raises(DistributionTooCostly, match=r"C_16 = 35,357,670 objects.*recurrence: "):
+        catalan.distribution("binary_tree", "path_length", 16)
     with pytest.raises(DistributionTooCostly, match="max_objects = 10"):
         catalan.distribution("triangulation", "ears", 5, max_objects=10)
     assert catalan.distribution("triangulation", "ears", 3, max_objects=10) == {2: 5}
@@ -143,7 +143,7 @@ def test_recurrences_check_the_memory_limit_first():
         catalan.distribution("dyck_path", "peaks", 10**6)
     with pytest.raises(catalan.TooLarge, match="carried from dyck_path by contour"):
         catalan.distribution("ordered_tree", "leaves", 10**6)
-    with pytest.raises(catalan.TooLarge, match="q-Catalan recurrence at n = 100000"):
+    with pytest.raises(catalan.TooLarge, match=r"q-Catalan \(area\) program at n = 100000"):
         catalan.q_catalan(10**5)
     with pytest.raises(catalan.TooLarge, match="Haglund's recurrence at n = 1000"):
         catalan.qt_catalan(1000)
