@@ -12,7 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from planning import GridMap, benchmark_maps, count_paths, sample_paths
-from planning.lattice.frame import COLLISIONS, Frame
+from planning.lattice.collision import COLLISIONS
+from planning.lattice.frame import Frame
 from planning.lattice.reachable import check_climbs, reachable_table, sample_reachable
 
 

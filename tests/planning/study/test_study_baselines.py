@@ -19,7 +19,8 @@ from planning import (
     plan,
 )
 from planning.errors import InvalidOption
-from planning.lattice.frame import COLLISIONS, Frame
+from planning.lattice.collision import COLLISIONS
+from planning.lattice.frame import Frame
 from planning.lattice.reachable import check_climbs
 from planning.lattice.uniform import uniform_climbs
 from planning.optimizers import BASELINES, OPTIMIZERS, register_optimizer
