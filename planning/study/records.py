@@ -85,7 +85,7 @@ def _check_values(record: Mapping[str, Any], config: Mapping[str, Any]) -> str |
         pass  # a baseline that draws paths directly has no alpha
     elif not _is_number(alpha) or not low <= alpha <= high:
         return f"alpha is {_show(alpha)}; expected a number in [{low}, {high}]"
-    if not _is_number(value) or math.isnan(value):
+    if not _is_number(value) or (isinstance(value, float) and math.isnan(value)):
         return f"value is {_show(value)}; expected a number"
     if not isinstance(feasible, bool):
         return f"feasible is {_show(feasible)}; expected true or false"

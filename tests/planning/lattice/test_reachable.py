@@ -132,7 +132,7 @@ def _polyline(frame: Frame, climbs: np.ndarray) -> list[tuple[int, int]]:
 
 @settings(max_examples=60, deadline=None)
 @given(seed=st.integers(0, 2**32 - 1), size=st.integers(3, 14),
-       density=st.floats(0.0, 0.4), collision=st.sampled_from(COLLISIONS),
+       density=st.floats(0.0, 0.4), collision=st.sampled_from(tuple(COLLISIONS)),
        path_class=st.sampled_from(CLASSES), side=st.sampled_from(("above", "below")))
 def test_hypothesis_every_lambda_vector_gives_a_collision_free_path(
         seed, size, density, collision, path_class, side):
@@ -228,7 +228,7 @@ def test_follow_reaches_exactly_the_feasible_paths(collision):
 
 @settings(max_examples=40, deadline=None)
 @given(seed=st.integers(0, 2**32 - 1), size=st.integers(3, 16), density=st.floats(0.0, 0.4),
-       collision=st.sampled_from(COLLISIONS), path_class=st.sampled_from(CLASSES))
+       collision=st.sampled_from(tuple(COLLISIONS)), path_class=st.sampled_from(CLASSES))
 def test_hypothesis_every_target_vector_gives_a_collision_free_path(
         seed, size, density, collision, path_class):
     rng = np.random.default_rng(seed)
