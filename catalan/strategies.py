@@ -46,6 +46,20 @@ __all__ += [  # issue 3
     "young_tableaux",
 ]
 
+__all__ += [  # issue 22
+    "area_sequences",
+    "avoiding_123_permutations",
+    "avoiding_132_permutations",
+    "avoiding_213_permutations",
+    "avoiding_312_permutations",
+    "avoiding_321_permutations",
+    "nonnesting_matchings",
+    "nonnesting_partitions",
+    "ordered_forests",
+    "parallelogram_polyominoes",
+    "segner_bracketings",
+]
+
 DEFAULT_MAX_SIZE = 200
 
 
@@ -147,6 +161,61 @@ def young_tableaux(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.Se
     """:class:`~catalan.YoungTableau` objects (standard tableaux of shape (n, n))."""
     return for_family("young_tableau", min_size, max_size)
 
+
+def avoiding_123_permutations(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.Avoiding123Permutation` objects."""
+    return for_family("avoiding_123_permutation", min_size, max_size)
+
+
+def avoiding_132_permutations(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.Avoiding132Permutation` objects."""
+    return for_family("avoiding_132_permutation", min_size, max_size)
+
+
+def avoiding_213_permutations(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.Avoiding213Permutation` objects."""
+    return for_family("avoiding_213_permutation", min_size, max_size)
+
+
+def avoiding_312_permutations(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.Avoiding312Permutation` objects."""
+    return for_family("avoiding_312_permutation", min_size, max_size)
+
+
+def avoiding_321_permutations(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.Avoiding321Permutation` objects."""
+    return for_family("avoiding_321_permutation", min_size, max_size)
+
+
+
+def ordered_forests(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.OrderedForest` objects (size = number of nodes)."""
+    return for_family("ordered_forest", min_size, max_size)
+
+
+def area_sequences(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.AreaSequence` objects (Catalan words)."""
+    return for_family("area_sequence", min_size, max_size)
+
+
+def segner_bracketings(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.SegnerBracketing` objects (bracketings of size + 1 letters)."""
+    return for_family("segner_bracketing", min_size, max_size)
+
+
+def nonnesting_partitions(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.NonnestingPartition` objects."""
+    return for_family("nonnesting_partition", min_size, max_size)
+
+
+def nonnesting_matchings(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.NonnestingMatching` objects."""
+    return for_family("nonnesting_matching", min_size, max_size)
+
+
+def parallelogram_polyominoes(min_size: int = 0, max_size: int = DEFAULT_MAX_SIZE) -> st.SearchStrategy:
+    """:class:`~catalan.ParallelogramPolyomino` objects (size = semiperimeter - 1)."""
+    return for_family("parallelogram_polyomino", min_size, max_size)
 
 def families() -> st.SearchStrategy[str]:
     """Names of the registered families (handy to parametrise a property over all of them)."""

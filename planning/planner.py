@@ -258,7 +258,7 @@ def plan(
         (:class:`~planning.errors.InvalidCell`); an unreachable goal is an outcome
         (``feasible=False`` and a :attr:`PlanResult.reason`).
     method : str, optional
-        A name of :data:`planning.OPTIMIZERS` (default ``"sade"``), or ``"local"`` for the
+        A name of :data:`planning.OPTIMIZERS` (default ``"sade"``), or ``"descent"`` for the
         waypoint search of a ``cost`` (its default, :mod:`planning.search.cost_search`).
     budget : int, optional
         Objective evaluations: default 1000 (the paper's) for a single path, 50 for a route
@@ -314,7 +314,7 @@ def plan(
     cost : {"length", "clearance", "turns"} or callable, optional
         What the returned route minimises (:mod:`planning.search.costs`; a callable takes the
         ``(n, 2)`` array of vertices). ``"length"`` (default): the backbone's path. Otherwise
-        the backbone's path is bent by a waypoint search (``method``, default ``"local"``;
+        the backbone's path is bent by a waypoint search (``method``, default ``"descent"``;
         ``budget`` default 300), never ending worse than the backbone's path for that cost;
         :attr:`PlanResult.cost` holds the cost. Only with ``legs="any-angle"``. A keyword of
         ``**options``.
@@ -359,10 +359,11 @@ def plan(
     """
     cost = check_cost(options.pop("cost", "length"))
     origin = options.pop("origin", "bottom")
-    # the waypoint search's "local" descent exists only for a cost other than length; otherwise
-    # "local" is an optimizer's name like any other (the extending tutorial registers one)
-    local = cost != "length" and method in (None, "local")
-    cls = get_optimizer("sade" if method is None or local else method)
+    if method == "descent" and cost == "length":
+        msg = "method='descent' is the waypoint search of a cost; give cost='clearance', ..."
+        raise PathOptionError(msg)
+    local = cost != "length" and method in (None, "descent")
+    cls = get_optimizer("sade" if method in (None, "descent") else method)
     if getattr(cls, "samples_paths", False):
         msg = (f"method {cls.name!r} is a study baseline that samples paths (no parameters "
                f"to optimise); use it in planning.Study")
@@ -395,7 +396,7 @@ def plan(
     start, goal, _ = check_query(grid, spec.start, spec.goal, origin=origin)
     spec = spec.replace(start=start, goal=goal)
     if isinstance(legs, str) and legs == "any-angle":
-        search = None if cost == "length" else ("local" if local else cls.name)
+        search = None if cost == "length" else ("descent" if local else cls.name)
         return _plan_backbone(grid, start, goal, collision=spec.collision, exact=exact,
                               references=wanted, cost=cost, search=search, budget=budget,
                               seq=seq)

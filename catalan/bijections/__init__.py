@@ -20,7 +20,18 @@ maps of a family onto itself (zeta map, Kreweras complement, involutions) are in
 [('contour', 'ordered_tree', 'dyck_path'), ('biane', 'dyck_path', 'noncrossing_partition')]
 """
 
-from catalan.bijections import dyck, self_maps, trees, words
+from catalan.bijections import (
+    area,
+    bracketings,
+    dyck,
+    forests,
+    nonnesting,
+    patterns,
+    polyominoes,
+    self_maps,
+    trees,
+    words,
+)
 from catalan.bijections._graph import (
     BIJECTIONS,
     Bijection,
@@ -76,18 +87,24 @@ __all__ = [
     "UnknownBijection",
     "VerificationError",
     "VerificationReport",
+    "area",
     "area_sequence_to_dyck_path",
     "bijection_graph",
     "binary_tree_mirror",
+    "bracketings",
     "convert",
     "draw_bijection_graph",
     "dyck",
     "dyck_path_reverse",
     "dyck_path_to_area_sequence",
+    "forests",
     "kreweras_complement",
     "kreweras_complement_inverse",
     "lalanne_kreweras",
+    "nonnesting",
     "ordered_tree_mirror",
+    "patterns",
+    "polyominoes",
     "register_automorphism",
     "register_bijection",
     "route",
