@@ -12,22 +12,35 @@ programming, ten swarm optimizers behind one ask/tell interface, and the study r
 """
 
 from catalan import __version__
+
+# Errors (every one a PlanningError)
 from planning.errors import (
     InvalidCell,
     InvalidLeg,
     MapError,
     MapFormatError,
+    OptionNotApplicable,
     PathOptionError,
+    PlanningError,
     ScenarioError,
 )
 
-# Sampled paths, the objective and the exact baselines
-from planning.lattice.encodings import ENCODINGS, Encoding
+# Lattice paths: the specification, sampler, objective and exact baselines
+from planning.lattice.collision import (
+    COLLISIONS,
+    CollisionModel,
+    register_collision,
+    unregister_collision,
+)
+from planning.lattice.encodings import ENCODINGS, Encoding, register_encoding, unregister_encoding
 from planning.lattice.exact import count_paths, optimal_path, sample_feasible
 from planning.lattice.frame import Frame
 from planning.lattice.objective import PathObjective
 from planning.lattice.reachable import ReachableTable, reachable_table, sample_reachable
 from planning.lattice.sampler import PathBatch, PathResult, sample_paths
+from planning.lattice.spec import PathSpec
+
+# Maps, files and drawing
 from planning.maps.drawing import draw_map
 from planning.maps.files import Scenario, check_scenario_sizes, read_scenarios, scenario_at
 from planning.maps.grid import GridMap
@@ -55,19 +68,20 @@ from planning.optimizers import (
     unregister_optimizer,
 )
 
-# Planning and studies
+# Planning, routes and studies
 from planning.planner import PlanResult, plan
 from planning.queries import plan_many
 from planning.routes.legs import Leg
 from planning.routes.route import RouteObjective, pull_string
 
-# Maps, files and drawing
+# Grid searches
 from planning.search.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
 from planning.search.backbone import AnyAnglePath, anyangle_path, centre_optimum
 from planning.search.grid_paths import GridPathResult, shortest_grid_path
 from planning.study import Study, StudyResult, load_study
 
 __all__ = [
+    "COLLISIONS",
     "DPS",
     "ENCODINGS",
     "OPTIMIZERS",
@@ -79,6 +93,7 @@ __all__ = [
     "AnyAnglePath",
     "AnyAngleResult",
     "CoarseRoute",
+    "CollisionModel",
     "DEBest",
     "DERand",
     "DESim",
@@ -93,11 +108,14 @@ __all__ = [
     "MapFormatError",
     "OptimizeResult",
     "Optimizer",
+    "OptionNotApplicable",
     "PathBatch",
     "PathObjective",
     "PathOptionError",
     "PathResult",
+    "PathSpec",
     "PlanResult",
+    "PlanningError",
     "ReachableTable",
     "RouteObjective",
     "SaDE",
@@ -125,11 +143,15 @@ __all__ = [
     "pull_string",
     "reachable_table",
     "read_scenarios",
+    "register_collision",
+    "register_encoding",
     "register_optimizer",
     "sample_feasible",
     "sample_paths",
     "sample_reachable",
     "scenario_at",
     "shortest_grid_path",
+    "unregister_collision",
+    "unregister_encoding",
     "unregister_optimizer",
 ]

@@ -74,14 +74,20 @@ def _load_map(spec: str) -> Any:
 def _sampler_arguments(parser: argparse.ArgumentParser) -> None:
     """``--penalty``, ``--offset`` and ``--encoding`` (the objective's reading of the paper)."""
     from planning.lattice.encodings import ENCODINGS
-    from planning.lattice.objective import PENALTIES
+    from planning.lattice.spec import PENALTIES
 
-    parser.add_argument("--penalty", default="progress", choices=list(PENALTIES),
+    parser.add_argument("--penalty", choices=list(PENALTIES),
                         help="how a colliding path scores (default progress)")
-    parser.add_argument("--offset", type=_int_arg, default=1, choices=[1, 0],
+    parser.add_argument("--offset", type=_int_arg, choices=[1, 0],
                         help="sampler index reading: 1 (i-1)/n (default) or 0 i/n (eq. 13)")
-    parser.add_argument("--encoding", default="paper", choices=list(ENCODINGS),
+    parser.add_argument("--encoding", choices=list(ENCODINGS),
                         help="what the optimizer searches (default paper: one alpha)")
+
+
+def _sampler_options(args: argparse.Namespace) -> dict[str, Any]:
+    """The ``--penalty``, ``--offset`` and ``--encoding`` given (the others keep the defaults)."""
+    return {k: getattr(args, k) for k in ("penalty", "offset", "encoding")
+            if getattr(args, k) is not None}
 
 
 # ASCII digits and ASCII blanks only: ``\d`` and ``\s`` would take Arabic-Indic digits and
@@ -148,7 +154,7 @@ def _names(values: list[str] | None) -> list[str] | None:
 
 
 def _parser() -> _Parser:
-    from planning.lattice.frame import COLLISIONS
+    from planning.lattice.collision import COLLISIONS
     from planning.optimizers import OPTIMIZERS
 
     parser = _Parser(prog="catalan-plan", description="Obstacle-avoiding lattice paths tuned "
@@ -226,7 +232,7 @@ def _parser() -> _Parser:
 
 def _solve(args: argparse.Namespace) -> int:
     import planning
-    from planning.lattice.frame import check_query
+    from planning.maps.grid import check_query
 
     grid = _load_map(args.map)
     if args.scen is None:
@@ -254,7 +260,7 @@ def _solve(args: argparse.Namespace) -> int:
     options = {"method": args.method, "budget": args.budget, "collision": args.collision,
                "cost": args.cost,
                "legs": legs, "references": references, "exact": args.exact,
-               "penalty": args.penalty, "offset": args.offset, "encoding": args.encoding}
+               **_sampler_options(args)}
     if args.workers is not None and (not args.all or args.workers < 1):
         msg = ("--workers needs --scen FILE --all" if not args.all
                else f"--workers must be at least 1; got {args.workers}")
@@ -362,9 +368,8 @@ def _study(args: argparse.Namespace) -> int:
     maps = None if maps_arg is None else [Path(m) if m.endswith(".scen") else _load_map(m)
                                           for m in maps_arg]
     study = Study(maps, _names(args.methods), runs=args.runs, budget=args.budget,
-                  seed=args.seed, collision=args.collision, penalty=args.penalty,
-                  offset=args.offset, encoding=args.encoding, paired=args.paired,
-                  reliability=args.reliability)
+                  seed=args.seed, collision=args.collision, paired=args.paired,
+                  reliability=args.reliability, **_sampler_options(args))
     executor, client = None, None
     if args.scheduler:
         try:

@@ -23,15 +23,16 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan._checks import checked_seed
-from planning._checks import brief_repr, check_choice, check_count
+from planning._checks import brief_repr, check_count
 from planning.errors import InvalidBounds, PathOptionError, UnknownMethod
 from planning.lattice.exact import optimal_path
-from planning.lattice.frame import COLLISIONS, check_query, path_class_arg
 from planning.lattice.objective import PathObjective
 from planning.lattice.sampler import PathResult
+from planning.lattice.spec import PathSpec
+from planning.maps.grid import check_query
 from planning.optimizers import get_optimizer, minimize
 from planning.routes.legs import Leg
-from planning.routes.route import RouteObjective, check_legs, route_waypoints
+from planning.routes.route import ROUTE_OPTIONS, RouteObjective, check_legs, route_waypoints
 from planning.search.anyangle import anyangle_reference
 from planning.search.backbone import anyangle_path, centre_optimum
 from planning.search.cost_search import improve_path
@@ -49,6 +50,9 @@ __all__ = [
 #: optimizers searched; on the 20 benchmark maps every collision-free alpha region we measured
 #: starts below 3, and alpha = 10 already hugs the diagonal (what maps 7 and 18 reward).
 ALPHA_BOUNDS = (0.0, 10.0)
+
+#: The keywords of :func:`plan` that are path options (the rest go to the optimizer).
+_PATH_OPTIONS = (*PathSpec.fields(), "family")
 
 
 def check_alpha_bounds(bounds: Any) -> tuple[float, float]:
@@ -229,29 +233,14 @@ def _failed(method: str, goal: tuple[int, int], reason: str) -> PlanResult:
 
 def plan(
     grid: GridMap,
+    spec: PathSpec | None = None,
     *,
-    start: tuple[int, int] | None = None,
-    goal: tuple[int, int] | None = None,
     method: str | None = None,
     budget: int | None = None,
     rng: Any = None,
-    popsize: int = 10,
-    bounds: tuple[float, float] = ALPHA_BOUNDS,
-    preset: str | None = "paper",
-    collision: str = "segment",
-    side: str = "above",
-    path_class: str | None = None,
-    family: str | None = None,
-    random: str = "fresh",
-    n_samples: int = 1,
-    penalty: str = "progress",
-    offset: int = 1,
-    encoding: str = "paper",
     exact: bool | None = None,
     legs: Any = None,
     references: Sequence[str] = (),
-    origin: str = "bottom",
-    cost: Any = "length",
     **options: Any,
 ) -> PlanResult:
     """Optimise alpha on ``grid`` with ``method`` and ``budget`` evaluations; return the best path.
@@ -263,6 +252,11 @@ def plan(
     Parameters
     ----------
     grid : GridMap
+    spec : PathSpec, optional
+        What a path is (:class:`planning.PathSpec`): built once from ``spec`` and the path
+        options given as keywords (``start``, ``goal``, ``side``, ``collision``,
+        ``path_class``, ``random``, ``n_samples``, ``penalty``, ``offset``, ``encoding``),
+        which override its fields, then passed down unchanged.
     start, goal : tuple of int, optional
         The query's cells ``(x, y)`` (y = 0 the bottom row unless ``origin="top"``, any
         relative position); default the map's own query (the paper's set-up: corner to
@@ -278,14 +272,18 @@ def plan(
     rng : int, SeedSequence, Generator or None, optional
         The seed (module docstring: how it is split between optimizer and objective).
     popsize : int, optional
-        Population size (default 10, the paper's).
+        Population size (default 10, the paper's); a keyword of ``**options``.
     bounds : (float, float), optional
-        The search box of alpha (default :data:`ALPHA_BOUNDS`).
+        The search box of alpha (default :data:`ALPHA_BOUNDS`); a keyword of ``**options``.
     preset : str or None, optional
-        Optimizer preset (default ``"paper"``, the paper's settings).
+        Optimizer preset (default ``"paper"``, the paper's settings); a keyword of
+        ``**options``.
     collision, side, path_class, random, n_samples
         Options of :class:`planning.PathObjective` (defaults: the paper's set-up with the
-        ``"segment"`` collision model); ``family`` is the old name of ``path_class``.
+        ``"segment"`` collision model); ``family`` is the deprecated old name of
+        ``path_class``. A route of legs uses ``collision`` only: any other of these options,
+        and ``penalty``, ``offset`` and ``encoding``, given with ``legs`` other than 1 raise
+        :class:`~planning.errors.OptionNotApplicable` naming them.
     penalty, offset
         Options of :class:`planning.PathObjective` (defaults ``"progress"`` and 1).
     encoding : str, optional
@@ -318,15 +316,18 @@ def plan(
     origin : {"bottom", "top"}, optional
         Which row ``y = 0`` of ``start`` and ``goal`` is: ``"bottom"`` (default, the maps'
         convention) or ``"top"`` (Moving AI's files). Results are always in the maps'
-        convention.
+        convention. A keyword of ``**options``.
     cost : {"length", "clearance", "turns"} or callable, optional
         What the returned route minimises (:mod:`planning.search.costs`; a callable takes the
         ``(n, 2)`` array of vertices). ``"length"`` (default): the backbone's path. Otherwise
         the backbone's path is bent by a waypoint search (``method``, default ``"descent"``;
         ``budget`` default 300), never ending worse than the backbone's path for that cost;
-        :attr:`PlanResult.cost` holds the cost. Only with ``legs="any-angle"``.
+        :attr:`PlanResult.cost` holds the cost. Only with ``legs="any-angle"``. A keyword of
+        ``**options``.
     **options
-        Options of the optimizer (its class's ``all_defaults()``).
+        The path options above (``start``, ``goal``, ``side``, ...), ``popsize``, ``bounds``,
+        ``preset`` and ``origin``, and the options of the optimizer (its class's
+        ``all_defaults()``).
 
     Returns
     -------
@@ -340,6 +341,8 @@ def plan(
         For ``bounds`` that are not two numbers with ``0 <= low < high < inf``.
     PathOptionError
         For a bad objective option.
+    OptionNotApplicable
+        For a path option that the mode asked for does not use (a route's ``encoding``, ...).
 
     Notes
     -----
@@ -360,7 +363,8 @@ def plan(
     >>> again.alpha == res.alpha and bool((again.history == res.history).all())
     True
     """
-    cost = check_cost(cost)
+    cost = check_cost(options.pop("cost", "length"))
+    origin = options.pop("origin", "bottom")
     if method == "descent" and cost == "length":
         msg = "method='descent' is the waypoint search of a cost; give cost='clearance', ..."
         raise PathOptionError(msg)
@@ -370,42 +374,46 @@ def plan(
         msg = (f"method {cls.name!r} is a study baseline that samples paths (no parameters "
                f"to optimise); use it in planning.Study")
         raise UnknownMethod(msg)
-    path_class = path_class_arg(path_class, family)
-    box = check_alpha_bounds(bounds)
+    path_options = {k: options.pop(k) for k in list(options) if k in _PATH_OPTIONS}
+    given = [k for k, v in path_options.items() if v is not None and k not in ("start", "goal")]
+    spec = PathSpec.of(spec, **path_options)
+    popsize = options.pop("popsize", 10)
+    preset = options.pop("preset", "paper")
+    box = check_alpha_bounds(options.pop("bounds", ALPHA_BOUNDS))
     seq = as_seed_sequence(rng)
     if legs is None:
-        if start is None and goal is None:
+        if spec.start is None and spec.goal is None:
             legs = 1
         else:
-            legs = "any-angle" if collision == "segment" else "auto"
+            legs = "any-angle" if spec.collision == "segment" else "auto"
     paper = type(legs) is int and legs == 1
     if cost != "length" and legs != "any-angle":
         msg = (f"cost={cost!r} is searched around the any-angle backbone (legs='any-angle'); "
                f"got legs={legs!r}")
         raise PathOptionError(msg)
+    if not paper:
+        spec.check_applies(ROUTE_OPTIONS, "a route of legs",
+                           given=["path_class" if k == "family" else k for k in given])
     if budget is None:
         budget = 1000 if paper else (300 if cost != "length" else 50)
     # every option is checked before the query, which may end the call early (issue 23)
     check_count("budget", budget, 1, PathOptionError)
     check_legs(legs, ("auto", "any-angle"))
-    check_choice("collision model", collision, COLLISIONS, PathOptionError)
     if exact is None:
         exact = paper
     wanted = _check_references(references)
-    start, goal, _ = check_query(grid, start, goal, origin=origin)
+    start, goal, _ = check_query(grid, spec.start, spec.goal, origin=origin)
+    spec = spec.replace(start=start, goal=goal)
     if isinstance(legs, str) and legs == "any-angle":
         search = None if cost == "length" else ("descent" if local else cls.name)
-        return _plan_backbone(grid, start, goal, collision=collision, exact=exact,
+        return _plan_backbone(grid, start, goal, collision=spec.collision, exact=exact,
                               references=wanted, cost=cost, search=search, budget=budget,
                               seq=seq)
     if not paper:
-        return _plan_route(grid, start, goal, legs, cls, budget=budget, popsize=popsize,
-                           seq=seq, preset=preset, collision=collision, exact=exact,
-                           references=wanted, options=options)
-    objective = PathObjective(grid, side=side, collision=collision, path_class=path_class,
-                              random=random, n_samples=n_samples, rng=objective_seed(seq),
-                              start=start, goal=goal, penalty=penalty, offset=offset,
-                              encoding=encoding)
+        run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset,
+               "exact": exact, "references": wanted, "options": options}
+        return _plan_route(grid, spec, legs, cls, run)
+    objective = PathObjective(grid, spec, rng=objective_seed(seq))
     res = minimize(objective, objective.encoding.bounds(box), method=cls, budget=budget,
                    popsize=popsize,
                    rng=seq, vectorized=True, preset=preset, **options)
@@ -413,8 +421,7 @@ def plan(
     if best is None:  # pragma: no cover - minimize evaluates at least once
         msg = "no evaluation was made"
         raise RuntimeError(msg)
-    optimum = (optimal_path(grid, side=side, collision=collision, path_class=path_class,
-                            start=start, goal=goal) if exact else None)
+    optimum = optimal_path(grid, spec) if exact else None
     refs = _references(grid, start, goal, wanted)
     return PlanResult(best, float(objective.best_alpha), float(res.fun), objective.penalty,
                       res.history, optimum, cls.name, int(res.nfev), references=refs,
@@ -439,7 +446,7 @@ def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
     return refs
 
 
-def _plan_backbone(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], *,
+def _plan_backbone(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], *,  # noqa: PLR0913
                    collision: str, exact: bool, references: Sequence[str], cost: Any = "length",
                    search: str | None = None, budget: int = 0,
                    seq: np.random.SeedSequence | None = None) -> PlanResult:
@@ -489,12 +496,15 @@ def _join(pieces: Sequence[Sequence[tuple[int, int]]]) -> tuple[tuple[int, int],
     return tuple(out)
 
 
-def _plan_route(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], legs: Any,
-                cls: Any, *, budget: int, popsize: int, seq: np.random.SeedSequence,
-                preset: str | None, collision: str, exact: bool, references: Sequence[str],
-                options: dict) -> PlanResult:
-    """:func:`plan` for a route of legs (:mod:`planning.routes.route`)."""
-    collision = check_choice("collision model", collision, COLLISIONS)
+def _plan_route(grid: GridMap, spec: PathSpec, legs: Any, cls: Any,
+                run: Mapping[str, Any]) -> PlanResult:
+    """:func:`plan` for a route of legs (:mod:`planning.routes.route`); ``spec`` has its cells.
+
+    ``run``: the budget, popsize, seed sequence, preset, exact flag, references and optimizer
+    options of the call."""
+    start, goal, collision = spec.start, spec.goal, spec.collision
+    budget, popsize, seq, preset = run["budget"], run["popsize"], run["seq"], run["preset"]
+    exact, references, options = run["exact"], run["references"], run["options"]
     waypoints, walk, reason = route_waypoints(grid, start, goal, legs, collision)
     if waypoints is None:
         refs = {name: math.inf for name in references}
@@ -507,7 +517,8 @@ def _plan_route(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], le
         path = PathResult((), (start,), 0.0, True, "ok", goal)
         return PlanResult(path, math.nan, 0.0, 1.0, np.zeros(1), path if exact else None,
                           cls.name, 1, (leg,), refs)
-    objective = RouteObjective(grid, waypoints, collision=collision, rng=objective_seed(seq))
+    objective = RouteObjective(grid, waypoints, PathSpec(collision=collision),
+                               rng=objective_seed(seq))
     history = objective(objective.seed[None, :])
     if budget > 1:
         res = minimize(objective, objective.bounds, method=cls, budget=budget - 1,
