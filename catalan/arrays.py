@@ -22,15 +22,14 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-import numpy as np
-
 from catalan.errors import TooLarge
 from catalan.families import CatalanObject, family_class
 from catalan.limits import get_memory_limit, human_bytes, set_memory_limit
 from catalan.numbers import catalan_number
 from catalan.ranking import check_array_size, check_layout
 
-if TYPE_CHECKING:
+if TYPE_CHECKING:  # numpy is imported where it is used: 'import catalan' stays quick
+    import numpy as np
     from numpy.typing import NDArray
 
 __all__ = ["ArrayTooLarge", "enumerate_array", "get_memory_limit", "set_memory_limit"]
@@ -55,6 +54,7 @@ def _check_fits(n: int, count: int, layout: str) -> None:
 
 def _prefixes(length: int) -> tuple[NDArray[np.uint64], NDArray[np.int64]]:
     """All Dyck prefixes of ``length`` steps (packed, sorted) and their end heights."""
+    import numpy as np
     words = np.zeros(1, dtype=np.uint64)
     heights = np.zeros(1, dtype=np.int64)
     for _ in range(length):
@@ -71,6 +71,7 @@ def _suffix_blocks(length: int) -> dict[int, NDArray[np.uint64]]:
 
     Reading a prefix from 0 to h backwards with the steps swapped gives such a suffix.
     """
+    import numpy as np
     words, heights = _prefixes(length)
     rev = np.zeros_like(words)
     for i in range(length):
@@ -83,6 +84,7 @@ def _suffix_blocks(length: int) -> dict[int, NDArray[np.uint64]]:
 
 
 def _packed_words(n: int) -> NDArray[np.uint64]:
+    import numpy as np
     if n == 0:
         return np.zeros(1, dtype=np.uint64)
     half = n  # 2n steps: the first n and the last n
@@ -143,6 +145,7 @@ def enumerate_array(family: str | type[CatalanObject], n: int, *, layout: str = 
     >>> enumerate_array("parentheses", 2, layout="bits").tolist()
     [[1, 1, 0, 0], [1, 0, 1, 0]]
     """
+    import numpy as np
     cls = family_class(family)
     n = check_array_size(n)
     check_layout(layout)

@@ -85,13 +85,12 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
 from catalan._checks import check_optional_size, check_size
 from catalan.families.ordered_tree import LukasiewiczWord
 from catalan.limits import check_fits
 
-if TYPE_CHECKING:
+if TYPE_CHECKING:  # numpy is imported where it is used: 'import catalan' stays quick
+    import numpy as np
     from numpy.typing import ArrayLike
 
 __all__ = ["OFFSETS", "LukasiewiczState", "check_offset", "sample_lukasiewicz"]
@@ -107,6 +106,7 @@ _BLOCK_WORDS = 16384
 
 def check_alpha(alpha: Any, name: str = "alpha") -> np.ndarray:
     """Return ``alpha`` as a float64 array of values in ``[0, inf]``, or raise naming the value."""
+    import numpy as np
     try:
         if isinstance(alpha, (str, bytes)) or np.asarray(alpha).dtype.kind in "USO":
             raise TypeError
@@ -139,6 +139,7 @@ def check_offset(offset: Any) -> int:
     ...
     ValueError: offset must be 0 (equation 13: x_i = i) or 1 (Algorithm 1: i - 1); got 2
     """
+    import numpy as np
     if isinstance(offset, (bool, np.bool_)) or not isinstance(offset, (int, np.integer)):
         msg = f"offset must be the integer 0 or 1; got {offset!r}"
         raise TypeError(msg)
@@ -302,6 +303,7 @@ class LukasiewiczState:
         >>> start.draw(0.99, 0.5), start.draw(0.99, 0.5, offset=0)  # 1 + 0.99 * 0.5 * 2
         (1, 2)
         """
+        import numpy as np
         if isinstance(r, bool) or not isinstance(r, (int, float, np.floating, np.integer)):
             msg = f"r must be a real number in [0, 1); got {r!r}"
             raise TypeError(msg)
@@ -329,6 +331,7 @@ class LukasiewiczState:
         ...
         ValueError: entry 1 must be in [1, 2]; got 0
         """
+        import numpy as np
         if self.done:
             msg = (f"the word of {self.n_nodes} nodes is complete; "
                    f"no entry {self.position} to advance")
@@ -355,6 +358,7 @@ def factor_table(n_entries: int, denominator: int, alpha: np.ndarray,
     the 1-based entry, 0 gives ``i/n``. ``index`` maps each word of the batch to its column
     (``None`` when all share one alpha).
     """
+    import numpy as np
     base = (np.arange(n_entries, dtype=np.float64) + (1 - offset)) / denominator
     flat = alpha.ravel()
     if flat.size and np.all(flat == flat[0]):
@@ -394,6 +398,7 @@ def climb_block(
     ndarray of float64, shape (n, k)
         The entries (integer valued), written into ``r``.
     """
+    import numpy as np
     n, k = r.shape
     if total == n - 1 and np.array_equal(targets, lukasiewicz_targets(n)):
         return _paper_block(r, table, index, on_row)
@@ -430,6 +435,7 @@ def _paper_block(r: np.ndarray, table: np.ndarray, index: Any,
     Same floating-point operations in the same order as the general loop (so the same
     results); ``L_i = 1`` exactly when ``Y_{i-1} = i - 1`` for ``i < n``, and ``t_n = 0``.
     """
+    import numpy as np
     n, k = r.shape
     y = np.zeros(k)
     span = np.empty(k)
@@ -460,6 +466,7 @@ def _paper_block(r: np.ndarray, table: np.ndarray, index: Any,
 
 def lukasiewicz_targets(n_nodes: int) -> np.ndarray:
     """The targets ``D_i = i`` of the paper's case (see :func:`climb_block`)."""
+    import numpy as np
     return np.arange(1, n_nodes + 1, dtype=np.float64)
 
 
@@ -536,6 +543,7 @@ def sample_lukasiewicz(
     ...
     ValueError: n_nodes must be at least 1 (a tree has a root); got 0
     """
+    import numpy as np
     n = _check_nodes(n_nodes)
     k = check_optional_size(size)
     check_fits(8 * n * (1 if k is None else max(k, 1)),
@@ -560,6 +568,7 @@ def sample_lukasiewicz(
 
 def _sample_batch(n: int, alphas: np.ndarray, k: int, gen: np.random.Generator,
                   offset: int = 1) -> np.ndarray:
+    import numpy as np
     out = np.empty((n, k), dtype=np.int64)  # entry-major, returned as the (k, n) view out.T
     targets = lukasiewicz_targets(n)
     for start in range(0, k, _BLOCK_WORDS):

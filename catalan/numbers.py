@@ -7,11 +7,13 @@ All functions return exact Python integers. They are the counting side of every 
 from __future__ import annotations
 
 from math import comb
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from catalan._checks import check_size
 from catalan.limits import check_fits
+
+if TYPE_CHECKING:  # numpy is imported where it is used: 'import catalan' stays quick
+    pass
 
 __all__ = ["ballot_number", "catalan_number", "narayana_number"]
 
@@ -56,6 +58,7 @@ def _central_binomial(n: int) -> int:
     e_p = sum over k of floor(2n / p^k) - 2 floor(n / p^k); the prime powers are multiplied in
     a balanced tree so that the big multiplications are between numbers of similar size.
     """
+    import numpy as np
     m = 2 * n
     sieve = np.ones(m + 1, dtype=bool)
     sieve[:2] = False

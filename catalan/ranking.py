@@ -23,8 +23,6 @@ from itertools import islice
 from math import comb
 from typing import TYPE_CHECKING
 
-import numpy as np
-
 from catalan._checks import check_index_arg, check_size
 from catalan._lexwords import lex_words
 from catalan.families import CatalanObject, InvalidDyckPath, family_class
@@ -32,7 +30,8 @@ from catalan.families.words import viable_height
 from catalan.limits import check_object_size
 from catalan.numbers import catalan_number
 
-if TYPE_CHECKING:
+if TYPE_CHECKING:  # numpy is imported where it is used: 'import catalan' stays quick
+    import numpy as np
     from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["rank", "rank_array", "suffix_counts", "unrank", "unrank_array"]
@@ -331,6 +330,7 @@ def _take(items: Iterator, k: int) -> Iterator:
 
 # -- numpy batches ---------------------------------------------------------------------------
 def _array_table() -> NDArray[np.uint64]:
+    import numpy as np
     table = suffix_counts(2 * ARRAY_MAX_SIZE)
     out = np.zeros((2 * ARRAY_MAX_SIZE + 1, 2 * ARRAY_MAX_SIZE + 2), dtype=np.uint64)
     for m, row in enumerate(table[: 2 * ARRAY_MAX_SIZE + 1]):
@@ -360,6 +360,7 @@ def check_array_size(n: object) -> int:
 
 def _as_bits(words: ArrayLike, n: int) -> NDArray[np.uint8]:
     """Words as a (k, 2n) uint8 array of 0/1, from packed uint64 (1-d) or 0/1 rows (2-d)."""
+    import numpy as np
     arr = np.asarray(words)
     if arr.ndim == 1 and arr.size == 0:
         return np.zeros((0, 2 * n), dtype=np.uint8)
@@ -430,6 +431,7 @@ def rank_array(family: str | type[CatalanObject], n: int, words: ArrayLike) -> N
     >>> rank_array("parentheses", 2, [[1, 0, 1, 0], [1, 1, 0, 0]]).tolist()
     [1, 0]
     """
+    import numpy as np
     cls = family_class(family)
     n = check_array_size(n)
     bits = _as_bits(words, n)
@@ -488,6 +490,7 @@ def unrank_array(family: str | type[CatalanObject], n: int, ranks: ArrayLike, *,
     >>> unrank_array("dyck_path", 2, [1], layout="bits").tolist()
     [[1, 1, 0, 0]]
     """
+    import numpy as np
     cls = family_class(family)
     n = check_array_size(n)
     check_layout(layout)

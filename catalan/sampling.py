@@ -12,13 +12,12 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
 from catalan._checks import check_optional_size, check_size
 from catalan.families import CatalanObject, family_class
 from catalan.limits import check_fits, check_object_size
 
-if TYPE_CHECKING:
+if TYPE_CHECKING:  # numpy is imported where it is used: 'import catalan' stays quick
+    import numpy as np
     from numpy.typing import NDArray
 
 __all__ = ["sample", "sample_array"]
@@ -34,6 +33,7 @@ def _arrangement(n: int, rng: np.random.Generator) -> NDArray[np.int8]:
     every arrangement with ``n`` ones is reached from the same number of (arrangement, subset)
     pairs. This costs one random bit per position instead of a shuffle.
     """
+    import numpy as np
     length = 2 * n + 1
     raw = np.frombuffer(rng.bytes((length + 7) // 8), dtype=np.uint8)
     bits = np.unpackbits(raw)[:length].view(np.int8)
@@ -46,6 +46,7 @@ def _arrangement(n: int, rng: np.random.Generator) -> NDArray[np.int8]:
 
 
 def _one_word(n: int, rng: np.random.Generator) -> NDArray[np.int8]:
+    import numpy as np
     bits = _arrangement(n, rng)
     length = 2 * n + 1
     steps = 2 * bits - 1
@@ -55,6 +56,7 @@ def _one_word(n: int, rng: np.random.Generator) -> NDArray[np.int8]:
 
 
 def _words(n: int, size: int, rng: np.random.Generator) -> NDArray[np.uint8]:
+    import numpy as np
     length = 2 * n + 1
     base = np.zeros((size, length), dtype=np.uint8)
     base[:, :n] = 1
@@ -90,12 +92,14 @@ def sample_array(n: int, *, rng: Any = None, size: int | None = None) -> NDArray
 
     Examples
     --------
+    >>> import numpy as np
     >>> w = sample_array(5, rng=1)
     >>> w.shape, int(w.sum()), bool((np.cumsum(2 * w.astype(int) - 1) >= 0).all())
     ((10,), 5, True)
     >>> sample_array(3, rng=1, size=4).shape
     (4, 6)
     """
+    import numpy as np
     n = check_size(n, "n")
     count = check_optional_size(size)
     check_fits((2 * n + 1) * (1 if count is None else max(count, 1)),  # + 1: a row's work
@@ -146,6 +150,7 @@ def sample(family: str | type[CatalanObject], n: int, *, rng: Any = None,
     >>> sample("dyck_path", 4, rng=7, size=3) == sample("dyck_path", 4, rng=7, size=3)
     True
     """
+    import numpy as np
     cls = family_class(family)
     n = check_size(n, "n")
     count = check_optional_size(size)

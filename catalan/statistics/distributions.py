@@ -14,9 +14,7 @@ from collections import Counter
 from collections.abc import Sequence
 from itertools import product
 from math import prod
-
-import numpy as np
-import sympy
+from typing import TYPE_CHECKING
 
 from catalan._checks import check_size
 from catalan.bijections import BIJECTIONS
@@ -32,6 +30,10 @@ from catalan.statistics.recurrences import (
     q_catalan_coefficients,
     qt_catalan_coefficients,
 )
+
+if TYPE_CHECKING:  # sympy (half a second) and numpy are imported where used: 'import catalan' stays quick
+    import numpy as np
+    import sympy
 
 __all__ = [
     "ENUMERATION_LIMIT",
@@ -68,6 +70,7 @@ def _ends() -> dict[str, tuple[str, str]]:
 
 
 def _array_to_counts(arr: np.ndarray) -> dict[tuple[int, ...], int]:
+    import numpy as np
     return {tuple(int(i) for i in idx): int(arr[idx]) for idx in zip(*np.nonzero(arr), strict=True)}
 
 
@@ -279,6 +282,8 @@ def generating_function(family: str | type[CatalanObject],
                f"at most {len(VARIABLES)} statistics at once, got {len(stats)}")
         raise ValueError(msg)
     joint = joint_distribution(fam, stats, n, max_objects=max_objects)
+    import sympy
+
     gens = sympy.symbols(names)
     return sympy.Poly.from_dict(joint, *gens, domain="ZZ")
 
@@ -295,6 +300,8 @@ def q_catalan(n: int) -> sympy.Poly:
     n = check_size(n)
     check_fits(8 * n**3 // 6, f"the q-Catalan recurrence at n = {n}")
     coeffs = q_catalan_coefficients(n)
+    import sympy
+
     return sympy.Poly.from_dict({(i,): int(c) for i, c in enumerate(coeffs) if c},
                                 sympy.Symbol("q"), domain="ZZ")
 
@@ -312,6 +319,8 @@ def qt_catalan(n: int) -> sympy.Poly:
     n = check_size(n)
     check_fits(n**6 // 12, f"Haglund's recurrence at n = {n}")
     mat = qt_catalan_coefficients(n)
+    import sympy
+
     q, t = sympy.symbols("q t")
     return sympy.Poly.from_dict(_array_to_counts(mat), q, t, domain="ZZ")
 
@@ -325,6 +334,8 @@ def narayana_polynomial(n: int) -> sympy.Poly:
     Poly(t**3 + 3*t**2 + t, t, domain='ZZ')
     """
     n = check_size(n)
+    import sympy
+
     t = sympy.Symbol("t")
     return sympy.Poly.from_dict({(k,): narayana_number(n, k) for k in range(n + 1)
                                  if narayana_number(n, k)}, t, domain="ZZ")

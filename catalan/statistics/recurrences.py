@@ -29,10 +29,12 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from math import comb
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from catalan.numbers import catalan_number
+
+if TYPE_CHECKING:  # numpy is imported where it is used: 'import catalan' stays quick
+    import numpy as np
 
 __all__ = [
     "LOCAL",
@@ -51,6 +53,7 @@ _INT64_SAFE = 2**62
 
 
 def _dtype(n: int) -> type | np.dtype:
+    import numpy as np
     return np.int64 if catalan_number(n + 1) < _INT64_SAFE else object
 
 
@@ -60,6 +63,7 @@ def q_catalan_coefficients(n: int) -> np.ndarray:
     >>> q_catalan_coefficients(3).tolist()
     [1, 2, 1, 1]
     """
+    import numpy as np
     dtype = _dtype(n)
     polys = [np.ones(1, dtype=dtype)]
     for m in range(n):
@@ -74,6 +78,7 @@ def q_catalan_coefficients(n: int) -> np.ndarray:
 
 def _convolve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Exact convolution of object (Python int) arrays."""
+    import numpy as np
     out = np.zeros(len(a) + len(b) - 1, dtype=object)
     for i, x in enumerate(a):
         if x:
@@ -117,6 +122,7 @@ def qt_catalan_coefficients(n: int) -> np.ndarray:
     >>> qt_catalan_coefficients(3).tolist()
     [[0, 0, 0, 1], [0, 1, 1, 0], [0, 1, 0, 0], [1, 0, 0, 0]]
     """
+    import numpy as np
     dtype = _dtype(n)
     size = n * (n - 1) // 2 + 1 if n else 1
     # table[m][k]: the matrix of C_(m,k), shape (size_m, size_m)
@@ -175,6 +181,7 @@ def dyck_local_counts(names: Sequence[str], n: int) -> np.ndarray:
     >>> dyck_local_counts(["peaks"], 4).tolist()
     [0, 1, 6, 6, 1]
     """
+    import numpy as np
     rules = [LOCAL[name] for name in names]
     shape = tuple(bound(n) + 1 for _, bound in rules)
     dtype = _dtype(n)
@@ -204,6 +211,7 @@ def dyck_local_counts(names: Sequence[str], n: int) -> np.ndarray:
 
 
 def _shift(arr: np.ndarray, shift: tuple[int, ...]) -> np.ndarray:
+    import numpy as np
     if not any(shift):
         return arr.copy()
     out = np.zeros_like(arr)
@@ -219,6 +227,7 @@ def dyck_height_counts(n: int) -> np.ndarray:
     >>> dyck_height_counts(4).tolist()
     [0, 1, 7, 5, 1]
     """
+    import numpy as np
     dtype = _dtype(n)
     below = []  # below[h]: paths of height at most h
     for h in range(n + 1):
@@ -243,6 +252,7 @@ def dyck_first_return_counts(n: int) -> np.ndarray:
     >>> dyck_first_return_counts(3).tolist()
     [0, 2, 1, 2]
     """
+    import numpy as np
     out = np.zeros(n + 1, dtype=object)
     if n == 0:
         out[0] = 1
@@ -265,6 +275,7 @@ def binary_leaf_counts(n: int) -> np.ndarray:
     >>> binary_leaf_counts(3).tolist()
     [0, 4, 1, 0]
     """
+    import numpy as np
     out = np.zeros(n + 1, dtype=object)
     if n == 0:
         out[0] = 1
@@ -283,6 +294,7 @@ def binary_height_counts(n: int) -> np.ndarray:
     >>> binary_height_counts(3).tolist()
     [0, 0, 1, 4]
     """
+    import numpy as np
     dtype = _dtype(n)
     series = np.zeros(n + 1, dtype=dtype)
     series[0] = 1  # B_0: the empty tree only
