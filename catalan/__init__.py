@@ -9,6 +9,12 @@ statistics and drawings.
 ['[.,[.,.]]', '[[.,.],.]']
 >>> str(catalan.convert(catalan.parse("binary_tree", "[[.,.],.]"), "triangulation"))
 '4-gon: 0-2'
+>>> catalan.BinaryTrees(4)[7].to_dyck_path()
+DyckPath((1, 1, 0, 1, 0, 0, 1, 0))
+
+Every family has a Sage-style collection, ``catalan.<Plural>`` (``BinaryTrees``, ``DyckPaths``,
+``DyckWords``, ...; :func:`catalan.family_sets.collection_names` lists them), looked up in the
+family registry when asked for, so families registered later have one too.
 """
 
 from catalan._version import __version__
@@ -68,6 +74,7 @@ from catalan.families import (
     Triangulation,
     YoungTableau,
 )
+from catalan.family_sets import Family, SizedFamily, family
 from catalan.gray import UnknownOrder, iter_binary_tree_rotations, iter_dyck_gray
 from catalan.latex import to_latex
 from catalan.lattices import (
@@ -139,6 +146,7 @@ __all__ = [
     "CatalanObject",
     "DistributionTooCostly",
     "DyckPath",
+    "Family",
     "IdentifyReport",
     "InvalidAreaSequence",
     "InvalidAvoidingPermutation",
@@ -165,6 +173,7 @@ __all__ = [
     "OrderedTree",
     "Parentheses",
     "SizeMismatch",
+    "SizedFamily",
     "TooLarge",
     "Triangulation",
     "UnknownAutomorphism",
@@ -191,6 +200,7 @@ __all__ = [
     "draw_bijection_graph",
     "dyck_path_to_area_sequence",
     "enumerate_array",
+    "family",
     "family_class",
     "generating_function",
     "get_memory_limit",
@@ -242,3 +252,19 @@ __all__ = [
     "verify",
     "zeta_map",
 ]
+
+
+def __getattr__(name: str) -> Family:
+    # The Sage-style collections (catalan.BinaryTrees), from the registry as it is now.
+    from catalan.family_sets import collection_names, family_collection
+
+    if name in collection_names():
+        return family_collection(name)
+    msg = f"module 'catalan' has no attribute {name!r}"
+    raise AttributeError(msg)
+
+
+def __dir__() -> list[str]:
+    from catalan.family_sets import collection_names
+
+    return sorted(set(globals()) | set(collection_names()))

@@ -16,6 +16,7 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from catalan.families import FAMILIES, CatalanObject, family_class
+from catalan.families._base import set_service
 from catalan.families._registry import add_unregister_guard
 
 if TYPE_CHECKING:
@@ -482,3 +483,6 @@ def draw_bijection_graph(ax: Axes | None = None, *, labels: bool = True) -> Axes
     ax.set_title("The bijection graph")
     ax.set_axis_off()
     return ax
+
+
+set_service("convert", convert)

@@ -8,8 +8,10 @@ O(n) whatever the shape of the object.
 
 from __future__ import annotations
 
+import inspect
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
+from functools import wraps
 from itertools import chain, repeat
 from typing import Any, ClassVar, TypeVar
 
@@ -17,7 +19,8 @@ from catalan.errors import InvalidObject
 from catalan.limits import check_object_size
 from catalan.numbers import catalan_number
 
-__all__ = ["NOTEBOOK_MAX_SIZE", "CatalanObject", "batch_factory", "set_renderer", "trusted_factory"]
+__all__ = ["NOTEBOOK_MAX_SIZE", "SAGE_METHOD_ALIASES", "CatalanObject", "batch_factory", "set_renderer",
+           "set_service", "trusted_factory"]
 
 T = TypeVar("T", bound="CatalanObject")
 
@@ -30,6 +33,120 @@ _RENDERERS: dict[str, Callable[..., Any]] = {}
 #: this size, so that displaying a huge object does not stall a notebook; call
 #: :func:`catalan.draw` or :func:`catalan.drawing.to_svg` directly for those.
 NOTEBOOK_MAX_SIZE = 5000
+
+
+# The graph protocol, the same way round: the layers above (the family registry, the bijection
+# graph, the statistics) register what the objects' ``to``/``statistic`` methods call.
+_SERVICES: dict[str, Callable[..., Any]] = {}
+
+#: Sage's method names that differ from ours, as ``{sage name: our generated name}``; an object
+#: answers to the Sage name whenever it answers to ours (``t.to_dyck_word()``, ``t.number_of_leaves()``).
+SAGE_METHOD_ALIASES: dict[str, str] = {
+    "to_dyck_word": "to_dyck_path",
+    "to_standard_tableau": "to_young_tableau",
+    "number_of_leaves": "leaves",
+    "number_of_peaks": "peaks",
+    "number_of_touch_points": "returns",
+    "number_of_descents": "descents",
+    "number_of_inversions": "inversions",
+    "number_of_fixed_points": "fixed_points",
+    "number_of_blocks": "blocks",
+}
+
+
+def set_service(kind: str, func: Callable[..., Any]) -> None:
+    """Register a service of the graph protocol: ``"families"`` (``() -> mapping name -> class``),
+    ``"convert"`` (``(obj, family, via) -> object``), ``"statistics"`` (``(family) -> mapping
+    name -> Statistic``)."""
+    _SERVICES[kind] = func
+
+
+def _service(kind: str) -> Callable[..., Any]:
+    try:
+        return _SERVICES[kind]
+    except KeyError:
+        msg = f"no {kind} service is registered (they are registered by 'import catalan')"
+        raise RuntimeError(msg) from None
+
+
+def _statistics_of(cls: type) -> Any:
+    return _SERVICES["statistics"](cls.family) if "statistics" in _SERVICES else {}
+
+
+def _generated_names(cls: type) -> list[str]:
+    """The names :meth:`CatalanObject.__getattr__` answers for objects of ``cls``."""
+    names = []
+    if "families" in _SERVICES and "convert" in _SERVICES:
+        names += [f"to_{name}" for name in _SERVICES["families"]() if name != cls.family]
+    names += list(_statistics_of(cls))
+    known = set(names)
+    names += [alias for alias, target in SAGE_METHOD_ALIASES.items()
+              if target in known and alias not in known]
+    return names
+
+
+def _generated_method(obj: CatalanObject, name: str) -> Callable[..., Any] | None:
+    """The bound method ``obj.<name>`` generated from the graph (see :class:`CatalanObject`), or None."""
+    cls = type(obj)
+    stats = _statistics_of(cls)
+    if name not in stats and name.startswith("to_") and "families" in _SERVICES:
+        target = name[3:]
+        if target in _SERVICES["families"]() and target != cls.family:
+            def convert(via: Any = None) -> CatalanObject:
+                return obj.to(target, via=via)
+
+            convert.__name__ = name
+            convert.__doc__ = (f"This {cls.family} mapped to {target} through the bijection graph "
+                               f"(``obj.to({target!r}, via=via)``).")
+            return convert
+    if name in stats:
+        stat = stats[name]
+
+        def value() -> int:
+            return stat(obj)  # type: ignore[no-any-return]
+
+        value.__name__ = name
+        value.__doc__ = f"The statistic {name!r} of this {cls.family}: {stat.description}."
+        return value
+    alias = SAGE_METHOD_ALIASES.get(name)
+    if alias is not None and alias != name:
+        return _generated_method(obj, alias)
+    return None
+
+
+def _takes_text(init: Callable[..., Any]) -> bool:
+    """Whether a constructor's first parameter is annotated ``str`` (it reads text itself)."""
+    params = list(inspect.signature(init).parameters.values())[1:]
+    return bool(params) and params[0].annotation in (str, "str")
+
+
+def _text_constructor(cls: type[CatalanObject], init: Callable[..., Any]) -> Callable[..., Any]:
+    """Wrap ``cls.__init__`` so that one positional string is read by ``cls.parse``.
+
+    ``DyckPath("1100")``, ``BinaryTree("[[.,.],.]")``: the text form is unambiguous (it is the
+    one :meth:`CatalanObject.parse` reads), so the constructor parses it; text that ``parse``
+    refuses raises the family's error saying so, with ``parse``'s reason.
+    """
+
+    @wraps(init)
+    def __init__(self: CatalanObject, *args: Any, **kwargs: Any) -> None:
+        if len(args) == 1 and not kwargs and isinstance(args[0], str):
+            text = args[0]
+            try:
+                parsed = type(self).parse(text)
+            except InvalidObject as exc:
+                shown = text if len(text) <= 60 else f"{text[:57]}..."
+                msg = (f"{type(self).__name__}({shown!r}): a string is read as the text form "
+                       f"(catalan.parse({type(self).family!r}, text)), which refused it: {exc}")
+                raise type(exc)(msg) from None
+            for klass in type(self).__mro__:
+                for slot in klass.__dict__.get("__slots__", ()):
+                    if hasattr(parsed, slot):
+                        getattr(klass, slot).__set__(self, getattr(parsed, slot))
+            return
+        init(self, *args, **kwargs)
+
+    return __init__
 
 
 def set_renderer(kind: str, func: Callable[..., Any]) -> None:
@@ -74,6 +191,9 @@ class CatalanObject:
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
+        init = cls.__dict__.get("__init__")
+        if init is not None and not _takes_text(init):
+            cls.__init__ = _text_constructor(cls, init)  # type: ignore[method-assign]
         if cls._code_slot is not None and "_from_trusted" not in cls.__dict__:
             cls._from_trusted = staticmethod(trusted_factory(cls, cls._code_slot))  # type: ignore[method-assign]
 
@@ -186,6 +306,41 @@ class CatalanObject:
 
     def __reduce__(self) -> tuple:
         return (type(self).parse, (str(self),))
+
+    # -- the graph: conversions and statistics (services registered above, see set_service) ---
+    def to(self, family: str | type[CatalanObject], via: Any = None) -> CatalanObject:
+        """This object mapped to ``family`` through the bijection graph (:func:`catalan.convert`).
+
+        Every object also has one method ``to_<family>()`` per other family, and one method per
+        statistic of its family (``t.leaves()``), listed by ``dir(obj)``; Sage's names where they
+        differ (``to_dyck_word``, ``number_of_leaves``: :data:`SAGE_METHOD_ALIASES`).
+        """
+        return _service("convert")(self, family, via)  # type: ignore[no-any-return]
+
+    def statistic(self, name: str) -> int:
+        """The value of the statistic ``name`` of this object's family (:func:`catalan.statistic`)."""
+        stats = _service("statistics")(self.family)
+        if name not in stats:
+            known = ", ".join(sorted(stats)) or "none registered"
+            msg = f"{self.family} has no statistic {name!r}; choose one of {known}"
+            raise _service("unknown_statistic")(msg)
+        return stats[name](self)  # type: ignore[no-any-return]
+
+    def statistics(self) -> dict[str, int]:
+        """Every statistic of this object's family, ``{name: value}``."""
+        return {name: stat(self) for name, stat in _service("statistics")(self.family).items()}
+
+    def __getattr__(self, name: str) -> Any:
+        # Only reached when ordinary lookup fails: the generated to_<family> and statistic methods.
+        if not name.startswith("_"):
+            method = _generated_method(self, name)
+            if method is not None:
+                return method
+        msg = f"{type(self).__name__!r} object has no attribute {name!r}"
+        raise AttributeError(msg)
+
+    def __dir__(self) -> list[str]:
+        return sorted(set(super().__dir__()) | set(_generated_names(type(self))))
 
     # -- display (renderers registered by the drawing modules, see set_renderer) ------------
     def ascii_art(self) -> str:

@@ -14,7 +14,7 @@ from collections.abc import Callable
 from types import MappingProxyType
 
 from catalan.errors import UnknownFamily
-from catalan.families._base import CatalanObject
+from catalan.families._base import CatalanObject, set_service
 
 __all__ = ["FAMILIES", "add_unregister_guard", "family_class", "freeze_builtin_families",
            "register_family", "unregister_family"]
@@ -107,3 +107,6 @@ def family_class(family: str | type[CatalanObject]) -> type[CatalanObject]:
     shown = repr(family) if len(repr(family)) <= 80 else f"{repr(family)[:77]}..."
     msg = f"unknown family {shown}; choose one of {', '.join(sorted(_FAMILIES))}"
     raise UnknownFamily(msg)
+
+
+set_service("families", lambda: FAMILIES)

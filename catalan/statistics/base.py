@@ -15,6 +15,7 @@ from typing import Any
 
 from catalan.errors import WrongFamily
 from catalan.families import CatalanObject, family_class
+from catalan.families._base import set_service
 
 __all__ = [
     "STATISTICS",
@@ -153,3 +154,7 @@ def statistic(family: str | type[CatalanObject], name: str | Statistic) -> Stati
         names = ", ".join(sorted(stats)) or "none registered"
         msg = f"{fam} has no statistic {name!r}; choose one of {names}"
         raise UnknownStatistic(msg) from None
+
+
+set_service("statistics", lambda family: _TABLE.get(family, {}))
+set_service("unknown_statistic", UnknownStatistic)
