@@ -35,8 +35,8 @@ from typing import Any
 from catalan._checks import check_size, is_integer
 from catalan.families import FAMILIES, CatalanObject, family_class
 from catalan.numbers import catalan_number
-from catalan.ranking import iterate_range, rank, unrank
-from catalan.sampling import sample
+from catalan.orders.ranking import iterate_range, rank, unrank
+from catalan.samplers.uniform import sample
 
 __all__ = ["Family", "SizedFamily", "collection_names", "family", "family_collection",
            "family_collection_name"]
