@@ -48,6 +48,7 @@ __all__ = [
     "SizeMismatch",
     "UnknownLattice",
     "count_intervals",
+    "hasse_diagram_class",
     "kreweras_join",
     "kreweras_lattice",
     "kreweras_leq",
@@ -437,12 +438,80 @@ register_lattice(Lattice(
 _BUILTIN = frozenset(_LATTICES)
 
 
+_HASSE: list[type] = []
+
+
+def hasse_diagram_class() -> type:
+    """The class of the Hasse diagrams :func:`lattice` returns: a :class:`networkx.DiGraph`
+    subclass (made on first use, so that ``import catalan`` does not import networkx) with a
+    short repr, :meth:`draw`, :meth:`to_latex` and the notebook picture."""
+    if _HASSE:
+        return _HASSE[0]
+    import networkx as nx
+
+    class HasseDiagram(nx.DiGraph):
+        """The Hasse diagram of a lattice: a :class:`networkx.DiGraph` (edge ``x -> y`` when y
+        covers x) that draws itself (:func:`catalan.display.drawing.draw_hasse`)."""
+
+        def __repr__(self) -> str:
+            info = self.graph
+            return (f"<HasseDiagram: the {info.get('name')} lattice on {info.get('family')} of "
+                    f"size {info.get('n')}, {self.number_of_nodes():,} elements, "
+                    f"{self.number_of_edges():,} covers>")
+
+        def draw(self, ax: Any = None, **options: Any) -> Any:
+            """Draw on matplotlib axes (:func:`catalan.display.drawing.draw_hasse`)."""
+            from catalan.display.drawing import draw_hasse
+
+            return draw_hasse(self, ax, **options)
+
+        plot = draw  # Sage's name
+
+        def to_latex(self, *, document: bool = False) -> str:
+            """A TikZ picture (:func:`catalan.to_latex`)."""
+            from catalan.display.latex import to_latex
+
+            return to_latex(self, document=document)
+
+        def _repr_svg_(self) -> str | None:
+            if self.number_of_nodes() > _NOTEBOOK_SVG_NODES:
+                return None
+            from catalan.display.drawing import fit_cell_width, to_svg
+
+            return fit_cell_width(to_svg(self))
+
+        def _repr_png_(self) -> bytes | None:
+            if self.number_of_nodes() <= _NOTEBOOK_SVG_NODES:
+                return None
+            from catalan.display.drawing import to_png
+
+            return to_png(self, dpi=60)
+
+    HasseDiagram.__module__ = __name__
+    HasseDiagram.__qualname__ = "HasseDiagram"
+    _HASSE.append(HasseDiagram)
+    return HasseDiagram
+
+
+# Hasse diagrams up to this many elements show as SVG in a notebook, larger ones as one PNG.
+_NOTEBOOK_SVG_NODES = 500
+
+
+def __getattr__(name: str) -> Any:
+    if name == "HasseDiagram":  # pickle finds the class here
+        return hasse_diagram_class()
+    msg = f"module {__name__!r} has no attribute {name!r}"
+    raise AttributeError(msg)
+
+
 def lattice(name: str, n: int) -> nx.DiGraph:
     """The Hasse diagram of a lattice on the objects of size ``n``: an edge ``x -> y`` when y
     covers x.
 
     The nodes are the objects (in the family's canonical order); ``graph.graph`` holds
     ``name``, ``family`` and ``n``. The least element is the only node without a predecessor.
+    The graph draws itself: ``catalan.draw(g)``, ``g.draw()``, ``g.to_latex()``, and a picture in
+    a notebook (see :func:`catalan.display.drawing.draw_hasse`).
 
     Parameters
     ----------
@@ -468,6 +537,8 @@ def lattice(name: str, n: int) -> nx.DiGraph:
     >>> g = lattice("tamari", 3)
     >>> g.number_of_nodes(), g.number_of_edges()
     (5, 5)
+    >>> g
+    <HasseDiagram: the tamari lattice on binary_tree of size 3, 5 elements, 5 covers>
     """
     spec = _get(name)
     n = check_size(n, "n")
@@ -475,9 +546,8 @@ def lattice(name: str, n: int) -> nx.DiGraph:
         msg = (f"the {name} lattice of size {n} has C_{n} elements; Hasse diagrams are built up "
                f"to n = {LATTICE_MAX_SIZE} (the functions {name}_leq/meet/join work at any size)")
         raise LatticeTooLarge(msg)
-    import networkx as nx
 
-    graph = nx.DiGraph(name=name, family=spec.family, n=n)
+    graph = hasse_diagram_class()(name=name, family=spec.family, n=n)
     objects = list(family_class(spec.family).iterate(n))
     graph.add_nodes_from(objects)
     for x in objects:

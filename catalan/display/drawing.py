@@ -16,7 +16,7 @@ import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
-from catalan.display.layout import polygon_points, tree_layout
+from catalan.display.layout import hasse_layout, is_hasse_diagram, polygon_points, tree_layout
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -38,7 +38,8 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["Style", "draw", "figure_size", "register_drawer", "to_png", "to_svg"]
+__all__ = ["Style", "draw", "draw_hasse", "figure_size", "fit_cell_width", "is_hasse_diagram",
+           "register_drawer", "summary_png", "to_png", "to_svg"]
 
 _DRAWERS: dict[type, Callable[..., None]] = {}
 _COLOR = "#1f5f99"
@@ -140,6 +141,8 @@ def figure_size(obj: CatalanObject) -> tuple[float, float]:
     >>> figure_size(catalan.DyckPath.parse("1100")), figure_size(catalan.sample("binary_tree", 1000, rng=1))
     ((4.0, 4.0), (24.0, 12.0))
     """
+    if is_hasse_diagram(obj):
+        return _hasse_figure_size(obj)
     n = max(obj.size, 1)
     width = min(24.0, max(4.0, 0.6 * n ** 0.75))
     square = isinstance(obj, (LatticePath, LukasiewiczWord, Triangulation, NoncrossingPartition,
@@ -155,8 +158,9 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
 
     Parameters
     ----------
-    obj : CatalanObject
-        Any object of a registered family.
+    obj : CatalanObject or Hasse diagram
+        Any object of a registered family, or a lattice's Hasse diagram
+        (:func:`catalan.tamari_lattice` and the like; drawn by :func:`draw_hasse`).
     ax : matplotlib.axes.Axes, optional
         Where to draw. A new figure is sized by :func:`figure_size`.
     color : matplotlib colour
@@ -188,8 +192,11 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
     >>> ax.get_title(), ax.lines[-1].get_alpha()
     ('110100', 0.5)
     """
+    if is_hasse_diagram(obj):
+        return draw_hasse(obj, ax, color=color, title=title, **kwargs)
     if not isinstance(obj, CatalanObject):
-        msg = f"draw expects a family object, got {type(obj).__name__}: {obj!r}"
+        msg = (f"draw expects a family object or a lattice's Hasse diagram, got "
+               f"{type(obj).__name__}: {_short(obj)}")
         raise TypeError(msg)
     _check_properties(kwargs)
     func = _DRAWERS.get(type(obj), _draw_fallback)
@@ -488,5 +495,170 @@ def _draw_young_tableau(obj: YoungTableau, ax: Axes, style: Style) -> None:
     style.apply(*boxes)
 
 
+def fit_cell_width(svg: str) -> str:
+    """The SVG with its root element scaled down to the width of its container when wider
+    (``max-width: 100%; height: auto``; the ``viewBox`` keeps the proportions): what the
+    notebook shows, so a drawing of size 100 or more never overflows the cell.
+
+    >>> fit_cell_width('<?xml version="1.0"?>\\n<svg width="900pt" viewBox="0 0 900 40">')
+    '<?xml version="1.0"?>\\n<svg style="max-width: 100%; height: auto" width="900pt" viewBox="0 0 900 40">'
+    """
+    return svg.replace("<svg ", '<svg style="max-width: 100%; height: auto" ', 1)
+
+
+def _notebook_svg(obj: Any) -> str:
+    return fit_cell_width(to_svg(obj))
+
+
+def summary_png(obj: CatalanObject, *, points: int = 2000, dpi: float = 80) -> bytes:
+    """A summary picture of a huge object, as PNG: the mountain of its Dyck word, each of at most
+    ``points`` buckets of steps drawn by its lowest and highest height (so the envelope is exact).
+
+    What the notebook shows above :data:`catalan.families.NOTEBOOK_MAX_SIZE`, where the full
+    drawing would take long and weigh megabytes. O(n) with numpy.
+
+    >>> import catalan
+    >>> summary_png(catalan.sample("binary_tree", 30000, rng=1))[:4]
+    b'\\x89PNG'
+    """
+    import numpy as np
+    from matplotlib.figure import Figure
+
+    word = np.asarray(obj._dyck_word(), dtype=np.int8)
+    heights = np.concatenate(([0], np.cumsum(2 * word.astype(np.int64) - 1)))
+    bucket = max(1, -(-heights.size // points))
+    pad = (-heights.size) % bucket
+    padded = np.concatenate((heights, np.full(pad, heights[-1])))
+    blocks = padded.reshape(-1, bucket)
+    xs = np.arange(blocks.shape[0]) * bucket
+    fig = Figure(figsize=(8.0, 2.6))
+    ax = fig.add_subplot()
+    ax.fill_between(xs, blocks.min(axis=1), blocks.max(axis=1), color=_COLOR, lw=0)
+    ax.plot(xs, blocks.max(axis=1), color=_COLOR, lw=0.8)
+    ax.set_xlim(0, max(heights.size - 1, 1))
+    ax.set_ylim(bottom=0)
+    ax.set_xlabel("step of the Dyck word")
+    ax.set_ylabel("height")
+    for side in ("top", "right"):
+        ax.spines[side].set_visible(False)
+    ax.set_title(f"{type(obj).__name__} of size {obj.size:,}: summary (the mountain of its "
+                 f"Dyck word{f', {bucket} steps per column' if bucket > 1 else ''})", fontsize=9)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
+    return buffer.getvalue()
+
+
+def _short(obj: object) -> str:
+    text = repr(obj)
+    return text if len(text) <= 80 else f"{text[:77]}..."
+
+
+# -- Hasse diagrams ----------------------------------------------------------------------------
+
+def _hasse_shape(graph: Any) -> tuple[int, int]:
+    pos = hasse_layout(graph.nodes, graph.edges)
+    layers: dict[int, int] = {}
+    for _, k in pos.values():
+        layers[k] = layers.get(k, 0) + 1
+    return (max(layers.values(), default=1), len(layers) or 1)
+
+
+def _hasse_figure_size(graph: Any) -> tuple[float, float]:
+    wide, tall = _hasse_shape(graph)
+    if graph.number_of_nodes() <= 14:  # pictures at the nodes (see draw_hasse)
+        return (min(16.0, max(4.0, 1.7 * wide)), min(16.0, max(3.0, 1.2 * tall)))
+    return (min(16.0, max(4.0, 1.1 * wide)), min(16.0, max(3.0, 0.8 * tall)))
+
+
+def draw_hasse(graph: Any, ax: Axes | None = None, *, labels: str = "auto", color: Any = _COLOR,
+               title: bool | str = True, **kwargs: Any) -> Axes:
+    """Draw a lattice's Hasse diagram, layered by rank (:func:`catalan.display.layout.hasse_layout`).
+
+    Parameters
+    ----------
+    graph : networkx.DiGraph
+        A Hasse diagram as :func:`catalan.lattice` returns it (edges go up, to the covering
+        element).
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new figure sized to the layers when ``None``.
+    labels : {"auto", "pictures", "text", "none"}
+        What stands at each node: a small drawing of the object, its text form, or a dot.
+        ``"auto"``: pictures up to 14 nodes (the Tamari lattice of 4), text up to 60, dots beyond.
+    color : matplotlib colour
+        The colour of the nodes and pictures.
+    title : bool or str
+        ``True`` for the lattice's name and size, a string, or ``False``.
+    **kwargs
+        Line properties for the cover edges (``alpha``, ``linewidth``, ``linestyle``, ...).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import catalan
+    >>> ax = catalan.draw(catalan.tamari_lattice(3))
+    >>> ax.get_title(), len(ax.child_axes)
+    ('Tamari lattice, n = 3 (5 elements, 5 covers)', 5)
+    >>> len(catalan.draw(catalan.stanley_lattice(4), labels="text").texts)
+    14
+    """
+    if not is_hasse_diagram(graph):
+        msg = f"draw_hasse expects a lattice's Hasse diagram, got {type(graph).__name__}: {_short(graph)}"
+        raise TypeError(msg)
+    choices = ("auto", "pictures", "text", "none")
+    if labels not in choices:
+        msg = f"labels must be one of {', '.join(map(repr, choices))}; got {labels!r}"
+        raise ValueError(msg)
+    from matplotlib.collections import LineCollection
+
+    nodes = list(graph.nodes)
+    if labels == "auto":
+        labels = "pictures" if len(nodes) <= 14 else "text" if len(nodes) <= 60 else "none"
+    pos = hasse_layout(nodes, graph.edges)
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        _, ax = plt.subplots(figsize=_hasse_figure_size(graph))
+    xs = [x for x, _ in pos.values()] or [0.0]
+    ys = [y for _, y in pos.values()] or [0]
+    ax.set_xlim(min(xs) - 0.6, max(xs) + 0.6)
+    ax.set_ylim(min(ys) - 0.6, max(ys) + 0.6)
+    _tidy(ax, equal=False)
+    edges = LineCollection([(pos[a], pos[b]) for a, b in graph.edges],
+                           colors="0.55", linewidths=1.0, zorder=1)
+    ax.add_collection(edges)
+    if kwargs:
+        try:
+            edges.set(**kwargs)
+        except AttributeError as exc:
+            msg = f"draw_hasse: the cover edges have no property among {', '.join(sorted(kwargs))}: {exc}"
+            raise TypeError(msg) from None
+    if labels == "none" or labels == "text":
+        ax.scatter(xs, ys, s=12 if labels == "none" else 0, color=color, zorder=2)
+    if labels == "text":
+        size = max(5.0, min(9.0, 0.9 * _points_per_unit(ax) / max(len(str(v)) for v in nodes) * 1.6))
+        for v, (x, y) in pos.items():
+            ax.text(x, y, str(v) or "(empty)", ha="center", va="center", fontsize=size,
+                    family="monospace", zorder=3,
+                    bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": color, "lw": 0.6})
+    elif labels == "pictures":
+        box = 0.72
+        for v, (x, y) in pos.items():
+            inset = ax.inset_axes((x - box / 2, y - box / 2, box, box), transform=ax.transData,
+                                  zorder=3)
+            draw(v, inset, color=color, title=False)
+            inset.set_facecolor("white")
+            inset.patch.set_visible(True)
+    if title is True:
+        name = str(graph.graph.get("name", "")).capitalize() or "Hasse diagram"
+        ax.set_title(f"{name} lattice, n = {graph.graph.get('n', '?')} "
+                     f"({len(nodes)} elements, {graph.number_of_edges()} covers)")
+    elif title:
+        ax.set_title(str(title))
+    return ax
+
+
 set_renderer("svg", to_svg)
 set_renderer("png", to_png)
+set_renderer("notebook_svg", _notebook_svg)
+set_renderer("summary_png", summary_png)

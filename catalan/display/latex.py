@@ -19,7 +19,7 @@ import re
 from collections.abc import Callable
 from typing import Any
 
-from catalan.display.layout import polygon_points, tree_layout
+from catalan.display.layout import hasse_layout, is_hasse_diagram, polygon_points, tree_layout
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -61,8 +61,10 @@ def to_latex(obj: CatalanObject, *, document: bool = False) -> str:
 
     Parameters
     ----------
-    obj : CatalanObject
-        An object of any family.
+    obj : CatalanObject or Hasse diagram
+        An object of any family, or a lattice's Hasse diagram (:func:`catalan.tamari_lattice`
+        and the like: its elements' text forms in boxes, layered by rank as in
+        :func:`catalan.display.drawing.draw_hasse`).
     document : bool
         Wrap the picture in a minimal ``article`` document (``tikz`` package, empty page style)
         that compiles with ``pdflatex``.
@@ -81,11 +83,16 @@ def to_latex(obj: CatalanObject, *, document: bool = False) -> str:
       \\draw[thick, blue!60!black] (0,0) -- (1,1) -- (2,0);
     \\end{tikzpicture}
     """
-    if not isinstance(obj, CatalanObject):
-        msg = f"to_latex expects a family object, got {type(obj).__name__}: {obj!r}"
+    if is_hasse_diagram(obj):
+        lines = _hasse(obj)
+    elif not isinstance(obj, CatalanObject):
+        shown = repr(obj) if len(repr(obj)) <= 80 else f"{repr(obj)[:77]}..."
+        msg = (f"to_latex expects a family object or a lattice's Hasse diagram, got "
+               f"{type(obj).__name__}: {shown}")
         raise TypeError(msg)
-    func = _TIKZ.get(type(obj))
-    lines = func(obj) if func is not None else _mountain(obj._dyck_word())
+    else:
+        func = _TIKZ.get(type(obj))
+        lines = func(obj) if func is not None else _mountain(obj._dyck_word())
     body = "\n".join([f"\\begin{{tikzpicture}}[scale={_num(_fit_scale(lines))}]",
                       *(f"  {line}" for line in lines), "\\end{tikzpicture}"])
     if not document:
@@ -247,6 +254,28 @@ def _tableau(obj: YoungTableau) -> list[str]:
         for c, entry in enumerate(row):
             lines.append(f"\\draw[{_COLOR}] ({c},{-r - 1}) rectangle ({c + 1},{-r});")
             lines.append(f"{node} at {_pt(c + 0.5, -r - 0.5)} {{{entry}}};")
+    return lines
+
+
+_TEX_SPECIAL = {"\\": "\\textbackslash{}", "{": "\\{", "}": "\\}", "_": "\\_", "%": "\\%",
+                "#": "\\#", "&": "\\&", "$": "\\$", "^": "\\^{}", "~": "\\~{}"}
+
+
+def _tex_text(text: str) -> str:
+    return "".join(_TEX_SPECIAL.get(c, c) for c in text)
+
+
+def _hasse(graph: Any) -> list[str]:
+    """A Hasse diagram: one boxed text label per element, a line per cover, layered by rank."""
+    nodes = list(graph.nodes)
+    pos = hasse_layout(nodes, graph.edges)
+    name = {v: f"v{i}" for i, v in enumerate(nodes)}
+    width = max((len(str(v)) for v in nodes), default=1)
+    dx = max(2.0, 0.22 * width)  # units between neighbours: the labels do not touch
+    lines = [f"\\node[draw={_COLOR}, rounded corners=2pt, inner sep=2pt, font=\\ttfamily\\scriptsize] "
+             f"({name[v]}) at {_pt(dx * x, 1.6 * y)} {{{_tex_text(str(v)) or '(empty)'}}};"
+             for v, (x, y) in pos.items()]
+    lines += [f"\\draw[gray] ({name[a]}) -- ({name[b]});" for a, b in graph.edges]
     return lines
 
 

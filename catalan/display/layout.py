@@ -7,11 +7,13 @@ column and depth, a path's points), so the three renderings agree by constructio
 from __future__ import annotations
 
 import math
+from collections.abc import Hashable, Iterable
 
-from catalan.families import BinaryTree, OrderedTree
+from catalan.families import BinaryTree, CatalanObject, OrderedTree
 from catalan.families._preorder import tree_links
 
-__all__ = ["binary_tree_layout", "ordered_tree_layout", "polygon_points", "tree_layout"]
+__all__ = ["binary_tree_layout", "hasse_layout", "is_hasse_diagram", "ordered_tree_layout", "polygon_points",
+           "tree_layout"]
 
 
 def ordered_tree_layout(tree: OrderedTree) -> tuple[list[float], list[int], list[int]]:
@@ -90,3 +92,67 @@ def polygon_points(m: int, *, start: float = math.pi / 2, clockwise: bool = Fals
     step = 2 * math.pi / max(m, 1)
     return [(math.cos(start + sign * (k + offset) * step), math.sin(start + sign * (k + offset) * step))
             for k in range(m)]
+
+
+def hasse_layout(nodes: Iterable[Hashable], covers: Iterable[tuple[Hashable, Hashable]]
+                 ) -> dict[Hashable, tuple[float, int]]:
+    """``{node: (x, layer)}`` for a Hasse diagram: layered by rank, the least element at the bottom.
+
+    ``covers`` are the pairs ``(x, y)`` where y covers x. A node's layer is the length of the
+    longest chain from a minimal element up to it (the rank, for a graded poset such as the
+    Stanley and Kreweras lattices; the Tamari lattice is not graded and gets the same
+    longest-chain layering). Within a layer the nodes are ordered by the mean x of the nodes they
+    cover (one barycentre sweep upward, which removes most crossings), ties kept in the given
+    order, and each layer is centred on x = 0 with unit spacing. Iterative, O(V + E) plus the
+    sorts.
+
+    >>> hasse_layout("abcd", [("a", "b"), ("a", "c"), ("b", "d"), ("c", "d")])
+    {'a': (0.0, 0), 'b': (-0.5, 1), 'c': (0.5, 1), 'd': (0.0, 2)}
+    """
+    order = list(nodes)
+    index = {v: i for i, v in enumerate(order)}
+    below: dict[Hashable, list[Hashable]] = {v: [] for v in order}
+    above: dict[Hashable, list[Hashable]] = {v: [] for v in order}
+    for x, y in covers:
+        above[x].append(y)
+        below[y].append(x)
+    # longest-chain layers in topological order (Kahn)
+    waiting = {v: len(below[v]) for v in order}
+    layer = dict.fromkeys(order, 0)
+    ready = [v for v in order if not waiting[v]]
+    seen = 0
+    while ready:
+        v = ready.pop()
+        seen += 1
+        for w in above[v]:
+            layer[w] = max(layer[w], layer[v] + 1)
+            waiting[w] -= 1
+            if not waiting[w]:
+                ready.append(w)
+    if seen != len(order):
+        msg = "the cover relation has a cycle: it is not the Hasse diagram of a poset"
+        raise ValueError(msg)
+    layers: dict[int, list[Hashable]] = {}
+    for v in order:
+        layers.setdefault(layer[v], []).append(v)
+    pos: dict[Hashable, tuple[float, int]] = {}
+    for k in sorted(layers):
+        row = layers[k]
+        if k:
+            def key(v: Hashable) -> tuple[float, int]:
+                xs = [pos[u][0] for u in below[v]]
+                return (sum(xs) / len(xs) if xs else 0.0, index[v])
+
+            row.sort(key=key)
+        offset = (len(row) - 1) / 2
+        for i, v in enumerate(row):
+            pos[v] = (i - offset, k)
+    return {v: pos[v] for v in order}
+
+
+def is_hasse_diagram(obj: object) -> bool:
+    """Whether ``obj`` is a lattice's Hasse diagram (a networkx digraph of family objects whose
+    ``graph`` attributes name the ``family``, as :func:`catalan.lattice` builds)."""
+    graph = getattr(obj, "graph", None)
+    return (isinstance(graph, dict) and "family" in graph and hasattr(obj, "edges")
+            and hasattr(obj, "nodes") and all(isinstance(v, CatalanObject) for v in obj.nodes))

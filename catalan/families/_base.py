@@ -29,9 +29,9 @@ T = TypeVar("T", bound="CatalanObject")
 # so the objects' display methods need no upward import.
 _RENDERERS: dict[str, Callable[..., Any]] = {}
 
-#: Jupyter's ``_repr_svg_``/``_repr_png_`` return None (Jupyter then shows the ``repr``) above
-#: this size, so that displaying a huge object does not stall a notebook; call
-#: :func:`catalan.draw` or :func:`catalan.display.drawing.to_svg` directly for those.
+#: Up to this size Jupyter shows an object's drawing as SVG; above it a summary picture (PNG,
+#: :func:`catalan.display.drawing.summary_png`), so that displaying a huge object does not stall
+#: a notebook; call :func:`catalan.draw` or :func:`catalan.to_svg` directly for the full drawing.
 NOTEBOOK_MAX_SIZE = 5000
 
 
@@ -351,13 +351,26 @@ class CatalanObject:
         """A TikZ picture, or a whole document (:func:`catalan.display.latex.to_latex`)."""
         return _render("latex", self, document=document)  # type: ignore[no-any-return]
 
+    # Jupyter: one image per output. Up to NOTEBOOK_MAX_SIZE the drawing as SVG scaled to the
+    # cell width (and no PNG); beyond it a summary picture as PNG (and no SVG), and a short text.
     def _repr_svg_(self) -> str | None:
-        """The drawing as SVG, for Jupyter (None above :data:`NOTEBOOK_MAX_SIZE`)."""
-        return None if self.size > NOTEBOOK_MAX_SIZE else _render("svg", self)
+        """For Jupyter: the drawing as SVG, scaled down to the cell width when wider; None above
+        :data:`NOTEBOOK_MAX_SIZE` (then :meth:`_repr_png_` gives a summary picture)."""
+        return None if self.size > NOTEBOOK_MAX_SIZE else _render("notebook_svg", self)
 
     def _repr_png_(self) -> bytes | None:
-        """The drawing as PNG, for Jupyter (None above :data:`NOTEBOOK_MAX_SIZE`)."""
-        return None if self.size > NOTEBOOK_MAX_SIZE else _render("png", self)
+        """For Jupyter: None up to :data:`NOTEBOOK_MAX_SIZE` (the SVG is shown), above it a
+        summary picture (:func:`catalan.display.drawing.summary_png`). The full drawing as PNG
+        is :func:`catalan.to_png`."""
+        return _render("summary_png", self) if self.size > NOTEBOOK_MAX_SIZE else None
+
+    def _repr_pretty_(self, printer: Any, cycle: bool) -> None:
+        """For IPython: the repr, cut to a few lines for a large object (``str(obj)`` is whole)."""
+        text = repr(self)
+        if len(text) > 400:
+            text = (f"{text[:150]} ... {text[-60:]}  <{type(self).__name__} of size "
+                    f"{self.size:,}; repr is {len(text):,} characters>")
+        printer.text(text)
 
 
 def trusted_factory(cls: type[T], *slots: str) -> Any:

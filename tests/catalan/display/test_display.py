@@ -28,9 +28,9 @@ def _last(name, n):
 def test_notebook_reprs(name, n):
     obj = _last(name, n)
     svg = obj._repr_svg_()
-    assert svg.lstrip().startswith("<?xml") and "<svg" in svg
-    png = obj._repr_png_()
-    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    assert svg.lstrip().startswith("<?xml") and '<svg style="max-width: 100%; height: auto"' in svg
+    assert obj._repr_png_() is None  # one image format per output
+    assert catalan.to_png(obj)[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 @pytest.mark.parametrize(("name", "n"), OBJECTS)
@@ -128,8 +128,8 @@ def test_display_works_for_a_user_family(toy_family):
     word = obj._dyck_word()
     assert obj.ascii_art() == mountain(word)
     assert obj.to_latex() == catalan.DyckPath(word).to_latex()
-    assert obj._repr_png_()[:4] == b"\x89PNG"
-    assert "<svg" in obj._repr_svg_()
+    assert catalan.to_png(obj)[:4] == b"\x89PNG"
+    assert "<svg" in obj._repr_svg_() and obj._repr_png_() is None
 
 
 def test_draw_scales_with_the_object():
