@@ -144,6 +144,8 @@ def _cmd_draw(args: argparse.Namespace) -> int:
     fmt = _draw_format(args)
     if fmt == "tex":
         data: str | bytes = catalan.to_latex(obj, document=True)
+    elif fmt == "ascii":
+        data = obj.ascii_art() + "\n"
     else:
         from matplotlib.figure import Figure
 
@@ -170,22 +172,31 @@ def _cmd_draw(args: argparse.Namespace) -> int:
     return 0
 
 
-_DRAW_FORMATS = ("png", "svg", "pdf", "tex")
+_DRAW_FORMATS = ("png", "svg", "pdf", "tex", "ascii")
+# The file suffixes of each format (--format and -o FILE must agree).
+_SUFFIXES = {"png": (".png",), "svg": (".svg",), "pdf": (".pdf",), "tex": (".tex",),
+             "ascii": (".txt",)}
 
 
 def _draw_format(args: argparse.Namespace) -> str:
-    """The format of ``catalan draw``: ``--format``, else the output file's extension."""
+    """The format of ``catalan draw``: ``--format`` or the output file's suffix; a suffix that
+    names another format than ``--format`` is an error (``-o t.png --format svg``)."""
+    ext = None if args.output is None else os.path.splitext(args.output)[1].lower()
+    from_suffix = next((fmt for fmt, exts in _SUFFIXES.items() if ext in exts), None)
     if args.format is not None:
+        if from_suffix is not None and from_suffix != args.format:
+            msg = (f"--format {args.format} does not match the output file {args.output!r}; "
+                   f"name the file {os.path.splitext(args.output)[0]}{_SUFFIXES[args.format][0]} "
+                   f"or drop --format")
+            raise ValueError(msg)
         return str(args.format)
     if args.output is None:
-        msg = "give --format (png, svg, pdf or tex) to write to stdout, or -o FILE"
+        return "ascii"  # on a terminal: the picture as text
+    if from_suffix is None:
+        msg = (f"the output file {args.output!r} needs a suffix that names the format "
+               f"({', '.join(e for exts in _SUFFIXES.values() for e in exts)}), or give --format")
         raise ValueError(msg)
-    ext = os.path.splitext(args.output)[1].lstrip(".").lower()
-    if ext not in _DRAW_FORMATS:
-        msg = (f"the output file {args.output!r} needs an extension that names the format "
-               f"({', '.join('.' + f for f in _DRAW_FORMATS)}), or give --format")
-        raise ValueError(msg)
-    return ext
+    return from_suffix
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
@@ -262,19 +273,63 @@ def _cmd_identify(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_families(args: argparse.Namespace) -> int:
+    from catalan.family_sets import family_collection_name
+
+    rows = [{"family": name, "class": cls.__name__, "collection": family_collection_name(cls),
+             "statistics": len(catalan.STATISTICS.get(name, {})),
+             "example": str(catalan.unrank(cls, 3, 1))}
+            for name, cls in catalan.FAMILIES.items()]
+    width = max(len(r["family"]) for r in rows)
+    cls_width = max(len(r["class"]) for r in rows)
+    lines = [f"{r['family']:<{width}}  {r['class']:<{cls_width}}  {r['statistics']:>2} statistics  "
+             f"e.g. {r['example']}" for r in rows]
+    _emit(args, {"families": rows}, lines)
+    return 0
+
+
+def _cmd_statistics(args: argparse.Namespace) -> int:
+    names = [catalan.family_class(args.family).family] if args.family else list(catalan.FAMILIES)
+    rows = [{"family": fam, "statistic": stat.name, "description": stat.description}
+            for fam in names for stat in catalan.STATISTICS.get(fam, {}).values()]
+    if args.family:
+        lines = [f"{r['statistic']:<22} {r['description']}" for r in rows]
+    else:
+        lines = [f"{r['family']:<22} {r['statistic']:<22} {r['description']}" for r in rows]
+    _emit(args, {"statistics": rows}, lines or [f"{names[0]} has no registered statistic"])
+    return 0
+
+
+# The help of the positional arguments, the same everywhere.
+_FAMILY_HELP = "a family name (list them with: catalan families)"
+_N_HELP = "the size n (the count is the Catalan number C_n)"
+_TEXT_HELP = "an object in its family's text form (quote it), e.g. 110100 or '[[.,.],.]'"
+_STAT_HELP = "a statistic of the family (list them with: catalan statistics FAMILY)"
+
+
 def _add_statistics_commands(sub: Any, common: _Parser) -> None:
+    p = sub.add_parser("families", parents=[common],
+                       help="the registered families, their classes and text forms")
+    p.set_defaults(func=_cmd_families)
+
+    p = sub.add_parser("statistics", parents=[common],
+                       help="the registered statistics (of one family, or of all)")
+    p.add_argument("family", nargs="?", default=None,
+                   help="only this family's statistics (list the families with: catalan families)")
+    p.set_defaults(func=_cmd_statistics)
+
     p = sub.add_parser("distribution", parents=[common],
                        help="the exact distribution of a statistic over the objects of size N")
-    p.add_argument("family")
-    p.add_argument("statistic")
-    p.add_argument("n", type=int)
+    p.add_argument("family", help=_FAMILY_HELP)
+    p.add_argument("statistic", help=_STAT_HELP)
+    p.add_argument("n", type=int, help=_N_HELP)
     p.add_argument("--max-objects", type=int, default=catalan.statistics.ENUMERATION_LIMIT,
                    dest="max_objects", help="refuse to enumerate more objects than this")
     p.set_defaults(func=_cmd_distribution)
 
     p = sub.add_parser("identify", parents=[common],
                        help="which registered statistics a statistic of yours equals")
-    p.add_argument("family")
+    p.add_argument("family", help=_FAMILY_HELP)
     p.add_argument("statistic", help="module:function, or a Python expression in the object x")
     p.add_argument("--max-n", type=int, default=7, dest="max_n",
                    help="the largest size compared (default 7)")
@@ -285,59 +340,67 @@ def _parser() -> _Parser:
     common = _Parser(add_help=False)
     common.add_argument("--json", action="store_true", help="print one JSON document")
     parser = _Parser(prog="catalan", description="Catalan families: count, enumerate, rank, "
-                     "sample, convert, draw and verify (objects in their text forms).")
+                     "sample, convert, draw and verify (objects in their text forms).",
+                     epilog="Start with: catalan families; catalan statistics FAMILY; "
+                            "catalan COMMAND --help.")
+    parser.add_argument("--version", action="version",
+                        version=f"catalan {catalan.__version__} (catalan-paths)")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
                                 metavar="COMMAND")
 
     p = sub.add_parser("count", parents=[common], help="the number of objects of size N")
-    p.add_argument("family")
-    p.add_argument("n", type=int)
+    p.add_argument("family", help=_FAMILY_HELP)
+    p.add_argument("n", type=int, help=_N_HELP)
     p.set_defaults(func=_cmd_count)
 
     p = sub.add_parser("list", parents=[common], help="the objects of size N, one per line")
-    p.add_argument("family")
-    p.add_argument("n", type=int)
+    p.add_argument("family", help=_FAMILY_HELP)
+    p.add_argument("n", type=int, help=_N_HELP)
     p.add_argument("--order", choices=("lex", "gray"), default="lex",
                    help="lex: canonical order (default); gray: minimal-change order")
     p.add_argument("--limit", type=int, default=None, help="print at most this many")
     p.set_defaults(func=_cmd_list)
 
     p = sub.add_parser("rank", parents=[common], help="the index of an object in its family")
-    p.add_argument("family")
-    p.add_argument("text")
+    p.add_argument("family", help=_FAMILY_HELP)
+    p.add_argument("text", help=_TEXT_HELP)
     p.set_defaults(func=_cmd_rank)
 
     p = sub.add_parser("unrank", parents=[common], help="the object of size N at an index")
-    p.add_argument("family")
-    p.add_argument("n", type=int)
-    p.add_argument("index", type=int)
+    p.add_argument("family", help=_FAMILY_HELP)
+    p.add_argument("n", type=int, help=_N_HELP)
+    p.add_argument("index", type=int,
+                   help="the rank, 0 to C_n - 1 (negative counts from the end)")
     p.set_defaults(func=_cmd_unrank)
 
     p = sub.add_parser("sample", parents=[common], help="uniformly random objects of size N")
-    p.add_argument("family")
-    p.add_argument("n", type=int)
+    p.add_argument("family", help=_FAMILY_HELP)
+    p.add_argument("n", type=int, help=_N_HELP)
     p.add_argument("--seed", type=int, default=None, help="seed for a reproducible draw")
     p.add_argument("--count", type=int, default=1, help="how many objects (default 1)")
     p.set_defaults(func=_cmd_sample)
 
     p = sub.add_parser("convert", parents=[common], help="map an object to another family")
-    p.add_argument("family")
-    p.add_argument("text")
+    p.add_argument("family", help=_FAMILY_HELP)
+    p.add_argument("text", help=_TEXT_HELP)
     p.add_argument("--to", required=True, metavar="FAMILY", help="the target family")
     p.set_defaults(func=_cmd_convert)
 
     p = sub.add_parser("draw", parents=[common], help="draw an object (image or TikZ)")
-    p.add_argument("family")
-    p.add_argument("text")
+    p.add_argument("family", help=_FAMILY_HELP)
+    p.add_argument("text", help=_TEXT_HELP)
     p.add_argument("-o", "--output", default=None, metavar="FILE",
-                   help="the file to write (stdout when omitted, then --format is needed)")
+                   help="the file to write; its suffix names the format (.png, .svg, .pdf, "
+                        ".tex, .txt); stdout when omitted")
     p.add_argument("--format", choices=_DRAW_FORMATS, default=None,
-                   help="png, svg, pdf or tex (a TikZ document for pdflatex); default: the "
-                        "output file's extension")
+                   help="png, svg, pdf, tex (a TikZ document for pdflatex) or ascii (a text "
+                        "picture); default: the output file's suffix, or ascii on stdout; "
+                        "it must agree with the suffix")
     p.set_defaults(func=_cmd_draw)
 
     p = sub.add_parser("verify", parents=[common], help="check every bijection for n <= N")
-    p.add_argument("--max-n", type=int, required=True, dest="max_n")
+    p.add_argument("--max-n", type=int, required=True, dest="max_n",
+                   help="check every size up to this one")
     p.set_defaults(func=_cmd_verify)
     _add_statistics_commands(sub, common)
     return parser

@@ -168,11 +168,46 @@ def test_draw_formats(capsys, tmp_path, fmt):
 def test_draw_to_stdout_and_format_errors(capsys, tmp_path):
     status, out, _ = run(capsys, "draw", "dyck_path", "1100", "--format", "tex")
     assert status == 0 and out == catalan.DyckPath.parse("1100").to_latex(document=True)
-    status, out, err = run(capsys, "draw", "dyck_path", "1100")
-    assert status == 2 and "give --format" in err
+    status, out, err = run(capsys, "draw", "dyck_path", "1100")  # stdout: a text picture
+    assert status == 0 and out == catalan.DyckPath("1100").ascii_art() + "\n"
+    status, out, err = run(capsys, "draw", "dyck_path", "1100", "--format", "ascii", "-o",
+                           str(tmp_path / "x.txt"))
+    assert status == 0 and (tmp_path / "x.txt").read_text() == catalan.DyckPath("1100").ascii_art() + "\n"
     status, out, err = run(capsys, "draw", "dyck_path", "1100", "-o", str(tmp_path / "x.jpg2"))
-    assert status == 2 and "needs an extension that names the format" in err
+    assert status == 2 and "needs a suffix that names the format" in err
+    # --format and the suffix must agree: no SVG written into a .png file
+    status, out, err = run(capsys, "draw", "dyck_path", "1100", "-o", str(tmp_path / "t.png"),
+                           "--format", "svg")
+    assert status == 2 and "--format svg does not match the output file" in err
+    assert "t.svg or drop --format" in err and not (tmp_path / "t.png").exists()
     status, out, err = run(capsys, "draw", "dyck_path", "1100", "--format", "gif")
     assert status == 2 and "invalid choice: 'gif'" in err
     status, out, _ = run(capsys, "draw", "dyck_path", "1100", "-o", str(tmp_path / "x.TEX"))
     assert status == 0 and (tmp_path / "x.TEX").read_text().startswith("\\documentclass")
+
+
+def test_discoverable(capsys):
+    status, out, _ = run(capsys, "--version")
+    assert status == 0 and out.strip() == f"catalan {catalan.__version__} (catalan-paths)"
+    status, out, _ = run(capsys, "families")
+    assert status == 0 and [line.split()[0] for line in out.splitlines()] == list(catalan.FAMILIES)
+    status, out, _ = run(capsys, "families", "--json")
+    assert {row["family"] for row in json.loads(out)["families"]} == set(catalan.FAMILIES)
+    status, out, _ = run(capsys, "statistics", "binary_tree")
+    assert status == 0 and [line.split()[0] for line in out.splitlines()] == list(
+        catalan.STATISTICS["binary_tree"])
+    status, out, _ = run(capsys, "statistics", "--json")
+    rows = json.loads(out)["statistics"]
+    assert len(rows) == sum(len(t) for t in catalan.STATISTICS.values())
+    status, _, err = run(capsys, "statistics", "tree")
+    assert status == 2 and "unknown family 'tree'" in err
+
+
+def test_every_argument_has_help():
+    from catalan.cli import _parser
+
+    parser = _parser()
+    subs = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")
+    for name, sub in subs.choices.items():
+        for action in sub._actions:
+            assert action.help, f"catalan {name}: {action.dest} has no help"
