@@ -7,8 +7,9 @@ Usage::
     catalan-plan solve MAP --scen FILE [--index K | --all] [...]
     catalan-plan study [--maps ...] [--methods ...] [--runs R] [--budget B] [--seed S]
                        [--collision C] [--workers N | --scheduler ADDRESS] [--resume] -o DIR
-    catalan-plan report DIR
-    catalan-plan maps -o DIR
+    catalan-plan report -o DIR
+    catalan-plan maps [-o DIR]
+    catalan-plan methods
 
 ``MAP`` is a benchmark name (``map01`` .. ``map20``) or a file: ``.map`` (Moving AI), ``.png``
 (dark pixels blocked) or ``.txt`` (``#`` blocked). ``--start``/``--goal`` take cells ``X,Y`` in
@@ -124,12 +125,18 @@ def _names(values: list[str] | None) -> list[str] | None:
 
 
 def _parser() -> _Parser:
+    from catalan import __version__
     from planning.lattice.frame import COLLISIONS
     from planning.optimizers import OPTIMIZERS
 
     parser = _Parser(prog="catalan-plan", description="Obstacle-avoiding lattice paths tuned "
-                     "by swarm optimizers: single runs and the paper's study.")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+                     "by swarm optimizers: single runs and the paper's study.",
+                     epilog="Start with: catalan-plan maps; catalan-plan methods; "
+                            "catalan-plan COMMAND --help.")
+    parser.add_argument("--version", action="version",
+                        version=f"catalan-plan {__version__} (catalan-paths)")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
+                                metavar="COMMAND")
     solve = sub.add_parser("solve", help="optimise alpha on one map")
     solve.add_argument("map", help="benchmark name (map01..map20) or a .map/.png/.txt file")
     solve.add_argument("--start", help="start cell X,Y (y = 0 the bottom row; default the "
@@ -141,13 +148,16 @@ def _parser() -> _Parser:
     pick = solve.add_mutually_exclusive_group()
     pick.add_argument("--index", type=int, help="with --scen: the problem, from 0 (default 0)")
     pick.add_argument("--all", action="store_true", help="with --scen: every problem")
-    solve.add_argument("--method", default="sade", choices=list(OPTIMIZERS))
+    solve.add_argument("--method", default="sade", choices=list(OPTIMIZERS),
+                       help="the optimizer (default sade; list them with: catalan-plan methods)")
     solve.add_argument("--budget", type=int, help="evaluations (default 1000 for --legs 1, "
                        "50 for a route)")
     solve.add_argument("--legs", default="auto", help="'auto' (default): a route of legs "
                        "joined at waypoints from the map; 1: the paper's single path; N: N legs")
-    solve.add_argument("--seed", type=int, default=0)
-    solve.add_argument("--collision", default="segment", choices=list(COLLISIONS))
+    solve.add_argument("--seed", type=int, default=0,
+                       help="seed of the run's random numbers (default 0)")
+    solve.add_argument("--collision", default="segment", choices=list(COLLISIONS),
+                       help="how a path meets the blocked cells (default segment)")
     _sampler_arguments(solve)
     solve.add_argument("-o", "--output", help="write a picture of the path (PNG)")
 
@@ -155,28 +165,39 @@ def _parser() -> _Parser:
     study.add_argument("--maps", nargs="+", help="names or files, comma or space separated; "
                        "a .scen file adds one task per problem (default: the 20 benchmark "
                        "maps)")
-    study.add_argument("--methods", nargs="+", help="method names (default: all ten)")
-    study.add_argument("--runs", type=int, default=20)
-    study.add_argument("--budget", type=int, default=1000)
-    study.add_argument("--seed", type=int, default=2026)
-    study.add_argument("--collision", default="segment", choices=list(COLLISIONS))
+    study.add_argument("--methods", nargs="+", help="method names (default: all ten; list them "
+                       "with: catalan-plan methods)")
+    study.add_argument("--runs", type=int, default=20, help="runs per map and method (default 20)")
+    study.add_argument("--budget", type=int, default=1000,
+                       help="evaluations per run (default 1000)")
+    study.add_argument("--seed", type=int, default=2026,
+                       help="the study's root seed (default 2026)")
+    study.add_argument("--collision", default="segment", choices=list(COLLISIONS),
+                       help="how a path meets the blocked cells (default segment)")
     _sampler_arguments(study)
     where = study.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, help="local worker processes")
     where.add_argument("--scheduler", help="address of a Dask scheduler (extra 'dask')")
-    study.add_argument("--resume", action="store_true", help="continue the study in DIR")
+    study.add_argument("--resume", action="store_true",
+                       help="continue the study already in the output folder")
     study.add_argument("--no-report", action="store_true", help="skip figures and report.md")
     study.add_argument("--svg", action="store_true", help="also write the figures as SVG")
-    study.add_argument("-o", "--output", required=True, help="output folder")
+    study.add_argument("-o", "--output", required=True, metavar="DIR", help="output folder")
 
     report = sub.add_parser("report", help="write the figures and report.md of a study folder")
-    report.add_argument("folder")
+    report.add_argument("-o", "--output", metavar="DIR",
+                        help="the study's folder (where `catalan-plan study -o DIR` wrote it)")
+    report.add_argument("folder", nargs="?", default=None,
+                        help="the same folder given without -o (older spelling)")
     report.add_argument("--svg", action="store_true", help="also write the figures as SVG")
     report.add_argument("--workers", type=int, default=2,
                         help="processes drawing the figures (default 2)")
 
-    maps = sub.add_parser("maps", help="write the 20 benchmark maps (.map, .png) and a figure")
-    maps.add_argument("-o", "--output", required=True, help="output folder")
+    maps = sub.add_parser("maps", help="list the benchmark maps; with -o, write them (.map, "
+                          ".png) and an overview figure")
+    maps.add_argument("-o", "--output", metavar="DIR", help="output folder (omit to list)")
+
+    sub.add_parser("methods", help="list the optimizers (--method, --methods)")
     return parser
 
 
@@ -311,14 +332,43 @@ def _report(args: argparse.Namespace) -> int:
     if args.workers < 1:
         msg = f"--workers must be at least 1; got {args.workers}"
         raise _Fail(msg)
-    path = write_report(load_study(args.folder),
+    if args.output and args.folder and args.output != args.folder:
+        msg = f"two folders given ({args.output!r} with -o and {args.folder!r}); give one, with -o"
+        raise _Fail(msg)
+    folder = args.output or args.folder
+    if folder is None:
+        msg = "give the study's folder: catalan-plan report -o DIR"
+        raise _Fail(msg)
+    path = write_report(load_study(folder),
                         formats=("png", "svg") if args.svg else ("png",), workers=args.workers)
     print(f"report written to {path.resolve()}")
     return 0
 
 
+def _methods(args: argparse.Namespace) -> int:
+    from planning.optimizers import OPTIMIZERS
+
+    width = max(map(len, OPTIMIZERS))
+    for name, cls in OPTIMIZERS.items():
+        doc = (cls.__doc__ or "").strip().splitlines()
+        print(f"{name:<{width}}  {doc[0] if doc else cls.__name__}")
+    return 0
+
+
 def _maps(args: argparse.Namespace) -> int:
     import planning
+
+    if args.output is None:
+        from planning.maps.paper import benchmark_map_descriptions
+
+        maps = planning.benchmark_maps()
+        descriptions = benchmark_map_descriptions()
+        for name, grid in maps.items():
+            blocked = int(grid.blocked.sum())
+            print(f"{name}  {grid.width}x{grid.height}, {blocked} blocked cells: "
+                  f"{descriptions.get(name, '')}")
+        print("(or any .map, .png or .txt file; write these with: catalan-plan maps -o DIR)")
+        return 0
     from planning.study.figures import maps_figure
     from planning.study.study import StudyResult
 
@@ -351,7 +401,8 @@ def main(argv: list[str] | None = None) -> int:
     >>> main(["solve", "map99"])
     2
     """
-    commands = {"solve": _solve, "study": _study, "report": _report, "maps": _maps}
+    commands = {"solve": _solve, "study": _study, "report": _report, "maps": _maps,
+                "methods": _methods}
     try:
         with warnings.catch_warnings():
             warnings.showwarning = _one_line_warning

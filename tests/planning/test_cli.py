@@ -38,13 +38,40 @@ def test_study_report_and_resume(tmp_path, capsys):
     assert not (out / "report.md").exists()
     assert main(["study", *TINY, "--resume", "--no-report", "-o", str(out)]) == 0
     assert "8 cells stored" in capsys.readouterr().out
-    assert main(["report", str(out)]) == 0
+    assert main(["report", "-o", str(out)]) == 0  # the output folder named as everywhere
     assert "report written to" in capsys.readouterr().out
+    assert main(["report", str(out)]) == 0  # the older spelling still works
     assert (out / "report.md").exists() and (out / "figures" / "gap.png").exists()
     assert not (out / "figures" / "gap.svg").exists()
     assert main(["report", "--svg", "--workers", "1", str(out)]) == 0
     assert (out / "figures" / "gap.svg").exists()
     assert json.loads((out / "manifest.json").read_text())["config"]["runs"] == 2
+
+
+def test_discoverable(capsys):
+    from catalan import __version__
+    from planning.optimizers import OPTIMIZERS
+
+    with pytest.raises(SystemExit) as info:
+        main(["--version"])
+    assert info.value.code == 0
+    assert capsys.readouterr().out.strip() == f"catalan-plan {__version__} (catalan-paths)"
+    assert main(["methods"]) == 0
+    assert [line.split()[0] for line in capsys.readouterr().out.splitlines()] == list(OPTIMIZERS)
+    assert main(["maps"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [line.split()[0] for line in lines[:-1]] == list(benchmark_maps())
+    assert lines[0].startswith("map01  50x50, ") and "catalan-plan maps -o DIR" in lines[-1]
+
+
+def test_every_argument_has_help():
+    from planning.cli import _parser
+
+    parser = _parser()
+    subs = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")
+    for name, sub in subs.choices.items():
+        for action in sub._actions:
+            assert action.help, f"catalan-plan {name}: {action.dest} has no help"
 
 
 def test_maps(tmp_path, capsys):
@@ -66,6 +93,8 @@ def test_maps(tmp_path, capsys):
     ["study", "--workers", "2", "--scheduler", "tcp://x:1", "-o", "x"],
     ["study", "--maps", "map01"],
     ["report", "no-such-folder"],
+    ["report"],
+    ["report", "-o", "a", "b"],
     ["frobnicate"],
     [],
 ])
