@@ -16,7 +16,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from functools import wraps
 from itertools import pairwise
 from typing import TYPE_CHECKING, Any
 
@@ -145,6 +146,11 @@ class PlanResult:
     params : tuple of float
         The best parameter vector (``(alpha,)`` for the paper's encoding; the richer
         encodings' vectors otherwise, :data:`planning.ENCODINGS`).
+    grid : GridMap or None
+        The map planned on (set by :func:`plan`), so that the result draws itself:
+        :meth:`draw`, and its picture in a notebook.
+    start, goal : tuple of int or None
+        The query's cells (set by :func:`plan`).
 
     Examples
     --------
@@ -154,6 +160,8 @@ class PlanResult:
     (True, 200, (200,))
     >>> bool(0 <= res.gap < 0.05), round(res.length, 2) == round(res.path.length, 2)
     (True, True)
+    >>> res
+    PlanResult(map01, derand, 200 evaluations: feasible path of length 88.6700, gap 4.14% to the exact optimum)
     """
 
     path: PathResult
@@ -167,6 +175,56 @@ class PlanResult:
     legs: tuple[Leg, ...] = ()
     references: Mapping[str, float] = field(default_factory=dict)
     params: tuple[float, ...] = ()
+    grid: Any = field(default=None, repr=False, compare=False)
+    start: tuple[int, int] | None = field(default=None, repr=False, compare=False)
+    goal: tuple[int, int] | None = field(default=None, repr=False, compare=False)
+
+    def __repr__(self) -> str:
+        where = f"{self.grid.name or 'map'}, " if self.grid is not None else ""
+        head = f"PlanResult({where}{self.method}, {self.nfev} evaluations: "
+        if not self.feasible:
+            return f"{head}no collision-free path ({self.reason}))"
+        gap = self.gap
+        tail = "" if math.isnan(gap) else f", gap {max(gap, 0.0):.2%} to the exact optimum"
+        legs = f", {len(self.legs)} legs" if self.legs else ""
+        return f"{head}feasible path of length {self.length:.4f}{tail}{legs})"
+
+    def draw(self, ax: Any = None, **options: Any) -> Any:
+        """Draw the map, the query and the best path (:func:`planning.draw_map`), with the exact
+        optimum dashed when it was computed; returns the axes.
+
+        ``options`` go to :func:`planning.draw_map` (``color``, ``linewidth``, ``title``, ...).
+        """
+        if self.grid is None:
+            msg = "this result does not know its map (it was not made by plan): draw_map(grid, result)"
+            raise ValueError(msg)
+        from planning.maps.drawing import draw_map
+
+        title = options.pop("title", None)
+        if title is None:
+            title = repr(self)[len("PlanResult("):-1]
+            title = title if len(title) <= 70 else title[:67] + "..."
+        ax = draw_map(self.grid, self, ax, title=title, **options)
+        if self.optimum is not None and self.optimum.feasible and self.optimum.polyline:
+            xs, ys = zip(*self.optimum.polyline)
+            ax.plot(xs, ys, color="0.35", linestyle=":", linewidth=1.2, zorder=2,
+                    label="exact optimum")
+        ax.title.set_fontsize(9)
+        return ax
+
+    def _repr_png_(self) -> bytes | None:
+        """For Jupyter: the picture of :meth:`draw` (None when the map is unknown)."""
+        if self.grid is None:
+            return None
+        import io
+
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=(5.0, 5.0))
+        self.draw(fig.add_subplot())
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format="png", dpi=80, bbox_inches="tight")
+        return buffer.getvalue()
 
     @property
     def feasible(self) -> bool:
@@ -217,6 +275,21 @@ def _failed(method: str, goal: tuple[int, int], reason: str) -> PlanResult:
     return PlanResult(path, math.nan, math.inf, math.inf, np.empty(0), None, method, 0)
 
 
+def _keeps_the_query(func: Any) -> Any:
+    """Make :func:`plan` record its map and query on the result (so that it draws itself)."""
+
+    @wraps(func)
+    def plan(grid: GridMap, **kwargs: Any) -> PlanResult:
+        result = func(grid, **kwargs)
+        start, goal = kwargs.get("start"), kwargs.get("goal")
+        return replace(result, grid=grid,
+                       start=tuple(start) if start is not None else grid.start,
+                       goal=tuple(goal) if goal is not None else grid.goal)
+
+    return plan
+
+
+@_keeps_the_query
 def plan(
     grid: GridMap,
     *,

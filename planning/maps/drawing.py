@@ -75,7 +75,7 @@ def draw_map(
     paths: Any = None,
     ax: Axes | None = None,
     *,
-    alpha: float = 0.25,
+    alpha: float | None = None,
     color: Any = "tab:blue",
     linewidth: float = 1.5,
     cells: Iterable[tuple[int, int]] | None = None,
@@ -87,8 +87,10 @@ def draw_map(
 ) -> Axes:
     """Draw a map (blocked cells dark, ``y = 0`` at the bottom), its start and goal, and paths.
 
-    Paths are drawn with transparency ``alpha``, so that routes shared by many paths show
-    darker, as in the figures of the lattice-path paper.
+    Many paths are drawn with transparency, so that routes shared by many paths show darker, as
+    in the figures of the lattice-path paper; a single path is drawn opaque. A path that is not
+    collision free (a :class:`~planning.lattice.sampler.PathResult` or a plan's result) is drawn
+    dashed in red, up to its first collision.
 
     Parameters
     ----------
@@ -99,12 +101,13 @@ def draw_map(
         batch array ``(B, N, 2)``, a list of paths (of different lengths too), a
         :class:`~planning.lattice.sampler.PathResult` (its ``polyline``) or a
         :class:`~planning.lattice.sampler.PathBatch` (its ``nodes``; the final vertical climb to the goal
-        is added for complete paths). Rows with a negative coordinate (nodes not drawn, as
+        is added for complete paths), or the result of :func:`planning.plan` (its best path; its
+        start and goal are marked). Rows with a negative coordinate (nodes not drawn, as
         after a collision) are skipped.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure when omitted.
     alpha : float, optional
-        Opacity of each path, in [0, 1].
+        Opacity of each path, in [0, 1]; default 1 for one path, 0.25 for several.
     color : matplotlib color, optional
         Colour of the paths.
     linewidth : float, optional
@@ -153,6 +156,11 @@ def draw_map(
     from matplotlib.colors import ListedColormap, to_rgba
     from matplotlib.patches import Rectangle
 
+    result = paths if hasattr(paths, "path") and hasattr(paths, "nfev") else None  # a PlanResult
+    if result is not None:
+        paths = result.path
+        start = getattr(result, "start", None) if start is None else start
+        goal = getattr(result, "goal", None) if goal is None else goal
     if ax is None:
         _, ax = plt.subplots()
     height, width = grid.shape
@@ -173,8 +181,13 @@ def draw_map(
             square = Rectangle((x - 0.5, y - 0.5), 1, 1, facecolor=fill, edgecolor="none", zorder=1)
             ax.add_patch(square)
     lines = [line for line in _polylines(paths) if len(line)]
+    if alpha is None:
+        alpha = 1.0 if len(lines) <= 1 else 0.25
+    infeasible = getattr(paths, "feasible", True) is False and hasattr(paths, "polyline")
     ax.add_collection(
-        LineCollection(lines, colors=[to_rgba(color, alpha)], linewidths=linewidth, zorder=2)
+        LineCollection(lines, colors=[to_rgba("tab:red" if infeasible else color, alpha)],
+                       linewidths=linewidth, zorder=2,
+                       linestyles="--" if infeasible else "solid")
     )
     if endpoints:
         default_start, default_goal = _endpoints(grid, paths)

@@ -39,5 +39,5 @@ def test_draw_creates_axes_and_takes_style():
 
 
 def test_draw_refuses_other_objects():
-    with pytest.raises(TypeError, match="draw expects a family object or a lattice.s Hasse diagram, got int"):
+    with pytest.raises(TypeError, match=r"draw expects a family object or a lattice.s Hasse diagram, got int"):
         catalan.draw(3)
