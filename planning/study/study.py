@@ -47,7 +47,7 @@ from planning.maps.paper import benchmark_maps
 from planning.optimizers import OPTIMIZERS, PRESETS, Optimizer, get_optimizer
 from planning.planner import ALPHA_BOUNDS, check_alpha_bounds
 from planning.study import store
-from planning.study.executors import run_tasks
+from planning.study.executors import check_main_guard, run_tasks
 from planning.study.lock import folder_lock
 from planning.study.records import check_record
 from planning.study.runner import expand_history, run_task
@@ -469,6 +469,8 @@ class Study:
         """
         if workers is not None:
             workers = _positive("workers", workers)
+        if workers is not None and workers > 1 and executor is None:
+            check_main_guard()  # before the folder is touched: spawned workers re-run a script
         folder = None if output is None else Path(output)
         if folder is None:
             return self._run(None, {}, workers, executor, progress, methods_per_task)
