@@ -90,6 +90,24 @@ class VerificationReport:
             lines.append(f"  {c.name:<19} {c.source} -> {c.target} ({c.objects} objects): {status}")
         return "\n".join(lines)
 
+    def __repr__(self) -> str:
+        state = "all passed" if self.ok else f"{len(self.failures)} failed, first {self.failures[0].name}"
+        return f"<VerificationReport: {len(self.checks)} bijection(s) for n <= {self.max_n}: {state}>"
+
+    def _repr_html_(self) -> str:
+        """For Jupyter: one table row per bijection, the failures first."""
+        from html import escape
+
+        checks = sorted(self.checks, key=lambda c: c.ok)
+        rows = "".join(
+            f"<tr><td>{escape(c.name)}</td><td>{escape(c.source)} &rarr; {escape(c.target)}</td>"
+            f"<td>{c.objects:,}</td><td>{'ok' if c.ok else escape(f'FAILED: {c.counterexample}')}"
+            f"</td></tr>" for c in checks)
+        return (f"<p>verified {len(self.checks)} bijection(s) for n &le; {self.max_n}: "
+                f"{'all passed' if self.ok else f'{len(self.failures)} failed'}</p><table><thead>"
+                f"<tr><th>bijection</th><th>families</th><th>objects</th><th>result</th></tr>"
+                f"</thead><tbody>{rows}</tbody></table>")
+
     def raise_for_failures(self) -> None:
         """Raise :class:`VerificationError` naming the first counterexample, if any."""
         if not self.ok:

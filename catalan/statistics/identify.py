@@ -85,6 +85,29 @@ class IdentifyReport:
             lines.append("equidistributed only: " + ", ".join(self.equidistributed))
         return "\n".join(lines)
 
+    def __repr__(self) -> str:
+        found = (f"{len(self.matches)} match(es), first {self.matches[0]}" if self.matches
+                 else "no match")
+        return (f"<IdentifyReport: a statistic of {self.family}, n = {self.sizes[0]}.."
+                f"{self.sizes[-1]}: {found}; {len(self.equidistributed)} equidistributed only>")
+
+    def _repr_html_(self) -> str:
+        """For Jupyter: the matches as a table (family, statistic, route, relation)."""
+        from html import escape
+
+        rows = "".join(
+            f"<tr><td>{escape(m.family)}</td><td>{escape(m.statistic)}</td>"
+            f"<td>{escape(' -> '.join(m.route) or 'itself')}</td><td>{escape(m.relation)}</td></tr>"
+            for m in self.matches)
+        table = (f"<table><thead><tr><th>family</th><th>statistic</th><th>via</th>"
+                 f"<th>relation</th></tr></thead><tbody>{rows}</tbody></table>"
+                 if self.matches else "<p>equal to no registered statistic through the named "
+                 "bijections</p>")
+        extra = (f"<p>equidistributed only: {escape(', '.join(self.equidistributed))}</p>"
+                 if self.equidistributed else "")
+        return (f"<p>a statistic of {escape(self.family)}, compared for n = {self.sizes[0]}.."
+                f"{self.sizes[-1]}</p>{table}{extra}")
+
 
 def _routes(source: str, target: str) -> list[tuple[tuple[str, ...], list[Callable[[Any], Any]]]]:
     """Every simple chain of bijections from ``source`` to ``target`` with its maps."""

@@ -687,6 +687,14 @@ class CellResult:
     history: np.ndarray
     record: Mapping[str, Any]
 
+    def __repr__(self) -> str:
+        what = (f"length {self.length:.4f}, gap {max(self.gap, 0.0):.2%}"
+                if self.feasible and not math.isnan(self.gap) else
+                f"length {self.length:.4f}" if self.feasible else
+                f"no collision-free path (first collision at segment {self.first_collision})")
+        return (f"CellResult({self.map}, {self.method}, run {self.run}: {what}, "
+                f"alpha {self.alpha:.4g}, {self.nfev} evaluations)")
+
     @classmethod
     def from_record(cls, rec: Mapping[str, Any]) -> CellResult:
         """Build from a store record."""
@@ -729,6 +737,34 @@ class StudyResult:
     maps: dict
     cells: tuple
     folder: Path | None = None
+
+    def __repr__(self) -> str:
+        where = f" in {str(self.folder)!r}" if self.folder is not None else ""
+        solved = sum(1 for c in self.cells if c.feasible)
+        return (f"<StudyResult{where}: {len(self.map_names)} maps x {len(self.methods)} methods x "
+                f"{self.runs} runs x {self.config.get('budget', '?')} evaluations; "
+                f"{solved:,} of {len(self.cells):,} cells feasible>")
+
+    def _repr_html_(self) -> str:
+        """For Jupyter: the success ratio per method and map (a table), and the median gap."""
+        from html import escape
+
+        head = "".join(f"<th>{escape(m)}</th>" for m in self.map_names)
+        rows = []
+        for method in self.methods:
+            cells = []
+            gaps = []
+            for name in self.map_names:
+                group = self.group(name, method)
+                ok = [c for c in group if c.feasible]
+                cells.append(f"<td>{len(ok) / len(group):.2f}</td>" if group else "<td></td>")
+                gaps += [c.gap for c in ok if not math.isnan(c.gap)]
+            median = f"{max(float(np.median(gaps)), 0.0):.2%}" if gaps else "&ndash;"
+            rows.append(f"<tr><th>{escape(method)}</th>{''.join(cells)}<td>{median}</td></tr>")
+        return (f"<p>{escape(repr(self))}</p><table><thead><tr><th>method</th>{head}"
+                f"<th>median gap (feasible runs)</th></tr></thead><tbody>{''.join(rows)}"
+                f"</tbody></table><p>success ratio per map: the share of runs whose best path "
+                f"is collision free</p>")
 
     @property
     def methods(self) -> tuple[str, ...]:

@@ -71,3 +71,17 @@ def test_draw_map_accepts_a_result(results):
     ax = draw_map(ok.grid, many)
     assert ax.collections[-1].get_colors()[0][3] == 0.25  # several paths: translucent
     plt.close(ax.figure)
+
+
+def test_study_result_and_cells_print_short():
+    from planning import Study
+
+    result = Study(maps=["map01", "map03"], methods=["sade", "pso"], runs=2, budget=40).run(
+        progress=False)
+    text = repr(result)
+    assert text == (f"<StudyResult: 2 maps x 2 methods x 2 runs x 40 evaluations; "
+                    f"{sum(c.feasible for c in result.cells)} of 8 cells feasible>")
+    html = result._repr_html_()
+    assert html.count("<tr>") == 1 + 2 and "<th>map03</th>" in html and "median gap" in html
+    for cell in result.cells:
+        assert len(repr(cell)) < 160 and "array" not in repr(cell)
