@@ -225,22 +225,44 @@ def _solve(args: argparse.Namespace) -> int:
         msg = f"--budget must be at least 1; got {args.budget}"
         raise _Fail(msg)
     solved = 0
+    from planning.study.progress import progress
+
+    bar = progress(len(queries), "solve", "problems", None if len(queries) > 1 else False)
     for k, (start, goal) in queries:
         res = planning.plan(grid, start=start, goal=goal, method=args.method,
                             budget=args.budget, rng=args.seed, collision=args.collision,
                             legs=legs, references=("grid", "any_angle"), exact=True,
                             penalty=args.penalty, offset=args.offset, encoding=args.encoding)
         solved += res.feasible
+        bar.update(1)
         if args.all:
             text = (f"length {res.length:.4f}" if res.feasible else
-                    f"no collision-free path ({res.reason})")
+                    f"no collision-free path ({_reason(res.reason)})")
             print(f"problem {k}: start {start} goal {goal}: {text}")
             continue
         _report_solve(args, grid, res, k)
+    bar.close()
     if args.all:
         print(f"{solved} of {len(queries)} problems solved with a collision-free path")
         return 0 if solved == len(queries) else 1
     return 0 if solved else 1
+
+
+def _reason(reason: str) -> str:
+    """A plan's reason without its own "no path: " (the CLI line already says it)."""
+    return reason.removeprefix("no path: ")
+
+
+# Library phrases that name Python arguments, in command-line words.
+_CLI_WORDS = (("pass resume=True (--resume) to continue it", "add --resume to continue it"),
+              ("finish the study with resume=True (catalan-plan study --resume",
+               "finish it (catalan-plan study --resume"))
+
+
+def _cli_words(text: str) -> str:
+    for python, cli in _CLI_WORDS:
+        text = text.replace(python, cli)
+    return text
 
 
 def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | None) -> None:
@@ -259,14 +281,16 @@ def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | No
     if res.feasible:
         print(f"{shape}: collision-free path of length {res.length:.4f}")
     else:
-        print(f"no collision-free path found: {res.reason}")
+        print(f"no collision-free path found: {_reason(res.reason)}")
     grid_length = res.references.get("grid")
     any_angle = res.references.get("any_angle")
     if grid_length is not None and math.isfinite(grid_length) and res.feasible:
         print(f"8-connected optimum {grid_length:.4f} (ratio {res.length / grid_length:.4f}), "
               f"any-angle shortest {any_angle:.4f} (ratio {res.length / any_angle:.4f})")
     if opt is not None and opt.feasible:
-        gap = f", gap {res.gap:.2%}" if res.feasible else ""
+        from planning.study.report import format_percent
+
+        gap = f", gap {format_percent(res.gap)}%" if res.feasible else ""
         print(f"exact optimum {opt.length:.4f}{gap}")
     elif opt is not None:
         print(f"exact optimum: {opt.reason}")
@@ -413,7 +437,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"catalan-plan: error: {exc}", file=sys.stderr)
         return 2
     except (ValueError, TypeError, OSError, KeyError) as exc:
-        text = " ".join(str(exc).split()) or type(exc).__name__
+        text = _cli_words(" ".join(str(exc).split())) or type(exc).__name__
         print(f"catalan-plan: error: {text}", file=sys.stderr)
         return 2
     except MemoryError:

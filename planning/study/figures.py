@@ -15,7 +15,6 @@ map, and the exact optima are computed once per result.
 from __future__ import annotations
 
 import math
-import sys
 from collections.abc import Callable
 from functools import lru_cache
 from pathlib import Path
@@ -374,7 +373,8 @@ def save_figures(result: StudyResult, folder: str | Path, *,
     dpi : int, optional
         Resolution of the raster formats.
     progress : bool, optional
-        Show a tqdm progress bar on stderr; default: when stderr is a terminal.
+        ``True``: a tqdm progress bar on stderr; ``False``: none; default: a bar when stderr is
+        a terminal, otherwise a line every few seconds (:mod:`planning.study.progress`).
     workers : int, optional
         Draw in this many forked processes (default 1: in this process). The workers inherit
         the result (nothing is pickled); where ``fork`` is not available the figures are
@@ -393,12 +393,9 @@ def save_figures(result: StudyResult, folder: str | Path, *,
 
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    show = sys.stderr.isatty() if progress is None else bool(progress)
-    bar = None
-    if show:
-        from tqdm import tqdm
+    from planning.study.progress import progress as reporter
 
-        bar = tqdm(total=len(FIGURES), unit="figure", desc="figures", file=sys.stderr)
+    bar = reporter(len(FIGURES), "figures", "figures", progress)
     written: dict[Any, Any] = {}
     names = [n for n in _BY_COST if n in FIGURES] + [n for n in FIGURES if n not in _BY_COST]
     pool = None

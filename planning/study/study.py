@@ -14,7 +14,6 @@ import json
 import math
 import os
 import re
-import sys
 import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -444,7 +443,9 @@ class Study:
         executor : concurrent.futures.Executor or distributed.Client, optional
             Run the tasks there instead.
         progress : bool, optional
-            Show a tqdm progress bar on stderr; default: when stderr is a terminal.
+            ``True``: a tqdm progress bar on stderr; ``False``: none; default: a bar when stderr
+            is a terminal, otherwise a line every few seconds with the cells done, the total and
+            the time left (:mod:`planning.study.progress`).
         methods_per_task : int, optional
             Methods per task (all runs of a (map, method) pair always share a task); default
             all methods of a map, fewer when a pool has more workers than there are maps.
@@ -637,21 +638,10 @@ def _jsonish(value: Any) -> Any:
     return json.loads(json.dumps(value))
 
 
-class _NoBar:
-    def update(self, n: int) -> None:
-        pass
-
-    def close(self) -> None:
-        pass
-
-
 def _progress_bar(total: int, progress: bool | None) -> Any:
-    show = sys.stderr.isatty() if progress is None else bool(progress)
-    if not show:
-        return _NoBar()
-    from tqdm import tqdm
+    from planning.study.progress import progress as reporter
 
-    return tqdm(total=total, unit="cell", desc="study", file=sys.stderr)
+    return reporter(total, "study", "cells", progress)
 
 
 @dataclass(frozen=True, slots=True, eq=False)

@@ -147,7 +147,7 @@ def test_solve_without_a_path_exits_1_and_draws(tmp_path, capsys):
     png = tmp_path / "attempt.png"
     assert main(["solve", str(tmp_path / "m.map"), "--budget", "20", "-o", str(png)]) == 1
     out = capsys.readouterr().out
-    assert "no collision-free path found: no path: start (0, 0) is a blocked cell" in out
+    assert "no collision-free path found: start (0, 0) is a blocked cell" in out  # "no path" once
     assert png.stat().st_size > 1000
     assert main(["solve", str(tmp_path / "m.map"), "--start", "1,0", "--goal", "9,9",
                  "--budget", "20"]) == 1
@@ -174,3 +174,23 @@ def test_solve_bad_queries_exit_2(extra, fragment, tmp_path, capsys, monkeypatch
     captured = capsys.readouterr()
     assert captured.out == "" and len(captured.err.splitlines()) == 1
     assert fragment in captured.err
+
+
+def test_messages_in_command_line_words(tmp_path, capsys):
+    out = tmp_path / "s"
+    args = ["study", "--maps", "map03", "--methods", "pso", "--runs", "1", "--budget", "5",
+            "--no-report", "-o", str(out)]
+    assert main(args) == 0
+    capsys.readouterr()
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert "add --resume to continue it" in err and "resume=True" not in err
+
+
+def test_solve_prints_no_path_once_and_no_negative_zero(capsys):
+    blocked = ["solve", "map01", "--start", "10,30", "--budget", "5"]  # inside the rectangle
+    assert main(blocked) == 1
+    out = capsys.readouterr().out
+    assert out.count("no path") <= 1 and "no collision-free path found" in out
+    assert main(["solve", "map01", "--budget", "300", "--legs", "1"]) == 0
+    assert "gap -0.00%" not in capsys.readouterr().out
