@@ -191,6 +191,9 @@ class CatalanObject:
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
+        if "_repr_pretty_" not in cls.__dict__:
+            # IPython takes a class's own __repr__ before an inherited _repr_pretty_: copy it down
+            cls._repr_pretty_ = CatalanObject._repr_pretty_  # type: ignore[method-assign]
         init = cls.__dict__.get("__init__")
         if init is not None and not _takes_text(init):
             cls.__init__ = _text_constructor(cls, init)  # type: ignore[method-assign]

@@ -735,6 +735,32 @@ class StudyResult:
                 f"{self.runs} runs x {self.config.get('budget', '?')} evaluations; "
                 f"{solved:,} of {len(self.cells):,} cells feasible>")
 
+    def success_figure(self) -> Any:
+        """A :class:`matplotlib.figure.Figure`: the success ratio of each method on each map."""
+        from matplotlib.figure import Figure
+
+        from planning.study.statistics import success_ratios
+
+        ratios = success_ratios(self)
+        fig = Figure(figsize=(min(12.0, 1.5 + 0.45 * len(self.map_names)),
+                              1.0 + 0.35 * len(self.methods)), layout="constrained")
+        ax = fig.add_subplot()
+        image = ax.imshow(ratios, vmin=0, vmax=1, cmap="viridis", aspect="auto")
+        ax.set_xticks(range(len(self.map_names)), [m.removeprefix("map") for m in self.map_names],
+                      fontsize=7)
+        ax.set_yticks(range(len(self.methods)), self.methods, fontsize=7)
+        ax.set_title(f"success ratio ({self.runs} runs per map and method)", fontsize=8)
+        fig.colorbar(image, ax=ax, shrink=0.8)
+        return fig
+
+    def _repr_png_(self) -> bytes:
+        """For Jupyter: :meth:`success_figure` as PNG (beside the table of :meth:`_repr_html_`)."""
+        import io
+
+        buffer = io.BytesIO()
+        self.success_figure().savefig(buffer, format="png", dpi=80)
+        return buffer.getvalue()
+
     def _repr_html_(self) -> str:
         """For Jupyter: the success ratio per method and map (a table), and the median gap."""
         from html import escape
