@@ -75,7 +75,7 @@ def test_route_names_a_missing_chain():
 def test_cli_draw_needs_an_extension(tmp_path, capsys):
     target = tmp_path / "noext"
     assert main(["draw", "dyck_path", "1100", "-o", str(target)]) == 2
-    assert "needs an extension" in capsys.readouterr().err
+    assert "needs a suffix that names the format" in capsys.readouterr().err
     assert not list(tmp_path.iterdir())
 
 
