@@ -14,7 +14,8 @@ def results():
     maps = benchmark_maps()
     ok = plan(maps["map03"], method="sade", budget=120, rng=1)
     bad = plan(maps["map11"], method="sade", budget=30, rng=1)
-    route = plan(maps["map03"], method="sade", budget=30, rng=1, start=(3, 0), goal=(40, 45))
+    route = plan(maps["map03"], method="sade", budget=30, rng=1, start=(3, 0), goal=(40, 45),
+                 legs="auto")
     return ok, bad, route
 
 
