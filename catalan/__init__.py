@@ -17,6 +17,9 @@ Every family has a Sage-style collection, ``catalan.<Plural>`` (``BinaryTrees``,
 family registry when asked for, so families registered later have one too.
 """
 
+import sys
+import types
+
 from catalan._version import __version__
 from catalan.bijections import (
     AUTOMORPHISMS,
@@ -47,7 +50,7 @@ from catalan.bijections import (
 from catalan.display.ascii_art import ascii_art
 from catalan.display.drawing import draw, to_png, to_svg
 from catalan.display.latex import to_latex
-from catalan.errors import InvalidObject, TooLarge, UnknownFamily, WrongFamily
+from catalan.errors import CatalanError, InvalidObject, TooLarge, UnknownFamily, WrongFamily
 from catalan.facade import (
     FAMILIES,
     count,
@@ -127,7 +130,9 @@ from catalan.statistics import (
     narayana_polynomial,
     q_catalan,
     qt_catalan,
+    register_statistic,
     statistic,
+    unregister_statistic,
 )
 
 __all__ = [
@@ -143,6 +148,7 @@ __all__ = [
     "AvoidingPermutation",
     "Bijection",
     "BinaryTree",
+    "CatalanError",
     "CatalanObject",
     "DistributionTooCostly",
     "DyckPath",
@@ -226,6 +232,7 @@ __all__ = [
     "register_bijection",
     "register_family",
     "register_lattice",
+    "register_statistic",
     "route",
     "sample",
     "sample_array",
@@ -249,12 +256,26 @@ __all__ = [
     "unregister_bijection",
     "unregister_family",
     "unregister_lattice",
+    "unregister_statistic",
     "verify",
     "zeta_map",
 ]
 
+# Installed plug-ins (entry-point group "catalan.families") load once catalan is whole, the first
+# time the families are listed or a name is missed (catalan.plugins).
+FAMILIES.enable_entry_points()
 
-def __getattr__(name: str) -> Family:
+# The module paths that moved in 0.2.0, as attributes (``catalan.ranking``): importing the old path
+# warns and gives the new module (:mod:`catalan._moved`).
+_MOVED_MODULES = frozenset({"arrays", "biased_sampler", "drawing", "gray", "latex", "layout",
+                            "paper_sampler", "ranking", "registry", "sampling"})
+
+
+def __getattr__(name: str) -> object:
+    if name in _MOVED_MODULES:
+        import importlib
+
+        return importlib.import_module(f"catalan.{name}")
     # The Sage-style collections (catalan.BinaryTrees), from the registry as it is now.
     from catalan.family_sets import collection_names, family_collection
 
@@ -268,3 +289,17 @@ def __dir__() -> list[str]:
     from catalan.family_sets import collection_names
 
     return sorted(set(globals()) | set(collection_names()))
+
+
+class _Package(types.ModuleType):
+    """catalan's module type: ``import catalan.ascii_art`` (the deprecated module path) must not
+    replace the function :func:`catalan.ascii_art` with the module, as the import system does
+    for a submodule it loads."""
+
+    def __setattr__(self, name: str, value: object) -> None:
+        if name == "ascii_art" and isinstance(value, types.ModuleType):
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package
