@@ -157,7 +157,12 @@ def all_paths_figure(result: StudyResult) -> Figure:
 
 
 def best_paths_figure(result: StudyResult) -> Figure:
-    """The best (shortest) path of each method over its runs, per map (one colour a method)."""
+    """The best (shortest) path of each method over its runs, per map (one colour a method).
+
+    A method with no collision-free run on a map shows its best attempt dashed, up to its first
+    collision, which a cross marks, and the map's title counts such methods: an attempt never
+    looks like a path through a wall.
+    """
     from matplotlib.collections import LineCollection
 
     fig, axes = _grid_of_maps(result, extra=1.6)
@@ -165,17 +170,32 @@ def best_paths_figure(result: StudyResult) -> Figure:
     for ax, name in zip(axes, result.map_names):
         draw_map(result.maps[name], None, ax=ax)
         lines, line_colors = [], []
+        attempts, attempt_colors, crashes = [], [], []
         for color, h in zip(colors, result.methods):
-            cells = [c for c in result.group(name, h) if c.feasible]
+            group = result.group(name, h)
+            cells = [c for c in group if c.feasible]
             if cells:
                 best = min(cells, key=lambda c: c.length)
                 lines.append(_feasible_polylines(result, name, [best])[0])
                 line_colors.append(color)
+            elif group:
+                attempt = result.best_path(min(group, key=lambda c: c.value))
+                points = np.asarray(attempt.polyline, dtype=float).reshape(-1, 2)
+                if len(points):
+                    attempts.append(points)
+                    attempt_colors.append(color)
+                    crashes.append(points[-1])
         ax.add_collection(LineCollection(lines, colors=line_colors, linewidths=1.2,
                                          alpha=0.85, zorder=2))
+        if attempts:
+            ax.add_collection(LineCollection(attempts, colors=attempt_colors, linewidths=1.0,
+                                             alpha=0.85, linestyles="--", zorder=2))
+            xs, ys = zip(*crashes)
+            ax.scatter(xs, ys, marker="x", c=attempt_colors, s=22, zorder=3)
+            ax.set_title(f"{ax.get_title()} ({len(attempts)} infeasible, dashed)")
         _bare(ax)
     _legend(fig, colors, result.methods, 1.6)
-    fig.suptitle("Best path of each method over its runs")
+    fig.suptitle("Best path of each method (dashed: never collision free)")
     return fig
 
 

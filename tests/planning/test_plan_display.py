@@ -86,3 +86,22 @@ def test_study_result_and_cells_print_short():
     assert html.count("<tr>") == 1 + 2 and "<th>map03</th>" in html and "median gap" in html
     for cell in result.cells:
         assert len(repr(cell)) < 160 and "array" not in repr(cell)
+
+
+def test_best_paths_figure_marks_infeasible_best_paths():
+    from planning import Study
+    from planning.study.figures import best_paths_figure
+
+    result = Study(maps=["map11", "map03"], methods=["sade", "pso"], runs=2, budget=30).run(
+        progress=False)
+    fig = best_paths_figure(result)
+    for ax, name in zip(fig.axes, result.map_names):
+        never = [h for h in result.methods if not any(c.feasible for c in result.group(name, h))]
+        dashed = [c for c in ax.collections
+                  if hasattr(c, "get_segments") and c.get_segments()
+                  and c.get_linestyle()[0][1] is not None]
+        if never:
+            assert f"({len(never)} infeasible, dashed)" in ax.get_title()
+            assert len(dashed) == 1 and len(dashed[0].get_segments()) == len(never)
+        else:
+            assert not dashed and "infeasible" not in ax.get_title()
