@@ -83,6 +83,9 @@ sphinx_gallery_conf = {
     "within_subsection_order": "FileNameSortKey",
     "abort_on_example_error": True,
     "show_memory": False,
+    # the gallery page's thumbnails (minigallery of example files); no per-object back-references
+    "backreferences_dir": "generated/backreferences",
+    "doc_module": (),
 }
 
 
