@@ -50,7 +50,16 @@ from catalan.bijections import (
 from catalan.display.ascii_art import ascii_art
 from catalan.display.drawing import draw, to_png, to_svg
 from catalan.display.latex import to_latex
-from catalan.errors import CatalanError, InvalidObject, TooLarge, UnknownFamily, WrongFamily
+from catalan.errors import (
+    ArgumentTypeError,
+    CatalanError,
+    IndexOutOfRange,
+    InvalidArgument,
+    InvalidObject,
+    TooLarge,
+    UnknownFamily,
+    WrongFamily,
+)
 from catalan.facade import (
     FAMILIES,
     count,
@@ -143,6 +152,7 @@ __all__ = [
     "LATTICES",
     "LATTICE_MAX_SIZE",
     "STATISTICS",
+    "ArgumentTypeError",
     "ArrayTooLarge",
     "Automorphism",
     "AvoidingPermutation",
@@ -154,7 +164,9 @@ __all__ = [
     "DyckPath",
     "Family",
     "IdentifyReport",
+    "IndexOutOfRange",
     "InvalidAreaSequence",
+    "InvalidArgument",
     "InvalidAvoidingPermutation",
     "InvalidBinaryTree",
     "InvalidDyckPath",

@@ -33,6 +33,7 @@ from itertools import count as _naturals
 from typing import Any
 
 from catalan._checks import check_size, is_integer
+from catalan.errors import ArgumentTypeError, InvalidArgument
 from catalan.families import FAMILIES, CatalanObject, family_class
 from catalan.numbers import catalan_number
 from catalan.orders.ranking import iterate_range, rank, unrank
@@ -163,7 +164,7 @@ class SizedFamily:
         if not is_integer(key):
             msg = (f"{self!r} is indexed by rank (an integer or a slice), got "
                    f"{type(key).__name__}: {key!r}")
-            raise TypeError(msg)
+            raise ArgumentTypeError(msg)
         return unrank(self.object_class, self.n, int(key))
 
     def index(self, obj: CatalanObject) -> int:
@@ -171,7 +172,7 @@ class SizedFamily:
         if obj not in self:
             shown = repr(obj) if len(repr(obj)) <= 60 else f"{repr(obj)[:57]}..."
             msg = f"{shown} is not one of the {self!r}"
-            raise ValueError(msg)
+            raise InvalidArgument(msg)
         return rank(obj)
 
     def random(self, *, rng: Any = None) -> CatalanObject:

@@ -17,6 +17,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from catalan.display.layout import hasse_layout, is_hasse_diagram, polygon_points, tree_layout
+from catalan.errors import ArgumentTypeError, InvalidArgument
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -101,7 +102,7 @@ class Style:
             except AttributeError as exc:
                 msg = (f"draw: {type(artist).__name__} has no property among "
                        f"{', '.join(sorted(self.kwargs))}: {exc}")
-                raise TypeError(msg) from None
+                raise ArgumentTypeError(msg) from None
 
 
 def _check_properties(kwargs: dict[str, Any]) -> None:
@@ -118,7 +119,7 @@ def _check_properties(kwargs: dict[str, Any]) -> None:
         msg = (f"unknown style option(s) {', '.join(unknown)}: no matplotlib line, patch or "
                "collection has such a property (valid: color, title, markersize, linewidth, "
                "and artist properties such as alpha, zorder, linestyle, label)")
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
 
 
 def _points_per_unit(ax: Axes) -> float:
@@ -197,7 +198,7 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
     if not isinstance(obj, CatalanObject):
         msg = (f"draw expects a family object or a lattice's Hasse diagram, got "
                f"{type(obj).__name__}: {_short(obj)}")
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     _check_properties(kwargs)
     func = _DRAWERS.get(type(obj), _draw_fallback)
     if ax is None:
@@ -604,11 +605,11 @@ def draw_hasse(graph: Any, ax: Axes | None = None, *, labels: str = "auto", colo
     """
     if not is_hasse_diagram(graph):
         msg = f"draw_hasse expects a lattice's Hasse diagram, got {type(graph).__name__}: {_short(graph)}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     choices = ("auto", "pictures", "text", "none")
     if labels not in choices:
         msg = f"labels must be one of {', '.join(map(repr, choices))}; got {labels!r}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     from matplotlib.collections import LineCollection
 
     nodes = list(graph.nodes)
@@ -632,7 +633,7 @@ def draw_hasse(graph: Any, ax: Axes | None = None, *, labels: str = "auto", colo
             edges.set(**kwargs)
         except AttributeError as exc:
             msg = f"draw_hasse: the cover edges have no property among {', '.join(sorted(kwargs))}: {exc}"
-            raise TypeError(msg) from None
+            raise ArgumentTypeError(msg) from None
     if labels == "none" or labels == "text":
         ax.scatter(xs, ys, s=12 if labels == "none" else 0, color=color, zorder=2)
     if labels == "text":

@@ -20,6 +20,7 @@ from collections.abc import Callable
 from typing import Any
 
 from catalan.display.layout import hasse_layout, is_hasse_diagram, polygon_points, tree_layout
+from catalan.errors import ArgumentTypeError
 from catalan.families import (
     AvoidingPermutation,
     BinaryTree,
@@ -89,7 +90,7 @@ def to_latex(obj: CatalanObject, *, document: bool = False) -> str:
         shown = repr(obj) if len(repr(obj)) <= 80 else f"{repr(obj)[:77]}..."
         msg = (f"to_latex expects a family object or a lattice's Hasse diagram, got "
                f"{type(obj).__name__}: {shown}")
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     else:
         func = _TIKZ.get(type(obj))
         lines = func(obj) if func is not None else _mountain(obj._dyck_word())

@@ -19,13 +19,21 @@ import numpy as np
 
 from planning.lattice.encodings import check_encoding
 from planning.lattice.exact import optimal_path
-from planning.lattice.objective import BatchObjective
+from planning.lattice.objective import BatchObjective, penalty_of
+from planning.lattice.reachable import check_climbs
+from planning.lattice.sampler import cached_frame
+from planning.lattice.uniform import uniform_climbs
 from planning.maps.grid import GridMap
 from planning.optimizers import Optimizer, get_optimizer, run_lockstep
 from planning.planner import objective_seed
-from planning.study.seeding import cell_seed, pair_seed
+from planning.study.seeding import (
+    cell_seed,
+    pair_seed,
+    paired_objective_seed,
+    reliability_seed,
+)
 
-__all__ = ["compress_history", "expand_history", "run_task"]
+__all__ = ["add_reliability", "compress_history", "expand_history", "run_task"]
 
 
 def compress_history(history: np.ndarray) -> list[list[float]]:
@@ -90,13 +98,15 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
     bounds = encoding.bounds(tuple(config["bounds"]))
     options = config.get("options", {})
     optimizers, seeds = [], []
-    classes = [get_optimizer(m) for m in methods]
+    every = [get_optimizer(m) for m in methods]
+    sampled = [cls for cls in every if getattr(cls, "samples_paths", False)]
+    classes = [cls for cls in every if not getattr(cls, "samples_paths", False)]
     methods = [cls.name for cls in classes]
     for cls, method in zip(classes, methods, strict=True):
         optimizers.append(cls(bounds, popsize=int(config["popsize"]), budget=int(config["budget"]),
                               rng=pair_seed(seed, name, method), runs=runs,
                               preset=config["preset"], **options.get(method, {})))
-        seeds.extend(objective_seed(cell_seed(seed, name, method, r)) for r in range(runs))
+        seeds.extend(_objective_seed(config, name, method, r) for r in range(runs))
     objective = BatchObjective(grid, seeds, side=config["side"], collision=config["collision"],
                                path_class=config["family"], random=config["random"],
                                n_samples=int(config["n_samples"]),
@@ -119,7 +129,8 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
         scores = objective.evaluate(alphas)
         return [np.stack(scores[j * runs:(j + 1) * runs]) for j in active]
 
-    run_lockstep(optimizers, evaluate)
+    if optimizers:
+        run_lockstep(optimizers, evaluate)
     optimum = optimal_path(grid, side=config["side"], collision=config["collision"],
                            path_class=config["family"])
     opt_length = float(optimum.length) if optimum.feasible else None
@@ -145,4 +156,104 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
                 "climbs": [int(c) for c in objective.best_climbs[k]],
                 "nfev": int(res.nfev), "history": compress_history(res.history), **extra,
             })
+    for cls in sampled:
+        records.extend(_sampled_records(grid, config, cls.name, opt_length))
+    draws = int(config.get("reliability", 0))
+    if draws:
+        add_reliability(grid, config, records, draws)
+    order = {m.name: i for i, m in enumerate(every)}
+    records.sort(key=lambda rec: order[rec["method"]])  # stable: the runs stay in order
+    return records
+
+
+def _objective_seed(config: Mapping[str, Any], name: str, method: str,
+                    run: int) -> np.random.SeedSequence:
+    """The seed of a cell's objective: its own (default) or the map's paired seed of the run."""
+    seed = int(config["seed"])
+    if config.get("paired", False):
+        return paired_objective_seed(seed, name, run)
+    return objective_seed(cell_seed(seed, name, method, run))
+
+
+def add_reliability(grid: GridMap, config: Mapping[str, Any], records: list[dict],
+                    draws: int) -> None:
+    """Add ``"reliability"`` to each record: its best parameters on ``draws`` fresh draws.
+
+    A cell's parameters (``params``, else ``alpha``) are evaluated ``draws`` times by an
+    objective of the study's options seeded by :func:`~planning.study.seeding.reliability_seed`
+    of the cell (fresh uniforms, ``n_samples`` paths per evaluation as in the run; all cells of
+    the map in one batched call). The ``uniform`` baseline's "parameters" are the sampler
+    itself: ``draws`` fresh uniform feasible paths. Stored: ``draws``, ``feasible_share``
+    (the share of draws whose path is collision free) and ``median_length`` (over those
+    draws; ``null`` when none is free).
+    """
+    encoding = check_encoding(config.get("encoding", "paper"))
+    searched = [rec for rec in records if rec["alpha"] is not None]
+    seqs = [reliability_seed(cell_seed(int(config["seed"]), rec["map"], rec["method"],
+                                       rec["run"])) for rec in records]
+    by_id = {id(rec): seq for rec, seq in zip(records, seqs, strict=True)}
+    if searched:
+        objective = BatchObjective(grid, [by_id[id(rec)] for rec in searched],
+                                   side=config["side"], collision=config["collision"],
+                                   path_class=config["family"], random="fresh",
+                                   n_samples=int(config["n_samples"]),
+                                   penalty=config.get("penalty", "progress"),
+                                   offset=int(config.get("offset", 1)), encoding=encoding.name)
+        xs = []
+        for rec in searched:
+            x = np.asarray(rec.get("params", [rec["alpha"]]), dtype=float)
+            xs.append(np.repeat(x[None, :], draws, axis=0) if encoding.dim > 1
+                      else np.full(draws, x[0]))
+        for rec, scores in zip(searched, objective.evaluate(xs), strict=True):
+            rec["reliability"] = _reliability(scores, objective.penalty, draws)
+    frame = cached_frame(grid, config["side"], config["family"], None, None)
+    for rec in records:
+        if rec["alpha"] is None:
+            climbs, count = uniform_climbs(frame, config["collision"], draws, by_id[id(rec)])
+            lengths = (check_climbs(frame, climbs, config["collision"])[1] if count
+                       else np.full(draws, np.inf))
+            rec["reliability"] = _reliability(lengths, penalty_of(frame), draws)
+
+
+def _reliability(scores: np.ndarray, penalty: float, draws: int) -> dict[str, Any]:
+    free = scores[scores < penalty]
+    return {"draws": draws, "feasible_share": float(free.size / draws),
+            "median_length": float(np.median(free)) if free.size else None}
+
+
+def _sampled_records(grid: GridMap, config: Mapping[str, Any], method: str,
+                     opt_length: float | None) -> list[dict]:
+    """The cells of the ``uniform`` baseline: the shortest of ``budget`` uniform feasible paths.
+
+    Run ``r`` draws from the cell's objective seed (as an optimizer's objective would); its
+    history is the running minimum of the drawn lengths. Without a feasible path every run
+    scores the flat penalty ``a + b + 1 + a + 1`` (:func:`planning.lattice.objective.path_scores`).
+    """
+    name, runs, seed = grid.name, int(config["runs"]), int(config["seed"])
+    budget, collision = int(config["budget"]), config["collision"]
+    frame = cached_frame(grid, config["side"], config["family"], None, None)
+    records = []
+    for r in range(runs):
+        seq = cell_seed(seed, name, method, r)
+        climbs, count = uniform_climbs(frame, collision, budget,
+                                       _objective_seed(config, name, method, r))
+        if count:
+            _, lengths, _ = check_climbs(frame, climbs, collision)
+            j = int(np.argmin(lengths))
+            value, best, first = float(lengths[j]), climbs[:, j], -1
+            history = np.minimum.accumulate(lengths)
+        else:
+            value = penalty_of(frame) + frame.a + 1
+            best, first, history = np.empty(0, dtype=np.int64), 1, np.full(budget, value)
+        feasible = first < 0
+        length = value if feasible else None
+        records.append({
+            "map": name, "method": method, "run": r,
+            "seed": {"entropy": seq.entropy, "spawn_key": list(seq.spawn_key)},
+            "alpha": None, "value": value, "feasible": feasible, "length": length,
+            "gap": (length / opt_length - 1.0) if feasible and opt_length else None,
+            "optimum": opt_length, "first_collision": first,
+            "climbs": [int(c) for c in best], "nfev": budget,
+            "history": compress_history(history),
+        })
     return records
