@@ -15,12 +15,12 @@ def test_identify_report():
     leaves = catalan.statistic("binary_tree", "leaves")
     report = catalan.identify(lambda t: leaves(t), "binary_tree", max_n=5)
     text = repr(report)
-    assert text.startswith("<IdentifyReport: a statistic of binary_tree") and "\n" not in text
-    assert len(text) < 300 and "binary_tree.leaves" in text
+    assert text.startswith("IdentifyReport('binary_tree'") and "\n" not in text
+    assert len(text) < 300 and "matches" in text
     html = report._repr_html_()
     assert "<table>" in html and "<td>leaves</td>" in html
     none = catalan.identify(lambda t: 7, "binary_tree", max_n=4)
-    assert "no match" in repr(none) and "equal to no registered statistic" in none._repr_html_()
+    assert "0 matches" in repr(none) and "equal to no registered statistic" in none._repr_html_()
 
 
 def test_family_and_lattice_reprs():
