@@ -16,9 +16,16 @@ import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
-from catalan.display.layout import hasse_layout, is_hasse_diagram, polygon_points, tree_layout
+from catalan.display.layout import (
+    hasse_layout,
+    is_hasse_diagram,
+    north_east_points,
+    polygon_points,
+    tree_layout,
+)
 from catalan.errors import ArgumentTypeError, InvalidArgument
 from catalan.families import (
+    AreaSequence,
     AvoidingPermutation,
     BinaryTree,
     CatalanObject,
@@ -27,12 +34,18 @@ from catalan.families import (
     LukasiewiczWord,
     NoncrossingMatching,
     NoncrossingPartition,
+    NonnestingMatching,
+    NonnestingPartition,
+    OrderedForest,
     OrderedTree,
+    ParallelogramPolyomino,
     Parentheses,
+    SegnerBracketing,
     Triangulation,
     YoungTableau,
 )
 from catalan.families._base import set_renderer
+from catalan.families.patterns import PATTERN_CLASSES
 
 if TYPE_CHECKING:
     from matplotlib.artist import Artist
@@ -351,17 +364,17 @@ def _draw_lukasiewicz(obj: LukasiewiczWord, ax: Axes, style: Style) -> None:
     _draw_grid_path(ax, points, obj.size, style)
 
 
-def _draw_tree(obj: OrderedTree | BinaryTree, ax: Axes, style: Style) -> None:
+def _draw_tree(obj: OrderedTree | BinaryTree | OrderedForest, ax: Axes, style: Style) -> None:
     from matplotlib.collections import LineCollection
 
     xs, depth, parent = tree_layout(obj)
     if not xs:
-        _empty(ax, "empty tree")
+        _empty(ax, "empty forest" if isinstance(obj, OrderedForest) else "empty tree")
         return
     ax.set_xlim(min(xs) - 0.7, max(xs) + 0.7)
     ax.set_ylim(-max(depth) - 0.6, 0.6)
     _tidy(ax, equal=False)
-    spacing = 0.5 if isinstance(obj, OrderedTree) else 1.0  # ordered trees have half steps
+    spacing = 0.5 if isinstance(obj, (OrderedTree, OrderedForest)) else 1.0  # half steps
     ms, lw = style.sizes(ax, spacing, marker=8, line=1.2)
     segments = [((xs[p], -depth[p]), (xs[v], -depth[v])) for v, p in enumerate(parent) if p >= 0]
     edges = ax.add_collection(LineCollection(segments, colors="0.35", linewidths=lw, zorder=1))
@@ -663,3 +676,42 @@ set_renderer("svg", to_svg)
 set_renderer("png", to_png)
 set_renderer("notebook_svg", _notebook_svg)
 set_renderer("summary_png", summary_png)
+
+
+# The pattern classes of catalan.families.patterns are pictured as the 231 class is.
+for _cls in PATTERN_CLASSES:
+    register_drawer(_cls)(_draw_avoiding_permutation)
+register_drawer(OrderedForest)(_draw_tree)
+
+
+@register_drawer(AreaSequence)
+def _draw_area_sequence(obj: AreaSequence, ax: Axes, style: Style) -> None:
+    # The north/east path whose row i has a_i whole cells above the diagonal.
+    _draw_grid_path(ax, north_east_points(obj._dyck_word()), obj.size, style)
+
+
+# A bracketing is drawn as its full binary tree: a node per bracket pair, a leaf per letter.
+register_drawer(SegnerBracketing)(_draw_tree)
+
+
+# The nonnesting families are pictured as the noncrossing ones: blocks on a circle, arcs on a line.
+register_drawer(NonnestingPartition)(_draw_noncrossing_partition)
+register_drawer(NonnestingMatching)(_draw_noncrossing_matching)
+
+
+@register_drawer(ParallelogramPolyomino)
+def _draw_polyomino(obj: ParallelogramPolyomino, ax: Axes, style: Style) -> None:
+    # One unit square per cell: column i holds rows bottom..top.
+    from matplotlib.patches import Rectangle
+
+    if not obj.columns:
+        _empty(ax, "empty polyomino")
+        return
+    ax.set_xlim(-0.3, obj.width + 0.3)
+    ax.set_ylim(-0.3, obj.height + 0.3)
+    _tidy(ax)
+    _, lw = style.sizes(ax, line=1.0)
+    cells = [ax.add_patch(Rectangle((i, y), 1, 1, facecolor=style.color, alpha=0.35,
+                                    edgecolor=style.color, lw=lw))
+             for i, (b, t) in enumerate(obj.columns) for y in range(b, t + 1)]
+    style.apply(*cells)

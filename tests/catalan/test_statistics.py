@@ -9,7 +9,7 @@ literally, at whatever cost.
 
 from fractions import Fraction
 from functools import cache
-from itertools import accumulate, combinations
+from itertools import accumulate, combinations, pairwise
 from math import comb, prod
 
 import networkx as nx
@@ -321,6 +321,102 @@ PERMUTATION = {
     "first_value": lambda p: p.values[0] if p.values else 0,
 }
 
+PATTERN = {  # the other five pattern classes: the same statistics, and left-to-right minima
+    **PERMUTATION,
+    "left_to_right_minima": lambda p: sum(1 for i in range(p.size) if all(p.values[i] < y for y in p.values[:i])),
+}
+
+def _forest_depths(text):
+    """The depth (1 for a root) of each node of a forest, from its bracket text."""
+    depth, out = 0, []
+    for ch in text:
+        if ch == "[":
+            depth += 1
+            out.append(depth)
+        else:
+            depth -= 1
+    return out
+
+
+FOREST = {
+    "trees": lambda f: len(f.trees),
+    "leaves": lambda f: str(f).count("[]"),
+    "height": lambda f: max(_forest_depths(str(f)), default=0),
+    "max_degree": lambda f: max((t.degree for t in _all_subtrees(f)), default=0),
+}
+
+
+def _all_subtrees(f):
+    stack = list(f.trees)
+    while stack:
+        t = stack.pop()
+        yield t
+        stack.extend(t.children)
+
+
+def _row_cells(steps):
+    """Whole cells between a north/east path and the diagonal: row y holds y - x of them."""
+    x = y = total = 0
+    for s in steps:
+        if s == "N":
+            total += y - x
+            y += 1
+        else:
+            x += 1
+    return total
+
+
+def _bracket_depths(text):
+    depth, out = 0, [0]
+    for ch in text:
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        out.append(depth)
+    return out
+
+
+BRACKETING = {
+    "depth": lambda b: max(_bracket_depths(str(b))),
+    "letter_pairs": lambda b: str(b).count("(xx)"),
+    "leading_brackets": lambda b: len(str(b)) - len(str(b).lstrip("(")),
+}
+
+
+def _crossings(arcs):
+    return sum(1 for (a, b), (c, d) in combinations(sorted(arcs), 2) if a < c < b < d)
+
+
+def _partition_arcs(p):
+    return [(x, y) for b in p.blocks for x, y in pairwise(b)]
+
+
+NONNESTING_MATCHING = {
+    "short_arcs": lambda m: sum(1 for a, b in m.arcs if b - a == 1),
+    "crossings": lambda m: _crossings(m.arcs),
+    "first_arc": lambda m: dict(m.arcs)[1] - 1 if m.arcs else 0,
+}
+
+
+def _cells(p):
+    return {(x, y) for x, (b, t) in enumerate(p.columns) for y in range(b, t + 1)}
+
+
+POLYOMINO = {
+    "width": lambda p: len({x for x, _ in _cells(p)}),
+    "height": lambda p: len({y for _, y in _cells(p)}),
+    "area": lambda p: len(_cells(p)),
+    "first_column": lambda p: sum(1 for x, _ in _cells(p) if x == 0),
+    "last_column": lambda p: sum(1 for x, _ in _cells(p) if x == len(p.columns) - 1),
+}
+
+
+AREA = {
+    "area": lambda a: _row_cells(catalan.convert(a, "lattice_path").steps),
+    "zeros": lambda a: a.values.count(0),
+    "max_entry": lambda a: max(a.values) if a.values else 0,
+    "rises": lambda a: sum(1 for x, y in pairwise(a.values) if y == x + 1),
+    "levels": lambda a: sum(1 for x, y in pairwise(a.values) if y == x),
+}
+
 PARTITION = {
     "blocks": lambda p: len(str(p).split("},{")) if p.size else 0,
     "singletons": lambda p: sum(1 for b in p.blocks if len(set(b)) == 1),
@@ -346,11 +442,21 @@ TABLEAU = {
     "major_index": lambda t: sum(i for i in range(1, 2 * t.size) if i in t.rows[0] and i + 1 in t.rows[1]),
 }
 
+NONNESTING_PARTITION = {
+    **{name: PARTITION[name] for name in ("blocks", "singletons", "largest_block", "block_of_1")},
+    "crossings": lambda p: _crossings(_partition_arcs(p)),
+}
+
+
 ORACLES = {
     "dyck_path": DYCK, "parentheses": PARENTHESES, "lattice_path": LATTICE, "ordered_tree": ORDERED,
     "binary_tree": BINARY, "lukasiewicz_word": LUKASIEWICZ, "triangulation": TRIANGULATION,
     "avoiding_permutation": PERMUTATION, "noncrossing_partition": PARTITION,
     "noncrossing_matching": MATCHING, "young_tableau": TABLEAU,
+    **{f"avoiding_{p}_permutation": PATTERN for p in ("123", "132", "213", "312", "321")},
+    "ordered_forest": FOREST, "area_sequence": AREA, "segner_bracketing": BRACKETING,
+    "nonnesting_partition": NONNESTING_PARTITION, "nonnesting_matching": NONNESTING_MATCHING,
+    "parallelogram_polyomino": POLYOMINO,
 }
 @cache
 def _objects(family, n):
