@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 
-from planning._checks import brief_repr, check_free_cell
+from planning._checks import brief_repr, check_choice, check_free_cell
 from planning._checks import parse_cell as parse_cell  # re-export (old import path)
 from planning.errors import InvalidCell, MapError, MapFormatError, MapTypeError
 from planning.maps.files import (
@@ -43,7 +43,7 @@ if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
 __all__ = ["GridMap", "InvalidCell", "MapError", "MapFormatError", "cached_per_map", "check_grid",
-           "query_cells"]
+           "check_query", "query_cells"]
 
 
 def _validate_blocked(array: ArrayLike) -> np.ndarray:
@@ -541,3 +541,51 @@ def cached_per_map(
         return of_contents(blocked.shape, blocked.tobytes())
 
     return cached
+
+
+def check_query(grid: GridMap, start: Any, goal: Any, *, origin: str = "bottom"
+                ) -> tuple[tuple[int, int], tuple[int, int], None]:
+    """Parse and check ``start`` and ``goal`` (default: the map's query): the query contract.
+
+    A cell outside the map or on a blocked cell is bad input, whichever function is asked:
+    :class:`~planning.errors.InvalidCell` (an unreachable goal, by contrast, is an outcome the
+    planners report as ``feasible=False``). With ``origin="top"`` the given cells count rows
+    from the top, as Moving AI files do (``y`` becomes ``H - 1 - y``); the returned cells are in
+    the maps' convention, ``y = 0`` the bottom row. The third entry is always None (kept for
+    callers of the old signature, which returned a problem sentence there).
+
+    Raises
+    ------
+    InvalidCell
+        If a cell is not a pair of integers, outside the map or blocked.
+    MapTypeError
+        If ``grid`` is not a :class:`~planning.GridMap`.
+
+    Examples
+    --------
+    >>> grid = GridMap.from_text("..\\n#.")
+    >>> check_query(grid, (1, 0), (0, 1))
+    ((1, 0), (0, 1), None)
+    >>> check_query(grid, (1, 0), (0, 0), origin="top")  # (0, 0) from the top is (0, 1)
+    ((1, 1), (0, 1), None)
+    >>> check_query(grid, None, None)
+    Traceback (most recent call last):
+    ...
+    planning.errors.InvalidCell: start (0, 0) is a blocked cell
+    """
+    check_grid(grid)
+    origin = check_choice("origin", origin, ("bottom", "top"))
+    cells = []
+    for what, cell, default in (("start", start, grid.start), ("goal", goal, grid.goal)):
+        if cell is None:
+            cells.append(check_free_cell(what, default, grid.blocked))
+            continue
+        x, y = parse_cell(what, cell)
+        if origin == "top":
+            if not 0 <= y < grid.height:
+                msg = (f"{what} {(x, y)} is outside the map; with origin='top' y must be in "
+                       f"0..{grid.height - 1}")
+                raise InvalidCell(msg)
+            y = grid.height - 1 - y
+        cells.append(check_free_cell(what, (x, y), grid.blocked))
+    return cells[0], cells[1], None

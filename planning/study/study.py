@@ -24,7 +24,6 @@ from typing import Any
 import numpy as np
 
 from catalan import __version__
-from catalan.samplers.biased import check_offset
 from planning._checks import brief_repr, check_choice, check_count
 from planning.errors import (
     ConfigMismatch,
@@ -36,10 +35,8 @@ from planning.errors import (
     StoreWarning,
     StudyError,
 )
-from planning.lattice.encodings import ENCODINGS
-from planning.lattice.frame import COLLISIONS, SIDES, path_class_arg
-from planning.lattice.objective import PENALTIES, RANDOM_MODES
 from planning.lattice.sampler import PathResult, cached_frame
+from planning.lattice.spec import PathSpec
 from planning.maps.files import check_scenario_sizes, read_scenarios
 from planning.maps.grid import GridMap
 from planning.maps.paper import benchmark_maps
@@ -124,11 +121,19 @@ def scenario_tasks(path: str | PurePath) -> list[tuple[str, GridMap]]:
     return out
 
 
-def _path_class(path_class: str | None, family: str | None) -> str:
+#: The options of :class:`~planning.PathSpec` a study takes (each map gives its own query).
+STUDY_OPTIONS = ("side", "path_class", "collision", "encoding", "penalty", "offset", "random",
+                 "n_samples")
+
+
+def _study_spec(spec: Any, options: Mapping[str, Any]) -> PathSpec:
+    """The study's :class:`PathSpec` from ``spec`` and the keyword options, or a StudyError."""
     try:
-        return path_class_arg(path_class, family)
+        spec = PathSpec.for_call("Study", spec, options, STUDY_OPTIONS)
+        spec.check_applies(STUDY_OPTIONS, "a study (each map gives its own start and goal)")
     except PathOptionError as exc:
         raise StudyError(str(exc)) from None
+    return spec
 
 
 def _resolve_methods(methods: list[Any]) -> dict[str, type[Optimizer]]:
@@ -250,11 +255,14 @@ class Study:
         The search box of alpha, default :data:`planning.planner.ALPHA_BOUNDS`.
     preset : str or None, optional
         Optimizer preset, default ``"paper"``.
+    spec : PathSpec, optional
+        What a path is in every cell (:class:`planning.PathSpec`, without start and goal:
+        each map gives its query); the options below, given as keywords, override its fields.
     collision, side, path_class, random, n_samples
         Objective options (:class:`planning.PathObjective`); defaults ``"segment"``,
-        ``"above"``, ``"diagonal"``, ``"fresh"`` (the paper's), 1. ``family`` is the old name
-        of ``path_class`` (the configuration stores it under its old key ``"family"``, so
-        stored studies stay readable).
+        ``"above"``, ``"diagonal"``, ``"fresh"`` (the paper's), 1. ``family`` is the
+        deprecated old name of ``path_class`` (the configuration stores it under its old key
+        ``"family"``, so stored studies stay readable).
     penalty : {"progress", "flat"}, optional
         How a colliding path scores (:data:`planning.lattice.objective.PENALTIES`); default
         ``"progress"``.
@@ -279,6 +287,9 @@ class Study:
         numbers from :func:`~planning.study.seeding.reliability_seed` and the record gains
         ``"reliability": {"draws", "feasible_share", "median_length"}`` (median over the
         feasible draws, ``null`` when none is).
+    **settings
+        ``popsize``, ``bounds``, ``preset``, ``paired``, ``reliability`` and the path options
+        above, as keywords.
 
     Raises
     ------
@@ -303,22 +314,16 @@ class Study:
         runs: int = 20,
         budget: int = 1000,
         seed: int = 2026,
-        popsize: int = 10,
-        bounds: tuple[float, float] = ALPHA_BOUNDS,
-        preset: str | None = "paper",
-        collision: str = "segment",
-        side: str = "above",
-        path_class: str | None = None,
-        family: str | None = None,
-        random: str = "fresh",
-        n_samples: int = 1,
         options: Mapping[str, Mapping[str, Any]] | None = None,
-        penalty: str = "progress",
-        offset: int = 1,
-        encoding: str = "paper",
-        paired: bool = False,
-        reliability: int = 0,
+        spec: PathSpec | None = None,
+        **settings: Any,
     ) -> None:
+        popsize = settings.pop("popsize", 10)
+        bounds = settings.pop("bounds", ALPHA_BOUNDS)
+        preset = settings.pop("preset", "paper")
+        paired = settings.pop("paired", False)
+        reliability = settings.pop("reliability", 0)
+        path_options = settings
         self._maps = _resolve_maps(maps)
         if isinstance(methods, str):
             methods = [methods]
@@ -332,6 +337,7 @@ class Study:
             msg = f"unknown preset {preset!r}; choose one of {', '.join(PRESETS)} or None"
             raise StudyError(msg)
         options = _check_options(options)
+        spec = _study_spec(spec, path_options)
         for m in options:
             if m not in methods:
                 msg = f"options given for {m!r}, which is not among the methods {methods}"
@@ -347,15 +353,15 @@ class Study:
             "popsize": _positive("popsize", popsize),
             "bounds": [lo, hi],
             "preset": preset,
-            "collision": _choice("collision model", collision, COLLISIONS),
-            "side": _choice("side", side, SIDES),
-            "family": _path_class(path_class, family),
-            "random": _choice("random mode", random, RANDOM_MODES),
-            "n_samples": _positive("n_samples", n_samples),
+            "collision": spec.collision,
+            "side": spec.side,
+            "family": spec.path_class,
+            "random": spec.random,
+            "n_samples": spec.n_samples,
             "options": options,
-            "penalty": _choice("penalty", penalty, PENALTIES),
-            "offset": _offset(offset),
-            "encoding": _choice("encoding", encoding, tuple(ENCODINGS)),
+            "penalty": spec.penalty,
+            "offset": spec.offset,
+            "encoding": spec.encoding,
             "paired": _flag("paired", paired),
             "reliability": _positive("reliability", reliability, 0),
         }
@@ -367,12 +373,18 @@ class Study:
                 raise StudyError(str(exc)) from None
         self._config = config
         self._classes = classes
+        self._spec = spec
 
     # -- configuration -------------------------------------------------------------------------
     @property
     def config(self) -> Mapping[str, Any]:
         """The full configuration as JSON-ready data (stored in ``manifest.json``)."""
         return MappingProxyType(self._config)
+
+    @property
+    def spec(self) -> PathSpec:
+        """What a path is in every cell (:class:`planning.PathSpec`; the maps give the queries)."""
+        return self._spec
 
     @property
     def maps(self) -> Mapping[str, GridMap]:
@@ -430,8 +442,9 @@ class Study:
                                                     name=entry["name"], source=str(path))
         config = {**_SAMPLER_DEFAULTS, **config}  # older manifests: the defaults
         keys = ("runs", "budget", "seed", "popsize", "bounds", "preset", "collision", "side",
-                "family", "random", "n_samples", "options", *_SAMPLER_DEFAULTS)
-        study = cls(maps, config["methods"], **{k: config[k] for k in keys})
+                "random", "n_samples", "options", *_SAMPLER_DEFAULTS)
+        study = cls(maps, config["methods"], path_class=config["family"],
+                    **{k: config[k] for k in keys})
         _compare(study.config, config, folder)
         return study
 
@@ -571,13 +584,6 @@ class Study:
         if bad:
             _set_aside(folder, bad, done)
         return done
-
-
-def _offset(offset: Any) -> int:
-    try:
-        return check_offset(offset)
-    except (TypeError, ValueError) as exc:
-        raise StudyError(str(exc)) from None
 
 
 #: Configuration keys added with their defaults: a manifest without them is read as these.
