@@ -23,6 +23,7 @@ extensions = [
     "sphinx.ext.autosummary",
     "sphinx.ext.intersphinx",
     "sphinx.ext.mathjax",
+    "sphinx-mathjax-offline",  # MathJax bundled from PyPI: the math renders offline
     "sphinx.ext.viewcode",
     "numpydoc",
     "matplotlib.sphinxext.plot_directive",
@@ -82,6 +83,9 @@ sphinx_gallery_conf = {
     "within_subsection_order": "FileNameSortKey",
     "abort_on_example_error": True,
     "show_memory": False,
+    # the gallery page's thumbnails (minigallery of example files); no per-object back-references
+    "backreferences_dir": "generated/backreferences",
+    "doc_module": (),
 }
 
 

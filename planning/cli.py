@@ -8,8 +8,9 @@ Usage::
     catalan-plan solve MAP --scen FILE [--index K | --all [--workers N]] [...]
     catalan-plan study [--maps ...] [--methods ...] [--runs R] [--budget B] [--seed S]
                        [--collision C] [--workers N | --scheduler ADDRESS] [--resume] -o DIR
-    catalan-plan report DIR
-    catalan-plan maps -o DIR
+    catalan-plan report -o DIR
+    catalan-plan maps [-o DIR]
+    catalan-plan methods
 
 ``MAP`` is a benchmark name (``map01`` .. ``map20``) or a file: ``.map`` (Moving AI), ``.png``
 (dark pixels blocked) or ``.txt`` (``#`` blocked). ``--start``/``--goal`` take cells ``X,Y`` in
@@ -154,12 +155,18 @@ def _names(values: list[str] | None) -> list[str] | None:
 
 
 def _parser() -> _Parser:
+    from catalan import __version__
     from planning.lattice.collision import COLLISIONS
     from planning.optimizers import OPTIMIZERS
 
     parser = _Parser(prog="catalan-plan", description="Obstacle-avoiding lattice paths tuned "
-                     "by swarm optimizers: single runs and the paper's study.")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+                     "by swarm optimizers: single runs and the paper's study.",
+                     epilog="Start with: catalan-plan maps; catalan-plan methods; "
+                            "catalan-plan COMMAND --help.")
+    parser.add_argument("--version", action="version",
+                        version=f"catalan-plan {__version__} (catalan-paths)")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
+                                metavar="COMMAND")
     solve = sub.add_parser("solve", help="optimise alpha on one map")
     solve.add_argument("map", help="benchmark name (map01..map20) or a .map/.png/.txt file")
     solve.add_argument("--start", help="start cell X,Y (y = 0 the bottom row; default the "
@@ -192,8 +199,10 @@ def _parser() -> _Parser:
                        "large maps), centre (cell-centre optimum, small maps)")
     solve.add_argument("--exact", action="store_true", help="also compute the exact optimum "
                        "of the path's family (the paper's DP; for a route, per leg)")
-    solve.add_argument("--seed", type=_int_arg, default=0)
-    solve.add_argument("--collision", default="segment", choices=list(COLLISIONS))
+    solve.add_argument("--seed", type=_int_arg, default=0,
+                       help="seed of the run's random numbers (default 0)")
+    solve.add_argument("--collision", default="segment", choices=list(COLLISIONS),
+                       help="how a path meets the blocked cells (default segment)")
     _sampler_arguments(solve)
     solve.add_argument("-o", "--output", help="write a picture of the path (PNG)")
 
@@ -201,11 +210,15 @@ def _parser() -> _Parser:
     study.add_argument("--maps", nargs="+", help="names or files, comma or space separated; "
                        "a .scen file adds one task per problem (default: the 20 benchmark "
                        "maps)")
-    study.add_argument("--methods", nargs="+", help="method names (default: all ten)")
-    study.add_argument("--runs", type=_int_arg, default=20)
-    study.add_argument("--budget", type=_int_arg, default=1000)
-    study.add_argument("--seed", type=_int_arg, default=2026)
-    study.add_argument("--collision", default="segment", choices=list(COLLISIONS))
+    study.add_argument("--methods", nargs="+", help="method names (default: all ten; list them "
+                       "with: catalan-plan methods)")
+    study.add_argument("--runs", type=_int_arg, default=20, help="runs per map and method (default 20)")
+    study.add_argument("--budget", type=_int_arg, default=1000,
+                       help="evaluations per run (default 1000)")
+    study.add_argument("--seed", type=_int_arg, default=2026,
+                       help="the study's root seed (default 2026)")
+    study.add_argument("--collision", default="segment", choices=list(COLLISIONS),
+                       help="how a path meets the blocked cells (default segment)")
     study.add_argument("--paired", action="store_true",
                        help="common random numbers: run r of every method shares its seed")
     study.add_argument("--reliability", type=int, default=0, metavar="DRAWS",
@@ -214,19 +227,26 @@ def _parser() -> _Parser:
     where = study.add_mutually_exclusive_group()
     where.add_argument("--workers", type=_int_arg, help="local worker processes")
     where.add_argument("--scheduler", help="address of a Dask scheduler (extra 'dask')")
-    study.add_argument("--resume", action="store_true", help="continue the study in DIR")
+    study.add_argument("--resume", action="store_true",
+                       help="continue the study already in the output folder")
     study.add_argument("--no-report", action="store_true", help="skip figures and report.md")
     study.add_argument("--svg", action="store_true", help="also write the figures as SVG")
-    study.add_argument("-o", "--output", required=True, help="output folder")
+    study.add_argument("-o", "--output", required=True, metavar="DIR", help="output folder")
 
     report = sub.add_parser("report", help="write the figures and report.md of a study folder")
-    report.add_argument("folder")
+    report.add_argument("-o", "--output", metavar="DIR",
+                        help="the study's folder (where `catalan-plan study -o DIR` wrote it)")
+    report.add_argument("folder", nargs="?", default=None,
+                        help="the same folder given without -o (older spelling)")
     report.add_argument("--svg", action="store_true", help="also write the figures as SVG")
     report.add_argument("--workers", type=_int_arg, default=2,
                         help="processes drawing the figures (default 2)")
 
-    maps = sub.add_parser("maps", help="write the 20 benchmark maps (.map, .png) and a figure")
-    maps.add_argument("-o", "--output", required=True, help="output folder")
+    maps = sub.add_parser("maps", help="list the benchmark maps; with -o, write them (.map, "
+                          ".png) and an overview figure")
+    maps.add_argument("-o", "--output", metavar="DIR", help="output folder (omit to list)")
+
+    sub.add_parser("methods", help="list the optimizers (--method, --methods)")
     return parser
 
 
@@ -270,7 +290,7 @@ def _solve(args: argparse.Namespace) -> int:
                                      workers=args.workers, **options)
         for (k, (start, goal)), res in zip(queries, results, strict=True):
             text = (f"length {res.length:.4f}" if res.feasible else
-                    f"no collision-free path ({res.reason})")
+                    f"no collision-free path ({_reason(res.reason)})")
             print(f"problem {k}: start {start} goal {goal}: {text}")
         solved = sum(res.feasible for res in results)
         print(f"{solved} of {len(queries)} problems solved with a collision-free path")
@@ -281,6 +301,23 @@ def _solve(args: argparse.Namespace) -> int:
     query = check_query(grid, start, goal, origin=origin)[:2]
     _report_solve(args, grid, res, k, query)
     return 0 if res.feasible else 1
+
+
+def _reason(reason: str) -> str:
+    """A plan's reason without its own "no path: " (the CLI line already says it)."""
+    return reason.removeprefix("no path: ")
+
+
+# Library phrases that name Python arguments, in command-line words.
+_CLI_WORDS = (("pass resume=True (--resume) to continue it", "add --resume to continue it"),
+              ("finish the study with resume=True (catalan-plan study --resume",
+               "finish it (catalan-plan study --resume"))
+
+
+def _cli_words(text: str) -> str:
+    for python, cli in _CLI_WORDS:
+        text = text.replace(python, cli)
+    return text
 
 
 def _reference_names(text: str | None) -> tuple[str, ...]:
@@ -316,7 +353,7 @@ def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | No
         extra = "" if args.cost == "length" else f", {args.cost} cost {res.cost:.4f}"
         print(f"{shape}: collision-free path of length {res.length:.4f}{extra}")
     else:
-        print(f"no collision-free path found: {res.reason}")
+        print(f"no collision-free path found: {_reason(res.reason)}")
     labels = {"grid": "8-connected optimum", "any_angle": "any-angle shortest (corners)",
               "centre": "cell-centre any-angle optimum"}
     for name, value in res.references.items():
@@ -324,7 +361,9 @@ def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | No
                  if res.feasible and math.isfinite(value) and value > 0 else "")
         print(f"{labels[name]} {value:.4f}{ratio}")
     if opt is not None and opt.feasible:
-        gap = f", gap {res.gap:.2%}" if res.feasible else ""
+        from planning.study.report import format_percent
+
+        gap = f", gap {format_percent(res.gap)}%" if res.feasible else ""
         print(f"exact optimum {opt.length:.4f}{gap}")
     elif opt is not None:
         print(f"exact optimum: {opt.reason}")
@@ -400,14 +439,43 @@ def _report(args: argparse.Namespace) -> int:
     if args.workers < 1:
         msg = f"--workers must be at least 1; got {args.workers}"
         raise _Fail(msg)
-    path = write_report(load_study(args.folder),
+    if args.output and args.folder and args.output != args.folder:
+        msg = f"two folders given ({args.output!r} with -o and {args.folder!r}); give one, with -o"
+        raise _Fail(msg)
+    folder = args.output or args.folder
+    if folder is None:
+        msg = "give the study's folder: catalan-plan report -o DIR"
+        raise _Fail(msg)
+    path = write_report(load_study(folder),
                         formats=("png", "svg") if args.svg else ("png",), workers=args.workers)
     print(f"report written to {path.resolve()}")
     return 0
 
 
+def _methods(args: argparse.Namespace) -> int:
+    from planning.optimizers import OPTIMIZERS
+
+    width = max(map(len, OPTIMIZERS))
+    for name, cls in OPTIMIZERS.items():
+        doc = (cls.__doc__ or "").strip().splitlines()
+        print(f"{name:<{width}}  {doc[0] if doc else cls.__name__}")
+    return 0
+
+
 def _maps(args: argparse.Namespace) -> int:
     import planning
+
+    if args.output is None:
+        from planning.maps.paper import benchmark_map_descriptions
+
+        maps = planning.benchmark_maps()
+        descriptions = benchmark_map_descriptions()
+        for name, grid in maps.items():
+            blocked = int(grid.blocked.sum())
+            print(f"{name}  {grid.width}x{grid.height}, {blocked} blocked cells: "
+                  f"{descriptions.get(name, '')}")
+        print("(or any .map, .png or .txt file; write these with: catalan-plan maps -o DIR)")
+        return 0
     from planning.study.figures import maps_figure
     from planning.study.study import StudyResult
 
@@ -451,7 +519,8 @@ def main(argv: list[str] | None = None) -> int:
     >>> main(["solve", "map99"])
     2
     """
-    commands = {"solve": _solve, "study": _study, "report": _report, "maps": _maps}
+    commands = {"solve": _solve, "study": _study, "report": _report, "maps": _maps,
+                "methods": _methods}
     try:
         with warnings.catch_warnings():
             warnings.showwarning = _one_line_warning
@@ -462,7 +531,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"catalan-plan: error: {exc}", file=sys.stderr)
         return 2
     except (ValueError, TypeError, OSError, KeyError) as exc:
-        text = " ".join(str(exc).split()) or type(exc).__name__
+        text = _cli_words(" ".join(str(exc).split())) or type(exc).__name__
         print(f"catalan-plan: error: {text}", file=sys.stderr)
         return 2
     except MemoryError:

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 from catalan.errors import ArgumentTypeError, CatalanError, InvalidArgument
 from catalan.families import FAMILIES, CatalanObject, family_class
+from catalan.families._base import set_service
 from catalan.families._registry import add_unregister_guard
 from catalan.plugins import Registry
 
@@ -476,3 +477,6 @@ def draw_bijection_graph(ax: Axes | None = None, *, labels: bool = True) -> Axes
     ax.set_title("The bijection graph")
     ax.set_axis_off()
     return ax
+
+
+set_service("convert", convert)

@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from catalan.errors import InvalidArgument, UnknownFamily
-from catalan.families._base import CatalanObject
+from catalan.families._base import CatalanObject, set_service
 from catalan.plugins import Registry
 
 __all__ = ["FAMILIES", "add_unregister_guard", "family_class", "freeze_builtin_families",
@@ -100,3 +100,6 @@ def family_class(family: str | type[CatalanObject]) -> type[CatalanObject]:
     if isinstance(family, type) and family in FAMILIES.entries.values():
         return family
     raise UnknownFamily(FAMILIES.unknown_message(family))
+
+
+set_service("families", lambda: FAMILIES)

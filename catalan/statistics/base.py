@@ -16,6 +16,7 @@ from typing import Any
 
 from catalan.errors import CatalanError, InvalidArgument, WrongFamily
 from catalan.families import CatalanObject, family_class
+from catalan.families._base import set_service
 from catalan.families._registry import add_unregister_guard
 from catalan.plugins import Registry
 
@@ -214,3 +215,7 @@ def statistic(family: str | type[CatalanObject], name: str | Statistic) -> Stati
             raise UnknownStatistic(msg)
         return name
     return _table(fam).lookup(name)
+
+
+set_service("statistics", lambda family: _TABLE.get(family, {}))
+set_service("unknown_statistic", UnknownStatistic)

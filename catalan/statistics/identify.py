@@ -116,6 +116,24 @@ class IdentifyReport:
         return (f"IdentifyReport({self.family!r}, sizes={self.sizes[0]}..{self.sizes[-1]}, "
                 f"{len(self.matches)} matches, {len(self.equidistributed)} equidistributed)")
 
+    def _repr_html_(self) -> str:
+        """For Jupyter: the matches as a table (family, statistic, route, relation)."""
+        from html import escape
+
+        rows = "".join(
+            f"<tr><td>{escape(m.family)}</td><td>{escape(m.statistic)}</td>"
+            f"<td>{escape(' -> '.join(m.route) or 'itself')}</td><td>{escape(m.relation)}</td></tr>"
+            for m in self.matches)
+        table = (f"<table><thead><tr><th>family</th><th>statistic</th><th>via</th>"
+                 f"<th>relation</th></tr></thead><tbody>{rows}</tbody></table>"
+                 if self.matches else "<p>equal to no registered statistic through the named "
+                 "bijections</p>")
+        extra = (f"<p>equidistributed only: {escape(', '.join(self.equidistributed))}</p>"
+                 if self.equidistributed else "")
+        return (f"<p>a statistic of {escape(self.family)}, compared for n = {self.sizes[0]}.."
+                f"{self.sizes[-1]}</p>{table}{extra}")
+
+
 
 Chain = tuple[tuple[str, ...], list[Callable[[Any], Any]], str]
 

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import math
 import os
-import sys
 from collections.abc import Callable
 from functools import lru_cache
 from pathlib import Path
@@ -160,7 +159,12 @@ def all_paths_figure(result: StudyResult) -> Figure:
 
 
 def best_paths_figure(result: StudyResult) -> Figure:
-    """The best (shortest) path of each method over its runs, per map (one colour a method)."""
+    """The best (shortest) path of each method over its runs, per map (one colour a method).
+
+    A method with no collision-free run on a map shows its best attempt dashed, up to its first
+    collision, which a cross marks, and the map's title counts such methods: an attempt never
+    looks like a path through a wall.
+    """
     from matplotlib.collections import LineCollection
 
     fig, axes = _grid_of_maps(result, extra=1.6)
@@ -168,17 +172,32 @@ def best_paths_figure(result: StudyResult) -> Figure:
     for ax, name in zip(axes, result.map_names):
         draw_map(result.maps[name], None, ax=ax)
         lines, line_colors = [], []
+        attempts, attempt_colors, crashes = [], [], []
         for color, h in zip(colors, result.methods):
-            cells = [c for c in result.group(name, h) if c.feasible]
+            group = result.group(name, h)
+            cells = [c for c in group if c.feasible]
             if cells:
                 best = min(cells, key=lambda c: c.length)
                 lines.append(_feasible_polylines(result, name, [best])[0])
                 line_colors.append(color)
+            elif group:
+                attempt = result.best_path(min(group, key=lambda c: c.value))
+                points = np.asarray(attempt.polyline, dtype=float).reshape(-1, 2)
+                if len(points):
+                    attempts.append(points)
+                    attempt_colors.append(color)
+                    crashes.append(points[-1])
         ax.add_collection(LineCollection(lines, colors=line_colors, linewidths=1.2,
                                          alpha=0.85, zorder=2))
+        if attempts:
+            ax.add_collection(LineCollection(attempts, colors=attempt_colors, linewidths=1.0,
+                                             alpha=0.85, linestyles="--", zorder=2))
+            xs, ys = zip(*crashes)
+            ax.scatter(xs, ys, marker="x", c=attempt_colors, s=22, zorder=3)
+            ax.set_title(f"{ax.get_title()} ({len(attempts)} infeasible, dashed)")
         _bare(ax)
     _legend(fig, colors, result.methods, 1.6)
-    fig.suptitle("Best path of each method over its runs")
+    fig.suptitle("Best path of each method (dashed: never collision free)")
     return fig
 
 
@@ -376,7 +395,8 @@ def save_figures(result: StudyResult, folder: str | Path, *,
     dpi : int, optional
         Resolution of the raster formats.
     progress : bool, optional
-        Show a tqdm progress bar on stderr; default: when stderr is a terminal.
+        ``True``: a tqdm progress bar on stderr; ``False``: none; default: a bar when stderr is
+        a terminal, otherwise a line every few seconds (:mod:`planning.study.progress`).
     workers : int, optional
         Draw in this many forked processes (default 1: in this process). The workers inherit
         the result (nothing is pickled); where ``fork`` is not available the figures are
@@ -395,12 +415,9 @@ def save_figures(result: StudyResult, folder: str | Path, *,
 
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    show = sys.stderr.isatty() if progress is None else bool(progress)
-    bar = None
-    if show:
-        from tqdm import tqdm
+    from planning.study.progress import progress as reporter
 
-        bar = tqdm(total=len(FIGURES), unit="figure", desc="figures", file=sys.stderr)
+    bar = reporter(len(FIGURES), "figures", "figures", progress)
     written: dict[Any, Any] = {}
     names = [n for n in _BY_COST if n in FIGURES] + [n for n in FIGURES if n not in _BY_COST]
     pool = None

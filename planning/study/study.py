@@ -14,7 +14,6 @@ import json
 import math
 import os
 import re
-import sys
 import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -45,7 +44,7 @@ from planning.maps.paper import benchmark_maps
 from planning.optimizers import BASELINES, OPTIMIZERS, PRESETS, Optimizer, get_optimizer
 from planning.planner import ALPHA_BOUNDS, check_alpha_bounds
 from planning.study import store
-from planning.study.executors import run_tasks
+from planning.study.executors import check_main_guard, run_tasks
 from planning.study.lock import folder_lock
 from planning.study.records import check_record
 from planning.study.runner import expand_history, run_task
@@ -479,7 +478,9 @@ class Study:
         executor : concurrent.futures.Executor or distributed.Client, optional
             Run the tasks there instead.
         progress : bool, optional
-            Show a tqdm progress bar on stderr; default: when stderr is a terminal.
+            ``True``: a tqdm progress bar on stderr; ``False``: none; default: a bar when stderr
+            is a terminal, otherwise a line every few seconds with the cells done, the total and
+            the time left (:mod:`planning.study.progress`).
         methods_per_task : int, optional
             Methods per task (all runs of a (map, method) pair always share a task); default
             all methods of a map, fewer when a pool has more workers than there are maps.
@@ -504,6 +505,8 @@ class Study:
         """
         if workers is not None:
             workers = _positive("workers", workers)
+        if workers is not None and workers > 1 and executor is None:
+            check_main_guard()  # before the folder is touched: spawned workers re-run a script
         folder = None if output is None else Path(output)
         if folder is None:
             return self._run(None, {}, workers, executor, progress, methods_per_task)
@@ -671,21 +674,10 @@ def _jsonish(value: Any) -> Any:
     return json.loads(json.dumps(value))
 
 
-class _NoBar:
-    def update(self, n: int) -> None:
-        pass
-
-    def close(self) -> None:
-        pass
-
-
 def _progress_bar(total: int, progress: bool | None) -> Any:
-    show = sys.stderr.isatty() if progress is None else bool(progress)
-    if not show:
-        return _NoBar()
-    from tqdm import tqdm
+    from planning.study.progress import progress as reporter
 
-    return tqdm(total=total, unit="cell", desc="study", file=sys.stderr)
+    return reporter(total, "study", "cells", progress)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -720,6 +712,14 @@ class CellResult:
     nfev: int
     history: np.ndarray
     record: Mapping[str, Any]
+
+    def __repr__(self) -> str:
+        what = (f"length {self.length:.4f}, gap {max(self.gap, 0.0):.2%}"
+                if self.feasible and not math.isnan(self.gap) else
+                f"length {self.length:.4f}" if self.feasible else
+                f"no collision-free path (first collision at segment {self.first_collision})")
+        return (f"CellResult({self.map}, {self.method}, run {self.run}: {what}, "
+                f"alpha {self.alpha:.4g}, {self.nfev} evaluations)")
 
     @classmethod
     def from_record(cls, rec: Mapping[str, Any]) -> CellResult:
@@ -764,6 +764,60 @@ class StudyResult:
     maps: dict
     cells: tuple
     folder: Path | None = None
+
+    def __repr__(self) -> str:
+        where = f" in {str(self.folder)!r}" if self.folder is not None else ""
+        solved = sum(1 for c in self.cells if c.feasible)
+        return (f"<StudyResult{where}: {len(self.map_names)} maps x {len(self.methods)} methods x "
+                f"{self.runs} runs x {self.config.get('budget', '?')} evaluations; "
+                f"{solved:,} of {len(self.cells):,} cells feasible>")
+
+    def success_figure(self) -> Any:
+        """A :class:`matplotlib.figure.Figure`: the success ratio of each method on each map."""
+        from matplotlib.figure import Figure
+
+        from planning.study.statistics import success_ratios
+
+        ratios = success_ratios(self)
+        fig = Figure(figsize=(min(12.0, 1.5 + 0.45 * len(self.map_names)),
+                              1.0 + 0.35 * len(self.methods)), layout="constrained")
+        ax = fig.add_subplot()
+        image = ax.imshow(ratios, vmin=0, vmax=1, cmap="viridis", aspect="auto")
+        ax.set_xticks(range(len(self.map_names)), [m.removeprefix("map") for m in self.map_names],
+                      fontsize=7)
+        ax.set_yticks(range(len(self.methods)), self.methods, fontsize=7)
+        ax.set_title(f"success ratio ({self.runs} runs per map and method)", fontsize=8)
+        fig.colorbar(image, ax=ax, shrink=0.8)
+        return fig
+
+    def _repr_png_(self) -> bytes:
+        """For Jupyter: :meth:`success_figure` as PNG (beside the table of :meth:`_repr_html_`)."""
+        import io
+
+        buffer = io.BytesIO()
+        self.success_figure().savefig(buffer, format="png", dpi=80)
+        return buffer.getvalue()
+
+    def _repr_html_(self) -> str:
+        """For Jupyter: the success ratio per method and map (a table), and the median gap."""
+        from html import escape
+
+        head = "".join(f"<th>{escape(m)}</th>" for m in self.map_names)
+        rows = []
+        for method in self.methods:
+            cells = []
+            gaps = []
+            for name in self.map_names:
+                group = self.group(name, method)
+                ok = [c for c in group if c.feasible]
+                cells.append(f"<td>{len(ok) / len(group):.2f}</td>" if group else "<td></td>")
+                gaps += [c.gap for c in ok if not math.isnan(c.gap)]
+            median = f"{max(float(np.median(gaps)), 0.0):.2%}" if gaps else "&ndash;"
+            rows.append(f"<tr><th>{escape(method)}</th>{''.join(cells)}<td>{median}</td></tr>")
+        return (f"<p>{escape(repr(self))}</p><table><thead><tr><th>method</th>{head}"
+                f"<th>median gap (feasible runs)</th></tr></thead><tbody>{''.join(rows)}"
+                f"</tbody></table><p>success ratio per map: the share of runs whose best path "
+                f"is collision free</p>")
 
     @property
     def methods(self) -> tuple[str, ...]:

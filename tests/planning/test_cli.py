@@ -44,13 +44,40 @@ def test_study_report_and_resume(tmp_path, capsys):
     assert not (out / "report.md").exists()
     assert main(["study", *TINY, "--resume", "--no-report", "-o", str(out)]) == 0
     assert "8 cells stored" in capsys.readouterr().out
-    assert main(["report", str(out)]) == 0
+    assert main(["report", "-o", str(out)]) == 0  # the output folder named as everywhere
     assert "report written to" in capsys.readouterr().out
+    assert main(["report", str(out)]) == 0  # the older spelling still works
     assert (out / "report.md").exists() and (out / "figures" / "gap.png").exists()
     assert not (out / "figures" / "gap.svg").exists()
     assert main(["report", "--svg", "--workers", "1", str(out)]) == 0
     assert (out / "figures" / "gap.svg").exists()
     assert json.loads((out / "manifest.json").read_text())["config"]["runs"] == 2
+
+
+def test_discoverable(capsys):
+    from catalan import __version__
+    from planning.optimizers import OPTIMIZERS
+
+    with pytest.raises(SystemExit) as info:
+        main(["--version"])
+    assert info.value.code == 0
+    assert capsys.readouterr().out.strip() == f"catalan-plan {__version__} (catalan-paths)"
+    assert main(["methods"]) == 0
+    assert [line.split()[0] for line in capsys.readouterr().out.splitlines()] == list(OPTIMIZERS)
+    assert main(["maps"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [line.split()[0] for line in lines[:-1]] == list(benchmark_maps())
+    assert lines[0].startswith("map01  50x50, ") and "catalan-plan maps -o DIR" in lines[-1]
+
+
+def test_every_argument_has_help():
+    from planning.cli import _parser
+
+    parser = _parser()
+    subs = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")
+    for name, sub in subs.choices.items():
+        for action in sub._actions:
+            assert action.help, f"catalan-plan {name}: {action.dest} has no help"
 
 
 def test_maps(tmp_path, capsys):
@@ -72,6 +99,8 @@ def test_maps(tmp_path, capsys):
     ["study", "--workers", "2", "--scheduler", "tcp://x:1", "-o", "x"],
     ["study", "--maps", "map01"],
     ["report", "no-such-folder"],
+    ["report"],
+    ["report", "-o", "a", "b"],
     ["frobnicate"],
     [],
 ])
@@ -125,7 +154,7 @@ def test_solve_without_a_path_exits_1_and_draws(tmp_path, capsys):
     assert main(["solve", str(tmp_path / "m.map"), "--start", "0,0", "--goal", "4,1",
                  "-o", str(png)]) == 1
     out = capsys.readouterr().out
-    assert "no collision-free path found: no path: the goal (4, 1) is not reachable" in out
+    assert "no collision-free path found: the goal (4, 1) is not reachable"  # "no path" once in out
     assert "from (0, 0) to (4, 1)" in out
     assert png.stat().st_size > 1000
 
@@ -177,6 +206,23 @@ def test_solve_bad_queries_exit_2(extra, fragment, tmp_path, capsys, monkeypatch
     captured = capsys.readouterr()
     assert captured.out == "" and len(captured.err.splitlines()) == 1
     assert fragment in captured.err
+
+
+def test_messages_in_command_line_words(tmp_path, capsys):
+    out = tmp_path / "s"
+    args = ["study", "--maps", "map03", "--methods", "pso", "--runs", "1", "--budget", "5",
+            "--no-report", "-o", str(out)]
+    assert main(args) == 0
+    capsys.readouterr()
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert "add --resume to continue it" in err and "resume=True" not in err
+
+
+def test_solve_prints_no_negative_zero_gap(capsys):
+    assert main(["solve", "map01", "--budget", "300", "--legs", "1", "--exact"]) == 0
+    out = capsys.readouterr().out
+    assert "exact optimum" in out and "gap -0.00%" not in out
 
 
 SHARED = Path(os.environ.get("CATALAN_MOVINGAI_DIR",
