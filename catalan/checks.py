@@ -12,6 +12,14 @@ Traceback (most recent call last):
 catalan.errors.ArgumentTypeError: n_nodes must be an integer, got True of type bool
 """
 
-from catalan._checks import check_index_arg, check_optional_size, check_size, is_integer
+from catalan._checks import (
+    check_index_arg,
+    check_optional_size,
+    check_size,
+    checked_rng,
+    checked_seed,
+    is_integer,
+)
 
-__all__ = ["check_index_arg", "check_optional_size", "check_size", "is_integer"]
+__all__ = ["check_index_arg", "check_optional_size", "check_size", "checked_rng", "checked_seed",
+           "is_integer"]

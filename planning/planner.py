@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import checked_seed
+from catalan.checks import checked_seed
 from planning._checks import brief_repr, check_count
 from planning.errors import InvalidBounds, PathOptionError, UnknownMethod
 from planning.lattice.exact import optimal_path

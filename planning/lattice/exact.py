@@ -17,8 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import checked_rng
-from catalan.checks import check_size
+from catalan.checks import check_size, checked_rng
 from catalan.limits import check_fits
 from planning.lattice.frame import Frame
 from planning.lattice.sampler import PathResult, cached_frame

@@ -42,8 +42,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import checked_rng
-from catalan.checks import check_size
+from catalan.checks import check_size, checked_rng
 from catalan.samplers.biased import check_alpha, climb_block, factor_table
 from planning.lattice.frame import Frame
 from planning.lattice.spec import PathSpec

@@ -29,7 +29,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
-from catalan._checks import checked_rng, checked_seed
+from catalan.checks import checked_rng, checked_seed
 from planning._checks import (
     brief_repr,
     check_choice,

@@ -32,7 +32,7 @@ from typing import Any
 
 import numpy as np
 
-from catalan._checks import checked_rng
+from catalan.checks import checked_rng
 from planning._checks import brief_repr, check_free_cell
 from planning.errors import PathOptionError
 from planning.lattice.spec import PathSpec

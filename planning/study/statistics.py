@@ -32,7 +32,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from catalan._checks import checked_seed
+from catalan.checks import checked_seed
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
