@@ -128,6 +128,9 @@ def call(what: str, func: Callable[..., Any], *args: Any, **kwargs: Any) -> tupl
     except Stalled:
         raise
     except Exception as error:
+        frames = traceback.extract_tb(error.__traceback__)
+        if isinstance(error, TypeError) and frames and frames[-1].filename == __file__:
+            assume(False)  # raised by the call itself (a wrapper's narrower signature)
         where = "".join(traceback.format_exception(error)[-3:])
         assert ours(error), (f"{what}: foreign {type(error).__name__}: {error}\n{where}"
                              f"(FUZZ_SEED={SEED} replays it)")

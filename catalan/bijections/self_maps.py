@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from catalan._checks import expects
+from catalan._checks import expects, sequence_arg
 from catalan.bijections.automorphism_registry import Automorphism, register_automorphism
 from catalan.bijections.trees import mirror_code
 from catalan.families import BinaryTree, DyckPath, NoncrossingPartition, OrderedTree
@@ -91,7 +91,7 @@ def area_sequence_to_dyck_path(sequence: Iterable[int]) -> DyckPath:
     ...
     catalan.families.area.InvalidAreaSequence: entry 1 of the area sequence (0, 2) is 2; it must lie in 0..1 (one more than the entry before at most)
     """
-    return _dyck(area_to_dyck_word(check_area_sequence(tuple(sequence))))
+    return _dyck(area_to_dyck_word(check_area_sequence(sequence_arg(sequence, "the area sequence"))))
 
 
 # -- the zeta map --------------------------------------------------------------------------------
