@@ -23,6 +23,7 @@ the slowest honest example takes well under a second).
 
 from __future__ import annotations
 
+import dataclasses
 import inspect
 import io
 import math
@@ -284,8 +285,13 @@ ODD_DIGITS = ["\u0663", "\u00b2", "\uff13", "+", "_", "-", ".0", "e0", "0x"]
 
 
 def _mutate(text: str, data: st.DataObject) -> str:
-    """``text`` with one odd character inserted (a non-ASCII blank or digit, a sign...)."""
-    where = data.draw(st.integers(0, len(text)))
+    """``text`` with one odd character inserted (a non-ASCII blank or digit, a sign...).
+
+    Half the time next to a digit, where a lax number parser would take it.
+    """
+    digits = [i for i, c in enumerate(text) if c.isdigit()]
+    near = st.sampled_from(digits).flatmap(lambda i: st.sampled_from([i, i + 1]))
+    where = data.draw(near | st.integers(0, len(text)) if digits else st.integers(0, len(text)))
     odd = data.draw(st.sampled_from(ODD_BLANKS + ODD_DIGITS))
     return text[:where] + odd + text[where:]
 
@@ -343,7 +349,7 @@ def test_scenarios_accept_exactly_what_they_mean(h: int, w: int, data: st.DataOb
     path.write_text("version 1\n" + "\t".join(fields) + "\n", encoding="utf-8")
     ok, parsed = call("read_scenarios", read_scenarios, path)
     if ok:
-        value = parsed[0][k]
+        value = dataclasses.astuple(parsed[0])[k]
         assert k == 8 and re.fullmatch(r"[0-9]+(\.[0-9]*)?([eE][+-]?[0-9]+)?", fields[k]), (
             f"accepted field {k} as {value!r} from {fields[k]!r}")
         assert math.isfinite(value)
