@@ -76,9 +76,11 @@ def set_memory_limit(nbytes: int | None) -> int:
 def human_bytes(nbytes: int) -> str:
     """``nbytes`` in the largest binary unit below it, e.g. ``'1.5 KiB'``.
 
-    >>> human_bytes(1536), human_bytes(10), human_bytes(3 * 1024**5)
-    ('1.5 KiB', '10 B', '3.0 PiB')
+    >>> human_bytes(1536), human_bytes(10), human_bytes(3 * 1024**5), human_bytes(10**400)
+    ('1.5 KiB', '10 B', '3.0 PiB', 'about 10^384 PiB')
     """
+    if nbytes >= 1024**5 * 10**15:  # beyond a float's exact range: say its order of magnitude
+        return f"about 10^{len(str(nbytes // 1024**5)) - 1} PiB"
     value = float(nbytes)
     for unit in ("B", "KiB", "MiB", "GiB", "TiB"):
         if value < 1024:

@@ -351,7 +351,8 @@ def test_scenarios_accept_exactly_what_they_mean(h: int, w: int, data: st.DataOb
     ok, parsed = call("read_scenarios", read_scenarios, path)
     if ok:
         value = dataclasses.astuple(parsed[0])[k]
-        assert k == 8 and re.fullmatch(r"[0-9]+(\.[0-9]*)?([eE][+-]?[0-9]+)?", fields[k]), (
+        decimal = r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"  # "3", "3.", ".5", "1e3"
+        assert k == 8 and re.fullmatch(decimal, fields[k]), (
             f"accepted field {k} as {value!r} from {fields[k]!r}")
         assert math.isfinite(value)
 

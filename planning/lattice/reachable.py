@@ -95,6 +95,7 @@ import numpy as np
 from catalan.checks import check_size
 from catalan.samplers.biased import check_alpha, check_offset, factor_table
 from planning._checks import check_choice
+from planning.errors import PathOptionError
 from planning.lattice.collision import COLLISIONS
 from planning.lattice.frame import Frame
 from planning.lattice.path_class import path_class_arg
@@ -271,6 +272,10 @@ def reachable_table(frame: Frame, collision: str = "segment") -> ReachableTable:
     PathOptionError
         For an unknown collision model.
     """
+    if not isinstance(frame, Frame):
+        msg = (f"reachable_table takes a Frame (planning.lattice.sampler.cached_frame), got "
+               f"{type(frame).__name__}")
+        raise PathOptionError(msg)
     return _cached_table(frame, check_choice("collision model", collision, COLLISIONS))
 
 
