@@ -13,17 +13,14 @@ from __future__ import annotations
 
 import re
 import warnings
+from collections.abc import Sequence  # scenario_at checks its argument at run time
 from dataclasses import dataclass
 from os import PathLike
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from planning.errors import MapError, MapFormatError, MapTooLarge, MapTypeError, ScenarioError
-
-if TYPE_CHECKING:
-    from collections.abc import Sequence
 
 __all__ = ["MAX_IMAGE_PIXELS", "SCENARIO_VERSIONS", "Scenario", "check_scenario_map",
            "check_scenario_sizes", "read_scenarios", "scenario_at"]
@@ -502,6 +499,9 @@ def scenario_at(scenarios: Sequence[Scenario], index: int, *,
     >>> scenario_at([s], 0) is s
     True
     """
+    if isinstance(scenarios, (str, bytes)) or not isinstance(scenarios, Sequence):
+        msg = f"scenarios must be a list of Scenario (read_scenarios), got {type(scenarios).__name__}"
+        raise ScenarioError(msg)
     n = len(scenarios)
     if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or not 0 <= index < n:
         valid = f"0..{n - 1}" if n else "none"
