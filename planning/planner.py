@@ -471,6 +471,11 @@ def plan(
     # every option is checked before the query, which may end the call early (issue 23)
     check_count("budget", budget, 1, PathOptionError)
     check_legs(legs, ("auto", "any-angle"))
+    reserved = sorted(set(options) & {"x0", "args", "bounds", "callback", "options", "seed",
+                                      "vectorized", "fun", "tol"})
+    if reserved:  # minimize's own arguments: plan sets them, they are not method options
+        msg = f"{reserved[0]!r} is not an option of plan (plan chooses it for minimize)"
+        raise PathOptionError(msg)
     if exact is None:
         exact = paper
     wanted = _check_references(references)
