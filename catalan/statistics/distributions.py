@@ -16,10 +16,8 @@ from itertools import product
 from math import lgamma, log
 from typing import Any
 
-import numpy as np
-import sympy
-
 from catalan._checks import check_size, is_integer
+from catalan._lazy import lazy_module
 from catalan.bijections import BIJECTIONS
 from catalan.errors import InvalidArgument, TooLarge
 from catalan.families import CatalanObject, family_class
@@ -53,6 +51,9 @@ from catalan.statistics.vectorised import (
     vectorised_bytes,
     vectorised_distribution,
 )
+
+np = lazy_module("numpy")
+sympy = lazy_module("sympy")
 
 __all__ = [
     "ENUMERATION_LIMIT",

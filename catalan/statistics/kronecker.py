@@ -19,7 +19,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 from math import prod
 
-import numpy as np
+from catalan._lazy import lazy_module
+
+np = lazy_module("numpy")
+
 
 __all__ = ["count_bits", "packed_bytes", "strides", "unpack"]
 

@@ -43,11 +43,12 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from math import comb
 
-import flint
-import numpy as np
-
+from catalan._lazy import lazy_module
 from catalan.numbers import catalan_number
 from catalan.statistics.kronecker import count_bits, packed_bytes, strides, unpack
+
+flint = lazy_module("flint")
+np = lazy_module("numpy")
 
 __all__ = [
     "LOCAL",

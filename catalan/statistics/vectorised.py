@@ -17,7 +17,10 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Callable, Sequence
 
-import numpy as np
+from catalan._lazy import lazy_module
+
+np = lazy_module("numpy")
+
 
 __all__ = ["BLOCK", "VECTORISED", "VECTORISED_LIMIT", "vectorised_distribution"]
 
