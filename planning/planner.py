@@ -293,10 +293,11 @@ def _keeps_the_query(func: Any) -> Any:
     """Make :func:`plan` record its map and query on the result (so that it draws itself)."""
 
     @wraps(func)
-    def plan(grid: GridMap, **kwargs: Any) -> PlanResult:
-        result = func(grid, **kwargs)  # it has checked the query: no error below
-        start, goal, _ = check_query(grid, kwargs.get("start"), kwargs.get("goal"),
-                                     origin=kwargs.get("origin", "bottom"))
+    def plan(grid: GridMap, spec: PathSpec | None = None, **kwargs: Any) -> PlanResult:
+        result = func(grid, spec, **kwargs)  # it has checked the query: no error below
+        start = kwargs.get("start", None if spec is None else spec.start)
+        goal = kwargs.get("goal", None if spec is None else spec.goal)
+        start, goal, _ = check_query(grid, start, goal, origin=kwargs.get("origin", "bottom"))
         return replace(result, grid=grid, start=start, goal=goal)
 
     return plan

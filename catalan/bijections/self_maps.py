@@ -17,6 +17,7 @@ from collections.abc import Iterable
 from catalan._checks import expects
 from catalan.bijections.automorphism_registry import Automorphism, register_automorphism
 from catalan.bijections.trees import mirror_code
+from catalan.errors import ArgumentTypeError
 from catalan.families import BinaryTree, DyckPath, NoncrossingPartition, OrderedTree
 from catalan.families._preorder import tree_links
 from catalan.families.area import (
@@ -91,6 +92,10 @@ def area_sequence_to_dyck_path(sequence: Iterable[int]) -> DyckPath:
     ...
     catalan.families.area.InvalidAreaSequence: entry 1 of the area sequence (0, 2) is 2; it must lie in 0..1 (one more than the entry before at most)
     """
+    if isinstance(sequence, (str, bytes)) or not isinstance(sequence, Iterable):
+        msg = (f"an area sequence is a sequence of integers, got {sequence!r} of type "
+               f"{type(sequence).__name__}")
+        raise ArgumentTypeError(msg)
     return _dyck(area_to_dyck_word(check_area_sequence(tuple(sequence))))
 
 
