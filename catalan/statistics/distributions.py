@@ -11,7 +11,7 @@ the C_n objects, and refuse up front beyond :data:`ENUMERATION_LIMIT` objects.
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from itertools import product
 from math import lgamma, log
 from typing import Any
@@ -19,7 +19,7 @@ from typing import Any
 from catalan._checks import check_size, is_integer
 from catalan._lazy import lazy_module
 from catalan.bijections import BIJECTIONS
-from catalan.errors import InvalidArgument, TooLarge
+from catalan.errors import ArgumentTypeError, InvalidArgument, TooLarge
 from catalan.families import CatalanObject, family_class
 from catalan.limits import check_fits
 from catalan.numbers import catalan_number
@@ -164,6 +164,10 @@ def _resolve(family: str | type[CatalanObject],
              statistics: StatisticLike | Sequence[StatisticLike]) -> tuple[str, list[Statistic]]:
     fam = family_class(family).family
     single = isinstance(statistics, (str, Statistic)) or callable(statistics)
+    if not single and not isinstance(statistics, Iterable):
+        msg = (f"statistics must be a name, a Statistic, a callable or a sequence of them; got "
+               f"{statistics!r} of type {type(statistics).__name__}")
+        raise ArgumentTypeError(msg)
     items = [statistics] if single else list(statistics)  # type: ignore[arg-type]
     if not items:
         msg = f"give at least one statistic of {fam}; choose from {', '.join(sorted(STATISTICS.get(fam, {})))}"

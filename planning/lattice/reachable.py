@@ -271,6 +271,10 @@ def reachable_table(frame: Frame, collision: str = "segment") -> ReachableTable:
     PathOptionError
         For an unknown collision model.
     """
+    if not isinstance(frame, Frame):
+        msg = (f"reachable_table takes a planning.Frame (Frame.of(grid, ...)), got {frame!r} of "
+               f"type {type(frame).__name__}")
+        raise TypeError(msg)
     return _cached_table(frame, check_choice("collision model", collision, COLLISIONS))
 
 
