@@ -79,6 +79,8 @@ def human_bytes(nbytes: int) -> str:
     >>> human_bytes(1536), human_bytes(10), human_bytes(3 * 1024**5)
     ('1.5 KiB', '10 B', '3.0 PiB')
     """
+    if nbytes >= 1024**5 * 10**6:  # float() of a huge estimate would overflow
+        return "over a million PiB"
     value = float(nbytes)
     for unit in ("B", "KiB", "MiB", "GiB", "TiB"):
         if value < 1024:
@@ -98,7 +100,8 @@ def check_fits(need: int, what: str, error: type[TooLarge] = TooLarge) -> None:
     """
     limit = _limit[0]
     if need > limit:
-        shown = f"{need:,}" if need < 10**60 else f"about 10^{len(str(need)) - 1}"
+        # the decimal exponent from the bit length: str() of a huge integer is refused by CPython
+        shown = f"{need:,}" if need < 10**60 else f"about 10^{int(need.bit_length() * 0.30103)}"
         msg = (f"{what} would need at least {shown} bytes ({human_bytes(need)}), over the memory limit "
                f"of {limit:,} bytes ({human_bytes(limit)}); raise it with catalan.set_memory_limit")
         raise error(msg)
