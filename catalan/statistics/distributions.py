@@ -195,6 +195,10 @@ def _catalan_text(n: int) -> str:
     """``C_n`` written out, or its order of magnitude past n = 2000 (no 4300-digit string)."""
     if n <= 2000:
         return f"{catalan_number(n):,}"
+    if n > 10**15:  # lgamma would overflow; C_n = 4^n / (n^1.5 sqrt(pi)) (1 + O(1/n))
+        if n.bit_length() > 1000:
+            return "more than 10^(10^300)"
+        return f"about 10^{n * 602059991328 // 10**12 - int(1.5 * log(n) / log(10)):,}"
     digits = (lgamma(2 * n + 1) - 2 * lgamma(n + 1) - log(n + 1)) / log(10)
     return f"about 10^{int(digits)}"
 
