@@ -47,6 +47,7 @@ from __future__ import annotations
 
 import heapq
 import math
+import threading
 from dataclasses import dataclass
 from itertools import pairwise
 from typing import Any
@@ -318,6 +319,7 @@ class _Workspace:
 
 
 _workspace = cached_per_map(_Workspace)
+_SEARCH_LOCK = threading.Lock()
 
 
 def _length(points: Any) -> float:
@@ -428,18 +430,21 @@ def anyangle_path(grid: GridMap, *, start: Cell | None = None, goal: Cell | None
     check_grid(grid)
     (sx, sy), (tx, ty) = query_cells(grid, start, goal)
     ws = _workspace(grid.blocked)
-    ws.gen += 1
-    found, expanded = _lazy_theta(ws.pad, ws.g, ws.parent, ws.seen, ws.closed, ws.gen,
-                                  sx, sy, tx, ty, _DX, _DY)
-    if not found:
-        reason = f"the goal {(tx, ty)} is not reachable from the start {(sx, sy)}"
-        return AnyAnglePath((), math.inf, False, reason, int(expanded), math.inf)
     width = grid.width
-    node = ty * width + tx
-    chain = [(tx, ty)]
-    while node != sy * width + sx:
-        node = int(ws.parent[node])
-        chain.append((node % width, node // width))
+    # The work arrays are shared by every query on this map: one search at a time uses them
+    # (threads of a plan_many executor would otherwise corrupt each other's parent links).
+    with _SEARCH_LOCK:
+        ws.gen += 1
+        found, expanded = _lazy_theta(ws.pad, ws.g, ws.parent, ws.seen, ws.closed, ws.gen,
+                                      sx, sy, tx, ty, _DX, _DY)
+        if not found:
+            reason = f"the goal {(tx, ty)} is not reachable from the start {(sx, sy)}"
+            return AnyAnglePath((), math.inf, False, reason, int(expanded), math.inf)
+        node = ty * width + tx
+        chain = [(tx, ty)]
+        while node != sy * width + sx:
+            node = int(ws.parent[node])
+            chain.append((node % width, node // width))
     chain.reverse()
     search_length = _length(chain)
     if taut:
