@@ -16,10 +16,8 @@ from itertools import product
 from math import lgamma, log
 from typing import Any
 
-import numpy as np
-import sympy
-
 from catalan._checks import check_size, is_integer
+from catalan._lazy import lazy_module
 from catalan.bijections import BIJECTIONS
 from catalan.errors import ArgumentTypeError, InvalidArgument, TooLarge
 from catalan.families import CatalanObject, family_class
@@ -53,6 +51,9 @@ from catalan.statistics.vectorised import (
     vectorised_bytes,
     vectorised_distribution,
 )
+
+np = lazy_module("numpy")
+sympy = lazy_module("sympy")
 
 __all__ = [
     "ENUMERATION_LIMIT",
@@ -194,6 +195,10 @@ def _catalan_text(n: int) -> str:
     """``C_n`` written out, or its order of magnitude past n = 2000 (no 4300-digit string)."""
     if n <= 2000:
         return f"{catalan_number(n):,}"
+    if n > 10**15:  # lgamma would overflow; C_n = 4^n / (n^1.5 sqrt(pi)) (1 + O(1/n))
+        if n.bit_length() > 1000:
+            return "more than 10^(10^300)"
+        return f"about 10^{n * 602059991328 // 10**12 - int(1.5 * log(n) / log(10)):,}"
     digits = (lgamma(2 * n + 1) - 2 * lgamma(n + 1) - log(n + 1)) / log(10)
     return f"about 10^{int(digits)}"
 

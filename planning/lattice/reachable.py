@@ -269,13 +269,15 @@ def reachable_table(frame: Frame, collision: str = "segment") -> ReachableTable:
 
     Raises
     ------
+    TypeError
+        If ``frame`` is not a :class:`Frame`.
     PathOptionError
         For an unknown collision model.
     """
     if not isinstance(frame, Frame):
-        msg = (f"reachable_table takes a Frame (planning.lattice.sampler.cached_frame), got "
-               f"{type(frame).__name__}")
-        raise PathOptionError(msg)
+        msg = (f"reachable_table takes a planning.Frame (Frame.of(grid, ...)), got {frame!r} of "
+               f"type {type(frame).__name__}")
+        raise TypeError(msg)
     return _cached_table(frame, check_choice("collision model", collision, COLLISIONS))
 
 
