@@ -95,7 +95,6 @@ import numpy as np
 from catalan.checks import check_size
 from catalan.samplers.biased import check_alpha, check_offset, factor_table
 from planning._checks import check_choice
-from planning.errors import PathOptionError
 from planning.lattice.collision import COLLISIONS
 from planning.lattice.frame import Frame
 from planning.lattice.path_class import path_class_arg
