@@ -21,8 +21,10 @@ from planning.errors import (
     MapFormatError,
     OptionNotApplicable,
     PathOptionError,
+    PathOptionTypeError,
     PlanningError,
     ScenarioError,
+    ScenarioTypeError,
 )
 
 # Lattice paths: the specification, sampler, objective and exact baselines
@@ -112,6 +114,7 @@ __all__ = [
     "PathBatch",
     "PathObjective",
     "PathOptionError",
+    "PathOptionTypeError",
     "PathResult",
     "PathSpec",
     "PlanResult",
@@ -121,6 +124,7 @@ __all__ = [
     "SaDE",
     "Scenario",
     "ScenarioError",
+    "ScenarioTypeError",
     "Study",
     "StudyResult",
     "UMSSaDE",

@@ -44,8 +44,12 @@ def check_choice(what: str, value: Any, choices: Iterable[str],
 
 
 def check_count(what: str, value: Any, minimum: int = 1,
-                error: type[Exception] = ValueError) -> int:
+                error: type[Exception] = ValueError,
+                type_error: type[Exception] | None = None) -> int:
     """Return ``value`` as an ``int`` if it is an integer (not a bool) ``>= minimum``.
+
+    ``error`` is raised for a bad value; ``type_error`` (default ``error``) for a value that is
+    not an integer at all (a str, a float, a bool, None).
 
     Examples
     --------
@@ -56,9 +60,10 @@ def check_count(what: str, value: Any, minimum: int = 1,
     ...
     ValueError: runs must be an integer >= 1; got 2.0
     """
-    if (isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer))
-            or value < minimum):
-        msg = f"{what} must be an integer >= {minimum}; got {value!r}"
+    msg = f"{what} must be an integer >= {minimum}; got {brief_repr(value)}"
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise (type_error or error)(msg)
+    if value < minimum:
         raise error(msg)
     return int(value)
 

@@ -27,9 +27,11 @@ __all__ = [
     "OptimizerError",
     "OptionNotApplicable",
     "PathOptionError",
+    "PathOptionTypeError",
     "PlanningError",
     "ProposalError",
     "ScenarioError",
+    "ScenarioTypeError",
     "StoreError",
     "StoreLocked",
     "StoreWarning",
@@ -114,8 +116,34 @@ class ScenarioError(MapError):
     """
 
 
+class ScenarioTypeError(ScenarioError, TypeError):
+    """Scenarios or a problem index of the wrong type (``scenario_at(None, None)``).
+
+    Examples
+    --------
+    >>> from planning.maps.files import scenario_at
+    >>> scenario_at(None, 0)
+    Traceback (most recent call last):
+    ...
+    planning.errors.ScenarioTypeError: scenarios must be a list of Scenario (read_scenarios), got NoneType
+    """
+
+
 class PathOptionError(PlanningError, ValueError):
     """An unknown side, collision model, path shape or random mode, or a bad path option."""
+
+
+class PathOptionTypeError(PathOptionError, TypeError):
+    """A path or plan option of the wrong type (``budget="x"``, ``plan_many(grid, None)``).
+
+    Examples
+    --------
+    >>> import planning
+    >>> planning.plan(planning.benchmark_maps()["map01"], budget="x")
+    Traceback (most recent call last):
+    ...
+    planning.errors.PathOptionTypeError: budget must be an integer >= 1; got 'x'
+    """
 
 
 class OptionNotApplicable(PathOptionError):

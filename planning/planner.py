@@ -25,7 +25,7 @@ import numpy as np
 
 from catalan.checks import checked_seed
 from planning._checks import brief_repr, check_count
-from planning.errors import InvalidBounds, PathOptionError, UnknownMethod
+from planning.errors import InvalidBounds, PathOptionError, PathOptionTypeError, UnknownMethod
 from planning.lattice.exact import optimal_path
 from planning.lattice.objective import PathObjective
 from planning.lattice.sampler import PathResult
@@ -470,13 +470,20 @@ def plan(
     if budget is None:
         budget = 1000 if paper else (300 if cost != "length" else 50)
     # every option is checked before the query, which may end the call early (issue 23)
-    check_count("budget", budget, 1, PathOptionError)
+    check_count("budget", budget, 1, PathOptionError, PathOptionTypeError)
+    check_count("popsize", popsize, cls.min_popsize, PathOptionError, PathOptionTypeError)
     check_legs(legs, ("auto", "any-angle"))
     reserved = sorted(set(options) & {"x0", "args", "bounds", "callback", "options", "seed",
                                       "vectorized", "fun", "tol"})
     if reserved:  # minimize's own arguments: plan sets them, they are not method options
         msg = f"{reserved[0]!r} is not an option of plan (plan chooses it for minimize)"
         raise PathOptionError(msg)
+    # the method's options and preset, checked by building the optimizer once (cheap: no
+    # evaluation) on the alpha box, so a bad one is refused even when the query ends early
+    if method == "descent" and options:
+        msg = f"method='descent' takes no method options; got {sorted(options)[0]!r}"
+        raise PathOptionError(msg)
+    cls([box], popsize=popsize, rng=0, preset=preset, **options)
     if exact is None:
         exact = paper
     wanted = _check_references(references)

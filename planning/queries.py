@@ -95,7 +95,7 @@ def plan_many(grid: GridMap, queries: Sequence[Any], *, rng: Any = None,
     >>> [round(r.length, 3) for r in results]
     [5.0, 5.0]
     """
-    from planning.errors import InvalidCell, PathOptionError
+    from planning.errors import InvalidCell, PathOptionTypeError
 
     check_grid(grid)
     origin = options.get("origin", "bottom")
@@ -103,7 +103,7 @@ def plan_many(grid: GridMap, queries: Sequence[Any], *, rng: Any = None,
     if isinstance(queries, (str, bytes)) or not isinstance(queries, Sequence):
         msg = (f"queries must be a sequence of (start, goal) pairs or Scenarios, got "
                f"{type(queries).__name__}")
-        raise PathOptionError(msg)
+        raise PathOptionTypeError(msg)
     for i, query in enumerate(queries):
         start, goal = _as_pair(i, query)
         try:

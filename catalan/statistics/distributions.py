@@ -415,6 +415,8 @@ def q_catalan(n: int, kind: str = "carlitz") -> sympy.Poly:
         before any work).
     catalan.statistics.UnknownStatistic
         For another ``kind``, naming the choices.
+    catalan.ArgumentTypeError
+        If ``kind`` is not a str.
 
     Examples
     --------
@@ -429,6 +431,9 @@ def q_catalan(n: int, kind: str = "carlitz") -> sympy.Poly:
     True
     """
     n = check_size(n)
+    if not isinstance(kind, str):
+        msg = f"q_catalan's kind is a str, got {kind!r:.40} of type {type(kind).__name__}"
+        raise ArgumentTypeError(msg)
     if kind not in Q_CATALAN_KINDS:
         msg = f"q_catalan has no kind {kind!r}; choose one of {', '.join(map(repr, Q_CATALAN_KINDS))}"
         raise UnknownStatistic(msg)

@@ -20,7 +20,14 @@ from pathlib import Path
 
 import numpy as np
 
-from planning.errors import MapError, MapFormatError, MapTooLarge, MapTypeError, ScenarioError
+from planning.errors import (
+    MapError,
+    MapFormatError,
+    MapTooLarge,
+    MapTypeError,
+    ScenarioError,
+    ScenarioTypeError,
+)
 
 __all__ = ["MAX_IMAGE_PIXELS", "SCENARIO_VERSIONS", "Scenario", "check_scenario_map",
            "check_scenario_sizes", "read_scenarios", "scenario_at"]
@@ -490,8 +497,10 @@ def scenario_at(scenarios: Sequence[Scenario], index: int, *,
 
     Raises
     ------
+    ScenarioTypeError
+        If ``scenarios`` is not a sequence or ``index`` not an integer.
     ScenarioError
-        If ``index`` is not an integer in ``0..len(scenarios) - 1``.
+        If ``index`` is not in ``0..len(scenarios) - 1``.
 
     Examples
     --------
@@ -501,10 +510,14 @@ def scenario_at(scenarios: Sequence[Scenario], index: int, *,
     """
     if isinstance(scenarios, (str, bytes)) or not isinstance(scenarios, Sequence):
         msg = f"scenarios must be a list of Scenario (read_scenarios), got {type(scenarios).__name__}"
-        raise ScenarioError(msg)
+        raise ScenarioTypeError(msg)
     n = len(scenarios)
-    if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or not 0 <= index < n:
-        valid = f"0..{n - 1}" if n else "none"
+    valid = f"0..{n - 1}" if n else "none"
+    if isinstance(index, bool) or not isinstance(index, (int, np.integer)):
+        msg = (f"problem {index!r:.40} is not an integer index ({type(index).__name__}): "
+               f"{source} has {n} problems ({valid})")
+        raise ScenarioTypeError(msg)
+    if not 0 <= index < n:
         msg = f"problem {index!r} is out of range: {source} has {n} problems ({valid})"
         raise ScenarioError(msg)
     return scenarios[int(index)]

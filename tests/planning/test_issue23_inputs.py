@@ -9,21 +9,84 @@ import planning
 from planning.cli import main
 from planning.errors import (
     InvalidCell,
+    InvalidOption,
     MapFormatError,
     MapTypeError,
     PathOptionError,
+    PathOptionTypeError,
     ScenarioError,
+    ScenarioTypeError,
     StudyTypeError,
 )
-from planning.maps.files import check_scenario_map, parse_movingai, parse_text, read_scenarios
+from planning.maps.files import (
+    Scenario,
+    check_scenario_map,
+    parse_movingai,
+    parse_text,
+    read_scenarios,
+    scenario_at,
+)
 
 MAP01 = planning.benchmark_maps()["map01"]
 
 
-@pytest.mark.parametrize("budget", [-1, 0, True, "x", 2.5])
+@pytest.mark.parametrize("budget", [-1, 0])
 def test_plan_refuses_a_bad_budget(budget: object) -> None:
-    with pytest.raises(PathOptionError, match="budget"):
+    with pytest.raises(PathOptionError, match="budget") as info:
         planning.plan(MAP01, start=(0, 0), goal=(49, 49), budget=budget)
+    assert not isinstance(info.value, TypeError)
+
+
+@pytest.mark.parametrize("budget", [True, "x", 2.5, "3", [3]])
+def test_a_budget_of_the_wrong_type_is_a_type_error(budget: object) -> None:
+    # issue 23 (session 2): budget="x" was a ValueError
+    with pytest.raises(PathOptionTypeError, match="budget") as info:
+        planning.plan(MAP01, start=(0, 0), goal=(49, 49), budget=budget)
+    assert isinstance(info.value, TypeError) and isinstance(info.value, PathOptionError)
+
+
+@pytest.mark.parametrize(("options", "error", "fragment"), [
+    ({"popsize": 2}, PathOptionError, "popsize must be an integer >= 6"),
+    ({"popsize": "x"}, PathOptionTypeError, "popsize"),
+    ({"popsize": 2.0}, PathOptionTypeError, "popsize"),
+    ({"bogus": 1}, InvalidOption, "unknown option 'bogus' for method 'sade'"),
+    ({"method": "pso", "w": 0.5}, InvalidOption, "unknown option 'w' for method 'pso'"),
+    ({"method": "pso", "omega": "x"}, InvalidOption, "omega"),
+    ({"preset": "zz"}, InvalidOption, "unknown preset 'zz'"),
+    ({"method": "descent", "cost": "clearance", "f_mean": 0.5}, PathOptionError,
+     "takes no method options"),
+    ({"x0": None}, PathOptionError, "'x0' is not an option of plan"),
+    ({"tol": 1e-3}, PathOptionError, "'tol' is not an option of plan"),
+])
+def test_popsize_and_method_options_are_checked_before_the_query(options: dict, error: type,
+                                                                 fragment: str) -> None:
+    # the start (-1, 0) is off the map: each option must be refused before the query is
+    with pytest.raises(error, match=fragment):
+        planning.plan(MAP01, start=(-1, 0), goal=(49, 49), **options)
+
+
+def test_a_good_method_option_still_runs() -> None:
+    res = planning.plan(MAP01, start=(0, 0), goal=(49, 49), method="pso", omega=0.5, popsize=8, legs=1,
+                        budget=40, rng=1)
+    assert res.method == "pso" and res.nfev <= 40
+
+
+@pytest.mark.parametrize("queries", [None, 5, "((0, 0), (1, 1))", b"", {(0, 0): (1, 1)}])
+def test_plan_many_refuses_a_non_sequence_with_a_type_error(queries: object) -> None:
+    with pytest.raises(PathOptionTypeError, match="queries must be a sequence"):
+        planning.plan_many(MAP01, queries)
+
+
+def test_scenario_at_refuses_wrong_types_with_a_type_error() -> None:
+    one = [Scenario(0, "m.map", 4, 3, 0, 2, 3, 0, 3.41421356)]
+    with pytest.raises(ScenarioTypeError, match="list of Scenario"):
+        scenario_at(None, None)
+    for index in (None, "0", 0.0, True):
+        with pytest.raises(ScenarioTypeError, match="is not an integer index"):
+            scenario_at(one, index)
+    with pytest.raises(ScenarioError, match="out of range") as info:
+        scenario_at(one, 1)
+    assert not isinstance(info.value, TypeError)
 
 
 def test_plan_refuses_more_legs_than_the_route_has() -> None:

@@ -332,8 +332,11 @@ def test_scenario_at_and_sizes() -> None:
                 Scenario(0, "m.map", 4, 3, 1, 2, 3, 1, 2.41421356)]
     assert scenario_at(problems, 1) is problems[1]
     assert scenario_at(problems, np.int64(0)) is problems[0]
-    for bad in (2, -1, True, 1.0, "0"):
+    for bad in (2, -1):
         with pytest.raises(ScenarioError, match=r"out of range: m.scen has 2 problems \(0..1\)"):
+            scenario_at(problems, bad, source="m.scen")
+    for bad in (True, 1.0, "0"):  # the wrong type: a TypeError too (issue 23)
+        with pytest.raises(TypeError, match=r"not an integer index .*m.scen has 2 problems"):
             scenario_at(problems, bad, source="m.scen")
     with pytest.raises(ScenarioError, match=r"has 0 problems \(none\)"):
         scenario_at([], 0)
