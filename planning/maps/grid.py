@@ -193,35 +193,17 @@ class GridMap:
 
     @property
     def width(self) -> int:
-        """Number of columns ``W`` (the x extent).
-
-        Examples
-        --------
-        >>> GridMap.from_array([[0, 0, 0]]).width
-        3
-        """
+        """Number of columns ``W``, the x extent (examples: the class docstring)."""
         return int(self.blocked.shape[1])
 
     @property
     def height(self) -> int:
-        """Number of rows ``H`` (the y extent).
-
-        Examples
-        --------
-        >>> GridMap.from_array([[0, 0, 0]]).height
-        1
-        """
+        """Number of rows ``H``, the y extent (examples: the class docstring)."""
         return int(self.blocked.shape[0])
 
     @property
     def shape(self) -> tuple[int, int]:
-        """The array shape ``(H, W)``.
-
-        Examples
-        --------
-        >>> GridMap.from_array([[0, 0, 0]]).shape
-        (1, 3)
-        """
+        """The array shape ``(H, W)`` (examples: the class docstring)."""
         return (self.height, self.width)
 
     def is_free(self, x: int, y: int) -> bool:
@@ -432,14 +414,9 @@ class GridMap:
             The image file.
         threshold : float, optional
             Luminance in (0, 1] below which a pixel is blocked; default 0.5.
-        start, goal : tuple of int, optional
-            Cells ``(x, y)``, y up.
-        name : str, optional
-            Default: the file name without its suffix.
-
-        Returns
-        -------
-        GridMap
+        start, goal, name : optional
+            As for :meth:`from_movingai`: the default query (cells ``(x, y)``, y up) and
+            the label (default: the file name without its suffix).
 
         Raises
         ------
@@ -510,8 +487,7 @@ def query_cells(
     >>> query_cells(grid, None, (0, 1))
     ((0, 0), (0, 1))
     """
-    return (check_free_cell("start", grid.start if start is None else start, grid.blocked),
-            check_free_cell("goal", grid.goal if goal is None else goal, grid.blocked))
+    return check_query(grid, start, goal)[:2]
 
 
 _Built = TypeVar("_Built")

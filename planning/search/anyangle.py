@@ -259,20 +259,15 @@ def anyangle_reference(
 
     Parameters
     ----------
-    grid : GridMap
-        The map.
-    start, goal : tuple of int, optional
-        Free cells, in any relative position (default: the map's default query).
+    grid, start, goal
+        The query, as for :func:`~planning.shortest_grid_path` (free cells in any relative
+        position; default: the map's own).
 
     Returns
     -------
     AnyAngleResult
-        ``feasible=False`` with a reason when the goal cannot be reached.
-
-    Raises
-    ------
-    InvalidCell
-        If the start or goal (given or the map's default) is blocked or outside the map.
+        ``feasible=False`` with a reason when the goal cannot be reached; a bad start or goal
+        raises :class:`~planning.errors.InvalidCell`.
 
     Notes
     -----
@@ -312,20 +307,14 @@ def coarse_route(
 
     Parameters
     ----------
-    grid : GridMap
-        The map.
-    start, goal : tuple of int, optional
-        Free cells, in any relative position (default: the map's default query).
+    grid, start, goal
+        As for :func:`anyangle_reference`.
 
     Returns
     -------
     CoarseRoute
-        ``feasible=False`` with the reason of the grid search when unreachable.
-
-    Raises
-    ------
-    InvalidCell
-        If the start or goal (given or the map's default) is blocked or outside the map.
+        ``feasible=False`` with the reason of the grid search when unreachable (a bad start
+        or goal raises :class:`~planning.errors.InvalidCell`, as in the grid search).
 
     Notes
     -----

@@ -28,8 +28,9 @@ Theta* path (exact over that class), not a proof of global optimality; the bench
 corner-vertex any-angle bound of :func:`planning.anyangle_reference`, and the tests compare
 it with :func:`centre_optimum` on small random maps.
 
-**Cost.** Per map (cached, keyed by the map's contents): the padded map and the search's
-work arrays, O(H W). Per query: Lazy Theta* expands at most every free cell once, each
+**Cost.** Per map (cached, keyed by the map's contents): the padded map and a pool of the
+search's work arrays, O(H W) per search running at once (each search holds its own set, so
+threads search one map in parallel: the kernels release the GIL). Per query: Lazy Theta* expands at most every free cell once, each
 expansion costing one sight test of O(segment length) and 8 neighbours, with a binary heap,
 O(n log n); the work arrays are reused through a generation stamp, so nothing of size
 ``H W`` is cleared per query. The taut pass costs O(m (2 radius + 1)^4 skip) sight tests for
@@ -48,6 +49,8 @@ from __future__ import annotations
 import heapq
 import math
 import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from itertools import pairwise
 from typing import Any
@@ -302,15 +305,42 @@ def _all_pairs_sight(pad, xs, ys):
     return np.array(rows, dtype=np.int64), np.array(cols, dtype=np.int64), np.array(lens)
 
 
+@numba.njit(cache=True, nogil=True)
+def _walk_back_kernel(parent, source, target, limit):
+    """The nodes from ``source`` to ``target`` along ``parent`` links; empty if over ``limit``."""
+    out = [target]
+    node = target
+    while node != source:
+        node = parent[node]
+        out.append(node)
+        if len(out) > limit:
+            return np.empty(0, dtype=np.int64)
+    res = np.empty(len(out), dtype=np.int64)
+    for k in range(len(out)):
+        res[k] = out[len(out) - 1 - k]
+    return res
+
+
+def _walk_back(parent: np.ndarray, width: int, source: int, target: int) -> list[Cell]:
+    """The cells of the search's path; a chain longer than the map is a corrupted parent array.
+
+    (That happened once, when concurrent searches shared one set of work arrays: the walk back
+    then ran without end; now it stops at once with an error instead.)
+    """
+    nodes = _walk_back_kernel(parent, source, target, parent.size)
+    if nodes.size == 0:  # pragma: no cover - only a corrupted parent array gets here
+        msg = "the search's parent links form a cycle (corrupted work arrays)"
+        raise RuntimeError(msg)
+    return [(int(v) % width, int(v) // width) for v in nodes]
+
+
 # -- per-map state ----------------------------------------------------------------------------
 
 
-class _Workspace:
-    """The padded map and the search's reusable work arrays for one map (see the cost notes)."""
+class _Work:
+    """One search's work arrays (``y W + x``): cost, parent, and the generation stamps."""
 
-    def __init__(self, blocked: np.ndarray) -> None:
-        self.pad = np.pad(np.asarray(blocked, dtype=np.bool_), 1, constant_values=True)
-        n = blocked.size
+    def __init__(self, n: int) -> None:
         self.g = np.zeros(n)
         self.parent = np.zeros(n, dtype=np.int64)
         self.seen = np.zeros(n, dtype=np.int64)
@@ -318,8 +348,36 @@ class _Workspace:
         self.gen = 0
 
 
+class _Workspace:
+    """The padded map (shared, read-only) and a pool of work arrays for one map.
+
+    Each search takes a set of work arrays from the pool for its whole duration (and puts it
+    back after), so concurrent searches on one map, e.g. the threads of a :func:`plan_many`
+    executor (the kernels release the GIL), never share arrays and run in parallel; the pool
+    grows to the number of searches running at once and is reused after.
+    """
+
+    def __init__(self, blocked: np.ndarray) -> None:
+        self.pad = np.pad(np.asarray(blocked, dtype=np.bool_), 1, constant_values=True)
+        self._size = blocked.size
+        self._idle: list[_Work] = []
+        self._lock = threading.Lock()
+
+    @contextmanager
+    def work(self) -> Iterator[_Work]:
+        """A set of work arrays used by no other search until the block ends."""
+        with self._lock:
+            work = self._idle.pop() if self._idle else None
+        if work is None:
+            work = _Work(self._size)
+        try:
+            yield work
+        finally:
+            with self._lock:
+                self._idle.append(work)
+
+
 _workspace = cached_per_map(_Workspace)
-_SEARCH_LOCK = threading.Lock()
 
 
 def _length(points: Any) -> float:
@@ -430,22 +488,14 @@ def anyangle_path(grid: GridMap, *, start: Cell | None = None, goal: Cell | None
     check_grid(grid)
     (sx, sy), (tx, ty) = query_cells(grid, start, goal)
     ws = _workspace(grid.blocked)
-    width = grid.width
-    # The work arrays are shared by every query on this map: one search at a time uses them
-    # (threads of a plan_many executor would otherwise corrupt each other's parent links).
-    with _SEARCH_LOCK:
-        ws.gen += 1
-        found, expanded = _lazy_theta(ws.pad, ws.g, ws.parent, ws.seen, ws.closed, ws.gen,
-                                      sx, sy, tx, ty, _DX, _DY)
+    with ws.work() as work:
+        work.gen += 1
+        found, expanded = _lazy_theta(ws.pad, work.g, work.parent, work.seen, work.closed,
+                                      work.gen, sx, sy, tx, ty, _DX, _DY)
         if not found:
             reason = f"the goal {(tx, ty)} is not reachable from the start {(sx, sy)}"
             return AnyAnglePath((), math.inf, False, reason, int(expanded), math.inf)
-        node = ty * width + tx
-        chain = [(tx, ty)]
-        while node != sy * width + sx:
-            node = int(ws.parent[node])
-            chain.append((node % width, node // width))
-    chain.reverse()
+        chain = _walk_back(work.parent, grid.width, sy * grid.width + sx, ty * grid.width + tx)
     search_length = _length(chain)
     if taut:
         points, length = taut_pass(grid, chain, radius=radius, skip=skip)
@@ -495,6 +545,7 @@ def centre_optimum(grid: GridMap, *, start: Cell | None = None, goal: Cell | Non
     from scipy.sparse.csgraph import dijkstra
 
     from planning.errors import MapTooLarge
+    from planning.search.grid_paths import walk_back
 
     check_grid(grid)
     source, target = query_cells(grid, start, goal)
@@ -511,8 +562,5 @@ def centre_optimum(grid: GridMap, *, start: Cell | None = None, goal: Cell | Non
     if not np.isfinite(dist[t]):
         reason = f"the goal {target} is not reachable from the start {source}"
         return AnyAnglePath((), math.inf, False, reason, 0, math.inf)
-    nodes = [t]
-    while nodes[-1] != s:
-        nodes.append(int(pred[nodes[-1]]))
-    points = tuple((int(xs[i]), int(ys[i])) for i in reversed(nodes))
+    points = tuple((int(xs[i]), int(ys[i])) for i in reversed(walk_back(pred, t, s)))
     return AnyAnglePath(points, float(dist[t]), True, "ok", 0, float(dist[t]))

@@ -165,3 +165,47 @@ def test_backbone_segments_are_straight_and_length_adds_up():
     res = anyangle_path(grid, start=(0, 0), goal=(39, 29))
     assert res.points == ((0, 0), (39, 29)) and res.length == pytest.approx(math.hypot(39, 29))
     assert sum(math.dist(p, q) for p, q in pairwise(res.points)) == pytest.approx(res.length)
+
+
+_THREADS_SCRIPT = """
+import resource
+import sys
+resource.setrlimit(resource.RLIMIT_AS, (6 << 30, 6 << 30))  # a runaway walk back fails fast
+from concurrent.futures import ThreadPoolExecutor
+import numpy as np
+from planning import GridMap, anyangle_path
+grid = GridMap.from_array(np.random.default_rng(11).random((120, 140)) < 0.3)
+free = [tuple(int(v) for v in c) for c in np.argwhere(~grid.blocked)[:, ::-1]]
+rng = np.random.default_rng(4)
+queries = [(free[i], free[j]) for i, j in rng.integers(0, len(free), (24, 2))]
+def key(q):
+    res = anyangle_path(grid, start=q[0], goal=q[1], taut=False)
+    return res.points, res.feasible
+with ThreadPoolExecutor(4) as pool:  # the first searches compile (a cold cache) at once
+    threaded = list(pool.map(key, queries))
+serial = [key(q) for q in queries]
+sys.exit(0 if threaded == serial else 1)
+"""
+
+
+def test_threads_search_one_map_in_parallel_with_their_own_arrays():
+    # Regression: concurrent searches on one map once shared its work arrays; the kernels
+    # release the GIL, so they corrupted each other's parent links and the walk back ran
+    # without end (make test was OOM-killed in a fresh clone, with a cold numba cache).
+    ws = _workspace(GridMap.from_text("....\n....").blocked)
+    with ws.work() as a, ws.work() as b:  # two searches at once: two sets of arrays
+        assert a is not b and a.parent is not b.parent
+    with ws.work() as c:  # then reused
+        assert c in (a, b)
+
+
+@pytest.mark.slow
+def test_threads_agree_with_serial_on_a_cold_numba_cache(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path))  # nothing compiled yet
+    done = subprocess.run([sys.executable, "-c", _THREADS_SCRIPT], env=env, timeout=600,
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr[-2000:]
