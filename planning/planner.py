@@ -479,9 +479,8 @@ def plan(
     spec = spec.replace(start=start, goal=goal)
     if isinstance(legs, str) and legs == "any-angle":
         search = None if cost == "length" else ("descent" if local else cls.name)
-        return _plan_backbone(grid, start, goal, collision=spec.collision, exact=exact,
-                              references=wanted, cost=cost, search=search, budget=budget,
-                              seq=seq)
+        return _plan_backbone(grid, spec, exact=exact, references=wanted, cost=cost,
+                              search=search, budget=budget, seq=seq)
     if not paper:
         run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset,
                "exact": exact, "references": wanted, "options": options}
@@ -519,11 +518,14 @@ def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
     return refs
 
 
-def _plan_backbone(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], *,  # noqa: PLR0913
-                   collision: str, exact: bool, references: Sequence[str], cost: Any = "length",
-                   search: str | None = None, budget: int = 0,
+def _plan_backbone(grid: GridMap, spec: PathSpec, *, exact: bool, references: Sequence[str],
+                   cost: Any = "length", search: str | None = None, budget: int = 0,
                    seq: np.random.SeedSequence | None = None) -> PlanResult:
-    """:func:`plan` with ``legs="any-angle"``: the backbone's path (:mod:`planning.search.backbone`)."""
+    """:func:`plan` with ``legs="any-angle"``: the backbone's path (:mod:`planning.search.backbone`).
+
+    ``spec`` holds the checked query (its ``start`` and ``goal`` are set) and the collision model.
+    """
+    start, goal, collision = spec.start, spec.goal, spec.collision
     if collision != "segment":
         msg = (f"legs='any-angle' plans under the 'segment' collision model; got collision="
                f"{collision!r} (use legs='auto' for a route of lattice legs under it)")

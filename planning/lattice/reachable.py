@@ -93,12 +93,12 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan.checks import check_size
-from catalan.samplers.biased import check_alpha, check_offset, factor_table
+from catalan.samplers.biased import check_alpha, factor_table
 from planning._checks import check_choice
 from planning.lattice.collision import COLLISIONS
 from planning.lattice.frame import Frame
-from planning.lattice.path_class import path_class_arg
-from planning.lattice.sampler import PathBatch, cached_frame
+from planning.lattice.sampler import SAMPLER_OPTIONS, PathBatch, cached_frame
+from planning.lattice.spec import PathSpec
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -320,15 +320,11 @@ def check_climbs(frame: Frame, climbs: np.ndarray, collision: str
 def sample_reachable(
     grid: GridMap,
     alpha: float | ArrayLike,
+    spec: PathSpec | None = None,
     *,
     size: int,
     rng: np.random.Generator | int | None = None,
-    side: str = "above",
-    collision: str = "segment",
-    path_class: str | None = None,
-    start: tuple[int, int] | None = None,
-    goal: tuple[int, int] | None = None,
-    offset: int = 1,
+    **options: Any,
 ) -> PathBatch:
     r"""Draw ``size`` paths with the paper's sampler restricted to the reachable set.
 
@@ -337,6 +333,21 @@ def sample_reachable(
     ``m`` paths ``rng.random((rows, m))``, row ``x - 1`` for climb ``x``); each climb is then
     picked among the collision-free heights that still reach the goal (module docstring), so
     every path is collision free whenever the class has a feasible path at all.
+
+    Parameters
+    ----------
+    grid : GridMap
+    alpha : float or array_like of float
+        Curvature preference ``>= 0``, broadcast to ``(size,)``.
+    spec : PathSpec, optional
+        What a path is (:class:`planning.PathSpec`): its query, side, path class, collision
+        model and offset are used.
+    size : int
+        Number of paths.
+    rng : numpy.random.Generator or int or None, optional
+    **options
+        The same options as keywords (``side``, ``collision``, ``path_class``, ``start``,
+        ``goal``, ``offset``), overriding ``spec``'s, as in :func:`planning.sample_paths`.
 
     Returns
     -------
@@ -360,11 +371,11 @@ def sample_reachable(
     >>> bool(batch.feasible.all())
     True
     """
-    collision = check_choice("collision model", collision, COLLISIONS)
-    frame = cached_frame(grid, side, path_class_arg(path_class), start, goal)
+    spec = PathSpec.for_call("sample_reachable", spec, options, SAMPLER_OPTIONS)
+    collision, offset = spec.collision, spec.offset
+    frame = cached_frame(grid, spec.side, spec.path_class, spec.start, spec.goal)
     table = reachable_table(frame, collision)
     k = check_size(size, "size")
-    offset = check_offset(offset)
     alphas = check_alpha(alpha)
     try:
         alphas = np.ascontiguousarray(np.broadcast_to(alphas, (k,)))

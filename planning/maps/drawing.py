@@ -7,7 +7,8 @@ a path is drawn as the polyline through its node coordinates.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
+from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -70,20 +71,23 @@ def _polylines(paths: Any) -> list[np.ndarray]:
     return [_clean(np.asarray(p, dtype=float), "each path") for p in items]
 
 
+#: The style keywords of :func:`draw_map` and their defaults (``alpha=None``: 1 for one path,
+#: 0.25 for several).
+STYLE: Mapping[str, Any] = MappingProxyType(
+    {"alpha": None, "color": "tab:blue", "linewidth": 1.5, "cell_color": "tab:orange"})
+
+
 def draw_map(
     grid: GridMap,
     paths: Any = None,
     ax: Axes | None = None,
     *,
-    alpha: float | None = None,
-    color: Any = "tab:blue",
-    linewidth: float = 1.5,
     cells: Iterable[tuple[int, int]] | None = None,
-    cell_color: Any = "tab:orange",
     endpoints: bool = True,
     start: tuple[int, int] | None = None,
     goal: tuple[int, int] | None = None,
     title: str | None = None,
+    **style: Any,
 ) -> Axes:
     """Draw a map (blocked cells dark, ``y = 0`` at the bottom), its start and goal, and paths.
 
@@ -106,16 +110,8 @@ def draw_map(
         after a collision) are skipped.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure when omitted.
-    alpha : float, optional
-        Opacity of each path, in [0, 1]; default 1 for one path, 0.25 for several.
-    color : matplotlib color, optional
-        Colour of the paths.
-    linewidth : float, optional
-        Width of the path lines.
     cells : iterable of (int, int), optional
         Cells ``(x, y)`` to shade, e.g. the cells a path occupies under a collision model.
-    cell_color : matplotlib color, optional
-        Colour of the shaded cells.
     endpoints : bool, optional
         Mark the start (circle) and the goal (star).
     start, goal : tuple of int, optional
@@ -123,6 +119,11 @@ def draw_map(
         default query.
     title : str, optional
         Axes title; default the map's name.
+    **style
+        The style keywords (:data:`STYLE`, with their defaults): ``alpha`` (opacity of each
+        path, in [0, 1]; default 1 for one path, 0.25 for several), ``color`` (colour of the
+        paths, default ``"tab:blue"``), ``linewidth`` (width of the path lines, default 1.5)
+        and ``cell_color`` (colour of the shaded cells, default ``"tab:orange"``).
 
     Returns
     -------
@@ -132,6 +133,8 @@ def draw_map(
     ------
     ValueError
         If a path does not have the shape ``(N, 2)`` of ``(x, y)`` nodes.
+    TypeError
+        For a keyword that is not a style keyword.
 
     Examples
     --------
@@ -151,6 +154,14 @@ def draw_map(
     >>> import matplotlib.pyplot as plt
     >>> plt.close(ax.figure)
     """
+    unknown = sorted(set(style) - set(STYLE))
+    if unknown:
+        msg = f"draw_map() got an unexpected keyword argument {unknown[0]!r}"
+        raise TypeError(msg)
+    style = {**STYLE, **style}
+    alpha, color, linewidth = style["alpha"], style["color"], style["linewidth"]
+    cell_color = style["cell_color"]
+
     import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection
     from matplotlib.colors import ListedColormap, to_rgba

@@ -38,6 +38,8 @@ def _check_front_end(method: str | type[Optimizer], budget: Any) -> type[Optimiz
 #: (scipy's ``differential_evolution`` default).
 DEFAULT_MAXITER = 1000
 _SCIPY_OPTIONS = ("maxfev", "maxiter", "popsize", "disp")
+#: The keywords of :func:`minimize` that are about the run, not options of the method.
+_RUN_KEYWORDS = ("rng", "seed", "budget", "vectorized", "preset")
 
 
 def _looks_like_bounds(value: Any) -> bool:
@@ -77,12 +79,6 @@ def minimize(
     tol: float | None = None,
     callback: Callable[[OptimizeResult], Any] | None = None,
     options: Mapping[str, Any] | None = None,
-    rng: Any = None,
-    *,
-    seed: Any = None,
-    budget: int | None = None,
-    vectorized: bool = False,
-    preset: str | None = None,
     **method_options: Any,
 ) -> OptimizeResult:
     """Minimise ``fun`` over the box ``bounds``: :func:`scipy.optimize.minimize`'s call.
@@ -129,19 +125,19 @@ def minimize(
         ``popsize * (maxiter + 1)``; default :data:`DEFAULT_MAXITER` when neither is given),
         ``popsize`` (default 10, the paper's value), ``disp`` (accepted, ignored); any other
         key is an option of the method (``method`` class's ``all_defaults()``).
-    rng : int, SeedSequence, Generator or None
-        Seed; the same seed gives the same trajectory bit for bit.
-    seed : int, SeedSequence, Generator or None
-        scipy's older name of ``rng`` (give one of the two).
-    budget : int, optional
-        The same as ``options["maxfev"]`` (give one of the two).
-    vectorized : bool, default False
-        Whether ``fun`` takes a whole batch.
-    preset : str or None
-        ``"paper"`` for the paper's settings (see :data:`planning.optimizers.PRESETS`).
     **method_options
-        Options of the method, and ``popsize``, as keywords (the same as putting them in
-        ``options``).
+        The keywords of the run, which are not options of a method:
+
+        - ``rng`` (int, SeedSequence, Generator or None): the seed; the same seed gives the
+          same trajectory bit for bit;
+        - ``seed``: scipy's older name of ``rng`` (give one of the two);
+        - ``budget`` (int): the same as ``options["maxfev"]`` (give one of the two);
+        - ``vectorized`` (bool, default False): whether ``fun`` takes a whole batch;
+        - ``preset`` (str or None): ``"paper"`` for the paper's settings (see
+          :data:`planning.optimizers.PRESETS`);
+
+        and the options of the method, and ``popsize``, as keywords (the same as putting
+        them in ``options``).
 
     Returns
     -------
@@ -184,6 +180,9 @@ def minimize(
     >>> res.success, res["status"], res.nfev < 5010
     (True, 0, True)
     """
+    run = {key: method_options.pop(key, None) for key in _RUN_KEYWORDS}
+    rng, seed, budget, preset = run["rng"], run["seed"], run["budget"], run["preset"]
+    vectorized = run["vectorized"]  # None: not vectorised
     if bounds is None and x0 is not None and _looks_like_bounds(x0):
         x0, bounds = None, x0
     if bounds is None:
@@ -229,7 +228,6 @@ def minimize_many(
     rng: Any = None,
     popsize: int = 10,
     vectorized: bool = True,
-    preset: str | None = None,
     **options: Any,
 ) -> tuple[OptimizeResult, ...]:
     """Run ``runs`` independent minimisations in lock step, one objective call per batch.
@@ -244,8 +242,10 @@ def minimize_many(
     func : callable
         ``func(X) -> (m,)`` for ``X`` of shape (m, D); with ``vectorized=False``,
         ``func(x) -> float`` per point.
-    bounds, method, budget, popsize, preset, **options
+    bounds, method, budget, popsize
         As in :func:`minimize`; ``budget`` is per run.
+    **options
+        ``preset`` and the options of the method, as in :func:`minimize`.
     runs : int
         Number of independent runs R.
     rng : int, SeedSequence, Generator or None
@@ -275,6 +275,5 @@ def minimize_many(
     """
     cls = _check_front_end(method, budget)
     check_count("runs", runs, 1, InvalidOption)  # runs=None would mean one unbatched run
-    opt = cls(bounds, popsize=popsize, budget=budget, rng=rng, runs=runs, preset=preset,
-              **options)
+    opt = cls(bounds, popsize=popsize, budget=budget, rng=rng, runs=runs, **options)
     return opt.optimize(func, vectorized=vectorized)

@@ -148,15 +148,20 @@ def _step_ok(pad: np.ndarray, x: int, y: int, dx: int, dy: int) -> bool:
 
 
 @numba.njit(cache=True, nogil=True)
-def _lazy_theta(pad, g, parent, seen, closed, gen, sx, sy, tx, ty, dxs, dys):
-    """Lazy Theta* from ``(sx, sy)`` to ``(tx, ty)``; returns (found, expanded).
+def _lazy_theta(pad, g, parent, seen, closed, gen, s, t):
+    """Lazy Theta* from cell ``s`` to cell ``t`` (flat indices ``y W + x``); returns (found, expanded).
 
     ``g``, ``parent``, ``seen`` and ``closed`` are flat work arrays of the map (``y W + x``),
-    valid for this query where ``seen``/``closed`` equal ``gen``.
+    valid for this query where ``seen``/``closed`` equal ``gen``. The eight moves are the
+    module's constant arrays ``_DX``, ``_DY`` (numba freezes them into the compiled code).
     """
     width = pad.shape[1] - 2
-    s = sy * width + sx
-    t = ty * width + tx
+    dxs = _DX
+    dys = _DY
+    sx = s % width
+    sy = s // width
+    tx = t % width
+    ty = t // width
     g[s] = 0.0
     parent[s] = s
     seen[s] = gen
@@ -436,7 +441,7 @@ def anyangle_path(grid: GridMap, *, start: Cell | None = None, goal: Cell | None
     with _SEARCH_LOCK:
         ws.gen += 1
         found, expanded = _lazy_theta(ws.pad, ws.g, ws.parent, ws.seen, ws.closed, ws.gen,
-                                      sx, sy, tx, ty, _DX, _DY)
+                                      sy * width + sx, ty * width + tx)
         if not found:
             reason = f"the goal {(tx, ty)} is not reachable from the start {(sx, sy)}"
             return AnyAnglePath((), math.inf, False, reason, int(expanded), math.inf)

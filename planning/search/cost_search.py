@@ -134,13 +134,14 @@ def _local_search(objective: CostObjective, budget: int) -> None:
 
 
 def improve_path(grid: GridMap, points: Any, cost: str | Callable, *, method: str = "descent",
-                 budget: int = 300, rng: Any = None, radius: int = 3, piece: float = 6.0,
-                 max_points: int = 24, weight: float = 1.0) -> tuple[np.ndarray, float, int]:
+                 budget: int = 300, rng: Any = None,
+                 **neighbourhood: Any) -> tuple[np.ndarray, float, int]:
     """The best path found near ``points`` for ``cost``: ``(points, cost, evaluations)``.
 
     Module docstring: the search. ``points`` must be a free polyline of cells; the result
     is a free polyline of cells from the same start to the same goal, of cost at most that of
-    ``points``.
+    ``points``. ``**neighbourhood`` are the keywords of :class:`CostObjective` (``radius``,
+    ``piece``, ``max_points``, ``weight``), with its defaults.
 
     Examples
     --------
@@ -158,8 +159,7 @@ def improve_path(grid: GridMap, points: Any, cost: str | Callable, *, method: st
     from planning.optimizers import minimize
 
     start = np.asarray(points, dtype=np.int64).reshape(-1, 2)
-    objective = CostObjective(grid, start, cost, radius=radius, piece=piece,
-                              max_points=max_points, weight=weight)
+    objective = CostObjective(grid, start, cost, **neighbourhood)
     objective.score_points(start)
     if objective.dimension and budget > 1:
         objective.score_points(objective.base)

@@ -86,23 +86,30 @@ class SightMap:
     # -- the two models ---------------------------------------------------------------------
 
     def _closed(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        x0, y0, x1, y1, den, n0, slope = _normalise(a, b)
+        seg = _normalise(a, b)
+        x0, x1 = seg[0], seg[2]
         c_lo = -((1 - x0) // 2)  # ceil((X0 - 1) / 2)
         c_hi = (x1 + 1) // 2
-        return self._strips(x0, x1, den, n0, slope, c_lo, c_hi, y0, y1, closed=True)
+        return self._strips(seg, c_lo, c_hi, closed=True)
 
     def _open(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        x0, y0, x1, y1, den, n0, slope = _normalise(a, b)
+        seg = _normalise(a, b)
+        x0, y0, x1, y1 = seg[:4]
         c_lo = (x0 - 1) // 2 + 1
         c_hi = -((-(x1 + 1)) // 2) - 1  # ceil((X1 + 1) / 2) - 1
-        ok = self._strips(x0, x1, den, n0, slope, c_lo, c_hi, y0, y1, closed=False)
+        ok = self._strips(seg, c_lo, c_hi, closed=False)
         rest = np.flatnonzero(ok)  # the rarer tests only for segments still clear
         ends = (x0[rest], y0[rest], x1[rest], y1[rest])
         ok[rest] = self._edges_clear(*ends) & self._pinches_clear(*ends)
         return ok
 
-    def _strips(self, x0, x1, den, n0, slope, c_lo, c_hi, y0, y1, *, closed: bool) -> np.ndarray:
-        """No blocked cell in any column strip's band of rows (see the module docstring)."""
+    def _strips(self, seg, c_lo, c_hi, *, closed: bool) -> np.ndarray:
+        """No blocked cell in any column strip's band of rows (see the module docstring).
+
+        ``seg`` is :func:`_normalise`'s ``(x0, y0, x1, y1, den, n0, slope)``; the strips are
+        the columns ``c_lo..c_hi`` of each segment.
+        """
+        x0, y0, x1, y1, den, n0, slope = seg
         n = x0.shape[0]
         ok = np.ones(n, dtype=bool)
         span = np.maximum(c_hi - c_lo + 1, 0)

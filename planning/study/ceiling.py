@@ -38,6 +38,7 @@ import numpy as np
 
 from planning.lattice.exact import optimal_path
 from planning.lattice.sampler import sample_paths
+from planning.lattice.spec import PathSpec
 from planning.study.compare import write_csv
 from planning.study.seeding import name_key
 from planning.study.store import write_atomic
@@ -59,15 +60,13 @@ _CHUNK = 65536
 
 def sampler_ceiling(
     grid: Any,
+    spec: PathSpec | None = None,
     *,
     budget: int = 1000,
     alphas: Sequence[float] | np.ndarray = CEILING_ALPHAS,
     seed: int = 2026,
-    collision: str = "segment",
-    side: str = "above",
-    family: str = "diagonal",
-    offset: int = 1,
     first_index: int = 0,
+    **options: Any,
 ) -> tuple[float, float]:
     """The shortest collision-free path among ``budget`` samples at the best alpha of a grid.
 
@@ -77,6 +76,11 @@ def sampler_ceiling(
 
     Alpha ``alphas[k]`` draws from the seed index ``first_index + k`` (module docstring), so
     a grid extended at its end keeps the values of its first alphas.
+
+    The paths are those of ``spec`` (:class:`planning.PathSpec`; default the paper's:
+    ``segment`` collisions, above the diagonal, the diagonal class, offset 1); the options
+    ``collision``, ``side``, ``path_class`` and ``offset`` may also be given as keywords, as in
+    :func:`planning.sample_paths` (``family`` is the deprecated old name of ``path_class``).
 
     Notes
     -----
@@ -91,6 +95,8 @@ def sampler_ceiling(
     >>> bool(optimal_path(grid).length <= length < 80), alpha in (0.0, 0.5, 1.0, 2.0)
     (True, True)
     """
+    spec = PathSpec.for_call("sampler_ceiling", spec, options,
+                             ("collision", "side", "path_class", "offset"))
     key = name_key(grid.name or "map")
     best, best_alpha = math.inf, math.nan
     for k, alpha in enumerate(np.asarray(alphas, dtype=float), start=first_index):
@@ -98,8 +104,7 @@ def sampler_ceiling(
         left = int(budget)
         while left > 0:
             size = min(left, _CHUNK)
-            batch = sample_paths(grid, float(alpha), size=size, rng=gen, side=side,
-                                 collision=collision, path_class=family, offset=offset)
+            batch = sample_paths(grid, float(alpha), spec, size=size, rng=gen)
             if batch.feasible.any():
                 shortest = float(batch.lengths[batch.feasible].min())
                 if shortest < best:
