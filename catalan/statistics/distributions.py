@@ -11,7 +11,7 @@ the C_n objects, and refuse up front beyond :data:`ENUMERATION_LIMIT` objects.
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from itertools import product
 from math import lgamma, log
 from typing import Any
@@ -164,9 +164,9 @@ def _resolve(family: str | type[CatalanObject],
              statistics: StatisticLike | Sequence[StatisticLike]) -> tuple[str, list[Statistic]]:
     fam = family_class(family).family
     single = isinstance(statistics, (str, Statistic)) or callable(statistics)
-    if not single and not isinstance(statistics, Iterable):
-        msg = (f"statistics must be a name, a Statistic, a callable or a sequence of them; got "
-               f"{statistics!r} of type {type(statistics).__name__}")
+    if not single and (isinstance(statistics, Mapping) or not isinstance(statistics, Iterable)):
+        msg = (f"statistics must be a name, a Statistic, a callable or a list of them; got "
+               f"{statistics!r:.60} of type {type(statistics).__name__}")
         raise ArgumentTypeError(msg)
     items = [statistics] if single else list(statistics)  # type: ignore[arg-type]
     if not items:

@@ -268,6 +268,8 @@ def reachable_table(frame: Frame, collision: str = "segment") -> ReachableTable:
 
     Raises
     ------
+    TypeError
+        If ``frame`` is not a :class:`Frame`.
     PathOptionError
         For an unknown collision model.
     """
