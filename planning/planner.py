@@ -472,6 +472,11 @@ def plan(
     # every option is checked before the query, which may end the call early (issue 23)
     check_count("budget", budget, 1, PathOptionError)
     check_legs(legs, ("auto", "any-angle"))
+    reserved = sorted(set(options) & {"x0", "args", "bounds", "callback", "options", "seed",
+                                      "vectorized", "fun", "tol"})
+    if reserved:  # minimize's own arguments: plan sets them, they are not method options
+        msg = f"{reserved[0]!r} is not an option of plan (plan chooses it for minimize)"
+        raise PathOptionError(msg)
     if exact is None:
         exact = paper
     wanted = _check_references(references)
@@ -479,9 +484,8 @@ def plan(
     spec = spec.replace(start=start, goal=goal)
     if isinstance(legs, str) and legs == "any-angle":
         search = None if cost == "length" else ("descent" if local else cls.name)
-        return _plan_backbone(grid, start, goal, collision=spec.collision, exact=exact,
-                              references=wanted, cost=cost, search=search, budget=budget,
-                              seq=seq)
+        return _plan_backbone(grid, spec, exact=exact, references=wanted, cost=cost,
+                              search=search, budget=budget, seq=seq)
     if not paper:
         run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset,
                "exact": exact, "references": wanted, "options": options}
@@ -519,11 +523,14 @@ def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
     return refs
 
 
-def _plan_backbone(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], *,  # noqa: PLR0913
-                   collision: str, exact: bool, references: Sequence[str], cost: Any = "length",
-                   search: str | None = None, budget: int = 0,
+def _plan_backbone(grid: GridMap, spec: PathSpec, *, exact: bool, references: Sequence[str],
+                   cost: Any = "length", search: str | None = None, budget: int = 0,
                    seq: np.random.SeedSequence | None = None) -> PlanResult:
-    """:func:`plan` with ``legs="any-angle"``: the backbone's path (:mod:`planning.search.backbone`)."""
+    """:func:`plan` with ``legs="any-angle"``: the backbone's path (:mod:`planning.search.backbone`).
+
+    ``spec`` holds the checked query (its ``start`` and ``goal`` are set) and the collision model.
+    """
+    start, goal, collision = spec.start, spec.goal, spec.collision
     if collision != "segment":
         msg = (f"legs='any-angle' plans under the 'segment' collision model; got collision="
                f"{collision!r} (use legs='auto' for a route of lattice legs under it)")

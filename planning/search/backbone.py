@@ -151,15 +151,20 @@ def _step_ok(pad: np.ndarray, x: int, y: int, dx: int, dy: int) -> bool:
 
 
 @numba.njit(cache=True, nogil=True)
-def _lazy_theta(pad, g, parent, seen, closed, gen, sx, sy, tx, ty, dxs, dys):
-    """Lazy Theta* from ``(sx, sy)`` to ``(tx, ty)``; returns (found, expanded).
+def _lazy_theta(pad, g, parent, seen, closed, gen, s, t):
+    """Lazy Theta* from cell ``s`` to cell ``t`` (flat indices ``y W + x``); returns (found, expanded).
 
     ``g``, ``parent``, ``seen`` and ``closed`` are flat work arrays of the map (``y W + x``),
-    valid for this query where ``seen``/``closed`` equal ``gen``.
+    valid for this query where ``seen``/``closed`` equal ``gen``. The eight moves are the
+    module's constant arrays ``_DX``, ``_DY`` (numba freezes them into the compiled code).
     """
     width = pad.shape[1] - 2
-    s = sy * width + sx
-    t = ty * width + tx
+    dxs = _DX
+    dys = _DY
+    sx = s % width
+    sy = s // width
+    tx = t % width
+    ty = t // width
     g[s] = 0.0
     parent[s] = s
     seen[s] = gen
@@ -488,14 +493,15 @@ def anyangle_path(grid: GridMap, *, start: Cell | None = None, goal: Cell | None
     check_grid(grid)
     (sx, sy), (tx, ty) = query_cells(grid, start, goal)
     ws = _workspace(grid.blocked)
+    width = grid.width
     with ws.work() as work:
         work.gen += 1
         found, expanded = _lazy_theta(ws.pad, work.g, work.parent, work.seen, work.closed,
-                                      work.gen, sx, sy, tx, ty, _DX, _DY)
+                                      work.gen, sy * width + sx, ty * width + tx)
         if not found:
             reason = f"the goal {(tx, ty)} is not reachable from the start {(sx, sy)}"
             return AnyAnglePath((), math.inf, False, reason, int(expanded), math.inf)
-        chain = _walk_back(work.parent, grid.width, sy * grid.width + sx, ty * grid.width + tx)
+        chain = _walk_back(work.parent, width, sy * width + sx, ty * width + tx)
     search_length = _length(chain)
     if taut:
         points, length = taut_pass(grid, chain, radius=radius, skip=skip)
