@@ -58,6 +58,7 @@ from catalan.errors import (
     InvalidObject,
     InvalidSeed,
     TooLarge,
+    TooMuchWork,
     UnknownFamily,
     WrongFamily,
 )
@@ -142,7 +143,7 @@ from catalan.lattices import (
     tamari_meet,
     unregister_lattice,
 )
-from catalan.limits import get_memory_limit, set_memory_limit
+from catalan.limits import get_memory_limit, get_work_limit, set_memory_limit, set_work_limit
 from catalan.numbers import ballot_number, catalan_number, narayana_number
 from catalan.orders.arrays import ArrayTooLarge, enumerate_array
 from catalan.orders.gray import UnknownOrder, iter_binary_tree_rotations, iter_dyck_gray
@@ -217,6 +218,7 @@ __all__ = [
     "SizeMismatch",
     "SizedFamily",
     "TooLarge",
+    "TooMuchWork",
     "Triangulation",
     "UnknownAutomorphism",
     "UnknownBijection",
@@ -246,6 +248,7 @@ __all__ = [
     "family_class",
     "generating_function",
     "get_memory_limit",
+    "get_work_limit",
     "identify",
     "iter_binary_tree_rotations",
     "iter_dyck_gray",
@@ -274,6 +277,7 @@ __all__ = [
     "sample_array",
     "sample_lukasiewicz",
     "set_memory_limit",
+    "set_work_limit",
     "stanley_join",
     "stanley_lattice",
     "stanley_leq",

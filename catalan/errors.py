@@ -28,7 +28,7 @@ True
 from __future__ import annotations
 
 __all__ = ["ArgumentTypeError", "CatalanError", "IndexOutOfRange", "InvalidArgument", "InvalidObject", "InvalidSeed",
-           "TooLarge", "UnknownFamily", "WrongFamily"]
+           "TooLarge", "TooMuchWork", "UnknownFamily", "WrongFamily"]
 
 
 class CatalanError(Exception):
@@ -77,4 +77,12 @@ class TooLarge(CatalanError, ValueError, MemoryError):
     The one root of the limits, in :mod:`catalan` and in the layers built on it: a
     :class:`ValueError` (the argument is too large) and a :class:`MemoryError` (what it asks for
     would not fit). Raised before any work starts; the message quotes the estimate and the limit.
+    """
+
+
+class TooMuchWork(TooLarge):
+    """Work that would run past the work limit (:func:`catalan.set_work_limit`), refused up front.
+
+    A :class:`TooLarge` (so ``except TooLarge`` sees both limits). The message gives the
+    estimate in work units (about a nanosecond of CPU each), the limit and how to raise it.
     """

@@ -11,7 +11,7 @@ from math import comb
 from typing import TYPE_CHECKING
 
 from catalan._checks import check_size
-from catalan.limits import check_fits
+from catalan.limits import check_fits, check_work
 
 if TYPE_CHECKING:  # numpy is imported where it is used: 'import catalan' stays quick
     pass
@@ -49,6 +49,7 @@ def catalan_number(n: int) -> int:
     """
     n = check_size(n, "n")
     check_fits(catalan_number_bytes(n), f"the Catalan number of {n:,}")
+    check_work(catalan_number_work(n), f"the Catalan number of {n:,}")
     central = comb(2 * n, n) if n <= 2000 else _central_binomial(n)
     return central // (n + 1)
 
@@ -72,6 +73,22 @@ def catalan_number_bytes(n: int) -> int:
     m = 2 * n
     primes = math.ceil(1.25506 * m / math.log(m))
     return 3 * n + 160 * primes + 4096
+
+
+def catalan_number_work(n: int) -> int:
+    """An upper bound on the work units (about a nanosecond of CPU each) of :func:`catalan_number`.
+
+    ``n ** 1.6 / 4 + 10**6``: the product tree's top multiplications of ``n``-bit halves
+    (Karatsuba, ``b ** 1.585``) dominate. Measured 0.50 s of CPU at n = 10^6 and 2.35 s at
+    3 * 10^6 (estimates 1.0 s and 5.8 s); n = 7 * 10^7 (just under the 2 GiB memory limit) is
+    estimated at about 15 min, refused by the default work limit.
+
+    >>> catalan_number_work(10**6) // 10**6  # about a second
+    996
+    """
+    if n <= 2000:
+        return 10**6
+    return int(min(n, 10**150) ** 1.6 / 4) + 10**6  # (past 10^150 refused anyway)
 
 
 def _central_binomial(n: int) -> int:
@@ -136,7 +153,9 @@ def ballot_number(n: int, k: int) -> int:
     k = check_size(k, "k")
     if k > n:
         return 0
-    check_fits((n + k) // 8, f"the ballot number ({n:,}, {k:,})")
+    what = f"the ballot number ({n:,}, {k:,})"
+    check_fits(binomial_bytes(n + k, k), what)
+    check_work(binomial_work(n + k, k), what)
     return (n - k + 1) * comb(n + k, k) // (n + 1)
 
 
@@ -160,5 +179,47 @@ def narayana_number(n: int, k: int) -> int:
         return 1 if k == 0 else 0
     if not 1 <= k <= n:
         return 0
-    check_fits(2 * n // 8, f"the Narayana number ({n:,}, {k:,})")
+    what = f"the Narayana number ({n:,}, {k:,})"
+    check_fits(2 * binomial_bytes(n, k), what)
+    check_work(2 * binomial_work(n, k), what)
     return comb(n, k) * comb(n, k - 1) // n
+
+
+def binomial_bits(m: int, k: int) -> int:
+    """An upper bound on the bits of ``binomial(m, k)``: ``m H(k / m) + 2`` (H the binary entropy).
+
+    >>> binomial_bits(100, 50) >= comb(100, 50).bit_length()
+    True
+    """
+    if k in (0, m):
+        return 2
+    p = k / m
+    return int(m * -(p * math.log2(p) + (1 - p) * math.log2(1 - p))) + 2
+
+
+def binomial_bytes(m: int, k: int) -> int:
+    """An upper bound on the peak memory of :func:`math.comb` ``(m, k)`` and of a product with it.
+
+    Twelve times the result plus 16 KiB: CPython's divide-and-conquer ``comb`` peaks at 8.8
+    times its result (tracemalloc, for results of 7 KB to 70 KB), and the product and quotient
+    that follow hold about three results at once.
+
+    >>> binomial_bytes(2 * 10**6, 10**6)
+    3016396
+    """
+    return 12 * ((binomial_bits(m, k) + 7) // 8) + 16384
+
+
+def binomial_work(m: int, k: int) -> int:
+    """An upper bound on the work units of :func:`math.comb` ``(m, k)``: ``4 b ** 1.7 + 10**5`` for
+    a result of ``b`` bits (:func:`binomial_bits`).
+
+    Measured: ``ballot_number(10**6, 5 * 10**5)`` (1.38 * 10^6 bits) 10.8 s of CPU (estimate
+    109 s), ``narayana_number(10**6, 5 * 10**5)`` 22 s (estimate 127 s); at 10^5, 0.23 and
+    0.45 s (estimates 2.2 and 2.5 s).
+
+    >>> binomial_work(2 * 10**5, 10**5) > 0.45e9
+    True
+    """
+    bits = min(binomial_bits(m, k), 10**150)
+    return int(4 * bits ** 1.7) + 10**5

@@ -237,10 +237,23 @@ def _blocks_art(blocks: tuple[tuple[int, ...], ...], m: int, *, nested: bool = T
     col = [0] + [(k - 1) * width for k in range(1, m + 1)]
     level: dict[tuple[int, ...], int] = {}
     if nested:
-        big = sorted((b for b in blocks if len(b) > 1), key=lambda b: b[-1] - b[0])
-        for b in big:  # inner blocks are shorter, so they come first
-            inner = [level[c] for c in level if b[0] < c[0] and c[-1] < b[-1]]
-            level[b] = 1 + max(inner, default=0)
+        # A block's level is one more than the highest level of the blocks under it. The spans
+        # of noncrossing blocks are nested or disjoint, so one pass with a stack of the open
+        # spans finds every level: O(m log m) for the sort, O(m) after (it was O(m^2)).
+        stack: list[list[Any]] = []  # [block, highest level found under it so far]
+
+        def close() -> None:
+            b, inner = stack.pop()
+            level[b] = 1 + inner
+            if stack:
+                stack[-1][1] = max(stack[-1][1], level[b])
+
+        for b in sorted((b for b in blocks if len(b) > 1), key=lambda b: (b[0], -b[-1])):
+            while stack and stack[-1][0][-1] < b[0]:
+                close()
+            stack.append([b, 0])
+        while stack:
+            close()
     else:
         ends: list[int] = []  # the last element covered on each row so far
         for b in sorted(b for b in blocks if len(b) > 1):

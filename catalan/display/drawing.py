@@ -46,7 +46,7 @@ from catalan.families import (
 )
 from catalan.families._base import set_renderer
 from catalan.families.patterns import PATTERN_CLASSES
-from catalan.limits import check_fits
+from catalan.limits import check_display, check_fits
 
 if TYPE_CHECKING:
     from matplotlib.artist import Artist
@@ -196,6 +196,11 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
     ------
     TypeError
         If ``obj`` is not a family object, or an artist lacks a property in ``kwargs``.
+    catalan.TooMuchWork
+        If the drawing's work (:func:`catalan.limits.display_work`, ``5 * 10**6`` units a size
+        unit) is over the work limit: above size 5,800 or so by default
+        (:func:`catalan.set_work_limit`). Checked before any artist is made; :func:`to_svg` and
+        :func:`to_png` draw through here.
 
     Notes
     -----
@@ -217,6 +222,7 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
                f"{type(obj).__name__}: {_short(obj)}")
         raise ArgumentTypeError(msg)
     _check_properties(kwargs)
+    check_display(obj.size, "drawing")  # before any artist (catalan.set_work_limit)
     func = _DRAWERS.get(type(obj), _draw_fallback)
     if ax is None:
         import matplotlib.pyplot as plt
@@ -289,10 +295,10 @@ def to_png(obj: CatalanObject, *, dpi: float = 100, **style: Any) -> bytes:
     if not MIN_DPI <= dpi <= MAX_DPI:  # FreeType cannot size text below ~10 dpi
         msg = f"dpi must lie in [{MIN_DPI}, {MAX_DPI}], got {dpi!r}"
         raise ValueError(msg)
-    fig = _figure(obj, **style)
-    width, height = fig.get_size_inches()
+    width, height = figure_size(obj)  # the image checked before anything is drawn
     check_fits(int(4 * math.ceil(width * dpi + 2) * math.ceil(height * dpi + 2)),
                f"a PNG of {width:.1f} x {height:.1f} inches at {dpi} dpi")
+    fig = _figure(obj, **style)
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
     return buffer.getvalue()

@@ -48,6 +48,7 @@ from catalan.families import (
 )
 from catalan.families._base import set_renderer
 from catalan.families.patterns import PATTERN_CLASSES
+from catalan.limits import check_display
 
 __all__ = ["register_latex", "to_latex"]
 
@@ -87,6 +88,9 @@ def to_latex(obj: CatalanObject, *, document: bool = False) -> str:
     ------
     TypeError
         If ``obj`` is not a family object.
+    catalan.TooMuchWork
+        If the picture's work (:func:`catalan.limits.display_work`) is over the work limit:
+        above size 600,000 or so by default (:func:`catalan.set_work_limit`).
 
     Examples
     --------
@@ -105,6 +109,7 @@ def to_latex(obj: CatalanObject, *, document: bool = False) -> str:
                f"{type(obj).__name__}: {shown}")
         raise ArgumentTypeError(msg)
     else:
+        check_display(obj.size, "the TikZ picture", "tikz")  # catalan.set_work_limit
         func = _TIKZ.get(type(obj))
         lines = func(obj) if func is not None else _mountain(obj._dyck_word())
     body = "\n".join([f"\\begin{{tikzpicture}}[scale={_num(_fit_scale(lines))}]",

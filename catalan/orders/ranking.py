@@ -27,7 +27,7 @@ from catalan._checks import check_index_arg, check_size
 from catalan.errors import ArgumentTypeError, IndexOutOfRange, InvalidArgument
 from catalan.families import CatalanObject, InvalidDyckPath, family_class
 from catalan.families.words import viable_height
-from catalan.limits import check_object_size
+from catalan.limits import check_object_size, check_work, rank_work
 from catalan.numbers import catalan_number
 from catalan.orders._lexwords import lex_words
 
@@ -189,6 +189,9 @@ def rank(obj: CatalanObject) -> int:
     ------
     TypeError
         If ``obj`` is not a family object.
+    catalan.TooMuchWork
+        If :func:`catalan.limits.rank_work` is over the work limit (``n`` over about 120,000 by
+        default; :func:`catalan.set_work_limit`).
 
     Notes
     -----
@@ -204,6 +207,7 @@ def rank(obj: CatalanObject) -> int:
     if not isinstance(obj, CatalanObject):
         msg = f"rank expects a Catalan family object, got {type(obj).__name__}: {obj!r}"
         raise ArgumentTypeError(msg)
+    check_work(rank_work(obj.size), f"ranking at size {obj.size:,}")
     word = obj._dyck_word()
     r = _rank_word(word)
     if type(obj)._dyck_order == -1:
@@ -251,6 +255,7 @@ def unrank(family: str | type[CatalanObject], n: int, index: int) -> CatalanObje
     """
     cls = family_class(family)
     n = check_object_size(n)
+    check_work(rank_work(n), f"unranking at size {n:,}")
     total = catalan_number(n)
     i = _check_index(cls, n, index, total)
     if cls._dyck_order == -1:
@@ -282,6 +287,7 @@ def dyck_words_from(n: int, index: int, *, reverse: bool = False) -> Iterator[tu
     """
     n = check_object_size(n)
     index = check_index_arg(index, "index")
+    check_work(rank_work(n), f"unranking at size {n:,}")
     total = catalan_number(n)
     if not 0 <= index < total:
         msg = f"index {index} is out of range for Dyck words of size {n}: valid indices are 0 to {total - 1}"

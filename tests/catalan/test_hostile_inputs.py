@@ -73,7 +73,7 @@ def test_statistic_of_another_family_is_a_type_error():
     lambda: catalan.sample_array(3, size=10**11),
     lambda: catalan.sample_lukasiewicz(3, 1.0, size=10**11),
     lambda: catalan.ballot_number(10**11, 10**11),
-    lambda: catalan.narayana_number(10**11, 5),
+    lambda: catalan.narayana_number(10**11, 10**10),
 ], ids=["gray-2^63", "iter_dyck_gray", "rotations", "iterate", "iterate-tri", "iterate-range",
         "count", "unrank", "sample-count", "sample-size", "sample_array", "sample_lukasiewicz",
         "ballot", "narayana"])
@@ -84,8 +84,16 @@ def test_limits_are_checked_before_work_starts(call):
     assert time.perf_counter() - begin < 1
 
 
+def test_a_small_binomial_of_a_huge_size_is_computed():
+    # the estimate follows the result's bits (m H(k/m)), not m: N(10^11, 5) has 166 bits
+    from math import comb
+    n = 10**11
+    assert catalan.narayana_number(n, 5) == comb(n, 5) * comb(n, 4) // n
+    assert catalan.ballot_number(n, 3) == (n - 2) * comb(n + 3, 3) // (n + 1)
+
+
 def test_the_limit_is_configurable(restore_limit):
-    catalan.set_memory_limit(1000)
+    catalan.set_memory_limit(150_000)  # size 10: 5,024 bytes and the tables' 128 KiB
     with pytest.raises(TooLarge, match="size 100 "):
         catalan.unrank("dyck_path", 100, 0)
     assert len(str(catalan.unrank("dyck_path", 10, 0))) == 20

@@ -123,3 +123,112 @@ def test_issue_23_matching_statistics_are_linear_at_size_1e5() -> None:
     assert matching_depth(flat) == 1 and matching_nestings(flat) == 0
     art = catalan.ascii_art(catalan.NoncrossingMatching([(2 * i - 1, 2 * i) for i in range(1, 2001)]))
     assert art.count("+") == 4000
+
+
+# -- session 2: the per-object and binomial estimates are upper bounds too ----------------------
+@pytest.mark.parametrize("family", sorted(catalan.FAMILIES))
+def test_object_estimate_bounds_the_peak_of_building_one(family: str) -> None:
+    from catalan.limits import TABLE_BYTES, object_bytes
+
+    catalan.unrank(family, 3, 0)  # the family's caches, counted once by TABLE_BYTES
+    for n in (0, 1, 7, 150, 3000):
+        total = catalan.count(family, n)
+        for index in (0, total // 3, total - 1):
+            assert _peak(catalan.unrank, family, n, index) <= object_bytes(n) + TABLE_BYTES
+
+
+@pytest.mark.parametrize("family", ["triangulation", "noncrossing_matching", "young_tableau",
+                                    "dyck_path"])
+def test_object_estimate_bounds_the_peak_of_a_sample(family: str) -> None:
+    from catalan.limits import TABLE_BYTES, object_bytes
+
+    n, k = 400, 50
+    assert _peak(lambda: catalan.sample(family, n, rng=0, size=k)) <= k * object_bytes(n) + TABLE_BYTES
+
+
+@pytest.mark.parametrize(("func", "n", "k"), [
+    (catalan.ballot_number, 40_000, 20_000), (catalan.ballot_number, 40_000, 9),
+    (catalan.narayana_number, 40_000, 20_000), (catalan.narayana_number, 40_000, 3),
+    (catalan.ballot_number, 3000, 3000),
+])
+def test_binomial_estimate_bounds_the_peak(limit, func, n: int, k: int) -> None:
+    from catalan.numbers import binomial_bytes
+
+    need = binomial_bytes(n + k, k) if func is catalan.ballot_number else 2 * binomial_bytes(n, k)
+    limit(need)  # the call is admitted at a limit of exactly its estimate
+    assert _peak(func, n, k) <= need
+    limit(need - 1)
+    with pytest.raises(catalan.TooLarge, match="over the memory limit"):
+        func(n, k)
+
+
+# -- session 2: the work limit ------------------------------------------------------------------
+@pytest.fixture
+def work_limit():
+    old = catalan.get_work_limit()
+    yield catalan.set_work_limit
+    catalan.set_work_limit(old)
+
+
+@pytest.mark.parametrize(("call", "fragment"), [
+    # count just under the 2 GiB memory limit (the issue: would run for minutes)
+    (lambda: catalan.count("dyck_path", 7 * 10**7), "the Catalan number of 70,000,000"),
+    (lambda: catalan.catalan_number(2 * 10**7), "the Catalan number of 20,000,000"),
+    (lambda: catalan.unrank("dyck_path", 10**6, 5), "unranking at size 1,000,000"),
+    (lambda: catalan.unrank("binary_tree", 3 * 10**5, 0), "unranking at size 300,000"),
+    (lambda: next(catalan.iterate("dyck_path", 10**6, start=3)), "unranking at size 1,000,000"),
+    (lambda: catalan.rank(catalan.DyckPath((1,) * 200_000 + (0,) * 200_000)),
+     "ranking at size 200,000"),
+    (lambda: catalan.ballot_number(10**7, 10**6), "the ballot number"),
+    (lambda: catalan.narayana_number(10**7, 5 * 10**6), "the Narayana number"),
+])
+def test_long_work_is_refused_up_front_with_the_estimate(call, fragment: str) -> None:
+    import time
+
+    begin = time.process_time()
+    with pytest.raises(catalan.TooMuchWork, match=fragment) as info:
+        call()
+    assert time.process_time() - begin < 1  # refused before the work, not after it
+    text = str(info.value)
+    assert "work units" in text and "over the work limit of 30,000,000,000" in text
+    assert "catalan.set_work_limit" in text
+    assert isinstance(info.value, catalan.TooLarge)
+
+
+def _huge(family: str, n: int):
+    return catalan.unrank(family, n, 0)
+
+
+@pytest.mark.parametrize("family", ["dyck_path", "binary_tree", "triangulation", "young_tableau",
+                                    "noncrossing_partition"])
+def test_displays_of_huge_objects_are_refused_before_drawing(family: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    obj = _huge(family, 20_000)
+    for func in (catalan.draw, catalan.to_svg, catalan.to_png):
+        with pytest.raises(catalan.TooMuchWork, match="drawing of an object of size 20,000"):
+            func(obj)
+    if family == "dyck_path":
+        big = catalan.DyckPath((1,) * 2 * 10**6 + (0,) * 2 * 10**6)
+        with pytest.raises(catalan.TooMuchWork, match="TikZ picture of an object of size"):
+            catalan.to_latex(big)
+    assert catalan.to_latex(obj).startswith("\\begin{tikzpicture}")  # 20,000 is fine as text
+
+
+def test_the_work_limit_is_adjustable(work_limit) -> None:
+    assert catalan.get_work_limit() == catalan.limits.DEFAULT_WORK_LIMIT
+    work_limit(10**6)
+    with pytest.raises(catalan.TooMuchWork, match=r"over the work limit of 1,000,000 units"):
+        catalan.unrank("dyck_path", 1000, 0)
+    with pytest.raises(catalan.TooMuchWork, match="drawing"):
+        catalan.draw(catalan.DyckPath.parse("10"))
+    assert catalan.count("dyck_path", 100) == catalan.catalan_number(100)  # under 10^6 units
+    work_limit(10**12)
+    assert catalan.unrank("dyck_path", 200_000, 0).size == 200_000  # 8 * 10^10 units: admitted
+    assert work_limit(None) == 10**12
+    assert catalan.get_work_limit() == 30 * 10**9
+    with pytest.raises(TypeError):
+        work_limit(1.5)
+    with pytest.raises(ValueError):
+        work_limit(-1)
