@@ -343,6 +343,7 @@ CARRIED: tuple[Carried, ...] = (
     Carried("same_ends_partition", "blocks", "blocks"),
     Carried("same_ends_partition", "singletons", "singletons"),
     Carried("column_heights", "width", "peaks"),
+    Carried("column_heights", "height", "peaks", relation="n + 1 - x", min_n=1),
     Carried("column_heights", "area", "peak_heights"),
     Carried("column_heights", "first_column", "initial_rises"),
     Carried("column_heights", "last_column", "final_falls"),
