@@ -220,7 +220,9 @@ def distribution_method(family: str | type[CatalanObject],
     'recurrence for dyck_path peaks, carried from dyck_path by biane (polynomial time)'
     >>> distribution_method("dyck_path", "tunnels", 5)
     'vectorised enumeration of C_5 = 42 packed words'
-    >>> distribution_method("binary_tree", "path_length", 10**6)
+    >>> distribution_method("binary_tree", "path_length", 16)
+    'vectorised enumeration of C_16 = 35,357,670 packed words'
+    >>> distribution_method("binary_tree", lambda t: t.size, 10**6)
     'enumeration of C_1000000 = about 10^602050 objects'
     """
     n = check_size(n)
@@ -245,7 +247,8 @@ def joint_distribution(family: str | type[CatalanObject],
     Raises
     ------
     DistributionTooCostly
-        If only enumeration applies and ``C_n > max_objects`` (checked before any work).
+        If only enumeration applies and ``C_n > max_objects`` (checked before any work; see
+        :func:`distribution` for the packed words' limit).
     catalan.TooLarge
         If the recurrence's arrays would not fit in the memory limit (checked before any work).
     catalan.statistics.UnknownStatistic, catalan.UnknownFamily
@@ -261,6 +264,7 @@ def joint_distribution(family: str | type[CatalanObject],
     {(1, 1): 1, (1, 2): 1}
     """
     n = check_size(n)
+    explicit = max_objects is not ENUMERATION_LIMIT  # the default leaves packed words theirs
     max_objects = check_size(max_objects, "max_objects")
     fam, stats = _resolve(family, statistics)
     desc, method, relations = _registered_plan(fam, stats, n)
@@ -272,10 +276,11 @@ def joint_distribution(family: str | type[CatalanObject],
             counts[tuple(r(v, n) for r, v in zip(relations, values, strict=True))] += c
         return dict(sorted(counts.items()))
     if _vectorised(fam, stats):
-        if _over(n, VECTORISED_LIMIT):
+        limit, what = ((max_objects, "max_objects =") if explicit else
+                       (VECTORISED_LIMIT, "the vectorised path's limit of"))
+        if _over(n, limit):
             msg = (f"the distribution of {', '.join(s.qualname for s in stats)} at n = {n} needs "
-                   f"C_{n} = {_catalan_text(n)} packed words, more than the vectorised path's "
-                   f"limit of {VECTORISED_LIMIT:,}")
+                   f"C_{n} = {_catalan_text(n)} packed words, more than {what} {limit:,}")
             raise DistributionTooCostly(msg)
         check_fits(vectorised_bytes(n, len(stats)), f"the vectorised enumeration at n = {n}")
         return vectorised_distribution(fam, [s.name for s in stats], n)
@@ -312,7 +317,10 @@ def distribution(family: str | type[CatalanObject], statistic_name: StatisticLik
     n : int
         The size.
     max_objects : int
-        The most objects to enumerate when no recurrence applies.
+        The most objects to enumerate when no recurrence applies. Left at its default
+        (``ENUMERATION_LIMIT`` = 10^7), the enumeration of packed words
+        (:mod:`catalan.statistics.vectorised`, about a hundred times faster per object) has its
+        own limit, ``VECTORISED_LIMIT`` = 2 * 10^8 words; a value given bounds both.
 
     Returns
     -------

@@ -123,7 +123,7 @@ def test_large_sizes_are_exact():
 
 def test_enumeration_limit_is_checked_first():
     with pytest.raises(DistributionTooCostly, match=r"C_16 = 35,357,670 objects.*recurrence: "):
-        catalan.distribution("binary_tree", "path_length", 16)
+        catalan.distribution("binary_tree", lambda t: t.size, 16)  # a callable: object by object
     with pytest.raises(DistributionTooCostly, match="max_objects = 10"):
         catalan.distribution("triangulation", "ears", 5, max_objects=10)
     assert catalan.distribution("triangulation", "ears", 3, max_objects=10) == {2: 5}
