@@ -111,27 +111,30 @@ def _permutation(w, n, cls, p, mark):
 
 
 @numba.njit(cache=True, nogil=True)
-def _longest_run(p, n, sign, tails):
-    """The longest increasing (sign 1) or decreasing (sign -1) subsequence: patience sorting."""
-    size = 0
-    for i in range(n):
-        x = sign * p[i]
-        lo = 0
-        hi = size
-        while lo < hi:
-            mid = (lo + hi) // 2
-            if tails[mid] < x:
-                lo = mid + 1
-            else:
-                hi = mid
-        tails[lo] = x
-        if lo == size:
-            size += 1
-    return size
+def _bit_counts(bits):
+    """The number of ones of every integer below ``2**bits``."""
+    ones = np.zeros(1 << bits, dtype=np.int64)
+    for i in range(1, 1 << bits):
+        ones[i] = ones[i >> 1] + (i & 1)
+    return ones
 
 
 @numba.njit(cache=True, nogil=True)
-def _permutation_statistic(p, n, which, scratch):
+def _longest_run(p, n, sign, ones):
+    """The longest increasing (sign 1) or decreasing (sign -1) subsequence: patience sorting
+    with the piles' top values as the bits of one integer (adding x takes the place of the
+    least top above it), branch-free; ``ones`` is a table of bit counts."""
+    tops = np.uint64(0)
+    for i in range(n):
+        x = p[i] if sign > 0 else n + 1 - p[i]
+        bit = np.uint64(1) << np.uint64(x)
+        above = tops & ~((bit << np.uint64(1)) - np.uint64(1))
+        tops = (tops ^ (above & (~above + np.uint64(1)))) | bit
+    return ones[tops]
+
+
+@numba.njit(cache=True, nogil=True)
+def _permutation_statistic(p, n, which, scratch, ones):
     if which == 0 or which == 3 or which == 4:  # runs (ascents + 1), descents, major index
         asc = 0
         des = 0
@@ -155,9 +158,11 @@ def _permutation_statistic(p, n, which, scratch):
         return count
     if which == 2:  # inversions
         count = 0
-        for i in range(n):
-            for j in range(i + 1, n):
-                count += p[i] > p[j]
+        seen = np.uint64(0)
+        for i in range(n):  # the values seen so far as bits: i - (those below p[i])
+            bit = np.uint64(1) << np.uint64(p[i])
+            count += i - ones[seen & (bit - np.uint64(1))]
+            seen |= bit
         return count
     if which == 5 or which == 6:  # fixed points, excedances
         count = 0
@@ -198,7 +203,7 @@ def _permutation_statistic(p, n, which, scratch):
                 count += 1
         return count
     if which == 12 or which == 13:  # lis, lds
-        return _longest_run(p, n, 1 if which == 12 else -1, scratch)
+        return _longest_run(p, n, 1 if which == 12 else -1, ones)
     return p[0] if n else 0  # first value
 
 
@@ -209,9 +214,10 @@ def permutation_values(words, n, cls, which, out):
     p = np.zeros(n + 1, dtype=np.int64)
     mark = np.zeros(2 * n + 2, dtype=np.int64)
     scratch = np.zeros(n + 2, dtype=np.int64)
+    ones = _bit_counts(n + 2 if which in (2, 12, 13) else 0)
     for r in range(words.size):
         _permutation(words[r], n, cls, p, mark)
-        out[r] = _permutation_statistic(p, n, which, scratch)
+        out[r] = _permutation_statistic(p, n, which, scratch, ones)
 
 
 @numba.njit(cache=True, nogil=True)
