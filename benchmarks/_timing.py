@@ -1,4 +1,11 @@
-"""Timing helpers shared by the benchmarks: medians of repeated runs, ratios, one-line reports."""
+"""Timing helpers shared by the benchmarks: medians of repeated runs, ratios, one-line reports.
+
+:func:`median_time` measures CPU time (:func:`time.process_time`: this process, all its threads),
+not wall time, as the developers' guide asks: these machines are shared, and a wall clock would
+count the other jobs' time too. A figure that is a wall time by design (work spread over forked
+worker processes, whose CPU time :func:`time.process_time` does not see) uses
+:func:`median_wall_time`, and its benchmark says so where it prints it.
+"""
 
 from __future__ import annotations
 
@@ -8,7 +15,7 @@ import time
 from collections.abc import Callable
 from typing import TypeVar
 
-__all__ = ["QUICK", "median_time", "report", "sized"]
+__all__ = ["QUICK", "median_time", "median_wall_time", "report", "sized"]
 
 T = TypeVar("T")
 
@@ -23,17 +30,36 @@ def sized(full: T, quick: T) -> T:
     return quick if QUICK else full
 
 
-def median_time(func: Callable[[], object], *, repeat: int = 5, number: int = 1) -> float:
-    """Return the median over ``repeat`` trials of the time of ``number`` calls, per call, in seconds."""
+def _median(clock: Callable[[], float], func: Callable[[], object], repeat: int,
+            number: int) -> float:
     if QUICK:
         repeat = number = 1
     times = []
     for _ in range(repeat):
-        start = time.perf_counter()
+        start = clock()
         for _ in range(number):
             func()
-        times.append((time.perf_counter() - start) / number)
+        times.append((clock() - start) / number)
     return statistics.median(times)
+
+
+def median_time(func: Callable[[], object], *, repeat: int = 5, number: int = 1) -> float:
+    """The median over ``repeat`` trials of the CPU time of ``number`` calls, per call, in seconds.
+
+    CPU time of this process (:func:`time.process_time`, every thread included), so other jobs on
+    a shared machine do not inflate it; the time of child processes is not counted (see
+    :func:`median_wall_time`).
+    """
+    return _median(time.process_time, func, repeat, number)
+
+
+def median_wall_time(func: Callable[[], object], *, repeat: int = 5, number: int = 1) -> float:
+    """:func:`median_time` on the wall clock (:func:`time.perf_counter`), for work in worker processes.
+
+    Only for figures that are wall times by design (a pool of forked workers against one
+    process); the benchmark must print them as wall times.
+    """
+    return _median(time.perf_counter, func, repeat, number)
 
 
 def report(label: str, ours: float, baseline: float | None, *, unit: str, higher_is_better: bool,

@@ -27,7 +27,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _timing import QUICK, median_time, report, sized
 
 from planning import GridMap, optimal_path, sample_paths
-from planning.lattice.sampler import _cached_frame
 
 N, BATCH, PLAIN = sized((50, 100_000, 2_000), (50, 200, 10))
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
@@ -129,10 +128,17 @@ def main() -> None:
 
 def report_optimal(title: str, grid: GridMap, label: str, *, goal_ms: float,
                    path_class: str = "diagonal") -> None:
-    """Cold (the map's tables built in the call) and warm (cached tables) timings."""
+    """Cold (the map's tables built in the call) and warm (cached tables) timings.
+
+    A cold call gets a map it has not seen: an equal copy under a new name (frames are cached
+    per map value, the name included), built before the clock starts.
+    """
+    fresh = iter([GridMap.from_array(grid.blocked, start=grid.start, goal=grid.goal,
+                                     name=f"{grid.name or 'map'} (cold copy {k})")
+                  for k in range(5)])
+
     def cold() -> None:
-        _cached_frame.cache_clear()
-        optimal_path(grid, path_class=path_class)
+        optimal_path(next(fresh), path_class=path_class)
 
     cold_ms = median_time(cold, repeat=5) * 1e3
     optimal_path(grid, path_class=path_class)

@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _timing import QUICK, median_time
+from _timing import QUICK, median_wall_time
 
 from planning import ENCODINGS
 from planning.cli import main as cli_main
@@ -38,12 +38,13 @@ def report_times() -> None:
             write_report(result, tmp, progress=False, workers=1)
         return
     with tempfile.TemporaryDirectory() as tmp:
-        two = median_time(lambda: write_report(result, tmp, progress=False, workers=2),
-                          repeat=3)
-        one = median_time(lambda: write_report(result, tmp, progress=False, workers=1),
-                          repeat=3)
-    print(f"full study report (8 figures + report.md): {two:.2f} s with 2 workers, "
-          f"{one:.2f} s in one process ({one / two:.2f}x; goal <= 5 s)")
+        # wall times: the two workers are forked processes, whose CPU time process_time misses
+        two = median_wall_time(lambda: write_report(result, tmp, progress=False, workers=2),
+                               repeat=3)
+        one = median_wall_time(lambda: write_report(result, tmp, progress=False, workers=1),
+                               repeat=3)
+    print(f"full study report (8 figures + report.md): {two:.2f} s wall with 2 workers, "
+          f"{one:.2f} s wall in one process ({one / two:.2f}x; goal <= 5 s)")
 
 
 def command_time() -> None:

@@ -1,4 +1,4 @@
-"""Every exception of :mod:`planning`, at the bottom of the package (it imports nothing).
+"""Every exception of :mod:`planning`, at the bottom of the package (it imports only :mod:`catalan.errors`).
 
 Bad input is a :class:`ValueError` subclass per concern: a bad map (:class:`MapError`, a
 malformed file :class:`MapFormatError`, a scenario that does not fit its map
@@ -6,11 +6,14 @@ malformed file :class:`MapFormatError`, a scenario that does not fit its map
 query option (:class:`PathOptionError`), a bad optimizer method, option or bounds
 (:class:`OptimizerError` and its subclasses), a bad study configuration or store
 (:class:`StudyError` and its subclasses). Misuse of the ask/tell protocol is an
-:class:`AskTellError`. The old import paths ``planning.optimizers.errors`` and
+:class:`AskTellError`. A limit (:class:`MapTooLarge`) is also a :class:`catalan.TooLarge`, the
+one root of the limits of both packages (a :class:`ValueError` and a :class:`MemoryError`). The old import paths ``planning.optimizers.errors`` and
 ``planning.study.errors`` still give them, with a :class:`DeprecationWarning`, until 0.3.0.
 """
 
 from __future__ import annotations
+
+from catalan.errors import TooLarge
 
 __all__ = [
     "AskTellError",
@@ -84,8 +87,25 @@ class MapFormatError(MapError):
     """
 
 
-class MapTooLarge(MapError):
-    """An image map with more pixels than :data:`planning.maps.files.MAX_IMAGE_PIXELS`, refused from its header."""
+class MapTooLarge(MapError, TooLarge):
+    """A map too large for the work asked, refused before the work starts.
+
+    An image map with more pixels than :data:`planning.maps.files.MAX_IMAGE_PIXELS` (refused
+    from its header), or more free cells than :func:`~planning.search.backbone.centre_optimum`
+    compares. A :class:`MapError` and a :class:`catalan.TooLarge` (so a :class:`ValueError` and a
+    :class:`MemoryError`): ``except catalan.TooLarge`` catches the limits of both packages.
+
+    Examples
+    --------
+    >>> import catalan
+    >>> from planning.search.backbone import centre_optimum
+    >>> from planning import GridMap
+    >>> try:
+    ...     centre_optimum(GridMap.from_text("....\\n...."), max_cells=4)
+    ... except catalan.TooLarge as exc:
+    ...     print(type(exc).__name__, isinstance(exc, MemoryError), isinstance(exc, PlanningError))
+    MapTooLarge True True
+    """
 
 
 class MapTypeError(MapError, TypeError):
