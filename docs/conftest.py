@@ -7,8 +7,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-# The family module of the "Extending" tutorial: imported by the page (which registers it, then
-# removes it), never collected on its own (importing it twice would register the family twice).
+# The plug-in modules of the "Extending" tutorial (a family, an optimizer, a collision model, an
+# encoding): imported by the page (which registers them, then removes them), never collected on
+# their own (importing one twice would register it twice).
 sys.path.insert(0, str(Path(__file__).resolve().parent / "tutorials"))
 collect_ignore = ["conf.py", "tutorials/height_sequence.py", "tutorials/strict_collision.py",
-                  "tutorials/halves_encoding.py"]
+                  "tutorials/halves_encoding.py", "tutorials/local_search.py"]

@@ -155,3 +155,7 @@ __all__ = [
     "unregister_encoding",
     "unregister_optimizer",
 ]
+
+# the plug-ins that installed distributions declare (entry-point group "planning.optimizers")
+# load on first listing or on a missed name, once the package is whole
+OPTIMIZERS.enable_entry_points()

@@ -25,7 +25,7 @@ from planning.errors import (
     ProposalError,
     UnknownMethod,
 )
-from planning.optimizers._base import Optimizer, run_lockstep, spawn_generators
+from planning.optimizers._base import LEGACY_HOOKS, Optimizer, run_lockstep, spawn_generators
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds, repair
 from planning.optimizers._minimize import minimize, minimize_many
 from planning.optimizers._registry import (
@@ -53,6 +53,7 @@ __all__ = [
     "BASELINES",
     "BOUND_HANDLING",
     "DPS",
+    "LEGACY_HOOKS",
     "OPTIMIZERS",
     "PRESETS",
     "PSO",

@@ -5,15 +5,24 @@ random numbers run by run, each run from its own :class:`numpy.random.Generator`
 order and amount. One :meth:`Optimizer.ask` therefore builds the candidates of all runs at once,
 and a batch of ``R`` runs reproduces, bit for bit, ``R`` separate runs with the same seeds.
 
-A subclass implements four hooks:
+A subclass implements four hooks (public methods, overridden by the subclass):
 
-- ``_initial_positions() -> (R, S, D)``: the initial population (uniform in the box by default);
-- ``_init_state(x, f)``: store the evaluated initial population;
-- ``_propose(idx) -> (R, n, D)``: the candidates of the targets ``idx`` (all of them in a
+- ``init_state(x, f)``: store the evaluated initial population;
+- ``propose(idx) -> (R, n, D)``: the candidates of the targets ``idx`` (all of them in a
   synchronous generation, one at a time otherwise), built from the current state;
-- ``_accept(idx, x, f)``: the selection after their evaluation;
+- ``accept(idx, x, f)``: the selection after their evaluation;
+- ``memory() -> ((R, S, D), (R, S))``: the current points and values;
 
-and optionally ``_end_generation()`` (bookkeeping once per generation) and ``_memory()``.
+and optionally ``initial_positions() -> (R, S, D)`` (uniform in the box by default),
+``configure()`` (check the options, derive constants) and ``end_generation()`` (bookkeeping
+once per generation). It reads the box through :attr:`Optimizer.low`, :attr:`Optimizer.high`,
+:attr:`Optimizer.width` and :attr:`Optimizer.bounds`, and draws its random numbers with
+:meth:`Optimizer.random`, :meth:`Optimizer.normal` and :meth:`Optimizer.integers`.
+
+The underscore names of planning 0.1 (``_propose``, ``_init_state``, ``_accept``, ``_memory``,
+``_initial_positions``, ``_configure``, ``_end_generation``, ``_random``, ``_normal``,
+``_integers``: :data:`LEGACY_HOOKS`) still work until 0.3.0, with a :class:`DeprecationWarning`:
+a subclass that defines one warns when it is defined, a call of one warns when it is made.
 
 The ask/evaluate/tell loop is written once, in :func:`run_lockstep` (several optimizers
 advanced together, as the study does) and :meth:`Optimizer.optimize` (one optimizer, what
@@ -23,6 +32,7 @@ advanced together, as the study does) and :meth:`Optimizer.optimize` (one optimi
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any, ClassVar
@@ -44,7 +54,7 @@ from planning.optimizers._result import OptimizeResult
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
-__all__ = ["Optimizer", "run_lockstep", "spawn_generators"]
+__all__ = ["LEGACY_HOOKS", "Optimizer", "run_lockstep", "spawn_generators"]
 
 ACCEPTANCE = ("<=", "<")
 
@@ -169,7 +179,7 @@ class Optimizer:
         self._converged = False
         self._halted: dict[str, Any] = {}
         self._options = self._resolve_options(preset, options)
-        self._configure()
+        self.configure()
         self._pending: tuple[np.ndarray, np.ndarray] | None = None
         self._started = False
         self._cursor = 0
@@ -266,15 +276,46 @@ class Optimizer:
             raise InvalidOption(msg)
         return float(value)
 
-    def _configure(self) -> None:
-        """Validate the option values and derive constants (subclasses extend)."""
+    def configure(self) -> None:
+        """Hook: validate the option values and derive constants (subclasses extend).
+
+        Called once by the constructor, after the options are merged (:attr:`options`); read
+        them with :meth:`option_number`, :meth:`option_flag` and :meth:`option_choice`.
+        """
 
     @property
     def options(self) -> Mapping[str, Any]:
         """The options in force (defaults, preset and explicit values merged), read-only."""
         return MappingProxyType(self._options)
 
-    # -- shape and counters --------------------------------------------------------------------
+    def option_number(self, key: str, low: float = -np.inf, high: float = np.inf, *,
+                      open_low: bool = False, allow_inf: bool = False) -> float:
+        """The option ``key`` as a float in ``[low, high]`` (``(low, high]`` with ``open_low``).
+
+        Raises
+        ------
+        InvalidOption
+            For a value that is not a real number in the range (``inf`` only with
+            ``allow_inf``), naming the option and the range.
+
+        Examples
+        --------
+        >>> from planning.optimizers import DERand
+        >>> DERand([(0, 1)], F=0.7).option_number("F", 0.0, 2.0)
+        0.7
+        """
+        return self._number(self._options, key, low, high, open_low=open_low,
+                            allow_inf=allow_inf)
+
+    def option_flag(self, key: str) -> bool:
+        """The option ``key``, which must be True or False (else :class:`InvalidOption`)."""
+        return self._flag(self._options, key)
+
+    def option_choice(self, key: str, choices: tuple[str, ...]) -> str:
+        """The option ``key``, which must be one of ``choices`` (else :class:`InvalidOption`)."""
+        return self._choice(self._options, key, choices)
+
+    # -- shape, box and counters ---------------------------------------------------------------
     @property
     def popsize(self) -> int:
         """The population size ``S``."""
@@ -291,6 +332,34 @@ class Optimizer:
         return self._runs if self._batched else None
 
     @property
+    def low(self) -> np.ndarray:
+        """The lower bounds of the box, shape ``(D,)`` (read-only)."""
+        return _read_only(self._low)
+
+    @property
+    def high(self) -> np.ndarray:
+        """The upper bounds of the box, shape ``(D,)`` (read-only)."""
+        return _read_only(self._high)
+
+    @property
+    def width(self) -> np.ndarray:
+        """``high - low``, shape ``(D,)`` (read-only).
+
+        Examples
+        --------
+        >>> from planning.optimizers import PSO
+        >>> opt = PSO([(0, 1), (-2, 2)])
+        >>> opt.low.tolist(), opt.width.tolist(), opt.bounds.tolist()
+        ([0.0, -2.0], [1.0, 4.0], [[0.0, 1.0], [-2.0, 2.0]])
+        """
+        return _read_only(self._width)
+
+    @property
+    def bounds(self) -> np.ndarray:
+        """The box as ``(low, high)`` per dimension, shape ``(D, 2)`` (a copy)."""
+        return np.column_stack((self._low, self._high))
+
+    @property
     def nfev(self) -> int:
         """Evaluations told so far (per run)."""
         return self._nfev
@@ -301,41 +370,83 @@ class Optimizer:
         return self._nit
 
     # -- random numbers: one generator per run, fixed amounts --------------------------------
-    def _random(self, *shape: int) -> np.ndarray:
+    def random(self, *shape: int) -> np.ndarray:
+        """Uniforms in [0, 1) of shape ``(R, *shape)``, row ``r`` from run ``r``'s generator.
+
+        Every random number of an optimizer comes from :meth:`random`, :meth:`normal` and
+        :meth:`integers`: that is what makes ``R`` runs in lock step equal ``R`` separate
+        runs, bit for bit.
+
+        Examples
+        --------
+        >>> from planning.optimizers import PSO
+        >>> PSO([(0, 1)], rng=0, runs=3).random(4).shape
+        (3, 4)
+        """
         out = np.empty((self._runs, *shape))
         for gen, row in zip(self._rngs, out):
             gen.random(out=row)
         return out
 
-    def _normal(self, *shape: int) -> np.ndarray:
+    def normal(self, *shape: int) -> np.ndarray:
+        """Standard normal numbers of shape ``(R, *shape)``, one generator per run (:meth:`random`)."""
         out = np.empty((self._runs, *shape))
         for gen, row in zip(self._rngs, out):
             gen.standard_normal(out=row)
         return out
 
-    def _integers(self, high: int, *shape: int) -> np.ndarray:
+    def integers(self, high: int, *shape: int) -> np.ndarray:
+        """Integers in ``[0, high)`` of shape ``(R, *shape)``, one generator per run (:meth:`random`)."""
         return np.stack([gen.integers(high, size=shape) for gen in self._rngs])
 
     # -- hooks -----------------------------------------------------------------------------------
-    def _initial_positions(self) -> np.ndarray:
+    def initial_positions(self) -> np.ndarray:
+        """Hook: the initial population, shape ``(R, S, D)`` (default: uniform in the box)."""
         # ``minimum``: ``low + u * width`` may round above ``high`` for u just below 1
-        return np.minimum(self._low + self._random(self._popsize, self._dim) * self._width,
+        return np.minimum(self._low + self.random(self._popsize, self._dim) * self._width,
                           self._high)
 
-    def _init_state(self, x: np.ndarray, f: np.ndarray) -> None:
+    def init_state(self, x: np.ndarray, f: np.ndarray) -> None:
+        """Hook: store the evaluated initial population ``x`` ``(R, S, D)``, values ``f`` ``(R, S)``."""
         raise NotImplementedError
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
+    def propose(self, idx: np.ndarray) -> np.ndarray:
+        """Hook: the candidates of the targets ``idx``, shape ``(R, len(idx), D)``.
+
+        All targets in a synchronous generation, one at a time otherwise. The driver checks
+        the points (:class:`~planning.errors.ProposalError` for a point outside the box).
+        """
         raise NotImplementedError
 
-    def _accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
+    def accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
+        """Hook: the selection once the candidates ``x`` of the targets ``idx`` are evaluated (``f``)."""
         raise NotImplementedError
 
-    def _end_generation(self) -> None:
-        """Bookkeeping after each complete generation (default: nothing)."""
+    def end_generation(self) -> None:
+        """Hook: bookkeeping after each complete generation (default: nothing)."""
 
-    def _memory(self) -> tuple[np.ndarray, np.ndarray]:
+    def memory(self) -> tuple[np.ndarray, np.ndarray]:
+        """Hook: the current ``(points, values)``, shapes ``(R, S, D)`` and ``(R, S)``."""
         raise NotImplementedError
+
+    # -- the underscore hooks of 0.1 (deprecated) ------------------------------------------------
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        """A subclass that still defines an underscore hook (``_propose``...) gets it bridged.
+
+        The hook is called under its public name, and the class definition gives a
+        :class:`DeprecationWarning` naming the new name (the underscore hooks are removed in
+        0.3.0).
+        """
+        super().__init_subclass__(**kwargs)
+        for old, new in LEGACY_HOOKS.items():
+            func = cls.__dict__.get(old)
+            if func is None or getattr(func, "_legacy_alias", False):
+                continue
+            warnings.warn(f"{cls.__qualname__}.{old} is deprecated: name the hook {new} (the "
+                          f"underscore hooks are removed in 0.3.0)", DeprecationWarning,
+                          stacklevel=2)
+            if new not in cls.__dict__:
+                setattr(cls, new, _bridge(old, func))
 
     # -- protocol --------------------------------------------------------------------------------
     def ask(self) -> np.ndarray:
@@ -368,7 +479,7 @@ class Optimizer:
                 msg = f"the budget of {self._budget} evaluations is used up"
                 raise AskTellError(msg)
         if not self._started:
-            self._initial = self._checked_points(self._initial_positions(),
+            self._initial = self._checked_points(self.initial_positions(),
                                                  (self._runs, self._popsize, self._dim))
             if self._x0 is not None:
                 self._initial[:, 0] = self._x0
@@ -376,7 +487,7 @@ class Optimizer:
             x = self._initial[:, :size]
         else:
             idx = np.arange(size) if self._options["synchronous"] else np.array([self._cursor])
-            x = self._checked_points(self._propose(idx), (self._runs, idx.size, self._dim))
+            x = self._checked_points(self.propose(idx), (self._runs, idx.size, self._dim))
         self._pending = (idx, x)
         return x.copy() if self._batched else x[0].copy()
 
@@ -462,27 +573,27 @@ class Optimizer:
             full = np.full((self._runs, self._popsize), np.inf)
             full[:, : values.shape[1]] = values
             self._started = True
-            self._init_state(self._initial, full)
+            self.init_state(self._initial, full)
             del self._initial
             return
-        self._accept(idx, asked, values)
+        self.accept(idx, asked, values)
         if self._options["synchronous"]:
             self._nit += 1
-            self._end_generation()
+            self.end_generation()
             self._converged = self._test_tol()
         else:
             self._cursor += 1
             if self._cursor == self._popsize:
                 self._cursor = 0
                 self._nit += 1
-                self._end_generation()
+                self.end_generation()
                 self._converged = self._test_tol()
 
     def _test_tol(self) -> bool:
         """Whether every run's memory passes the ``tol`` test (False without ``tol``)."""
         if self._tol is None:
             return False
-        f = self._memory()[1]
+        f = self.memory()[1]
         if not np.isfinite(f).all():
             return False
         return bool((f.std(axis=1) <= self._tol * np.abs(f.mean(axis=1))).all())
@@ -602,12 +713,75 @@ class Optimizer:
         if not self._started:
             msg = "the initial population is not evaluated yet"
             raise AskTellError(msg)
-        x, f = self._memory()
+        x, f = self.memory()
         return (x.copy(), f.copy()) if self._batched else (x[0].copy(), f[0].copy())
 
     def __repr__(self) -> str:
         runs = f", runs={self._runs}" if self._batched else ""
         return f"{type(self).__name__}(dim={self._dim}, popsize={self._popsize}{runs})"
+
+
+#: The underscore hooks of planning 0.1 and their public names (the old names are removed in
+#: 0.3.0). A subclass defining an old name gets a :class:`DeprecationWarning` and still works;
+#: calling an old name (``self._random(3)``) warns and calls the new one.
+LEGACY_HOOKS: Mapping[str, str] = MappingProxyType({
+    "_initial_positions": "initial_positions", "_init_state": "init_state",
+    "_propose": "propose", "_accept": "accept", "_end_generation": "end_generation",
+    "_memory": "memory", "_configure": "configure", "_random": "random", "_normal": "normal",
+    "_integers": "integers",
+})
+
+
+def _read_only(arr: np.ndarray) -> np.ndarray:
+    view = arr.view()
+    view.flags.writeable = False
+    return view
+
+
+def _bridge(old: str, func: Callable[..., Any]) -> Callable[..., Any]:
+    """The public hook of a class that defines the underscore one: it calls ``func``."""
+    def hook(self: Optimizer, *args: Any) -> Any:
+        return func(self, *args)
+
+    hook._legacy_bridge = True  # type: ignore[attr-defined]
+    hook.__name__ = hook.__qualname__ = LEGACY_HOOKS[old]
+    hook.__doc__ = f"The deprecated ``{old}`` of this class, under its public name."
+    return hook
+
+
+def _public_after(obj: Optimizer, old: str, new: str) -> Callable[..., Any]:
+    """The public implementation a call of the old name ``old`` on ``obj`` reaches.
+
+    Past the last class of the MRO that defines ``old`` itself (the one whose ``super()``
+    call got here), skipping the bridges, so an old-style subclass of a built-in optimizer
+    that calls ``super()._propose(idx)`` reaches the built-in ``propose``.
+    """
+    mro = type(obj).__mro__
+    last = max((i for i, c in enumerate(mro)
+                if old in c.__dict__ and not getattr(c.__dict__[old], "_legacy_alias", False)),
+               default=-1)
+    for klass in mro[last + 1:]:
+        func = klass.__dict__.get(new)
+        if func is not None and not getattr(func, "_legacy_bridge", False):
+            return func.__get__(obj, type(obj))
+    msg = f"{type(obj).__name__} has no {new}"  # (Optimizer defines every hook)
+    raise AttributeError(msg)
+
+
+def _legacy_alias(old: str, new: str) -> Callable[..., Any]:
+    def alias(self: Optimizer, *args: Any) -> Any:
+        warnings.warn(f"Optimizer.{old} is deprecated: call {new} (the underscore names are "
+                      f"removed in 0.3.0)", DeprecationWarning, stacklevel=2)
+        return _public_after(self, old, new)(*args)
+
+    alias._legacy_alias = True  # type: ignore[attr-defined]
+    alias.__name__ = alias.__qualname__ = old
+    alias.__doc__ = f"Deprecated: :meth:`{new}` (removed in 0.3.0)."
+    return alias
+
+
+for _old, _new in LEGACY_HOOKS.items():
+    setattr(Optimizer, _old, _legacy_alias(_old, _new))
 
 
 def _status(stopped: Mapping[str, Any], nfev: int) -> tuple[int, str]:

@@ -30,7 +30,7 @@ class DEBase(Optimizer):
     )
     min_popsize = 4
 
-    def _configure(self) -> None:
+    def configure(self) -> None:
         opts = self._options
         if "F" in opts:
             self._F = self._number(opts, "F", 0.0, 2.0, open_low=True)
@@ -39,11 +39,11 @@ class DEBase(Optimizer):
         self._bound_rule = opts["bound_handling"]
         self._strict = opts["acceptance"] == "<"
 
-    def _init_state(self, x: np.ndarray, f: np.ndarray) -> None:
+    def init_state(self, x: np.ndarray, f: np.ndarray) -> None:
         self._pop = x.copy()
         self._fit = f.copy()
 
-    def _memory(self) -> tuple[np.ndarray, np.ndarray]:
+    def memory(self) -> tuple[np.ndarray, np.ndarray]:
         return self._pop, self._fit
 
     def _rows(self) -> np.ndarray:
@@ -56,16 +56,16 @@ class DEBase(Optimizer):
     def _crossover(self, target: np.ndarray, mutant: np.ndarray, cr: float | np.ndarray) -> np.ndarray:
         """Binomial crossover: mutant component where U < CR or at the forced index j_rand."""
         n = target.shape[1]
-        take = self._random(n, self._dim) < np.asarray(cr)[..., None]
-        jrand = self._integers(self._dim, n)
+        take = self.random(n, self._dim) < np.asarray(cr)[..., None]
+        jrand = self.integers(self._dim, n)
         np.put_along_axis(take, jrand[..., None], True, axis=-1)
         return np.where(take, mutant, target)
 
     def _repair(self, trial: np.ndarray, parent: np.ndarray) -> np.ndarray:
-        uniform = self._random(*trial.shape[1:]) if self._bound_rule == "resample" else None
+        uniform = self.random(*trial.shape[1:]) if self._bound_rule == "resample" else None
         return repair(trial, parent, self._low, self._high, self._bound_rule, uniform)[0]
 
-    def _accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> np.ndarray:
+    def accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> np.ndarray:
         old = self._fit[:, idx]
         ok = f < old if self._strict else f <= old
         self._pop[:, idx] = np.where(ok[..., None], x, self._pop[:, idx])

@@ -2,8 +2,18 @@
 
 The ten optimizers of the paper's study are registered here, in the paper's order; a new one is
 one module with an :class:`~planning.optimizers.Optimizer` subclass plus
-``@register_optimizer`` on it. Presets live on the classes (:attr:`Optimizer.presets`);
-:data:`PRESETS` is derived from the registry on every access.
+``@register_optimizer`` on it. :data:`OPTIMIZERS` is a :class:`catalan.plugins.Registry` with the
+entry-point group ``planning.optimizers``: an installed distribution that declares
+
+.. code-block:: toml
+
+   [project.entry-points."planning.optimizers"]
+   local = "local_search:LocalSearch"
+
+has its optimizer registered the first time the methods are listed (``catalan-plan methods``,
+the choices of ``--method``) or its name is asked for, with no import by the user. Presets live
+on the classes (:attr:`Optimizer.presets`); :data:`PRESETS` is derived from the registry on
+every access.
 """
 
 from __future__ import annotations
@@ -12,6 +22,7 @@ from collections.abc import Iterator, Mapping
 from types import MappingProxyType
 from typing import Any
 
+from catalan.plugins import Registry
 from planning.errors import InvalidOption, UnknownMethod
 from planning.optimizers._base import Optimizer
 from planning.optimizers.debest import DEBest
@@ -29,12 +40,20 @@ from planning.optimizers.umssade import UMSSaDE
 __all__ = ["BASELINES", "OPTIMIZERS", "PRESETS", "get_optimizer", "register_optimizer",
            "unregister_optimizer"]
 
-_OPTIMIZERS: dict[str, type[Optimizer]] = {}
+def _adopt(name: str, obj: object) -> None:
+    """Register the class an entry point of ``planning.optimizers`` loads (its name must agree)."""
+    if getattr(obj, "name", None) != name:
+        msg = (f"the entry point {name!r} names {obj!r}, whose optimizer name is "
+               f"{getattr(obj, 'name', None)!r}; the two must agree")
+        raise InvalidOption(msg)
+    register_optimizer(obj)  # type: ignore[arg-type]
 
-#: The registered optimizers by name (a live read-only view), the paper's ten first in the
-#: paper's order, then those added by :func:`register_optimizer`.
-OPTIMIZERS: Mapping[str, type[Optimizer]] = MappingProxyType(_OPTIMIZERS)
 
+#: The registered optimizers by name (a read-only :class:`catalan.plugins.Registry`), the
+#: paper's ten first in the paper's order, then those added by :func:`register_optimizer` and
+#: those that installed plug-ins declare in the entry-point group ``planning.optimizers``.
+OPTIMIZERS: Registry[type[Optimizer]] = Registry("method", unknown=UnknownMethod,
+                                                 group="planning.optimizers", adopt=_adopt)
 
 #: Baseline methods known by name to :func:`get_optimizer` (so to ``plan``, ``minimize`` and
 #: ``Study``) but not among :data:`OPTIMIZERS` (not in a default study): ``"random"``, uniform
@@ -50,7 +69,8 @@ def register_optimizer(cls: type[Optimizer]) -> type[Optimizer]:
 
     The class is then known by name to :func:`~planning.minimize`, :func:`~planning.plan`,
     :class:`~planning.Study` and the command line. Registering the same class twice is
-    harmless.
+    harmless. An installed distribution declares its optimizers in the entry-point group
+    ``planning.optimizers`` instead (module docstring).
 
     Raises
     ------
@@ -66,16 +86,16 @@ def register_optimizer(cls: type[Optimizer]) -> type[Optimizer]:
     ... class Grid(Optimizer):
     ...     '''Evaluate a fixed grid of points, then the same points again.'''
     ...     name = "grid-demo"
-    ...     def _initial_positions(self):
+    ...     def initial_positions(self):
     ...         t = np.linspace(0, 1, self.popsize)[None, :, None]
     ...         return self._low + t * self._width
-    ...     def _init_state(self, x, f):
+    ...     def init_state(self, x, f):
     ...         self._x = x
-    ...     def _propose(self, idx):
+    ...     def propose(self, idx):
     ...         return self._x[:, idx]
-    ...     def _accept(self, idx, x, f):
+    ...     def accept(self, idx, x, f):
     ...         pass
-    ...     def _memory(self):
+    ...     def memory(self):
     ...         return self._x, self._x[..., 0]
     >>> minimize(lambda x: float((x[0] - 0.3) ** 2), [(0, 1)], method="grid-demo",
     ...          budget=20, popsize=11).x
@@ -91,11 +111,11 @@ def register_optimizer(cls: type[Optimizer]) -> type[Optimizer]:
     if name in BASELINES and BASELINES[name] is not cls:
         msg = f"the method name {name!r} is taken by the baseline {BASELINES[name].__name__}"
         raise InvalidOption(msg)
-    if _OPTIMIZERS.get(name, cls) is not cls:
-        msg = f"the method name {name!r} is already registered for {_OPTIMIZERS[name].__name__}"
+    other = OPTIMIZERS.entries.get(name, cls)
+    if other is not cls:
+        msg = f"the method name {name!r} is already registered for {other.__name__}"
         raise InvalidOption(msg)
-    _OPTIMIZERS[name] = cls
-    return cls
+    return OPTIMIZERS.register(name, cls)
 
 
 def unregister_optimizer(method: str | type[Optimizer]) -> type[Optimizer]:
@@ -111,13 +131,13 @@ def unregister_optimizer(method: str | type[Optimizer]) -> type[Optimizer]:
         For a built-in optimizer.
     """
     cls = get_optimizer(method)
-    if cls.name not in _OPTIMIZERS or _OPTIMIZERS[cls.name] is not cls:
+    if OPTIMIZERS.entries.get(cls.name) is not cls:
         msg = f"{cls.__name__} is not registered"
         raise UnknownMethod(msg)
-    if cls.name in _BUILTIN:
+    if OPTIMIZERS.is_builtin(cls.name):
         msg = f"{cls.name!r} is a built-in optimizer and cannot be unregistered"
         raise InvalidOption(msg)
-    return _OPTIMIZERS.pop(cls.name)
+    return OPTIMIZERS.unregister(cls.name)
 
 
 def get_optimizer(method: str | type[Optimizer]) -> type[Optimizer]:
@@ -134,18 +154,14 @@ def get_optimizer(method: str | type[Optimizer]) -> type[Optimizer]:
     'RBDE'
     """
     if isinstance(method, type) and issubclass(method, Optimizer):
-        if method._propose is Optimizer._propose:
-            msg = (f"{method.__name__} is an abstract optimizer (it does not implement _propose); "
+        if method.propose is Optimizer.propose:
+            msg = (f"{method.__name__} is an abstract optimizer (it does not implement propose); "
                    f"choose one of {', '.join(sorted(OPTIMIZERS))} or a subclass that does")
             raise UnknownMethod(msg)
         return method
-    try:
-        return _OPTIMIZERS[method]
-    except (KeyError, TypeError):
-        if isinstance(method, str) and method in BASELINES:
-            return BASELINES[method]
-        msg = f"unknown method {method!r}; choose one of {', '.join(sorted(_OPTIMIZERS))}"
-        raise UnknownMethod(msg) from None
+    if isinstance(method, str) and method not in OPTIMIZERS and method in BASELINES:
+        return BASELINES[method]
+    return OPTIMIZERS.lookup(method)
 
 
 class _Presets(Mapping[str, Mapping[str, Mapping[str, Any]]]):
@@ -157,13 +173,13 @@ class _Presets(Mapping[str, Mapping[str, Mapping[str, Any]]]):
 
     def _names(self) -> list[str]:
         seen: dict[str, None] = {}
-        for cls in _OPTIMIZERS.values():
+        for cls in OPTIMIZERS.values():
             seen.update(dict.fromkeys(cls.presets))
         return list(seen)
 
     def __getitem__(self, preset: str) -> Mapping[str, Mapping[str, Any]]:
         table = {name: MappingProxyType(dict(cls.presets[preset]))
-                 for name, cls in _OPTIMIZERS.items() if preset in cls.presets}
+                 for name, cls in OPTIMIZERS.items() if preset in cls.presets}
         if not table:
             raise KeyError(preset)
         return MappingProxyType(table)
@@ -184,4 +200,4 @@ PRESETS: Mapping[str, Mapping[str, Mapping[str, Any]]] = _Presets()
 
 for _cls in (PSO, PSOSP, DPS, PSOFER, DEBest, DERand, DESim, SaDE, UMSSaDE, RBDE):
     register_optimizer(_cls)
-_BUILTIN = frozenset(_OPTIMIZERS)
+OPTIMIZERS.freeze_builtins()

@@ -34,7 +34,7 @@ class SwarmBase(Optimizer):
         {"vmax": 1.0, "bound_handling": "clip", "bound_velocity": "zero", "acceptance": "<"}
     )
 
-    def _configure(self) -> None:
+    def configure(self) -> None:
         opts = self._options
         if opts["vmax"] is None:
             self._vmax = None
@@ -46,21 +46,21 @@ class SwarmBase(Optimizer):
 
     def _initial_velocities(self) -> np.ndarray:
         span = self._width if self._vmax is None else self._vmax
-        return (2 * self._random(self._popsize, self._dim) - 1) * span
+        return (2 * self.random(self._popsize, self._dim) - 1) * span
 
-    def _initial_positions(self) -> np.ndarray:
-        x = super()._initial_positions()
+    def initial_positions(self) -> np.ndarray:
+        x = super().initial_positions()
         self._v0 = self._initial_velocities()
         return x
 
-    def _init_state(self, x: np.ndarray, f: np.ndarray) -> None:
+    def init_state(self, x: np.ndarray, f: np.ndarray) -> None:
         self._x = x.copy()
         self._v = self._v0
         del self._v0
         self._p = x.copy()
         self._pf = f.copy()
 
-    def _memory(self) -> tuple[np.ndarray, np.ndarray]:
+    def memory(self) -> tuple[np.ndarray, np.ndarray]:
         return self._p, self._pf
 
     def _rows(self) -> np.ndarray:
@@ -76,7 +76,7 @@ class SwarmBase(Optimizer):
             velocity = np.clip(velocity, -self._vmax, self._vmax)
         old = self._x[:, idx]
         moved = old + velocity
-        uniform = self._random(*moved.shape[1:]) if self._bound_rule == "resample" else None
+        uniform = self.random(*moved.shape[1:]) if self._bound_rule == "resample" else None
         x, outside = repair(moved, old, self._low, self._high, self._bound_rule, uniform)
         if self._options["bound_velocity"] == "zero":
             velocity = np.where(outside, 0.0, velocity)
@@ -84,7 +84,7 @@ class SwarmBase(Optimizer):
         self._v[:, idx] = velocity
         return x
 
-    def _accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
+    def accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
         old = self._pf[:, idx]
         better = f < old if self._strict else f <= old
         self._p[:, idx] = np.where(better[..., None], x, self._p[:, idx])
@@ -101,8 +101,8 @@ class ConstrictedSwarm(SwarmBase):
 
     defaults = MappingProxyType({"chi": 0.7298, "phi1": 2.05, "phi2": 2.05, **SwarmBase.defaults})
 
-    def _configure(self) -> None:
-        super()._configure()
+    def configure(self) -> None:
+        super().configure()
         opts = self._options
         self._chi = self._number(opts, "chi", 0.0, 1.0, open_low=True)
         self._phi1 = self._number(opts, "phi1", 0.0, 10.0)
@@ -110,8 +110,8 @@ class ConstrictedSwarm(SwarmBase):
 
     def _constricted_velocity(self, idx: np.ndarray, lbest: np.ndarray) -> np.ndarray:
         n = len(idx)
-        r1 = self._random(n, self._dim)
-        r2 = self._random(n, self._dim)
+        r1 = self.random(n, self._dim)
+        r2 = self.random(n, self._dim)
         x = self._x[:, idx]
         return self._chi * (
             self._v[:, idx]

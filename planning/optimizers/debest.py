@@ -49,8 +49,8 @@ class DEBest(DEBase):
     #: F = 0.7; RBDE beta = 2).
     presets = MappingProxyType({"paper": MappingProxyType({"F": 0.7, "CR": 0.5})})
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
-        r = distinct_indices(self._random(len(idx), self._popsize), idx, 2)
+    def propose(self, idx: np.ndarray) -> np.ndarray:
+        r = distinct_indices(self.random(len(idx), self._popsize), idx, 2)
         best = self._pop[np.arange(self._runs), np.argmin(self._fit, axis=1)][:, None]
         mutant = best + self._F * (self._members(r[..., 0]) - self._members(r[..., 1]))
         target = self._pop[:, idx]

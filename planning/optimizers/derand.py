@@ -49,8 +49,8 @@ class DERand(DEBase):
     #: F = 0.7; RBDE beta = 2).
     presets = MappingProxyType({"paper": MappingProxyType({"F": 0.7, "CR": 0.5})})
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
-        r = distinct_indices(self._random(len(idx), self._popsize), idx, 3)
+    def propose(self, idx: np.ndarray) -> np.ndarray:
+        r = distinct_indices(self.random(len(idx), self._popsize), idx, 3)
         mutant = self._members(r[..., 0]) + self._F * (
             self._members(r[..., 1]) - self._members(r[..., 2])
         )

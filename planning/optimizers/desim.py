@@ -79,9 +79,9 @@ class DESim(DEBase):
     #: F = 0.7; RBDE beta = 2).
     presets = MappingProxyType({"paper": MappingProxyType({"F": 0.7, "CR": 0.5})})
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
+    def propose(self, idx: np.ndarray) -> np.ndarray:
         weights = proximity_weights(self._pop, idx)
-        r = weighted_distinct(weights, self._random(len(idx), 3))
+        r = weighted_distinct(weights, self.random(len(idx), 3))
         mutant = self._members(r[..., 0]) + self._F * (
             self._members(r[..., 1]) - self._members(r[..., 2])
         )

@@ -48,17 +48,17 @@ class DPS(SwarmBase):
     min_popsize = 3
     defaults = MappingProxyType({"omega": 0.7, "c1": 2.05, "F": 0.7, **SwarmBase.defaults})
 
-    def _configure(self) -> None:
-        super()._configure()
+    def configure(self) -> None:
+        super().configure()
         opts = self._options
         self._omega = self._number(opts, "omega", -1.0, 2.0)
         self._c1 = self._number(opts, "c1", 0.0, 10.0)
         self._F = self._number(opts, "F", 0.0, 2.0, open_low=True)
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
+    def propose(self, idx: np.ndarray) -> np.ndarray:
         n = len(idx)
-        r = self._random(n, self._dim)
-        pick = distinct_indices(self._random(n, self._popsize), idx, 2)
+        r = self.random(n, self._dim)
+        pick = distinct_indices(self.random(n, self._popsize), idx, 2)
         rows = self._rows()
         x = self._x[:, idx]
         velocity = (

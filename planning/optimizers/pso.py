@@ -69,8 +69,8 @@ class PSO(SwarmBase):
          **SwarmBase.defaults}
     )
 
-    def _configure(self) -> None:
-        super()._configure()
+    def configure(self) -> None:
+        super().configure()
         opts = self._options
         omega = self._number(opts, "omega", -1.0, 2.0)
         c1 = self._number(opts, "c1", 0.0, 10.0)
@@ -79,11 +79,11 @@ class PSO(SwarmBase):
             omega, c1, c2 = CHI, CHI * PHI, CHI * PHI
         self._coef = (omega, c1, c2)
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
+    def propose(self, idx: np.ndarray) -> np.ndarray:
         omega, c1, c2 = self._coef
         n = len(idx)
-        r1 = self._random(n, self._dim)
-        r2 = self._random(n, self._dim)
+        r1 = self.random(n, self._dim)
+        r2 = self.random(n, self._dim)
         x = self._x[:, idx]
         velocity = (
             omega * self._v[:, idx]

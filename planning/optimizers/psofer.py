@@ -85,6 +85,6 @@ class PSOFER(ConstrictedSwarm):
     presets = MappingProxyType({"paper": MappingProxyType({"phi1": 2.05, "phi2": 2.05})})
     defaults = MappingProxyType({**ConstrictedSwarm.defaults, "vmax": 0.5})
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
+    def propose(self, idx: np.ndarray) -> np.ndarray:
         lbest = self._p[self._rows(), fer_neighbours(self._p, self._pf, idx)]
         return self._move(idx, self._constricted_velocity(idx, lbest))

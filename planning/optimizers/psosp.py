@@ -117,8 +117,8 @@ class PSOSP(ConstrictedSwarm):
         {"radius": 0.1, "pmax": None, **ConstrictedSwarm.defaults}
     )
 
-    def _configure(self) -> None:
-        super()._configure()
+    def configure(self) -> None:
+        super().configure()
         opts = self._options
         fraction = self._number(opts, "radius", 0.0, np.inf, open_low=True, allow_inf=True)
         self._radius = fraction * float(np.sqrt(np.sum(self._width**2)))
@@ -128,14 +128,14 @@ class PSOSP(ConstrictedSwarm):
             self._pmax = min(check_count("pmax", opts["pmax"], 1, InvalidOption), self._popsize)
         self._reset: np.ndarray | None = None
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
+    def propose(self, idx: np.ndarray) -> np.ndarray:
         seed, rank = species_seeds(self._p, self._pf, self._radius)
         rows = self._rows()
         lbest = self._p[rows, seed[:, idx]]
         x = self._move(idx, self._constricted_velocity(idx, lbest))
         if self._pmax < self._popsize:
-            fresh = self._low + self._random(len(idx), self._dim) * self._width
-            fresh_v = (2 * self._random(len(idx), self._dim) - 1) * (
+            fresh = self._low + self.random(len(idx), self._dim) * self._width
+            fresh_v = (2 * self.random(len(idx), self._dim) - 1) * (
                 self._width if self._vmax is None else self._vmax
             )
             reset = rank[:, idx] >= self._pmax
@@ -145,12 +145,12 @@ class PSOSP(ConstrictedSwarm):
             self._reset = reset
         return x
 
-    def _accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
+    def accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
         if self._reset is None:
-            super()._accept(idx, x, f)
+            super().accept(idx, x, f)
             return
         reset = self._reset
-        super()._accept(idx, x, f)
+        super().accept(idx, x, f)
         self._p[:, idx] = np.where(reset[..., None], x, self._p[:, idx])
         self._pf[:, idx] = np.where(reset, f, self._pf[:, idx])
         self._reset = None

@@ -30,16 +30,16 @@ class RandomSearch(Optimizer):
 
     name = "random"
 
-    def _init_state(self, x: np.ndarray, f: np.ndarray) -> None:
+    def init_state(self, x: np.ndarray, f: np.ndarray) -> None:
         self._x, self._f = x, f
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
-        return self._low + self._random(len(idx), self._dim) * self._width
+    def propose(self, idx: np.ndarray) -> np.ndarray:
+        return self._low + self.random(len(idx), self._dim) * self._width
 
-    def _accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
+    def accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
         self._x, self._f = x, f
 
-    def _memory(self) -> tuple[np.ndarray, np.ndarray]:
+    def memory(self) -> tuple[np.ndarray, np.ndarray]:
         return self._x, self._f
 
 
@@ -59,9 +59,9 @@ class UniformFeasible(Optimizer):
     #: Marks a method whose runs sample paths directly instead of searching a box.
     samples_paths = True
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
+    def propose(self, idx: np.ndarray) -> np.ndarray:
         msg = "'uniform' is a study baseline that samples paths; it has no points to ask"
         raise NotImplementedError(msg)
 
-    def _initial_positions(self) -> np.ndarray:
-        return self._propose(np.arange(0))
+    def initial_positions(self) -> np.ndarray:
+        return self.propose(np.arange(0))

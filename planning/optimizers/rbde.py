@@ -92,8 +92,8 @@ class RBDE(DEBase):
     presets = MappingProxyType({"paper": MappingProxyType({"F": 0.7, "CR": 0.5, "beta": 2.0})})
     defaults = MappingProxyType({"beta": 2.0, "ranked": "all", **DEBase.defaults})
 
-    def _configure(self) -> None:
-        super()._configure()
+    def configure(self) -> None:
+        super().configure()
         beta = self._number(self._options, "beta", 1.0, 2.0)
         self._choice(self._options, "ranked", RANKED)
         self._probs = rank_probabilities(self._popsize, beta)
@@ -106,7 +106,7 @@ class RBDE(DEBase):
         np.put_along_axis(rank, order, np.arange(self._popsize)[None], axis=1)
         weights = np.repeat(self._probs[rank][:, None, :], n, axis=1)
         weights[:, np.arange(n), idx] = 0.0
-        u = self._random(n, 3)
+        u = self.random(n, 3)
         if self._options["ranked"] == "all":
             return weighted_distinct(weights, u)
         first = weighted_distinct(weights, u[..., :1])
@@ -114,7 +114,7 @@ class RBDE(DEBase):
         np.put_along_axis(rest, first, 0.0, axis=-1)
         return np.concatenate([first, weighted_distinct(rest, u[..., 1:])], axis=-1)
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
+    def propose(self, idx: np.ndarray) -> np.ndarray:
         r = self._draw_indices(idx)
         mutant = self._members(r[..., 0]) + self._F * (
             self._members(r[..., 1]) - self._members(r[..., 2])

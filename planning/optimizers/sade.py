@@ -100,8 +100,8 @@ class SaDE(DEBase):
         }
     )
 
-    def _configure(self) -> None:
-        super()._configure()
+    def configure(self) -> None:
+        super().configure()
         opts = self._options
         self._lp = check_count("learning_period", opts["learning_period"], 1, InvalidOption)
         self._f_mean = self._number(opts, "f_mean")
@@ -136,9 +136,9 @@ class SaDE(DEBase):
 
     def _draw_parameters(self, n: int, shape: tuple[int, ...]) -> tuple[np.ndarray, ...]:
         """F (R, n), CR uniforms (R, n, *shape) and K (R, n), drawn in this order."""
-        f = self._f_mean + self._f_sd * self._normal(n)
-        u_cr = self._random(n, *shape)
-        k_rand = self._random(n)
+        f = self._f_mean + self._f_sd * self.normal(n)
+        u_cr = self.random(n, *shape)
+        k_rand = self.random(n)
         return f, u_cr, k_rand
 
     def _mutants(
@@ -160,13 +160,13 @@ class SaDE(DEBase):
             axis=2,
         )
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
+    def propose(self, idx: np.ndarray) -> np.ndarray:
         n = len(idx)
         rows = np.arange(self._runs)[:, None]
-        k = roulette(np.repeat(self._probs[:, None, :], n, axis=1), self._random(n))
+        k = roulette(np.repeat(self._probs[:, None, :], n, axis=1), self.random(n))
         f, u_cr, k_rand = self._draw_parameters(n, ())
         cr = truncated_normal(self._crm[rows, k], self._cr_sd, 0.0, 1.0, u_cr)
-        r = distinct_indices(self._random(n, self._popsize), idx, 5)
+        r = distinct_indices(self.random(n, self._popsize), idx, 5)
         mutant = np.take_along_axis(
             self._mutants(idx, f, k_rand, r), k[..., None, None], axis=2
         )[:, :, 0]
@@ -176,14 +176,14 @@ class SaDE(DEBase):
         self._pending_k, self._pending_cr = k, cr
         return self._repair(trial, target)
 
-    def _accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> np.ndarray:
-        ok = super()._accept(idx, x, f)
+    def accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> np.ndarray:
+        ok = super().accept(idx, x, f)
         self._cur_k[:, idx] = self._pending_k
         self._cur_cr[:, idx] = self._pending_cr
         self._cur_ok[:, idx] = ok
         return ok
 
-    def _end_generation(self) -> None:
+    def end_generation(self) -> None:
         slot = self._gen % self._lp
         onehot = self._cur_k[..., None] == np.arange(4)
         ok = onehot & self._cur_ok[..., None]

@@ -148,8 +148,8 @@ class UMSSaDE(SaDE):
     #: As SaDE: the paper's preset leaves the reference's defaults.
     presets = MappingProxyType({"paper": MappingProxyType({})})
 
-    def _configure(self) -> None:
-        super()._configure()
+    def configure(self) -> None:
+        super().configure()
         self._arch_x = np.empty((self._runs, 8 * self._popsize, self._dim))
         self._arch_f = np.empty((self._runs, 8 * self._popsize))
         self._arch_n = 0
@@ -167,16 +167,16 @@ class UMSSaDE(SaDE):
         self._arch_f[:, self._arch_n : self._arch_n + m] = f
         self._arch_n += m
 
-    def _init_state(self, x: np.ndarray, f: np.ndarray) -> None:
-        super()._init_state(x, f)
+    def init_state(self, x: np.ndarray, f: np.ndarray) -> None:
+        super().init_state(x, f)
         self._archive(x, f)
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
+    def propose(self, idx: np.ndarray) -> np.ndarray:
         n = len(idx)
         rows = np.arange(self._runs)[:, None]
         f, u_cr, k_rand = self._draw_parameters(n, (4,))
         cr = truncated_normal(self._crm[:, None, :], self._cr_sd, 0.0, 1.0, u_cr)
-        r = distinct_indices(self._random(n, self._popsize), idx, 5)
+        r = distinct_indices(self.random(n, self._popsize), idx, 5)
         mutants = self._mutants(idx, f, k_rand, r)
         target = np.repeat(self._pop[:, idx][:, :, None], 4, axis=2)
         crossed = self._crossover(
@@ -194,12 +194,12 @@ class UMSSaDE(SaDE):
             self._low, self._width,
         ).reshape(self._runs, n, 4)
         ties = score <= score.min(axis=-1, keepdims=True)
-        k = np.argmax(np.where(ties, self._random(n, 4), -1.0), axis=-1)
+        k = np.argmax(np.where(ties, self.random(n, 4), -1.0), axis=-1)
         self._pending_k = k
         self._pending_cr = np.take_along_axis(cr, k[..., None], axis=-1)[..., 0]
         chosen = trials.reshape(self._runs, n, 4, self._dim)[rows, np.arange(n)[None], k]
         return chosen
 
-    def _accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> np.ndarray:
+    def accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> np.ndarray:
         self._archive(x, f)
-        return super()._accept(idx, x, f)
+        return super().accept(idx, x, f)

@@ -51,16 +51,16 @@ class _Bad(Optimizer):
     name = "bad-proposals"
     proposal: object = None
 
-    def _init_state(self, x: np.ndarray, f: np.ndarray) -> None:
+    def init_state(self, x: np.ndarray, f: np.ndarray) -> None:
         self._x, self._f = x.copy(), f.copy()
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
+    def propose(self, idx: np.ndarray) -> np.ndarray:
         return type(self).proposal(self, idx)  # type: ignore[operator]
 
-    def _accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
+    def accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
         pass
 
-    def _memory(self) -> tuple[np.ndarray, np.ndarray]:
+    def memory(self) -> tuple[np.ndarray, np.ndarray]:
         return self._x, self._f
 
 

@@ -35,18 +35,18 @@ class RandomSearch(Optimizer):
 
     name = "random-search"
 
-    def _init_state(self, x: np.ndarray, f: np.ndarray) -> None:
+    def init_state(self, x: np.ndarray, f: np.ndarray) -> None:
         self._x, self._f = x.copy(), f.copy()
 
-    def _propose(self, idx: np.ndarray) -> np.ndarray:
-        return self._low + self._random(idx.size, self._dim) * self._width
+    def propose(self, idx: np.ndarray) -> np.ndarray:
+        return self.low + self.random(idx.size, self.dim) * self.width
 
-    def _accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
+    def accept(self, idx: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
         better = f < self._f[:, idx]
         self._f[:, idx] = np.where(better, f, self._f[:, idx])
         self._x[:, idx] = np.where(better[..., None], x, self._x[:, idx])
 
-    def _memory(self) -> tuple[np.ndarray, np.ndarray]:
+    def memory(self) -> tuple[np.ndarray, np.ndarray]:
         return self._x, self._f
 
 
