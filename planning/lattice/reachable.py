@@ -210,7 +210,8 @@ class ReachableTable:
         collision-free path of the class on a feasible table, and every feasible path is the
         result for its own heights as targets (its next height is allowed, at distance 0), so
         the targets reach exactly the feasible paths. Returns int64 ``(a + 1, m)``.
-        Runtime complexity: O(a m log b) after the table.
+        Runtime complexity: O(a m) after the table (two ``(b + 1) x (b + 1)`` look-up tables
+        per column, built once and cached).
 
         Examples
         --------
@@ -227,22 +228,39 @@ class ReachableTable:
         m = targets.shape[1]
         out = np.empty((a + 1, m), dtype=np.int64)
         y = np.zeros(m, dtype=np.int64)
+        clipped = np.minimum(np.maximum(targets[:a], 0.0), float(b))
+        floor = np.floor(clipped)
+        low_index = floor.astype(np.int64)
+        high_index = np.ceil(clipped).astype(np.int64)
         for x in range(1, a + 1):
-            start, count, heights = self._column(x)
-            if heights.size == 0:  # pragma: no cover - a feasible table always has heights
-                out[x - 1] = 0
-                continue
-            key = np.repeat(np.arange(b + 1), count) * (b + 1) + heights  # sorted
-            target = np.clip(targets[x - 1], 0.0, float(b))
-            pos = np.searchsorted(key, y * (b + 1) + target)
-            lo, hi = start[y], start[y] + np.maximum(count[y], 1) - 1
-            above = heights[np.clip(pos, lo, hi)]
-            below = heights[np.clip(pos - 1, lo, hi)]
-            nxt = np.where(np.abs(below - target) <= np.abs(above - target), below, above)
+            below, above = self._nearest(x)
+            lo = below[y, low_index[x - 1]]  # the highest allowed height <= the target
+            hi = above[y, high_index[x - 1]]  # the lowest allowed height >= the target
+            target = clipped[x - 1]
+            nxt = np.where((lo >= 0) & ((hi > b) | (target - lo <= hi - target)), lo, hi)
             out[x - 1] = nxt - y
             y = nxt
         out[a] = b - y
         return out
+
+    def _nearest(self, x: int) -> tuple[np.ndarray, np.ndarray]:
+        """``(below, above)`` for column ``x``: from height ``y0``, the highest allowed height
+        ``<= j`` (``-1`` if none) and the lowest ``>= j`` (``b + 1`` if none), each
+        ``(b + 1, b + 1)``, indexed ``[y0, j]``. Cached beside the compressed rows."""
+        key = ("nearest", x)
+        tables = self._rows.get(key)
+        if tables is not None:
+            return tables
+        b = self.frame.b
+        ok = self.allowed(x)
+        ys = np.arange(b + 1, dtype=np.int64)
+        below = np.maximum.accumulate(np.where(ok, ys, -1), axis=1)
+        above = np.minimum.accumulate(np.where(ok, ys, b + 1)[:, ::-1], axis=1)[:, ::-1]
+        tables = (below, np.ascontiguousarray(above))
+        frame = self.frame
+        if 2 * frame.a * (b + 1) ** 2 <= _MAX_CACHED_ENTRIES:
+            self._rows[key] = tables
+        return tables
 
 
 @lru_cache(maxsize=16)
@@ -299,20 +317,19 @@ def check_climbs(frame: Frame, climbs: np.ndarray, collision: str
     """
     a = frame.a
     m = climbs.shape[1]
-    first = np.full(m, -1, dtype=np.int64)
-    count = np.zeros(m, dtype=np.int64)
+    heights = np.zeros((a + 1, m), dtype=np.int64)
+    np.cumsum(climbs[:a], axis=0, out=heights[1:])
+    columns = np.arange(1, a + 1)[:, None]
+    bad = np.zeros((a + 1, m), dtype=bool)
+    if a:
+        bad[:a] = ~frame.transition_free(columns, heights[:-1], heights[1:], collision)
+    bad[a] = ~frame.final_free(heights[a], collision)
+    count = bad.sum(axis=0)
+    first = np.where(count > 0, np.argmax(bad, axis=0) + 1, -1).astype(np.int64)
+    steps = climbs[:a].astype(np.float64)
     lengths = np.zeros(m)
-    y = np.zeros(m, dtype=np.int64)
-    for x in range(1, a + 1):
-        nxt = y + climbs[x - 1]
-        bad = ~frame.transition_free(x, y, nxt, collision)
-        first[(first < 0) & bad] = x
-        count += bad
-        lengths += np.sqrt(1.0 + climbs[x - 1].astype(np.float64) ** 2)
-        y = nxt
-    bad = ~frame.final_free(y, collision)
-    first[(first < 0) & bad] = a + 1
-    count += bad
+    for row in np.sqrt(1.0 + steps * steps):  # the segments added in order, then the climb
+        lengths += row
     lengths += climbs[a]
     return first, lengths, count
 

@@ -242,3 +242,59 @@ def test_hypothesis_every_target_vector_gives_a_collision_free_path(
     climbs = table.follow(rng.uniform(-1, size + 1, size=(frame.a, 30)))
     first, _, _ = check_climbs(frame, climbs, collision)
     assert (first == -1).all()
+
+
+def _nearest_brute(ok_row: np.ndarray, target: float, b: int) -> int:
+    """The allowed height nearest ``target`` (clipped to [0, b]), the lower one on a tie."""
+    t = min(max(target, 0.0), float(b))
+    heights = np.flatnonzero(ok_row)
+    dist = np.abs(heights - t)
+    return int(heights[np.flatnonzero(dist == dist.min())[0]])
+
+
+@pytest.mark.parametrize("collision", COLLISIONS)
+@pytest.mark.parametrize("path_class", CLASSES)
+def test_follow_takes_the_nearest_allowed_height_step_by_step(collision, path_class):
+    """follow against a step-by-step brute force on the allowed matrices, ties included."""
+    rng = np.random.default_rng(21)
+    for _ in range(6):
+        size = int(rng.integers(4, 12))
+        blocked = rng.random((size, size)) < 0.3
+        blocked[0, 0] = blocked[-1, -1] = False
+        frame = Frame.of(GridMap(blocked, (0, 0), (size - 1, size - 1)), path_class=path_class)
+        table = reachable_table(frame, collision)
+        targets = rng.uniform(-2, frame.b + 2, size=(frame.a, 40))
+        targets[:, :10] = np.round(targets[:, :10])  # integer targets
+        targets[:, 10:20] = np.floor(targets[:, 10:20]) + 0.5  # exact ties
+        climbs = table.follow(targets)
+        for j in range(targets.shape[1]):
+            y = 0
+            for x in range(1, frame.a + 1):
+                nxt = _nearest_brute(table.allowed(x)[y], float(targets[x - 1, j]), frame.b)
+                assert climbs[x - 1, j] == nxt - y
+                y = nxt
+            assert climbs[frame.a, j] == frame.b - y
+
+
+@pytest.mark.parametrize("collision", COLLISIONS)
+def test_check_climbs_against_segment_by_segment(collision):
+    """The vectorised checker against one transition_free call per segment, colliding paths too."""
+    rng = np.random.default_rng(5)
+    grid = benchmark_maps()["map11"]
+    frame = Frame.of(grid)
+    heights = np.sort(rng.integers(0, frame.b + 1, size=(frame.a, 60)), axis=0)
+    climbs = np.vstack([heights[:1], np.diff(heights, axis=0), frame.b - heights[-1:]])
+    first, lengths, count = check_climbs(frame, climbs, collision)
+    for j in range(climbs.shape[1]):
+        y, bad = 0, []
+        for x in range(1, frame.a + 1):
+            nxt = y + int(climbs[x - 1, j])
+            if not frame.transition_free(x, y, nxt, collision):
+                bad.append(x)
+            y = nxt
+        if not frame.final_free(np.array([y]), collision)[0]:
+            bad.append(frame.a + 1)
+        assert count[j] == len(bad)
+        assert first[j] == (bad[0] if bad else -1)
+        expected = sum(np.sqrt(1.0 + float(s) ** 2) for s in climbs[:frame.a, j])
+        assert lengths[j] == pytest.approx(expected + climbs[frame.a, j], rel=1e-12)
