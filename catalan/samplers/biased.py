@@ -373,26 +373,38 @@ def factor_table(n_entries: int, denominator: int, alpha: np.ndarray,
 
 
 def climb_block(
-    r: np.ndarray, targets: np.ndarray, total: int, table: np.ndarray, index: Any,
+    r: np.ndarray, targets: np.ndarray, total: Any, table: np.ndarray, index: Any,
     on_row: Callable[[int, np.ndarray], bool] | None = None,
 ) -> np.ndarray:
     r"""Run the paper's equations for a block of words: one numpy step per entry for all words.
 
+    The one climb-drawing loop of the project: :func:`sample_lukasiewicz` runs it for words,
+    the planning layer's path sampler for the paths of a frame and its routes for many legs of
+    different sizes at once.
+
     Generalised bounds (planning uses them for rectangles): with :math:`Y_{i-1}` the sum of the
     earlier entries, :math:`U_i = \mathrm{total} - Y_{i-1}` and
     :math:`L_i = \min(\max(0, D_i - Y_{i-1}), U_i)` for the targets :math:`D_i` (a lower bound
-    on :math:`Y_i`). The paper's case is ``total = n - 1`` and :math:`D_i = i`, where
-    :math:`\max(0, i - Y_{i-1}) = 1 - \mathrm{sgn}(S_i)`.
+    on :math:`Y_i`); entry ``i`` of word ``b`` is
+    :math:`\lfloor L_i + (r_{ib} f_{ib}) (U_i - L_i) + \tfrac12 \rfloor` for its factor
+    :math:`f_{ib}`, computed in this order for every word. The paper's case is
+    ``total = n - 1`` and :math:`D_i = i`, where :math:`\max(0, i - Y_{i-1}) = 1 -
+    \mathrm{sgn}(S_i)`; it is recognised and its bounds take three numpy steps instead of five
+    (the same values, so the same words).
 
     Parameters
     ----------
     r : ndarray, shape (n, k)
         The uniform numbers, entry-major: ``r[i, b]`` is used for entry ``i`` of word ``b``.
-        Overwritten.
-    targets : ndarray of int, shape (n,)
-    total : int
+        Overwritten (the rows are written in place, so ``r`` may be a view).
+    targets : ndarray, shape (n,) or (n, k)
+        The :math:`D_i`, shared by all words or one column per word.
+    total : int or ndarray of shape (k,)
+        The sum of the entries, shared or one per word.
     table, index
-        From :func:`factor_table`.
+        From :func:`factor_table`: entry ``i`` of word ``b`` has the factor ``table[i, 0]``
+        when ``index`` is None, else ``table[i, index[b]]``. A table of ``k`` columns with
+        ``index`` None gives every word its own column of factors.
     on_row : callable, optional
         Called as ``on_row(i, row)`` once entry ``i`` (0-based) of every word is in ``row``;
         returning false stops the loop (the later rows are then left as uniforms). Planning
@@ -402,71 +414,73 @@ def climb_block(
     -------
     ndarray of float64, shape (n, k)
         The entries (integer valued), written into ``r``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> r = np.full((4, 2), 0.99)
+    >>> table, index = factor_table(4, 4, np.array([0.0, 50.0]))
+    >>> climb_block(r, lukasiewicz_targets(4), 3, table, index).T.tolist()  # the paper's case
+    [[3.0, 0.0, 0.0, 0.0], [1.0, 1.0, 1.0, 0.0]]
+    >>> r = np.full((3, 2), 0.5)  # two rectangles: climbs of 5 and 2 in 3 entries
+    >>> climb_block(r, np.array([[0.0, 0.0], [0.0, 0.0], [5.0, 2.0]]), np.array([5, 2]),
+    ...             np.ones((3, 2)), None).T.tolist()
+    [[3.0, 1.0, 1.0], [1.0, 1.0, 0.0]]
     """
     import numpy as np
     n, k = r.shape
-    if total == n - 1 and np.array_equal(targets, lukasiewicz_targets(n)):
-        return _paper_block(r, table, index, on_row)
+    paper = (np.ndim(total) == 0 and total == n - 1
+             and np.array_equal(targets, lukasiewicz_targets(n)))
     y = np.zeros(k)
-    upper = np.empty(k)
     lower = np.empty(k)
+    span = np.empty(k)
     fac = np.empty(k) if index is not None else None
+    own = index is None and table.shape[1] > 1  # a column of factors per word
     for i in range(n):
         row = r[i]
-        np.subtract(total, y, out=upper)
-        np.subtract(targets[i], y, out=lower)
-        np.maximum(lower, 0.0, out=lower)
-        np.minimum(lower, upper, out=lower)
-        np.subtract(upper, lower, out=upper)  # the span U - L
-        if index is None:
-            np.multiply(row, table[i, 0], out=row)
+        if paper and i == n - 1:
+            row.fill(0.0)  # L_n = U_n = 0, so t_n = 0 (module docstring)
         else:
-            np.take(table[i], index, out=fac)
-            np.multiply(row, fac, out=row)
-        np.multiply(row, upper, out=row)
-        np.add(lower, row, out=row)
-        np.add(row, 0.5, out=row)
-        np.floor(row, out=row)
-        np.add(y, row, out=y)
+            if paper:
+                _paper_bounds(i, n, y, lower, span)
+            else:
+                _bounds(targets[i], total, y, lower, span)
+            if index is None:
+                np.multiply(row, table[i] if own else table[i, 0], out=row)
+            else:
+                np.take(table[i], index, out=fac)
+                np.multiply(row, fac, out=row)
+            np.multiply(row, span, out=row)
+            np.add(lower, row, out=row)
+            np.add(row, 0.5, out=row)
+            np.floor(row, out=row)
+            np.add(y, row, out=y)
         if on_row is not None and not on_row(i, row):
             break
     return r
 
 
-def _paper_block(r: np.ndarray, table: np.ndarray, index: Any,
-                 on_row: Callable[[int, np.ndarray], bool] | None = None) -> np.ndarray:
-    """:func:`climb_block` for the paper's case, using ``S_i = Y_{i-1} - (i - 1)``.
+def _bounds(target: Any, total: Any, y: np.ndarray, lower: np.ndarray,
+            span: np.ndarray) -> None:
+    """Write :math:`L_i` into ``lower`` and :math:`U_i - L_i` into ``span`` (general case)."""
+    import numpy as np
+    np.subtract(total, y, out=span)  # U
+    np.subtract(target, y, out=lower)
+    np.maximum(lower, 0.0, out=lower)
+    np.minimum(lower, span, out=lower)
+    np.subtract(span, lower, out=span)
 
-    Same floating-point operations in the same order as the general loop (so the same
-    results); ``L_i = 1`` exactly when ``Y_{i-1} = i - 1`` for ``i < n``, and ``t_n = 0``.
+
+def _paper_bounds(i: int, n: int, y: np.ndarray, lower: np.ndarray, span: np.ndarray) -> None:
+    """:func:`_bounds` for the paper's case and ``i < n``, using ``S_i = Y_{i-1} - (i - 1)``.
+
+    ``L_i = 1`` exactly when ``Y_{i-1} = i - 1``: the values of the general bounds, in fewer
+    steps (the last entry, ``t_n = 0``, is set by :func:`climb_block`).
     """
     import numpy as np
-    n, k = r.shape
-    y = np.zeros(k)
-    span = np.empty(k)
-    low = np.empty(k, dtype=bool)
-    fac = np.empty(k) if index is not None else None
-    for i in range(n - 1):
-        row = r[i]
-        np.equal(y, i, out=low)
-        np.subtract(n - 1, y, out=span)
-        np.subtract(span, low, out=span)
-        if index is None:
-            np.multiply(row, table[i, 0], out=row)
-        else:
-            np.take(table[i], index, out=fac)
-            np.multiply(row, fac, out=row)
-        np.multiply(row, span, out=row)
-        np.add(row, low, out=row)
-        np.add(row, 0.5, out=row)
-        np.floor(row, out=row)
-        np.add(y, row, out=y)
-        if on_row is not None and not on_row(i, row):
-            return r
-    r[n - 1] = 0.0
-    if on_row is not None:
-        on_row(n - 1, r[n - 1])
-    return r
+    np.equal(y, i, out=lower)
+    np.subtract(n - 1, y, out=span)
+    np.subtract(span, lower, out=span)
 
 
 def lukasiewicz_targets(n_nodes: int) -> np.ndarray:

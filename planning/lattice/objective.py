@@ -44,8 +44,8 @@ if TYPE_CHECKING:
 
     from planning.maps.grid import GridMap
 
-__all__ = ["PENALTIES", "RANDOM_MODES", "BatchObjective", "PathObjective", "path_scores",
-           "penalty_of"]
+__all__ = ["PENALTIES", "RANDOM_MODES", "BatchObjective", "PathObjective", "ScoreBoard",
+           "path_scores", "penalised", "penalty_above", "penalty_of"]
 
 # RANDOM_MODES and PENALTIES are defined with the specification (planning.lattice.spec).
 
@@ -59,7 +59,33 @@ def penalty_of(frame: Frame) -> float:
     >>> penalty_of(Frame.of(GridMap.from_array(np.zeros((3, 5), dtype=bool))))
     7.0
     """
-    return float(frame.a + frame.b + 1)
+    return penalty_above(frame.a + frame.b)
+
+
+def penalty_above(longest: float) -> float:
+    """The penalty of an objective whose feasible lengths are at most ``longest``: ``longest + 1``.
+
+    A path of ``a`` unit columns and total climb ``b`` is at most ``a + b`` long
+    (:func:`penalty_of`); a route of ``k`` legs on a ``W x H`` map at most ``k (W + H)``.
+
+    >>> penalty_above(10)
+    11.0
+    """
+    return float(longest + 1)
+
+
+def penalised(lengths: np.ndarray, excess: np.ndarray, penalty: float) -> np.ndarray:
+    """The score of every objective: ``lengths`` where ``excess == 0``, else ``penalty + excess``.
+
+    ``excess`` (integers, 0 for a collision-free candidate, else at least 1) says how far a
+    colliding candidate is from being free: for a path :func:`path_scores`' penalty term, for
+    a route its colliding segments (:class:`planning.RouteObjective`). Every colliding
+    candidate thus scores above every free one.
+
+    >>> penalised(np.array([2.5, 9.0]), np.array([0, 3]), 7.0).tolist()
+    [2.5, 10.0]
+    """
+    return np.where(excess == 0, lengths, penalty + excess)
 
 
 def path_scores(frame: Frame, first: np.ndarray, lengths: np.ndarray,
@@ -69,9 +95,10 @@ def path_scores(frame: Frame, first: np.ndarray, lengths: np.ndarray,
     ``first`` is the 1-based first colliding segment (``-1``: feasible), as in
     :attr:`planning.PathBatch.first_collision`. A colliding path scores
     ``penalty_of(frame) + (a + 2 - first)`` under ``"progress"`` and
-    ``penalty_of(frame) + a + 1`` under ``"flat"`` (module docstring). Reference: V. Parque,
-    "Learning Obstacle-Avoiding Lattice Paths using Swarm Heuristics" (the penalised path
-    length; both penalty terms are ours: the paper does not say how colliding paths score).
+    ``penalty_of(frame) + a + 1`` under ``"flat"`` (module docstring; :func:`penalised`).
+    Reference: V. Parque, "Learning Obstacle-Avoiding Lattice Paths using Swarm Heuristics"
+    (the penalised path length; both penalty terms are ours: the paper does not say how
+    colliding paths score).
 
     Examples
     --------
@@ -82,9 +109,74 @@ def path_scores(frame: Frame, first: np.ndarray, lengths: np.ndarray,
     >>> path_scores(frame, np.array([-1, 1, 3]), np.array([2.8, 0.0, 2.0]), "flat").tolist()
     [2.8, 8.0, 8.0]
     """
-    if penalty == "flat":
-        return np.where(first < 0, lengths, penalty_of(frame) + frame.a + 1)
-    return np.where(first < 0, lengths, penalty_of(frame) + (frame.a + 2 - first))
+    term = frame.a + 1 if penalty == "flat" else frame.a + 2 - first
+    return penalised(lengths, np.where(first < 0, 0, term), penalty_of(frame))
+
+
+class ScoreBoard:
+    """The evaluations and each slot's best so far: the book-keeping every objective shares.
+
+    :class:`BatchObjective` (paths) and :class:`planning.RouteObjective` (routes) score their
+    candidates with :func:`penalised` and keep their bests here; a *slot* is one optimizer
+    run.
+
+    Parameters
+    ----------
+    penalty : float
+        Scores at or above it are infeasible (:func:`penalty_above`).
+    slots : int
+    dim : int
+        The dimension of a candidate.
+
+    Attributes
+    ----------
+    penalty : float
+    n_evaluations : ndarray of int, shape (slots,)
+        Candidates evaluated so far per slot.
+    best_value : ndarray, shape (slots,)
+        Each slot's best score (``inf`` before any evaluation).
+    best_x : ndarray, shape (slots, dim)
+        The candidate that scored it (NaN before any).
+
+    Examples
+    --------
+    >>> board = ScoreBoard(7.0, slots=2, dim=1)
+    >>> board.record(np.array([2, 1]), np.array([9.0, 3.0, 8.0]), np.array([[0.1], [0.2], [0.3]]))
+    [(0, 1), (1, 2)]
+    >>> board.best_value.tolist(), board.best_x[:, 0].tolist(), board.n_evaluations.tolist()
+    ([3.0, 8.0], [0.2, 0.3], [2, 1])
+    """
+
+    def __init__(self, penalty: float, slots: int, dim: int) -> None:
+        self.penalty = float(penalty)
+        self.n_evaluations = np.zeros(slots, dtype=np.int64)
+        self.best_value = np.full(slots, np.inf)
+        self.best_x = np.full((slots, dim), np.nan)
+
+    def record(self, sizes: np.ndarray, scores: np.ndarray, xs: np.ndarray,
+               per: int = 1) -> list[tuple[int, int]]:
+        """Count ``sizes[k]`` candidates of each slot and keep each slot's best (strictly better
+        only, the first minimum).
+
+        ``scores`` holds ``per`` consecutive scores per candidate (the paths of one candidate),
+        slot after slot; ``xs[j]`` is the candidate of score ``j``. Returns ``(slot, j)`` for
+        every slot whose best improved, ``j`` the index of its new best score.
+        """
+        self.n_evaluations += sizes
+        widths = sizes * per
+        live = np.flatnonzero(widths > 0)
+        if live.size == 0:
+            return []
+        starts = np.concatenate([[0], np.cumsum(widths)[:-1]])[live]
+        minima = np.minimum.reduceat(scores, starts)
+        out = []
+        for i in np.flatnonzero(minima < self.best_value[live]):
+            k, lo = int(live[i]), int(starts[i])
+            j = lo + int(np.argmin(scores[lo:lo + widths[k]]))
+            self.best_value[k] = scores[j]
+            self.best_x[k] = xs[j]
+            out.append((k, j))
+        return out
 
 
 def _path_major(gen: np.random.Generator, rows: int, paths: int,
@@ -180,12 +272,15 @@ class BatchObjective:
         self.common = ([_path_major(g, self.rows, self.n_samples) for g in self.gens]
                        if self.random == "common" else None)
         k = len(self.gens)
-        self.penalty = penalty_of(self.frame)
-        self.n_evaluations = np.zeros(k, dtype=np.int64)
-        self.best_value = np.full(k, np.inf)
-        self.best_x = np.full((k, self.encoding.dim), np.nan)
+        self.board = ScoreBoard(penalty_of(self.frame), k, self.encoding.dim)
         self.best_first = np.full(k, -1, dtype=np.int64)
         self.best_climbs: list[np.ndarray | None] = [None] * k
+
+    # The scores' book-keeping, read from the board (the same arrays).
+    penalty = property(lambda self: self.board.penalty)
+    n_evaluations = property(lambda self: self.board.n_evaluations)
+    best_value = property(lambda self: self.board.best_value)
+    best_x = property(lambda self: self.board.best_x)
 
     @property
     def size(self) -> int:
@@ -270,8 +365,9 @@ class BatchObjective:
         climbs, checker = self._sample(per_path, r)
         scores = path_scores(self.frame, checker.first, checker.length, self.penalty_mode)
         best = scores.reshape(total, ns).min(axis=1)
-        self.n_evaluations += sizes
-        self._track(sizes, scores, per_path, climbs, checker.first)
+        for k, j in self.board.record(sizes, scores, per_path, ns):
+            self.best_first[k] = checker.first[j]
+            self.best_climbs[k] = climbs[:, j].astype(np.int64)
         return np.split(best, np.cumsum(sizes)[:-1])
 
     def _sample(self, per_path: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, Any]:
@@ -311,22 +407,6 @@ class BatchObjective:
             rows = np.arange(n)[:, None]
             climbs[:, bad] = np.where(rows >= first[bad][None, :] - 1, -1, climbs[:, bad])
         return climbs, _Checked(first, length, count)
-
-    def _track(self, sizes: np.ndarray, scores: np.ndarray, per_path: np.ndarray,
-               climbs: np.ndarray, first: np.ndarray) -> None:
-        """Update each slot's best path (strictly better only, the first minimum)."""
-        widths = sizes * self.n_samples
-        live = np.flatnonzero(widths > 0)
-        starts = np.concatenate([[0], np.cumsum(widths)[:-1]])[live]
-        minima = np.minimum.reduceat(scores, starts)
-        improved = np.flatnonzero(minima < self.best_value[live])
-        for i in improved:
-            k, lo = int(live[i]), int(starts[i])
-            j = lo + int(np.argmin(scores[lo:lo + widths[k]]))
-            self.best_value[k] = scores[j]
-            self.best_x[k] = per_path[j]
-            self.best_first[k] = first[j]
-            self.best_climbs[k] = climbs[:, j].astype(np.int64)
 
     def best_path(self, k: int = 0) -> PathResult | None:
         """Slot ``k``'s best path so far (up to its first collision), None before any evaluation."""

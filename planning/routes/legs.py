@@ -43,9 +43,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from catalan import OrderedTree
+from catalan.samplers.biased import climb_block
 from planning._checks import parse_cell
 from planning.errors import InvalidLeg
 from planning.lattice.collision import collision_model, swept_extents
+from planning.lattice.frame import free_runs as frame_runs
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -85,9 +87,10 @@ def draw_leg_climbs(a: np.ndarray, b: np.ndarray, alpha: np.ndarray, rho: np.nda
     r"""The climbs of ``L`` legs of sizes ``(a, b)`` drawn by Parque's sampler, rotated by ``rho``.
 
     Leg ``j`` uses ``r[i, j]`` for its climb :math:`s_{i+1}`; rows ``i > a[j]`` of the result are
-    0. The equations are those of :func:`catalan.samplers.biased.climb_block` with the targets
-    :math:`D_x = \lceil x b / a \rceil` and the factor :math:`((x - 1) / (a + 1))^\alpha`, in
-    the same floating-point order, so that one leg gives the climbs of
+    0. The climbs are drawn by :func:`catalan.samplers.biased.climb_block` (the loop of the
+    tree sampler and of :func:`planning.sample_paths`) with each leg's targets
+    :math:`D_x = \lceil x b / a \rceil` and factors :math:`((x - 1) / (a + 1))^\alpha`, so that
+    one leg gives the climbs of
     :func:`planning.sample_paths` (``path_class="monotone"``) for the same uniforms; the word is
     then rotated by ``min(floor(rho (a + 1)), a)`` places. ``alpha = inf`` is allowed (the
     limit: every climb at its lower bound).
@@ -124,23 +127,11 @@ def draw_leg_climbs(a: np.ndarray, b: np.ndarray, alpha: np.ndarray, rho: np.nda
     targets = np.where(a > 0, -((-x * b) // np.maximum(a, 1)), b).astype(np.float64)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore", under="ignore"):
         fac = np.power(rows / n[None, :], alpha[None, :])
-    fac = np.where(active & ~np.isnan(fac), fac, 0.0) * r
-    y = np.zeros(legs)
-    upper = np.empty(legs)
-    lower = np.empty(legs)
+    fac = np.where(active & ~np.isnan(fac), fac, 0.0)  # a factor per leg: column j is leg j
     out = np.zeros((n_rows, legs))
-    for i in range(min(n_rows, int(n.max()))):
-        np.subtract(b, y, out=upper)
-        np.subtract(targets[i], y, out=lower)
-        np.maximum(lower, 0.0, out=lower)
-        np.minimum(lower, upper, out=lower)
-        np.subtract(upper, lower, out=upper)  # the span U - L
-        row = out[i]
-        np.multiply(fac[i], upper, out=row)
-        np.add(lower, row, out=row)
-        np.add(row, 0.5, out=row)
-        np.floor(row, out=row)
-        np.add(y, row, out=y)
+    m = min(n_rows, int(n.max()))  # the later rows stay 0
+    out[:m] = r[:m]
+    climb_block(out[:m], targets[:m], b, fac[:m], None)
     out = out.astype(np.int64)
     k = np.minimum(np.floor(rho * n), n - 1).astype(np.int64)
     size = (a + 1)[None, :]
@@ -150,25 +141,9 @@ def draw_leg_climbs(a: np.ndarray, b: np.ndarray, alpha: np.ndarray, rho: np.nda
 
 @lru_cache(maxsize=8)
 def _runs(grid: GridMap) -> np.ndarray:
-    free = ~grid.blocked
-    height, width = free.shape
-    runs = np.zeros((4, height, width), dtype=np.int32)
-    run = np.zeros(height, dtype=np.int32)
-    for x in range(width - 1, -1, -1):
-        run = np.where(free[:, x], run + 1, 0)
-        runs[_RIGHT, :, x] = run
-    run[:] = 0
-    for x in range(width):
-        run = np.where(free[:, x], run + 1, 0)
-        runs[_LEFT, :, x] = run
-    run = np.zeros(width, dtype=np.int32)
-    for y in range(height - 1, -1, -1):
-        run = np.where(free[y], run + 1, 0)
-        runs[_UP, y] = run
-    run[:] = 0
-    for y in range(height):
-        run = np.where(free[y], run + 1, 0)
-        runs[_DOWN, y] = run
+    along_x = frame_runs(grid.blocked.T)  # rows of the map as the frame's columns: [y, x]
+    along_y = frame_runs(grid.blocked)  # [x, y]
+    runs = np.stack([along_x[0], along_x[1], along_y[0].T, along_y[1].T]).astype(np.int32)
     runs.setflags(write=False)
     return runs
 
@@ -177,7 +152,8 @@ def free_runs(grid: GridMap) -> np.ndarray:
     """``runs[d, y, x]``: free cells from ``(x, y)`` on in direction ``d`` (+x, -x, +y, -y).
 
     0 for a blocked cell, 1 for a free cell whose neighbour in that direction is blocked or
-    outside. Cached for the last few maps; O(H W).
+    outside. The runs of :func:`planning.lattice.frame.free_runs` (the frames' table) along
+    both axes of the whole map; cached for the last few maps; O(H W).
 
     Examples
     --------

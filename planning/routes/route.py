@@ -26,7 +26,6 @@ inner waypoints themselves; then no guarantee holds.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -35,6 +34,7 @@ import numpy as np
 from catalan.checks import checked_rng
 from planning._checks import brief_repr, check_free_cell
 from planning.errors import PathOptionError
+from planning.lattice.objective import ScoreBoard, penalised, penalty_above
 from planning.lattice.spec import PathSpec
 from planning.maps.grid import GridMap
 from planning.routes.legs import Leg, draw_leg_climbs, leg_frames, legs_free
@@ -151,8 +151,12 @@ class RouteObjective:
         inner waypoints.
     bounds : ndarray, shape (dimension, 2)
     penalty : float
-        Above every feasible length.
+        Above every feasible length (:func:`planning.lattice.objective.penalty_above`).
+    board : ScoreBoard
+        The evaluations and the best so far, kept as :class:`~planning.PathObjective` keeps
+        them (:class:`planning.lattice.objective.ScoreBoard`); read through:
     best_value : float
+    best_x : ndarray, shape (dimension,)
     best_legs : tuple of Leg or None
     n_evaluations : int
 
@@ -191,11 +195,28 @@ class RouteObjective:
         _, a, _b, _, _ = leg_frames(self.waypoints[:-1], self.waypoints[1:])
         self._rows = int(a.max()) + 4 * SHIFT + 1
         self._r = checked_rng(rng).random((self._rows, k))
-        self.penalty = float(k * (grid.width + grid.height) + 1)
         self.seed = np.array([np.inf] * k + [0.0] * k + [0.0] * (2 * k - 2))
-        self.best_value = math.inf
+        # a leg is at most (a + b) <= W + H long: scores, penalty and best as for one path
+        self.board = ScoreBoard(penalty_above(k * (grid.width + grid.height)), 1,
+                                self.dimension)
         self.best_legs: tuple[Leg, ...] | None = None
-        self.n_evaluations = 0
+
+    penalty = property(lambda self: self.board.penalty)
+
+    @property
+    def best_value(self) -> float:
+        """The best score so far (``inf`` before any evaluation)."""
+        return float(self.board.best_value[0])
+
+    @property
+    def best_x(self) -> np.ndarray:
+        """The parameters of :attr:`best_value` (NaN before any evaluation)."""
+        return self.board.best_x[0].copy()
+
+    @property
+    def n_evaluations(self) -> int:
+        """Number of parameter vectors evaluated so far."""
+        return int(self.board.n_evaluations[0])
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         x = np.atleast_2d(np.asarray(x, dtype=np.float64))
@@ -225,11 +246,8 @@ class RouteObjective:
         bad, length = legs_free(self.grid, starts, goals, climbs, self.collision)
         bad = bad.reshape(p, k).sum(axis=1) + invalid
         total = length.reshape(p, k).sum(axis=1)
-        scores = np.where(bad == 0, total, self.penalty + bad)
-        self.n_evaluations += p
-        j = int(np.argmin(scores))
-        if scores[j] < self.best_value:
-            self.best_value = float(scores[j])
+        scores = penalised(total, bad, self.penalty)
+        for _, j in self.board.record(np.array([p]), scores, x):
             legs = []
             for i in range(k):
                 col = j * k + i

@@ -298,3 +298,59 @@ def test_bad_offset(offset, error):
         sample_lukasiewicz(5, 1.0, offset=offset)
     with pytest.raises(error, match="offset"):
         LukasiewiczState.start(5).draw(0.5, 1.0, offset=offset)
+
+
+# -- the one climb loop: the paper's bounds, rectangles, a column per word --------------------
+def _general(r, targets, total, table, index):
+    """climb_block forced through its general bounds (a target column per word)."""
+    from catalan.samplers.biased import climb_block
+    k = r.shape[1]
+    return climb_block(r, np.repeat(targets[:, None], k, axis=1), np.full(k, total), table,
+                       index)
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 8, 33])
+@pytest.mark.parametrize("offset", [0, 1])
+def test_paper_bounds_equal_the_general_bounds_bit_for_bit(n, offset):
+    from catalan.samplers.biased import climb_block, factor_table, lukasiewicz_targets
+    gen = np.random.default_rng(n + 10 * offset)
+    r = gen.random((n, 300))
+    alphas = np.concatenate([gen.exponential(2.0, 297), [0.0, np.inf, 1.0]])
+    for al in (alphas, np.full(300, 0.7)):
+        table, index = factor_table(n, n, al, offset)
+        paper = climb_block(r.copy(), lukasiewicz_targets(n), n - 1, table, index)
+        general = _general(r.copy(), lukasiewicz_targets(n), n - 1, table, index)
+        assert paper.tobytes() == general.tobytes()
+        assert (paper[-1] == 0).all() and (paper.sum(axis=0) == n - 1).all()
+
+
+def test_a_column_per_word_equals_one_call_per_word():
+    """Per-word targets, totals and factors (what routes' legs use) run each word's own loop."""
+    from catalan.samplers.biased import climb_block
+    gen = np.random.default_rng(5)
+    n, k = 9, 40
+    r = gen.random((n, k))
+    totals = gen.integers(0, 30, k)
+    targets = np.sort(gen.integers(0, 30, (n, k)), axis=0).astype(float)
+    targets[-1] = totals  # the last entry completes the sum
+    table = gen.random((n, k))
+    together = climb_block(r.copy(), targets, totals, table, None)
+    indexed = climb_block(r.copy(), targets, totals, table, np.arange(k))
+    assert together.tobytes() == indexed.tobytes()
+    for j in range(k):
+        alone = climb_block(r[:, j:j + 1].copy(), targets[:, j], int(totals[j]),
+                            table[:, j:j + 1], None)
+        assert together[:, j].tobytes() == alone[:, 0].tobytes()
+        assert together[:, j].sum() == totals[j]
+
+
+def test_on_row_stops_the_loop_in_both_bounds():
+    from catalan.samplers.biased import climb_block, factor_table, lukasiewicz_targets
+    r = np.random.default_rng(1).random((6, 4))
+    table, index = factor_table(6, 6, np.array([0.5]), 1)
+    for targets, total in ((lukasiewicz_targets(6), 5), (np.arange(1.0, 7.0) * 2, 12)):
+        rows = []
+        out = climb_block(r.copy(), targets, total, table, index,
+                          lambda i, row, rows=rows: rows.append(i) or i < 2)
+        assert rows == [0, 1, 2]
+        assert out[3:].tobytes() == r[3:].tobytes()  # left as uniforms

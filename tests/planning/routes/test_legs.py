@@ -159,3 +159,41 @@ def test_all_four_directions_of_one_leg():
         assert (np.abs(steps[:-1, minor]) == 1).all()  # one minor step per node
         bad, _ = legs_free(grid, [leg.start], [leg.goal], np.array(leg.climbs)[:, None])
         assert bad[0] == 0
+
+
+def test_leg_climbs_are_the_tree_samplers_loop_per_leg():
+    """draw_leg_climbs runs catalan's climb_block: leg by leg with its own targets and factors."""
+    from catalan.samplers.biased import climb_block
+    gen = np.random.default_rng(3)
+    a = gen.integers(0, 12, 30)
+    b = a + gen.integers(0, 15, 30)
+    alpha = gen.exponential(2.0, 30)
+    r = gen.random((int(a.max()) + 2, 30))
+    climbs = draw_leg_climbs(a, b, alpha, np.zeros(30), r)
+    for j in range(30):
+        n = int(a[j]) + 1
+        x = np.arange(1, n + 1)
+        targets = (-((-x * b[j]) // a[j])).astype(float) if a[j] else np.array([float(b[j])])
+        fac = (np.arange(n) / n)[:, None] ** alpha[j]
+        alone = climb_block(r[:n, j:j + 1].copy(), targets, int(b[j]), fac, None)[:, 0]
+        assert climbs[:n, j].tolist() == alone.astype(np.int64).tolist()
+        assert not climbs[n:, j].any()
+
+
+def test_free_runs_of_the_map_are_the_frames_table():
+    """routes' four-direction table and the frames' (up, down) table are one computation."""
+    from planning.lattice.frame import free_runs as frame_runs
+    from planning.routes.legs import free_runs
+    gen = np.random.default_rng(8)
+    blocked = gen.random((7, 11)) < 0.3
+    grid = GridMap.from_array(blocked)
+    runs = free_runs(grid)
+    up, down = frame_runs(blocked)
+    assert (runs[2] == up.T).all() and (runs[3] == down.T).all()
+    height, width = blocked.shape
+    for y, x in product(range(height), range(width)):  # brute force, every direction
+        for d, (dx, dy) in enumerate([(1, 0), (-1, 0), (0, 1), (0, -1)]):
+            count, cx, cy = 0, x, y
+            while 0 <= cx < width and 0 <= cy < height and not blocked[cy, cx]:
+                count, cx, cy = count + 1, cx + dx, cy + dy
+            assert runs[d, y, x] == count

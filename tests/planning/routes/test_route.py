@@ -157,3 +157,31 @@ def test_every_shared_map_answers_a_query():
         assert res.feasible == shortest_grid_path(grid, start=start, goal=goal).feasible
         if res.feasible:
             assert polyline_free(grid.blocked, res.nodes)
+
+
+def test_route_objective_keeps_its_best_as_the_path_objective_does():
+    """Scores by the shared penalised(), best and count on the shared ScoreBoard."""
+    from planning import benchmark_maps
+    from planning.lattice.objective import ScoreBoard, penalised, penalty_above
+
+    grid = benchmark_maps()["map17"]
+    f = RouteObjective(grid, [(2, 3), (20, 25), (45, 40)], collision="node", rng=1)
+    assert isinstance(f.board, ScoreBoard)
+    assert f.penalty == penalty_above(2 * (grid.width + grid.height))
+    gen = np.random.default_rng(0)
+    low, high = f.bounds[:, 0], f.bounds[:, 1]
+    seen = []
+    for _ in range(4):
+        x = low + gen.random((9, f.dimension)) * (high - low)
+        seen.append((x, f(x)))
+    xs = np.concatenate([x for x, _ in seen])
+    scores = np.concatenate([s for _, s in seen])
+    j = int(np.argmin(scores))  # the first minimum over all evaluations
+    assert f.n_evaluations == 36 and f.best_value == scores[j]
+    assert f.best_x.tolist() == xs[j].tolist()
+    again = RouteObjective(grid, [(2, 3), (20, 25), (45, 40)], collision="node", rng=1)
+    assert again(xs[j][None, :])[0] == f.best_value  # common uniforms: reproducible
+    assert [leg.climbs for leg in again.best_legs] == [leg.climbs for leg in f.best_legs]
+    colliding = scores >= f.penalty
+    assert (scores[~colliding] < f.penalty).all()
+    assert penalised(np.array([1.5]), np.array([2]), f.penalty)[0] == f.penalty + 2
