@@ -23,6 +23,7 @@ the slowest honest example takes well under a second).
 
 from __future__ import annotations
 
+import dataclasses
 import inspect
 import io
 import math
@@ -128,6 +129,9 @@ def call(what: str, func: Callable[..., Any], *args: Any, **kwargs: Any) -> tupl
     except Stalled:
         raise
     except Exception as error:
+        frames = traceback.extract_tb(error.__traceback__)
+        if isinstance(error, TypeError) and frames and frames[-1].filename == __file__:
+            assume(False)  # raised by the call itself (a wrapper's narrower signature)
         where = "".join(traceback.format_exception(error)[-3:])
         assert ours(error), (f"{what}: foreign {type(error).__name__}: {error}\n{where}"
                              f"(FUZZ_SEED={SEED} replays it)")
@@ -281,9 +285,15 @@ ODD_DIGITS = ["\u0663", "\u00b2", "\uff13", "+", "_", "-", ".0", "e0", "0x"]
 
 
 def _mutate(text: str, data: st.DataObject) -> str:
-    """``text`` with one odd character inserted (a non-ASCII blank or digit, a sign...)."""
-    where = data.draw(st.integers(0, len(text)))
-    odd = data.draw(st.sampled_from(ODD_BLANKS + ODD_DIGITS))
+    """``text`` with one odd character inserted (a non-ASCII blank or digit, a sign...).
+
+    Half the time next to a digit, where a lax number parser would take it.
+    """
+    digits = [i for i, c in enumerate(text) if c.isdigit()]
+    near = st.sampled_from(digits).flatmap(lambda i: st.sampled_from([i, i + 1]))
+    where = data.draw(near | st.integers(0, len(text)) if digits else st.integers(0, len(text)))
+    odd = data.draw(st.sampled_from([ODD_BLANKS, ODD_DIGITS[:3], ODD_DIGITS[3:]]).flatmap(
+        st.sampled_from))  # a blank, a digit or a sign-like character, each a third of the time
     return text[:where] + odd + text[where:]
 
 
@@ -297,7 +307,7 @@ grids = st.tuples(st.integers(1, 6), st.integers(1, 6), st.integers(0, 2**36)).m
     lambda t: np.random.default_rng(t[2]).random((t[0], t[1])) < 0.3)
 
 
-@fuzz(40)
+@fuzz(150)
 @given(blocked=grids, sep=st.text(alphabet=ASCII_BLANKS, min_size=1, max_size=3),
        data=st.data())
 def test_movingai_accepts_exactly_what_it_means(blocked: np.ndarray, sep: str,
@@ -318,7 +328,7 @@ def _scen_line(h: int, w: int, cells: tuple[int, int, int, int], length: str) ->
     return ["0", "m.map", str(w), str(h), str(sx), str(sy), str(gx), str(gy), length]
 
 
-@fuzz(40)
+@fuzz(150)
 @given(h=st.integers(1, 30), w=st.integers(1, 30), data=st.data(),
        length=st.floats(0, 1e6) | st.integers(0, 10**6))
 def test_scenarios_accept_exactly_what_they_mean(h: int, w: int, data: st.DataObject,
@@ -340,8 +350,9 @@ def test_scenarios_accept_exactly_what_they_mean(h: int, w: int, data: st.DataOb
     path.write_text("version 1\n" + "\t".join(fields) + "\n", encoding="utf-8")
     ok, parsed = call("read_scenarios", read_scenarios, path)
     if ok:
-        value = parsed[0][k]
-        assert k == 8 and re.fullmatch(r"[0-9]+(\.[0-9]*)?([eE][+-]?[0-9]+)?", fields[k]), (
+        value = dataclasses.astuple(parsed[0])[k]
+        decimal = r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"  # "3", "3.", ".5", "1e3"
+        assert k == 8 and re.fullmatch(decimal, fields[k]), (
             f"accepted field {k} as {value!r} from {fields[k]!r}")
         assert math.isfinite(value)
 
