@@ -25,7 +25,7 @@ import numpy as np
 
 from catalan.checks import checked_seed
 from planning._checks import brief_repr, check_count
-from planning.errors import InvalidBounds, PathOptionError, UnknownMethod
+from planning.errors import InvalidBounds, PathOptionError, PathOptionTypeError, UnknownMethod
 from planning.lattice.exact import optimal_path
 from planning.lattice.objective import PathObjective
 from planning.lattice.sampler import PathResult
@@ -470,8 +470,20 @@ def plan(
     if budget is None:
         budget = 1000 if paper else (300 if cost != "length" else 50)
     # every option is checked before the query, which may end the call early (issue 23)
-    check_count("budget", budget, 1, PathOptionError)
+    check_count("budget", budget, 1, PathOptionError, PathOptionTypeError)
+    check_count("popsize", popsize, cls.min_popsize, PathOptionError, PathOptionTypeError)
     check_legs(legs, ("auto", "any-angle"))
+    reserved = sorted(set(options) & {"x0", "args", "bounds", "callback", "options", "seed",
+                                      "vectorized", "fun", "tol"})
+    if reserved:  # minimize's own arguments: plan sets them, they are not method options
+        msg = f"{reserved[0]!r} is not an option of plan (plan chooses it for minimize)"
+        raise PathOptionError(msg)
+    # the method's options and preset, checked by building the optimizer once (cheap: no
+    # evaluation) on the alpha box, so a bad one is refused even when the query ends early
+    if method == "descent" and options:
+        msg = f"method='descent' takes no method options; got {sorted(options)[0]!r}"
+        raise PathOptionError(msg)
+    cls([box], popsize=popsize, rng=0, preset=preset, **options)
     if exact is None:
         exact = paper
     wanted = _check_references(references)
@@ -479,9 +491,8 @@ def plan(
     spec = spec.replace(start=start, goal=goal)
     if isinstance(legs, str) and legs == "any-angle":
         search = None if cost == "length" else ("descent" if local else cls.name)
-        return _plan_backbone(grid, start, goal, collision=spec.collision, exact=exact,
-                              references=wanted, cost=cost, search=search, budget=budget,
-                              seq=seq)
+        return _plan_backbone(grid, spec, exact=exact, references=wanted, cost=cost,
+                              search=search, budget=budget, seq=seq)
     if not paper:
         run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset,
                "exact": exact, "references": wanted, "options": options}
@@ -519,11 +530,14 @@ def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
     return refs
 
 
-def _plan_backbone(grid: GridMap, start: tuple[int, int], goal: tuple[int, int], *,  # noqa: PLR0913
-                   collision: str, exact: bool, references: Sequence[str], cost: Any = "length",
-                   search: str | None = None, budget: int = 0,
+def _plan_backbone(grid: GridMap, spec: PathSpec, *, exact: bool, references: Sequence[str],
+                   cost: Any = "length", search: str | None = None, budget: int = 0,
                    seq: np.random.SeedSequence | None = None) -> PlanResult:
-    """:func:`plan` with ``legs="any-angle"``: the backbone's path (:mod:`planning.search.backbone`)."""
+    """:func:`plan` with ``legs="any-angle"``: the backbone's path (:mod:`planning.search.backbone`).
+
+    ``spec`` holds the checked query (its ``start`` and ``goal`` are set) and the collision model.
+    """
+    start, goal, collision = spec.start, spec.goal, spec.collision
     if collision != "segment":
         msg = (f"legs='any-angle' plans under the 'segment' collision model; got collision="
                f"{collision!r} (use legs='auto' for a route of lattice legs under it)")
