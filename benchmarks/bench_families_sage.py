@@ -7,7 +7,10 @@ avoiding=...)``; at n = 0 with ``Permutations(0)``, as Sage's avoiding class of 
 empty although the empty permutation avoids every pattern), Dyck words (``DyckWords``), their area sequences
 (``DyckWord.to_area_sequence``), binary trees (``BinaryTrees``), ordered trees and forests
 (``OrderedTrees(n + 1)``; a forest is the list of the root's subtrees), Segner bracketings (the
-binary trees, a letter per leaf). Where Sage names a bijection we also have, the two are compared
+binary trees, a letter per leaf), noncrossing and nonnesting set partitions (``SetPartitions``
+filtered by ``is_noncrossing`` / ``is_nonnesting``) and, for 1 <= n <= 8, parallelogram
+polyominoes (``ParallelogramPolyominoes(n + 1)``: Sage's size is the semiperimeter; compared as
+sets of cells, which needs passagemath-modules). Where Sage names a bijection we also have, the two are compared
 object by object and the number of agreements is printed (they may use other conventions: that
 is reported, not asserted). Then the enumeration time at ``--time-n`` (default 9): the median CPU
 time of three runs each, alternating ours and Sage's, and the ratio.
@@ -51,8 +54,34 @@ def _sage() -> dict | None:
         from sage.combinat.permutation import Permutations
     except Exception:
         return None
-    return {"DyckWords": DyckWords, "Permutations": Permutations, "BinaryTrees": BinaryTrees,
-            "OrderedTrees": OrderedTrees}
+    found = {"DyckWords": DyckWords, "Permutations": Permutations, "BinaryTrees": BinaryTrees,
+             "OrderedTrees": OrderedTrees}
+    try:
+        from sage.combinat.set_partition import SetPartitions
+        found["SetPartitions"] = SetPartitions
+    except Exception:
+        pass
+    try:  # needs sage.matrix: passagemath-modules (in the bench extra)
+        from sage.combinat.parallelogram_polyomino import ParallelogramPolyominoes
+        found["ParallelogramPolyominoes"] = ParallelogramPolyominoes
+    except Exception:
+        pass
+    return found
+
+
+def _sage_cells(polyomino) -> frozenset[tuple[int, int]]:
+    """A Sage parallelogram polyomino's cells as (x, y): column j of row i of ``get_array()``."""
+    return frozenset((j, i) for i, row in enumerate(polyomino.get_array())
+                     for j, cell in enumerate(row) if cell)
+
+
+def _our_cells(polyomino) -> frozenset[tuple[int, int]]:
+    return frozenset((x, y) for x, (bottom, top) in enumerate(polyomino.columns)
+                     for y in range(bottom, top + 1))
+
+
+def _blocks(blocks) -> frozenset[frozenset[int]]:
+    return frozenset(frozenset(int(v) for v in b) for b in blocks)
 
 
 def _sage_bracketing(tree) -> str:
@@ -116,7 +145,34 @@ def check_sets(sage: dict, max_n: int) -> list[str]:
             failures.append(f"ordered_tree n={n}")
         if {t[1:-1] for t in trees} != _ours("ordered_forest", n, str):
             failures.append(f"ordered_forest n={n}")
+        if "SetPartitions" in sage:
+            parts = [p for p in sage["SetPartitions"](n)] if n else []
+            for family, test in (("noncrossing_partition", "is_noncrossing"),
+                                 ("nonnesting_partition", "is_nonnesting")):
+                theirs = {_blocks(p) for p in parts if getattr(p, test)()} if n else {frozenset()}
+                if theirs != _ours(family, n, lambda x: _blocks(x.blocks)):
+                    failures.append(f"{family} n={n}")
+        if "ParallelogramPolyominoes" in sage and 1 <= n <= POLYOMINO_MAX_N:
+            # Sage's size is the semiperimeter, ours the semiperimeter less one
+            theirs = {_sage_cells(p) for p in sage["ParallelogramPolyominoes"](n + 1)}
+            if theirs != _ours("parallelogram_polyomino", n, _our_cells):
+                failures.append(f"parallelogram_polyomino n={n}")
     return failures
+
+
+#: Sage's polyominoes are slow to list: compare them up to this size.
+POLYOMINO_MAX_N = 8
+
+
+def compared(sage: dict) -> list[str]:
+    """The families whose sets :func:`check_sets` compares with this Sage."""
+    names = ["the six pattern classes", "dyck_path", "area_sequence", "segner_bracketing",
+             "ordered_tree", "ordered_forest"]
+    if "SetPartitions" in sage:
+        names += ["noncrossing_partition", "nonnesting_partition"]
+    if "ParallelogramPolyominoes" in sage:
+        names.append(f"parallelogram_polyomino (1 <= n <= {POLYOMINO_MAX_N})")
+    return names
 
 
 def compare_maps(sage: dict, max_n: int) -> None:
@@ -203,8 +259,12 @@ def main(argv: list[str] | None = None) -> None:
     print(f"  note: Sage's Permutations(0, avoiding=[[1, 2, 3]]) has {empty} element(s), "
           f"Permutations(0) has {len(list(sage['Permutations'](0)))}; n = 0 is compared with the latter")
     failures = check_sets(sage, args.max_n)
+    if "ParallelogramPolyominoes" not in sage:
+        print("  note: sage.combinat.parallelogram_polyomino did not import (it needs sage.matrix, "
+              "from passagemath-modules): polyominoes not compared")
+    print(f"  compared: {', '.join(compared(sage))}")
     print(f"  sets equal to Sage's for n <= {args.max_n}: "
-          f"{'all 11 families' if not failures else 'NO: ' + ', '.join(failures)} "
+          f"{'all of them' if not failures else 'NO: ' + ', '.join(failures)} "
           f"({time.perf_counter() - start:.1f} s)")
     compare_maps(sage, min(args.max_n, 7))
     time_enumeration(sage, args.time_n)
