@@ -96,13 +96,10 @@ sphinx_gallery_conf = {
 from docutils import nodes  # noqa: E402
 from docutils.parsers.rst import Directive  # noqa: E402
 from docutils.statemachine import StringList  # noqa: E402
+from sphinx.util.nodes import nested_parse_with_titles  # noqa: E402
 
-
-def _text(value: str) -> str:
-    """Plain text for a table cell: reST markup characters escaped."""
-    for char in "\\*`_|":
-        value = value.replace(char, "\\" + char)
-    return value
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _registry_pages import class_role, escape, families_page, statistics_table  # noqa: E402
 
 
 class _RegistryTable(Directive):
@@ -128,20 +125,13 @@ class _RegistryTable(Directive):
         return container.children
 
 
-def _class(cls: type) -> str:
-    """A link to a class of :mod:`catalan`'s namespace; the plain name of any other class."""
-    if getattr(catalan, cls.__name__, None) is cls:
-        return f":class:`~catalan.{cls.__name__}`"
-    return f"``{cls.__name__}``"
-
-
 class FamilyTable(_RegistryTable):
     """``.. family-table::``: every registered family (:data:`catalan.FAMILIES`), in order."""
 
     header = ("name", "class", "what it is", "text form (size 3, rank 3)")
 
     def rows(self) -> list[tuple[str, ...]]:
-        return [(f"``{name}``", _class(cls),
+        return [(f"``{name}``", class_role(cls),
                  (cls.__doc__ or "").strip().splitlines()[0],
                  f"``{catalan.unrank(name, 3, 3)}``")
                 for name, cls in catalan.FAMILIES.items()]
@@ -154,11 +144,41 @@ class BijectionTable(_RegistryTable):
     widths = "12 22 34 26 6"
 
     def rows(self) -> list[tuple[str, ...]]:
-        return [(f"``{b.name}``", f"``{b.source}`` → ``{b.target}``", _text(b.convention),
-                 _text(b.reference), f"{'yes' if b.default else 'no'} / {b.cost:g}")
+        return [(f"``{b.name}``", f"``{b.source}`` → ``{b.target}``", escape(b.convention),
+                 escape(b.reference), f"{'yes' if b.default else 'no'} / {b.cost:g}")
                 for b in catalan.BIJECTIONS.values()]
 
 
+class _RegistryLines(Directive):
+    """Lines of reST made from the registries (:mod:`_registry_pages`), sections allowed."""
+
+    def lines(self) -> list[str]:
+        raise NotImplementedError
+
+    def run(self) -> list[nodes.Node]:
+        container = nodes.container()
+        nested_parse_with_titles(self.state, StringList(self.lines(), source="registry"),
+                                 container)
+        return container.children
+
+
+class FamilyCatalogue(_RegistryLines):
+    """``.. family-catalogue::``: a section per registered family (definition, pictures,
+    bijections, statistics)."""
+
+    def lines(self) -> list[str]:
+        return families_page()
+
+
+class StatisticTable(_RegistryLines):
+    """``.. statistic-table::``: every registered statistic (:data:`catalan.STATISTICS`)."""
+
+    def lines(self) -> list[str]:
+        return statistics_table()
+
+
 def setup(app: object) -> None:
+    app.add_directive("family-catalogue", FamilyCatalogue)  # type: ignore[attr-defined]
+    app.add_directive("statistic-table", StatisticTable)  # type: ignore[attr-defined]
     app.add_directive("family-table", FamilyTable)  # type: ignore[attr-defined]
     app.add_directive("bijection-table", BijectionTable)  # type: ignore[attr-defined]
