@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Sequence
 
-from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value
+from catalan._checks import is_integer
 from catalan.families._base import CatalanObject
+from catalan.families._tokens import parse_integers
 from catalan.families.words import InvalidDyckPath, balanced_words
 
 __all__ = ["AreaSequence", "InvalidAreaSequence", "area_to_dyck_word", "check_area_sequence",
@@ -140,16 +141,7 @@ class AreaSequence(CatalanObject):
         >>> AreaSequence.parse("0 1 1").values
         (0, 1, 1)
         """
-        text = cls._check_text(text)
-        values = []
-        for i, token in enumerate(text.replace(",", " ").split()):
-            value = natural_token_value(token)
-            if value is None:
-                msg = (f"entry {i} of {text!r} is {token!r}; entries are non-negative integers "
-                       f"(ASCII digits, at most {MAX_TOKEN_DIGITS} of them)")
-                raise InvalidAreaSequence(msg)
-            values.append(value)
-        return cls(values)
+        return cls(parse_integers(cls._check_text(text), InvalidAreaSequence, "non-negative"))
 
     @classmethod
     def iterate(cls, n: int) -> Iterator[AreaSequence]:

@@ -15,7 +15,9 @@ canonical order of both families is *the lexicographic order of these Dyck words
 from __future__ import annotations
 
 import re
+from collections import deque
 from collections.abc import Iterable, Iterator, Sequence
+from typing import Any
 
 from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value
 from catalan.errors import InvalidArgument, InvalidObject
@@ -27,6 +29,7 @@ __all__ = [
     "InvalidNoncrossingPartition",
     "NoncrossingMatching",
     "NoncrossingPartition",
+    "PerfectMatchingBase",
     "check_perfect_matching",
     "check_set_partition",
     "dyck_to_matching_arcs",
@@ -403,8 +406,97 @@ class NoncrossingPartition(CatalanObject):
 _partition = trusted_factory(NoncrossingPartition, "blocks", "_word")
 
 
+# -- perfect matchings: the shared base ----------------------------------------------------------
+class PerfectMatchingBase(CatalanObject):
+    """What the noncrossing and nonnesting matchings share: n arcs covering 1..2n, stored with
+    ``i < j`` and sorted by ``i``, coded by the Dyck word with an up step at each left end and a
+    down step at each right end (the code and the ``_dyck_word`` hook, ``_dyck_order = +1``), the
+    text form ``"1-4 2-3 5-6"`` (``""`` for n = 0).
+
+    A subclass says which arc each right end must close: the latest open one (``_lifo``: no two
+    arcs cross) or the earliest (no two arcs nest); the message for an arc that does not
+    (:meth:`_conflict`); and how the arcs come back from the word (``_arcs_from_word``, and
+    ``_make``, the trusted factory of the two slots).
+    """
+
+    __slots__ = ("_word", "arcs")
+    arcs: tuple[tuple[int, int], ...]
+    _word: tuple[int, ...]
+    _lifo: bool
+
+    def __init__(self, arcs: Iterable[tuple[int, int]] = ()) -> None:
+        canonical = check_perfect_matching(arcs, self.Invalid)
+        m = 2 * len(canonical)
+        partner = [0] * (m + 1)
+        for i, j in canonical:
+            partner[i], partner[j] = j, i
+        open_arcs: deque[int] = deque()
+        for x in range(1, m + 1):
+            y = partner[x]
+            if y > x:
+                open_arcs.append(x)
+                continue
+            other = open_arcs.pop() if self._lifo else open_arcs.popleft()
+            if other != y:
+                raise self.Invalid(self._conflict((y, x), (other, partner[other])))
+        object.__setattr__(self, "arcs", canonical)
+        object.__setattr__(self, "_word", matching_arcs_to_dyck(canonical))
+
+    @staticmethod
+    def _conflict(arc: tuple[int, int], other: tuple[int, int]) -> str:  # pragma: no cover
+        raise NotImplementedError
+
+    @staticmethod
+    def _arcs_from_word(steps: tuple[int, ...]) -> tuple[tuple[int, int], ...]:  # pragma: no cover
+        raise NotImplementedError
+
+    @staticmethod
+    def _make(arcs: tuple[tuple[int, int], ...], word: tuple[int, ...]) -> Any:  # pragma: no cover
+        raise NotImplementedError
+
+    def _code(self) -> tuple[int, ...]:
+        return self._word
+
+    def _dyck_word(self) -> tuple[int, ...]:
+        return self._word
+
+    @classmethod
+    def _from_dyck_word(cls, steps: tuple[int, ...]) -> Any:
+        steps = tuple(steps)
+        return cls._make(cls._arcs_from_word(steps), steps)
+
+    _from_trusted = _from_dyck_word  # the code is the Dyck word itself
+
+    @property
+    def size(self) -> int:
+        """n: the number of arcs (the points are 1..2n)."""
+        return len(self.arcs)
+
+    def __str__(self) -> str:
+        return " ".join(f"{i}-{j}" for i, j in self.arcs)
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self.arcs!r})"
+
+    @classmethod
+    def parse(cls, text: str) -> Any:
+        """Build a matching from ``"1-4 2-3 5-6"`` (arcs separated by spaces and/or commas).
+
+        >>> NoncrossingMatching.parse("1-2, 3-4").arcs
+        ((1, 2), (3, 4))
+        """
+        text = cls._check_text(text)
+        return cls(parse_arcs(text, cls.Invalid))
+
+    @classmethod
+    def iterate(cls, n: int) -> Iterator[Any]:
+        """Yield every matching of 1..2n in canonical order (lexicographic Dyck words)."""
+        n = cls._check_n(n)
+        return map(cls._from_dyck_word, balanced_words(n, (0,), -1, (1,), ()))
+
+
 # -- noncrossing matchings ------------------------------------------------------------------------
-class NoncrossingMatching(CatalanObject):
+class NoncrossingMatching(PerfectMatchingBase):
     """A noncrossing perfect matching of {1, ..., 2n}: n arcs, no two of them crossing.
 
     Parameters
@@ -440,48 +532,16 @@ class NoncrossingMatching(CatalanObject):
     catalan.families.noncrossing.InvalidNoncrossingMatching: the arcs (1, 3) and (2, 4) cross: 1 < 2 < 3 < 4
     """
 
-    __slots__ = ("_word", "arcs")
+    __slots__ = ()
     family = "noncrossing_matching"
     Invalid = InvalidNoncrossingMatching
-    arcs: tuple[tuple[int, int], ...]
-    _word: tuple[int, ...]
+    _lifo = True
+    _arcs_from_word = staticmethod(dyck_to_matching_arcs)
 
-    def __init__(self, arcs: Iterable[tuple[int, int]] = ()) -> None:
-        canonical = check_perfect_matching(arcs, InvalidNoncrossingMatching)
-        m = 2 * len(canonical)
-        partner = [0] * (m + 1)
-        for i, j in canonical:
-            partner[i], partner[j] = j, i
-        stack: list[int] = []
-        for x in range(1, m + 1):
-            y = partner[x]
-            if y > x:
-                stack.append(x)
-                continue
-            top = stack.pop()
-            if top != y:
-                msg = f"the arcs {(y, x)} and {(top, partner[top])} cross: {y} < {top} < {x} < {partner[top]}"
-                raise InvalidNoncrossingMatching(msg)
-        object.__setattr__(self, "arcs", canonical)
-        object.__setattr__(self, "_word", matching_arcs_to_dyck(canonical))
-
-    def _code(self) -> tuple[int, ...]:
-        return self._word
-
-    def _dyck_word(self) -> tuple[int, ...]:
-        return self._word
-
-    @classmethod
-    def _from_dyck_word(cls, steps: tuple[int, ...]) -> NoncrossingMatching:
-        steps = tuple(steps)
-        return _matching(dyck_to_matching_arcs(steps), steps)
-
-    _from_trusted = _from_dyck_word  # the code is the Dyck word itself
-
-    @property
-    def size(self) -> int:
-        """n: the number of arcs (the points are 1..2n)."""
-        return len(self.arcs)
+    @staticmethod
+    def _conflict(arc: tuple[int, int], other: tuple[int, int]) -> str:
+        (y, x), (top, end) = arc, other
+        return f"the arcs {arc} and {other} cross: {y} < {top} < {x} < {end}"
 
     def partner(self, point: int) -> int:
         """The other end of the arc at ``point`` (O(n)).
@@ -499,27 +559,6 @@ class NoncrossingMatching(CatalanObject):
         msg = f"point {point!r} is not in 1..{2 * self.size}"
         raise InvalidArgument(msg)
 
-    def __str__(self) -> str:
-        return " ".join(f"{i}-{j}" for i, j in self.arcs)
-
-    def __repr__(self) -> str:
-        return f"NoncrossingMatching({self.arcs!r})"
-
-    @classmethod
-    def parse(cls, text: str) -> NoncrossingMatching:
-        """Build a matching from ``"1-4 2-3 5-6"`` (arcs separated by spaces and/or commas).
-
-        >>> NoncrossingMatching.parse("1-2, 3-4").arcs
-        ((1, 2), (3, 4))
-        """
-        text = cls._check_text(text)
-        return cls(parse_arcs(text, InvalidNoncrossingMatching))
-
-    @classmethod
-    def iterate(cls, n: int) -> Iterator[NoncrossingMatching]:
-        """Yield every noncrossing matching of 1..2n in canonical order (lexicographic Dyck words)."""
-        n = cls._check_n(n)
-        return map(cls._from_dyck_word, balanced_words(n, (0,), -1, (1,), ()))
-
 
 _matching = trusted_factory(NoncrossingMatching, "arcs", "_word")
+NoncrossingMatching._make = staticmethod(_matching)

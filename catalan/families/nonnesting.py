@@ -25,11 +25,9 @@ from collections.abc import Iterable, Iterator, Sequence
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
 from catalan.families.noncrossing import (
-    check_perfect_matching,
+    PerfectMatchingBase,
     check_set_partition,
     dyck_to_partition_blocks,
-    matching_arcs_to_dyck,
-    parse_arcs,
     parse_blocks,
     partition_blocks_to_dyck,
 )
@@ -253,7 +251,7 @@ class NonnestingPartition(CatalanObject):
 _nn_partition = trusted_factory(NonnestingPartition, "blocks", "_word")
 
 
-class NonnestingMatching(CatalanObject):
+class NonnestingMatching(PerfectMatchingBase):
     """A nonnesting perfect matching of {1, ..., 2n}: n arcs, none strictly inside another.
 
     Parameters
@@ -288,67 +286,17 @@ class NonnestingMatching(CatalanObject):
     catalan.families.nonnesting.InvalidNonnestingMatching: the arc (2, 3) lies inside the arc (1, 4)
     """
 
-    __slots__ = ("_word", "arcs")
+    __slots__ = ()
     family = "nonnesting_matching"
     Invalid = InvalidNonnestingMatching
-    arcs: tuple[tuple[int, int], ...]
-    _word: tuple[int, ...]
+    _lifo = False  # nonnesting: the right ends come in the order of the left ends (a queue)
 
-    def __init__(self, arcs: Iterable[tuple[int, int]] = ()) -> None:
-        canonical = check_perfect_matching(arcs, InvalidNonnestingMatching)
-        m = 2 * len(canonical)
-        partner = [0] * (m + 1)
-        for i, j in canonical:
-            partner[i], partner[j] = j, i
-        # nonnesting: the right ends come in the order of the left ends (a queue)
-        queue: deque[int] = deque()
-        for x in range(1, m + 1):
-            y = partner[x]
-            if y > x:
-                queue.append(x)
-                continue
-            first = queue.popleft()
-            if first != y:
-                msg = f"the arc {(y, x)} lies inside the arc {(first, partner[first])}"
-                raise InvalidNonnestingMatching(msg)
-        object.__setattr__(self, "arcs", canonical)
-        object.__setattr__(self, "_word", matching_arcs_to_dyck(canonical))
+    @staticmethod
+    def _conflict(arc: tuple[int, int], other: tuple[int, int]) -> str:
+        return f"the arc {arc} lies inside the arc {other}"
 
-    def _code(self) -> tuple[int, ...]:
-        return self._word
-
-    def _dyck_word(self) -> tuple[int, ...]:
-        return self._word
-
-    @classmethod
-    def _from_dyck_word(cls, steps: tuple[int, ...]) -> NonnestingMatching:
-        steps = tuple(steps)
-        return _nn_matching(dyck_to_nonnesting_arcs(steps), steps)
-
-    _from_trusted = _from_dyck_word  # the code is the Dyck word itself
-
-    @property
-    def size(self) -> int:
-        """n: the number of arcs (the points are 1..2n)."""
-        return len(self.arcs)
-
-    def __str__(self) -> str:
-        return " ".join(f"{i}-{j}" for i, j in self.arcs)
-
-    def __repr__(self) -> str:
-        return f"NonnestingMatching({self.arcs!r})"
-
-    @classmethod
-    def parse(cls, text: str) -> NonnestingMatching:
-        """Build a matching from ``"1-3 2-4"`` (arcs separated by spaces and/or commas)."""
-        text = cls._check_text(text)
-        return cls(parse_arcs(text, InvalidNonnestingMatching))
-
-    @classmethod
-    def iterate(cls, n: int) -> Iterator[NonnestingMatching]:
-        """Yield every nonnesting matching of 1..2n in canonical order (lexicographic codes)."""
-        n = cls._check_n(n)
-        return map(cls._from_dyck_word, balanced_words(n, (0,), -1, (1,), ()))
+    _arcs_from_word = staticmethod(dyck_to_nonnesting_arcs)
 
 
 _nn_matching = trusted_factory(NonnestingMatching, "arcs", "_word")
+NonnestingMatching._make = staticmethod(_nn_matching)

@@ -36,9 +36,10 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator, Sequence
 from typing import ClassVar
 
-from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value
+from catalan._checks import is_integer
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject
+from catalan.families._tokens import parse_integers
 from catalan.families.permutation import stack_word, stack_word_to_values
 from catalan.families.words import balanced_words
 
@@ -481,16 +482,7 @@ class PatternAvoidingPermutation(CatalanObject):
     @classmethod
     def parse(cls, text: str) -> PatternAvoidingPermutation:
         """Build from ``"2,1,3"`` (commas and/or spaces between entries; ``""`` is n = 0)."""
-        text = cls._check_text(text)
-        values = []
-        for i, token in enumerate(text.replace(",", " ").split()):
-            value = natural_token_value(token)
-            if value is None:
-                msg = (f"entry {i} of {text!r} is {token!r}; entries are positive integers "
-                       f"(ASCII digits, at most {MAX_TOKEN_DIGITS} of them)")
-                raise cls.Invalid(msg)
-            values.append(value)
-        return cls(values)
+        return cls(parse_integers(cls._check_text(text), cls.Invalid, "positive"))
 
     @classmethod
     def iterate(cls, n: int) -> Iterator[PatternAvoidingPermutation]:

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Sequence
 
-from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value, sequence_arg
+from catalan._checks import is_integer, sequence_arg
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
+from catalan.families._tokens import parse_integers
 from catalan.families.words import balanced_words
 
 __all__ = [
@@ -176,15 +177,7 @@ class AvoidingPermutation(CatalanObject):
         >>> AvoidingPermutation.parse("3 1 2").values
         (3, 1, 2)
         """
-        text = cls._check_text(text)
-        values = []
-        for i, token in enumerate(text.replace(",", " ").split()):
-            value = natural_token_value(token)
-            if value is None:
-                msg = f"entry {i} of {text!r} is {token!r}; entries are positive integers (ASCII digits, at most {MAX_TOKEN_DIGITS} of them)"
-                raise InvalidAvoidingPermutation(msg)
-            values.append(value)
-        return cls(values)
+        return cls(parse_integers(cls._check_text(text), InvalidAvoidingPermutation, "positive"))
 
     @classmethod
     def iterate(cls, n: int) -> Iterator[AvoidingPermutation]:

@@ -81,34 +81,24 @@ def check_order(order: object) -> str:
 def _coolcat(n: int, buf: Any, up: Any, down: Any, convert: Callable[[Any], Any] | None) -> Iterator:
     """CoolCat on ``buf`` (length 2n, letters ``up``/``down``); yield ``convert(buf)`` or ``buf``.
 
-    0-based transcription of Ruskey and Williams' loopless algorithm: ``x`` and ``y`` mark the
-    positions the next prefix shift writes. The loop is written twice on purpose, with and
-    without ``convert``: a per-step test or identity call would cost a fifth of the loop.
+    ``map`` applies ``convert`` to each word while the generator waits at its ``yield``, so the
+    loop is written once and pays no per-step test or identity call.
     """
+    words = _coolcat_words(n, buf, up, down)
+    return words if convert is None else map(convert, words)
+
+
+def _coolcat_words(n: int, b: Any, up: Any, down: Any) -> Iterator:
+    """Yield ``b`` after each step of CoolCat (the same object, changed in place).
+
+    0-based transcription of Ruskey and Williams' loopless algorithm: ``x`` and ``y`` mark the
+    positions the next prefix shift writes.
+    """
+    yield b
     if n == 0:
-        yield buf if convert is None else convert(buf)
         return
-    b = buf
     x = y = n - 1
     last = 2 * n - 2
-    if convert is None:
-        yield b
-        while x < last:
-            b[x] = down
-            b[y] = up
-            x += 1
-            y += 1
-            if b[x] == down:
-                if x == 2 * y - 1:
-                    x += 1
-                else:
-                    b[x] = up
-                    b[1] = down
-                    x = 2
-                    y = 1
-            yield b
-        return
-    yield convert(b)
     while x < last:
         b[x] = down
         b[y] = up
@@ -122,7 +112,7 @@ def _coolcat(n: int, buf: Any, up: Any, down: Any, convert: Callable[[Any], Any]
                 b[1] = down
                 x = 2
                 y = 1
-        yield convert(b)
+        yield b
 
 
 def iter_dyck_gray(n: int, *, reuse: bool = False) -> Iterator[Any]:
