@@ -91,7 +91,7 @@ def test_trusted_constructor_inverts_the_code(name):
 
 def test_immutable_and_copyable(name):
     obj = list(catalan.iterate(name, 3))[2]
-    attr = next(a for a in type(obj).__slots__ if hasattr(obj, a))
+    attr = next(a for k in type(obj).__mro__ for a in k.__dict__.get("__slots__", ()) if hasattr(obj, a))
     with pytest.raises(AttributeError, match="immutable"):
         setattr(obj, attr, None)
     with pytest.raises(AttributeError, match="immutable"):
