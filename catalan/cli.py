@@ -6,6 +6,9 @@ that does not parse, an index out of range, ...) prints one line to stderr and e
 a verification that finds a counterexample exits with status 1. ``distribution FAMILY STAT N``
 prints ``value count`` lines; ``identify FAMILY EXPR`` takes ``module:function`` or a Python
 expression in the object ``x`` and exits with status 1 when no registered statistic matches.
+``verify``, ``identify`` and an enumerated ``distribution`` report their progress on stderr: a
+bar on a terminal, otherwise a line every few seconds with the work done, the total and the
+time left (:mod:`catalan.progress`).
 
 Examples
 --------
@@ -30,20 +33,10 @@ from itertools import islice
 from typing import Any, NoReturn
 
 import catalan
+from catalan.cli_args import integer as _int_arg
 from catalan.errors import ArgumentTypeError, InvalidArgument
 
 __all__ = ["main"]
-
-
-def _int_arg(text: str) -> int:
-    """An integer argument: ASCII digits with an optional minus sign, nothing else.
-
-    ``int()`` would also take ``"٣"`` (Arabic-Indic three), ``" 3 "`` and ``"1_0"``.
-    """
-    if re.fullmatch(r"-?[0-9]+", text, flags=re.ASCII) is None:
-        msg = f"invalid integer {text!r} (ASCII digits only, e.g. 10)"
-        raise argparse.ArgumentTypeError(msg)
-    return int(text)
 
 
 class _UsageError(Exception):
@@ -213,7 +206,7 @@ def _draw_format(args: argparse.Namespace) -> str:
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
-    report = catalan.verify(args.max_n)
+    report = catalan.verify(args.max_n, progress=None)
     if args.json:
         checks = [{"name": c.name, "source": c.source, "target": c.target, "objects": c.objects,
                    "ok": c.ok, "counterexample": None if c.ok else str(c.counterexample)}
@@ -227,7 +220,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
 def _cmd_distribution(args: argparse.Namespace) -> int:
     cls = catalan.family_class(args.family)
     stat = catalan.statistic(cls, args.statistic)
-    dist = catalan.distribution(cls, stat, args.n, max_objects=args.max_objects)
+    dist = catalan.distribution(cls, stat, args.n, max_objects=args.max_objects, progress=None)
     method = catalan.statistics.distribution_method(cls, stat, args.n)
     _emit(args, {"family": cls.family, "statistic": stat.name, "n": args.n, "method": method,
                  "distribution": [[value, count] for value, count in dist.items()]},
@@ -238,7 +231,6 @@ def _cmd_distribution(args: argparse.Namespace) -> int:
 def _user_statistic(spec: str) -> Any:
     """A statistic from the command line: ``module:function``, or a Python expression in ``x``."""
     import importlib
-    import re
 
     if re.fullmatch(r"[A-Za-z_][\w.]*:[A-Za-z_]\w*", spec):
         module, _, name = spec.partition(":")
@@ -270,7 +262,8 @@ def _user_statistic(spec: str) -> Any:
 
 def _cmd_identify(args: argparse.Namespace) -> int:
     cls = catalan.family_class(args.family)
-    report = catalan.identify(_user_statistic(args.statistic), cls, max_n=args.max_n)
+    report = catalan.identify(_user_statistic(args.statistic), cls, max_n=args.max_n,
+                              progress=None)
     if args.json:
         print(json.dumps({
             "family": report.family, "sizes": list(report.sizes),

@@ -9,149 +9,80 @@ programming, ten swarm optimizers behind one ask/tell interface, and the study r
 >>> best = planning.optimal_path(grid)
 >>> best.feasible, round(best.length, 2)
 (True, 72.97)
+
+The public names below are imported on first use (PEP 562), so that ``import planning`` and
+``catalan-plan --help`` do not load numpy, scipy and numba before they are needed; ``dir()``,
+``__all__`` and ``from planning import *`` list them all. Submodules (``planning.maps``, ...)
+are reachable as attributes too.
 """
 
-from catalan import __version__
+from __future__ import annotations
 
-# Errors (every one a PlanningError)
-from planning.errors import (
-    InvalidCell,
-    InvalidLeg,
-    MapError,
-    MapFormatError,
-    OptionNotApplicable,
-    PathOptionError,
-    PlanningError,
-    ScenarioError,
-)
+import importlib
+from typing import Any
 
-# Lattice paths: the specification, sampler, objective and exact baselines
-from planning.lattice.collision import (
-    COLLISIONS,
-    CollisionModel,
-    register_collision,
-    unregister_collision,
-)
-from planning.lattice.encodings import ENCODINGS, Encoding, register_encoding, unregister_encoding
-from planning.lattice.exact import count_paths, optimal_path, sample_feasible
-from planning.lattice.frame import Frame
-from planning.lattice.objective import PathObjective
-from planning.lattice.reachable import ReachableTable, reachable_table, sample_reachable
-from planning.lattice.sampler import PathBatch, PathResult, sample_paths
-from planning.lattice.spec import PathSpec
+#: Where each public name lives: module -> the names it gives.
+_EXPORTS: dict[str, tuple[str, ...]] = {
+    "catalan": ("__version__",),
+    # Errors (every one a PlanningError)
+    "planning.errors": ("InvalidCell", "InvalidLeg", "MapError", "MapFormatError",
+                        "OptionNotApplicable", "PathOptionError", "PlanningError",
+                        "ScenarioError"),
+    # Lattice paths: the specification, sampler, objective and exact baselines
+    "planning.lattice.collision": ("COLLISIONS", "CollisionModel", "register_collision",
+                                   "unregister_collision"),
+    "planning.lattice.encodings": ("ENCODINGS", "Encoding", "register_encoding",
+                                   "unregister_encoding"),
+    "planning.lattice.exact": ("count_paths", "optimal_path", "sample_feasible"),
+    "planning.lattice.frame": ("Frame",),
+    "planning.lattice.objective": ("PathObjective",),
+    "planning.lattice.reachable": ("ReachableTable", "reachable_table", "sample_reachable"),
+    "planning.lattice.sampler": ("PathBatch", "PathResult", "sample_paths"),
+    "planning.lattice.spec": ("PathSpec",),
+    # Maps, files and drawing
+    "planning.maps.drawing": ("draw_map",),
+    "planning.maps.files": ("Scenario", "check_scenario_sizes", "read_scenarios",
+                            "scenario_at"),
+    "planning.maps.grid": ("GridMap",),
+    "planning.maps.paper": ("benchmark_map_descriptions", "benchmark_maps"),
+    # Optimizers
+    "planning.optimizers": ("DPS", "OPTIMIZERS", "PRESETS", "PSO", "PSOFER", "PSOSP", "RBDE",
+                            "DEBest", "DERand", "DESim", "Optimizer", "OptimizeResult", "SaDE",
+                            "UMSSaDE", "minimize", "minimize_many", "register_optimizer",
+                            "unregister_optimizer"),
+    # Planning, routes and studies
+    "planning.planner": ("PlanResult", "plan"),
+    "planning.queries": ("plan_many",),
+    "planning.routes.legs": ("Leg",),
+    "planning.routes.route": ("RouteObjective", "pull_string"),
+    # Grid searches
+    "planning.search.anyangle": ("AnyAngleResult", "CoarseRoute", "anyangle_reference",
+                                 "coarse_route"),
+    "planning.search.backbone": ("AnyAnglePath", "anyangle_path", "centre_optimum"),
+    "planning.search.grid_paths": ("GridPathResult", "shortest_grid_path"),
+    "planning.study": ("Study", "StudyResult", "load_study"),
+}
 
-# Maps, files and drawing
-from planning.maps.drawing import draw_map
-from planning.maps.files import Scenario, check_scenario_sizes, read_scenarios, scenario_at
-from planning.maps.grid import GridMap
-from planning.maps.paper import benchmark_map_descriptions, benchmark_maps
+_HOME = {name: module for module, names in _EXPORTS.items() for name in names}
 
-# Optimizers
-from planning.optimizers import (
-    DPS,
-    OPTIMIZERS,
-    PRESETS,
-    PSO,
-    PSOFER,
-    PSOSP,
-    RBDE,
-    DEBest,
-    DERand,
-    DESim,
-    Optimizer,
-    OptimizeResult,
-    SaDE,
-    UMSSaDE,
-    minimize,
-    minimize_many,
-    register_optimizer,
-    unregister_optimizer,
-)
+__all__ = sorted(_HOME, key=lambda name: (not name.isupper(), not name[0].isupper(), name))
 
-# Planning, routes and studies
-from planning.planner import PlanResult, plan
-from planning.queries import plan_many
-from planning.routes.legs import Leg
-from planning.routes.route import RouteObjective, pull_string
 
-# Grid searches
-from planning.search.anyangle import AnyAngleResult, CoarseRoute, anyangle_reference, coarse_route
-from planning.search.backbone import AnyAnglePath, anyangle_path, centre_optimum
-from planning.search.grid_paths import GridPathResult, shortest_grid_path
-from planning.study import Study, StudyResult, load_study
+def __getattr__(name: str) -> Any:
+    module = _HOME.get(name)
+    if module is not None:
+        value = getattr(importlib.import_module(module), name)
+        globals()[name] = value  # later reads skip this function
+        return value
+    if not name.startswith("__"):  # a submodule: planning.maps, planning.study, ...
+        try:
+            return importlib.import_module(f"{__name__}.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name != f"{__name__}.{name}":
+                raise
+    msg = f"module {__name__!r} has no attribute {name!r}"
+    raise AttributeError(msg)
 
-__all__ = [
-    "COLLISIONS",
-    "DPS",
-    "ENCODINGS",
-    "OPTIMIZERS",
-    "PRESETS",
-    "PSO",
-    "PSOFER",
-    "PSOSP",
-    "RBDE",
-    "AnyAnglePath",
-    "AnyAngleResult",
-    "CoarseRoute",
-    "CollisionModel",
-    "DEBest",
-    "DERand",
-    "DESim",
-    "Encoding",
-    "Frame",
-    "GridMap",
-    "GridPathResult",
-    "InvalidCell",
-    "InvalidLeg",
-    "Leg",
-    "MapError",
-    "MapFormatError",
-    "OptimizeResult",
-    "Optimizer",
-    "OptionNotApplicable",
-    "PathBatch",
-    "PathObjective",
-    "PathOptionError",
-    "PathResult",
-    "PathSpec",
-    "PlanResult",
-    "PlanningError",
-    "ReachableTable",
-    "RouteObjective",
-    "SaDE",
-    "Scenario",
-    "ScenarioError",
-    "Study",
-    "StudyResult",
-    "UMSSaDE",
-    "__version__",
-    "anyangle_path",
-    "anyangle_reference",
-    "benchmark_map_descriptions",
-    "benchmark_maps",
-    "centre_optimum",
-    "check_scenario_sizes",
-    "coarse_route",
-    "count_paths",
-    "draw_map",
-    "load_study",
-    "minimize",
-    "minimize_many",
-    "optimal_path",
-    "plan",
-    "plan_many",
-    "pull_string",
-    "reachable_table",
-    "read_scenarios",
-    "register_collision",
-    "register_encoding",
-    "register_optimizer",
-    "sample_feasible",
-    "sample_paths",
-    "sample_reachable",
-    "scenario_at",
-    "shortest_grid_path",
-    "unregister_collision",
-    "unregister_encoding",
-    "unregister_optimizer",
-]
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_HOME))

@@ -19,8 +19,9 @@ Moving AI files; default: the map's corners, the paper's set-up). A query is ans
 any-angle backbone unless ``--legs`` asks for lattice legs; reference lengths and the exact
 optimum only with ``--references`` and ``--exact``. ``--scen`` reads the queries of a Moving AI scenario file instead, in that file's own
 convention (``y = 0`` the top row, converted); ``--index K`` (default 0) picks problem ``K``
-of the file counted from 0, ``--all`` solves every problem. Progress bars appear on a terminal
-only. Exit status: 0 when a collision-free path was found (for ``--all``: for every problem), 1
+of the file counted from 0, ``--all`` solves every problem. Long work (``solve --all``, a
+study, a report's figures) reports its progress on stderr: a bar on a terminal, otherwise a
+line every few seconds with the work done, the total and the time left. Exit status: 0 when a collision-free path was found (for ``--all``: for every problem), 1
 when the run found none (the goal is unreachable, or a route of fixed legs collides: the
 reason is printed and the picture marks the queried start and goal), 2 for bad input or usage
 (a start or goal outside the map or on a blocked cell included), with one line on stderr.
@@ -33,9 +34,11 @@ import math
 import re
 import sys
 import warnings
-from concurrent.futures.process import BrokenProcessPool
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import Any, NoReturn, overload
+
+from catalan.cli_args import integer as _int_arg
 
 __all__ = ["main"]
 
@@ -72,17 +75,87 @@ def _load_map(spec: str) -> Any:
                                       source=str(path))
 
 
-def _sampler_arguments(parser: argparse.ArgumentParser) -> None:
-    """``--penalty``, ``--offset`` and ``--encoding`` (the objective's reading of the paper)."""
+class _Names(Sequence[str]):
+    """The names of a registry as an option's ``choices``, read each time they are needed.
+
+    argparse reads ``choices`` only to check a value given or to print the subcommand's help,
+    so ``catalan-plan --help`` (and every command line that does not give the option) loads
+    neither the registry nor numpy, scipy and numba behind it; plug-ins registered later
+    are seen too.
+    """
+
+    def __init__(self, load: Callable[[], Iterable[str]]) -> None:
+        self._load = load
+
+    def _names(self) -> list[str]:
+        return list(self._load())
+
+    @overload
+    def __getitem__(self, index: int) -> str: ...
+    @overload
+    def __getitem__(self, index: slice) -> Sequence[str]: ...
+    def __getitem__(self, index: int | slice) -> str | Sequence[str]:
+        return self._names()[index]
+
+    def __len__(self) -> int:
+        return len(self._names())
+
+    def __contains__(self, value: object) -> bool:
+        return value in self._names()
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._names())
+
+
+def _optimizers() -> list[str]:
+    from planning.optimizers import OPTIMIZERS
+
+    return list(OPTIMIZERS)
+
+
+def _collisions() -> list[str]:
+    from planning.lattice.collision import COLLISIONS
+
+    return list(COLLISIONS)
+
+
+def _encodings() -> list[str]:
     from planning.lattice.encodings import ENCODINGS
+
+    return list(ENCODINGS)
+
+
+def _penalties() -> list[str]:
     from planning.lattice.spec import PENALTIES
 
-    parser.add_argument("--penalty", choices=list(PENALTIES),
-                        help="how a colliding path scores (default progress)")
+    return list(PENALTIES)
+
+
+class _Version(argparse.Action):
+    """``--version``: the package's version, imported only when asked for."""
+
+    def __init__(self, option_strings: list[str], dest: str = argparse.SUPPRESS,
+                 help: str = "show the version and exit") -> None:
+        super().__init__(option_strings, dest=dest, default=argparse.SUPPRESS, nargs=0,
+                         help=help)
+
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace,
+                 values: Any, option_string: str | None = None) -> None:
+        from catalan import __version__
+
+        print(f"catalan-plan {__version__} (catalan-paths)")  # on stdout, as argparse's
+        parser.exit()
+
+
+def _sampler_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--penalty``, ``--offset`` and ``--encoding`` (the objective's reading of the paper)."""
+    parser.add_argument("--penalty", choices=_Names(_penalties), metavar="PENALTY",
+                        help="how a colliding path scores: %(choices)s (default progress)")
     parser.add_argument("--offset", type=_int_arg, choices=[1, 0],
                         help="sampler index reading: 1 (i-1)/n (default) or 0 i/n (eq. 13)")
-    parser.add_argument("--encoding", choices=list(ENCODINGS),
-                        help="what the optimizer searches (default paper: one alpha)")
+    parser.add_argument("--encoding", choices=_Names(_encodings), metavar="ENCODING",
+                        help="what the optimizer searches: %(choices)s (default paper: one "
+                        "alpha)")
 
 
 def _sampler_options(args: argparse.Namespace) -> dict[str, Any]:
@@ -94,17 +167,6 @@ def _sampler_options(args: argparse.Namespace) -> dict[str, Any]:
 # ASCII digits and ASCII blanks only: ``\d`` and ``\s`` would take Arabic-Indic digits and
 # no-break spaces as well (issue 23)
 _CELL = re.compile(r"^[ \t]*(-?[0-9]+)[ \t]*,[ \t]*(-?[0-9]+)[ \t]*$", re.ASCII)
-
-
-def _int_arg(text: str) -> int:
-    """An integer option: ASCII digits with an optional minus sign, nothing else.
-
-    ``int()`` would also take ``"٣"``, ``" 3 "`` and ``"1_0"``.
-    """
-    if re.fullmatch(r"-?[0-9]+", text, flags=re.ASCII) is None:
-        msg = f"invalid integer {text!r} (ASCII digits only, e.g. 100)"
-        raise argparse.ArgumentTypeError(msg)
-    return int(text)
 
 
 def _cell_arg(option: str, text: str | None) -> tuple[int, int] | None:
@@ -155,16 +217,11 @@ def _names(values: list[str] | None) -> list[str] | None:
 
 
 def _parser() -> _Parser:
-    from catalan import __version__
-    from planning.lattice.collision import COLLISIONS
-    from planning.optimizers import OPTIMIZERS
-
     parser = _Parser(prog="catalan-plan", description="Obstacle-avoiding lattice paths tuned "
                      "by swarm optimizers: single runs and the paper's study.",
                      epilog="Start with: catalan-plan maps; catalan-plan methods; "
                             "catalan-plan COMMAND --help.")
-    parser.add_argument("--version", action="version",
-                        version=f"catalan-plan {__version__} (catalan-paths)")
+    parser.add_argument("--version", action=_Version)
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
                                 metavar="COMMAND")
     solve = sub.add_parser("solve", help="optimise alpha on one map")
@@ -180,8 +237,9 @@ def _parser() -> _Parser:
     pick.add_argument("--all", action="store_true", help="with --scen: every problem")
     solve.add_argument("--workers", type=_int_arg, help="with --scen --all: local worker "
                        "processes (results do not depend on it)")
-    solve.add_argument("--method", choices=[*OPTIMIZERS, "descent"],
-                       help="optimizer (default sade; with --cost: descent, the waypoint descent)")
+    solve.add_argument("--method", choices=_Names(lambda: [*_optimizers(), "descent"]),
+                       metavar="METHOD", help="optimizer: %(choices)s (default sade; with "
+                       "--cost: descent, the waypoint descent)")
     solve.add_argument("--cost", default="length", choices=["length", "clearance", "turns"],
                        help="what the route minimises (default length; others bend the "
                        "backbone's path by a waypoint search)")
@@ -201,8 +259,9 @@ def _parser() -> _Parser:
                        "of the path's family (the paper's DP; for a route, per leg)")
     solve.add_argument("--seed", type=_int_arg, default=0,
                        help="seed of the run's random numbers (default 0)")
-    solve.add_argument("--collision", default="segment", choices=list(COLLISIONS),
-                       help="how a path meets the blocked cells (default segment)")
+    solve.add_argument("--collision", default="segment", choices=_Names(_collisions),
+                       metavar="MODEL", help="how a path meets the blocked cells: "
+                       "%(choices)s (default segment)")
     _sampler_arguments(solve)
     solve.add_argument("-o", "--output", help="write a picture of the path (PNG)")
 
@@ -217,8 +276,9 @@ def _parser() -> _Parser:
                        help="evaluations per run (default 1000)")
     study.add_argument("--seed", type=_int_arg, default=2026,
                        help="the study's root seed (default 2026)")
-    study.add_argument("--collision", default="segment", choices=list(COLLISIONS),
-                       help="how a path meets the blocked cells (default segment)")
+    study.add_argument("--collision", default="segment", choices=_Names(_collisions),
+                       metavar="MODEL", help="how a path meets the blocked cells: "
+                       "%(choices)s (default segment)")
     study.add_argument("--paired", action="store_true",
                        help="common random numbers: run r of every method shares its seed")
     study.add_argument("--reliability", type=int, default=0, metavar="DRAWS",
@@ -287,7 +347,7 @@ def _solve(args: argparse.Namespace) -> int:
         raise _Fail(msg)
     if args.all:  # problem k seeded by the k-th child of --seed, on any backend
         results = planning.plan_many(grid, [q for _, q in queries], rng=args.seed,
-                                     workers=args.workers, **options)
+                                     workers=args.workers, progress=None, **options)
         for (k, (start, goal)), res in zip(queries, results, strict=True):
             text = (f"length {res.length:.4f}" if res.feasible else
                     f"no collision-free path ({_reason(res.reason)})")
@@ -506,6 +566,13 @@ EXIT_INTERRUPTED = 3
 EXIT_INTERNAL = 4
 
 
+def _broken_pool() -> type[Exception]:
+    """``BrokenProcessPool``, imported when needed: its module costs a third of ``--help``."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    return BrokenProcessPool
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run ``catalan-plan`` with ``argv`` (default ``sys.argv[1:]``); return the exit status.
 
@@ -541,7 +608,7 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("catalan-plan: interrupted (a study continues with --resume)", file=sys.stderr)
         return 130
-    except BrokenProcessPool:
+    except _broken_pool():  # evaluated only when an error reaches this clause
         print("catalan-plan: interrupted: a worker process died (killed, or out of memory); "
               "the runs finished so far are kept, a study continues with --resume",
               file=sys.stderr)

@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from catalan.progress import progress as reporter
 from planning.maps.grid import GridMap, check_grid, check_query
 from planning.planner import PlanResult, as_seed_sequence, plan
 from planning.study.executors import run_tasks
@@ -49,7 +50,7 @@ def _as_pair(i: int, query: Any) -> tuple[Any, Any]:
 
 def plan_many(grid: GridMap, queries: Sequence[Any], *, rng: Any = None,
               workers: int | None = None, executor: Any = None, chunk_size: int | None = None,
-              **options: Any) -> list[PlanResult]:
+              progress: bool | None = False, **options: Any) -> list[PlanResult]:
     """Answer every query with :func:`planning.plan`; the results in the queries' order.
 
     Equivalent to ``[plan(grid, start=s, goal=t, rng=seeds[i], **options) for i, (s, t) in
@@ -69,7 +70,11 @@ def plan_many(grid: GridMap, queries: Sequence[Any], *, rng: Any = None,
     executor : Executor or distributed.Client, optional
         Any other backend (not with ``workers``).
     chunk_size : int, optional
-        Queries per task (default: about four tasks per worker).
+        Queries per task (default: about four tasks per worker; sixteen with ``progress``).
+    progress : bool or None, optional
+        Report the queries answered on stderr (:mod:`catalan.progress`): ``None`` a bar on a
+        terminal and a line every few seconds otherwise, ``True`` a bar, ``False`` (default)
+        nothing.
     **options
         Options of :func:`plan` (``method``, ``legs``, ``references``, ``origin``, ...).
 
@@ -114,13 +119,17 @@ def plan_many(grid: GridMap, queries: Sequence[Any], *, rng: Any = None,
     items = [(i, s, t, seeds[i]) for i, (s, t) in enumerate(pairs)]
     if chunk_size is None:
         parallel = max(workers or 1, 1 if executor is None else 4)
-        chunk_size = max(1, math.ceil(len(items) / (4 * parallel)))
+        per_worker = 4 if progress is False else 16  # smaller chunks: more frequent reports
+        chunk_size = max(1, math.ceil(len(items) / (per_worker * parallel)))
     tasks = [(grid, items[k:k + chunk_size], options) for k in range(0, len(items), chunk_size)]
     out: list[PlanResult | None] = [None] * len(items)
+    bar = reporter(len(items), "solve", "queries", progress)
 
     def store(results: list[tuple[int, PlanResult]]) -> None:
         for i, result in results:
             out[i] = result
+        bar.update(len(results))
 
     run_tasks(_run_chunk, tasks, workers=workers, executor=executor, on_result=store)
+    bar.close()
     return out  # type: ignore[return-value]

@@ -23,6 +23,7 @@ from catalan.bijections._graph import BIJECTIONS, Bijection, UnknownBijection
 from catalan.bijections.automorphism_registry import AUTOMORPHISMS, Automorphism
 from catalan.errors import CatalanError
 from catalan.families import family_class
+from catalan.progress import tracked
 
 __all__ = ["BijectionCheck", "Counterexample", "VerificationError", "VerificationReport", "verify"]
 
@@ -186,7 +187,7 @@ def _resolve(name: str) -> Bijection | Automorphism:
 
 
 def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | None = None, *,
-           raise_on_failure: bool = False) -> VerificationReport:
+           raise_on_failure: bool = False, progress: bool | None = False) -> VerificationReport:
     """Check bijections and maps of a family onto itself exhaustively for all sizes ``0..max_n``.
 
     Parameters
@@ -200,6 +201,10 @@ def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | No
     raise_on_failure : bool
         Raise :class:`VerificationError` on the first failing bijection instead of only
         reporting it.
+    progress : bool or None
+        Report progress on stderr, one step per bijection or map (:mod:`catalan.progress`):
+        ``None`` a bar on a terminal and a line every few seconds otherwise, ``True`` a bar,
+        ``False`` (default) nothing.
 
     Returns
     -------
@@ -240,7 +245,7 @@ def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | No
         b if isinstance(b, (Bijection, Automorphism)) else _resolve(b) for b in bijections
     ]
     checks = []
-    for b in chosen:
+    for b in tracked(chosen, len(chosen), "verify", "bijections", enabled=progress):
         result = _check(b, max_n)
         checks.append(result)
         if raise_on_failure and not result.ok:

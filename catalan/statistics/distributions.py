@@ -23,6 +23,7 @@ from catalan.errors import ArgumentTypeError, InvalidArgument, TooLarge
 from catalan.families import CatalanObject, family_class
 from catalan.limits import check_fits
 from catalan.numbers import catalan_number
+from catalan.progress import tracked
 from catalan.statistics.base import (
     STATISTICS,
     InvalidStatisticValue,
@@ -235,12 +236,14 @@ def distribution_method(family: str | type[CatalanObject],
 
 def joint_distribution(family: str | type[CatalanObject],
                        statistics: StatisticLike | Sequence[StatisticLike], n: int, *,
-                       max_objects: int = ENUMERATION_LIMIT) -> dict[tuple[int, ...], int]:
+                       max_objects: int = ENUMERATION_LIMIT,
+                       progress: bool | None = False) -> dict[tuple[int, ...], int]:
     """The joint distribution of statistics over the objects of size n: ``{values: count}``.
 
     Equivalent to ``Counter(tuple(s(x) for s in stats) for x in iterate(family, n))``, keys
     sorted. Uses a recurrence when :func:`distribution_method` finds one. Each statistic is a
-    name, a :class:`Statistic` or a function ``obj -> int`` (enumerated).
+    name, a :class:`Statistic` or a function ``obj -> int`` (enumerated). ``progress``: as in
+    :func:`distribution`.
 
     Raises
     ------
@@ -278,7 +281,7 @@ def joint_distribution(family: str | type[CatalanObject],
                    f"limit of {VECTORISED_LIMIT:,}")
             raise DistributionTooCostly(msg)
         check_fits(vectorised_bytes(n, len(stats)), f"the vectorised enumeration at n = {n}")
-        return vectorised_distribution(fam, [s.name for s in stats], n)
+        return vectorised_distribution(fam, [s.name for s in stats], n, progress=progress)
     if _over(n, max_objects):
         fast = sorted(name for name in STATISTICS.get(fam, {})
                       if _plan(fam, (name,), n)[1] is not None)
@@ -288,16 +291,19 @@ def joint_distribution(family: str | type[CatalanObject],
         raise DistributionTooCostly(msg)
     funcs = [s.func for s in stats]
     cls = family_class(fam)
+    objects = tracked(cls.iterate(n), catalan_number(n), "distribution", "objects",
+                      enabled=progress, step=4096)
     if len(funcs) == 1:
         f = funcs[0]
-        counts = Counter((f(x),) for x in cls.iterate(n))
+        counts = Counter((f(x),) for x in objects)
     else:
-        counts = Counter(tuple(f(x) for f in funcs) for x in cls.iterate(n))
+        counts = Counter(tuple(f(x) for f in funcs) for x in objects)
     return dict(sorted(counts.items()))
 
 
 def distribution(family: str | type[CatalanObject], statistic_name: StatisticLike, n: int, *,
-                 max_objects: int = ENUMERATION_LIMIT) -> dict[int, int]:
+                 max_objects: int = ENUMERATION_LIMIT,
+                 progress: bool | None = False) -> dict[int, int]:
     """The exact distribution of a statistic over the objects of size ``n``: ``{value: count}``.
 
     Equivalent to ``Counter(stat(x) for x in iterate(family, n))`` with keys sorted; the counts
@@ -313,6 +319,10 @@ def distribution(family: str | type[CatalanObject], statistic_name: StatisticLik
         The size.
     max_objects : int
         The most objects to enumerate when no recurrence applies.
+    progress : bool or None
+        Report an enumeration's progress on stderr (:mod:`catalan.progress`): ``None`` a bar
+        on a terminal and a line every few seconds otherwise, ``True`` a bar, ``False``
+        (default) nothing. A recurrence takes too little time to report.
 
     Returns
     -------
@@ -346,17 +356,20 @@ def distribution(family: str | type[CatalanObject], statistic_name: StatisticLik
     >>> distribution("binary_tree", lambda t: t.code().count(1), 3)  # a callable is enumerated
     {3: 5}
     """
-    joint = joint_distribution(family, statistic_name, n, max_objects=max_objects)
+    joint = joint_distribution(family, statistic_name, n, max_objects=max_objects,
+                               progress=progress)
     return {k[0]: v for k, v in joint.items()}
 
 
 def generating_function(family: str | type[CatalanObject],
                         statistics: StatisticLike | Sequence[StatisticLike], n: int, *,
                         variables: Sequence[str] | None = None,
-                        max_objects: int = ENUMERATION_LIMIT) -> sympy.Poly:
+                        max_objects: int = ENUMERATION_LIMIT,
+                        progress: bool | None = False) -> sympy.Poly:
     """``sum over objects x of size n of q^s1(x) t^s2(x) ...`` as a :class:`sympy.Poly`.
 
-    One variable per statistic, named by ``variables`` (default q, t, u, v, w, x, y, z).
+    One variable per statistic, named by ``variables`` (default q, t, u, v, w, x, y, z);
+    ``progress`` as in :func:`distribution`.
 
     Raises
     ------
@@ -385,7 +398,7 @@ def generating_function(family: str | type[CatalanObject],
         if not (name.isascii() and name.isidentifier()):
             msg = f"variable name {name!r} is not an ASCII identifier (letters, digits, _)"
             raise ValueError(msg)
-    joint = joint_distribution(fam, stats, n, max_objects=max_objects)
+    joint = joint_distribution(fam, stats, n, max_objects=max_objects, progress=progress)
     gens = [sympy.Symbol(name) for name in names]
     return sympy.Poly.from_dict(joint, *gens, domain="ZZ")
 

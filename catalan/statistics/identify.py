@@ -25,6 +25,7 @@ from catalan.bijections import AUTOMORPHISMS, BIJECTIONS
 from catalan.errors import ArgumentTypeError, InvalidArgument, WrongFamily
 from catalan.families import CatalanObject, family_class
 from catalan.numbers import catalan_number
+from catalan.progress import progress as reporter
 from catalan.statistics.base import (
     STATISTICS,
     InvalidStatisticValue,
@@ -222,7 +223,8 @@ def _user_values(stat: Callable[[Any], Any] | Mapping[Any, Any] | Statistic | st
 
 
 def identify(stat: Callable[[Any], int] | Mapping[Any, int] | Statistic | str | Sequence[Any],
-             family: str | type[CatalanObject], max_n: int = 7) -> IdentifyReport:
+             family: str | type[CatalanObject], max_n: int = 7, *,
+             progress: bool | None = False) -> IdentifyReport:
     """Report every registered statistic that ``stat`` equals through a chain of named maps, up
     to a relation, and those only equidistributed with it.
 
@@ -236,6 +238,10 @@ def identify(stat: Callable[[Any], int] | Mapping[Any, int] | Statistic | str | 
         The family of the objects ``stat`` applies to.
     max_n : int
         The largest size compared (for a callable); at most :data:`IDENTIFY_MAX_N`.
+    progress : bool or None
+        Report progress on stderr, one step per chain of maps and per family compared
+        (:mod:`catalan.progress`): ``None`` a bar on a terminal and a line every few seconds
+        otherwise, ``True`` a bar, ``False`` (default) nothing.
 
     Returns
     -------
@@ -316,7 +322,10 @@ def identify(stat: Callable[[Any], int] | Mapping[Any, int] | Statistic | str | 
     matched: set[str] = set()
     rank = {name: i for i, name in enumerate(RELATIONS)}
     image_cache: dict[tuple[str, ...], list[Any]] = {(): objects}
-    for order, (names, funcs, target) in enumerate(_chains(fam)):
+    chains = list(_chains(fam))
+    bar = reporter(len(chains) + len(STATISTICS), "identify", "steps", progress)
+    for order, (names, funcs, target) in enumerate(chains):
+        bar.update()
         stats = STATISTICS.get(target, {})
         if names not in image_cache:
             prefix = image_cache.get(names[:-1])
@@ -346,7 +355,8 @@ def identify(stat: Callable[[Any], int] | Mapping[Any, int] | Statistic | str | 
                                 Match(target, f"{s1} & {s2}", f"{fit1[0]} & {fit2[0]}", names, zero)))
                 matched.add(f"{target}.{s1} & {s2}")
     matches.sort(key=lambda m: m[0])
-    equi = _equidistributed(user_dist, sizes, matched, pair)
+    equi = _equidistributed(user_dist, sizes, matched, pair, bar)
+    bar.close()
     return IdentifyReport(fam, sizes, user_dist, tuple(m for _, m in matches), tuple(equi))
 
 
@@ -399,10 +409,11 @@ def _fit(user: list[int], stat: list[int], sizes_of: list[int]) -> tuple[str, bo
 
 
 def _equidistributed(user_dist: dict[int, dict[Any, int]], sizes: tuple[int, ...],
-                     matched: set[str], pair: bool) -> list[str]:
+                     matched: set[str], pair: bool, bar: Any) -> list[str]:
     out = []
     compared = [n for n in sizes if n] or list(sizes)
     for target, stats in STATISTICS.items():
+        bar.update()
         cls = family_class(target)
         objs = {n: list(cls.iterate(n)) for n in compared}
         values = {name: {n: [s.func(x) for x in objs[n]] for n in compared}

@@ -101,11 +101,13 @@ VECTORISED: dict[tuple[str, str], Callable[[np.ndarray], np.ndarray]] = {
 }
 
 
-def vectorised_distribution(family: str, names: Sequence[str], n: int) -> dict[tuple[int, ...], int]:
+def vectorised_distribution(family: str, names: Sequence[str], n: int, *,
+                            progress: bool | None = False) -> dict[tuple[int, ...], int]:
     """The joint distribution of statistics of :data:`VECTORISED` over the objects of size n.
 
     The caller checks the limits (:data:`VECTORISED_LIMIT` and the memory limit, which
-    :func:`~catalan.enumerate_array` checks for its words).
+    :func:`~catalan.enumerate_array` checks for its words). ``progress``: as in
+    :func:`catalan.progress.progress`, counting the words done block by block.
 
     >>> vectorised_distribution("dyck_path", ["tunnels"], 3)
     {(0,): 2, (1,): 2, (3,): 1}
@@ -118,8 +120,12 @@ def vectorised_distribution(family: str, names: Sequence[str], n: int) -> dict[t
         empty = np.zeros((0, 1), dtype=np.int8)
         counts[tuple(int(f(empty)[0]) for f in funcs)] += 1
         return dict(counts)
+    from catalan.progress import progress as reporter
+
     words = enumerate_array(family, n)
+    bar = reporter(len(words), "distribution", "objects", progress)
     for start in range(0, len(words), BLOCK):
+        bar.update(min(BLOCK, len(words) - start))
         s = _steps(words[start:start + BLOCK], n)
         cols = [f(s).astype(np.int64) for f in funcs]
         width = [int(c.max()) + 1 for c in cols]
@@ -133,6 +139,7 @@ def vectorised_distribution(family: str, names: Sequence[str], n: int) -> dict[t
                     key, v = divmod(key, w)
                     values.append(v)
                 counts[tuple(reversed(values))] += c
+    bar.close()
     return dict(sorted(counts.items()))
 
 

@@ -158,7 +158,7 @@ def test_matplotlib_not_imported_by_planning() -> None:
     import subprocess
     import sys
 
-    code = "import sys, planning; print('matplotlib' in sys.modules)"
+    code = "import sys; from planning import *; print('matplotlib' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "False"
