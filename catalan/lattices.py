@@ -470,11 +470,11 @@ def hasse_diagram_class() -> type:
 
         plot = draw  # Sage's name
 
-        def to_latex(self, *, document: bool = False) -> str:
+        def to_latex(self, *, document: bool = False, labels: str = "auto") -> str:
             """A TikZ picture (:func:`catalan.to_latex`)."""
             from catalan.display.latex import to_latex
 
-            return to_latex(self, document=document)
+            return to_latex(self, document=document, labels=labels)
 
         def _repr_svg_(self) -> str | None:
             if self.number_of_nodes() > _NOTEBOOK_SVG_NODES:

@@ -17,6 +17,8 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from catalan.display.layout import (
+    HASSE_PICTURES_UPTO,
+    hasse_labels,
     hasse_layout,
     is_hasse_diagram,
     north_east_points,
@@ -285,10 +287,10 @@ def to_png(obj: CatalanObject, *, dpi: float = 100, **style: Any) -> bytes:
     """
     if isinstance(dpi, bool) or not isinstance(dpi, (int, float)) or isinstance(dpi, complex):
         msg = f"dpi must be a real number, got {dpi!r} of type {type(dpi).__name__}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     if not MIN_DPI <= dpi <= MAX_DPI:  # FreeType cannot size text below ~10 dpi
         msg = f"dpi must lie in [{MIN_DPI}, {MAX_DPI}], got {dpi!r}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     fig = _figure(obj, **style)
     width, height = fig.get_size_inches()
     check_fits(int(4 * math.ceil(width * dpi + 2) * math.ceil(height * dpi + 2)),
@@ -610,7 +612,7 @@ def _hasse_shape(graph: Any) -> tuple[int, int]:
 
 def _hasse_figure_size(graph: Any) -> tuple[float, float]:
     wide, tall = _hasse_shape(graph)
-    if graph.number_of_nodes() <= 14:  # pictures at the nodes (see draw_hasse)
+    if graph.number_of_nodes() <= HASSE_PICTURES_UPTO:  # pictures at the nodes (draw_hasse)
         return (min(16.0, max(4.0, 1.7 * wide)), min(16.0, max(3.0, 1.2 * tall)))
     return (min(16.0, max(4.0, 1.1 * wide)), min(16.0, max(3.0, 0.8 * tall)))
 
@@ -628,7 +630,8 @@ def draw_hasse(graph: Any, ax: Axes | None = None, *, labels: str = "auto", colo
         Where to draw; a new figure sized to the layers when ``None``.
     labels : {"auto", "pictures", "text", "none"}
         What stands at each node: a small drawing of the object, its text form, or a dot.
-        ``"auto"``: pictures up to 14 nodes (the Tamari lattice of 4), text up to 60, dots beyond.
+        ``"auto"``: pictures up to 14 nodes (the Tamari lattice of 4), text up to 60, dots beyond
+        (:func:`catalan.display.layout.hasse_labels`).
     color : matplotlib colour
         The colour of the nodes and pictures.
     title : bool or str
@@ -650,15 +653,10 @@ def draw_hasse(graph: Any, ax: Axes | None = None, *, labels: str = "auto", colo
     if not is_hasse_diagram(graph):
         msg = f"draw_hasse expects a lattice's Hasse diagram, got {type(graph).__name__}: {_short(graph)}"
         raise ArgumentTypeError(msg)
-    choices = ("auto", "pictures", "text", "none")
-    if labels not in choices:
-        msg = f"labels must be one of {', '.join(map(repr, choices))}; got {labels!r}"
-        raise InvalidArgument(msg)
+    nodes = list(graph.nodes)
+    labels = hasse_labels(labels, len(nodes))
     from matplotlib.collections import LineCollection
 
-    nodes = list(graph.nodes)
-    if labels == "auto":
-        labels = "pictures" if len(nodes) <= 14 else "text" if len(nodes) <= 60 else "none"
     pos = hasse_layout(nodes, graph.edges)
     if ax is None:
         import matplotlib.pyplot as plt

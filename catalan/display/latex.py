@@ -20,13 +20,14 @@ from collections.abc import Callable
 from typing import Any
 
 from catalan.display.layout import (
+    hasse_labels,
     hasse_layout,
     is_hasse_diagram,
     north_east_points,
     polygon_points,
     tree_layout,
 )
-from catalan.errors import ArgumentTypeError
+from catalan.errors import ArgumentTypeError, InvalidArgument
 from catalan.families import (
     AreaSequence,
     AvoidingPermutation,
@@ -70,23 +71,28 @@ def register_latex(cls: type) -> Callable[[Callable[[Any], list[str]]], Callable
     return decorate
 
 
-def to_latex(obj: CatalanObject, *, document: bool = False) -> str:
+def to_latex(obj: CatalanObject, *, document: bool = False, labels: str = "auto") -> str:
     """The TikZ picture of ``obj``: a ``tikzpicture`` environment, or a whole document.
 
     Parameters
     ----------
     obj : CatalanObject or Hasse diagram
         An object of any family, or a lattice's Hasse diagram (:func:`catalan.tamari_lattice`
-        and the like: its elements' text forms in boxes, layered by rank as in
-        :func:`catalan.display.drawing.draw_hasse`).
+        and the like), layered by rank as in :func:`catalan.display.drawing.draw_hasse`.
     document : bool
         Wrap the picture in a minimal ``article`` document (``tikz`` package, empty page style)
         that compiles with ``pdflatex``.
+    labels : {"auto", "pictures", "text", "none"}
+        For a Hasse diagram, what stands at each element: its own small TikZ picture in a box,
+        its text form in a box, or a dot; ``"auto"`` as in ``draw_hasse`` (pictures up to 14
+        elements, text up to 60, dots beyond).
 
     Raises
     ------
     TypeError
         If ``obj`` is not a family object.
+    catalan.InvalidArgument
+        If ``labels`` is not one of the choices, or is given for a family object.
 
     Examples
     --------
@@ -98,16 +104,19 @@ def to_latex(obj: CatalanObject, *, document: bool = False) -> str:
     \\end{tikzpicture}
     """
     if is_hasse_diagram(obj):
-        lines = _hasse(obj)
+        lines, scale = _hasse(obj, hasse_labels(labels, obj.number_of_nodes()))
+    elif labels != "auto" and isinstance(obj, CatalanObject):
+        msg = f"labels={labels!r} is for a Hasse diagram; a {type(obj).__name__} has no nodes to label"
+        raise InvalidArgument(msg)
     elif not isinstance(obj, CatalanObject):
         shown = repr(obj) if len(repr(obj)) <= 80 else f"{repr(obj)[:77]}..."
         msg = (f"to_latex expects a family object or a lattice's Hasse diagram, got "
                f"{type(obj).__name__}: {shown}")
         raise ArgumentTypeError(msg)
     else:
-        func = _TIKZ.get(type(obj))
-        lines = func(obj) if func is not None else _mountain(obj._dyck_word())
-    body = "\n".join([f"\\begin{{tikzpicture}}[scale={_num(_fit_scale(lines))}]",
+        lines = _picture(obj)
+        scale = _fit_scale(lines)
+    body = "\n".join([f"\\begin{{tikzpicture}}[scale={_num(scale)}]",
                       *(f"  {line}" for line in lines), "\\end{tikzpicture}"])
     if not document:
         return body
@@ -115,8 +124,14 @@ def to_latex(obj: CatalanObject, *, document: bool = False) -> str:
                       "\\begin{document}", body, "\\end{document}", ""])
 
 
-def _fit_scale(lines: list[str]) -> float:
-    """0.5, or less so that the ``(x,y)`` coordinates in ``lines`` span at most 11 x 17 cm."""
+def _picture(obj: CatalanObject) -> list[str]:
+    """The TikZ commands of ``obj``'s picture, in its own units."""
+    func = _TIKZ.get(type(obj))
+    return func(obj) if func is not None else _mountain(obj._dyck_word())
+
+
+def _extent(lines: list[str]) -> tuple[float, float, float, float] | None:
+    """``(xmin, ymin, xmax, ymax)`` of the ``(x,y)`` coordinates in ``lines`` (None: there are none)."""
     xs: list[float] = []
     ys: list[float] = []
     for line in lines:
@@ -124,8 +139,17 @@ def _fit_scale(lines: list[str]) -> float:
             xs.append(float(x))
             ys.append(float(y))
     if not xs:
+        return None
+    return min(xs), min(ys), max(xs), max(ys)
+
+
+def _fit_scale(lines: list[str], margin: float = 0.0) -> float:
+    """0.5, or less so that the ``(x,y)`` coordinates in ``lines``, with ``margin`` units more
+    on every side, span at most 11 x 17 cm."""
+    box = _extent(lines)
+    if box is None:
         return _SCALE
-    width, height = max(xs) - min(xs), max(ys) - min(ys)
+    width, height = box[2] - box[0] + 2 * margin, box[3] - box[1] + 2 * margin
     scale = min(_SCALE, _MAX_WIDTH / max(width, 1e-9), _MAX_HEIGHT / max(height, 1e-9))
     return math.floor(scale * 1000) / 1000  # printed with three decimals: round down, never up
 
@@ -280,18 +304,58 @@ def _tex_text(text: str) -> str:
     return "".join(_TEX_SPECIAL.get(c, c) for c in text)
 
 
-def _hasse(graph: Any) -> list[str]:
-    """A Hasse diagram: one boxed text label per element, a line per cover, layered by rank."""
+_HASSE_BOX = 1.5  # units: the side of a picture's box at a Hasse diagram's node
+_HASSE_STEP = 2.1  # units between the boxes' centres, across and up
+
+
+def _hasse(graph: Any, labels: str) -> tuple[list[str], float]:
+    """A Hasse diagram, layered by rank: a line per cover and, at each element, its picture in a
+    box (``labels="pictures"``), its text form in a box, or a dot; and the picture's scale.
+
+    A small picture is the element's own TikZ picture in a scope that centres it in its box and
+    shrinks it, text and marks included (``transform shape``), to 85% of the box.
+    """
     nodes = list(graph.nodes)
     pos = hasse_layout(nodes, graph.edges)
     name = {v: f"v{i}" for i, v in enumerate(nodes)}
-    width = max((len(str(v)) for v in nodes), default=1)
-    dx = max(2.0, 0.22 * width)  # units between neighbours: the labels do not touch
-    lines = [f"\\node[draw={_COLOR}, rounded corners=2pt, inner sep=2pt, font=\\ttfamily\\scriptsize] "
-             f"({name[v]}) at {_pt(dx * x, 1.6 * y)} {{{_tex_text(str(v)) or '(empty)'}}};"
-             for v, (x, y) in pos.items()]
+    if labels == "pictures":
+        dx, dy = _HASSE_STEP, _HASSE_STEP
+    else:
+        width = max((len(str(v)) for v in nodes), default=1)
+        dx, dy = (max(2.0, 0.22 * width), 1.6) if labels == "text" else (1.0, 1.0)
+    at = {v: (dx * x, dy * y) for v, (x, y) in pos.items()}
+    centres = [_pt(x, y) for x, y in at.values()]
+    scale = _fit_scale(centres, _HASSE_BOX / 2 if labels == "pictures" else 0.5)
+    if labels == "pictures":
+        side = f"{_num(_HASSE_BOX * scale)}cm"  # node sizes are not scaled by the picture's scale
+        style = (f"draw={_COLOR}, rounded corners=2pt, fill=white, inner sep=0pt, "
+                 f"minimum width={side}, minimum height={side}")
+        lines = [f"\\node[{style}] ({name[v]}) at {_pt(*at[v])} {{}};" for v in nodes]
+    elif labels == "text":
+        lines = [f"\\node[draw={_COLOR}, rounded corners=2pt, inner sep=2pt, "
+                 f"font=\\ttfamily\\scriptsize] ({name[v]}) at {_pt(*at[v])} "
+                 f"{{{_tex_text(str(v)) or '(empty)'}}};" for v in nodes]
+    else:
+        lines = [f"\\node[circle, fill={_COLOR}, inner sep=1.2pt] ({name[v]}) at {_pt(*at[v])} {{}};"
+                 for v in nodes]
     lines += [f"\\draw[gray] ({name[a]}) -- ({name[b]});" for a, b in graph.edges]
-    return lines
+    if labels == "pictures":
+        for v in nodes:
+            lines += _small_picture(v, at[v])
+    return lines, scale
+
+
+def _small_picture(obj: CatalanObject, centre: tuple[float, float]) -> list[str]:
+    """``obj``'s picture in a scope centred at ``centre``, shrunk into a Hasse diagram's box."""
+    inner = _picture(obj)
+    box = _extent(inner) or (0.0, 0.0, 0.0, 0.0)
+    size = max(box[2] - box[0], box[3] - box[1], 1.0)
+    shrink = 0.85 * _HASSE_BOX / size
+    cx, cy = (box[0] + box[2]) / 2, (box[1] + box[3]) / 2
+    # the options act right to left on coordinates: centre on (0, 0), shrink, move to the node
+    scope = (f"\\begin{{scope}}[shift={{{_pt(*centre)}}}, scale={_num(shrink)}, "
+             f"shift={{{_pt(-cx, -cy)}}}, transform shape]")
+    return [scope, *(f"  {line}" for line in inner), "\\end{scope}"]
 
 
 set_renderer("latex", to_latex)

@@ -10,12 +10,21 @@ import math
 from collections.abc import Hashable, Iterable
 
 from catalan._checks import expects
+from catalan.errors import InvalidArgument
 from catalan.families import BinaryTree, CatalanObject, OrderedForest, OrderedTree, SegnerBracketing
 from catalan.families._preorder import tree_links
 
-__all__ = ["binary_tree_layout", "bracketing_layout", "forest_layout", "hasse_layout",
+__all__ = ["HASSE_LABELS", "HASSE_PICTURES_UPTO", "HASSE_TEXT_UPTO", "binary_tree_layout",
+           "bracketing_layout", "forest_layout", "hasse_labels", "hasse_layout",
            "is_hasse_diagram", "north_east_points", "ordered_tree_layout", "polygon_points",
            "tree_layout"]
+
+#: What may stand at the nodes of a Hasse diagram (matplotlib, SVG and TikZ alike).
+HASSE_LABELS = ("auto", "pictures", "text", "none")
+#: ``labels="auto"``: small pictures up to this many elements (the Tamari lattice of 4) ...
+HASSE_PICTURES_UPTO = 14
+#: ... the text forms up to this many, dots beyond.
+HASSE_TEXT_UPTO = 60
 
 
 @expects(OrderedTree)
@@ -228,6 +237,24 @@ def hasse_layout(nodes: Iterable[Hashable], covers: Iterable[tuple[Hashable, Has
         for i, v in enumerate(row):
             pos[v] = (i - offset, k)
     return {v: pos[v] for v in order}
+
+
+def hasse_labels(labels: str, n_nodes: int) -> str:
+    """The labels a Hasse diagram of ``n_nodes`` elements gets: ``labels``, with ``"auto"``
+    resolved (:data:`HASSE_PICTURES_UPTO`, :data:`HASSE_TEXT_UPTO`); anything but one of
+    :data:`HASSE_LABELS` raises :class:`~catalan.InvalidArgument`.
+
+    >>> hasse_labels("auto", 14), hasse_labels("auto", 42), hasse_labels("auto", 132)
+    ('pictures', 'text', 'none')
+    """
+    if labels not in HASSE_LABELS:
+        msg = f"labels must be one of {', '.join(map(repr, HASSE_LABELS))}; got {labels!r}"
+        raise InvalidArgument(msg)
+    if labels != "auto":
+        return labels
+    if n_nodes <= HASSE_PICTURES_UPTO:
+        return "pictures"
+    return "text" if n_nodes <= HASSE_TEXT_UPTO else "none"
 
 
 def is_hasse_diagram(obj: object) -> bool:

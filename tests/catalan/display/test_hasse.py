@@ -1,6 +1,7 @@
 """Lattices drawn as Hasse diagrams (matplotlib, SVG, PNG, TikZ) and notebook pictures that fit."""
 
 import pickle
+import re
 from itertools import pairwise
 
 import matplotlib
@@ -67,7 +68,8 @@ def test_draw_svg_png_latex(name, n):
     assert catalan.to_png(g)[:4] == b"\x89PNG"
     tex = catalan.to_latex(g)
     assert tex == g.to_latex() and tex.startswith("\\begin{tikzpicture}")
-    assert tex.count("\\node") == g.number_of_nodes() and tex.count("\\draw") == g.number_of_edges()
+    assert len(re.findall(r"\\node\[[^\]]*\] \(v\d+\) at", tex)) == g.number_of_nodes()
+    assert len(re.findall(r"\\draw\[gray\] \(v\d+\) -- \(v\d+\);", tex)) == g.number_of_edges()
     assert tex.count("{") == tex.count("}")
     assert catalan.to_latex(g, document=True).startswith("\\documentclass")
     # the notebook gets one picture, scaled to the cell
@@ -96,6 +98,53 @@ def test_label_choices():
         catalan.draw(nx.path_graph(3))
     with pytest.raises(TypeError, match="family object or a lattice's Hasse diagram"):
         catalan.to_latex(nx.path_graph(3))
+
+
+_SCOPE = re.compile(r"\\begin\{scope\}\[shift=\{\((-?[\d.]+),(-?[\d.]+)\)\}, scale=([\d.]+), "
+                    r"shift=\{\((-?[\d.]+),(-?[\d.]+)\)\}, transform shape\]\n(.*?)\n *\\end\{scope\}",
+                    re.DOTALL)
+_BOX = re.compile(r"\\node\[[^\]]*minimum width=([\d.]+)cm[^\]]*\] \(v(\d+)\) at \((-?[\d.]+),(-?[\d.]+)\)")
+
+
+@pytest.mark.parametrize(("name", "n"), [("tamari", 3), ("tamari", 4), ("stanley", 4),
+                                         ("kreweras", 4), ("tamari", 1)])
+def test_tikz_has_small_pictures_at_the_nodes(name, n):
+    """Each element's own TikZ picture, centred in its box and shrunk to fit inside it."""
+    g = catalan.lattice(name, n)
+    tex = catalan.to_latex(g)  # auto: pictures up to 14 elements
+    assert tex == g.to_latex() == catalan.to_latex(g, labels="pictures")
+    scale = float(re.match(r"\\begin\{tikzpicture\}\[scale=([\d.]+)\]", tex).group(1))
+    boxes = [(float(w) / scale, float(x), float(y)) for w, _, x, y in _BOX.findall(tex)]
+    scopes = _SCOPE.findall(tex)
+    assert len(boxes) == len(scopes) == g.number_of_nodes()
+    nodes = list(g.nodes)
+    for (side, bx, by), (sx, sy, shrink, cx, cy, body), obj in zip(boxes, scopes, nodes, strict=True):
+        assert (float(sx), float(sy)) == (bx, by)  # the picture sits at its node
+        own = catalan.to_latex(obj).splitlines()[1:-1]  # the element's own picture, as it is
+        assert [line.strip() for line in body.splitlines()] == [line.strip() for line in own]
+        for x, y in re.findall(r"\((-?[\d.]+),(-?[\d.]+)\)", body):
+            # TikZ applies the options right to left: shift by -c, scale, shift to the node
+            px = bx + float(shrink) * (float(x) + float(cx))
+            py = by + float(shrink) * (float(y) + float(cy))
+            assert abs(px - bx) <= side / 2 + 1e-6 and abs(py - by) <= side / 2 + 1e-6
+    for i, (side, x1, y1) in enumerate(boxes):  # no two boxes overlap
+        for _, x2, y2 in boxes[i + 1:]:
+            assert max(abs(x1 - x2), abs(y1 - y2)) >= side - 1e-6
+    assert tex.count("{") == tex.count("}")
+
+
+def test_tikz_label_choices():
+    g = catalan.tamari_lattice(4)
+    text = catalan.to_latex(g, labels="text")
+    assert "\\begin{scope}" not in text
+    assert sorted(re.findall(r"\{(\[[^}]*)\};", text)) == sorted(str(v) for v in g.nodes)
+    dots = catalan.to_latex(g, labels="none")
+    assert dots.count("circle, fill=") == 14 and "scope" not in dots
+    assert "\\begin{scope}" not in catalan.to_latex(catalan.tamari_lattice(5))  # 42: text
+    with pytest.raises(ValueError, match="labels must be one of"):
+        catalan.to_latex(g, labels="names")
+    with pytest.raises(ValueError, match="is for a Hasse diagram"):
+        catalan.to_latex(catalan.DyckPath("10"), labels="text")
 
 
 def test_hasse_diagram_is_a_digraph_with_a_short_repr():
