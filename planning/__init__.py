@@ -26,8 +26,8 @@ _EXPORTS: dict[str, tuple[str, ...]] = {
     "catalan": ("__version__",),
     # Errors (every one a PlanningError)
     "planning.errors": ("InvalidCell", "InvalidLeg", "MapError", "MapFormatError",
-                        "OptionNotApplicable", "PathOptionError", "PlanningError",
-                        "ScenarioError"),
+                        "OptionNotApplicable", "PathOptionError", "PathOptionTypeError",
+                        "PlanningError", "ScenarioError", "ScenarioTypeError"),
     # Lattice paths: the specification, sampler, objective and exact baselines
     "planning.lattice.collision": ("COLLISIONS", "CollisionModel", "register_collision",
                                    "unregister_collision"),

@@ -13,17 +13,21 @@ from __future__ import annotations
 
 import re
 import warnings
+from collections.abc import Sequence  # scenario_at checks its argument at run time
 from dataclasses import dataclass
 from os import PathLike
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 
-from planning.errors import MapError, MapFormatError, MapTooLarge, MapTypeError, ScenarioError
-
-if TYPE_CHECKING:
-    from collections.abc import Sequence
+from planning.errors import (
+    MapError,
+    MapFormatError,
+    MapTooLarge,
+    MapTypeError,
+    ScenarioError,
+    ScenarioTypeError,
+)
 
 __all__ = ["MAX_IMAGE_PIXELS", "SCENARIO_VERSIONS", "Scenario", "check_scenario_map",
            "check_scenario_sizes", "read_scenarios", "scenario_at"]
@@ -493,8 +497,10 @@ def scenario_at(scenarios: Sequence[Scenario], index: int, *,
 
     Raises
     ------
+    ScenarioTypeError
+        If ``scenarios`` is not a sequence or ``index`` not an integer.
     ScenarioError
-        If ``index`` is not an integer in ``0..len(scenarios) - 1``.
+        If ``index`` is not in ``0..len(scenarios) - 1``.
 
     Examples
     --------
@@ -502,9 +508,16 @@ def scenario_at(scenarios: Sequence[Scenario], index: int, *,
     >>> scenario_at([s], 0) is s
     True
     """
+    if isinstance(scenarios, (str, bytes)) or not isinstance(scenarios, Sequence):
+        msg = f"scenarios must be a list of Scenario (read_scenarios), got {type(scenarios).__name__}"
+        raise ScenarioTypeError(msg)
     n = len(scenarios)
-    if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or not 0 <= index < n:
-        valid = f"0..{n - 1}" if n else "none"
+    valid = f"0..{n - 1}" if n else "none"
+    if isinstance(index, bool) or not isinstance(index, (int, np.integer)):
+        msg = (f"problem {index!r:.40} is not an integer index ({type(index).__name__}): "
+               f"{source} has {n} problems ({valid})")
+        raise ScenarioTypeError(msg)
+    if not 0 <= index < n:
         msg = f"problem {index!r} is out of range: {source} has {n} problems ({valid})"
         raise ScenarioError(msg)
     return scenarios[int(index)]
