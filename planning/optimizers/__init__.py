@@ -25,7 +25,7 @@ from planning.errors import (
     ProposalError,
     UnknownMethod,
 )
-from planning.optimizers._base import Optimizer, run_lockstep, spawn_generators
+from planning.optimizers._base import LEGACY_HOOKS, Optimizer, run_lockstep, spawn_generators
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds, repair
 from planning.optimizers._minimize import minimize, minimize_many
 from planning.optimizers._registry import (
@@ -53,6 +53,7 @@ __all__ = [
     "BASELINES",
     "BOUND_HANDLING",
     "DPS",
+    "LEGACY_HOOKS",
     "OPTIMIZERS",
     "PRESETS",
     "PSO",
@@ -84,3 +85,9 @@ __all__ = [
     "spawn_generators",
     "unregister_optimizer",
 ]
+
+# The plug-ins that installed distributions declare (entry-point group "planning.optimizers")
+# load on first listing or on a missed name. Enabled here, where the registry is public, and
+# not in planning/__init__, whose names are imported on first use: once this package is
+# whole, a plug-in's ``import planning`` finds everything it needs.
+OPTIMIZERS.enable_entry_points()
