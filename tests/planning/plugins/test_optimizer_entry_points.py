@@ -120,7 +120,8 @@ def test_the_command_line_lists_and_runs_an_installed_optimizer(tmp_path) -> Non
     assert done.returncode == 0, done.stderr
     assert done.stdout.splitlines()[-1].split()[:2] == ["walk", "Random"]
     done = run("solve", "--help")
-    assert done.returncode == 0 and "walk" in done.stdout.split("--method", 1)[1][:300]
+    # the option's help lists the choices (the usage line says METHOD)
+    assert done.returncode == 0 and "walk" in done.stdout.split("--method METHOD")[-1][:400]
     done = run("solve", "map01", "--legs", "1", "--method", "walk", "--budget", "30")
     assert done.returncode in (0, 1), done.stderr  # ran (1: no feasible path in 30 evaluations)
     assert "walk" in done.stdout
