@@ -190,7 +190,8 @@ def _parser() -> _Parser:
     solve.add_argument("--legs", help="'any-angle' (default under the segment model): the "
                        "any-angle backbone; 'auto': a route of lattice legs joined at waypoints "
                        "from the map (default for the other models); 1: the paper's single "
-                       "path, alpha tuned; N: N legs")
+                       "path, alpha tuned; 2-4: a few-leg route, each leg drawn through the "
+                       "reachable set (collision free); N > 4: N legs at equal steps")
     solve.add_argument("--origin", default="bottom", choices=["bottom", "top"],
                        help="which row y = 0 of --start/--goal is (default bottom; top: Moving "
                        "AI's convention)")
@@ -269,7 +270,7 @@ def _solve(args: argparse.Namespace) -> int:
     if legs is None:  # a query, the map's corners included: the backbone (segment model)
         legs = "any-angle" if args.collision == "segment" else "auto"
     if legs not in ("auto", "any-angle"):
-        if not legs.isdigit() or int(legs) < 1:
+        if not (legs.isascii() and legs.isdigit()) or int(legs) < 1:
             msg = f"--legs {legs!r} is not 'any-angle', 'auto' or a number of legs >= 1"
             raise _Fail(msg)
         legs = int(legs)

@@ -32,6 +32,12 @@ from planning.lattice.sampler import PathResult
 from planning.lattice.spec import PathSpec
 from planning.maps.grid import check_query
 from planning.optimizers import get_optimizer, minimize
+from planning.routes.few import (
+    MAX_FEW_LEGS,
+    WAYPOINT_SEARCHES,
+    check_waypoint_search,
+    few_leg_route,
+)
 from planning.routes.legs import Leg
 from planning.routes.route import ROUTE_OPTIONS, RouteObjective, check_legs, route_waypoints
 from planning.search.anyangle import anyangle_reference
@@ -376,8 +382,18 @@ def plan(
         segments between cell centres, no optimizer run). ``"auto"`` (the default for the
         other collision models): a route of legs from the string-pulled coarse route, every leg's alpha, rotation and
         inner waypoints tuned (:mod:`planning.routes.route`); collision free whenever an
-        8-connected walk reaches the goal. A number of legs ``>= 2``, or the inner waypoints
-        themselves, give such a route without that guarantee.
+        8-connected walk reaches the goal. ``2, 3`` or ``4``: a *few-leg route*
+        (:mod:`planning.routes.few`), at most that many legs joined at waypoints taken from
+        the backbone (or off it when it zigzags more), every leg drawn through the reachable
+        set of its rectangle (the feasibility-preserving sampler: it goes round the obstacles
+        inside the rectangle), the legs' knots and the waypoints searched by ``method``;
+        reported feasible only after an independent re-check, else ``feasible=False``. A
+        larger number of legs (waypoints at equal steps along the walk), or the inner
+        waypoints themselves, give a route of the paper's legs without a guarantee.
+    waypoints : {"descent", "swarm"}, optional
+        The waypoint search of a few-leg route (:mod:`planning.routes.few`, step 3; default
+        ``"descent"``, which measured better in ``benchmarks/bench_few_legs.py``). A keyword
+        of ``**options``.
     references : sequence of str, optional
         Reference lengths for :attr:`PlanResult.references`: ``"grid"``, the shortest
         8-connected walk without corner cutting (:func:`planning.shortest_grid_path`), and
@@ -438,6 +454,7 @@ def plan(
     """
     cost = check_cost(options.pop("cost", "length"))
     origin = options.pop("origin", "bottom")
+    waypoints = options.pop("waypoints", None)
     if method == "descent" and cost == "length":
         msg = "method='descent' is the waypoint search of a cost; give cost='clearance', ..."
         raise PathOptionError(msg)
@@ -473,6 +490,14 @@ def plan(
     check_count("budget", budget, 1, PathOptionError, PathOptionTypeError)
     check_count("popsize", popsize, cls.min_popsize, PathOptionError, PathOptionTypeError)
     check_legs(legs, ("auto", "any-angle"))
+    if waypoints is not None:
+        if not (type(legs) is int and 2 <= legs <= MAX_FEW_LEGS):
+            msg = (f"waypoints= is the waypoint search of a few-leg route (legs=2..{MAX_FEW_LEGS}); "
+                   f"got legs={legs!r}")
+            raise PathOptionError(msg)
+        check_waypoint_search(waypoints)
+    else:
+        waypoints = WAYPOINT_SEARCHES[0]
     reserved = sorted(set(options) & {"x0", "args", "bounds", "callback", "options", "seed",
                                       "vectorized", "fun", "tol"})
     if reserved:  # minimize's own arguments: plan sets them, they are not method options
@@ -496,6 +521,8 @@ def plan(
     if not paper:
         run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset,
                "exact": exact, "references": wanted, "options": options}
+        if type(legs) is int and legs <= MAX_FEW_LEGS:
+            return _plan_few(grid, spec, legs, cls, {**run, "waypoints": waypoints})
         return _plan_route(grid, spec, legs, cls, run)
     objective = PathObjective(grid, spec, rng=objective_seed(seq))
     res = minimize(objective, objective.encoding.bounds(box), method=cls, budget=budget,
@@ -618,14 +645,40 @@ def _plan_route(grid: GridMap, spec: PathSpec, legs: Any, cls: Any,
                                  f"segments or blocked waypoints")
     path = PathResult((), _join([leg.nodes for leg in best]),
                       float(sum(leg.length for leg in best)), feasible, why, goal)
-    optimum = None
-    if exact:
-        parts = [optimal_path(grid, side=leg.side, path_class="monotone", collision=collision,
-                              start=leg.start, goal=leg.goal) for leg in best]
-        ok = all(p.feasible for p in parts)
-        optimum = PathResult((), _join([p.polyline for p in parts]) if ok else (),
-                             float(sum(p.length for p in parts)) if ok else math.inf, ok,
-                             "ok" if ok else next(p.reason for p in parts if not p.feasible),
-                             goal)
+    optimum = _legs_optimum(grid, best, collision, goal) if exact else None
     return PlanResult(path, math.nan, value, objective.penalty, history, optimum, cls.name,
                       int(history.size), best, refs)
+
+
+def _legs_optimum(grid: GridMap, legs: Sequence[Leg], collision: str,
+                  goal: tuple[int, int]) -> PathResult:
+    """The exact optimum of each leg's monotone class between the route's waypoints, joined."""
+    parts = [optimal_path(grid, side=leg.side, path_class="monotone", collision=collision,
+                          start=leg.start, goal=leg.goal) for leg in legs]
+    ok = all(p.feasible for p in parts)
+    return PathResult((), _join([p.polyline for p in parts]) if ok else (),
+                      float(sum(p.length for p in parts)) if ok else math.inf, ok,
+                      "ok" if ok else next(p.reason for p in parts if not p.feasible), goal)
+
+
+def _plan_few(grid: GridMap, spec: PathSpec, legs: int, cls: Any,
+              run: Mapping[str, Any]) -> PlanResult:
+    """:func:`plan` for a few-leg route (:mod:`planning.routes.few`); ``spec`` has its cells.
+
+    ``run``: as for :func:`_plan_route`, plus the waypoint search."""
+    start, goal, collision = spec.start, spec.goal, spec.collision
+    refs = _references(grid, start, goal, run["references"])
+    route = few_leg_route(grid, start, goal, legs, collision=collision,
+                          waypoints=run["waypoints"], method=cls, budget=run["budget"],
+                          popsize=run["popsize"], rng=run["seq"], preset=run["preset"],
+                          **run["options"])
+    penalty = float(len(route.legs) * (grid.width + grid.height) * 2 + 1)
+    if not route.feasible:
+        failed = _failed(cls.name, goal, route.reason if route.reason.startswith("no path")
+                         else f"no route: {route.reason}")
+        return PlanResult(failed.path, math.nan, math.inf, penalty, route.history, None,
+                          cls.name, int(route.history.size), route.legs, refs)
+    path = PathResult((), route.nodes, route.length, True, "ok", goal)
+    optimum = _legs_optimum(grid, route.legs, collision, goal) if run["exact"] else None
+    return PlanResult(path, math.nan, route.length, penalty, route.history, optimum, cls.name,
+                      int(route.history.size), route.legs, refs)

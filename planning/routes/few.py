@@ -53,8 +53,8 @@ from __future__ import annotations
 
 import math
 from collections import OrderedDict
-from dataclasses import dataclass
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numba
@@ -68,9 +68,20 @@ from planning.lattice.reachable import ReachableTable, reachable_table
 from planning.maps.grid import GridMap
 from planning.routes.legs import Leg, legs_free
 
-__all__ = ["MAX_FEW_LEGS", "WAYPOINT_SEARCHES", "FewLegObjective", "FewLegRoute", "few_leg_route",
-           "few_leg_waypoints", "greedy_waypoints", "one_leg_reach",
-           "leg_feasible", "leg_frame"]
+__all__ = [
+    "MAX_FEW_LEGS",
+    "WAYPOINT_SEARCHES",
+    "FewLegObjective",
+    "FewLegRoute",
+    "candidates",
+    "few_leg_route",
+    "few_leg_waypoints",
+    "greedy_waypoints",
+    "leg_feasible",
+    "leg_frame",
+    "leg_sources",
+    "one_leg_reach",
+]
 
 Cell = tuple[int, int]
 
@@ -129,7 +140,7 @@ def _forward_reach(up, down, e0, e1, final):  # pragma: no cover - compiled
         if not any_reach:
             return False
         cur = nxt
-    for y in range(rows):
+    for y in range(rows):  # noqa: SIM110 - a compiled loop, no generator
         if cur[y] and final[y]:
             return True
     return False
@@ -241,17 +252,8 @@ def one_leg_reach(grid: GridMap, start: Cell, collision: str = "segment") -> np.
         for fy in (1, -1):
             box = _quadrant(grid.blocked, sx, sy, fx, fy)
             for side in ("above", "below"):
-                frame_box = np.ascontiguousarray(box.T if side == "below" else box)
-                up, _ = free_runs(frame_box)
-                rises = np.arange(frame_box.shape[0])
-                e0, e1 = (np.ascontiguousarray(e, dtype=np.int64)
-                          for e in swept_extents(rises, collision))
-                if (np.diff(e0) < 0).any():
-                    msg = ("one_leg_reach needs a collision model whose swept run grows with "
-                           f"the rise; {collision!r} does not")
-                    raise PathOptionError(msg)
-                ok = _ends_kernel(np.ascontiguousarray(up), e0, e1, final_climb,
-                                  side == "below")
+                e0, e1, up = _frame_runs(box, side, collision)
+                ok = _ends_kernel(up, e0, e1, final_climb, side == "below")
                 u, v = np.nonzero(ok)  # frame (x, y): minor, major
                 px, py = (v, u) if side == "below" else (u, v)
                 reach[sy + fy * py, sx + fx * px] = True
@@ -259,11 +261,122 @@ def one_leg_reach(grid: GridMap, start: Cell, collision: str = "segment") -> np.
     return reach
 
 
+@numba.njit(cache=True, nogil=True)
+def _sources_kernel(up, e0, e1, final_climb, strict):  # pragma: no cover - compiled
+    """``ok[x, y]``: a free leg goes from frame cell ``(x, y)`` to the frame's top-right cell.
+
+    The backward pass of the reachable table over a whole quadrant (the goal at ``(A, B)``,
+    the box's last cell): heights of column ``A`` whose final climb is free, then column by
+    column the heights with a free segment into a reached height. A cell qualifies when it is
+    reached and its leg has ``B - y >= A - x`` (``>`` when ``strict``).
+    """
+    cols, rows = up.shape
+    a, b = cols - 1, rows - 1
+    ok = np.zeros((cols, rows), dtype=np.bool_)
+    cur = np.zeros(rows, dtype=np.bool_)
+    for y in range(rows):
+        cur[y] = up[a, y] > (b - y) if final_climb else up[a, y] > 0 and up[a, b] > 0
+    for x in range(a, -1, -1):
+        for y in range(rows):
+            if cur[y] and ((b - y > a - x) if strict else (b - y >= a - x)):
+                ok[x, y] = True
+        if x == 0:
+            break
+        prev = np.zeros(rows, dtype=np.bool_)
+        alive = False
+        for y0 in range(rows):
+            run = up[x - 1, y0]
+            for h in range(rows - y0):
+                if run <= e0[h]:
+                    break
+                y1 = y0 + h
+                lo = y1 - e1[h]
+                if cur[y1] and lo >= 0 and up[x, lo] > e1[h]:
+                    prev[y0] = True
+                    alive = True
+                    break
+        if not alive:
+            break
+        cur = prev
+    return ok
+
+
+def leg_sources(grid: GridMap, goal: Cell, collision: str = "segment") -> np.ndarray:
+    """``sources[y, x]``: the leg ``(x, y) -> goal`` has a collision-free path (a map mask).
+
+    The cells ``c`` with ``leg_feasible(grid, c, goal, collision)``, all at once: the
+    backward pass of the reachable table, once per quadrant and leg orientation, over the
+    rectangle from the map's corner to ``goal``, ``O(H W r)``. The goal itself is included.
+
+    Examples
+    --------
+    >>> grid = GridMap.from_text('''
+    ... ....
+    ... .##.
+    ... ....
+    ... ''')
+    >>> leg_sources(grid, (3, 2)).astype(int)[::-1].tolist()  # printed top row first
+    [[1, 1, 1, 1], [1, 0, 0, 1], [1, 1, 1, 1]]
+    """
+    height, width = grid.shape
+    gx, gy = goal
+    sources = np.zeros((height, width), dtype=bool)
+    final_climb = collision_model(collision).final_climb
+    for fx in (1, -1):  # the direction from a source to the goal
+        for fy in (1, -1):
+            box = _quadrant(grid.blocked, gx, gy, -fx, -fy)[::-1, ::-1]
+            n_rows, n_cols = box.shape
+            for side in ("above", "below"):
+                e0, e1, up = _frame_runs(box, side, collision)
+                ok = _sources_kernel(up, e0, e1, final_climb, side == "below")
+                u, v = np.nonzero(ok)
+                px, py = (v, u) if side == "below" else (u, v)
+                sources[gy - fy * (n_rows - 1 - py), gx - fx * (n_cols - 1 - px)] = True
+    sources[gy, gx] = True
+    return sources
+
+
+def _frame_runs(box: np.ndarray, side: str, collision: str
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The swept extents by rise and the up-runs ``[x, y]`` of a quadrant box for ``side``."""
+    frame_box = np.ascontiguousarray(box.T if side == "below" else box)
+    up, _ = free_runs(frame_box)
+    rises = np.arange(frame_box.shape[0])
+    e0, e1 = (np.ascontiguousarray(e, dtype=np.int64) for e in swept_extents(rises, collision))
+    if (np.diff(e0) < 0).any():
+        msg = (f"the leg masks need a collision model whose swept run grows with the rise; "
+               f"{collision!r} does not")
+        raise PathOptionError(msg)
+    return e0, e1, np.ascontiguousarray(up)
+
+
 def _quadrant(blocked: np.ndarray, sx: int, sy: int, fx: int, fy: int) -> np.ndarray:
     """``blocked`` from ``(sx, sy)`` towards the corner of signs ``(fx, fy)``, reflected so that
     the corner is up-right: ``box[v, u]`` is the cell ``(sx + fx u, sy + fy v)``."""
     rows = blocked[sy:] if fy > 0 else blocked[sy::-1]
     return rows[:, sx:] if fx > 0 else rows[:, sx::-1]
+
+
+def candidates(grid: GridMap, points: Sequence[Cell], count: int) -> list[Cell]:
+    """The backbone's vertices, with the longest segment split at its middle cell (rounded)
+    while there are fewer than ``count`` and a free new middle cell exists.
+
+    Examples
+    --------
+    >>> candidates(GridMap.from_text("......"), [(0, 0), (5, 0)], 4)
+    [(0, 0), (2, 0), (4, 0), (5, 0)]
+    """
+    pts = [tuple(int(v) for v in p) for p in points]
+    while len(pts) < count:
+        order = sorted(range(len(pts) - 1), key=lambda i: -math.dist(pts[i], pts[i + 1]))
+        for i in order:
+            mid = tuple(int(v) for v in np.rint((np.array(pts[i]) + pts[i + 1]) / 2.0))
+            if mid not in (pts[i], pts[i + 1]) and grid.is_free(*mid):
+                pts.insert(i + 1, mid)
+                break
+        else:
+            break
+    return pts
 
 
 def few_leg_waypoints(grid: GridMap, points: Sequence[Cell], legs: int,
@@ -321,12 +434,14 @@ def few_leg_waypoints(grid: GridMap, points: Sequence[Cell], legs: int,
 
 def greedy_waypoints(grid: GridMap, start: Cell, goal: Cell, legs: int,
                      collision: str = "segment") -> list[Cell] | None:
-    """Waypoints off the backbone: each the end of a feasible leg nearest the goal.
+    """Waypoints off the backbone, each the end of a feasible leg (module docstring, step 1).
 
-    From the start, while the goal is not the end of a feasible leg (:func:`one_leg_reach`),
-    the next waypoint is the cell, among the ends of a feasible leg from the current one,
-    with the least 8-connected distance to the goal (ties: the first in row-major order);
-    at most ``legs`` legs, else None. Greedy, so not always the fewest legs; the fallback of
+    The *sources* are the cells with a feasible leg to the goal (:func:`leg_sources`). From
+    the start: a source ends the route with one more leg; else, when the ends of the feasible
+    legs from the current waypoint (:func:`one_leg_reach`) include sources, the one with the
+    least chord sum ``|w c| + |c goal|`` is the last inner waypoint; else the next waypoint
+    is the end nearest the sources by the 8-connected distance (ties: row-major order). At
+    most ``legs`` legs, else None. Greedy, so not always the fewest legs: the fallback of
     :func:`few_leg_route` when the backbone's vertices need more than ``legs``.
 
     Examples
@@ -345,22 +460,34 @@ def greedy_waypoints(grid: GridMap, start: Cell, goal: Cell, legs: int,
 
     from planning.search.grid_paths import grid_graph
 
-    graph = grid_graph(grid.blocked)
-    dist = np.full(grid.shape, np.inf)
-    d = dijkstra(graph.matrix, indices=int(graph.index[goal[1], goal[0]]))
-    dist[graph.cells[:, 1], graph.cells[:, 0]] = d
+    sources = leg_sources(grid, goal, collision)
     out = [start]
-    for _ in range(legs):
-        reach = one_leg_reach(grid, out[-1], collision)
-        if reach[goal[1], goal[0]]:
+    dist: np.ndarray | None = None
+    while True:
+        w = out[-1]
+        if sources[w[1], w[0]]:
             return [*out, goal]
+        if len(out) + 1 > legs:
+            return None
+        reach = one_leg_reach(grid, w, collision)
+        both = np.argwhere(reach & sources)  # (y, x)
+        if both.size:
+            chord = (np.hypot(both[:, 1] - w[0], both[:, 0] - w[1])
+                     + np.hypot(both[:, 1] - goal[0], both[:, 0] - goal[1]))
+            y, x = both[int(np.argmin(chord))]
+            return [*out, (int(x), int(y)), goal]
+        if len(out) + 2 > legs:
+            return None
+        if dist is None:
+            graph = grid_graph(grid.blocked)
+            d = dijkstra(graph.matrix, indices=graph.index[sources], min_only=True)
+            dist = np.full(grid.shape, np.inf)
+            dist[graph.cells[:, 1], graph.cells[:, 0]] = d
         score = np.where(reach, dist, np.inf)
-        k = int(np.argmin(score))
-        y, x = divmod(k, grid.width)
-        if not score[y, x] < dist[out[-1][1], out[-1][0]]:
+        y, x = divmod(int(np.argmin(score)), grid.width)
+        if not score[y, x] < dist[w[1], w[0]]:
             return None
         out.append((int(x), int(y)))
-    return None
 
 
 def _fewest(ok: np.ndarray) -> int:
@@ -641,15 +768,15 @@ class FewLegRoute:
 
 
 def few_leg_route(grid: GridMap, start: Cell, goal: Cell, legs: int, *,
-                  collision: str = "segment", method: Any = "sade", budget: int = 50,
-                  popsize: int = 10, rng: Any = None, options: dict | None = None,
-                  waypoints: str = "descent", shift: int = 1) -> FewLegRoute:
+                  collision: str = "segment", waypoints: str = "descent", shift: int = 1,
+                  **run: Any) -> FewLegRoute:
     """A route of at most ``legs`` legs from ``start`` to ``goal`` (module docstring).
 
-    ``start`` and ``goal`` are checked free cells; ``method`` an optimizer of
-    :data:`planning.OPTIMIZERS` (name or class) run with ``budget`` evaluations in all,
-    ``popsize``, the seed ``rng`` and the optimizer ``options``; ``waypoints`` the waypoint
-    search (:data:`WAYPOINT_SEARCHES`).
+    ``start`` and ``goal`` are checked free cells; ``waypoints`` the waypoint search
+    (:data:`WAYPOINT_SEARCHES`) and ``shift`` its reach (cells); ``**run`` the keywords of
+    :func:`search_few_legs`: ``method`` (an optimizer of :data:`planning.OPTIMIZERS`, name
+    or class, default ``"sade"``), ``budget`` (evaluations in all, default 50), ``popsize``
+    (default 10), ``rng`` and the optimizer's own options.
 
     Examples
     --------
@@ -677,7 +804,8 @@ def few_leg_route(grid: GridMap, start: Cell, goal: Cell, legs: int, *,
     backbone = anyangle_path(grid, start=start, goal=goal)
     if not backbone.feasible:
         return FewLegRoute((), math.inf, False, f"no path: {backbone.reason}", empty, 0)
-    chosen, fewest = few_leg_waypoints(grid, backbone.points, legs, collision)
+    chosen, fewest = few_leg_waypoints(grid, candidates(grid, backbone.points, legs + 1),
+                                       legs, collision)
     if chosen is None:
         chosen = greedy_waypoints(grid, start, goal, legs, collision)
     if chosen is None:
@@ -685,8 +813,8 @@ def few_leg_route(grid: GridMap, start: Cell, goal: Cell, legs: int, *,
                f"backbone vertices: {fewest} needed)")
         return FewLegRoute((), math.inf, False, why, empty, fewest)
     objective = FewLegObjective(grid, chosen, collision, shift=shift)
-    history = search_few_legs(objective, method=method, budget=budget, popsize=popsize,
-                              rng=rng, waypoints=waypoints, **(options or {}))
+    run = {"method": "sade", "budget": 50, "popsize": 10, "rng": None, **run}
+    history = search_few_legs(objective, waypoints=waypoints, **run)
     best = objective.best_legs or ()
     starts = [leg.start for leg in best]
     goals = [leg.goal for leg in best]
