@@ -94,15 +94,27 @@ def test_identify_reports_chains_and_families(every_update, capsys):
     _check(lines, "identify", lines[-1].split()[2].split("/")[1], "steps")
 
 
-@pytest.mark.parametrize(("family", "stat", "n", "total"), [
-    ("noncrossing_partition", "singletons", "7", "429"),  # enumerated, object by object
-    ("dyck_path", "tunnels", "7", "429"),                 # vectorised, block by block
-])
-def test_distribution_reports_an_enumeration(every_update, capsys, family, stat, n, total):
-    assert main(["distribution", family, stat, n]) == 0
+@pytest.mark.parametrize(("family", "stat"), [("dyck_path", "tunnels"),
+                                              ("noncrossing_partition", "singletons")])
+def test_distribution_reports_the_packed_words(every_update, capsys, family, stat):
+    assert main(["distribution", family, stat, "7"]) == 0  # vectorised, block by block
     captured = capsys.readouterr()
-    assert sum(int(line.split()[1]) for line in captured.out.splitlines()) == int(total)
-    _check(_lines(captured.err, "distribution"), "distribution", total, "objects")
+    assert sum(int(line.split()[1]) for line in captured.out.splitlines()) == 429
+    _check(_lines(captured.err, "distribution"), "distribution", "429", "objects")
+
+
+def test_an_enumerated_distribution_reports_each_block_of_objects(every_update, capsys):
+    import catalan
+
+    dist = catalan.distribution("binary_tree", lambda t: t.code()[:3].count(1), 9,
+                                progress=None)  # a callable: enumerated, object by object
+    assert sum(dist.values()) == 4862
+    lines = _lines(capsys.readouterr().err, "distribution")
+    _check(lines, "distribution", "4,862", "objects")
+    assert lines[0].startswith("distribution: 4,096/4,862 objects")
+    gf = catalan.generating_function("dyck_path", lambda p: p.steps[:2].count(1), 9,
+                                     progress=None)
+    assert gf.eval(1) == 4862 and _lines(capsys.readouterr().err, "distribution")
 
 
 def test_a_recurrence_is_too_quick_to_report(every_update, capsys):
