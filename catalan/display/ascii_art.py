@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from catalan.display.layout import tree_layout
+from catalan.display.layout import PictureTable, tree_layout
 from catalan.errors import ArgumentTypeError
 from catalan.families import (
     AreaSequence,
@@ -33,22 +33,17 @@ from catalan.families import (
     YoungTableau,
 )
 from catalan.families._base import set_renderer
-from catalan.families.patterns import PATTERN_CLASSES
 from catalan.limits import check_fits
 
 __all__ = ["ascii_art", "mountain", "register_ascii_art"]
 
-_ART: dict[type, Callable[[Any], str]] = {}
+_ART = PictureTable()
 
 
 def register_ascii_art(cls: type) -> Callable[[Callable[[Any], str]], Callable[[Any], str]]:
     """Decorator: register ``func(obj) -> str`` as the ascii art of ``cls`` objects."""
 
-    def decorate(func: Callable[[Any], str]) -> Callable[[Any], str]:
-        _ART[cls] = func
-        return func
-
-    return decorate
+    return _ART.register(cls)
 
 
 def ascii_art(obj: CatalanObject) -> str:
@@ -285,9 +280,8 @@ def _triangulation(obj: Triangulation) -> str:
 set_renderer("ascii", ascii_art)
 
 
-# The pattern classes of catalan.families.patterns are pictured as the 231 class is.
-for _cls in PATTERN_CLASSES:
-    register_ascii_art(_cls)(_permutation)
+# The pattern classes are pictured as the 231 class is (layout.PICTURED_AS); forests,
+# bracketings and the nonnesting families have ascii art of their own.
 
 
 @register_ascii_art(OrderedForest)

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any
 
 from catalan.display.layout import (
     HASSE_PICTURES_UPTO,
+    PictureTable,
     hasse_labels,
     hasse_layout,
     is_hasse_diagram,
@@ -36,18 +37,14 @@ from catalan.families import (
     LukasiewiczWord,
     NoncrossingMatching,
     NoncrossingPartition,
-    NonnestingMatching,
-    NonnestingPartition,
     OrderedForest,
     OrderedTree,
     ParallelogramPolyomino,
     Parentheses,
-    SegnerBracketing,
     Triangulation,
     YoungTableau,
 )
 from catalan.families._base import set_renderer
-from catalan.families.patterns import PATTERN_CLASSES
 from catalan.limits import check_fits
 
 if TYPE_CHECKING:
@@ -58,7 +55,7 @@ if TYPE_CHECKING:
 __all__ = ["Style", "draw", "draw_hasse", "figure_size", "fit_cell_width", "is_hasse_diagram",
            "register_drawer", "summary_png", "to_png", "to_svg"]
 
-_DRAWERS: dict[type, Callable[..., None]] = {}
+_DRAWERS = PictureTable()
 _COLOR = "#1f5f99"
 
 
@@ -70,11 +67,7 @@ def register_drawer(cls: type) -> Callable[[Callable[..., None]], Callable[..., 
     :meth:`Style.apply`.
     """
 
-    def decorate(func: Callable[..., None]) -> Callable[..., None]:
-        _DRAWERS[cls] = func
-        return func
-
-    return decorate
+    return _DRAWERS.register(cls)
 
 
 class Style:
@@ -219,7 +212,7 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
                f"{type(obj).__name__}: {_short(obj)}")
         raise ArgumentTypeError(msg)
     _check_properties(kwargs)
-    func = _DRAWERS.get(type(obj), _draw_fallback)
+    func = _DRAWERS.get(type(obj)) or _draw_fallback
     if ax is None:
         import matplotlib.pyplot as plt
 
@@ -707,25 +700,13 @@ set_renderer("notebook_svg", _notebook_svg)
 set_renderer("summary_png", summary_png)
 
 
-# The pattern classes of catalan.families.patterns are pictured as the 231 class is.
-for _cls in PATTERN_CLASSES:
-    register_drawer(_cls)(_draw_avoiding_permutation)
-register_drawer(OrderedForest)(_draw_tree)
+# The pattern classes, forests, bracketings and nonnesting families: layout.PICTURED_AS.
 
 
 @register_drawer(AreaSequence)
 def _draw_area_sequence(obj: AreaSequence, ax: Axes, style: Style) -> None:
     # The north/east path whose row i has a_i whole cells above the diagonal.
     _draw_grid_path(ax, north_east_points(obj._dyck_word()), obj.size, style)
-
-
-# A bracketing is drawn as its full binary tree: a node per bracket pair, a leaf per letter.
-register_drawer(SegnerBracketing)(_draw_tree)
-
-
-# The nonnesting families are pictured as the noncrossing ones: blocks on a circle, arcs on a line.
-register_drawer(NonnestingPartition)(_draw_noncrossing_partition)
-register_drawer(NonnestingMatching)(_draw_noncrossing_matching)
 
 
 @register_drawer(ParallelogramPolyomino)

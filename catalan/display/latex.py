@@ -19,7 +19,9 @@ import re
 from collections.abc import Callable
 from typing import Any
 
+from catalan import families as fam
 from catalan.display.layout import (
+    PictureTable,
     hasse_labels,
     hasse_layout,
     is_hasse_diagram,
@@ -28,31 +30,11 @@ from catalan.display.layout import (
     tree_layout,
 )
 from catalan.errors import ArgumentTypeError, InvalidArgument
-from catalan.families import (
-    AreaSequence,
-    AvoidingPermutation,
-    BinaryTree,
-    CatalanObject,
-    DyckPath,
-    LatticePath,
-    LukasiewiczWord,
-    NoncrossingMatching,
-    NoncrossingPartition,
-    NonnestingMatching,
-    NonnestingPartition,
-    OrderedForest,
-    OrderedTree,
-    ParallelogramPolyomino,
-    SegnerBracketing,
-    Triangulation,
-    YoungTableau,
-)
 from catalan.families._base import set_renderer
-from catalan.families.patterns import PATTERN_CLASSES
 
 __all__ = ["register_latex", "to_latex"]
 
-_TIKZ: dict[type, Callable[[Any], list[str]]] = {}
+_TIKZ = PictureTable()
 _COLOR = "blue!60!black"
 _SCALE = 0.5  # cm per unit for small pictures
 _MAX_WIDTH = 11.0  # cm: article's text width is 12.2 cm, less the indent and the marks' overhang
@@ -63,15 +45,10 @@ _COORD = re.compile(r"\((-?[0-9.]+),(-?[0-9.]+)\)")
 
 def register_latex(cls: type) -> Callable[[Callable[[Any], list[str]]], Callable[[Any], list[str]]]:
     """Decorator: register ``func(obj) -> list of TikZ commands`` as the picture of ``cls``."""
-
-    def decorate(func: Callable[[Any], list[str]]) -> Callable[[Any], list[str]]:
-        _TIKZ[cls] = func
-        return func
-
-    return decorate
+    return _TIKZ.register(cls)
 
 
-def to_latex(obj: CatalanObject, *, document: bool = False, labels: str = "auto") -> str:
+def to_latex(obj: fam.CatalanObject, *, document: bool = False, labels: str = "auto") -> str:
     """The TikZ picture of ``obj``: a ``tikzpicture`` environment, or a whole document.
 
     Parameters
@@ -105,10 +82,10 @@ def to_latex(obj: CatalanObject, *, document: bool = False, labels: str = "auto"
     """
     if is_hasse_diagram(obj):
         lines, scale = _hasse(obj, hasse_labels(labels, obj.number_of_nodes()))
-    elif labels != "auto" and isinstance(obj, CatalanObject):
+    elif labels != "auto" and isinstance(obj, fam.CatalanObject):
         msg = f"labels={labels!r} is for a Hasse diagram; a {type(obj).__name__} has no nodes to label"
         raise InvalidArgument(msg)
-    elif not isinstance(obj, CatalanObject):
+    elif not isinstance(obj, fam.CatalanObject):
         shown = repr(obj) if len(repr(obj)) <= 80 else f"{repr(obj)[:77]}..."
         msg = (f"to_latex expects a family object or a lattice's Hasse diagram, got "
                f"{type(obj).__name__}: {shown}")
@@ -124,7 +101,7 @@ def to_latex(obj: CatalanObject, *, document: bool = False, labels: str = "auto"
                       "\\begin{document}", body, "\\end{document}", ""])
 
 
-def _picture(obj: CatalanObject) -> list[str]:
+def _picture(obj: fam.CatalanObject) -> list[str]:
     """The TikZ commands of ``obj``'s picture, in its own units."""
     func = _TIKZ.get(type(obj))
     return func(obj) if func is not None else _mountain(obj._dyck_word())
@@ -184,8 +161,8 @@ def _mountain(steps: tuple[int, ...]) -> list[str]:
             _polyline(points, f"thick, {_COLOR}")]
 
 
-@register_latex(DyckPath)
-def _dyck(obj: DyckPath) -> list[str]:
+@register_latex(fam.DyckPath)
+def _dyck(obj: fam.DyckPath) -> list[str]:
     return _mountain(obj.steps)
 
 
@@ -197,13 +174,13 @@ def _grid_path(points: list[tuple[float, float]], n: int) -> list[str]:
             _polyline(points, f"thick, {_COLOR}")]
 
 
-@register_latex(LatticePath)
-def _lattice(obj: LatticePath) -> list[str]:
+@register_latex(fam.LatticePath)
+def _lattice(obj: fam.LatticePath) -> list[str]:
     return _grid_path(list(obj.points()), obj.size)
 
 
-@register_latex(LukasiewiczWord)
-def _lukasiewicz(obj: LukasiewiczWord) -> list[str]:
+@register_latex(fam.LukasiewiczWord)
+def _lukasiewicz(obj: fam.LukasiewiczWord) -> list[str]:
     points = [(0, 0)]
     height = 0
     for x, t in enumerate(obj.degrees[:-1], start=1):
@@ -212,10 +189,10 @@ def _lukasiewicz(obj: LukasiewiczWord) -> list[str]:
     return _grid_path(points, obj.size)
 
 
-def _tree(obj: OrderedTree | BinaryTree | OrderedForest) -> list[str]:
+def _tree(obj: fam.OrderedTree | fam.BinaryTree | fam.OrderedForest) -> list[str]:
     xs, depth, parent = tree_layout(obj)
     if not xs:
-        return ["\\node at (0,0) {empty forest};" if isinstance(obj, OrderedForest)
+        return ["\\node at (0,0) {empty forest};" if isinstance(obj, fam.OrderedForest)
                 else "\\node at (0,0) {empty tree};"]
     lines = [f"\\draw[gray] {_pt(xs[p], -depth[p])} -- {_pt(xs[v], -depth[v])};"
              for v, p in enumerate(parent) if p >= 0]
@@ -223,12 +200,12 @@ def _tree(obj: OrderedTree | BinaryTree | OrderedForest) -> list[str]:
     return lines
 
 
-register_latex(OrderedTree)(_tree)
-register_latex(BinaryTree)(_tree)
+register_latex(fam.OrderedTree)(_tree)
+register_latex(fam.BinaryTree)(_tree)
 
 
-@register_latex(Triangulation)
-def _triangulation(obj: Triangulation) -> list[str]:
+@register_latex(fam.Triangulation)
+def _triangulation(obj: fam.Triangulation) -> list[str]:
     m = obj.size + 2
     r = _circle_radius(m)
     pts = [(r * x, r * y) for x, y in polygon_points(m, offset=0.5)]
@@ -240,8 +217,8 @@ def _triangulation(obj: Triangulation) -> list[str]:
     return lines
 
 
-@register_latex(NoncrossingPartition)
-def _partition(obj: NoncrossingPartition) -> list[str]:
+@register_latex(fam.NoncrossingPartition)
+def _partition(obj: fam.NoncrossingPartition) -> list[str]:
     n = obj.size
     r = _circle_radius(n)
     pts = [(r * x, r * y) for x, y in polygon_points(n, clockwise=True)]
@@ -259,8 +236,8 @@ def _partition(obj: NoncrossingPartition) -> list[str]:
     return lines
 
 
-@register_latex(NoncrossingMatching)
-def _matching(obj: NoncrossingMatching) -> list[str]:
+@register_latex(fam.NoncrossingMatching)
+def _matching(obj: fam.NoncrossingMatching) -> list[str]:
     m = 2 * obj.size
     if not m:
         return ["\\node at (0,0) {empty matching};"]
@@ -271,8 +248,8 @@ def _matching(obj: NoncrossingMatching) -> list[str]:
     return lines
 
 
-@register_latex(AvoidingPermutation)
-def _permutation(obj: AvoidingPermutation) -> list[str]:
+@register_latex(fam.AvoidingPermutation)
+def _permutation(obj: fam.AvoidingPermutation) -> list[str]:
     n = obj.size
     if not n:
         return ["\\node at (0,0) {empty permutation};"]
@@ -281,8 +258,8 @@ def _permutation(obj: AvoidingPermutation) -> list[str]:
     return lines
 
 
-@register_latex(YoungTableau)
-def _tableau(obj: YoungTableau) -> list[str]:
+@register_latex(fam.YoungTableau)
+def _tableau(obj: fam.YoungTableau) -> list[str]:
     if not obj.size:
         return ["\\node at (0,0) {empty tableau};"]
     lines = []
@@ -345,7 +322,7 @@ def _hasse(graph: Any, labels: str) -> tuple[list[str], float]:
     return lines, scale
 
 
-def _small_picture(obj: CatalanObject, centre: tuple[float, float]) -> list[str]:
+def _small_picture(obj: fam.CatalanObject, centre: tuple[float, float]) -> list[str]:
     """``obj``'s picture in a scope centred at ``centre``, shrunk into a Hasse diagram's box."""
     inner = _picture(obj)
     box = _extent(inner) or (0.0, 0.0, 0.0, 0.0)
@@ -361,28 +338,16 @@ def _small_picture(obj: CatalanObject, centre: tuple[float, float]) -> list[str]
 set_renderer("latex", to_latex)
 
 
-# The pattern classes of catalan.families.patterns are pictured as the 231 class is.
-for _cls in PATTERN_CLASSES:
-    register_latex(_cls)(_permutation)
-register_latex(OrderedForest)(_tree)
+# The pattern classes, forests, bracketings and nonnesting families: layout.PICTURED_AS.
 
 
-@register_latex(AreaSequence)
-def _area_sequence(obj: AreaSequence) -> list[str]:
+@register_latex(fam.AreaSequence)
+def _area_sequence(obj: fam.AreaSequence) -> list[str]:
     return _grid_path(north_east_points(obj._dyck_word()), obj.size)
 
 
-# A bracketing is drawn as its full binary tree: a node per bracket pair, a leaf per letter.
-register_latex(SegnerBracketing)(_tree)
-
-
-# The nonnesting families are pictured as the noncrossing ones: blocks on a circle, arcs on a line.
-register_latex(NonnestingPartition)(_partition)
-register_latex(NonnestingMatching)(_matching)
-
-
-@register_latex(ParallelogramPolyomino)
-def _polyomino(obj: ParallelogramPolyomino) -> list[str]:
+@register_latex(fam.ParallelogramPolyomino)
+def _polyomino(obj: fam.ParallelogramPolyomino) -> list[str]:
     if not obj.columns:
         return ["\\node at (0,0) {empty polyomino};"]
     return [f"\\filldraw[fill={_COLOR}!30, draw={_COLOR}] {_pt(i, y)} rectangle {_pt(i + 1, y + 1)};"

@@ -7,17 +7,65 @@ column and depth, a path's points), so the three renderings agree by constructio
 from __future__ import annotations
 
 import math
-from collections.abc import Hashable, Iterable
+from collections.abc import Callable, Hashable, Iterable
+from typing import Any, TypeVar
 
+from catalan import families as fam
 from catalan._checks import expects
 from catalan.errors import InvalidArgument
 from catalan.families import BinaryTree, CatalanObject, OrderedForest, OrderedTree, SegnerBracketing
 from catalan.families._preorder import tree_links
+from catalan.families.patterns import PATTERN_CLASSES
 
-__all__ = ["HASSE_LABELS", "HASSE_PICTURES_UPTO", "HASSE_TEXT_UPTO", "binary_tree_layout",
-           "bracketing_layout", "forest_layout", "hasse_labels", "hasse_layout",
-           "is_hasse_diagram", "north_east_points", "ordered_tree_layout", "polygon_points",
-           "tree_layout"]
+_F = TypeVar("_F", bound=Callable[..., Any])
+
+__all__ = ["HASSE_LABELS", "HASSE_PICTURES_UPTO", "HASSE_TEXT_UPTO", "PICTURED_AS",
+           "PictureTable", "binary_tree_layout", "bracketing_layout", "forest_layout",
+           "hasse_labels", "hasse_layout", "is_hasse_diagram", "north_east_points",
+           "ordered_tree_layout", "polygon_points", "tree_layout"]
+
+#: The families pictured as another family is, in every rendering that has no picture of their
+#: own for them: the pattern classes as the 231 class (dots), a forest as ordered trees, a
+#: bracketing as its full binary tree, the nonnesting families on the noncrossing pictures.
+PICTURED_AS: dict[type, type] = {
+    **dict.fromkeys(PATTERN_CLASSES, fam.AvoidingPermutation),
+    fam.OrderedForest: fam.OrderedTree,
+    fam.SegnerBracketing: fam.BinaryTree,
+    fam.NonnestingPartition: fam.NoncrossingPartition,
+    fam.NonnestingMatching: fam.NoncrossingMatching,
+}
+
+
+class PictureTable:
+    """The pictures of one rendering (matplotlib, TikZ, ascii art), by family class.
+
+    ``table.register(cls)`` is a decorator registering ``func`` as the picture of ``cls``;
+    ``table.get(cls)`` is the picture of ``cls``, or of the family :data:`PICTURED_AS` names
+    for it, or ``None``.
+
+    >>> table = PictureTable()
+    >>> @table.register(fam.NoncrossingPartition)
+    ... def circle(obj):
+    ...     return "circle"
+    >>> table.get(fam.NonnestingPartition) is circle, table.get(fam.BinaryTree)
+    (True, None)
+    """
+
+    def __init__(self) -> None:
+        self._by_class: dict[type, Callable[..., Any]] = {}
+
+    def register(self, cls: type) -> Callable[[_F], _F]:
+        def decorate(func: _F) -> _F:
+            self._by_class[cls] = func
+            return func
+
+        return decorate
+
+    def get(self, cls: type) -> Callable[..., Any] | None:
+        func = self._by_class.get(cls)
+        if func is None and cls in PICTURED_AS:
+            func = self._by_class.get(PICTURED_AS[cls])
+        return func
 
 #: What may stand at the nodes of a Hasse diagram (matplotlib, SVG and TikZ alike).
 HASSE_LABELS = ("auto", "pictures", "text", "none")

@@ -22,7 +22,9 @@ def test_distribution_text_and_json(capsys):
 @pytest.mark.parametrize("argv, message", [
     (["distribution", "dyck_path", "leaves", "3"], "dyck_path has no statistic 'leaves'; choose one of area"),
     (["distribution", "dyck", "peaks", "3"], "unknown family 'dyck'"),
-    (["distribution", "binary_tree", "path_length", "16"], "C_16 = 35,357,670 objects"),
+    (["distribution", "binary_tree", "path_length", "18"], "C_18 = 477,638,700 packed words"),
+    (["distribution", "binary_tree", "path_length", "16", "--max-objects", "1000"],
+     "C_16 = 35,357,670 packed words, more than max_objects = 1,000"),
     (["distribution", "dyck_path", "peaks", "-1"], "n must be a non-negative integer"),
     (["identify", "dyck_path", "x.size / 2"], "returned 0.0 (float)"),
     (["identify", "dyck_path", "x.nope"], "raised AttributeError"),
