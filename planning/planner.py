@@ -17,7 +17,6 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
-from functools import wraps
 from itertools import pairwise
 from typing import TYPE_CHECKING, Any
 
@@ -27,7 +26,6 @@ from catalan.checks import checked_seed
 from planning._checks import brief_repr, check_count
 from planning.errors import InvalidBounds, PathOptionError, PathOptionTypeError, UnknownMethod
 from planning.lattice.exact import optimal_path
-from planning.lattice.objective import PathObjective
 from planning.lattice.sampler import PathResult
 from planning.lattice.spec import PathSpec
 from planning.maps.grid import check_query
@@ -39,6 +37,7 @@ from planning.search.backbone import anyangle_path, centre_optimum
 from planning.search.cost_search import improve_path
 from planning.search.costs import check_cost, path_cost
 from planning.search.grid_paths import shortest_grid_path
+from planning.tuning import Tuner, tune
 
 if TYPE_CHECKING:
     from planning.maps.grid import GridMap
@@ -289,21 +288,6 @@ def _failed(method: str, goal: tuple[int, int], reason: str) -> PlanResult:
     return PlanResult(path, math.nan, math.inf, math.inf, np.empty(0), None, method, 0)
 
 
-def _keeps_the_query(func: Any) -> Any:
-    """Make :func:`plan` record its map and query on the result (so that it draws itself)."""
-
-    @wraps(func)
-    def plan(grid: GridMap, spec: PathSpec | None = None, **kwargs: Any) -> PlanResult:
-        result = func(grid, spec, **kwargs)  # it has checked the query: no error below
-        start = kwargs.get("start", None if spec is None else spec.start)
-        goal = kwargs.get("goal", None if spec is None else spec.goal)
-        start, goal, _ = check_query(grid, start, goal, origin=kwargs.get("origin", "bottom"))
-        return replace(result, grid=grid, start=start, goal=goal)
-
-    return plan
-
-
-@_keeps_the_query
 def plan(
     grid: GridMap,
     spec: PathSpec | None = None,
@@ -318,9 +302,12 @@ def plan(
 ) -> PlanResult:
     """Optimise alpha on ``grid`` with ``method`` and ``budget`` evaluations; return the best path.
 
-    Equivalent to ``minimize(PathObjective(grid, ..., rng=objective_seed(seq)), [bounds],
-    method=method, budget=budget, rng=seq, vectorized=True, preset=preset)`` with
-    ``seq = as_seed_sequence(rng)``, plus the exact optimum for the gap.
+    Runs :func:`planning.tuning.tune` (the wiring the study's runner shares) with one
+    optimizer of one run: the same as ``minimize(PathObjective(grid, spec,
+    rng=objective_seed(seq)), bounds, method=method, budget=budget, rng=seq, vectorized=True,
+    preset=preset)`` with ``seq = as_seed_sequence(rng)``, plus the exact optimum for the gap.
+    The result records the map and the query's cells (:attr:`PlanResult.grid`, ``start``,
+    ``goal``), so that it draws itself.
 
     Parameters
     ----------
@@ -489,27 +476,38 @@ def plan(
     wanted = _check_references(references)
     start, goal, _ = check_query(grid, spec.start, spec.goal, origin=origin)
     spec = spec.replace(start=start, goal=goal)
+    run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset, "box": box,
+           "exact": exact, "references": wanted, "options": options}
     if isinstance(legs, str) and legs == "any-angle":
         search = None if cost == "length" else ("descent" if local else cls.name)
-        return _plan_backbone(grid, spec, exact=exact, references=wanted, cost=cost,
-                              search=search, budget=budget, seq=seq)
-    if not paper:
-        run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset,
-               "exact": exact, "references": wanted, "options": options}
-        return _plan_route(grid, spec, legs, cls, run)
-    objective = PathObjective(grid, spec, rng=objective_seed(seq))
-    res = minimize(objective, objective.encoding.bounds(box), method=cls, budget=budget,
-                   popsize=popsize,
-                   rng=seq, vectorized=True, preset=preset, **options)
-    best = objective.best_path
-    if best is None:  # pragma: no cover - minimize evaluates at least once
+        result = _plan_backbone(grid, spec, exact=exact, references=wanted, cost=cost,
+                                search=search, budget=budget, seq=seq)
+    elif not paper:
+        result = _plan_route(grid, spec, legs, cls, run)
+    else:
+        result = _plan_path(grid, spec, cls, run)
+    return replace(result, grid=grid, start=start, goal=goal)  # the result draws itself
+
+
+def _plan_path(grid: GridMap, spec: PathSpec, cls: Any, run: Mapping[str, Any]) -> PlanResult:
+    """:func:`plan` for the paper's single path: :func:`planning.tuning.tune` with one run.
+
+    ``run``: the call's budget, popsize, seed sequence, preset, alpha box, exact flag,
+    references and optimizer options (``spec`` has the query's cells)."""
+    seq = run["seq"]
+    tuning = tune(grid, spec, [Tuner(cls, seq, (objective_seed(seq),), options=run["options"])],
+                  box=run["box"], budget=run["budget"], popsize=run["popsize"],
+                  preset=run["preset"])
+    objective, (res,) = tuning.objective, tuning.results(0)
+    best = objective.best_path(0)
+    if best is None:  # pragma: no cover - a run evaluates at least once
         msg = "no evaluation was made"
         raise RuntimeError(msg)
-    optimum = optimal_path(grid, spec) if exact else None
-    refs = _references(grid, start, goal, wanted)
-    return PlanResult(best, float(objective.best_alpha), float(res.fun), objective.penalty,
+    optimum = optimal_path(grid, spec) if run["exact"] else None
+    refs = _references(grid, spec.start, spec.goal, run["references"])
+    return PlanResult(best, float(objective.best_alpha[0]), float(res.fun), objective.penalty,
                       res.history, optimum, cls.name, int(res.nfev), references=refs,
-                      params=tuple(float(v) for v in objective.best_x))
+                      params=tuple(float(v) for v in objective.best_x[0]))
 
 
 REFERENCES = ("grid", "any_angle", "centre")

@@ -1,11 +1,11 @@
 """The work of a study: a *task* is one map and some methods, all their runs in lock step.
 
-:func:`run_task` builds one batched optimizer per method (``runs`` runs each, seeded by
+:func:`run_task` tunes every method on the map with :func:`planning.tuning.tune`, the wiring
+:func:`planning.plan` runs too: one batched optimizer per method (``runs`` runs each, seeded by
 :func:`planning.study.seeding.pair_seed`, so run ``r`` is the cell's sequence) and one
 :class:`~planning.lattice.objective.BatchObjective` with a slot per (method, run) seeded by the
 cell's objective seed; each generation asks every optimizer, evaluates all candidates of all
-methods and runs in one vectorised call, and tells each optimizer its values (the loop is
-:func:`planning.optimizers.run_lockstep`, the one :func:`planning.minimize` runs too). Cell
+methods and runs in one vectorised call, and tells each optimizer its values. Cell
 ``(m, h, r)`` is therefore exactly ``planning.plan(grid, method=h, rng=cell_seed(seed, m, h, r), ...)``.
 The function is pure (picklable arguments, returns plain records), so any executor may run it.
 """
@@ -25,7 +25,7 @@ from planning.lattice.sampler import cached_frame
 from planning.lattice.spec import PathSpec
 from planning.lattice.uniform import uniform_climbs
 from planning.maps.grid import GridMap
-from planning.optimizers import Optimizer, get_optimizer, run_lockstep
+from planning.optimizers import Optimizer, get_optimizer
 from planning.planner import objective_seed
 from planning.study.seeding import (
     cell_seed,
@@ -33,6 +33,7 @@ from planning.study.seeding import (
     paired_objective_seed,
     reliability_seed,
 )
+from planning.tuning import Tuner, tune
 
 __all__ = ["add_reliability", "compress_history", "expand_history", "run_task", "study_spec"]
 
@@ -111,45 +112,23 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
     """
     name, runs, seed = grid.name, int(config["runs"]), int(config["seed"])
     spec = study_spec(config)
-    encoding = spec.encoder
-    bounds = encoding.bounds(tuple(config["bounds"]))
     options = config.get("options", {})
-    optimizers, seeds = [], []
     every = [get_optimizer(m) for m in methods]
     sampled = [cls for cls in every if getattr(cls, "samples_paths", False)]
     classes = [cls for cls in every if not getattr(cls, "samples_paths", False)]
-    methods = [cls.name for cls in classes]
-    for cls, method in zip(classes, methods, strict=True):
-        optimizers.append(cls(bounds, popsize=int(config["popsize"]), budget=int(config["budget"]),
-                              rng=pair_seed(seed, name, method), runs=runs,
-                              preset=config["preset"], **options.get(method, {})))
-        seeds.extend(_objective_seed(config, name, method, r) for r in range(runs))
-    objective = BatchObjective(grid, seeds, spec)
-    empty = np.empty(0)
-
-    def evaluate(active: list[int], asked: list[np.ndarray]) -> list[np.ndarray]:
-        """All candidates of all methods and runs in one call (idle slots get no alphas)."""
-        given = dict(zip(active, asked, strict=True))
-        alphas = []
-        for j in range(len(optimizers)):
-            x = given.get(j)
-            if x is None:
-                alphas.extend([empty] * runs)
-            elif encoding.dim == 1:
-                alphas.extend(x[r, :, 0] for r in range(runs))
-            else:
-                alphas.extend(x[r] for r in range(runs))
-        scores = objective.evaluate(alphas)
-        return [np.stack(scores[j * runs:(j + 1) * runs]) for j in active]
-
-    if optimizers:
-        run_lockstep(optimizers, evaluate)
+    tuners = [Tuner(cls, pair_seed(seed, name, cls.name),
+                    tuple(_objective_seed(config, name, cls.name, r) for r in range(runs)),
+                    runs=runs, options=options.get(cls.name, {})) for cls in classes]
+    tuning = tune(grid, spec, tuners, box=tuple(config["bounds"]), budget=int(config["budget"]),
+                  popsize=int(config["popsize"]), preset=config["preset"])
+    objective = tuning.objective
     optimum = optimal_path(grid, spec)
     opt_length = float(optimum.length) if optimum.feasible else None
     records = []
-    for j, method in enumerate(methods):
-        for r, res in enumerate(optimizers[j].result):
-            k = j * runs + r
+    for j, cls in enumerate(classes):
+        method = cls.name
+        for r, res in enumerate(tuning.results(j)):
+            k = tuning.slot(j, r)
             feasible = bool(objective.best_first[k] < 0)
             length = float(objective.best_value[k]) if feasible else None
             gap = (length / opt_length - 1.0) if feasible and opt_length else None
@@ -157,7 +136,7 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
                 msg = f"optimizer and objective disagree on the best of {name}/{method}/{r}"
                 raise AssertionError(msg)
             seq = cell_seed(seed, name, method, r)
-            extra = ({} if encoding.dim == 1 else
+            extra = ({} if spec.encoder.dim == 1 else
                      {"params": [float(v) for v in objective.best_x[k]]})
             records.append({
                 "map": name, "method": method, "run": r,
@@ -206,11 +185,7 @@ def add_reliability(grid: GridMap, config: Mapping[str, Any], records: list[dict
     by_id = {id(rec): seq for rec, seq in zip(records, seqs, strict=True)}
     if searched:
         objective = BatchObjective(grid, [by_id[id(rec)] for rec in searched],
-                                   side=config["side"], collision=config["collision"],
-                                   path_class=config["family"], random="fresh",
-                                   n_samples=int(config["n_samples"]),
-                                   penalty=config.get("penalty", "progress"),
-                                   offset=int(config.get("offset", 1)), encoding=encoding.name)
+                                   study_spec(config), random="fresh")
         xs = []
         for rec in searched:
             x = np.asarray(rec.get("params", [rec["alpha"]]), dtype=float)

@@ -104,7 +104,7 @@ def test_bad_alpha_bounds_raise_before_any_run(bounds, monkeypatch):
 
     module = sys.modules["planning.planner"]
     monkeypatch.setattr(module, "minimize", no_run)
-    monkeypatch.setattr(module, "PathObjective", no_run)
+    monkeypatch.setattr(module, "tune", no_run)
     with pytest.raises(InvalidBounds, match=r"bounds must (satisfy 0 <= low < high|be two)"):
         plan(grid, method="pso", budget=20, rng=0, bounds=bounds)
 
