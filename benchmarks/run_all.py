@@ -7,21 +7,36 @@ runs only the modules whose name contains one of the given words.
 ``--quick`` runs every benchmark end to end at tiny sizes with one timing per figure (seconds in
 all; baselines that are not installed are skipped as in a full run): the figures mean nothing,
 but a benchmark that no longer runs fails. ``make test`` runs it (tests/test_benchmarks.py).
-``make bench`` runs the full suite.
+
+``make bench`` runs the full suite, each benchmark at its own default sizes except those listed
+in :data:`SIZES`, whose defaults take too long for one sitting: they run at the sizes given
+there (the sizes the docs' figures were measured at). ``--full`` runs those at their defaults
+too.
 """
 
 from __future__ import annotations
 
 import importlib.util
+import inspect
 import os
 import sys
 import time
 from pathlib import Path
 
+#: The arguments ``make bench`` gives the benchmarks whose default sizes take too long for one
+#: sitting (``--full``: none). bench_movingai's defaults (all 1000 problems of the .scen file and
+#: 100 queries on each other map, three timed runs each) took over 30 minutes on the shared two
+#: cores; every 20th problem and 30 queries per map is the sample of docs/maps.rst's table.
+SIZES: dict[str, list[str]] = {
+    "bench_movingai": ["--scen-every", "20", "--queries", "30"],
+}
+
 
 def main(argv: list[str]) -> int:
-    if "--quick" in argv:
-        argv = [a for a in argv if a != "--quick"]
+    quick = "--quick" in argv
+    full = "--full" in argv
+    argv = [a for a in argv if a not in ("--quick", "--full")]
+    if quick:
         os.environ["CATALAN_BENCH_QUICK"] = "1"  # read by _timing when the first module loads
     here = Path(__file__).resolve().parent
     for path in sorted(here.glob("bench_*.py")):
@@ -33,8 +48,14 @@ def main(argv: list[str]) -> int:
         spec.loader.exec_module(module)
         print(f"\n=== {path.stem} ===", flush=True)
         start = time.perf_counter()
-        module.main()
-        print(f"--- {path.stem} took {time.perf_counter() - start:.1f} s", flush=True)
+        if "argv" in inspect.signature(module.main).parameters:  # never run_all's own words
+            args = [] if quick or full else SIZES.get(path.stem, [])
+            if args:
+                print(f"(make bench sizes: {' '.join(args)}; run_all.py --full for the defaults)")
+            module.main(args)
+        else:
+            module.main()
+        print(f"--- {path.stem} took {time.perf_counter() - start:.1f} s (wall)", flush=True)
     return 0
 
 

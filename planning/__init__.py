@@ -160,6 +160,9 @@ __all__ = [
     "unregister_optimizer",
 ]
 
-# the plug-ins that installed distributions declare (entry-point group "planning.optimizers")
-# load on first listing or on a missed name, once the package is whole
+# the plug-ins that installed distributions declare (entry-point groups "planning.optimizers",
+# "planning.collisions", "planning.encodings") load on first listing or on a missed name, once
+# the package is whole
 OPTIMIZERS.enable_entry_points()
+COLLISIONS.enable_entry_points()
+ENCODINGS.enable_entry_points()

@@ -25,12 +25,12 @@ the objective, the exact solvers, the legs of a route, :func:`~planning.plan` an
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass
-from types import MappingProxyType
 
 import numpy as np
 
+from catalan.plugins import Registry
 from planning._checks import check_choice
 from planning.errors import PathOptionError
 
@@ -90,11 +90,26 @@ _BUILT_IN = (
     CollisionModel("staircase", _staircase, description="the lattice path, up first"),
     CollisionModel("segment", _segment, description="every cell the straight segment meets"),
 )
-_MODELS: dict[str, CollisionModel] = {m.name: m for m in _BUILT_IN}
 
-#: The collision models by name (a read-only view: add one with :func:`register_collision`);
+
+def _adopt(name: str, obj: object) -> None:
+    """Register the model an entry point of ``planning.collisions`` loads (names must agree)."""
+    if getattr(obj, "name", None) != name:
+        msg = (f"the entry point {name!r} names {obj!r}, whose collision model name is "
+               f"{getattr(obj, 'name', None)!r}; the two must agree")
+        raise PathOptionError(msg)
+    register_collision(obj)  # type: ignore[arg-type]
+
+
+#: The collision models by name (a read-only :class:`catalan.plugins.Registry`: add one with
+#: :func:`register_collision`, or from an installed distribution through the entry-point group
+#: ``planning.collisions``, a :class:`CollisionModel` per entry point, named as the model);
 #: iterating gives the names, the paper's three first.
-COLLISIONS: Mapping[str, CollisionModel] = MappingProxyType(_MODELS)
+COLLISIONS: Registry[CollisionModel] = Registry("collision model", unknown=PathOptionError,
+                                                group="planning.collisions", adopt=_adopt)
+for _model in _BUILT_IN:
+    COLLISIONS.register(_model.name, _model)
+COLLISIONS.freeze_builtins()
 
 _NAME = re.compile(r"^[A-Za-z0-9_.-]+$")
 
@@ -125,7 +140,7 @@ def register_collision(model: CollisionModel) -> CollisionModel:
     if not isinstance(model.name, str) or not _NAME.match(model.name):
         msg = f"collision model name {model.name!r} must be letters, digits, '_', '.' or '-'"
         raise PathOptionError(msg)
-    if model.name in _MODELS:
+    if model.name in COLLISIONS.entries:
         msg = f"collision model {model.name!r} is already registered"
         raise PathOptionError(msg)
     rise = np.arange(8, dtype=np.int64)
@@ -139,8 +154,7 @@ def register_collision(model: CollisionModel) -> CollisionModel:
         msg = (f"collision model {model.name!r}: extents(rise) must return two integer arrays "
                f"(e0 >= -1, e1 >= 0) of the rises' shape")
         raise PathOptionError(msg)
-    _MODELS[model.name] = model
-    return model
+    return COLLISIONS.register(model.name, model)
 
 
 def unregister_collision(name: str) -> CollisionModel:
@@ -152,15 +166,15 @@ def unregister_collision(name: str) -> CollisionModel:
         For an unknown name or one of the paper's three models.
     """
     check_collision(name)
-    if name in {m.name for m in _BUILT_IN}:
+    if COLLISIONS.is_builtin(name):
         msg = f"collision model {name!r} is built in and cannot be unregistered"
         raise PathOptionError(msg)
-    return _MODELS.pop(name)  # frames key their cached tables by the model object
+    return COLLISIONS.unregister(name)  # frames key their cached tables by the model object
 
 
 def collision_model(name: object) -> CollisionModel:
     """The registered :class:`CollisionModel` called ``name`` (:func:`check_collision`)."""
-    return _MODELS[check_collision(name)]
+    return COLLISIONS.entries[check_collision(name)]
 
 
 def swept_extents(rise: np.ndarray, collision: str) -> tuple[np.ndarray, np.ndarray]:
@@ -196,4 +210,4 @@ def check_collision(name: object) -> str:
     ...
     planning.errors.PathOptionError: unknown collision model 'fuzzy'; choose one of 'node', 'staircase', 'segment'
     """
-    return check_choice("collision model", name, _MODELS)
+    return check_choice("collision model", name, COLLISIONS)

@@ -61,6 +61,7 @@ from typing import Any
 
 import numpy as np
 
+from catalan.plugins import Registry
 from catalan.samplers.biased import factor_table
 from planning.errors import PathOptionError
 
@@ -207,18 +208,30 @@ def _knot_weights(n: int, k: int) -> np.ndarray:
     return out
 
 
-#: The encodings by name (module docstring); ``"paper"`` is the default everywhere. Add one
-#: with :func:`register_encoding`.
-ENCODINGS = {
-    "paper": Encoding("paper", 1, "alpha"),
-    "segments": Encoding("segments", 5, "segments"),
-    "knots": Encoding("knots", 6, "knots"),
-    "reachable": Encoding("reachable", 1, "alpha", reachable=True),
-    "reachable-knots": Encoding("reachable-knots", 10, "knots", reachable=True),
-}
+def _adopt(name: str, obj: object) -> None:
+    """Register the encoding an entry point of ``planning.encodings`` loads (names must agree)."""
+    if getattr(obj, "name", None) != name:
+        msg = (f"the entry point {name!r} names {obj!r}, whose encoding name is "
+               f"{getattr(obj, 'name', None)!r}; the two must agree")
+        raise PathOptionError(msg)
+    register_encoding(obj)  # type: ignore[arg-type]
 
 
-_BUILT_IN = tuple(ENCODINGS)
+#: The encodings by name (module docstring), a read-only :class:`catalan.plugins.Registry`;
+#: ``"paper"`` is the default everywhere. Add one with :func:`register_encoding`, or from an
+#: installed distribution through the entry-point group ``planning.encodings`` (an
+#: :class:`Encoding` object per entry point, named as the encoding).
+ENCODINGS: Registry[Encoding] = Registry("encoding", unknown=PathOptionError,
+                                         group="planning.encodings", adopt=_adopt)
+for _encoding in (
+    Encoding("paper", 1, "alpha"),
+    Encoding("segments", 5, "segments"),
+    Encoding("knots", 6, "knots"),
+    Encoding("reachable", 1, "alpha", reachable=True),
+    Encoding("reachable-knots", 10, "knots", reachable=True),
+):
+    ENCODINGS.register(_encoding.name, _encoding)
+ENCODINGS.freeze_builtins()
 
 
 def register_encoding(encoding: Encoding) -> Encoding:
@@ -242,14 +255,13 @@ def register_encoding(encoding: Encoding) -> Encoding:
     if not isinstance(encoding.name, str) or not encoding.name:
         msg = f"an encoding needs a non-empty name; got {encoding.name!r}"
         raise PathOptionError(msg)
-    if encoding.name in ENCODINGS:
+    if encoding.name in ENCODINGS.entries:
         msg = f"encoding {encoding.name!r} is already registered"
         raise PathOptionError(msg)
     if isinstance(encoding.dim, bool) or not isinstance(encoding.dim, int) or encoding.dim < 1:
         msg = f"encoding {encoding.name!r}: dim must be an integer >= 1; got {encoding.dim!r}"
         raise PathOptionError(msg)
-    ENCODINGS[encoding.name] = encoding
-    return encoding
+    return ENCODINGS.register(encoding.name, encoding)
 
 
 def unregister_encoding(name: str) -> Encoding:
@@ -261,10 +273,10 @@ def unregister_encoding(name: str) -> Encoding:
         For an unknown name or a built-in encoding.
     """
     check_encoding(name)
-    if name in _BUILT_IN:
+    if ENCODINGS.is_builtin(name):
         msg = f"encoding {name!r} is built in and cannot be unregistered"
         raise PathOptionError(msg)
-    return ENCODINGS.pop(name)
+    return ENCODINGS.unregister(name)
 
 
 def check_encoding(name: Any) -> Encoding:
@@ -284,7 +296,4 @@ def check_encoding(name: Any) -> Encoding:
     ...
     planning.errors.PathOptionError: unknown encoding 'spline'; choose one of knots, paper, reachable, reachable-knots, segments
     """
-    if isinstance(name, str) and name in ENCODINGS:
-        return ENCODINGS[name]
-    msg = f"unknown encoding {name!r}; choose one of {', '.join(sorted(ENCODINGS))}"
-    raise PathOptionError(msg)
+    return ENCODINGS.lookup(name)

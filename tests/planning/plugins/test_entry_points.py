@@ -1,4 +1,4 @@
-"""The entry-point group ``planning.optimizers``: an installed optimizer shows in the choices.
+"""The entry-point groups planning.optimizers, planning.collisions and planning.encodings.
 
 As tests/catalan/test_plugins.py does for ``catalan.families``: a temporary distribution (a
 ``dist-info`` folder with ``METADATA`` and ``entry_points.txt`` next to the plug-in's module)
@@ -126,3 +126,43 @@ def test_the_command_line_lists_and_runs_an_installed_optimizer(tmp_path) -> Non
     assert "walk" in done.stdout
     done = run("solve", "map01", "--legs", "1", "--method", "nope")
     assert done.returncode == 2 and "walk" in done.stderr  # the choices name the plug-in
+
+
+MODELS_BODY = textwrap.dedent('''
+    from planning.lattice.collision import CollisionModel
+    from planning.lattice.encodings import Encoding
+
+    WIDE = CollisionModel("wide", lambda h: ((h + 1) // 2 + 1, (h + 1) // 2 + 1))
+    ALPHA2 = Encoding("alpha2", 1, "alpha")
+    ''')
+
+
+def test_installed_collision_models_and_encodings_load_too(tmp_path, monkeypatch) -> None:
+    from planning.lattice.collision import COLLISIONS, unregister_collision
+    from planning.lattice.encodings import ENCODINGS, unregister_encoding
+
+    (tmp_path / f"{PLUGIN}_models.py").write_text(MODELS_BODY)
+    info = tmp_path / f"{PLUGIN}_models-1.0.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text(f"Metadata-Version: 2.1\nName: {PLUGIN}_models\nVersion: 1.0\n")
+    (info / "entry_points.txt").write_text(
+        f"[planning.collisions]\nwide = {PLUGIN}_models:WIDE\n\n"
+        f"[planning.encodings]\nalpha2 = {PLUGIN}_models:ALPHA2\nmisnamed = {PLUGIN}_models:ALPHA2\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    assert isinstance(COLLISIONS, Registry) and isinstance(ENCODINGS, Registry)
+    COLLISIONS.enable_entry_points()
+    ENCODINGS.enable_entry_points()
+    try:
+        assert planning.PathSpec(collision="wide").collision == "wide"  # a miss loads them
+        with pytest.warns(PluginWarning, match="encoding name is 'alpha2'; the two must agree"):
+            assert planning.PathSpec(encoding="alpha2").dim == 1
+        assert list(COLLISIONS)[-1] == "wide" and "misnamed" not in ENCODINGS
+        res = planning.plan(planning.benchmark_maps()["map01"], collision="wide",
+                            encoding="alpha2", method="pso", budget=30, rng=0)
+        assert res.nfev == 30
+    finally:
+        for registry, drop in ((COLLISIONS, unregister_collision), (ENCODINGS, unregister_encoding)):
+            for name in ("wide", "alpha2"):
+                if name in registry.entries:
+                    drop(name)
+        sys.modules.pop(f"{PLUGIN}_models", None)
