@@ -46,7 +46,7 @@ import warnings
 from collections.abc import Callable, Iterator, Mapping
 from typing import Generic, TypeVar
 
-__all__ = ["PluginWarning", "Registry"]
+__all__ = ["PluginWarning", "Registry", "named_adopter"]
 
 V = TypeVar("V")
 
@@ -225,3 +225,31 @@ class Registry(Mapping[str, V], Generic[V]):
                 continue
             added.append(point.name)
         return added
+
+
+def named_adopter(kind: str, attribute: str, register: Callable[[object], object],
+                  error: type[Exception] = ValueError) -> Callable[[str, object], None]:
+    """An ``adopt`` for :class:`Registry`: the loaded object's ``attribute`` must be the entry point's name.
+
+    ``register(obj)`` registers an object whose name agrees; otherwise ``error`` names both (and
+    the registry turns it into a :class:`PluginWarning`).
+
+    Examples
+    --------
+    >>> class Thing:
+    ...     name = "a"
+    >>> adopt = named_adopter("thing", "name", print)
+    >>> adopt("b", Thing)
+    Traceback (most recent call last):
+    ...
+    ValueError: the entry point 'b' names <class 'catalan.plugins.Thing'>, whose thing name is 'a'; the two must agree
+    """
+    def adopt(name: str, obj: object) -> None:
+        own = getattr(obj, attribute, None)
+        if own != name:
+            msg = (f"the entry point {name!r} names {obj!r}, whose {kind} name is {own!r}; the "
+                   f"two must agree")
+            raise error(msg)
+        register(obj)
+
+    return adopt

@@ -14,25 +14,17 @@ from collections.abc import Callable
 
 from catalan.errors import InvalidArgument, UnknownFamily
 from catalan.families._base import CatalanObject, set_service
-from catalan.plugins import Registry
+from catalan.plugins import Registry, named_adopter
 
 __all__ = ["FAMILIES", "add_unregister_guard", "family_class", "freeze_builtin_families",
            "register_family", "unregister_family"]
 
 
-def _adopt(name: str, cls: object) -> None:
-    """Register the class an entry point of group ``catalan.families`` names, under its name."""
-    if getattr(cls, "family", None) != name:
-        msg = (f"the entry point {name!r} names {cls!r}, whose family name is "
-               f"{getattr(cls, 'family', None)!r}; the two must agree")
-        raise InvalidArgument(msg)
-    register_family(cls)  # type: ignore[arg-type]
-
-
 #: Read-only mapping from each family name to its class, in registration order; it includes the
 #: families that installed plug-ins declare in the entry-point group ``catalan.families``.
-FAMILIES: Registry[type[CatalanObject]] = Registry("family", unknown=UnknownFamily,
-                                                   group="catalan.families", adopt=_adopt)
+FAMILIES: Registry[type[CatalanObject]] = Registry(
+    "family", unknown=UnknownFamily, group="catalan.families",
+    adopt=named_adopter("family", "family", lambda cls: register_family(cls), InvalidArgument))
 
 
 def register_family(cls: type[CatalanObject]) -> type[CatalanObject]:

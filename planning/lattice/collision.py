@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from catalan.plugins import Registry
+from catalan.plugins import Registry, named_adopter
 from planning._checks import check_choice
 from planning.errors import PathOptionError
 
@@ -92,21 +92,14 @@ _BUILT_IN = (
 )
 
 
-def _adopt(name: str, obj: object) -> None:
-    """Register the model an entry point of ``planning.collisions`` loads (names must agree)."""
-    if getattr(obj, "name", None) != name:
-        msg = (f"the entry point {name!r} names {obj!r}, whose collision model name is "
-               f"{getattr(obj, 'name', None)!r}; the two must agree")
-        raise PathOptionError(msg)
-    register_collision(obj)  # type: ignore[arg-type]
-
-
 #: The collision models by name (a read-only :class:`catalan.plugins.Registry`: add one with
 #: :func:`register_collision`, or from an installed distribution through the entry-point group
 #: ``planning.collisions``, a :class:`CollisionModel` per entry point, named as the model);
 #: iterating gives the names, the paper's three first.
-COLLISIONS: Registry[CollisionModel] = Registry("collision model", unknown=PathOptionError,
-                                                group="planning.collisions", adopt=_adopt)
+COLLISIONS: Registry[CollisionModel] = Registry(
+    "collision model", unknown=PathOptionError, group="planning.collisions",
+    adopt=named_adopter("collision model", "name", lambda obj: register_collision(obj),
+                        PathOptionError))
 for _model in _BUILT_IN:
     COLLISIONS.register(_model.name, _model)
 COLLISIONS.freeze_builtins()

@@ -61,7 +61,7 @@ from typing import Any
 
 import numpy as np
 
-from catalan.plugins import Registry
+from catalan.plugins import Registry, named_adopter
 from catalan.samplers.biased import factor_table
 from planning.errors import PathOptionError
 
@@ -208,21 +208,13 @@ def _knot_weights(n: int, k: int) -> np.ndarray:
     return out
 
 
-def _adopt(name: str, obj: object) -> None:
-    """Register the encoding an entry point of ``planning.encodings`` loads (names must agree)."""
-    if getattr(obj, "name", None) != name:
-        msg = (f"the entry point {name!r} names {obj!r}, whose encoding name is "
-               f"{getattr(obj, 'name', None)!r}; the two must agree")
-        raise PathOptionError(msg)
-    register_encoding(obj)  # type: ignore[arg-type]
-
-
 #: The encodings by name (module docstring), a read-only :class:`catalan.plugins.Registry`;
 #: ``"paper"`` is the default everywhere. Add one with :func:`register_encoding`, or from an
 #: installed distribution through the entry-point group ``planning.encodings`` (an
 #: :class:`Encoding` object per entry point, named as the encoding).
-ENCODINGS: Registry[Encoding] = Registry("encoding", unknown=PathOptionError,
-                                         group="planning.encodings", adopt=_adopt)
+ENCODINGS: Registry[Encoding] = Registry(
+    "encoding", unknown=PathOptionError, group="planning.encodings",
+    adopt=named_adopter("encoding", "name", lambda obj: register_encoding(obj), PathOptionError))
 for _encoding in (
     Encoding("paper", 1, "alpha"),
     Encoding("segments", 5, "segments"),

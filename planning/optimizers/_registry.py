@@ -22,7 +22,7 @@ from collections.abc import Iterator, Mapping
 from types import MappingProxyType
 from typing import Any
 
-from catalan.plugins import Registry
+from catalan.plugins import Registry, named_adopter
 from planning.errors import InvalidOption, UnknownMethod
 from planning.optimizers._base import Optimizer
 from planning.optimizers.debest import DEBest
@@ -40,20 +40,12 @@ from planning.optimizers.umssade import UMSSaDE
 __all__ = ["BASELINES", "OPTIMIZERS", "PRESETS", "get_optimizer", "register_optimizer",
            "unregister_optimizer"]
 
-def _adopt(name: str, obj: object) -> None:
-    """Register the class an entry point of ``planning.optimizers`` loads (its name must agree)."""
-    if getattr(obj, "name", None) != name:
-        msg = (f"the entry point {name!r} names {obj!r}, whose optimizer name is "
-               f"{getattr(obj, 'name', None)!r}; the two must agree")
-        raise InvalidOption(msg)
-    register_optimizer(obj)  # type: ignore[arg-type]
-
-
 #: The registered optimizers by name (a read-only :class:`catalan.plugins.Registry`), the
 #: paper's ten first in the paper's order, then those added by :func:`register_optimizer` and
 #: those that installed plug-ins declare in the entry-point group ``planning.optimizers``.
-OPTIMIZERS: Registry[type[Optimizer]] = Registry("method", unknown=UnknownMethod,
-                                                 group="planning.optimizers", adopt=_adopt)
+OPTIMIZERS: Registry[type[Optimizer]] = Registry(
+    "method", unknown=UnknownMethod, group="planning.optimizers",
+    adopt=named_adopter("optimizer", "name", lambda obj: register_optimizer(obj), InvalidOption))
 
 #: Baseline methods known by name to :func:`get_optimizer` (so to ``plan``, ``minimize`` and
 #: ``Study``) but not among :data:`OPTIMIZERS` (not in a default study): ``"random"``, uniform

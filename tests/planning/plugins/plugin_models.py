@@ -1,36 +1,40 @@
-"""A collision model and an encoding written outside the package, as a user would (one module).
+"""The collision model and the encoding of the extending tutorial, as objects the tests add and remove.
 
-``register()`` adds ``"strict"`` (the union of the staircase and segment models: a segment is
-free when both call it free) and ``"halves"`` (one alpha for each half of the columns).
+They are the tutorial's own modules (docs/tutorials/strict_collision.py and halves_encoding.py,
+each one module outside the package, registering its plug-in on import): loaded here from their
+files, then unregistered, so that ``register()`` and ``unregister()`` can add and remove
+``"strict"`` (a segment is free when both the staircase and the segment models call it free)
+and ``"halves"`` (one alpha for each half of the columns) around each test.
 """
 
 from __future__ import annotations
 
-import numpy as np
+import importlib.util
+from pathlib import Path
 
 import planning
-from planning.lattice.collision import CollisionModel, register_collision, unregister_collision
-from planning.lattice.encodings import Encoding, register_encoding, unregister_encoding
+from planning.lattice.collision import register_collision, unregister_collision
+from planning.lattice.encodings import register_encoding, unregister_encoding
+
+_TUTORIALS = Path(__file__).resolve().parents[3] / "docs" / "tutorials"
 
 
-def strict_extents(rise: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Rows swept in columns x - 1 and x: the whole rise before the step, half of it after."""
-    return rise.copy(), (rise + 1) // 2
+def _load(stem: str):
+    spec = importlib.util.spec_from_file_location(f"_plugin_models_{stem}", _TUTORIALS / f"{stem}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)  # registers its plug-in
+    return module
 
 
-class Halves(Encoding):
-    """Two alphas: the first half of the columns uses ``x[0]``, the second ``x[1]``."""
+_strict = _load("strict_collision")
+unregister_collision("strict")
+_halves = _load("halves_encoding")
+unregister_encoding("halves")
 
-    def lambdas(self, x: np.ndarray, r: np.ndarray, n: int, *, offset: int = 1):
-        half = np.arange(n) >= n // 2
-        base = (np.arange(n, dtype=np.float64) + (1 - offset)) / n
-        table = np.power(base[:, None], np.where(half[:, None], x[:, 1], x[:, 0]))
-        return r[:n], table, np.arange(x.shape[0])
-
-
-STRICT = CollisionModel("strict", strict_extents, final_climb=True,
-                        description="free under both the staircase and the segment model")
-HALVES = Halves("halves", 2, "halves")
+strict_extents = _strict.strict_extents
+Halves = _halves.Halves
+STRICT = _strict.STRICT
+HALVES = _halves.HALVES
 
 
 def register() -> None:
@@ -43,4 +47,4 @@ def unregister() -> None:
     unregister_encoding("halves")
 
 
-__all__ = ["HALVES", "STRICT", "planning", "register", "unregister"]
+__all__ = ["HALVES", "STRICT", "Halves", "planning", "register", "strict_extents", "unregister"]

@@ -19,33 +19,13 @@ import planning
 from catalan.plugins import PluginWarning, Registry
 from planning.optimizers import OPTIMIZERS, InvalidOption, UnknownMethod, get_optimizer
 
-PLUGIN = "planning_walk_plugin"
-BODY = textwrap.dedent('''
-    import numpy as np
-    import planning
-
-    class Walk(planning.Optimizer):
-        """Random walk: each member steps a tenth of the box, kept when no worse."""
-        name = "walk"
-
-        def init_state(self, x, f):
-            self._x, self._f = x.copy(), f.copy()
-
-        def propose(self, idx):
-            step = 0.1 * self.width * self.normal(len(idx), self.dim)
-            return np.clip(self._x[:, idx] + step, self.low, self.high)
-
-        def accept(self, idx, x, f):
-            better = f <= self._f[:, idx]
-            self._x[:, idx] = np.where(better[..., None], x, self._x[:, idx])
-            self._f[:, idx] = np.where(better, f, self._f[:, idx])
-
-        def memory(self):
-            return self._x, self._f
-    ''')
+PLUGIN = "planning_local_plugin"
+#: The plug-in's module is the extending tutorial's optimizer, as it would be shipped (its
+#: decorator registers it on import; the entry point then finds it registered).
+BODY = (Path(__file__).resolve().parents[3] / "docs" / "tutorials" / "local_search.py").read_text()
 
 
-def _install(root: Path, body: str = BODY, entry: str = f"walk = {PLUGIN}:Walk") -> None:
+def _install(root: Path, body: str = BODY, entry: str = f"local = {PLUGIN}:LocalSearch") -> None:
     """A distribution with one ``planning.optimizers`` entry point, as pip would install it."""
     (root / f"{PLUGIN}.py").write_text(body)
     info = root / f"{PLUGIN}-1.0.dist-info"
@@ -57,7 +37,7 @@ def _install(root: Path, body: str = BODY, entry: str = f"walk = {PLUGIN}:Walk")
 @pytest.fixture
 def forget_plugin():
     yield
-    for name in ("walk", "other"):
+    for name in ("local", "other"):
         if name in OPTIMIZERS.entries:
             planning.unregister_optimizer(name)
     sys.modules.pop(PLUGIN, None)
@@ -72,15 +52,15 @@ def test_an_installed_optimizer_loads_on_a_miss(tmp_path, monkeypatch, forget_pl
     _install(tmp_path)
     monkeypatch.syspath_prepend(str(tmp_path))
     OPTIMIZERS.enable_entry_points()  # as after a fresh import of planning
-    cls = get_optimizer("walk")  # a miss: the plug-ins load
-    assert cls.__name__ == "Walk" and cls.__module__ == PLUGIN
-    assert list(OPTIMIZERS)[-1] == "walk" and "walk" in planning.PRESETS["paper"]
+    cls = get_optimizer("local")  # a miss: the plug-ins load
+    assert cls.__name__ == "LocalSearch" and cls.__module__ == PLUGIN
+    assert list(OPTIMIZERS)[-1] == "local" and "local" in planning.PRESETS["paper"]
     grid = planning.benchmark_maps()["map01"]
-    res = planning.plan(grid, method="walk", budget=60, rng=0)
-    assert (res.method, res.nfev) == ("walk", 60)
-    study = planning.Study(maps=["map01"], methods=["walk"], runs=1, budget=30).run()
-    assert study.cell("map01", "walk", 0).nfev == 30
-    with pytest.raises(UnknownMethod, match="walk"):
+    res = planning.plan(grid, method="local", budget=60, rng=0)
+    assert (res.method, res.nfev) == ("local", 60)
+    study = planning.Study(maps=["map01"], methods=["local"], runs=1, budget=30).run()
+    assert study.cell("map01", "local", 0).nfev == 30
+    with pytest.raises(UnknownMethod, match="local"):
         get_optimizer("no-such-method")  # the choices list the plug-in
     assert OPTIMIZERS.load_entry_points() == []  # loaded once
     with pytest.raises(InvalidOption, match="built-in"):
@@ -91,18 +71,19 @@ def test_a_broken_optimizer_plugin_warns_and_the_rest_load(tmp_path, monkeypatch
                                                            forget_plugin) -> None:
     _install(tmp_path, body="raise ImportError('missing dependency xyz')\n")
     monkeypatch.syspath_prepend(str(tmp_path))
-    with pytest.warns(PluginWarning, match="walk.*failed to load.*missing dependency xyz"):
+    with pytest.warns(PluginWarning, match="local.*failed to load.*missing dependency xyz"):
         assert OPTIMIZERS.load_entry_points() == []
-    assert "walk" not in OPTIMIZERS.entries and len(OPTIMIZERS) == 10
+    assert "local" not in OPTIMIZERS.entries and len(OPTIMIZERS) == 10
 
 
 def test_an_optimizer_plugin_whose_name_disagrees_is_refused(tmp_path, monkeypatch,
                                                              forget_plugin) -> None:
-    _install(tmp_path, entry=f"other = {PLUGIN}:Walk")
+    _install(tmp_path, body=BODY.replace("@planning.register_optimizer", ""),
+             entry=f"other = {PLUGIN}:LocalSearch")
     monkeypatch.syspath_prepend(str(tmp_path))
-    with pytest.warns(PluginWarning, match="optimizer name is 'walk'; the two must agree"):
+    with pytest.warns(PluginWarning, match="optimizer name is 'local'; the two must agree"):
         OPTIMIZERS.load_entry_points()
-    assert "other" not in OPTIMIZERS.entries and "walk" not in OPTIMIZERS.entries
+    assert "other" not in OPTIMIZERS.entries and "local" not in OPTIMIZERS.entries
 
 
 @pytest.mark.slow
@@ -118,14 +99,14 @@ def test_the_command_line_lists_and_runs_an_installed_optimizer(tmp_path) -> Non
 
     done = run("methods")
     assert done.returncode == 0, done.stderr
-    assert done.stdout.splitlines()[-1].split()[:2] == ["walk", "Random"]
+    assert done.stdout.splitlines()[-1].split()[:2] == ["local", "Each"]
     done = run("solve", "--help")
-    assert done.returncode == 0 and "walk" in done.stdout.split("--method", 1)[1][:300]
-    done = run("solve", "map01", "--legs", "1", "--method", "walk", "--budget", "30")
+    assert done.returncode == 0 and "local" in done.stdout.split("--method", 1)[1][:300]
+    done = run("solve", "map01", "--legs", "1", "--method", "local", "--budget", "30")
     assert done.returncode in (0, 1), done.stderr  # ran (1: no feasible path in 30 evaluations)
-    assert "walk" in done.stdout
+    assert "local" in done.stdout
     done = run("solve", "map01", "--legs", "1", "--method", "nope")
-    assert done.returncode == 2 and "walk" in done.stderr  # the choices name the plug-in
+    assert done.returncode == 2 and "local" in done.stderr  # the choices name the plug-in
 
 
 MODELS_BODY = textwrap.dedent('''
