@@ -159,3 +159,10 @@ __all__ = [
     "unregister_encoding",
     "unregister_optimizer",
 ]
+
+# the plug-ins that installed distributions declare (entry-point groups "planning.optimizers",
+# "planning.collisions", "planning.encodings") load on first listing or on a missed name, once
+# the package is whole
+OPTIMIZERS.enable_entry_points()
+COLLISIONS.enable_entry_points()
+ENCODINGS.enable_entry_points()
