@@ -82,7 +82,7 @@ contiguous row). A single word (``size=None``) uses ``rng.random(n)``.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -98,7 +98,7 @@ if TYPE_CHECKING:  # numpy is imported where it is used: 'import catalan' stays 
 # check_alpha, check_offset, factor_table, climb_block and lukasiewicz_targets are public: the
 # planning layer's path sampler runs the same climb (planning.lattice.sampler).
 __all__ = ["OFFSETS", "LukasiewiczState", "check_alpha", "check_offset", "climb_block",
-           "factor_table", "lukasiewicz_targets", "sample_lukasiewicz"]
+           "climb_word", "factor_table", "lukasiewicz_targets", "sample_lukasiewicz"]
 
 #: The two readings of the sampler's index (module docstring): ``1`` uses ``(i - 1)/n``
 #: (Algorithm 1, the default), ``0`` uses ``i/n`` (equation 13 with ``x_i = i``).
@@ -458,6 +458,52 @@ def climb_block(
         if on_row is not None and not on_row(i, row):
             break
     return r
+
+
+def climb_word(r: Sequence[float], targets: Sequence[float], total: float,
+               factors: Sequence[float]) -> list[int]:
+    """One word of :func:`climb_block` in plain Python, for a few words at a time.
+
+    The same operations in the same order as the general bounds of :func:`climb_block` (whose
+    paper's bounds give the same values), so the entries are equal bit for bit; without
+    numpy's per-call overhead a word of ``n`` entries costs O(n) Python steps, faster than a
+    numpy step per entry for a handful of words (planning's small batches).
+
+    Parameters
+    ----------
+    r : sequence of float
+        The word's uniforms (at least ``len(targets)``).
+    targets : sequence of float
+        The :math:`D_i`.
+    total : float
+        The sum of the entries.
+    factors : sequence of float
+        The word's factors :math:`f_i` (a column of :func:`factor_table`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> r = np.full((4, 1), 0.99)
+    >>> table, _ = factor_table(4, 4, np.array([50.0]))
+    >>> climb_word(r[:, 0].tolist(), lukasiewicz_targets(4).tolist(), 3, table[:, 0].tolist())
+    [1, 1, 1, 0]
+    >>> climb_block(r, lukasiewicz_targets(4), 3, table, None)[:, 0].tolist()
+    [1.0, 1.0, 1.0, 0.0]
+    """
+    word, y = [], 0.0
+    for i, target in enumerate(targets):
+        upper = total - y
+        lower = target - y
+        if lower < 0.0:
+            lower = 0.0
+        if lower > upper:
+            lower = upper
+        v = r[i] * factors[i]
+        v = v * (upper - lower)
+        t = int(lower + v + 0.5)  # floor, as the value is not negative
+        word.append(t)
+        y += t
+    return word
 
 
 def _bounds(target: Any, total: Any, y: np.ndarray, lower: np.ndarray,

@@ -43,7 +43,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan.checks import check_size, checked_rng
-from catalan.samplers.biased import check_alpha, climb_block, factor_table
+from catalan.samplers.biased import check_alpha, climb_block, climb_word, factor_table
 from planning.lattice.frame import Frame
 from planning.lattice.spec import PathSpec
 
@@ -411,8 +411,8 @@ def _plain_block(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str
                  stop: bool, offset: int = 1, factors: Any = None) -> tuple[np.ndarray, _Outcome]:
     """:func:`sample_and_check` one path at a time in plain Python, for small batches.
 
-    The same operations in the same order as the vectorised code (the factors come from the
-    same table), so the results are identical.
+    The climbs by :func:`catalan.samplers.biased.climb_word`, the plain-Python twin of the
+    vectorised loop (the factors come from the same table), so the results are identical.
     """
     n, m = frame.n_entries, r.shape[1]
     a, b = frame.a, frame.b
@@ -432,19 +432,7 @@ def _plain_block(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str
         col = 0 if index is None else int(index[j])
         fac = table[:, col].tolist()
         rj = r[:, j].tolist()
-        word, y = [], 0.0
-        for i in range(n):
-            upper = b - y
-            lower = targets[i] - y
-            if lower < 0.0:
-                lower = 0.0
-            if lower > upper:
-                lower = upper
-            v = rj[i] * fac[i]
-            v = v * (upper - lower)
-            t = int(lower + v + 0.5)  # floor, as the value is positive
-            word.append(t)
-            y += t
+        word = climb_word(rj, targets, b, fac)
         if frame.path_class == "monotone" and n > 1:
             k = min(math.floor(rj[n] * n), n - 1)
             word = word[k:] + word[:k]

@@ -354,3 +354,28 @@ def test_on_row_stops_the_loop_in_both_bounds():
                           lambda i, row, rows=rows: rows.append(i) or i < 2)
         assert rows == [0, 1, 2]
         assert out[3:].tobytes() == r[3:].tobytes()  # left as uniforms
+
+
+@pytest.mark.parametrize("n", [1, 2, 9, 40])
+def test_climb_word_is_climb_block_for_one_word(n):
+    """The plain-Python twin (planning's small batches) gives the loop's entries bit for bit."""
+    from catalan.samplers.biased import (
+        climb_block,
+        climb_word,
+        factor_table,
+        lukasiewicz_targets,
+    )
+    gen = np.random.default_rng(n)
+    k = 64
+    r = gen.random((n, k))
+    alphas = np.concatenate([gen.exponential(2.0, k - 2), [0.0, np.inf]])
+    table, index = factor_table(n, n, alphas, 1)
+    b = 3 * n
+    x = np.arange(1, n + 1)
+    rect = (-((-x * b) // max(n - 1, 1))).astype(np.float64) if n > 1 else np.array([float(b)])
+    for targets, total in ((lukasiewicz_targets(n), n - 1), (rect, b)):
+        block = climb_block(r.copy(), targets, total, table, index)
+        for j in range(k):
+            word = climb_word(r[:, j].tolist(), targets.tolist(), total,
+                              table[:, index[j]].tolist())
+            assert word == block[:, j].astype(np.int64).tolist()
