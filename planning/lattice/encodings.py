@@ -36,9 +36,18 @@ the family), and every word is reached by some sequence. An *encoding* maps a pa
     the path follows the targets through the reachable set
     (:meth:`planning.lattice.reachable.ReachableTable.follow`): a deterministic, always
     collision-free path per vector, and every feasible path is the image of some targets.
+``"reachable-taut"`` (``D = 10``)
+    ``reachable-knots``, then the followed path pulled taut: the shortest collision-free path
+    within :attr:`Encoding.width` ``= 2`` cells of it, column by column
+    (:meth:`planning.lattice.reachable.ReachableTable.tighten`, an exact dynamic programme
+    over a band of five heights, O(a) vectorised steps). Never longer than the followed path,
+    still collision free and deterministic; the band keeps the route the knots chose around
+    the obstacles (the optimizers still choose it), it removes the steps that ten linear
+    knots cannot place. The study's documented choice for the feasibility-preserving search
+    (docs/study.rst compares it with ``reachable-knots``, its ``width = 0``).
 
 Each encoding is searched by the same ten optimizers over its box (:meth:`Encoding.bounds`).
-The two ``reachable`` encodings are *feasibility preserving*: on a map whose family has a
+The three ``reachable`` encodings are *feasibility preserving*: on a map whose family has a
 feasible path, every parameter vector yields one (the proof is in
 :mod:`planning.lattice.reachable`); the reachable table is computed once per map and
 specification (cached).
@@ -81,6 +90,9 @@ class Encoding:
         ``"knots"`` (optimised uniforms); any other word for a user's encoding.
     reachable : bool
         Whether the climbs are drawn through the reachable set (feasibility preserving).
+    width : int
+        For a reachable knots encoding: the band (cells each side) in which the followed path
+        is pulled taut (:meth:`~planning.lattice.reachable.ReachableTable.tighten`); 0: not.
 
     Notes
     -----
@@ -94,6 +106,7 @@ class Encoding:
     dim: int
     kind: str
     reachable: bool = False
+    width: int = 0
 
     @property
     def sets_uniforms(self) -> bool:
@@ -215,6 +228,7 @@ ENCODINGS = {
     "knots": Encoding("knots", 6, "knots"),
     "reachable": Encoding("reachable", 1, "alpha", reachable=True),
     "reachable-knots": Encoding("reachable-knots", 10, "knots", reachable=True),
+    "reachable-taut": Encoding("reachable-taut", 10, "knots", reachable=True, width=2),
 }
 
 
@@ -282,7 +296,7 @@ def check_encoding(name: Any) -> Encoding:
     >>> check_encoding("spline")
     Traceback (most recent call last):
     ...
-    planning.errors.PathOptionError: unknown encoding 'spline'; choose one of knots, paper, reachable, reachable-knots, segments
+    planning.errors.PathOptionError: unknown encoding 'spline'; choose one of knots, paper, reachable, reachable-knots, reachable-taut, segments
     """
     if isinstance(name, str) and name in ENCODINGS:
         return ENCODINGS[name]

@@ -305,6 +305,8 @@ class BatchObjective:
             low = self.frame.min_heights()[1:].astype(np.float64)[:, None]
             share = self.encoding.targets(per_path, n)[1:]
             climbs = table.follow(low + share * (self.frame.b - low))
+            if self.encoding.width:
+                climbs = table.tighten(climbs, self.encoding.width)
         first, length, count = check_climbs(self.frame, climbs, self.collision)
         bad = np.flatnonzero(first > 0)
         if bad.size:

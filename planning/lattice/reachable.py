@@ -243,6 +243,74 @@ class ReachableTable:
         out[a] = b - y
         return out
 
+    def tighten(self, climbs: np.ndarray, width: int) -> np.ndarray:
+        r"""The shortest collision-free path within ``width`` cells of each given path.
+
+        ``climbs`` is ``(a + 1, m)``, each column a collision-free path of the class (as
+        :meth:`follow` returns them). For each path with heights :math:`F_x`, an exact dynamic
+        programme over the band :math:`F_x - w \le y \le F_x + w` (the class's lowest height
+        and ``b`` bounding it) finds the shortest path of the class whose every segment and
+        final climb are free (the paper's length: segments :math:`\sqrt{1 + s^2}`, then the
+        final climb). The given path lies in its own band, so a band path exists, and the
+        result is collision free and never longer than the given path; ``width=0`` returns
+        it unchanged. Among equally short band paths the one lowest at the last column where they differ wins. Not a global search: the band keeps the
+        path's route around the obstacles, it only pulls it taut within ``w`` cells.
+        Returns int64 ``(a + 1, m)``. Runtime complexity: O(a m w**2).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from planning.maps.grid import GridMap
+        >>> from planning.lattice.frame import Frame
+        >>> table = reachable_table(Frame.of(GridMap.from_text("....\n....\n....\n....")))
+        >>> bent = np.array([[3], [0], [0], [0]])  # up the left side, then along the top
+        >>> table.tighten(bent, 1).ravel().tolist(), table.tighten(bent, 3).ravel().tolist()
+        ([2, 0, 1, 0], [1, 1, 1, 0])
+        """
+        frame = self.frame
+        a, b = frame.a, frame.b
+        w = int(width)
+        if w <= 0 or a == 0:
+            return np.array(climbs, dtype=np.int64)
+        m = climbs.shape[1]
+        base = np.zeros((a + 1, m), dtype=np.int64)
+        np.cumsum(climbs[:a], axis=0, out=base[1:])
+        offsets = np.arange(-w, w + 1)
+        low = frame.min_heights()
+        rows = np.arange(m)
+        heights = np.empty((a + 1, m, offsets.size), dtype=np.int64)
+        heights[0] = 0
+        back = np.zeros((a + 1, m, offsets.size), dtype=np.int64)
+        cost = np.full((m, offsets.size), np.inf)
+        cost[:, w] = 0.0  # the start, offset 0 of F_0 = 0
+        for x in range(1, a + 1):
+            band = base[x][:, None] + offsets[None, :]
+            valid = (band >= low[x]) & (band <= b)
+            here = np.minimum(np.maximum(band, 0), b)
+            y0 = heights[x - 1][:, :, None]
+            y1 = here[:, None, :]
+            ok = (y1 >= y0) & valid[:, None, :]
+            ok &= frame.transition_free(x, y0, np.maximum(y0, y1), self.collision)
+            rise = (y1 - y0).astype(np.float64)
+            total = np.where(ok, cost[:, :, None] + np.sqrt(1.0 + rise * rise), np.inf)
+            back[x] = np.argmin(total, axis=1)
+            cost = np.take_along_axis(total, back[x][:, None, :], axis=1)[:, 0, :]
+            heights[x] = here
+        end = heights[a]
+        done = frame.final_free(end, self.collision) & (end >= low[a])
+        if frame.path_class == "diagonal":
+            done &= end == b
+        k = np.argmin(np.where(done, cost + (b - end), np.inf), axis=1)
+        out = np.empty((a + 1, m), dtype=np.int64)
+        y = end[rows, k]
+        out[a] = b - y
+        for x in range(a, 0, -1):
+            k = back[x][rows, k]
+            previous = heights[x - 1][rows, k]
+            out[x - 1] = y - previous
+            y = previous
+        return out
+
     def _nearest(self, x: int) -> tuple[np.ndarray, np.ndarray]:
         """``(below, above)`` for column ``x``: from height ``y0``, the highest allowed height
         ``<= j`` (``-1`` if none) and the lowest ``>= j`` (``b + 1`` if none), each

@@ -99,5 +99,5 @@ def test_bounds_and_checks():
         ENCODINGS["knots"].check(np.array([[0.0] * 6, [0, 0, 0, 1.5, 0, 0]]))
     with pytest.raises(PathOptionError, match="alphas are >= 0"):
         ENCODINGS["segments"].check(np.full((1, 5), -1.0))
-    with pytest.raises(PathOptionError, match="choose one of knots, paper, reachable, reachable-knots, segments"):
+    with pytest.raises(PathOptionError, match="choose one of knots, paper, reachable, reachable-knots, reachable-taut, segments"):
         check_encoding("nope")

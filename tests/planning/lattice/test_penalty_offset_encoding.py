@@ -89,7 +89,7 @@ def test_encodings_through_plan_and_objective(encoding):
     hi = [b[1] for b in enc.bounds((0.0, 10.0))]
     assert all(lo[i] <= v <= hi[i] for i, v in enumerate(res.params))
     # the best parameter vector redraws the best path (deterministic encodings)
-    if encoding in ("knots", "reachable-knots"):
+    if encoding in ("knots", "reachable-knots", "reachable-taut"):
         f = PathObjective(grid, encoding=encoding, rng=0)
         assert f(np.array(res.params)) == pytest.approx(res.value)
     # batches of vectors and single vectors agree (fresh stream, path by path)
@@ -116,7 +116,7 @@ def test_encoding_errors():
 
 @pytest.mark.parametrize("kwargs", [{"penalty": "flat"}, {"offset": 0}, {"encoding": "knots"},
                                     {"encoding": "segments"}, {"encoding": "reachable"},
-                                    {"encoding": "reachable-knots"}])
+                                    {"encoding": "reachable-knots"}, {"encoding": "reachable-taut"}])
 def test_study_options_cells_are_plan_runs(kwargs, tmp_path):
     study = Study(maps=["map12"], methods=["derand", "pso"], runs=2, budget=80, **kwargs)
     result = study.run(tmp_path / "s")

@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from planning import GridMap, benchmark_maps, count_paths, sample_paths
+from planning import GridMap, benchmark_maps, count_paths, optimal_path, sample_paths
 from planning.lattice.collision import COLLISIONS
 from planning.lattice.frame import Frame
 from planning.lattice.reachable import check_climbs, reachable_table, sample_reachable
@@ -298,3 +298,46 @@ def test_check_climbs_against_segment_by_segment(collision):
         assert first[j] == (bad[0] if bad else -1)
         expected = sum(np.sqrt(1.0 + float(s) ** 2) for s in climbs[:frame.a, j])
         assert lengths[j] == pytest.approx(expected + climbs[frame.a, j], rel=1e-12)
+
+
+def _band_optimum(frame: Frame, collision: str, base: np.ndarray, width: int) -> float:
+    """Brute force: the shortest feasible word whose heights stay within ``width`` of ``base``."""
+    best = np.inf
+    for word in _feasible_words(frame, collision):
+        heights = np.concatenate([[0], np.cumsum(word[:-1])])
+        if np.all(np.abs(heights - base) <= width):
+            steps = np.array(word[:-1], dtype=float)
+            best = min(best, float(np.sqrt(1.0 + steps ** 2).sum() + word[-1]))
+    return best
+
+
+@pytest.mark.parametrize("collision", COLLISIONS)
+def test_tighten_is_the_shortest_feasible_path_in_the_band(collision):
+    """Exhaustive on tiny maps: tighten = brute-force band optimum; never longer; feasible."""
+    rng = np.random.default_rng(12)
+    tried = 0
+    while tried < 15:
+        grid = _random_map(rng)
+        for path_class in CLASSES:
+            frame = Frame.of(grid, path_class=path_class)
+            if frame.a > 4 or frame.b > 5 or frame.a == 0:
+                continue
+            table = reachable_table(frame, collision)
+            if not table.feasible:
+                continue
+            tried += 1
+            given = table.follow(rng.uniform(-1, frame.b + 1, size=(frame.a, 12)))
+            _, before, _ = check_climbs(frame, given, collision)
+            assert (table.tighten(given, 0) == given).all()
+            for width in (1, 2, frame.b):
+                taut = table.tighten(given, width)
+                first, after, _ = check_climbs(frame, taut, collision)
+                assert (first == -1).all() and (after <= before + 1e-12).all()
+                for j in range(given.shape[1]):
+                    base = np.concatenate([[0], np.cumsum(given[:frame.a, j])])
+                    assert after[j] == pytest.approx(
+                        _band_optimum(frame, collision, base, width), abs=1e-9)
+                if width == frame.b:  # the whole frame: the exact optimum
+                    spec = {"collision": collision, "path_class": path_class}
+                    assert after.max() == pytest.approx(
+                        optimal_path(grid, **spec).length, abs=1e-9)

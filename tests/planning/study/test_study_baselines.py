@@ -32,7 +32,7 @@ from planning.study.seeding import cell_seed
 MAPS = benchmark_maps()
 
 
-@pytest.mark.parametrize("encoding", ["reachable", "reachable-knots"])
+@pytest.mark.parametrize("encoding", ["reachable", "reachable-knots", "reachable-taut"])
 def test_every_evaluation_is_feasible_on_every_map(encoding):
     enc = ENCODINGS[encoding]
     rng = np.random.default_rng(0)
