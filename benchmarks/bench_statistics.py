@@ -10,11 +10,12 @@ statistic). The whole run takes tens of minutes; ``python benchmarks/bench_stati
 restricts the sizes and ``--stats area peaks`` the statistics.
 
 ``python benchmarks/bench_statistics.py --goals`` times the exact polynomial arithmetic of issue 22
-instead: ``distribution("dyck_path", "area", n)`` and ``qt_catalan(n)`` against the recurrences
-they replaced (numpy arrays of Python integers past n = 35, kept below as the baseline), CPU time
-(``time.process_time``), medians, the two alternated; sizes the memory limit refuses are
-reported with the estimate. ``--goals --big`` raises the memory limit to 8 GiB for
-``qt_catalan(50)``.
+instead: ``distribution("dyck_path", "area", n)`` and ``qt_catalan(n)`` against the previous
+implementation (kept below as the baseline: the area program on Python integers with full
+offsets and 64-bit-multiple slots; Haglund's recurrence with its q-binomial products), CPU time
+(``time.process_time``), medians, the two alternated, each goal row marked met or not; sizes the
+memory limit refuses are reported with the estimate. ``--goals --big`` adds the long rows (area
+n = 300 and 500, the latter under a memory limit raised to 12 GiB; qt n = 40 and 50).
 
 Also checked, without timing: the distributions of SageMath's ``Permutation`` statistics over
 ``Permutations(n, avoiding=[2, 3, 1])`` and of its ``BinaryTree`` statistics over
@@ -36,6 +37,7 @@ import numpy as np
 from _timing import median_time, report, sized
 
 import catalan
+from catalan.limits import human_bytes
 from catalan.statistics import distribution_method
 
 #: our statistic -> how SageMath's DyckWord computes it
@@ -101,96 +103,141 @@ def _check_other_families(sage) -> None:
     print("Permutation (231-avoiding) and BinaryTree statistics: distributions agree for 1 <= n <= 7")
 
 
-# -- the recurrences before issue 22 (the baseline of --goals) ----------------------------------
-def _old_convolve(a, b):
-    out = np.zeros(len(a) + len(b) - 1, dtype=object)
-    for i, x in enumerate(a):
-        if x:
-            out[i:i + len(b)] += x * b
-    return out
+# -- the previous implementation (main before this change), the baseline of --goals ------------
+def prev_area(n: int) -> np.ndarray:
+    """The area-sequence program on Python integers with 64-bit-multiple slots, full offsets."""
+    from catalan.statistics.kronecker import count_bits, unpack
+    if n == 0:
+        return np.ones(1, dtype=np.int64)
+    bits = count_bits(n)
+    cells = [1]
+    for _ in range(1, n):
+        new = [0] * (len(cells) + 1)
+        acc = 0
+        for a in range(len(cells) - 1, -1, -1):
+            acc += cells[a]
+            cells[a] = 0
+            new[a + 1] = acc << (bits * (a + 1))
+        new[0] = acc
+        cells = new
+    return unpack(sum(cells), (n * (n - 1) // 2 + 1,), bits)
 
 
-def old_area(n: int) -> np.ndarray:
-    """Carlitz-Riordan on numpy arrays (int64 up to n = 35, Python integers beyond)."""
-    dtype = np.int64 if catalan.catalan_number(n + 1) < 2**62 else object
-    polys = [np.ones(1, dtype=dtype)]
-    for m in range(n):
-        out = np.zeros(m * (m + 1) // 2 + 1, dtype=dtype)
-        for k in range(m + 1):
-            prod = (np.convolve(polys[k], polys[m - k]) if dtype is np.int64
-                    else _old_convolve(polys[k], polys[m - k]))
-            out[k:k + len(prod)] += prod
-        polys.append(out)
-    return polys[n]
+def prev_area_bytes(n: int) -> int:
+    """The previous estimate: two generations of n cells of n(n-1)/2 + 1 slots."""
+    from catalan.statistics.kronecker import count_bits, packed_bytes
+    return 2 * (n + 1) * packed_bytes((n * (n - 1) // 2 + 1,), count_bits(n))
 
 
-def old_qt(n: int) -> np.ndarray:
-    """Haglund's recurrence on dense numpy matrices."""
-    from catalan.statistics.recurrences import q_binomial
-    dtype = np.int64 if catalan.catalan_number(n + 1) < 2**62 else object
-    size = n * (n - 1) // 2 + 1 if n else 1
+def prev_qt(n: int):
+    """Haglund's recurrence with its q-binomial products on FLINT's fmpz_mpoly, then sympy."""
+    import flint
+    import sympy
+
+    from catalan.statistics.recurrences import _fmpz_q_binomial
+    ctx = flint.fmpz_mpoly_ctx.get(("q", "t"), "lex")
+    q, t = ctx.gens()
+    zero = ctx.from_dict({})
+    qbin = {}
+
+    def binomial(m, r):
+        if (m, r) not in qbin:
+            coeffs = _fmpz_q_binomial(m, r).coeffs()
+            qbin[m, r] = ctx.from_dict({(i, 0): int(c) for i, c in enumerate(coeffs) if c})
+        return qbin[m, r]
+
     table = [[None] * (m + 1) for m in range(n + 1)]
     for m in range(1, n + 1):
-        sm = m * (m - 1) // 2 + 1
         for k in range(1, m + 1):
-            mat = np.zeros((sm, sm), dtype=dtype)
-            qk = k * (k - 1) // 2
             if k == m:
-                mat[qk, 0] = 1
-            else:
-                for r in range(1, m - k + 1):
-                    sub = table[m - k][r]
-                    rows, cols = sub.shape
-                    for e, c in enumerate(q_binomial(r + k - 1, r)):
-                        if c:
-                            mat[qk + e:qk + e + rows, m - k:m - k + cols] += c * sub
-            table[m][k] = mat
-    out = np.zeros((size, size), dtype=dtype)
+                table[m][k] = q ** (k * (k - 1) // 2)
+                continue
+            acc = zero
+            for r in range(1, m - k + 1):
+                acc += binomial(r + k - 1, r) * table[m - k][r]
+            table[m][k] = acc * (t ** (m - k) * q ** (k * (k - 1) // 2))
+    total = zero
     for k in range(1, n + 1):
-        out += table[n][k]
-    return out
+        total += table[n][k]
+    counts = {(int(e[0]), int(e[1])): int(c) for e, c in total.to_dict().items()} if n else {(0, 0): 1}
+    return sympy.Poly.from_dict(counts, *sympy.symbols("q t"), domain="ZZ")
 
 
-def _cpu(func, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.process_time()
-        func()
-        times.append(time.process_time() - start)
-    return statistics.median(times)
+def prev_qt_bytes(n: int) -> int:
+    """The previous estimate: the whole table at 0.3 of its bounding monomials."""
+    def term_bytes(m):
+        return 16 if 2 * m + 1 <= 62 else 16 + 24 + 8 * ((2 * m + 64) // 64)
+
+    def tri(m):
+        d = m * (m - 1) // 2
+        return (d + 1) * (d + 2) // 2
+    return sum(int(0.3 * m * tri(m)) * term_bytes(m) for m in range(1, n + 1)) + 250 * tri(n)
+
+
+def _cpu(func) -> float:
+    start = time.process_time()
+    func()
+    return time.process_time() - start
+
+
+#: (kind, n, repeats, run the baseline): the goals are area n = 100 (0.1 s) and 500 (10 s),
+#: qt_catalan n = 30 (1 s) and 50 (60 s)
+GOAL_CASES = [("area", 30, 5, True), ("area", 60, 5, True), ("area", 100, 5, True),
+              ("area", 200, 3, True), ("area", 300, 1, False), ("area", 500, 1, True),
+              ("qt", 12, 5, True), ("qt", 20, 5, True), ("qt", 30, 3, True), ("qt", 40, 1, True),
+              ("qt", 50, 1, True)]
+GOALS = {("area", 100): 0.1, ("area", 500): 10.0, ("qt", 30): 1.0, ("qt", 50): 60.0}
 
 
 def goals(big: bool) -> None:
-    """Issue 22's goals: area at n = 100 and 500, qt_catalan at 30 and 50 (CPU seconds)."""
-    print("CPU seconds (process_time), medians; ours alternated with the pre-flint baseline")
-    cases = [("area", 30, 5, True), ("area", 60, 3, True), ("area", 100, 3, False),
-             ("area", 200, 1, False), ("area", 500, 1, False),
-             ("qt", 12, 3, True), ("qt", 20, 3, True), ("qt", 30, 1, False), ("qt", 50, 1, False)]
-    for kind, n, repeat, with_baseline in cases:
+    """Issue 22's goals: area at n = 100 and 500, qt_catalan at 30 and 50 (CPU seconds).
+
+    Each row alternates ours and the baseline (the previous implementation), ours first, and
+    prints the medians and their ratio; a size the memory limit refuses is reported with the
+    estimate (for the baseline, its own estimate against the same limit). Without ``--big``
+    the baseline is skipped where it would take minutes (qt n = 40, 50) and area n = 300, 500
+    are not run; ``--big`` runs them, raising the memory limit to 12 GiB for area n = 500.
+    """
+    print("CPU seconds (process_time), medians; ours alternated with the previous implementation")
+    limit = catalan.get_memory_limit()
+    for kind, n, repeat, with_baseline in GOAL_CASES:
+        if not big and ((kind == "area" and n >= 300) or (kind == "qt" and n >= 40)):
+            continue
+        label = f"{'distribution area' if kind == 'area' else 'qt_catalan'} n={n}"
         ours_f = ((lambda n=n: catalan.distribution("dyck_path", "area", n)) if kind == "area"
                   else (lambda n=n: catalan.qt_catalan(n)))
-        base_f = (lambda n=n: old_area(n)) if kind == "area" else (lambda n=n: old_qt(n))
-        label = f"{'distribution area' if kind == 'area' else 'qt_catalan'} n={n}"
-        old_limit = catalan.set_memory_limit(8 * 2**30) if big and (kind, n) == ("qt", 50) else None
+        # the baseline returns what ours returns: the distribution's dict, or the sympy Poly
+        base_f = ((lambda n=n: {i: int(c) for i, c in enumerate(prev_area(n)) if c}) if kind == "area"
+                  else (lambda n=n: prev_qt(n)))
+        base_need = prev_area_bytes(n) if kind == "area" else prev_qt_bytes(n)
+        raised = 12 * 2**30 if (kind, n) == ("area", 500) else None
+        old = catalan.set_memory_limit(raised) if raised else None
+        ours_t, base_t, note = [], [], ""
         try:
-            ours_t = base_t = None
-            for _ in range(repeat):  # alternate: ours, baseline, ours, ...
-                ours_t = (ours_t or []) + [_cpu(ours_f, 1)]
-                if with_baseline:
-                    base_t = (base_t or []) + [_cpu(base_f, 1)]
+            for _ in range(repeat):
+                ours_t.append(_cpu(ours_f))
+                if with_baseline and base_need <= catalan.get_memory_limit():
+                    base_t.append(_cpu(base_f))
         except catalan.TooLarge as exc:
-            print(f"{label:<34} refused: {exc}")
+            print(f"{label:<30} ours refused: {exc}")
             continue
         finally:
-            if old_limit is not None:
-                catalan.set_memory_limit(old_limit)
+            if old is not None:
+                catalan.set_memory_limit(old)
+        if raised:
+            note = f" (memory limit raised to {human_bytes(raised)})"
         ours_s = statistics.median(ours_t)
+        goal = GOALS.get((kind, n))
+        verdict = "" if goal is None else f"   goal {goal:g} s: {'met' if ours_s <= goal else 'NOT met'}"
         if base_t:
             base_s = statistics.median(base_t)
-            print(f"{label:<34} ours {ours_s:>9.4f} s   baseline {base_s:>9.4f} s   "
-                  f"ratio {base_s / ours_s:,.1f}x")
+            print(f"{label:<30} ours {ours_s:>9.4f} s   previous {base_s:>9.4f} s   "
+                  f"ratio {base_s / ours_s:,.1f}x{verdict}{note}")
+        elif with_baseline and base_need > catalan.get_memory_limit():
+            print(f"{label:<30} ours {ours_s:>9.4f} s   previous refused (estimate "
+                  f"{human_bytes(base_need)} over {human_bytes(limit)}){verdict}{note}")
         else:
-            print(f"{label:<34} ours {ours_s:>9.4f} s   baseline: not run (minutes)")
+            print(f"{label:<30} ours {ours_s:>9.4f} s   previous not run (minutes){verdict}{note}")
 
 
 def main(argv: list[str] | None = None) -> None:

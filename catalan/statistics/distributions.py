@@ -44,6 +44,7 @@ from catalan.statistics.recurrences import (
     q_catalan_coefficients,
     qt_catalan_bytes,
     qt_catalan_counts,
+    qt_catalan_mpoly,
 )
 from catalan.statistics.vectorised import (
     VECTORISED,
@@ -461,8 +462,33 @@ def qt_catalan(n: int) -> sympy.Poly:
     """
     n = check_size(n)
     check_fits(qt_catalan_bytes(n), f"Haglund's recurrence at n = {n}")
-    q, t = sympy.symbols("q t")
-    return sympy.Poly.from_dict(qt_catalan_counts(n), q, t, domain="ZZ")
+    return _mpoly_to_poly(qt_catalan_mpoly(n), sympy.symbols("q t"))
+
+
+def _mpoly_to_poly(poly: Any, gens: Sequence[Any]) -> sympy.Poly:
+    """A sympy ``Poly`` in two variables from a FLINT ``fmpz_mpoly``, through its dense form.
+
+    Building the dense representation directly avoids ``Poly.from_dict``'s conversion of every
+    term (about half the time of ``qt_catalan(30)`` otherwise).
+    """
+    from sympy.polys.domains import ZZ
+    from sympy.polys.polyclasses import DMP
+
+    monoms, coeffs = poly.monoms(), poly.coeffs()
+    if not monoms:
+        return sympy.Poly(0, *gens, domain="ZZ")
+    if ZZ.dtype is not type(coeffs[0]):  # sympy's pure-Python ground types
+        coeffs = [ZZ(int(c)) for c in coeffs]
+    top_q = max(e[0] for e in monoms)
+    top_t = max(e[1] for e in monoms)
+    rows = [[ZZ.zero] * (top_t + 1) for _ in range(top_q + 1)]
+    for e, c in zip(monoms, coeffs, strict=True):
+        rows[top_q - e[0]][top_t - e[1]] = c
+    rep = []
+    for row in rows:  # dense rows drop their leading zeros; a zero row is []
+        lead = next((i for i, c in enumerate(row) if c), len(row))
+        rep.append(row[lead:])
+    return sympy.Poly.new(DMP(rep, ZZ, 1), *gens)
 
 
 def narayana_polynomial(n: int) -> sympy.Poly:

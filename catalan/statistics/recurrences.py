@@ -15,8 +15,9 @@ numpy ``int64`` while every entry fits, Python integers (``dtype=object``) beyon
 - major index: MacMahon's ``sum q^maj = [2n choose n]_q / [n + 1]_q`` (MacMahon, *Combinatory
   Analysis* (1915), Vol. I, Sect. III; Fürlinger and Hofbauer, "q-Catalan numbers", J. Combin.
   Theory Ser. A 40 (1985)), an exact division of FLINT polynomials.
-- area and bounce jointly: Haglund's recurrence for the q,t-Catalan numbers (below) on FLINT's
-  sparse bivariate polynomials.
+- area and bounce jointly: Haglund's recurrence for the q,t-Catalan numbers on FLINT's sparse
+  bivariate polynomials, its q-binomial sums unrolled by q-Pascal's rule into O(n^3) additions
+  (:func:`qt_catalan_mpoly`).
 - local statistics (peaks, valleys, returns, hills, double rises and falls, initial rises,
   area, the heights of the peaks), one at a time or jointly: a transfer-matrix dynamic program
   over (height, previous step, still in the first run) whose cells hold packed coefficient
@@ -45,13 +46,21 @@ from math import comb
 
 from catalan._lazy import lazy_module
 from catalan.numbers import catalan_number
-from catalan.statistics.kronecker import count_bits, packed_bytes, strides, unpack
+from catalan.statistics.kronecker import (
+    big_blocks_on_the_heap,
+    count_bits,
+    packed_bytes,
+    strides,
+    unpack,
+    unpack_bytes,
+)
 
 flint = lazy_module("flint")
 np = lazy_module("numpy")
 
 __all__ = [
     "LOCAL",
+    "QT_ALIVE",
     "QT_ROW_FILL",
     "RECURRENCES",
     "RECURRENCE_BYTES",
@@ -76,6 +85,7 @@ __all__ = [
     "qt_catalan_bytes",
     "qt_catalan_coefficients",
     "qt_catalan_counts",
+    "qt_catalan_mpoly",
 ]
 
 _INT64_SAFE = 2**62
@@ -89,43 +99,68 @@ def _area_max(n: int) -> int:
     return n * (n - 1) // 2 if n else 0
 
 
+def _q_catalan_width(n: int) -> int:
+    """Bytes per slot of :func:`q_catalan_coefficients`: every count is at most ``C_n``."""
+    return max(1, (catalan_number(n).bit_length() + 7) // 8)
+
+
+def _q_catalan_slots(i: int, a: int) -> int:
+    """Slots of cell ``a`` after i entries: its areas run from ``a(a+1)/2`` to ``(i-1)(i-2)/2 + a``."""
+    return _area_max(i - 1) + a - a * (a + 1) // 2 + 1
+
+
 def q_catalan_coefficients(n: int) -> np.ndarray:
     """Coefficients of ``sum q^area`` over Dyck paths of semilength n (Carlitz-Riordan).
 
-    The area-sequence program: ``cell[a]`` packs the generating function of the sequences
-    ``a_1..a_i`` ending at ``a``; the next entry ``a'`` may follow any ``a >= a' - 1``, so
-    ``cell'[a'] = q^(a') * (cell[a' - 1] + cell[a'] + ...)``, suffix sums. O(n^2) additions of
-    packed integers of at most ``n^2 / 2`` slots.
+    The area-sequence program: the generating function of the sequences ``a_1..a_i`` ending at
+    ``a`` is ``q^(a(a+1)/2) s_a`` (a(a+1)/2 is the least area of such a sequence, so ``s_a`` is
+    a polynomial); the next entry ``a'`` may follow any ``a >= a' - 1``, so with the suffix sums
+    ``S_a = s_a + q^(a+1) S_(a+1)`` the next step's cells are ``s'_0 = S_0`` and
+    ``s'_(a+1) = S_a``: one shift and one addition per cell, O(n^2) in all, of polynomials of at
+    most ``n^2 / 2`` coefficients packed into FLINT integers (GMP additions and shifts), with
+    slots of the bytes ``C_n`` takes (every count is a partial count of the result).
 
     >>> q_catalan_coefficients(3).tolist()
     [1, 2, 1, 1]
     """
     if n == 0:
         return np.ones(1, dtype=np.int64)
-    bits = count_bits(n)
-    cells = [1]  # a_1 = 0
-    for _ in range(1, n):
-        new = [0] * (len(cells) + 1)
-        acc = 0
-        for a in range(len(cells) - 1, -1, -1):  # acc = cells[a] + cells[a + 1] + ...
-            acc += cells[a]
-            cells[a] = 0  # free as we go: two generations at most
-            new[a + 1] = acc << (bits * (a + 1))
-        new[0] = acc
-        cells = new
-    return unpack(sum(cells), (_area_max(n) + 1,), bits)
+    width = _q_catalan_width(n)
+    bits = 8 * width
+    zero = flint.fmpz(0)
+    cells = [flint.fmpz(1)]  # a_1 = 0
+    with big_blocks_on_the_heap(2 * (_area_max(n) + 1) * width):
+        for i in range(1, n + 1):
+            new: list[flint.fmpz] = [zero] * (i + 1)
+            acc = zero
+            for a in range(i - 1, -1, -1):
+                acc = cells[a] + (acc << ((a + 1) * bits))
+                cells[a] = zero  # freed as we go
+                new[a + 1] = acc
+            new[0] = acc
+            cells = new
+        # after the last step cells[0] = S_0 = the sum of all the cells: C_n(q) itself
+        packed = int(cells[0])
+        del cells, new, acc
+    return unpack_bytes(packed, _area_max(n) + 1, width)
 
 
 def q_catalan_bytes(n: int) -> int:
-    """Peak bytes of :func:`q_catalan_coefficients`: two generations of n packed cells.
+    """Peak bytes of :func:`q_catalan_coefficients`: at most two generations of packed cells.
 
-    Each cell holds at most ``n(n - 1)/2 + 1`` slots of :func:`~catalan.statistics.kronecker.count_bits`
-    bits; the count is an upper bound (a cell's integer is only as long as its top coefficient).
+    Cell a after i entries holds :func:`_q_catalan_slots` slots of the bytes ``C_n`` takes, at
+    most, plus a GMP header; the old generation is freed as the new one is made, so two whole
+    generations at the last step bound the peak; the result's array is added.
 
-    >>> q_catalan_bytes(100)
-    32003264
+    >>> q_catalan_bytes(100) < 2**25
+    True
     """
-    return 2 * (n + 1) * packed_bytes((_area_max(n) + 1,), count_bits(n))
+    if n == 0:
+        return 64
+    width = _q_catalan_width(n)
+    generation = sum(_q_catalan_slots(n, a) * width + 32 for a in range(n + 1))
+    previous = sum(_q_catalan_slots(n - 1, a) * width + 32 for a in range(n))
+    return generation + previous + (_area_max(n) + 1) * (width + 40)
 
 
 def _fmpz_q_binomial(m: int, r: int) -> flint.fmpz_poly:
@@ -177,61 +212,79 @@ def _qt_context() -> flint.fmpz_mpoly_ctx:
     return flint.fmpz_mpoly_ctx.get(("q", "t"), "lex")
 
 
-def qt_catalan_counts(n: int) -> dict[tuple[int, int], int]:
-    """``{(area, bounce): count}`` over Dyck paths of semilength n, by Haglund's recurrence.
+def qt_catalan_mpoly(n: int) -> flint.fmpz_mpoly:
+    """``C_n(q, t) = sum q^area t^bounce`` as a FLINT ``fmpz_mpoly`` in q, t (Haglund's recurrence).
 
-    With ``C_(n,n) = q^(n(n-1)/2)``,
-    ``C_(n,k) = t^(n-k) q^(k(k-1)/2) sum_(r=1)^(n-k) [r+k-1 choose r]_q C_(n-k,r)`` and
-    ``C_n = sum_k C_(n,k)`` (Haglund 2008, Theorem 3.10), on FLINT's sparse bivariate
-    polynomials (``fmpz_mpoly``). O(n^3) products.
+    With ``C_(0,0) = 1``, ``C_(m,0) = 0`` for m >= 1 and
+    ``C_(n,k) = t^(n-k) q^(k(k-1)/2) sum_(r>=0) [r+k-1 choose r]_q C_(n-k,r)``, ``C_n = sum_k C_(n,k)``
+    (Haglund 2008, Theorem 3.10). The sums are never formed with q-binomial products: for the
+    source row m let ``A_j(k) = sum_r [r+k-1 choose r]_q C_(m,r+j)``; q-Pascal's rule
+    ``[r+k-1 choose r] = [r+k-2 choose r] + q^(k-1) [r+k-2 choose r-1]`` (Andrews, *The Theory
+    of Partitions* (1976), Theorem 3.2) gives ``A_j(k) = A_j(k-1) + q^(k-1) A_(j+1)(k)`` with
+    ``A_j(0) = C_(m,j)``, so each column k is m + 1 additions and monomial shifts, and
+    ``C_(m+k,k) = t^m q^(k(k-1)/2) A_0(k)``. O(n^3) additions of sparse polynomials in all; the
+    rows are freed once used as sources and the last row is summed as it is made.
+
+    >>> qt_catalan_mpoly(3)
+    q^3 + q^2*t + q*t^2 + q*t + t^3
+    """
+    ctx = _qt_context()
+    one = ctx.from_dict({(0, 0): 1})
+    if n == 0:
+        return one
+    zero = ctx.from_dict({})
+    shifts = [ctx.from_dict({(i, 0): 1}) for i in range(n)]
+    # rows[m][j] = C_(m,j) for the rows not yet used as sources
+    rows: list[list[flint.fmpz_mpoly] | None] = [[one]] + [[zero] * (m + 1) for m in range(1, n)]
+    total = zero
+    for m in range(n):
+        column = rows[m]
+        rows[m] = None
+        for k in range(1, n - m + 1):
+            shift = shifts[k - 1]
+            above = zero  # A_(m+1)(k) = 0
+            for j in range(m, -1, -1):
+                above = column[j] + shift * above
+                column[j] = above
+            made = column[0] * ctx.from_dict({(k * (k - 1) // 2, m): 1})  # C_(m+k,k)
+            if m + k == n:
+                total += made
+            else:
+                rows[m + k][k] = made
+    return total
+
+
+def qt_catalan_counts(n: int) -> dict[tuple[int, int], int]:
+    """``{(area, bounce): count}`` over Dyck paths of semilength n, by :func:`qt_catalan_mpoly`.
 
     >>> sorted(qt_catalan_counts(3).items())
     [((0, 3), 1), ((1, 1), 1), ((1, 2), 1), ((2, 1), 1), ((3, 0), 1)]
     """
-    if n == 0:
-        return {(0, 0): 1}
-    ctx = _qt_context()
-    q, t = ctx.gens()
-    zero = ctx.from_dict({})
-    qbin: dict[tuple[int, int], flint.fmpz_mpoly] = {}
-
-    def binomial(m: int, r: int) -> flint.fmpz_mpoly:
-        if (m, r) not in qbin:
-            coeffs = _fmpz_q_binomial(m, r).coeffs()
-            qbin[m, r] = ctx.from_dict({(i, 0): int(c) for i, c in enumerate(coeffs) if c})
-        return qbin[m, r]
-
-    # table[m][k] = C_(m,k); the rows m > n - 1 - ... are freed once no longer needed
-    table: list[list[flint.fmpz_mpoly | None]] = [[None] * (m + 1) for m in range(n + 1)]
-    for m in range(1, n + 1):
-        for k in range(1, m + 1):
-            if k == m:
-                table[m][k] = q ** (k * (k - 1) // 2)
-                continue
-            acc = zero
-            for r in range(1, m - k + 1):
-                acc += binomial(r + k - 1, r) * table[m - k][r]
-            table[m][k] = acc * (t ** (m - k) * q ** (k * (k - 1) // 2))
-    total = zero
-    for k in range(1, n + 1):
-        total += table[n][k]
-    return {(int(e[0]), int(e[1])): int(c) for e, c in total.to_dict().items()}
+    poly = qt_catalan_mpoly(n)
+    return {(int(e[0]), int(e[1])): int(c) for e, c in zip(poly.monoms(), poly.coeffs(), strict=True)}
 
 
 #: Haglund's row m (the polynomials ``C_(m,k)``, k = 1..m) has about this fraction of the
 #: ``m (D + 1)(D + 2) / 2`` monomials that bound it (D = m(m-1)/2, area + bounce <= D): measured
-#: 0.12 to 0.175 for m <= 30, growing slowly; 0.3 leaves room (tests/catalan/test_flint_recurrences.py
-#: holds the peak memory under the estimate).
+#: 0.12 to 0.175 for m <= 30, growing slowly; 0.3 leaves room.
 QT_ROW_FILL = 0.3
+
+#: At its peak :func:`qt_catalan_mpoly` holds about this share of the terms of the rows 1..n
+#: as :data:`QT_ROW_FILL` bounds them (the rows not yet used as sources, the source's column
+#: and the running sum): measured 0.36, 0.29, 0.28 of the terms at n = 10, 20, 30, falling with
+#: n; with the byte counts below the peak RSS measured 0.64 to 0.80 of the estimate for
+#: n = 16..26 and 0.30 at n = 40. tests/catalan/test_flint_recurrences.py holds the peak memory
+#: under the estimate.
+QT_ALIVE = 0.35
 
 
 def qt_catalan_bytes(n: int) -> int:
-    """An estimate of the peak bytes of :func:`qt_catalan_counts` at size n, from the true sizes.
+    """An estimate of the peak bytes of :func:`qt_catalan_mpoly` at size n, from the true sizes.
 
     Row m of Haglund's table holds about ``QT_ROW_FILL * m * (D + 1)(D + 2) / 2`` terms
-    (:data:`QT_ROW_FILL`); a term takes 16 bytes (packed exponents and a FLINT integer) plus,
-    past 62 bits, a GMP integer of ``2m + 1`` bits and its header; the result's dictionary and
-    polynomial take about 250 bytes a term.
+    (:data:`QT_ROW_FILL`), at most :data:`QT_ALIVE` of them alive at once; a term takes 16
+    bytes (packed exponents and a FLINT integer) plus, past 62 bits, a GMP integer of ``2m + 1``
+    bits and its header; the result's dictionary or polynomial takes about 250 bytes a term.
 
     >>> qt_catalan_bytes(10) < 10**7 < qt_catalan_bytes(40)
     True
@@ -247,7 +300,7 @@ def qt_catalan_bytes(n: int) -> int:
     rows = sum(int(QT_ROW_FILL * m * tri(m)) * term_bytes(m) for m in range(1, min(n, 2000) + 1))
     if n > 2000:  # each further row is at most the last one
         rows += (n - 2000) * int(QT_ROW_FILL * n * tri(n)) * term_bytes(n)
-    return rows + 250 * tri(n)
+    return int(QT_ALIVE * rows) + 250 * tri(n)
 
 
 def qt_catalan_coefficients(n: int) -> np.ndarray:
@@ -260,8 +313,9 @@ def qt_catalan_coefficients(n: int) -> np.ndarray:
     """
     size = _area_max(n) + 1
     out = np.zeros((size, size), dtype=_dtype(n))
-    for (a, b), c in qt_catalan_counts(n).items():
-        out[a, b] = c
+    poly = qt_catalan_mpoly(n)
+    for e, c in zip(poly.monoms(), poly.coeffs(), strict=True):
+        out[e[0], e[1]] = int(c)
     return out
 
 

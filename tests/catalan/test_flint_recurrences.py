@@ -109,8 +109,8 @@ def test_q_catalan_memory_check_uses_true_sizes():
 def test_qt_catalan_refused_under_a_small_limit():
     old = catalan.set_memory_limit(100 * 2**20)
     try:
-        with pytest.raises(catalan.TooLarge, match="Haglund's recurrence at n = 32"):
-            catalan.qt_catalan(32)
+        with pytest.raises(catalan.TooLarge, match="Haglund's recurrence at n = 36"):
+            catalan.qt_catalan(36)
     finally:
         catalan.set_memory_limit(old)
 
@@ -170,11 +170,13 @@ def test_a_callable_named_like_a_statistic_is_enumerated():
 
 _PEAK_SCRIPT = """
 import resource, sys
+import flint, numpy  # the libraries' own memory is not the method's
 import catalan
 from catalan.statistics import recurrences as R
-base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 func, est = {"qt": (R.qt_catalan_counts, R.qt_catalan_bytes),
              "q": (R.q_catalan_coefficients, R.q_catalan_bytes)}[sys.argv[1]]
+func(3)
+base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 n = int(sys.argv[2])
 func(n)
 print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - base, est(n))
