@@ -134,7 +134,7 @@ def prev_qt(n: int):
     import flint
     import sympy
 
-    from catalan.statistics.recurrences import _fmpz_q_binomial
+    from catalan.statistics.recurrences import q_binomial
     ctx = flint.fmpz_mpoly_ctx.get(("q", "t"), "lex")
     q, t = ctx.gens()
     zero = ctx.from_dict({})
@@ -142,8 +142,7 @@ def prev_qt(n: int):
 
     def binomial(m, r):
         if (m, r) not in qbin:
-            coeffs = _fmpz_q_binomial(m, r).coeffs()
-            qbin[m, r] = ctx.from_dict({(i, 0): int(c) for i, c in enumerate(coeffs) if c})
+            qbin[m, r] = ctx.from_dict({(i, 0): c for i, c in enumerate(q_binomial(m, r)) if c})
         return qbin[m, r]
 
     table = [[None] * (m + 1) for m in range(n + 1)]
