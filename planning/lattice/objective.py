@@ -44,7 +44,7 @@ if TYPE_CHECKING:
 
     from planning.maps.grid import GridMap
 
-__all__ = ["PENALTIES", "RANDOM_MODES", "BatchObjective", "PathObjective", "ScoreBoard",
+__all__ = ["PENALTIES", "RANDOM_MODES", "BatchObjective", "OneRun", "PathObjective", "ScoreBoard",
            "path_scores", "penalised", "penalty_above", "penalty_of"]
 
 # RANDOM_MODES and PENALTIES are defined with the specification (planning.lattice.spec).
@@ -448,7 +448,37 @@ class _Checked:
         self.first, self.length, self.count = first, length, count
 
 
-class PathObjective:
+class OneRun:
+    """The score book-keeping of an objective of one run, read from slot 0 of its ``board``.
+
+    :class:`PathObjective` and :class:`planning.RouteObjective` expose their
+    :class:`ScoreBoard` this way.
+    """
+
+    board: ScoreBoard
+
+    @property
+    def penalty(self) -> float:
+        """Scores at or above it are infeasible."""
+        return self.board.penalty
+
+    @property
+    def n_evaluations(self) -> int:
+        """Number of candidates evaluated so far."""
+        return int(self.board.n_evaluations[0])
+
+    @property
+    def best_value(self) -> float:
+        """The best score so far (``inf`` before any evaluation)."""
+        return float(self.board.best_value[0])
+
+    @property
+    def best_x(self) -> np.ndarray:
+        """The best candidate so far (``(D,)``; NaN before any evaluation)."""
+        return self.board.best_x[0].copy()
+
+
+class PathObjective(OneRun):
     """Callable ``f(alpha) -> float``: the score of the path(s) Parque's sampler draws for alpha.
 
     Parameters
@@ -536,30 +566,15 @@ class PathObjective:
     random = property(lambda self: self.engine.random)
     frame = property(lambda self: self.engine.frame)
     n_samples = property(lambda self: self.engine.n_samples)
-    penalty = property(lambda self: self.engine.penalty)
     penalty_mode = property(lambda self: self.engine.penalty_mode)
     offset = property(lambda self: self.engine.offset)
     encoding = property(lambda self: self.engine.encoding)
-
-    @property
-    def n_evaluations(self) -> int:
-        """Number of alphas evaluated so far."""
-        return int(self.engine.n_evaluations[0])
-
-    @property
-    def best_value(self) -> float:
-        """The best score so far (``inf`` before any evaluation)."""
-        return float(self.engine.best_value[0])
+    board = property(lambda self: self.engine.board)
 
     @property
     def best_alpha(self) -> float:
         """The alpha of :attr:`best_value` (``nan`` before any evaluation)."""
         return float(self.engine.best_alpha[0])
-
-    @property
-    def best_x(self) -> np.ndarray:
-        """The best parameter vector so far (``(D,)``; NaN before any evaluation)."""
-        return self.engine.best_x[0].copy()
 
     @property
     def best_path(self) -> PathResult | None:

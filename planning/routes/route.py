@@ -34,7 +34,7 @@ import numpy as np
 from catalan.checks import checked_rng
 from planning._checks import brief_repr, check_free_cell
 from planning.errors import PathOptionError
-from planning.lattice.objective import ScoreBoard, penalised, penalty_above
+from planning.lattice.objective import OneRun, ScoreBoard, penalised, penalty_above
 from planning.lattice.spec import PathSpec
 from planning.maps.grid import GridMap
 from planning.routes.legs import Leg, draw_leg_climbs, leg_frames, legs_free
@@ -128,7 +128,7 @@ def pull_string(grid: GridMap, cells: Sequence[Cell], collision: str = "segment"
     return out
 
 
-class RouteObjective:
+class RouteObjective(OneRun):
     """Callable ``f(X) -> scores`` for a batch of route parameters (module docstring, step 3).
 
     Parameters
@@ -154,7 +154,8 @@ class RouteObjective:
         Above every feasible length (:func:`planning.lattice.objective.penalty_above`).
     board : ScoreBoard
         The evaluations and the best so far, kept as :class:`~planning.PathObjective` keeps
-        them (:class:`planning.lattice.objective.ScoreBoard`); read through:
+        them (:class:`planning.lattice.objective.ScoreBoard`); read through
+        (:class:`planning.lattice.objective.OneRun`):
     best_value : float
     best_x : ndarray, shape (dimension,)
     best_legs : tuple of Leg or None
@@ -200,23 +201,6 @@ class RouteObjective:
         self.board = ScoreBoard(penalty_above(k * (grid.width + grid.height)), 1,
                                 self.dimension)
         self.best_legs: tuple[Leg, ...] | None = None
-
-    penalty = property(lambda self: self.board.penalty)
-
-    @property
-    def best_value(self) -> float:
-        """The best score so far (``inf`` before any evaluation)."""
-        return float(self.board.best_value[0])
-
-    @property
-    def best_x(self) -> np.ndarray:
-        """The parameters of :attr:`best_value` (NaN before any evaluation)."""
-        return self.board.best_x[0].copy()
-
-    @property
-    def n_evaluations(self) -> int:
-        """Number of parameter vectors evaluated so far."""
-        return int(self.board.n_evaluations[0])
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         x = np.atleast_2d(np.asarray(x, dtype=np.float64))
