@@ -64,6 +64,7 @@ from planning.errors import PathOptionError
 from planning.lattice.collision import collision_model, swept_extents
 from planning.lattice.encodings import Encoding
 from planning.lattice.frame import Frame, free_runs
+from planning.lattice.objective import OneRun, ScoreBoard, penalty_above
 from planning.lattice.reachable import ReachableTable, reachable_table
 from planning.maps.grid import GridMap
 from planning.routes.legs import Leg, legs_free
@@ -506,7 +507,7 @@ def _fewest(ok: np.ndarray) -> int:
     return int(dist[m]) if dist[m] > 0 else 0
 
 
-class FewLegObjective:
+class FewLegObjective(OneRun):
     """``f(X) -> lengths`` for a batch of few-leg route parameters (module docstring, step 2).
 
     Parameters
@@ -536,7 +537,7 @@ class FewLegObjective:
         Above every feasible length.
     best_value : float
     best_legs : tuple of Leg or None
-    best_x : ndarray or None
+    best_x : ndarray
     n_evaluations : int
 
     Examples
@@ -571,11 +572,10 @@ class FewLegObjective:
         hi = [1.0] * (k * self.knots) + [self.shift + 0.499] * n_shift
         self.bounds = np.array([lo, hi]).T
         self.seed = np.zeros(self.dimension)
-        self.penalty = float(k * (grid.width + grid.height) * 2 + 1)
-        self.best_value = math.inf
+        # the penalty, the count and the best on the objectives' shared ScoreBoard
+        self.board = ScoreBoard(penalty_above(2 * k * (grid.width + grid.height)), 1,
+                                self.dimension)
         self.best_legs: tuple[Leg, ...] | None = None
-        self.best_x: np.ndarray | None = None
-        self.n_evaluations = 0
         self._tables: OrderedDict[tuple[Cell, Cell], ReachableTable | None] = OrderedDict()
         self._max_tables = int(max_tables)
 
@@ -641,11 +641,7 @@ class FewLegObjective:
                 for r, col in zip(rows, c.T, strict=True):
                     climbs[i][int(r)] = col
         scores = np.where(bad, self.penalty, total)
-        self.n_evaluations += p
-        j = int(np.argmin(scores))
-        if scores[j] < self.best_value:
-            self.best_value = float(scores[j])
-            self.best_x = x[j].copy()
+        for _, j in self.board.record(np.array([p]), scores, x):
             self.best_legs = tuple(
                 Leg(tuple(int(v) for v in pts[j, i]), tuple(int(v) for v in pts[j, i + 1]),
                     tuple(int(v) for v in climbs[i][j])) for i in range(k))
@@ -658,7 +654,7 @@ class FewLegObjective:
         started), the knots fixed at the best vector's; a shorter route is kept, until a full
         sweep finds nothing or ``budget`` evaluations have been made in all.
         """
-        if self.best_x is None or self.k < 2 or self.shift <= 0:
+        if self.best_legs is None or self.k < 2 or self.shift <= 0:
             return
         current = self.best_x.copy()
         value = self.best_value
