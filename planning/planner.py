@@ -17,7 +17,6 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
-from functools import wraps
 from itertools import pairwise
 from typing import TYPE_CHECKING, Any
 
@@ -27,11 +26,16 @@ from catalan.checks import checked_seed
 from planning._checks import brief_repr, check_count
 from planning.errors import InvalidBounds, PathOptionError, PathOptionTypeError, UnknownMethod
 from planning.lattice.exact import optimal_path
-from planning.lattice.objective import PathObjective
 from planning.lattice.sampler import PathResult
 from planning.lattice.spec import PathSpec
 from planning.maps.grid import check_query
 from planning.optimizers import get_optimizer, minimize
+from planning.routes.few import (
+    MAX_FEW_LEGS,
+    WAYPOINT_SEARCHES,
+    check_waypoint_search,
+    few_leg_route,
+)
 from planning.routes.legs import Leg
 from planning.routes.route import ROUTE_OPTIONS, RouteObjective, check_legs, route_waypoints
 from planning.search.anyangle import anyangle_reference
@@ -39,6 +43,7 @@ from planning.search.backbone import anyangle_path, centre_optimum
 from planning.search.cost_search import improve_path
 from planning.search.costs import check_cost, path_cost
 from planning.search.grid_paths import shortest_grid_path
+from planning.tuning import Tuner, tune
 
 if TYPE_CHECKING:
     from planning.maps.grid import GridMap
@@ -289,21 +294,6 @@ def _failed(method: str, goal: tuple[int, int], reason: str) -> PlanResult:
     return PlanResult(path, math.nan, math.inf, math.inf, np.empty(0), None, method, 0)
 
 
-def _keeps_the_query(func: Any) -> Any:
-    """Make :func:`plan` record its map and query on the result (so that it draws itself)."""
-
-    @wraps(func)
-    def plan(grid: GridMap, spec: PathSpec | None = None, **kwargs: Any) -> PlanResult:
-        result = func(grid, spec, **kwargs)  # it has checked the query: no error below
-        start = kwargs.get("start", None if spec is None else spec.start)
-        goal = kwargs.get("goal", None if spec is None else spec.goal)
-        start, goal, _ = check_query(grid, start, goal, origin=kwargs.get("origin", "bottom"))
-        return replace(result, grid=grid, start=start, goal=goal)
-
-    return plan
-
-
-@_keeps_the_query
 def plan(
     grid: GridMap,
     spec: PathSpec | None = None,
@@ -318,9 +308,12 @@ def plan(
 ) -> PlanResult:
     """Optimise alpha on ``grid`` with ``method`` and ``budget`` evaluations; return the best path.
 
-    Equivalent to ``minimize(PathObjective(grid, ..., rng=objective_seed(seq)), [bounds],
-    method=method, budget=budget, rng=seq, vectorized=True, preset=preset)`` with
-    ``seq = as_seed_sequence(rng)``, plus the exact optimum for the gap.
+    Runs :func:`planning.tuning.tune` (the wiring the study's runner shares) with one
+    optimizer of one run: the same as ``minimize(PathObjective(grid, spec,
+    rng=objective_seed(seq)), bounds, method=method, budget=budget, rng=seq, vectorized=True,
+    preset=preset)`` with ``seq = as_seed_sequence(rng)``, plus the exact optimum for the gap.
+    The result records the map and the query's cells (:attr:`PlanResult.grid`, ``start``,
+    ``goal``), so that it draws itself.
 
     Parameters
     ----------
@@ -376,8 +369,18 @@ def plan(
         segments between cell centres, no optimizer run). ``"auto"`` (the default for the
         other collision models): a route of legs from the string-pulled coarse route, every leg's alpha, rotation and
         inner waypoints tuned (:mod:`planning.routes.route`); collision free whenever an
-        8-connected walk reaches the goal. A number of legs ``>= 2``, or the inner waypoints
-        themselves, give such a route without that guarantee.
+        8-connected walk reaches the goal. ``2, 3`` or ``4``: a *few-leg route*
+        (:mod:`planning.routes.few`), at most that many legs joined at waypoints taken from
+        the backbone (or off it when it zigzags more), every leg drawn through the reachable
+        set of its rectangle (the feasibility-preserving sampler: it goes round the obstacles
+        inside the rectangle), the legs' knots and the waypoints searched by ``method``;
+        reported feasible only after an independent re-check, else ``feasible=False``. A
+        larger number of legs (waypoints at equal steps along the walk), or the inner
+        waypoints themselves, give a route of the paper's legs without a guarantee.
+    waypoints : {"descent", "swarm"}, optional
+        The waypoint search of a few-leg route (:mod:`planning.routes.few`, step 3; default
+        ``"descent"``, which measured better in ``benchmarks/bench_few_legs.py``). A keyword
+        of ``**options``.
     references : sequence of str, optional
         Reference lengths for :attr:`PlanResult.references`: ``"grid"``, the shortest
         8-connected walk without corner cutting (:func:`planning.shortest_grid_path`), and
@@ -438,6 +441,7 @@ def plan(
     """
     cost = check_cost(options.pop("cost", "length"))
     origin = options.pop("origin", "bottom")
+    waypoints = options.pop("waypoints", None)
     if method == "descent" and cost == "length":
         msg = "method='descent' is the waypoint search of a cost; give cost='clearance', ..."
         raise PathOptionError(msg)
@@ -473,6 +477,14 @@ def plan(
     check_count("budget", budget, 1, PathOptionError, PathOptionTypeError)
     check_count("popsize", popsize, cls.min_popsize, PathOptionError, PathOptionTypeError)
     check_legs(legs, ("auto", "any-angle"))
+    if waypoints is not None:
+        if not (type(legs) is int and 2 <= legs <= MAX_FEW_LEGS):
+            msg = (f"waypoints= is the waypoint search of a few-leg route (legs=2..{MAX_FEW_LEGS}); "
+                   f"got legs={legs!r}")
+            raise PathOptionError(msg)
+        check_waypoint_search(waypoints)
+    else:
+        waypoints = WAYPOINT_SEARCHES[0]
     reserved = sorted(set(options) & {"x0", "args", "bounds", "callback", "options", "seed",
                                       "vectorized", "fun", "tol"})
     if reserved:  # minimize's own arguments: plan sets them, they are not method options
@@ -489,27 +501,40 @@ def plan(
     wanted = _check_references(references)
     start, goal, _ = check_query(grid, spec.start, spec.goal, origin=origin)
     spec = spec.replace(start=start, goal=goal)
+    run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset, "box": box,
+           "exact": exact, "references": wanted, "options": options}
     if isinstance(legs, str) and legs == "any-angle":
         search = None if cost == "length" else ("descent" if local else cls.name)
-        return _plan_backbone(grid, spec, exact=exact, references=wanted, cost=cost,
-                              search=search, budget=budget, seq=seq)
-    if not paper:
-        run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset,
-               "exact": exact, "references": wanted, "options": options}
-        return _plan_route(grid, spec, legs, cls, run)
-    objective = PathObjective(grid, spec, rng=objective_seed(seq))
-    res = minimize(objective, objective.encoding.bounds(box), method=cls, budget=budget,
-                   popsize=popsize,
-                   rng=seq, vectorized=True, preset=preset, **options)
-    best = objective.best_path
-    if best is None:  # pragma: no cover - minimize evaluates at least once
+        result = _plan_backbone(grid, spec, exact=exact, references=wanted, cost=cost,
+                                search=search, budget=budget, seq=seq)
+    elif not paper and type(legs) is int and legs <= MAX_FEW_LEGS:
+        result = _plan_few(grid, spec, legs, cls, {**run, "waypoints": waypoints})
+    elif not paper:
+        result = _plan_route(grid, spec, legs, cls, run)
+    else:
+        result = _plan_path(grid, spec, cls, run)
+    return replace(result, grid=grid, start=start, goal=goal)  # the result draws itself
+
+
+def _plan_path(grid: GridMap, spec: PathSpec, cls: Any, run: Mapping[str, Any]) -> PlanResult:
+    """:func:`plan` for the paper's single path: :func:`planning.tuning.tune` with one run.
+
+    ``run``: the call's budget, popsize, seed sequence, preset, alpha box, exact flag,
+    references and optimizer options (``spec`` has the query's cells)."""
+    seq = run["seq"]
+    tuning = tune(grid, spec, [Tuner(cls, seq, (objective_seed(seq),), options=run["options"])],
+                  box=run["box"], budget=run["budget"], popsize=run["popsize"],
+                  preset=run["preset"])
+    objective, (res,) = tuning.objective, tuning.results(0)
+    best = objective.best_path(0)
+    if best is None:  # pragma: no cover - a run evaluates at least once
         msg = "no evaluation was made"
         raise RuntimeError(msg)
-    optimum = optimal_path(grid, spec) if exact else None
-    refs = _references(grid, start, goal, wanted)
-    return PlanResult(best, float(objective.best_alpha), float(res.fun), objective.penalty,
+    optimum = optimal_path(grid, spec) if run["exact"] else None
+    refs = _references(grid, spec.start, spec.goal, run["references"])
+    return PlanResult(best, float(objective.best_alpha[0]), float(res.fun), objective.penalty,
                       res.history, optimum, cls.name, int(res.nfev), references=refs,
-                      params=tuple(float(v) for v in objective.best_x))
+                      params=tuple(float(v) for v in objective.best_x[0]))
 
 
 REFERENCES = ("grid", "any_angle", "centre")
@@ -618,14 +643,40 @@ def _plan_route(grid: GridMap, spec: PathSpec, legs: Any, cls: Any,
                                  f"segments or blocked waypoints")
     path = PathResult((), _join([leg.nodes for leg in best]),
                       float(sum(leg.length for leg in best)), feasible, why, goal)
-    optimum = None
-    if exact:
-        parts = [optimal_path(grid, side=leg.side, path_class="monotone", collision=collision,
-                              start=leg.start, goal=leg.goal) for leg in best]
-        ok = all(p.feasible for p in parts)
-        optimum = PathResult((), _join([p.polyline for p in parts]) if ok else (),
-                             float(sum(p.length for p in parts)) if ok else math.inf, ok,
-                             "ok" if ok else next(p.reason for p in parts if not p.feasible),
-                             goal)
+    optimum = _legs_optimum(grid, best, collision, goal) if exact else None
     return PlanResult(path, math.nan, value, objective.penalty, history, optimum, cls.name,
                       int(history.size), best, refs)
+
+
+def _legs_optimum(grid: GridMap, legs: Sequence[Leg], collision: str,
+                  goal: tuple[int, int]) -> PathResult:
+    """The exact optimum of each leg's monotone class between the route's waypoints, joined."""
+    parts = [optimal_path(grid, side=leg.side, path_class="monotone", collision=collision,
+                          start=leg.start, goal=leg.goal) for leg in legs]
+    ok = all(p.feasible for p in parts)
+    return PathResult((), _join([p.polyline for p in parts]) if ok else (),
+                      float(sum(p.length for p in parts)) if ok else math.inf, ok,
+                      "ok" if ok else next(p.reason for p in parts if not p.feasible), goal)
+
+
+def _plan_few(grid: GridMap, spec: PathSpec, legs: int, cls: Any,
+              run: Mapping[str, Any]) -> PlanResult:
+    """:func:`plan` for a few-leg route (:mod:`planning.routes.few`); ``spec`` has its cells.
+
+    ``run``: as for :func:`_plan_route`, plus the waypoint search."""
+    start, goal, collision = spec.start, spec.goal, spec.collision
+    refs = _references(grid, start, goal, run["references"])
+    route = few_leg_route(grid, start, goal, legs, collision=collision,
+                          waypoints=run["waypoints"], method=cls, budget=run["budget"],
+                          popsize=run["popsize"], rng=run["seq"], preset=run["preset"],
+                          **run["options"])
+    penalty = float(len(route.legs) * (grid.width + grid.height) * 2 + 1)
+    if not route.feasible:
+        failed = _failed(cls.name, goal, route.reason if route.reason.startswith("no path")
+                         else f"no route: {route.reason}")
+        return PlanResult(failed.path, math.nan, math.inf, penalty, route.history, None,
+                          cls.name, int(route.history.size), route.legs, refs)
+    path = PathResult((), route.nodes, route.length, True, "ok", goal)
+    optimum = _legs_optimum(grid, route.legs, collision, goal) if run["exact"] else None
+    return PlanResult(path, math.nan, route.length, penalty, route.history, optimum, cls.name,
+                      int(route.history.size), route.legs, refs)

@@ -17,6 +17,9 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from catalan.display.layout import (
+    HASSE_PICTURES_UPTO,
+    PictureTable,
+    hasse_labels,
     hasse_layout,
     is_hasse_diagram,
     north_east_points,
@@ -34,18 +37,14 @@ from catalan.families import (
     LukasiewiczWord,
     NoncrossingMatching,
     NoncrossingPartition,
-    NonnestingMatching,
-    NonnestingPartition,
     OrderedForest,
     OrderedTree,
     ParallelogramPolyomino,
     Parentheses,
-    SegnerBracketing,
     Triangulation,
     YoungTableau,
 )
 from catalan.families._base import set_renderer
-from catalan.families.patterns import PATTERN_CLASSES
 from catalan.limits import check_fits
 
 if TYPE_CHECKING:
@@ -56,7 +55,7 @@ if TYPE_CHECKING:
 __all__ = ["Style", "draw", "draw_hasse", "figure_size", "fit_cell_width", "is_hasse_diagram",
            "register_drawer", "summary_png", "to_png", "to_svg"]
 
-_DRAWERS: dict[type, Callable[..., None]] = {}
+_DRAWERS = PictureTable()
 _COLOR = "#1f5f99"
 
 
@@ -68,11 +67,7 @@ def register_drawer(cls: type) -> Callable[[Callable[..., None]], Callable[..., 
     :meth:`Style.apply`.
     """
 
-    def decorate(func: Callable[..., None]) -> Callable[..., None]:
-        _DRAWERS[cls] = func
-        return func
-
-    return decorate
+    return _DRAWERS.register(cls)
 
 
 class Style:
@@ -217,7 +212,7 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
                f"{type(obj).__name__}: {_short(obj)}")
         raise ArgumentTypeError(msg)
     _check_properties(kwargs)
-    func = _DRAWERS.get(type(obj), _draw_fallback)
+    func = _DRAWERS.get(type(obj)) or _draw_fallback
     if ax is None:
         import matplotlib.pyplot as plt
 
@@ -285,10 +280,10 @@ def to_png(obj: CatalanObject, *, dpi: float = 100, **style: Any) -> bytes:
     """
     if isinstance(dpi, bool) or not isinstance(dpi, (int, float)) or isinstance(dpi, complex):
         msg = f"dpi must be a real number, got {dpi!r} of type {type(dpi).__name__}"
-        raise TypeError(msg)
+        raise ArgumentTypeError(msg)
     if not MIN_DPI <= dpi <= MAX_DPI:  # FreeType cannot size text below ~10 dpi
         msg = f"dpi must lie in [{MIN_DPI}, {MAX_DPI}], got {dpi!r}"
-        raise ValueError(msg)
+        raise InvalidArgument(msg)
     fig = _figure(obj, **style)
     width, height = fig.get_size_inches()
     check_fits(int(4 * math.ceil(width * dpi + 2) * math.ceil(height * dpi + 2)),
@@ -610,7 +605,7 @@ def _hasse_shape(graph: Any) -> tuple[int, int]:
 
 def _hasse_figure_size(graph: Any) -> tuple[float, float]:
     wide, tall = _hasse_shape(graph)
-    if graph.number_of_nodes() <= 14:  # pictures at the nodes (see draw_hasse)
+    if graph.number_of_nodes() <= HASSE_PICTURES_UPTO:  # pictures at the nodes (draw_hasse)
         return (min(16.0, max(4.0, 1.7 * wide)), min(16.0, max(3.0, 1.2 * tall)))
     return (min(16.0, max(4.0, 1.1 * wide)), min(16.0, max(3.0, 0.8 * tall)))
 
@@ -628,7 +623,8 @@ def draw_hasse(graph: Any, ax: Axes | None = None, *, labels: str = "auto", colo
         Where to draw; a new figure sized to the layers when ``None``.
     labels : {"auto", "pictures", "text", "none"}
         What stands at each node: a small drawing of the object, its text form, or a dot.
-        ``"auto"``: pictures up to 14 nodes (the Tamari lattice of 4), text up to 60, dots beyond.
+        ``"auto"``: pictures up to 14 nodes (the Tamari lattice of 4), text up to 60, dots beyond
+        (:func:`catalan.display.layout.hasse_labels`).
     color : matplotlib colour
         The colour of the nodes and pictures.
     title : bool or str
@@ -650,15 +646,10 @@ def draw_hasse(graph: Any, ax: Axes | None = None, *, labels: str = "auto", colo
     if not is_hasse_diagram(graph):
         msg = f"draw_hasse expects a lattice's Hasse diagram, got {type(graph).__name__}: {_short(graph)}"
         raise ArgumentTypeError(msg)
-    choices = ("auto", "pictures", "text", "none")
-    if labels not in choices:
-        msg = f"labels must be one of {', '.join(map(repr, choices))}; got {labels!r}"
-        raise InvalidArgument(msg)
+    nodes = list(graph.nodes)
+    labels = hasse_labels(labels, len(nodes))
     from matplotlib.collections import LineCollection
 
-    nodes = list(graph.nodes)
-    if labels == "auto":
-        labels = "pictures" if len(nodes) <= 14 else "text" if len(nodes) <= 60 else "none"
     pos = hasse_layout(nodes, graph.edges)
     if ax is None:
         import matplotlib.pyplot as plt
@@ -709,25 +700,13 @@ set_renderer("notebook_svg", _notebook_svg)
 set_renderer("summary_png", summary_png)
 
 
-# The pattern classes of catalan.families.patterns are pictured as the 231 class is.
-for _cls in PATTERN_CLASSES:
-    register_drawer(_cls)(_draw_avoiding_permutation)
-register_drawer(OrderedForest)(_draw_tree)
+# The pattern classes, forests, bracketings and nonnesting families: layout.PICTURED_AS.
 
 
 @register_drawer(AreaSequence)
 def _draw_area_sequence(obj: AreaSequence, ax: Axes, style: Style) -> None:
     # The north/east path whose row i has a_i whole cells above the diagonal.
     _draw_grid_path(ax, north_east_points(obj._dyck_word()), obj.size, style)
-
-
-# A bracketing is drawn as its full binary tree: a node per bracket pair, a leaf per letter.
-register_drawer(SegnerBracketing)(_draw_tree)
-
-
-# The nonnesting families are pictured as the noncrossing ones: blocks on a circle, arcs on a line.
-register_drawer(NonnestingPartition)(_draw_noncrossing_partition)
-register_drawer(NonnestingMatching)(_draw_noncrossing_matching)
 
 
 @register_drawer(ParallelogramPolyomino)

@@ -166,11 +166,13 @@ def _compiled_table() -> dict[tuple[str, str], Callable[[np.ndarray, int], np.nd
 VECTORISED.update(_compiled_table())
 
 
-def vectorised_distribution(family: str, names: Sequence[str], n: int) -> dict[tuple[int, ...], int]:
+def vectorised_distribution(family: str, names: Sequence[str], n: int, *,
+                            progress: bool | None = False) -> dict[tuple[int, ...], int]:
     """The joint distribution of statistics of :data:`VECTORISED` over the objects of size n.
 
     The caller checks the limits (:data:`VECTORISED_LIMIT` and the memory limit, which
-    :func:`~catalan.enumerate_array` checks for its words).
+    :func:`~catalan.enumerate_array` checks for its words). ``progress``: as in
+    :func:`catalan.progress.progress`, counting the words done block by block.
 
     >>> vectorised_distribution("dyck_path", ["tunnels"], 3)
     {(0,): 2, (1,): 2, (3,): 1}
@@ -179,12 +181,17 @@ def vectorised_distribution(family: str, names: Sequence[str], n: int) -> dict[t
 
     funcs = [VECTORISED[family, name] for name in names]
     counts: Counter[tuple[int, ...]] = Counter()
+    from catalan.progress import progress as reporter
+
     words = enumerate_array(family, n)
+    bar = reporter(len(words), "distribution", "objects", progress)
     for start in range(0, len(words), BLOCK):
         block = words[start:start + BLOCK]
+        bar.update(len(block))
         cols = [f(block, n).astype(np.int64, copy=False) for f in funcs]
         for values, c in _tally(cols):
             counts[values] += c
+    bar.close()
     return dict(sorted(counts.items()))
 
 

@@ -36,9 +36,18 @@ the family), and every word is reached by some sequence. An *encoding* maps a pa
     the path follows the targets through the reachable set
     (:meth:`planning.lattice.reachable.ReachableTable.follow`): a deterministic, always
     collision-free path per vector, and every feasible path is the image of some targets.
+``"reachable-taut"`` (``D = 10``)
+    ``reachable-knots``, then the followed path pulled taut: the shortest collision-free path
+    within :attr:`Encoding.width` ``= 2`` cells of it, column by column
+    (:meth:`planning.lattice.reachable.ReachableTable.tighten`, an exact dynamic programme
+    over a band of five heights, O(a) vectorised steps). Never longer than the followed path,
+    still collision free and deterministic; the band keeps the route the knots chose around
+    the obstacles (the optimizers still choose it), it removes the steps that ten linear
+    knots cannot place. The study's documented choice for the feasibility-preserving search
+    (docs/study.rst compares it with ``reachable-knots``, its ``width = 0``).
 
 Each encoding is searched by the same ten optimizers over its box (:meth:`Encoding.bounds`).
-The two ``reachable`` encodings are *feasibility preserving*: on a map whose family has a
+The three ``reachable`` encodings are *feasibility preserving*: on a map whose family has a
 feasible path, every parameter vector yields one (the proof is in
 :mod:`planning.lattice.reachable`); the reachable table is computed once per map and
 specification (cached).
@@ -61,6 +70,7 @@ from typing import Any
 
 import numpy as np
 
+from catalan.plugins import Registry, named_adopter
 from catalan.samplers.biased import factor_table
 from planning.errors import PathOptionError
 
@@ -81,6 +91,9 @@ class Encoding:
         ``"knots"`` (optimised uniforms); any other word for a user's encoding.
     reachable : bool
         Whether the climbs are drawn through the reachable set (feasibility preserving).
+    width : int
+        For a reachable knots encoding: the band (cells each side) in which the followed path
+        is pulled taut (:meth:`~planning.lattice.reachable.ReachableTable.tighten`); 0: not.
 
     Notes
     -----
@@ -94,6 +107,7 @@ class Encoding:
     dim: int
     kind: str
     reachable: bool = False
+    width: int = 0
 
     @property
     def sets_uniforms(self) -> bool:
@@ -207,18 +221,23 @@ def _knot_weights(n: int, k: int) -> np.ndarray:
     return out
 
 
-#: The encodings by name (module docstring); ``"paper"`` is the default everywhere. Add one
-#: with :func:`register_encoding`.
-ENCODINGS = {
-    "paper": Encoding("paper", 1, "alpha"),
-    "segments": Encoding("segments", 5, "segments"),
-    "knots": Encoding("knots", 6, "knots"),
-    "reachable": Encoding("reachable", 1, "alpha", reachable=True),
-    "reachable-knots": Encoding("reachable-knots", 10, "knots", reachable=True),
-}
-
-
-_BUILT_IN = tuple(ENCODINGS)
+#: The encodings by name (module docstring), a read-only :class:`catalan.plugins.Registry`;
+#: ``"paper"`` is the default everywhere. Add one with :func:`register_encoding`, or from an
+#: installed distribution through the entry-point group ``planning.encodings`` (an
+#: :class:`Encoding` object per entry point, named as the encoding).
+ENCODINGS: Registry[Encoding] = Registry(
+    "encoding", unknown=PathOptionError, group="planning.encodings",
+    adopt=named_adopter("encoding", "name", lambda obj: register_encoding(obj), PathOptionError))
+for _encoding in (
+    Encoding("paper", 1, "alpha"),
+    Encoding("segments", 5, "segments"),
+    Encoding("knots", 6, "knots"),
+    Encoding("reachable", 1, "alpha", reachable=True),
+    Encoding("reachable-knots", 10, "knots", reachable=True),
+    Encoding("reachable-taut", 10, "knots", reachable=True, width=2),
+):
+    ENCODINGS.register(_encoding.name, _encoding)
+ENCODINGS.freeze_builtins()
 
 
 def register_encoding(encoding: Encoding) -> Encoding:
@@ -242,14 +261,13 @@ def register_encoding(encoding: Encoding) -> Encoding:
     if not isinstance(encoding.name, str) or not encoding.name:
         msg = f"an encoding needs a non-empty name; got {encoding.name!r}"
         raise PathOptionError(msg)
-    if encoding.name in ENCODINGS:
+    if encoding.name in ENCODINGS.entries:
         msg = f"encoding {encoding.name!r} is already registered"
         raise PathOptionError(msg)
     if isinstance(encoding.dim, bool) or not isinstance(encoding.dim, int) or encoding.dim < 1:
         msg = f"encoding {encoding.name!r}: dim must be an integer >= 1; got {encoding.dim!r}"
         raise PathOptionError(msg)
-    ENCODINGS[encoding.name] = encoding
-    return encoding
+    return ENCODINGS.register(encoding.name, encoding)
 
 
 def unregister_encoding(name: str) -> Encoding:
@@ -261,10 +279,10 @@ def unregister_encoding(name: str) -> Encoding:
         For an unknown name or a built-in encoding.
     """
     check_encoding(name)
-    if name in _BUILT_IN:
+    if ENCODINGS.is_builtin(name):
         msg = f"encoding {name!r} is built in and cannot be unregistered"
         raise PathOptionError(msg)
-    return ENCODINGS.pop(name)
+    return ENCODINGS.unregister(name)
 
 
 def check_encoding(name: Any) -> Encoding:
@@ -282,9 +300,10 @@ def check_encoding(name: Any) -> Encoding:
     >>> check_encoding("spline")
     Traceback (most recent call last):
     ...
-    planning.errors.PathOptionError: unknown encoding 'spline'; choose one of knots, paper, reachable, reachable-knots, segments
+    planning.errors.PathOptionError: unknown encoding 'spline'; choose one of knots, paper, reachable, reachable-knots, reachable-taut, segments
     """
-    if isinstance(name, str) and name in ENCODINGS:
-        return ENCODINGS[name]
-    msg = f"unknown encoding {name!r}; choose one of {', '.join(sorted(ENCODINGS))}"
-    raise PathOptionError(msg)
+    return ENCODINGS.lookup(name)
+
+# The plug-ins that installed distributions declare (entry-point group "planning.encodings") load on
+# first listing or on a missed name; enabled here, planning's own names being imported on first use.
+ENCODINGS.enable_entry_points()
