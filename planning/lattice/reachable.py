@@ -90,6 +90,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
+import numba
 import numpy as np
 
 from catalan.checks import check_size
@@ -225,12 +226,14 @@ class ReachableTable:
         """
         frame = self.frame
         a, b = frame.a, frame.b
-        m = targets.shape[1]
+        clipped = np.minimum(np.maximum(np.asarray(targets[:a], dtype=np.float64), 0.0), float(b))
+        stacked = self._stacked()
+        if stacked is not None:
+            return _follow_kernel(stacked[0], stacked[1], np.ascontiguousarray(clipped), b)
+        m = clipped.shape[1]
         out = np.empty((a + 1, m), dtype=np.int64)
         y = np.zeros(m, dtype=np.int64)
-        clipped = np.minimum(np.maximum(targets[:a], 0.0), float(b))
-        floor = np.floor(clipped)
-        low_index = floor.astype(np.int64)
+        low_index = np.floor(clipped).astype(np.int64)
         high_index = np.ceil(clipped).astype(np.int64)
         for x in range(1, a + 1):
             below, above = self._nearest(x)
@@ -242,6 +245,26 @@ class ReachableTable:
             y = nxt
         out[a] = b - y
         return out
+
+    def _stacked(self) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """``(below, above, ok)`` of every column stacked, ``(a, b + 1, b + 1)`` each, for the
+        compiled kernels; None when they would exceed the cache limit (then the vectorised
+        column-by-column code runs, with the same results)."""
+        key = "stacked"
+        if key in self._rows:
+            return self._rows[key]
+        frame = self.frame
+        stacked = None
+        if 3 * frame.a * (frame.b + 1) ** 2 <= _MAX_CACHED_ENTRIES and frame.a > 0:
+            below = np.empty((frame.a, frame.b + 1, frame.b + 1), dtype=np.int64)
+            above = np.empty_like(below)
+            ok = np.empty(below.shape, dtype=np.bool_)
+            for x in range(1, frame.a + 1):
+                below[x - 1], above[x - 1] = self._nearest(x, keep=False)
+                ok[x - 1] = self.allowed(x)
+            stacked = (below, above, ok)
+        self._rows[key] = stacked
+        return stacked
 
     def tighten(self, climbs: np.ndarray, width: int) -> np.ndarray:
         r"""The shortest collision-free path within ``width`` cells of each given path.
@@ -275,8 +298,14 @@ class ReachableTable:
         m = climbs.shape[1]
         base = np.zeros((a + 1, m), dtype=np.int64)
         np.cumsum(climbs[:a], axis=0, out=base[1:])
-        offsets = np.arange(-w, w + 1)
         low = frame.min_heights()
+        stacked = self._stacked() if self.feasible else None
+        if stacked is not None:
+            final = frame.final_free(np.arange(b + 1), self.collision) & (np.arange(b + 1) >= low[a])
+            if frame.path_class == "diagonal":
+                final &= np.arange(b + 1) == b
+            return _tighten_kernel(base, stacked[2], low.astype(np.int64), final, w)
+        offsets = np.arange(-w, w + 1)
         rows = np.arange(m)
         heights = np.empty((a + 1, m, offsets.size), dtype=np.int64)
         heights[0] = 0
@@ -311,7 +340,7 @@ class ReachableTable:
             y = previous
         return out
 
-    def _nearest(self, x: int) -> tuple[np.ndarray, np.ndarray]:
+    def _nearest(self, x: int, *, keep: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """``(below, above)`` for column ``x``: from height ``y0``, the highest allowed height
         ``<= j`` (``-1`` if none) and the lowest ``>= j`` (``b + 1`` if none), each
         ``(b + 1, b + 1)``, indexed ``[y0, j]``. Cached beside the compressed rows."""
@@ -326,9 +355,91 @@ class ReachableTable:
         above = np.minimum.accumulate(np.where(ok, ys, b + 1)[:, ::-1], axis=1)[:, ::-1]
         tables = (below, np.ascontiguousarray(above))
         frame = self.frame
-        if 2 * frame.a * (b + 1) ** 2 <= _MAX_CACHED_ENTRIES:
+        if keep and 2 * frame.a * (b + 1) ** 2 <= _MAX_CACHED_ENTRIES:
             self._rows[key] = tables
         return tables
+
+
+
+# -- compiled kernels (numba; benchmarks/bench_reachable.py measures them against the
+# vectorised column-by-column code kept above for tables too large to stack) -------------
+
+
+@numba.njit(cache=True, nogil=True)
+def _follow_kernel(below: np.ndarray, above: np.ndarray, targets: np.ndarray,
+                   b: int) -> np.ndarray:  # pragma: no cover - compiled
+    """:meth:`ReachableTable.follow` on the stacked nearest-height tables (``targets`` clipped)."""
+    a, m = targets.shape
+    out = np.empty((a + 1, m), dtype=np.int64)
+    for j in range(m):
+        y = 0
+        for x in range(a):
+            t = targets[x, j]
+            lo = below[x, y, int(np.floor(t))]
+            hi = above[x, y, int(np.ceil(t))]
+            nxt = lo if lo >= 0 and (hi > b or t - lo <= hi - t) else hi
+            out[x, j] = nxt - y
+            y = nxt
+        out[a, j] = b - y
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _tighten_kernel(base: np.ndarray, ok: np.ndarray, low: np.ndarray, final: np.ndarray,
+                    w: int) -> np.ndarray:  # pragma: no cover - compiled
+    """:meth:`ReachableTable.tighten` on the stacked allowed matrices ``ok[x - 1, y0, y1]``.
+
+    The same programme as the vectorised code: band ``base[x] + (-w .. w)``, the first
+    minimum (lowest offset) kept at every step and at the end."""
+    n, m = base.shape
+    a = n - 1
+    b = ok.shape[1] - 1
+    k = 2 * w + 1
+    out = np.empty((n, m), dtype=np.int64)
+    cost = np.empty(k)
+    new = np.empty(k)
+    back = np.empty((n, k), dtype=np.int64)
+    for j in range(m):
+        for i in range(k):
+            cost[i] = np.inf
+        cost[w] = 0.0
+        for x in range(1, n):
+            for i in range(k):
+                y1 = base[x, j] + i - w
+                best = np.inf
+                arg = 0
+                if low[x] <= y1 <= b:
+                    for p in range(k):
+                        if cost[p] == np.inf:
+                            continue
+                        y0 = base[x - 1, j] + p - w
+                        if y0 <= y1 and ok[x - 1, y0, y1]:
+                            rise = float(y1 - y0)
+                            c = cost[p] + np.sqrt(1.0 + rise * rise)
+                            if c < best:
+                                best = c
+                                arg = p
+                new[i] = best
+                back[x, i] = arg
+            for i in range(k):
+                cost[i] = new[i]
+        best = np.inf
+        arg = 0
+        for i in range(k):
+            y = base[a, j] + i - w
+            if 0 <= y <= b and final[y] and cost[i] < np.inf:
+                c = cost[i] + (b - y)
+                if c < best:
+                    best = c
+                    arg = i
+        y = base[a, j] + arg - w
+        out[a, j] = b - y
+        for x in range(a, 0, -1):
+            arg = back[x, arg]
+            prev = base[x - 1, j] + arg - w
+            out[x - 1, j] = y - prev
+            y = prev
+    return out
 
 
 @lru_cache(maxsize=16)

@@ -48,6 +48,8 @@ HARD_MAPS = ("map11", "map12", "map13", "map19", "map20")
 LEVEL = 0.05
 #: The baselines: compared with the control in the tables, never counted as optimizers.
 BASELINE_NAMES = ("random", "uniform")
+#: The precision goal of issue 19: a median gap to the exact optimum at most 0.5 % per map.
+GAP_GOAL = 0.005
 #: Vargha and Delaney's threshold of a medium effect.
 MEDIUM_EFFECT = 0.64
 
@@ -137,6 +139,14 @@ def compare_to_control(result: StudyResult, control: str = "random") -> Comparis
                       eff, better, paired)
 
 
+def _fmt_gap(gap: float) -> str:
+    """A median gap in percent, two decimals (``inf``: more than half the runs failed); the
+    rounding noise of a path at the optimum (``|gap| < 1e-12``) prints as 0.00."""
+    if not np.isfinite(gap):
+        return "inf"
+    return f"{100 * (0.0 if abs(gap) < 1e-12 else gap):.2f}"
+
+
 def _fmt_p(p: float) -> str:
     return "<0.001" if p < 0.001 else f"{p:.3f}"
 
@@ -196,10 +206,12 @@ def _reliability(result: StudyResult) -> dict[tuple[str, str], tuple[float, floa
 
 def decisive_rows(result: StudyResult, control: str = "random",
                   hard: tuple[str, ...] = HARD_MAPS) -> dict[str, tuple[list[str], list[list[str]]]]:
-    """The three tables of :func:`decisive_tables` as ``{name: (header, rows)}``.
+    """The tables of :func:`decisive_tables` as ``{name: (header, rows)}``.
 
     ``"methods"`` (success with its exact interval, gaps, reliability), ``"control"`` (every
-    method against ``control``), ``"reliability"`` (per map and method: the success ratio of
+    method against ``control``), ``"gaps"`` (per map and method the median gap to the exact
+    optimum in percent, a failed run counting as infinite, and per method the number of maps
+    within :data:`GAP_GOAL`), ``"reliability"`` (per map and method: the success ratio of
     the runs, once found, and the median over the runs of the feasible share of fresh draws at
     the returned parameters; only when the study stored it) and ``"friedman"`` (average ranks;
     absent with fewer than three methods or two maps).
@@ -222,7 +234,7 @@ def decisive_rows(result: StudyResult, control: str = "random",
         row = [method, f"{k}/{runs * n_maps}", f"[{lo:.3f}, {hi:.3f}]",
                str(int((success[i] == 1.0).sum())),
                "inf" if not np.isfinite(worst) else f"{100 * worst:.2f}",
-               str(int((med <= 0.005).sum()))]
+               str(int((med <= GAP_GOAL).sum()))]
         if reliability is not None:
             shares = [reliability[(method, m)][0] for m in result.map_names]
             row.append(f"{100 * min(shares):.1f}")
@@ -262,6 +274,13 @@ def decisive_rows(result: StudyResult, control: str = "random",
                 for k, mp in enumerate(result.map_names)]
         tables["reliability"] = (["map", *methods], rows)
 
+    medians = np.median(gaps, axis=2)  # (methods, maps); a failed run counts as inf
+    rows = [[mp] + [_fmt_gap(medians[i, k]) for i in range(len(methods))]
+            for k, mp in enumerate(result.map_names)]
+    rows.append([f"maps <= {100 * GAP_GOAL:g}%"]
+                + [str(int((medians[i] <= GAP_GOAL).sum())) for i in range(len(methods))])
+    tables["gaps"] = (["map", *methods], rows)
+
     med = np.median(statistics.final_values(result), axis=2).T  # (maps, methods)
     if len(methods) >= 3 and med.shape[0] >= 2:
         fr = friedman(med)
@@ -299,6 +318,7 @@ def decisive_tables(result: StudyResult, control: str = "random",
              f"probability that a run of the method is shorter than a run of {control} "
              f"(0.5: no difference, >= 0.64: medium effect).", "",
              _table(*tables["control"]), ""]
+    parts += ["### Median gap to the exact optimum per map (%)", "", _table(*tables["gaps"]), ""]
     if "reliability" in tables:
         parts += ["### Reliability of the returned parameters", "",
                   "Per map and method: success ratio (a collision-free path was once drawn) / "

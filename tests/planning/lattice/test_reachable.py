@@ -341,3 +341,22 @@ def test_tighten_is_the_shortest_feasible_path_in_the_band(collision):
                     spec = {"collision": collision, "path_class": path_class}
                     assert after.max() == pytest.approx(
                         optimal_path(grid, **spec).length, abs=1e-9)
+
+
+@pytest.mark.parametrize("collision", COLLISIONS)
+def test_compiled_kernels_equal_the_vectorised_code(collision):
+    """follow and tighten: the numba kernels against the column-by-column code (large tables)."""
+    from planning.lattice.reachable import ReachableTable
+
+    rng = np.random.default_rng(3)
+    for name in ("map09", "map11", "map18"):
+        for path_class in CLASSES:
+            frame = Frame.of(benchmark_maps()[name], path_class=path_class)
+            table = reachable_table(frame, collision)
+            plain = ReachableTable(frame, collision, table.reach)
+            plain._rows["stacked"] = None  # as for a table too large to stack
+            targets = rng.uniform(-3, frame.b + 3, size=(frame.a, 64))
+            climbs = table.follow(targets)
+            assert (plain.follow(targets) == climbs).all()
+            for width in (1, 2, 3):
+                assert (plain.tighten(climbs, width) == table.tighten(climbs, width)).all()

@@ -80,6 +80,18 @@ def test_compare_to_control_uses_the_tests_and_effect_sizes():
     tables = decisive_rows(result)
     assert [r[0] for r in tables["methods"][1]] == ["pso", "sade", "random"]
     assert "random" in learning_verdict(result)
+    header, rows = tables["gaps"]
+    assert header == ["map", "pso", "sade", "random"] and len(rows) == 3
+    for k, mp in enumerate(cmp.maps):
+        for i, method in enumerate(header[1:]):
+            gaps = [c.gap if c.feasible else np.inf for c in result.group(mp, method)]
+            expected = np.median(gaps)
+            if abs(expected) < 1e-12:
+                expected = 0.0
+            assert rows[k][i + 1] == ("inf" if not np.isfinite(expected)
+                                      else f"{100 * expected:.2f}")
+    assert rows[-1][1:] == [str(sum(r[i] != "inf" and float(r[i]) <= 0.5 for r in rows[:-1]))
+                            for i in range(1, 4)]
 
 
 def test_fair_ceiling_uses_independent_runs_of_the_budget():
