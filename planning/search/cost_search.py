@@ -112,25 +112,124 @@ class CostObjective:
         return np.array([self.score_points(self.points_of(row)) for row in x])
 
 
-def _local_search(objective: CostObjective, budget: int) -> None:
-    """First-improvement descent, one point by one cell at a time (module docstring)."""
+def _local_search(objective: CostObjective, budget: int, windows: tuple[int, ...] = (1, 2, 3)
+                  ) -> None:
+    """First-improvement descent: a run of ``w`` consecutive points moved by one cell together.
+
+    For each inner point in turn and each run length ``w`` of ``windows``, the 8 moves of the
+    run starting there (module docstring), until a full sweep finds nothing or the budget is
+    spent; moving a run bends a stretch of the path at once, which a single point cannot do
+    without a kink.
+    """
     current = objective.base.copy()
     value = objective.best_value
+    limit = objective.bounds[0, 1] + 0.5 if objective.dimension else 0
+    inner = len(current) - 2
     improved = True
     while improved and objective.n_evaluations < budget:
         improved = False
-        for i in range(1, len(current) - 1):
-            for dx, dy in _MOVES:
-                if objective.n_evaluations >= budget:
-                    return
-                trial = current.copy()
-                trial[i] += (dx, dy)
-                if np.abs(trial[i] - objective.base[i]).max() > objective.bounds[0, 1] + 0.5:
-                    continue
-                v = objective.score_points(trial)
-                if v < value - 1e-12:
-                    current, value, improved = trial, v, True
+        for i in range(1, inner + 1):
+            for w in windows:
+                if i + w - 1 > inner:
                     break
+                for dx, dy in _MOVES:
+                    if objective.n_evaluations >= budget:
+                        return
+                    trial = current.copy()
+                    trial[i:i + w] += (dx, dy)
+                    if np.abs(trial[i:i + w] - objective.base[i:i + w]).max() > limit:
+                        continue
+                    v = objective.score_points(trial)
+                    if v < value - 1e-12:
+                        current, value, improved = trial, v, True
+                        break
+                if improved:
+                    break
+            if improved:
+                break
+
+
+def _clearance_graph(blocked: np.ndarray, weight: float) -> Any:
+    """The 8-connected grid graph weighted by the clearance cost of each step (per map)."""
+    from scipy.sparse import csr_matrix
+
+    from planning.search.grid_paths import grid_graph
+
+    graph = grid_graph(blocked)
+    coo = graph.matrix.tocoo()
+    dist = _clearance_of(blocked)
+    cells = graph.cells
+    inv = 1.0 / np.maximum(dist[cells[:, 1], cells[:, 0]], 1e-9)
+    # a step's cost: its length times (1 + w * the mean of 1/D at its two ends)
+    data = coo.data * (1.0 + weight * 0.5 * (inv[coo.row] + inv[coo.col]))
+    return graph, csr_matrix((data, (coo.row, coo.col)), shape=coo.shape)
+
+
+def _clearance_of(blocked: np.ndarray) -> np.ndarray:
+    from planning.maps.grid import GridMap as _Grid
+    from planning.search.costs import clearance_map
+
+    return clearance_map(_Grid(blocked))
+
+
+_weighted_graphs: dict[tuple[int, float], Any] = {}
+
+
+def clearance_walk(grid: GridMap, start: Any, goal: Any, *, weight: float = 1.0
+                   ) -> np.ndarray | None:
+    """A free polyline from ``start`` to ``goal`` that keeps away from walls, or None.
+
+    The cheapest 8-connected walk for the clearance cost of each step (its length times
+    ``1 + weight`` times the mean inverse distance to the walls at its two ends; Dijkstra),
+    pulled taut where that does not raise the ``"clearance"`` cost: from each vertex, the
+    next is the furthest later cell of the walk whose straight segment is free and costs no
+    more than the walk between them. A second start for :func:`improve_path`: far from the
+    shortest path when a wider corridor pays (module docstring).
+
+    Examples
+    --------
+    >>> grid = GridMap.from_text('''
+    ... .........
+    ... .........
+    ... .........
+    ... ....#....
+    ... .........
+    ... ''')
+    >>> clearance_walk(grid, (0, 1), (8, 1)).tolist()  # over the block, where the room is
+    [[0, 1], [6, 2], [8, 1]]
+    """
+    from scipy.sparse.csgraph import dijkstra
+
+    from planning.search.grid_paths import walk_back
+
+    key = (id(grid), float(weight))
+    cached = _weighted_graphs.get(key)
+    if cached is None or cached[0] is not grid:
+        cached = (grid, *_clearance_graph(grid.blocked, weight))
+        if len(_weighted_graphs) > 4:
+            _weighted_graphs.clear()
+        _weighted_graphs[key] = cached
+    _, graph, matrix = cached
+    s = int(graph.index[start[1], start[0]])
+    t = int(graph.index[goal[1], goal[0]])
+    dist, pred = dijkstra(matrix, indices=s, return_predecessors=True)
+    if not np.isfinite(dist[t]):
+        return None
+    walk = graph.cells[walk_back(pred, t, s)[::-1]]
+    out = [walk[0]]
+    i = 0
+    while i < len(walk) - 1:
+        j = i + 1
+        while j + 1 < len(walk):
+            seg = [walk[i], walk[j + 1]]
+            if not path_free(grid, seg) or (
+                    path_cost(grid, seg, "clearance", weight=weight)
+                    > path_cost(grid, walk[i:j + 2], "clearance", weight=weight) + 1e-9):
+                break
+            j += 1
+        out.append(walk[j])
+        i = j
+    return np.asarray(out, dtype=np.int64)
 
 
 def improve_path(grid: GridMap, points: Any, cost: str | Callable, *, method: str = "descent",
@@ -159,6 +258,12 @@ def improve_path(grid: GridMap, points: Any, cost: str | Callable, *, method: st
     from planning.optimizers import minimize
 
     start = np.asarray(points, dtype=np.int64).reshape(-1, 2)
+    if isinstance(cost, str) and cost == "clearance" and len(start) >= 2:
+        weight = neighbourhood.get("weight", 1.0)
+        other = clearance_walk(grid, tuple(start[0]), tuple(start[-1]), weight=weight)
+        if other is not None and (path_cost(grid, other, cost, weight=weight)
+                                  < path_cost(grid, start, cost, weight=weight)):
+            start = other
     objective = CostObjective(grid, start, cost, **neighbourhood)
     objective.score_points(start)
     if objective.dimension and budget > 1:
