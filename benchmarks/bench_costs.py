@@ -8,7 +8,13 @@ whose route has a strictly lower cost than the backbone's shortest path, the med
 route / backbone, and the median CPU time per query (``time.process_time``; a shared machine).
 Every returned path is re-checked for collisions.
 
-``python benchmarks/bench_costs.py [--queries N] [--budget B]``
+``--optimum`` adds, on the maps of at most 2500 free cells, the exact cell-centre optimum of
+the clearance cost (Dijkstra on the visibility graph of all free cells, every edge weighed by
+its clearance cost: the cost adds up over segments, so this is exact over all polylines through
+cell centres whose segments are free): the share of queries where any route at all is cheaper
+than the backbone's, and the share where the descent reaches the optimum.
+
+``python benchmarks/bench_costs.py [--queries N] [--budget B] [--optimum]``
 """
 
 from __future__ import annotations
@@ -39,7 +45,12 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--queries", type=int, default=20)
     parser.add_argument("--budget", type=int, default=300)
+    parser.add_argument("--optimum", action="store_true",
+                        help="the exact clearance optimum on the small maps (slow)")
     args = parser.parse_args([] if argv is None else argv)
+    if args.optimum:
+        optimum_share(args.queries, args.budget)
+        return
     if QUICK:  # run_all.py --quick: one query on one map, a tiny budget
         args.queries, args.budget = 1, 20
     if not SHARED.is_dir():
@@ -79,6 +90,62 @@ def main(argv: list[str] | None = None) -> None:
     for (cost, method), s in stats.items():
         print(f"{cost:<10} {method:<7} {100 * np.mean(s['better']):>19.1f}% "
               f"{np.median(s['ratio']):>13.4f} {1e3 * np.median(s['time']):>8.1f}")
+
+
+def _clearance_graph(grid: GridMap) -> tuple:
+    """All pairs of free cells in sight, weighed by the clearance cost of their segment."""
+    from scipy.sparse import coo_matrix
+
+    from planning.search.sight import SightMap
+
+    ys, xs = np.nonzero(~grid.blocked)
+    cells = np.stack([xs, ys], axis=1).astype(np.int64)
+    sight = SightMap(grid.blocked)
+    rows, cols, weights = [], [], []
+    for i in range(len(cells) - 1):
+        seen = np.flatnonzero(sight.free(cells[i], cells[i + 1:])) + i + 1
+        for j in seen.tolist():
+            rows.append(i)
+            cols.append(j)
+            weights.append(path_cost(grid, cells[[i, j]], "clearance"))
+    cells = [tuple(c) for c in cells.tolist()]
+    graph = coo_matrix((weights, (rows, cols)), shape=(len(cells), len(cells))).tocsr()
+    return {c: k for k, c in enumerate(cells)}, graph
+
+
+def optimum_share(queries: int, budget: int) -> None:
+    """The ``--optimum`` table (module docstring)."""
+    from scipy.sparse.csgraph import dijkstra
+
+    paths = sorted(SHARED.glob("*.map"))
+    improvable = reached = better = total = 0
+    for path, seed in zip(paths, np.random.SeedSequence([SEED, 1]).spawn(len(paths)),
+                          strict=True):
+        grid = GridMap.from_movingai(path)
+        if np.count_nonzero(~grid.blocked) > 2500:
+            continue
+        index, graph = _clearance_graph(grid)
+        rng = np.random.default_rng(seed)
+        done = 0
+        for start, goal in generated_queries(grid, 4 * queries, rng):
+            base = planning.anyangle_path(grid, start=start, goal=goal)
+            if len(base.points) < 2:
+                continue
+            reference = path_cost(grid, base.points, "clearance")
+            _, value, _ = improve_path(grid, base.points, "clearance", budget=budget)
+            best = dijkstra(graph, directed=False, indices=index[start])[index[goal]]
+            total += 1
+            improvable += best < reference - 1e-9
+            better += value < reference - 1e-9
+            reached += value <= best + 1e-9
+            done += 1
+            if done == queries:
+                break
+        print(f"done {grid.name}", file=sys.stderr)
+    print(f"{total} queries on the maps of at most 2500 free cells, budget {budget}: any route "
+          f"cheaper than the backbone's on {improvable} ({100 * improvable / total:.1f}%), the "
+          f"descent's cheaper on {better} ({100 * better / total:.1f}%), the descent at the "
+          f"exact optimum on {reached} ({100 * reached / total:.1f}%)")
 
 
 if __name__ == "__main__":

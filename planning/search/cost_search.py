@@ -7,11 +7,13 @@ that no piece is longer than ``piece`` cells (at most ``max_points`` inner point
 searches integer offsets of every inner point within ``radius`` cells. A candidate scores its
 cost when every vertex is a free cell and every segment is free under the ``segment`` model,
 else a penalty above every feasible score plus the number of bad segments. The start path is
-scored first and the best candidate is kept, so the result is never worse than the start.
+scored first and the best candidate is kept, so the result is never worse than the start. For
+``"clearance"`` the search starts instead from :func:`clearance_walk` (the cheapest 8-connected
+walk for that cost, pulled taut) when that is cheaper than the given path.
 
 Two searches share that objective: ``method="descent"``, a first-improvement descent that moves
-one point by one cell at a time (the 8 moves of every point in turn, until a full sweep finds
-nothing or the budget is spent); or any optimizer of :data:`planning.OPTIMIZERS`, through the
+a run of one to three consecutive points by one cell (the 8 moves of every run in turn, until
+a full sweep finds nothing or the budget is spent); or any optimizer of :data:`planning.OPTIMIZERS`, through the
 ask/tell protocol on the box of offsets (vectorised batches). docs/maps.rst reports which one
 measured better; :func:`planning.plan` uses that one by default.
 """

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from planning import GridMap, PathOptionError, anyangle_path, plan
+from planning.search.backbone import path_free
 from planning.search.cost_search import improve_path
 from planning.search.costs import clearance_map, path_cost
 
@@ -73,3 +74,23 @@ def test_plan_with_a_cost():
     assert swarm.method == "backbone+pso" and swarm.cost <= 24.0 and swarm.nfev <= 40
     with pytest.raises(PathOptionError, match="cost='turns' is searched around the any-angle"):
         plan(grid, start=(0, 0), goal=(12, 0), cost="turns", legs="auto")
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_clearance_walk_is_free_and_pulled_without_raising_the_cost(seed):
+    from planning.search.cost_search import clearance_walk
+    from planning.search.grid_paths import shortest_grid_path
+
+    rng = np.random.default_rng(seed)
+    grid = GridMap.from_array(rng.random((12, 15)) < 0.25)
+    free = [tuple(int(v) for v in c) for c in np.argwhere(~grid.blocked)[:, ::-1]]
+    for i, j in rng.integers(0, len(free), (5, 2)):
+        start, goal = free[i], free[j]
+        walk = clearance_walk(grid, start, goal)
+        if not shortest_grid_path(grid, start=start, goal=goal).feasible:
+            assert walk is None
+            continue
+        assert tuple(walk[0]) == start and tuple(walk[-1]) == goal
+        assert path_free(grid, walk)
+        pts, value, _ = improve_path(grid, walk, "clearance", budget=40)
+        assert path_free(grid, pts) and value <= path_cost(grid, walk, "clearance") + 1e-9
