@@ -90,6 +90,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
+import numba
 import numpy as np
 
 from catalan.checks import check_size
@@ -225,12 +226,14 @@ class ReachableTable:
         """
         frame = self.frame
         a, b = frame.a, frame.b
-        m = targets.shape[1]
+        clipped = np.minimum(np.maximum(np.asarray(targets[:a], dtype=np.float64), 0.0), float(b))
+        stacked = self._stacked()
+        if stacked is not None:
+            return _follow_kernel(stacked[0], stacked[1], np.ascontiguousarray(clipped), b)
+        m = clipped.shape[1]
         out = np.empty((a + 1, m), dtype=np.int64)
         y = np.zeros(m, dtype=np.int64)
-        clipped = np.minimum(np.maximum(targets[:a], 0.0), float(b))
-        floor = np.floor(clipped)
-        low_index = floor.astype(np.int64)
+        low_index = np.floor(clipped).astype(np.int64)
         high_index = np.ceil(clipped).astype(np.int64)
         for x in range(1, a + 1):
             below, above = self._nearest(x)
@@ -243,7 +246,101 @@ class ReachableTable:
         out[a] = b - y
         return out
 
-    def _nearest(self, x: int) -> tuple[np.ndarray, np.ndarray]:
+    def _stacked(self) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """``(below, above, ok)`` of every column stacked, ``(a, b + 1, b + 1)`` each, for the
+        compiled kernels; None when they would exceed the cache limit (then the vectorised
+        column-by-column code runs, with the same results)."""
+        key = "stacked"
+        if key in self._rows:
+            return self._rows[key]
+        frame = self.frame
+        stacked = None
+        if 3 * frame.a * (frame.b + 1) ** 2 <= _MAX_CACHED_ENTRIES and frame.a > 0:
+            below = np.empty((frame.a, frame.b + 1, frame.b + 1), dtype=np.int64)
+            above = np.empty_like(below)
+            ok = np.empty(below.shape, dtype=np.bool_)
+            for x in range(1, frame.a + 1):
+                below[x - 1], above[x - 1] = self._nearest(x, keep=False)
+                ok[x - 1] = self.allowed(x)
+            stacked = (below, above, ok)
+        self._rows[key] = stacked
+        return stacked
+
+    def tighten(self, climbs: np.ndarray, width: int) -> np.ndarray:
+        r"""The shortest collision-free path within ``width`` cells of each given path.
+
+        ``climbs`` is ``(a + 1, m)``, each column a collision-free path of the class (as
+        :meth:`follow` returns them). For each path with heights :math:`F_x`, an exact dynamic
+        programme over the band :math:`F_x - w \le y \le F_x + w` (the class's lowest height
+        and ``b`` bounding it) finds the shortest path of the class whose every segment and
+        final climb are free (the paper's length: segments :math:`\sqrt{1 + s^2}`, then the
+        final climb). The given path lies in its own band, so a band path exists, and the
+        result is collision free and never longer than the given path; ``width=0`` returns
+        it unchanged. Among equally short band paths the one lowest at the last column where they differ wins. Not a global search: the band keeps the
+        path's route around the obstacles, it only pulls it taut within ``w`` cells.
+        Returns int64 ``(a + 1, m)``. Runtime complexity: O(a m w**2).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from planning.maps.grid import GridMap
+        >>> from planning.lattice.frame import Frame
+        >>> table = reachable_table(Frame.of(GridMap.from_text("....\n....\n....\n....")))
+        >>> bent = np.array([[3], [0], [0], [0]])  # up the left side, then along the top
+        >>> table.tighten(bent, 1).ravel().tolist(), table.tighten(bent, 3).ravel().tolist()
+        ([2, 0, 1, 0], [1, 1, 1, 0])
+        """
+        frame = self.frame
+        a, b = frame.a, frame.b
+        w = int(width)
+        if w <= 0 or a == 0:
+            return np.array(climbs, dtype=np.int64)
+        m = climbs.shape[1]
+        base = np.zeros((a + 1, m), dtype=np.int64)
+        np.cumsum(climbs[:a], axis=0, out=base[1:])
+        low = frame.min_heights()
+        stacked = self._stacked() if self.feasible else None
+        if stacked is not None:
+            final = frame.final_free(np.arange(b + 1), self.collision) & (np.arange(b + 1) >= low[a])
+            if frame.path_class == "diagonal":
+                final &= np.arange(b + 1) == b
+            return _tighten_kernel(base, stacked[2], low.astype(np.int64), final, w)
+        offsets = np.arange(-w, w + 1)
+        rows = np.arange(m)
+        heights = np.empty((a + 1, m, offsets.size), dtype=np.int64)
+        heights[0] = 0
+        back = np.zeros((a + 1, m, offsets.size), dtype=np.int64)
+        cost = np.full((m, offsets.size), np.inf)
+        cost[:, w] = 0.0  # the start, offset 0 of F_0 = 0
+        for x in range(1, a + 1):
+            band = base[x][:, None] + offsets[None, :]
+            valid = (band >= low[x]) & (band <= b)
+            here = np.minimum(np.maximum(band, 0), b)
+            y0 = heights[x - 1][:, :, None]
+            y1 = here[:, None, :]
+            ok = (y1 >= y0) & valid[:, None, :]
+            ok &= frame.transition_free(x, y0, np.maximum(y0, y1), self.collision)
+            rise = (y1 - y0).astype(np.float64)
+            total = np.where(ok, cost[:, :, None] + np.sqrt(1.0 + rise * rise), np.inf)
+            back[x] = np.argmin(total, axis=1)
+            cost = np.take_along_axis(total, back[x][:, None, :], axis=1)[:, 0, :]
+            heights[x] = here
+        end = heights[a]
+        done = frame.final_free(end, self.collision) & (end >= low[a])
+        if frame.path_class == "diagonal":
+            done &= end == b
+        k = np.argmin(np.where(done, cost + (b - end), np.inf), axis=1)
+        out = np.empty((a + 1, m), dtype=np.int64)
+        y = end[rows, k]
+        out[a] = b - y
+        for x in range(a, 0, -1):
+            k = back[x][rows, k]
+            previous = heights[x - 1][rows, k]
+            out[x - 1] = y - previous
+            y = previous
+        return out
+
+    def _nearest(self, x: int, *, keep: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """``(below, above)`` for column ``x``: from height ``y0``, the highest allowed height
         ``<= j`` (``-1`` if none) and the lowest ``>= j`` (``b + 1`` if none), each
         ``(b + 1, b + 1)``, indexed ``[y0, j]``. Cached beside the compressed rows."""
@@ -258,9 +355,91 @@ class ReachableTable:
         above = np.minimum.accumulate(np.where(ok, ys, b + 1)[:, ::-1], axis=1)[:, ::-1]
         tables = (below, np.ascontiguousarray(above))
         frame = self.frame
-        if 2 * frame.a * (b + 1) ** 2 <= _MAX_CACHED_ENTRIES:
+        if keep and 2 * frame.a * (b + 1) ** 2 <= _MAX_CACHED_ENTRIES:
             self._rows[key] = tables
         return tables
+
+
+
+# -- compiled kernels (numba; benchmarks/bench_reachable.py measures them against the
+# vectorised column-by-column code kept above for tables too large to stack) -------------
+
+
+@numba.njit(cache=True, nogil=True)
+def _follow_kernel(below: np.ndarray, above: np.ndarray, targets: np.ndarray,
+                   b: int) -> np.ndarray:  # pragma: no cover - compiled
+    """:meth:`ReachableTable.follow` on the stacked nearest-height tables (``targets`` clipped)."""
+    a, m = targets.shape
+    out = np.empty((a + 1, m), dtype=np.int64)
+    for j in range(m):
+        y = 0
+        for x in range(a):
+            t = targets[x, j]
+            lo = below[x, y, int(np.floor(t))]
+            hi = above[x, y, int(np.ceil(t))]
+            nxt = lo if lo >= 0 and (hi > b or t - lo <= hi - t) else hi
+            out[x, j] = nxt - y
+            y = nxt
+        out[a, j] = b - y
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _tighten_kernel(base: np.ndarray, ok: np.ndarray, low: np.ndarray, final: np.ndarray,
+                    w: int) -> np.ndarray:  # pragma: no cover - compiled
+    """:meth:`ReachableTable.tighten` on the stacked allowed matrices ``ok[x - 1, y0, y1]``.
+
+    The same programme as the vectorised code: band ``base[x] + (-w .. w)``, the first
+    minimum (lowest offset) kept at every step and at the end."""
+    n, m = base.shape
+    a = n - 1
+    b = ok.shape[1] - 1
+    k = 2 * w + 1
+    out = np.empty((n, m), dtype=np.int64)
+    cost = np.empty(k)
+    new = np.empty(k)
+    back = np.empty((n, k), dtype=np.int64)
+    for j in range(m):
+        for i in range(k):
+            cost[i] = np.inf
+        cost[w] = 0.0
+        for x in range(1, n):
+            for i in range(k):
+                y1 = base[x, j] + i - w
+                best = np.inf
+                arg = 0
+                if low[x] <= y1 <= b:
+                    for p in range(k):
+                        if cost[p] == np.inf:
+                            continue
+                        y0 = base[x - 1, j] + p - w
+                        if y0 <= y1 and ok[x - 1, y0, y1]:
+                            rise = float(y1 - y0)
+                            c = cost[p] + np.sqrt(1.0 + rise * rise)
+                            if c < best:
+                                best = c
+                                arg = p
+                new[i] = best
+                back[x, i] = arg
+            for i in range(k):
+                cost[i] = new[i]
+        best = np.inf
+        arg = 0
+        for i in range(k):
+            y = base[a, j] + i - w
+            if 0 <= y <= b and final[y] and cost[i] < np.inf:
+                c = cost[i] + (b - y)
+                if c < best:
+                    best = c
+                    arg = i
+        y = base[a, j] + arg - w
+        out[a, j] = b - y
+        for x in range(a, 0, -1):
+            arg = back[x, arg]
+            prev = base[x - 1, j] + arg - w
+            out[x - 1, j] = y - prev
+            y = prev
+    return out
 
 
 @lru_cache(maxsize=16)

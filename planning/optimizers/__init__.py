@@ -85,3 +85,9 @@ __all__ = [
     "spawn_generators",
     "unregister_optimizer",
 ]
+
+# The plug-ins that installed distributions declare (entry-point group "planning.optimizers")
+# load on first listing or on a missed name. Enabled here, where the registry is public, and
+# not in planning/__init__, whose names are imported on first use: once this package is
+# whole, a plug-in's ``import planning`` finds everything it needs.
+OPTIMIZERS.enable_entry_points()
