@@ -39,6 +39,7 @@ from _timing import median_time, report, sized
 import catalan
 from catalan.limits import human_bytes
 from catalan.statistics import distribution_method
+from catalan.statistics.recurrences import RECURRENCE_BYTES, RECURRENCES
 
 #: our statistic -> how SageMath's DyckWord computes it
 SAGE_DYCK = {
@@ -173,6 +174,17 @@ def prev_qt_bytes(n: int) -> int:
     return sum(int(0.3 * m * tri(m)) * term_bytes(m) for m in range(1, n + 1)) + 250 * tri(n)
 
 
+def _previous_distribution(n: int) -> dict[int, int]:
+    """``distribution("dyck_path", "area", n)`` with the previous program and its estimate."""
+    key = ("dyck_path", "area")
+    saved = RECURRENCES[key], RECURRENCE_BYTES[key]
+    RECURRENCES[key], RECURRENCE_BYTES[key] = prev_area, prev_area_bytes
+    try:
+        return catalan.distribution("dyck_path", "area", n)
+    finally:
+        RECURRENCES[key], RECURRENCE_BYTES[key] = saved
+
+
 def _cpu(func) -> float:
     start = time.process_time()
     func()
@@ -205,9 +217,9 @@ def goals(big: bool) -> None:
         label = f"{'distribution area' if kind == 'area' else 'qt_catalan'} n={n}"
         ours_f = ((lambda n=n: catalan.distribution("dyck_path", "area", n)) if kind == "area"
                   else (lambda n=n: catalan.qt_catalan(n)))
-        # the baseline returns what ours returns: the distribution's dict, or the sympy Poly
-        base_f = ((lambda n=n: {i: int(c) for i, c in enumerate(prev_area(n)) if c}) if kind == "area"
-                  else (lambda n=n: prev_qt(n)))
+        # the baseline goes the same way: distribution() with the previous area program in
+        # the recurrence table, or the previous qt_catalan (its counts through Poly.from_dict)
+        base_f = (lambda n=n: _previous_distribution(n)) if kind == "area" else (lambda n=n: prev_qt(n))
         base_need = prev_area_bytes(n) if kind == "area" else prev_qt_bytes(n)
         raised = 12 * 2**30 if (kind, n) == ("area", 500) else None
         old = catalan.set_memory_limit(raised) if raised else None

@@ -59,6 +59,17 @@ def test_joint_local_counts_equal_enumeration():
         assert got == dict(want)
 
 
+def test_qt_catalan_poly_built_densely_is_a_plain_sympy_poly():
+    import sympy
+    q, t = sympy.symbols("q t")
+    for n in range(13):
+        poly = catalan.qt_catalan(n)
+        want = sympy.Poly.from_dict(R.qt_catalan_counts(n), q, t, domain="ZZ")
+        assert poly == want and poly.as_expr() == want.as_expr()
+        assert poly.eval({q: 1, t: 1}) == catalan.catalan_number(n)
+        assert (poly * poly - want**2).is_zero and poly.gens == (q, t)
+
+
 @pytest.mark.parametrize("key", sorted(k for k in DIGESTS if not k.startswith("qt.")))
 def test_recurrences_equal_the_earlier_results(key):
     stat, n = key.rsplit(".", 1)
