@@ -303,3 +303,7 @@ def check_encoding(name: Any) -> Encoding:
     planning.errors.PathOptionError: unknown encoding 'spline'; choose one of knots, paper, reachable, reachable-knots, reachable-taut, segments
     """
     return ENCODINGS.lookup(name)
+
+# The plug-ins that installed distributions declare (entry-point group "planning.encodings") load on
+# first listing or on a missed name; enabled here, planning's own names being imported on first use.
+ENCODINGS.enable_entry_points()
