@@ -12,8 +12,10 @@ A :class:`Registry` is a read-only mapping ``name -> entry`` (in registration or
 
 :data:`catalan.FAMILIES` (group ``catalan.families``), :data:`catalan.BIJECTIONS`,
 :data:`catalan.AUTOMORPHISMS`, :data:`catalan.LATTICES`, each family's table of
-:data:`catalan.STATISTICS`, and :data:`planning.OPTIMIZERS` (group ``planning.optimizers``) are
-registries.
+:data:`catalan.STATISTICS`, and in :mod:`planning` :data:`planning.OPTIMIZERS` (group
+``planning.optimizers``), :data:`planning.COLLISIONS` (group ``planning.collisions``) and
+:data:`planning.ENCODINGS` (group ``planning.encodings``) are registries; :func:`named_adopter`
+is the ``adopt`` of each group (the entry point's name must be the object's own name).
 
 Examples
 --------

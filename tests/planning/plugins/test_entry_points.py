@@ -107,6 +107,11 @@ def test_the_command_line_lists_and_runs_an_installed_optimizer(tmp_path) -> Non
     assert "local" in done.stdout
     done = run("solve", "map01", "--legs", "1", "--method", "nope")
     assert done.returncode == 2 and "local" in done.stderr  # the choices name the plug-in
+    _install_models(tmp_path)
+    done = run("solve", "--help")
+    assert done.returncode == 0, done.stderr
+    assert "wide" in done.stdout.split("--collision", 1)[1][:200]
+    assert "alpha2" in done.stdout.split("--encoding", 1)[1][:300]
 
 
 MODELS_BODY = textwrap.dedent('''
@@ -118,17 +123,22 @@ MODELS_BODY = textwrap.dedent('''
     ''')
 
 
-def test_installed_collision_models_and_encodings_load_too(tmp_path, monkeypatch) -> None:
-    from planning.lattice.collision import COLLISIONS, unregister_collision
-    from planning.lattice.encodings import ENCODINGS, unregister_encoding
-
-    (tmp_path / f"{PLUGIN}_models.py").write_text(MODELS_BODY)
-    info = tmp_path / f"{PLUGIN}_models-1.0.dist-info"
+def _install_models(root: Path) -> None:
+    """A distribution with a collision model and an encoding (and a misnamed entry point)."""
+    (root / f"{PLUGIN}_models.py").write_text(MODELS_BODY)
+    info = root / f"{PLUGIN}_models-1.0.dist-info"
     info.mkdir()
     (info / "METADATA").write_text(f"Metadata-Version: 2.1\nName: {PLUGIN}_models\nVersion: 1.0\n")
     (info / "entry_points.txt").write_text(
         f"[planning.collisions]\nwide = {PLUGIN}_models:WIDE\n\n"
         f"[planning.encodings]\nalpha2 = {PLUGIN}_models:ALPHA2\nmisnamed = {PLUGIN}_models:ALPHA2\n")
+
+
+def test_installed_collision_models_and_encodings_load_too(tmp_path, monkeypatch) -> None:
+    from planning.lattice.collision import COLLISIONS, unregister_collision
+    from planning.lattice.encodings import ENCODINGS, unregister_encoding
+
+    _install_models(tmp_path)
     monkeypatch.syspath_prepend(str(tmp_path))
     assert isinstance(COLLISIONS, Registry) and isinstance(ENCODINGS, Registry)
     COLLISIONS.enable_entry_points()
