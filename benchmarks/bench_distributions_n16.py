@@ -10,8 +10,11 @@ kernels). Each row gives, in CPU seconds (``time.process_time``):
   the baseline is the object-at-a-time enumeration (the statistic's own function on every
   object of ``catalan.iterate``, which is what ``distribution`` did before), with the ratio.
 
-``python benchmarks/bench_distributions_n16.py [WORD ...]`` runs the rows whose family or
-statistic name contains one of the words.
+``python benchmarks/bench_distributions_n16.py [--every K] [WORD ...]`` runs the rows whose
+family or statistic name contains one of the words; ``--every K`` keeps every K-th of those rows
+(in registry order), a sample: each row takes about 8 s of CPU, the 85 rows well over half an
+hour on two shared cores, so ``make bench`` runs every 8th (``benchmarks/run_all.py``'s
+``SIZES``).
 """
 
 from __future__ import annotations
@@ -59,8 +62,15 @@ def rows(words: list[str]) -> list[tuple[str, str]]:
 
 def main(argv: list[str] | None = None) -> None:
     words = list(sys.argv[1:] if argv is None else argv)
+    every = 1
+    if "--every" in words:
+        at = words.index("--every")
+        every = int(words[at + 1])
+        del words[at:at + 2]
     big, small = sized(16, 6), sized(11, 5)
-    todo = rows(words)
+    todo = rows(words)[::every]
+    if every > 1:
+        print(f"(a sample: every {every}th of the rows)")
     if QUICK:
         todo = todo[:: max(1, len(todo) // 8)]
     print(f"{len(todo)} statistics enumerated as packed words; ours at n = {big} (goal "

@@ -27,8 +27,11 @@ from pathlib import Path
 #: sitting (``--full``: none). bench_movingai's defaults (all 1000 problems of the .scen file and
 #: 100 queries on each other map, three timed runs each) took over 30 minutes on the shared two
 #: cores; every 20th problem and 30 queries per map is the sample of docs/maps.rst's table.
+#: bench_distributions_n16's 85 statistics at n = 16 take about 8 s of CPU each (over 25
+#: minutes of wall time at a load of 12): every 8th statistic is run.
 SIZES: dict[str, list[str]] = {
     "bench_movingai": ["--scen-every", "20", "--queries", "30"],
+    "bench_distributions_n16": ["--every", "8"],  # 85 rows of about 8 s CPU each in full
 }
 
 
