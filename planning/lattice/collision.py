@@ -204,3 +204,7 @@ def check_collision(name: object) -> str:
     planning.errors.PathOptionError: unknown collision model 'fuzzy'; choose one of 'node', 'staircase', 'segment'
     """
     return check_choice("collision model", name, COLLISIONS)
+
+# The plug-ins that installed distributions declare (entry-point group "planning.collisions") load on
+# first listing or on a missed name; enabled here, planning's own names being imported on first use.
+COLLISIONS.enable_entry_points()
