@@ -111,8 +111,9 @@ def test_the_command_line_lists_and_runs_an_installed_optimizer(tmp_path) -> Non
     _install_models(tmp_path)
     done = run("solve", "--help")
     assert done.returncode == 0, done.stderr
-    assert "wide" in done.stdout.split("--collision", 1)[1][:200]
-    assert "alpha2" in done.stdout.split("--encoding", 1)[1][:300]
+    # each option's help lists the choices (the usage line names a metavar)
+    assert "wide" in done.stdout.split("--collision MODEL")[-1][:400]
+    assert "alpha2" in done.stdout.split("--encoding ENCODING")[-1][:400]
 
 
 MODELS_BODY = textwrap.dedent('''
