@@ -9,7 +9,7 @@ from collections.abc import Callable, Iterable, Mapping
 from collections.abc import Set as AbstractSet
 from typing import Any, TypeVar
 
-from catalan.errors import ArgumentTypeError, InvalidArgument, InvalidSeed, WrongFamily
+from catalan.errors import ArgumentTypeError, InvalidArgument, InvalidSeed, TooLarge, WrongFamily
 
 __all__ = [
     "MAX_TOKEN_DIGITS",
@@ -192,10 +192,24 @@ def check_size(value: object, name: str = "n") -> int:
     catalan.errors.ArgumentTypeError: k must be an integer, got 2.0 of type float
     """
     result = check_index_arg(value, name)
+    if result.bit_length() > _HUGE_BITS:  # no limit admits it; str() of it would fail
+        digits = round(result.bit_length() * 0.30103)
+        if result < 0:
+            msg = f"{name} must be a non-negative integer, got -<an integer of about {digits} digits>"
+            raise InvalidArgument(msg)
+        msg = (f"{name} = <an integer of about {digits} digits> is beyond every memory and work "
+               f"limit")
+        raise TooLarge(msg)
     if result < 0:
         msg = f"{name} must be a non-negative integer, got {result}"
         raise InvalidArgument(msg)
     return result
+
+
+#: Sizes of more bits than this (about 3,600 digits) are refused by :func:`check_size` with
+#: :class:`~catalan.TooLarge` at once: no limit admits them, and CPython refuses to write
+#: integers of over 4,300 digits as text.
+_HUGE_BITS = 12_000
 
 
 def check_index_arg(value: object, name: str) -> int:

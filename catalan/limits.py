@@ -46,7 +46,7 @@ operation                                     work estimate (units, an upper bou
                                               ``2n``-bit result)
 :func:`~catalan.ballot_number`,               :func:`~catalan.numbers.binomial_work`: ``4 b **
 :func:`~catalan.narayana_number`              1.7`` for a binomial of ``b`` bits
-``unrank``, ``rank``, ``iterate(start=...)``  :func:`rank_work`: ``2 n ** 2`` (O(n) operations
+``unrank``, ``rank``, ``iterate(start=...)``  :func:`rank_work`: ``2 n ** 2 + 10**6`` (O(n) operations
                                               on ``2n``-bit integers)
 :func:`~catalan.draw`, :func:`~catalan.to_svg`, :func:`display_work`: ``5 * 10**6`` units a
 :func:`~catalan.to_png`                       size unit (matplotlib's artists)
@@ -65,7 +65,7 @@ catalan.errors.TooLarge: an object of size 1,000,000,000 would need an estimated
 >>> unrank("dyck_path", 10**6, 0)
 Traceback (most recent call last):
 ...
-catalan.errors.TooMuchWork: unranking at size 1,000,000 would take an estimated 2,000,000,100,000 work units (about 33 min of CPU), over the work limit of 30,000,000,000 units (about 30.0 s); raise it with catalan.set_work_limit
+catalan.errors.TooMuchWork: unranking at size 1,000,000 would take an estimated 2,000,001,000,000 work units (about 33 min of CPU), over the work limit of 30,000,000,000 units (about 30.0 s); raise it with catalan.set_work_limit
 """
 
 from __future__ import annotations
@@ -216,7 +216,7 @@ def set_work_limit(units: int | None) -> int:
     >>> unrank("dyck_path", 1000, 0)
     Traceback (most recent call last):
     ...
-    catalan.errors.TooMuchWork: unranking at size 1,000 would take an estimated 2,100,000 work units (about 2.1 ms of CPU), over the work limit of 1,000,000 units (about 1.0 ms); raise it with catalan.set_work_limit
+    catalan.errors.TooMuchWork: unranking at size 1,000 would take an estimated 3,000,000 work units (about 3.0 ms of CPU), over the work limit of 1,000,000 units (about 1.0 ms); raise it with catalan.set_work_limit
     >>> _ = set_work_limit(old)
     """
     old = _work_limit[0]
@@ -262,16 +262,16 @@ def check_work(units: int, what: str, error: type[TooLarge] = TooMuchWork) -> No
 
 
 def rank_work(n: int) -> int:
-    """Work units of ranking or unranking one object of size ``n``: ``2 n**2 + 10**5``.
+    """Work units of ranking or unranking one object of size ``n``: ``2 n**2 + 10**6``.
 
     O(n) multiplications and exact divisions of a ``2n``-bit integer by small ones (see
     :mod:`catalan.orders.ranking`): measured 10.1 s of CPU at n = 10^5 and 0.92 s at
     3 * 10^4 (estimates 20 s and 1.8 s).
 
     >>> rank_work(1000)
-    2100000
+    3000000
     """
-    return 2 * n * n + 10**5
+    return 2 * n * n + 10**6
 
 
 #: Work units a size unit of a drawing costs: through matplotlib (:func:`~catalan.draw`,

@@ -71,7 +71,8 @@ def catalan_number_bytes(n: int) -> int:
     if n <= 2000:
         return 2 * n + 256
     m = 2 * n
-    primes = math.ceil(1.25506 * m / math.log(m))
+    # past 2^60 (refused anyway) pi(m) <= m keeps it an upper bound without float overflow
+    primes = math.ceil(1.25506 * m / math.log(m)) if m.bit_length() <= 60 else m
     return 3 * n + 160 * primes + 4096
 
 
@@ -193,6 +194,8 @@ def binomial_bits(m: int, k: int) -> int:
     """
     if k in (0, m):
         return 2
+    if m.bit_length() > 1000:  # past a float's range: binomial(m, k) < min(2^m, m^k, m^(m-k))
+        return min(m, min(k, m - k) * m.bit_length()) + 2
     p = k / m
     return int(m * -(p * math.log2(p) + (1 - p) * math.log2(1 - p))) + 2
 

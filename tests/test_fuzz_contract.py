@@ -140,11 +140,15 @@ def call(what: str, func: Callable[..., Any], *args: Any, **kwargs: Any) -> tupl
 
 
 @pytest.fixture(autouse=True, scope="module")
-def small_memory_limit():
-    """A 64 kB limit, so that every size drawn is refused up front or answered at once."""
-    old = catalan.set_memory_limit(64_000)
+def small_limits():
+    """A 256 kB memory limit and a work limit of about 5 s (a quarter of the time bound), so
+    that every size drawn is refused up front or answered at once, and a work estimate that is
+    not an upper bound runs past the time bound."""
+    old = catalan.set_memory_limit(256_000)
+    old_work = catalan.set_work_limit(5 * 10**9)
     yield
     catalan.set_memory_limit(old)
+    catalan.set_work_limit(old_work)
 
 
 def test_print_the_seed(capsys: pytest.CaptureFixture) -> None:
@@ -155,7 +159,7 @@ def test_print_the_seed(capsys: pytest.CaptureFixture) -> None:
 # -- values of every kind ----------------------------------------------------------------------
 scalars = (st.none() | st.booleans() | st.integers(-5, 40) | st.integers(-(2**70), 2**70)
            | st.floats() | st.text(max_size=6) | st.binary(max_size=3)
-           | st.sampled_from([np.int64(3), np.float64(0.5), np.bool_(True), 10**400, 10**9, -1,
+           | st.sampled_from([np.int64(3), np.float64(0.5), np.bool_(True), 10**400, 10**5000, 10**9, -1,
                               0, 1, 2, "dyck_path", "area", "tamari", "x:3", 1e308, math.nan]))
 junk = st.recursive(scalars, lambda inner: st.lists(inner, max_size=4)
                     | st.tuples(inner, inner) | st.dictionaries(st.text(max_size=2), inner,
@@ -166,7 +170,7 @@ objects = st.builds(lambda fam, n, k: catalan.unrank(fam, n, k % catalan.count(f
                     st.integers(0, 10**6))
 arguments = junk | objects | st.sampled_from(sorted(catalan.FAMILIES))
 #: Public functions whose whole purpose is to run long or change global state.
-SKIP = {"set_memory_limit", "register_family", "unregister_family", "register_bijection",
+SKIP = {"set_memory_limit", "set_work_limit", "register_family", "unregister_family", "register_bijection",
         "unregister_bijection", "register_automorphism", "unregister_automorphism",
         "register_lattice", "unregister_lattice", "register_optimizer", "unregister_optimizer",
         "draw", "draw_bijection_graph", "draw_map", "load_study", "benchmark_maps",
