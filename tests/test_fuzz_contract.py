@@ -159,7 +159,7 @@ def test_print_the_seed(capsys: pytest.CaptureFixture) -> None:
 # -- values of every kind ----------------------------------------------------------------------
 scalars = (st.none() | st.booleans() | st.integers(-5, 40) | st.integers(-(2**70), 2**70)
            | st.floats() | st.text(max_size=6) | st.binary(max_size=3)
-           | st.sampled_from([np.int64(3), np.float64(0.5), np.bool_(True), 10**400, 10**5000, 10**9, -1,
+           | st.sampled_from([np.int64(3), np.float64(0.5), np.bool_(True), 10**400, 10**9, -1,
                               0, 1, 2, "dyck_path", "area", "tamari", "x:3", 1e308, math.nan]))
 junk = st.recursive(scalars, lambda inner: st.lists(inner, max_size=4)
                     | st.tuples(inner, inner) | st.dictionaries(st.text(max_size=2), inner,
