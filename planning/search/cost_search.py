@@ -8,8 +8,9 @@ searches integer offsets of every inner point within ``radius`` cells. A candida
 cost when every vertex is a free cell and every segment is free under the ``segment`` model,
 else a penalty above every feasible score plus the number of bad segments. The start path is
 scored first and the best candidate is kept, so the result is never worse than the start. For
-``"clearance"`` the search starts instead from :func:`clearance_walk` (the cheapest 8-connected
-walk for that cost, pulled taut) when that is cheaper than the given path.
+``"clearance"`` the search runs twice, from the given path (half the budget) and from
+:func:`clearance_walk` (the cheapest 8-connected walk for that cost, pulled taut; the rest of
+the budget), and the cheaper result is returned.
 
 Two searches share that objective: ``method="descent"``, a first-improvement descent that moves
 a run of one to three consecutive points by one cell (the 8 moves of every run in turn, until
@@ -260,20 +261,26 @@ def improve_path(grid: GridMap, points: Any, cost: str | Callable, *, method: st
     from planning.optimizers import minimize
 
     start = np.asarray(points, dtype=np.int64).reshape(-1, 2)
+    starts = [start]
     if isinstance(cost, str) and cost == "clearance" and len(start) >= 2:
-        weight = neighbourhood.get("weight", 1.0)
-        other = clearance_walk(grid, tuple(start[0]), tuple(start[-1]), weight=weight)
-        if other is not None and (path_cost(grid, other, cost, weight=weight)
-                                  < path_cost(grid, start, cost, weight=weight)):
-            start = other
-    objective = CostObjective(grid, start, cost, **neighbourhood)
-    objective.score_points(start)
-    if objective.dimension and budget > 1:
-        objective.score_points(objective.base)
-        if method == "descent":
-            _local_search(objective, budget)
-        else:
-            minimize(objective, objective.bounds, method=method, budget=budget - 2, rng=rng,
-                     vectorized=True)
-    best = objective.best_points
-    return best, float(objective.best_value), objective.n_evaluations
+        other = clearance_walk(grid, tuple(start[0]), tuple(start[-1]),
+                               weight=neighbourhood.get("weight", 1.0))
+        if other is not None and not np.array_equal(other, start):
+            starts.append(other)
+    found: list[tuple[float, np.ndarray]] = []
+    used = 0
+    for k, first in enumerate(starts):
+        left = budget - used if k == len(starts) - 1 else max(1, (budget - used) // 2)
+        objective = CostObjective(grid, first, cost, **neighbourhood)
+        objective.score_points(first)
+        if objective.dimension and left > 1:
+            objective.score_points(objective.base)
+            if method == "descent":
+                _local_search(objective, left)
+            else:
+                minimize(objective, objective.bounds, method=method, budget=left - 2, rng=rng,
+                         vectorized=True)
+        used += objective.n_evaluations
+        found.append((float(objective.best_value), objective.best_points))
+    value, best = min(found, key=lambda item: item[0])
+    return best, value, used
