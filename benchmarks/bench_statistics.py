@@ -210,7 +210,6 @@ def goals(big: bool) -> None:
     are not run; ``--big`` runs them, raising the memory limit to 12 GiB for area n = 500.
     """
     print("CPU seconds (process_time), medians; ours alternated with the previous implementation")
-    limit = catalan.get_memory_limit()
     for kind, n, repeat, with_baseline in GOAL_CASES:
         if not big and ((kind == "area" and n >= 300) or (kind == "qt" and n >= 40)):
             continue
@@ -224,6 +223,7 @@ def goals(big: bool) -> None:
         raised = 12 * 2**30 if (kind, n) == ("area", 500) else None
         old = catalan.set_memory_limit(raised) if raised else None
         ours_t, base_t, note = [], [], ""
+        in_force = catalan.get_memory_limit()
         try:
             for _ in range(repeat):
                 ours_t.append(_cpu(ours_f))
@@ -244,9 +244,9 @@ def goals(big: bool) -> None:
             base_s = statistics.median(base_t)
             print(f"{label:<30} ours {ours_s:>9.4f} s   previous {base_s:>9.4f} s   "
                   f"ratio {base_s / ours_s:,.1f}x{verdict}{note}")
-        elif with_baseline and base_need > catalan.get_memory_limit():
+        elif with_baseline and base_need > in_force:
             print(f"{label:<30} ours {ours_s:>9.4f} s   previous refused (estimate "
-                  f"{human_bytes(base_need)} over {human_bytes(limit)}){verdict}{note}")
+                  f"{human_bytes(base_need)} over {human_bytes(in_force)}){verdict}{note}")
         else:
             print(f"{label:<30} ours {ours_s:>9.4f} s   previous not run (minutes){verdict}{note}")
 
