@@ -8,7 +8,8 @@ empty although the empty permutation avoids every pattern), Dyck words (``DyckWo
 (``DyckWord.to_area_sequence``), binary trees (``BinaryTrees``), ordered trees and forests
 (``OrderedTrees(n + 1)``; a forest is the list of the root's subtrees), Segner bracketings (the
 binary trees, a letter per leaf), noncrossing and nonnesting set partitions (``SetPartitions``
-filtered by ``is_noncrossing`` / ``is_nonnesting``) and, for 1 <= n <= 8, parallelogram
+filtered by ``is_noncrossing`` / ``is_nonnesting``), noncrossing and nonnesting matchings
+(``PerfectMatchings(2n)`` filtered likewise, n <= 6) and, for 1 <= n <= 8, parallelogram
 polyominoes (``ParallelogramPolyominoes(n + 1)``: Sage's size is the semiperimeter; compared as
 sets of cells, which needs passagemath-modules). Where Sage names a bijection we also have, the two are compared
 object by object and the number of agreements is printed (they may use other conventions: that
@@ -59,6 +60,11 @@ def _sage() -> dict | None:
     try:
         from sage.combinat.set_partition import SetPartitions
         found["SetPartitions"] = SetPartitions
+    except Exception:
+        pass
+    try:
+        from sage.combinat.perfect_matching import PerfectMatchings
+        found["PerfectMatchings"] = PerfectMatchings
     except Exception:
         pass
     try:  # needs sage.matrix: passagemath-modules (in the bench extra)
@@ -152,6 +158,14 @@ def check_sets(sage: dict, max_n: int) -> list[str]:
                 theirs = {_blocks(p) for p in parts if getattr(p, test)()} if n else {frozenset()}
                 if theirs != _ours(family, n, lambda x: _blocks(x.blocks)):
                     failures.append(f"{family} n={n}")
+        if "PerfectMatchings" in sage and n <= MATCHING_MAX_N:
+            matchings = list(sage["PerfectMatchings"](2 * n)) if n else []
+            for family, test in (("noncrossing_matching", "is_noncrossing"),
+                                 ("nonnesting_matching", "is_nonnesting")):
+                theirs = ({tuple(sorted(tuple(sorted(int(v) for v in a)) for a in m))
+                           for m in matchings if getattr(m, test)()} if n else {()})
+                if theirs != _ours(family, n, lambda x: x.arcs):
+                    failures.append(f"{family} n={n}")
         if "ParallelogramPolyominoes" in sage and 1 <= n <= POLYOMINO_MAX_N:
             # Sage's size is the semiperimeter, ours the semiperimeter less one
             theirs = {_sage_cells(p) for p in sage["ParallelogramPolyominoes"](n + 1)}
@@ -162,6 +176,8 @@ def check_sets(sage: dict, max_n: int) -> list[str]:
 
 #: Sage's polyominoes are slow to list: compare them up to this size.
 POLYOMINO_MAX_N = 8
+#: Sage lists all (2n - 1)!! perfect matchings to filter them: up to this size.
+MATCHING_MAX_N = 6
 
 
 def compared(sage: dict) -> list[str]:
@@ -170,6 +186,8 @@ def compared(sage: dict) -> list[str]:
              "ordered_tree", "ordered_forest"]
     if "SetPartitions" in sage:
         names += ["noncrossing_partition", "nonnesting_partition"]
+    if "PerfectMatchings" in sage:
+        names += [f"noncrossing_matching and nonnesting_matching (n <= {MATCHING_MAX_N})"]
     if "ParallelogramPolyominoes" in sage:
         names.append(f"parallelogram_polyomino (1 <= n <= {POLYOMINO_MAX_N})")
     return names
