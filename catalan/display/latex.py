@@ -31,6 +31,7 @@ from catalan.display.layout import (
 )
 from catalan.errors import ArgumentTypeError, InvalidArgument
 from catalan.families._base import set_renderer
+from catalan.limits import check_display
 
 __all__ = ["register_latex", "to_latex"]
 
@@ -68,6 +69,9 @@ def to_latex(obj: fam.CatalanObject, *, document: bool = False, labels: str = "a
     ------
     TypeError
         If ``obj`` is not a family object.
+    catalan.TooMuchWork
+        If the picture's work (:func:`catalan.limits.display_work`) is over the work limit:
+        above size 600,000 or so by default (:func:`catalan.set_work_limit`).
     catalan.InvalidArgument
         If ``labels`` is not one of the choices, or is given for a family object.
 
@@ -91,6 +95,7 @@ def to_latex(obj: fam.CatalanObject, *, document: bool = False, labels: str = "a
                f"{type(obj).__name__}: {shown}")
         raise ArgumentTypeError(msg)
     else:
+        check_display(obj.size, "the TikZ picture", "tikz")  # catalan.set_work_limit
         lines = _picture(obj)
         scale = _fit_scale(lines)
     body = "\n".join([f"\\begin{{tikzpicture}}[scale={_num(scale)}]",
