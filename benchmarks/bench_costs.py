@@ -8,7 +8,7 @@ whose route has a strictly lower cost than the backbone's shortest path, the med
 route / backbone, and the median CPU time per query (``time.process_time``; a shared machine).
 Every returned path is re-checked for collisions.
 
-``--optimum`` adds, on the maps of at most 2500 free cells, the exact cell-centre optimum of
+``--optimum`` adds, on the maps of at most 1200 free cells, the exact cell-centre optimum of
 the clearance cost (Dijkstra on the visibility graph of all free cells, every edge weighed by
 its clearance cost: the cost adds up over segments, so this is exact over all polylines through
 cell centres whose segments are free): the share of queries where any route at all is cheaper
@@ -122,7 +122,7 @@ def optimum_share(queries: int, budget: int) -> None:
     for path, seed in zip(paths, np.random.SeedSequence([SEED, 1]).spawn(len(paths)),
                           strict=True):
         grid = GridMap.from_movingai(path)
-        if np.count_nonzero(~grid.blocked) > 2500:
+        if np.count_nonzero(~grid.blocked) > 1200:
             continue
         index, graph = _clearance_graph(grid)
         rng = np.random.default_rng(seed)
@@ -142,7 +142,7 @@ def optimum_share(queries: int, budget: int) -> None:
             if done == queries:
                 break
         print(f"done {grid.name}", file=sys.stderr)
-    print(f"{total} queries on the maps of at most 2500 free cells, budget {budget}: any route "
+    print(f"{total} queries on the maps of at most 1200 free cells, budget {budget}: any route "
           f"cheaper than the backbone's on {improvable} ({100 * improvable / total:.1f}%), the "
           f"descent's cheaper on {better} ({100 * better / total:.1f}%), the descent at the "
           f"exact optimum on {reached} ({100 * reached / total:.1f}%)")
