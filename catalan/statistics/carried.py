@@ -129,6 +129,7 @@ bijection                     source statistic                               tar
 ``same_ends_partition``       noncrossing_partition.blocks                   nonnesting_partition.blocks                    equal      n >= 0
 ``same_ends_partition``       noncrossing_partition.singletons               nonnesting_partition.singletons                equal      n >= 0
 ``column_heights``            parallelogram_polyomino.width                  dyck_path.peaks                                equal      n >= 0
+``column_heights``            parallelogram_polyomino.height                 dyck_path.peaks                                n + 1 - x  n >= 1
 ``column_heights``            parallelogram_polyomino.area                   dyck_path.peak_heights                         equal      n >= 0
 ``column_heights``            parallelogram_polyomino.first_column           dyck_path.initial_rises                        equal      n >= 0
 ``column_heights``            parallelogram_polyomino.last_column            dyck_path.final_falls                          equal      n >= 0
