@@ -93,6 +93,8 @@ sphinx_gallery_conf = {
 # The pages list the families and the bijections with directives that read catalan's registries
 # when the site is built, so a registered addition appears without editing a page.
 
+import re  # noqa: E402
+
 from docutils import nodes  # noqa: E402
 from docutils.parsers.rst import Directive  # noqa: E402
 from docutils.statemachine import StringList  # noqa: E402
@@ -122,6 +124,7 @@ class _RegistryTable(Directive):
         for row in [self.header, *self.rows()]:
             lines.append(f"   * - {row[0]}")
             lines.extend(f"     - {cell}" for cell in row[1:])
+        lines = [part for line in lines for part in line.split("\n")]  # a cell may hold paragraphs
         container = nodes.container()
         self.state.nested_parse(StringList(lines, source="registry"), self.content_offset,
                                 container)
@@ -135,14 +138,28 @@ def _class(cls: type) -> str:
     return f"``{cls.__name__}``"
 
 
-class FamilyTable(_RegistryTable):
-    """``.. family-table::``: every registered family (:data:`catalan.FAMILIES`), in order."""
+def _first_sentence(doc: str | None) -> str:
+    """The first sentence of a docstring's first paragraph (its lines joined), or the paragraph
+    when no full stop ends a sentence there or the cut would split a ``literal``."""
+    paragraph = " ".join((doc or "").strip().split("\n\n")[0].split())
+    match = re.match(r"(.+?\.)(?=\s|$)", paragraph)
+    if match is None or match.group(1).count("``") % 2:
+        return paragraph
+    return match.group(1)
 
-    header = ("name", "class", "what it is", "text form (size 3, rank 3)")
+
+class FamilyTable(_RegistryTable):
+    """``.. family-table::``: every registered family (:data:`catalan.FAMILIES`), in order.
+
+    Three columns, so that the table fits the page: the registry name above the class (two
+    lines of one cell), the first sentence of the class's docstring, an object's text form.
+    """
+
+    header = ("name / class", "what it is", "text form (n = 3, rank 3)")
+    widths = "28 56 16"
 
     def rows(self) -> list[tuple[str, ...]]:
-        return [(f"``{name}``", _class(cls),
-                 (cls.__doc__ or "").strip().splitlines()[0],
+        return [(f"``{name}``\n\n       {_class(cls)}", _first_sentence(cls.__doc__),
                  f"``{catalan.unrank(name, 3, 3)}``")
                 for name, cls in catalan.FAMILIES.items()]
 

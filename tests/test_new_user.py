@@ -27,6 +27,12 @@ matplotlib.use("Agg")
 ROOT = Path(__file__).resolve().parent.parent
 
 
+def _doc_pages() -> list[Path]:
+    """The docs' own pages (not what a build generates into docs/generated, auto_examples)."""
+    return [p for p in (ROOT / "docs").rglob("*.rst")
+            if not {"generated", "auto_examples", "_build"} & set(p.relative_to(ROOT).parts)]
+
+
 def test_all_binary_trees_of_size_4_as_dyck_paths_and_triangulations():
     trees = catalan.BinaryTrees(4)
     paths = [t.to_dyck_path() for t in trees]
@@ -116,7 +122,7 @@ def test_the_gallery_page_shows_a_thumbnail_of_every_example():
 
 
 def test_examples_that_need_an_extra_name_it():
-    for page in (ROOT / "docs").rglob("*.rst"):
+    for page in _doc_pages():
         text = page.read_text()
         if "catalan.strategies" in text or "from hypothesis" in text:
             assert "[test]" in text, f"{page.name} uses hypothesis without naming the test extra"
@@ -127,7 +133,7 @@ def _suggested_outputs() -> set[str]:
     placeholder such as ``study-ENC`` stands for any value; paths inside the project, such as
     ``docs/_static/...``, are the project's own files)."""
     names = set()
-    for page in [ROOT / "README.md", *(ROOT / "docs").rglob("*.rst")]:
+    for page in [ROOT / "README.md", *_doc_pages()]:
         for name in re.findall(r"(?:-o|--output) ([\w.-]+)(?![\w/])", page.read_text()):
             if name not in ("DIR", "FILE", "PNG", "X"):
                 names.add(re.sub(r"[A-Z]{2,}", "paper", name))
@@ -143,3 +149,23 @@ def test_the_folders_the_docs_suggest_are_ignored_by_git():
     out = subprocess.run(["git", "-C", str(ROOT), "check-ignore", *paths],
                          capture_output=True, text=True, check=False)
     assert sorted(out.stdout.split()) == paths
+
+
+def test_the_family_table_fits_the_page():
+    """The table that was clipped: now three columns (name above class in one cell), whose
+    widest unbreakable pieces (a literal, a class name, a word) sum to at most 70 characters,
+    about what the theme's article column holds in code type at 1024 px."""
+    import sys
+
+    sys.path.insert(0, str(ROOT / "docs"))
+    try:
+        import conf
+    finally:
+        sys.path.pop(0)
+    table = conf.FamilyTable
+    assert len(table.header) == 3
+    longest_name = max(max(len(name), len(cls.__name__)) for name, cls in catalan.FAMILIES.items())
+    longest_word = max(len(w) for cls in catalan.FAMILIES.values()
+                       for w in re.split(r"[\s]", conf._first_sentence(cls.__doc__)))
+    longest_text = max(len(str(catalan.unrank(name, 3, 3))) for name in catalan.FAMILIES)
+    assert longest_name + longest_word + longest_text <= 70

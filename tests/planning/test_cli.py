@@ -154,7 +154,8 @@ def test_solve_without_a_path_exits_1_and_draws(tmp_path, capsys):
     assert main(["solve", str(tmp_path / "m.map"), "--start", "0,0", "--goal", "4,1",
                  "-o", str(png)]) == 1
     out = capsys.readouterr().out
-    assert "no collision-free path found: the goal (4, 1) is not reachable"  # "no path" once in out
+    assert "no collision-free path found: the goal (4, 1) is not reachable from the start" in out
+    assert out.count("no path") + out.count("no collision-free path") == 1  # said once
     assert "from (0, 0) to (4, 1)" in out
     assert png.stat().st_size > 1000
 
