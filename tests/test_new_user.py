@@ -106,9 +106,9 @@ def test_a_plan_on_a_moving_ai_map_drawn_inline(tmp_path):
 def test_math_renders_offline():
     conf = (ROOT / "docs" / "conf.py").read_text()
     assert '"sphinx-mathjax-offline"' in conf and "cdn" not in conf.lower()
-    import importlib
 
-    extension = importlib.import_module("sphinx-mathjax-offline")  # Sphinx loads it by this name
+    # Sphinx loads it by this name; the docs extra installs it (`make docs` runs this test)
+    extension = pytest.importorskip("sphinx-mathjax-offline", reason="needs the docs extra")
     bundled = list(Path(extension.__file__).parent.rglob("tex-chtml.js"))
     assert bundled, "sphinx-mathjax-offline ships no MathJax"
 
@@ -157,6 +157,7 @@ def test_the_family_table_fits_the_page():
     about what the theme's article column holds in code type at 1024 px."""
     import sys
 
+    pytest.importorskip("docutils", reason="docs/conf.py needs the docs extra (`make docs` runs this test)")
     sys.path.insert(0, str(ROOT / "docs"))
     try:
         import conf

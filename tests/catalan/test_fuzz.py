@@ -42,8 +42,9 @@ sizes = (st.integers(-3, 12) | st.integers(-(2**80), 2**80) | st.sampled_from([1
 
 @pytest.fixture(autouse=True, scope="module")
 def small_memory_limit():
-    """A 10 kB limit, so that every size the fuzzer draws is refused or quick to build."""
-    old = catalan.set_memory_limit(10_000)
+    """A 256 kB limit, so that every size the fuzzer draws is refused or quick to build (an
+    object's estimate includes 128 KiB of cached tables, so a smaller limit refuses size 0)."""
+    old = catalan.set_memory_limit(256_000)
     yield
     catalan.set_memory_limit(old)
 
