@@ -78,17 +78,29 @@ class Stalled(AssertionError):
 
 
 @contextmanager
-def time_bound(what: str):
+def time_bound(what: str, limit: float | None = None):
+    """Raise :class:`Stalled` in the block once it runs past ``limit`` (default TIME_LIMIT) s.
+
+    The alarm repeats every 0.5 s after the first, and the block fails on exit if it fired:
+    code under test that catches every ``Exception`` (``verify`` reports any failure of a map as
+    a counterexample) cannot swallow the interruption and run on unbounded.
+    """
+    limit = TIME_LIMIT if limit is None else limit
+    msg = f"{what} ran past {limit} s (FUZZ_SEED={SEED} replays it)"
+    fired = []
+
     def alarm(*_: Any) -> None:
-        msg = f"{what} ran past {TIME_LIMIT} s (FUZZ_SEED={SEED} replays it)"
+        fired.append(True)
         raise Stalled(msg)
     old = signal.signal(signal.SIGALRM, alarm)
-    signal.setitimer(signal.ITIMER_REAL, TIME_LIMIT)
+    signal.setitimer(signal.ITIMER_REAL, limit, 0.5)
     try:
         yield
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, old)
+    if fired:
+        raise Stalled(f"{msg}; the interruption was caught inside")
 
 
 def ours(error: BaseException) -> bool:
@@ -149,6 +161,19 @@ def small_limits():
     yield
     catalan.set_memory_limit(old)
     catalan.set_work_limit(old_work)
+
+
+def test_a_stall_is_not_swallowed_by_the_code_under_test() -> None:
+    def swallowing() -> int:  # a loop that reports every failure and goes on
+        caught = 0
+        while caught < 5:
+            try:
+                sum(range(10**7))
+            except Exception:
+                caught += 1
+        return caught
+    with pytest.raises(Stalled, match="caught inside"), time_bound("swallowing", 0.2):
+        swallowing()
 
 
 def test_print_the_seed(capsys: pytest.CaptureFixture) -> None:

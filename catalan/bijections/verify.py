@@ -23,9 +23,19 @@ from catalan.bijections._graph import BIJECTIONS, Bijection, UnknownBijection
 from catalan.bijections.automorphism_registry import AUTOMORPHISMS, Automorphism
 from catalan.errors import CatalanError
 from catalan.families import family_class
+from catalan.limits import check_object_size, check_work, get_work_limit
+from catalan.numbers import catalan_number
 from catalan.progress import tracked
 
-__all__ = ["BijectionCheck", "Counterexample", "VerificationError", "VerificationReport", "verify"]
+__all__ = ["BijectionCheck", "Counterexample", "VerificationError", "VerificationReport", "verify",
+           "verify_work"]
+
+#: Work units one check spends on one object of size n, per size unit (n + 1): the map, the
+#: validating text round trip, the hash and the inverse. Calibrated with
+#: ``benchmarks/bench_work_limits.py`` at n = 9 on a shared machine: the 46 registered checks
+#: together take 6.5 us an object and size unit on average (this is 1.2x that); the slowest
+#: single check (``kreweras_complement``) takes up to 16.6 us.
+VERIFY_UNIT_WORK = 8_000
 
 
 class VerificationError(CatalanError, AssertionError):
@@ -186,6 +196,25 @@ def _resolve(name: str) -> Bijection | Automorphism:
     return found
 
 
+def verify_work(max_n: int, checks: int = 1) -> int:
+    r"""The work estimate of :func:`verify` for ``checks`` bijections or maps up to ``max_n``.
+
+    ``VERIFY_UNIT_WORK * checks * sum_{n <= max_n} (n + 1) C_n`` work units. Past n = 60
+    (about ``10**36`` units already) the sum stops once it is over the work limit, so a huge
+    ``max_n`` costs no time to estimate.
+
+    >>> verify_work(4)  # 1 + 2 + 2*3 + 5*4 + 14*5 = 99 object size units
+    792000
+    """
+    total, count, limit = 0, 1, get_work_limit()
+    for n in range(max_n + 1):
+        total += (n + 1) * count
+        if n >= 60 and VERIFY_UNIT_WORK * checks * total > limit:
+            break
+        count = count * 2 * (2 * n + 1) // (n + 2)  # C_{n+1}
+    return VERIFY_UNIT_WORK * checks * total
+
+
 def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | None = None, *,
            raise_on_failure: bool = False, progress: bool | None = False) -> VerificationReport:
     """Check bijections and maps of a family onto itself exhaustively for all sizes ``0..max_n``.
@@ -223,7 +252,11 @@ def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | No
     -----
     Cost: sum over n <= max_n of C_n objects per bijection, each mapped, validated through its
     text form, hashed and mapped back (and, for a map of order k, mapped k - 1 more times), so
-    O(C_{max_n} max_n) per bijection or map.
+    O(C_{max_n} max_n) per bijection or map; the images of one size are held in a hash set
+    (``2 C_{max_n}`` objects). Both are checked before any work starts: the work against
+    :func:`catalan.get_work_limit` (:func:`verify_work`) and the set against
+    :func:`catalan.get_memory_limit`; ``verify(9)`` of all 46 checks is admitted (about
+    16 s), ``verify(10)`` is refused.
 
     Examples
     --------
@@ -244,6 +277,10 @@ def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | No
     chosen = [*BIJECTIONS.values(), *AUTOMORPHISMS.values()] if bijections is None else [
         b if isinstance(b, (Bijection, Automorphism)) else _resolve(b) for b in bijections
     ]
+    check_work(verify_work(max_n, len(chosen)),
+               f"verifying {len(chosen)} bijection(s) and map(s) for n <= {max_n:,}")
+    if chosen:
+        check_object_size(max_n, count=2 * catalan_number(max_n))
     checks = []
     for b in tracked(chosen, len(chosen), "verify", "bijections", enabled=progress):
         result = _check(b, max_n)

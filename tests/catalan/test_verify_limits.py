@@ -1,0 +1,81 @@
+"""``verify`` is bounded before it starts (issue 23): the slow fuzz profile's "memory leak".
+
+The fuzz replay ``FUZZ_PROFILE=slow FUZZ_SEED=78181514`` grew about 11 MB/s to 4.4 GB inside
+``CatalanObject.__hash__``: ``catalan.verify(max_n)`` of a large ``max_n`` enumerated every
+object up to ``max_n`` with no limit, holding each size's images in a hash set, and reported the
+fuzz's time-bound interruption as a counterexample of one map and went on to the next.
+"""
+
+from __future__ import annotations
+
+import signal
+import time
+import tracemalloc
+from contextlib import contextmanager
+
+import pytest
+
+import catalan
+from catalan.bijections.verify import verify_work
+from catalan.limits import TABLE_BYTES, object_bytes
+
+
+class _Timeout(BaseException):  # not an Exception: verify's catch-all cannot report it away
+    pass
+
+
+@contextmanager
+def _at_most(seconds: float):
+    def alarm(*_: object) -> None:
+        raise _Timeout
+    old = signal.signal(signal.SIGALRM, alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
+@pytest.mark.parametrize("max_n", [10, 14, 40, 10**9])
+def test_a_verification_that_cannot_finish_soon_is_refused_at_once(max_n: int) -> None:
+    # the old code ran verify(14) for hours, its memory growing: here the alarm fails the test
+    start = time.process_time()
+    with _at_most(10), pytest.raises(catalan.TooMuchWork,
+                                      match=r"verifying 46 .*catalan\.set_work_limit"):
+        catalan.verify(max_n)
+    assert time.process_time() - start < 1.0
+
+
+def test_under_a_raised_work_limit_the_images_set_is_held_to_the_memory_limit() -> None:
+    old = catalan.set_work_limit(10**18)
+    try:
+        with _at_most(10), pytest.raises(catalan.TooLarge, match="set_memory_limit"):
+            catalan.verify(14, ["rotation"])
+    finally:
+        catalan.set_work_limit(old)
+
+
+def test_the_work_estimate_admits_the_documented_verify_9_and_is_additive() -> None:
+    assert verify_work(9, 46) <= catalan.get_work_limit()
+    assert verify_work(9, 2) == 2 * verify_work(9, 1)
+    assert verify_work(0) > 0
+    old = catalan.set_work_limit(verify_work(6, 1))
+    try:
+        catalan.verify(6, ["rotation"])  # exactly at its estimate: admitted
+        with pytest.raises(catalan.TooMuchWork, match="verifying 2 "):
+            catalan.verify(6, ["rotation", "rotation"])
+    finally:
+        catalan.set_work_limit(old)
+
+
+@pytest.mark.parametrize("name", ["rotation", "kreweras_complement", "dyck_reverse"])
+def test_the_peak_memory_of_a_verification_stays_under_its_estimate(name: str) -> None:
+    n = 7
+    tracemalloc.start()
+    try:
+        catalan.verify(n, [name])
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak <= 2 * catalan.catalan_number(n) * object_bytes(n) + TABLE_BYTES
