@@ -100,7 +100,8 @@ def time_bound(what: str, limit: float | None = None):
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, old)
     if fired:
-        raise Stalled(f"{msg}; the interruption was caught inside")
+        caught = f"{msg}; the interruption was caught inside"
+        raise Stalled(caught)
 
 
 def ours(error: BaseException) -> bool:

@@ -211,9 +211,18 @@ class Frame:
         """
         key = ("bytes", collision_model(collision))  # the model itself: a name may be reused
         if key not in self._cache:
-            table = self._table(collision)
+            table = self.transition_table(collision)
             self._cache[key] = None if table is None else table.tobytes()
         return self._cache[key]
+
+    def transition_table(self, collision: str) -> np.ndarray | None:
+        """The cached ``ok[x - 1, y0, y1]`` of :meth:`transition_matrix` for every column, or None.
+
+        ``None`` when the table would have more than 2**25 entries: then a caller checks its
+        segments one by one with :meth:`transition_free` (O(1) each) rather than building a
+        column's O(b**2) matrix per look-up.
+        """
+        return self._table(collision)
 
     def _table(self, collision: str) -> np.ndarray | None:
         key = ("table", collision_model(collision))

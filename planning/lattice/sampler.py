@@ -420,8 +420,7 @@ def _plain_block(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str
     targets = frame.targets().tolist()
     seglen = np.sqrt(1.0 + np.arange(b + 1, dtype=np.float64) ** 2).tolist()
     flat = frame.transition_bytes(collision)  # the whole table as bytes, if it is cached
-    ok_rows = None if flat is not None else [
-        frame.transition_matrix(x, collision) for x in range(1, a + 1)]
+    columns = np.arange(1, a + 1)
     side2 = (b + 1) * (b + 1)
     final = frame.final_free(np.arange(b + 1), collision).tolist()
     climbs = np.empty((n, m))
@@ -436,14 +435,20 @@ def _plain_block(frame: Frame, alphas: np.ndarray, r: np.ndarray, collision: str
         if frame.path_class == "monotone" and n > 1:
             k = min(math.floor(rj[n] * n), n - 1)
             word = word[k:] + word[:k]
+        free = None
+        if flat is None:  # no cached table: the path's a segments checked in one O(a) step
+            rises = np.asarray(word[:a], dtype=np.int64)
+            heights = np.cumsum(rises)
+            below = heights - rises
+            free = frame.transition_free(columns, below, heights, collision).tolist()
         yy, total, bad, dead = 0, 0.0, 0, False
         for x in range(1, a + 2):
             t = word[x - 1]
             if x <= a:
-                if flat is not None:
+                if free is None:
                     ok = flat[(x - 1) * side2 + yy * (b + 1) + yy + t] != 0
                 else:
-                    ok = bool(ok_rows[x - 1][yy, yy + t])
+                    ok = free[x - 1]
                 seg = seglen[t]
             else:
                 ok = final[yy]
@@ -487,6 +492,7 @@ class _Checker:
         self.count = np.zeros(m, dtype=np.int64)
         self.length = np.zeros(m)
         self.columns_done = 0
+        self.table = frame.transition_table(collision)  # None: segments checked one by one
 
     def column(self, x: int, row: np.ndarray) -> bool:
         """Check segment ``x`` (``a + 1``: the final climb) given the climbs ``row``.
@@ -496,11 +502,15 @@ class _Checker:
         frame, b = self.frame, self.frame.b
         np.copyto(self.rise, row, casting="unsafe")
         if x <= frame.a:
-            table = frame.transition_matrix(x, self.collision).ravel()
-            np.multiply(self.y, b + 1, out=self.idx)
-            np.add(self.y, self.rise, out=self.y)
-            np.add(self.idx, self.y, out=self.idx)
-            np.take(table, self.idx, out=self.ok)
+            if self.table is None:  # O(m), not the column's O(b**2) matrix
+                below = self.y.copy()
+                np.add(self.y, self.rise, out=self.y)
+                np.copyto(self.ok, frame.transition_free(x, below, self.y, self.collision))
+            else:
+                np.multiply(self.y, b + 1, out=self.idx)
+                np.add(self.y, self.rise, out=self.y)
+                np.add(self.idx, self.y, out=self.idx)
+                np.take(self.table[x - 1].ravel(), self.idx, out=self.ok)
             np.take(self.seglen, self.rise, out=self.seg)
         else:  # the final climb in column a, from (a, Y_a) to the goal (a, b)
             np.copyto(self.ok, frame.final_free(self.y, self.collision))
