@@ -216,3 +216,35 @@ def test_small_batches_plain_loop_equals_vectorised(monkeypatch, family, stop):
                 assert np.array_equal(vec.lengths, plain.lengths)
                 if not stop:
                     assert np.array_equal(vec.collisions, plain.collisions)
+
+
+@pytest.mark.parametrize("family", ["diagonal", "monotone"])
+@pytest.mark.parametrize("stop", [True, False])
+@pytest.mark.parametrize("small", [0, 100])
+def test_an_uncached_transition_table_checks_segments_one_by_one(monkeypatch, family, stop, small):
+    """Frames too large for the cached table (more than 2**25 entries, from N = 323) check each
+    segment in O(1): they used to build every column's O(N**2) matrix, per block of paths in the
+    plain loop and per column in the vectorised one, so ``plan(legs=1)`` on 512 x 512 took 8.6 s
+    for 20 paths and on 4096 x 4096 ran for more than 10 minutes (issue 23)."""
+    import planning.lattice.frame as frame_module
+    import planning.lattice.sampler as paths_module
+
+    rng = np.random.default_rng(23)
+    monkeypatch.setattr(paths_module, "_SMALL_BATCH", small)
+    for trial in range(8):
+        width, height = (int(v) for v in rng.integers(1, 14, 2))
+        grid = random_grid(width, height, 0.12, trial)
+        for side in ("above", "below"):
+            for collision in MODELS:
+                alphas = rng.random(6) * 3
+                kw = dict(size=6, rng=trial, side=side, collision=collision, path_class=family,
+                          stop_at_collision=stop)
+                cached = sample_paths(grid, alphas, **kw)
+                with monkeypatch.context() as m:
+                    m.setattr(frame_module.Frame, "_table", lambda self, collision: None)
+                    m.setattr(frame_module.Frame, "_matrix", None)  # never an O(b**2) column
+                    alone = sample_paths(GridMap(grid.blocked.copy()), alphas, **kw)
+                assert np.array_equal(cached.climbs, alone.climbs)
+                assert np.array_equal(cached.first_collision, alone.first_collision)
+                assert np.array_equal(cached.lengths, alone.lengths)
+                assert np.array_equal(cached.collisions, alone.collisions)
