@@ -16,7 +16,9 @@ Usage::
 (dark pixels blocked) or ``.txt`` (``#`` blocked). ``--start``/``--goal`` take cells ``X,Y`` in
 the maps' convention: ``y = 0`` is the *bottom* row (``--origin top``: the top row, as in
 Moving AI files; default: the map's corners, the paper's set-up). A query is answered by the
-any-angle backbone unless ``--legs`` asks for lattice legs; reference lengths and the exact
+any-angle backbone (under the other collision models: a route of lattice legs) unless ``--legs``
+asks otherwise, or an option of the paper's sampler (``--penalty``, ``--offset``,
+``--encoding``) is given: then by the paper's single path (``--legs 1``); reference lengths and the exact
 optimum only with ``--references`` and ``--exact``. ``--scen`` reads the queries of a Moving AI scenario file instead, in that file's own
 convention (``y = 0`` the top row, converted); ``--index K`` (default 0) picks problem ``K``
 of the file counted from 0, ``--all`` solves every problem. Long work (``solve --all``, a
@@ -248,7 +250,8 @@ def _parser() -> _Parser:
     solve.add_argument("--legs", help="'any-angle' (default under the segment model): the "
                        "any-angle backbone; 'auto': a route of lattice legs joined at waypoints "
                        "from the map (default for the other models); 1: the paper's single "
-                       "path, alpha tuned; 2-4: a few-leg route, each leg drawn through the "
+                       "path, alpha tuned (default when --penalty, --offset or --encoding is "
+                       "given); 2-4: a few-leg route, each leg drawn through the "
                        "reachable set (collision free); N > 4: N legs at equal steps")
     solve.add_argument("--origin", default="bottom", choices=["bottom", "top"],
                        help="which row y = 0 of --start/--goal is (default bottom; top: Moving "
@@ -327,7 +330,9 @@ def _solve(args: argparse.Namespace) -> int:
         msg = "-o draws one query; drop --all or -o"
         raise _Fail(msg)
     legs: Any = args.legs
-    if legs is None:  # a query, the map's corners included: the backbone (segment model)
+    if legs is None and _sampler_options(args):  # options of the paper's sampler: its path
+        legs = "1"
+    elif legs is None:  # a query, the map's corners included: the backbone (segment model)
         legs = "any-angle" if args.collision == "segment" else "auto"
     if legs not in ("auto", "any-angle"):
         if not (legs.isascii() and legs.isdigit()) or int(legs) < 1:

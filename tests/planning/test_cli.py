@@ -226,6 +226,28 @@ def test_solve_prints_no_negative_zero_gap(capsys):
     assert "exact optimum" in out and "gap -0.00%" not in out
 
 
+def test_sampler_options_select_the_papers_path(capsys):
+    """``--offset``/``--penalty``/``--encoding`` without ``--legs``: the paper's path, not a route.
+
+    The default query of a paper map under a lattice collision model is a route of legs, to
+    which the sampler's options do not apply; giving one asks for the paper's path (it used to
+    exit 2, "offset=0 does not apply to a route of legs").
+    """
+    import planning
+
+    argv = ["solve", "map09", "--collision", "staircase", "--budget", "300"]
+    assert main([*argv, "--offset", "0"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("map map09 (50 x 50) from (0, 0) to (49, 49)") and "best alpha" in out
+    expected = planning.plan(planning.benchmark_maps()["map09"], rng=0, collision="staircase",
+                             budget=300, offset=0)
+    assert expected.legs == () and f"length {expected.length:.4f}" in out
+    assert main([*argv, "--penalty", "flat"]) == 0 and "best alpha" in capsys.readouterr().out
+    assert main(argv) == 0 and "best alpha" not in capsys.readouterr().out  # the route
+    assert main([*argv, "--legs", "auto", "--offset", "0"]) == 2  # asked for both: refused
+    assert "offset=0 does not apply to a route" in capsys.readouterr().err
+
+
 SHARED = Path(os.environ.get("CATALAN_MOVINGAI_DIR",
                              Path(__file__).resolve().parents[2] / ".." / "shared" / "data"
                              / "movingai"))
