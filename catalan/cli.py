@@ -8,7 +8,11 @@ prints ``value count`` lines; ``identify FAMILY EXPR`` takes ``module:function``
 expression in the object ``x`` and exits with status 1 when no registered statistic matches.
 ``verify``, ``identify`` and an enumerated ``distribution`` report their progress on stderr: a
 bar on a terminal, otherwise a line every few seconds with the work done, the total and the
-time left (:mod:`catalan.progress`).
+time left (:mod:`catalan.progress`); so do ``list`` and ``sample`` when their output goes to a
+file or a pipe (printed on a terminal, the lines themselves show the progress). The other
+commands (``count``, ``rank``, ``unrank``, ``convert``, ``draw``, ``families``,
+``statistics``) do one computation each, bounded by the work limit
+(:func:`catalan.set_work_limit`).
 
 Examples
 --------
@@ -75,22 +79,49 @@ def _cmd_list(args: argparse.Namespace) -> int:
         objects = catalan.iterate(cls, args.n, order=args.order)
         if args.limit is not None:  # zip with a range: islice stops at sys.maxsize
             objects = (obj for obj, _ in zip(objects, range(args.limit)))
-    _stream_list(args, cls.family, iter(objects))
+    head = {"family": cls.family, "n": args.n, "order": args.order}
+    total = _list_total(cls, args.n, args.limit)
+    _stream(args, head, _tracked(iter(objects), total, f"list {cls.family} {args.n}"))
     return 0
 
 
-def _stream_list(args: argparse.Namespace, family: str, objects: Iterator[Any]) -> None:
+def _list_total(cls: Any, n: int, limit: int | None) -> int:
+    """How many objects ``catalan list`` prints (``limit`` when the count is refused as too large)."""
+    try:
+        total = catalan.count(cls, n)
+    except (ValueError, TypeError):  # a size whose count is refused: the limit bounds the list
+        return limit or 0
+    return total if limit is None else min(total, limit)
+
+
+def _tracked(objects: Iterator[Any], total: int, desc: str) -> Iterator[Any]:
+    """``objects``, their progress reported on stderr when the output is not a terminal.
+
+    Printed to a terminal, the lines themselves show the progress (and a bar would break
+    them); written to a file or a pipe, a bar on a terminal stderr, or lines every few seconds
+    (:mod:`catalan.progress`), count the objects in blocks of :data:`_LIST_BLOCK`.
+    """
+    from catalan.progress import tracked
+
+    if sys.stdout.isatty():
+        return objects
+    return tracked(objects, total, desc, "objects", enabled=None, step=_LIST_BLOCK)
+
+
+def _stream(args: argparse.Namespace, head: dict[str, Any], objects: Iterator[Any]) -> None:
     """Print the objects as they come: constant memory, the first line flushed at once.
 
-    The first object is built before anything is written, so an error raised by the enumeration
-    leaves no partial output. Later lines go out in blocks of :data:`_LIST_BLOCK` (one write per
-    block), which keeps the cost per line close to ``str(obj)``.
+    ``head``: the JSON document's other fields (with ``--json``; the objects go under
+    ``"objects"``). The first object is built before anything is written, so an error raised
+    by the enumeration leaves no partial output. Later lines go out in blocks of
+    :data:`_LIST_BLOCK` (one write per block), which keeps the cost per line close to
+    ``str(obj)``.
     """
     first = next(objects, None)
     out = sys.stdout
     if args.json:
-        head = json.dumps({"family": family, "n": args.n, "order": args.order})[:-1]
-        out.write(f'{head}, "objects": [')
+        start = json.dumps(head)[:-1]
+        out.write(f'{start}, "objects": [')
         if first is not None:
             out.write(json.dumps(str(first)))
             out.flush()
@@ -130,9 +161,11 @@ def _cmd_sample(args: argparse.Namespace) -> int:
     if args.count < 0:
         msg = f"--count must be non-negative, got {args.count}"
         raise InvalidArgument(msg)
-    objects = catalan.sample(cls, args.n, rng=args.seed, size=args.count)
-    texts = [str(obj) for obj in objects]  # type: ignore[union-attr]
-    _emit(args, {"family": cls.family, "n": args.n, "seed": args.seed, "objects": texts}, texts)
+    from catalan.samplers.uniform import iter_sample
+
+    objects = iter_sample(cls, args.n, rng=args.seed, size=args.count)
+    head = {"family": cls.family, "n": args.n, "seed": args.seed}
+    _stream(args, head, _tracked(objects, args.count, f"sample {cls.family} {args.n}"))
     return 0
 
 

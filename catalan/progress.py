@@ -14,20 +14,37 @@ the total and the time left::
 Work that ends within the first interval prints nothing; work that printed a line ends with a
 last line saying it is done. The interval is :data:`LINE_INTERVAL` seconds, or the number of
 seconds in the environment variable ``CATALAN_PROGRESS_INTERVAL`` (``0``: a line per update).
+
+Work in *stages* (``catalan-plan solve``: the map's loading, the backbone search, the swarm's
+evaluations, the exact optimum) reports through :class:`Stages`: the stage under way, its steps
+done out of its total when it counts them, and the time left in it, also while a stage that
+counts nothing runs (a timer thread writes the line)::
+
+    solve map05: search, 400/1,000 evaluations (40%), 6 s elapsed, about 9 s left in this stage
+
+The code doing the work names its stages with :func:`stage` and counts steps with
+:func:`advance`; both do nothing unless a :class:`Stages` is active (``with Stages(...)``), so a
+library function calls them unconditionally at the cost of one context-variable read.
 """
 
 from __future__ import annotations
 
+import contextvars
 import os
 import sys
+import threading
 import time
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from typing import Any, TextIO, TypeVar
 
-__all__ = ["LINE_INTERVAL", "LineProgress", "line_interval", "progress", "tracked"]
+__all__ = ["LINE_INTERVAL", "LineProgress", "Stages", "active_stages", "advance", "line_interval",
+           "progress", "stage", "tracked"]
 
 #: Seconds between two progress lines when stderr is not a terminal (by default).
 LINE_INTERVAL = 5.0
+
+#: The clock of every report (a test replaces it with a fake one).
+_clock: Callable[[], float] = time.monotonic
 
 _T = TypeVar("_T")
 
@@ -64,14 +81,15 @@ class LineProgress:
     """
 
     def __init__(self, total: int, desc: str, unit: str, *, file: TextIO | None = None,
-                 interval: float | None = None) -> None:
+                 interval: float | None = None, clock: Callable[[], float] | None = None) -> None:
         self.total = int(total)
         self.desc = desc
         self.unit = unit
         self.file = file
         self.interval = line_interval() if interval is None else interval
+        self.clock = clock if clock is not None else _clock
         self.done = 0
-        self.start = time.monotonic()
+        self.start = self.clock()
         self.last = self.start
         self.printed = False
         self.note = ""
@@ -88,7 +106,7 @@ class LineProgress:
     def update(self, n: int = 1) -> None:
         """``n`` more units done; a line when the interval has passed."""
         self.done += n
-        now = time.monotonic()
+        now = self.clock()
         if now - self.last < self.interval:
             return
         self.last = now
@@ -104,7 +122,7 @@ class LineProgress:
         """A last line, if any line was written."""
         if self.printed:
             self._write(f"{self.desc}: done, {self.done:,}/{self.total:,} {self.unit} in "
-                        f"{_duration(time.monotonic() - self.start)}")
+                        f"{_duration(self.clock() - self.start)}")
             self.printed = False
 
 
@@ -162,3 +180,154 @@ def tracked(items: Iterable[_T], total: int, desc: str, unit: str, *,
             bar.update(count)
     finally:
         bar.close()
+
+
+_ACTIVE: contextvars.ContextVar[Stages | None] = contextvars.ContextVar("catalan_stages",
+                                                                         default=None)
+
+
+class Stages:
+    """The progress of work in stages, as a context manager (see the module).
+
+    Inside ``with Stages(desc):``, :func:`stage` starts the next stage (a name, and the number
+    of steps it will count, if known) and :func:`advance` counts its steps. On a terminal it is
+    one tqdm bar whose description names the stage; otherwise a plain line at most every
+    :func:`line_interval` seconds, written on a step or, while nothing is counted, by a timer
+    thread. Nothing is written when the work ends within the first interval; a last line says it
+    is done when a line was written. ``enabled`` as in :func:`progress`; ``False``: nothing is
+    reported and the stages still nest (an inner ``with`` of the same work finds this one active
+    through :func:`active_stages`).
+
+    >>> import io
+    >>> out = io.StringIO()
+    >>> with Stages("solve map05", file=out, interval=0.0, enabled=None) as work:
+    ...     stage("load")
+    ...     stage("search", total=4, unit="evaluations")
+    ...     advance(3)
+    >>> print(out.getvalue().replace("\\r", ""), end="")  # doctest: +ELLIPSIS
+    solve map05: load, 0 s elapsed
+    solve map05: search, 0/4 evaluations (0%), 0 s elapsed
+    solve map05: search, 3/4 evaluations (75%), 0 s elapsed, about 0 s left in this stage
+    solve map05: done in 0 s
+    """
+
+    def __init__(self, desc: str, *, enabled: bool | None = None, file: TextIO | None = None,
+                 interval: float | None = None, clock: Callable[[], float] | None = None) -> None:
+        self.desc = desc
+        self.enabled = enabled is not False
+        self.file = file
+        self.tty = enabled is True or (self.enabled and file is None and sys.stderr.isatty())
+        self.interval = line_interval() if interval is None else interval
+        self.clock = clock if clock is not None else _clock
+        self.name = ""
+        self.total: int | None = None
+        self.unit = ""
+        self.done = 0
+        self.start = self.stage_start = self.last = self.clock()
+        self.printed = False
+        self._bar: Any = None
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._timer: threading.Thread | None = None
+        self._token: contextvars.Token[Stages | None] | None = None
+
+    def __enter__(self) -> Stages:
+        self._token = _ACTIVE.set(self)
+        if self.enabled and self.interval > 0:
+            self._timer = threading.Thread(target=self._tick, daemon=True,
+                                           name="catalan-progress")
+            self._timer.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        if self._timer is not None:
+            self._timer.join()
+        if self._token is not None:
+            _ACTIVE.reset(self._token)
+        if self._bar is not None:
+            self._bar.close()
+        elif self.printed and exc[0] is None:
+            self._write(f"{self.desc}: done in {_duration(self.clock() - self.start)}")
+
+    def stage(self, name: str, total: int | None = None, unit: str = "steps") -> None:
+        """Start stage ``name``, which will count ``total`` ``unit`` (None: it counts nothing)."""
+        if not self.enabled:
+            return
+        with self._lock:
+            self.name, self.total, self.unit, self.done = name, total, unit, 0
+            self.stage_start = self.clock()
+            if self.tty:
+                self._show_bar()
+            elif self.interval == 0 or self.printed:
+                self._line()
+
+    def advance(self, n: int = 1) -> None:
+        """``n`` more steps of the current stage done."""
+        if not self.enabled:
+            return
+        with self._lock:
+            self.done += n
+            if self.tty:
+                self._bar.update(n)
+            elif self.clock() - self.last >= self.interval:
+                self._line()
+
+    def _show_bar(self) -> None:
+        from tqdm import tqdm
+
+        if self._bar is None:
+            self._bar = tqdm(total=self.total, desc=f"{self.desc}: {self.name}", file=sys.stderr,
+                             unit=self.unit.rstrip("s") or self.unit)
+        else:
+            self._bar.reset(total=self.total)
+            self._bar.unit = self.unit.rstrip("s") or self.unit
+            self._bar.set_description(f"{self.desc}: {self.name}")
+
+    def _tick(self) -> None:
+        """The timer thread: a line (or a refreshed bar) when a stage counts nothing for long."""
+        wait = 1.0 if self.tty else self.interval
+        while not self._stop.wait(wait):
+            with self._lock:
+                if self.tty:
+                    if self._bar is not None:
+                        self._bar.refresh()
+                elif self.clock() - self.last >= self.interval:
+                    self._line()
+
+    def _line(self) -> None:
+        now = self.last = self.clock()
+        text = f"{self.desc}: {self.name or 'starting'}"
+        if self.total is not None:
+            share = self.done / self.total if self.total else 1.0
+            text += f", {self.done:,}/{self.total:,} {self.unit} ({min(share, 1.0):.0%})"
+        text += f", {_duration(now - self.start)} elapsed"
+        if self.total is not None and 0 < self.done < self.total:
+            spent = now - self.stage_start
+            left = spent * (self.total - self.done) / self.done
+            text += f", about {_duration(left)} left in this stage"
+        self._write(text)
+
+    def _write(self, text: str) -> None:
+        out = self.file if self.file is not None else sys.stderr
+        print(text, file=out, flush=True)
+        self.printed = True
+
+
+def active_stages() -> Stages | None:
+    """The :class:`Stages` of the work under way in this context, or None."""
+    return _ACTIVE.get()
+
+
+def stage(name: str, total: int | None = None, unit: str = "steps") -> None:
+    """Start stage ``name`` of the active :class:`Stages` (nothing when none is active)."""
+    work = _ACTIVE.get()
+    if work is not None:
+        work.stage(name, total, unit)
+
+
+def advance(n: int = 1) -> None:
+    """Count ``n`` steps of the active :class:`Stages`' stage (nothing when none is active)."""
+    work = _ACTIVE.get()
+    if work is not None:
+        work.advance(n)

@@ -14,19 +14,23 @@ Usage::
 
 ``MAP`` is a benchmark name (``map01`` .. ``map20``) or a file: ``.map`` (Moving AI), ``.png``
 (dark pixels blocked) or ``.txt`` (``#`` blocked). ``--start``/``--goal`` take cells ``X,Y`` in
-the maps' convention: ``y = 0`` is the *bottom* row (``--origin top``: the top row, as in
-Moving AI files; default: the map's corners, the paper's set-up). A query is answered by the
-any-angle backbone (under the other collision models: a route of lattice legs) unless ``--legs``
-asks otherwise, or an option of the paper's sampler (``--penalty``, ``--offset``,
-``--encoding``) is given: then by the paper's single path (``--legs 1``); reference lengths and the exact
-optimum only with ``--references`` and ``--exact``. ``--scen`` reads the queries of a Moving AI scenario file instead, in that file's own
-convention (``y = 0`` the top row, converted); ``--index K`` (default 0) picks problem ``K``
-of the file counted from 0, ``--all`` solves every problem. Long work (``solve --all``, a
-study, a report's figures) reports its progress on stderr: a bar on a terminal, otherwise a
-line every few seconds with the work done, the total and the time left. Exit status: 0 when a collision-free path was found (for ``--all``: for every problem), 1
-when the run found none (the goal is unreachable, or a route of fixed legs collides: the
-reason is printed and the picture marks the queried start and goal), 2 for bad input or usage
-(a start or goal outside the map or on a blocked cell included), with one line on stderr.
+the maps' convention: ``y = 0`` is the *bottom* row (``--origin top``: the top row, as in Moving
+AI files; default: the map's corners, the paper's set-up). A query is answered by the any-angle
+backbone (under the other collision models: a route of lattice legs) unless ``--legs`` asks
+otherwise, or an option of the paper's sampler (``--penalty``, ``--offset``, ``--encoding``) is
+given: then by the paper's single path (``--legs 1``); reference lengths and the exact optimum
+only with ``--references`` and ``--exact``. ``--scen`` reads the queries of a Moving AI scenario
+file instead, in that file's own convention (``y = 0`` the top row, converted); ``--index K``
+(default 0) picks problem ``K`` of the file counted from 0, ``--all`` solves every problem. Long
+work reports its progress on stderr: a bar on a terminal, otherwise a line every few seconds
+with the work done, the total and the time left (:mod:`catalan.progress`). ``solve --all``
+counts the queries, a study its cells, a report its figures; one ``solve`` query names its
+stages (load, backbone or waypoints, the search's evaluations out of ``--budget``, the exact
+optimum, the references, the picture) and ``maps -o`` the maps written. Exit status: 0 when a
+collision-free path was found (for ``--all``: for every problem), 1 when the run found none (the
+goal is unreachable, or a route of fixed legs collides: the reason is printed and the picture
+marks the queried start and goal), 2 for bad input or usage (a start or goal outside the map or
+on a blocked cell included), with one line on stderr.
 """
 
 from __future__ import annotations
@@ -315,9 +319,47 @@ def _parser() -> _Parser:
 
 
 def _solve(args: argparse.Namespace) -> int:
-    import planning
-    from planning.maps.grid import check_query
+    """``solve``: one query in stages (load, search, ...; catalan.progress), or ``--all``."""
+    from catalan.progress import Stages
 
+    if args.all:
+        return _solve_queries(args)
+    with Stages(f"solve {args.map}", enabled=None) as work:
+        work.stage("load")
+        grid, options, queries = _solve_setup(args)
+        ((k, (start, goal)),) = queries
+        import planning
+        from planning.maps.grid import check_query
+
+        origin = "bottom" if k is not None else args.origin  # scenarios are converted
+        res = planning.plan(grid, start=start, goal=goal, rng=args.seed, origin=origin,
+                            **options)
+        query = check_query(grid, start, goal, origin=origin)[:2]
+        if args.output:
+            work.stage("picture")
+            _draw_solve(args, grid, res, query)
+    _report_solve(args, grid, res, k, query)
+    return 0 if res.feasible else 1
+
+
+def _solve_queries(args: argparse.Namespace) -> int:
+    """``solve --scen FILE --all``: every problem of the file (progress per query)."""
+    import planning
+
+    grid, options, queries = _solve_setup(args)
+    results = planning.plan_many(grid, [q for _, q in queries], rng=args.seed,
+                                 workers=args.workers, progress=None, **options)
+    for (k, (start, goal)), res in zip(queries, results, strict=True):
+        text = (f"length {res.length:.4f}" if res.feasible else
+                f"no collision-free path ({_reason(res.reason)})")
+        print(f"problem {k}: start {start} goal {goal}: {text}")
+    solved = sum(res.feasible for res in results)
+    print(f"{solved} of {len(queries)} problems solved with a collision-free path")
+    return 0 if solved == len(queries) else 1
+
+
+def _solve_setup(args: argparse.Namespace) -> tuple[Any, dict[str, Any], list[Any]]:
+    """The map, the options of ``plan`` and the queries of a ``solve`` command (all checked)."""
     grid = _load_map(args.map)
     if args.scen is None:
         if args.index is not None or args.all:
@@ -351,22 +393,7 @@ def _solve(args: argparse.Namespace) -> int:
         msg = ("--workers needs --scen FILE --all" if not args.all
                else f"--workers must be at least 1; got {args.workers}")
         raise _Fail(msg)
-    if args.all:  # problem k seeded by the k-th child of --seed, on any backend
-        results = planning.plan_many(grid, [q for _, q in queries], rng=args.seed,
-                                     workers=args.workers, progress=None, **options)
-        for (k, (start, goal)), res in zip(queries, results, strict=True):
-            text = (f"length {res.length:.4f}" if res.feasible else
-                    f"no collision-free path ({_reason(res.reason)})")
-            print(f"problem {k}: start {start} goal {goal}: {text}")
-        solved = sum(res.feasible for res in results)
-        print(f"{solved} of {len(queries)} problems solved with a collision-free path")
-        return 0 if solved == len(queries) else 1
-    ((k, (start, goal)),) = queries
-    origin = "bottom" if k is not None else args.origin  # scenarios are converted
-    res = planning.plan(grid, start=start, goal=goal, rng=args.seed, origin=origin, **options)
-    query = check_query(grid, start, goal, origin=origin)[:2]
-    _report_solve(args, grid, res, k, query)
-    return 0 if res.feasible else 1
+    return grid, options, queries  # --all: problem k seeded by the k-th child of --seed
 
 
 def _reason(reason: str) -> str:
@@ -399,9 +426,7 @@ def _reference_names(text: str | None) -> tuple[str, ...]:
 
 def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | None,
                   query: tuple[tuple[int, int], tuple[int, int]]) -> None:
-    """Print one solved query (and draw it with ``-o``); ``query``: its start and goal cells."""
-    import planning
-
+    """Print one solved query (its picture, if any, is written); ``query``: its start and goal."""
     opt = res.optimum
     nodes = res.nodes
     where = f" from {query[0]} to {query[1]}"
@@ -434,36 +459,45 @@ def _report_solve(args: argparse.Namespace, grid: Any, res: Any, index: int | No
     elif opt is not None:
         print(f"exact optimum: {opt.reason}")
     if args.output:
-        from matplotlib.figure import Figure
-
-        fig = Figure(figsize=(6, 6), layout="constrained")
-        ax = fig.subplots()
-        routed = bool(res.legs)
-        drawn_optimum = opt is not None and opt.feasible and not routed
-        if drawn_optimum:
-            planning.draw_map(grid, opt, ax=ax, alpha=0.9, color="tab:red", linewidth=1.2,
-                              endpoints=False)
-        state = (f"length {res.length:.2f}" if res.feasible
-                 else "no collision-free path" + (" (attempt drawn)" if nodes else ""))
-        notes = [f"{len(res.legs)} legs, dots: waypoints"] if routed else []
-        if drawn_optimum:
-            notes.append("red: optimum")
-        note = f" ({', '.join(notes)})" if notes else ""
-        planning.draw_map(grid, res.path if nodes else None, ax=ax, alpha=1.0,
-                          linewidth=2.0, start=query[0], goal=query[1],
-                          title=f"{grid.name}: {res.method}, {state}{note}")
-        from matplotlib.lines import Line2D
-
-        marks = [Line2D([], [], marker="o", color="tab:green", linestyle="", label="start"),
-                 Line2D([], [], marker="*", color="tab:red", markersize=11, linestyle="",
-                        label="goal")]
-        fig.legend(handles=marks, loc="outside lower center", ncols=2, frameon=False)
-        if len(res.legs) > 1:
-            xs, ys = zip(*[leg.goal for leg in res.legs[:-1]], strict=True)
-            ax.plot(xs, ys, "o", color="tab:orange", markersize=4, zorder=4)
-        Path(args.output).parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(args.output, dpi=110)
         print(f"picture written to {Path(args.output).resolve()}")
+
+
+def _draw_solve(args: argparse.Namespace, grid: Any, res: Any,
+                query: tuple[tuple[int, int], tuple[int, int]]) -> None:
+    """Write the picture of a solved query to ``args.output`` (PNG)."""
+    from matplotlib.figure import Figure
+    from matplotlib.lines import Line2D
+
+    import planning
+
+    opt = res.optimum
+    nodes = res.nodes
+
+    fig = Figure(figsize=(6, 6), layout="constrained")
+    ax = fig.subplots()
+    routed = bool(res.legs)
+    drawn_optimum = opt is not None and opt.feasible and not routed
+    if drawn_optimum:
+        planning.draw_map(grid, opt, ax=ax, alpha=0.9, color="tab:red", linewidth=1.2,
+                          endpoints=False)
+    state = (f"length {res.length:.2f}" if res.feasible
+             else "no collision-free path" + (" (attempt drawn)" if nodes else ""))
+    notes = [f"{len(res.legs)} legs, dots: waypoints"] if routed else []
+    if drawn_optimum:
+        notes.append("red: optimum")
+    note = f" ({', '.join(notes)})" if notes else ""
+    planning.draw_map(grid, res.path if nodes else None, ax=ax, alpha=1.0,
+                      linewidth=2.0, start=query[0], goal=query[1],
+                      title=f"{grid.name}: {res.method}, {state}{note}")
+    marks = [Line2D([], [], marker="o", color="tab:green", linestyle="", label="start"),
+             Line2D([], [], marker="*", color="tab:red", markersize=11, linestyle="",
+                    label="goal")]
+    fig.legend(handles=marks, loc="outside lower center", ncols=2, frameon=False)
+    if len(res.legs) > 1:
+        xs, ys = zip(*[leg.goal for leg in res.legs[:-1]], strict=True)
+        ax.plot(xs, ys, "o", color="tab:orange", markersize=4, zorder=4)
+    Path(args.output).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(args.output, dpi=110)
 
 
 def _study(args: argparse.Namespace) -> int:
@@ -542,19 +576,26 @@ def _maps(args: argparse.Namespace) -> int:
                   f"{descriptions.get(name, '')}")
         print("(or any .map, .png or .txt file; write these with: catalan-plan maps -o DIR)")
         return 0
-    from planning.study.figures import maps_figure
-    from planning.study.study import StudyResult
+    from catalan.progress import Stages
 
     out = Path(args.output)
-    out.mkdir(parents=True, exist_ok=True)
-    maps = planning.benchmark_maps()
-    for name, grid in maps.items():
-        grid.to_movingai(out / f"{name}.map")
-        grid.to_image(out / f"{name}.png")
-    config = {"maps": [{"name": n} for n in maps], "methods": [], "runs": 0,
-              "side": "above", "collision": "segment", "family": "diagonal"}
-    fig = maps_figure(StudyResult(config, dict(maps), ()))
-    fig.savefig(out / "maps_overview.png", dpi=110)
+    with Stages(f"maps -o {args.output}", enabled=None) as work:
+        work.stage("load")
+        from planning.study.figures import maps_figure
+        from planning.study.study import StudyResult
+
+        out.mkdir(parents=True, exist_ok=True)
+        maps = planning.benchmark_maps()
+        work.stage("write", total=len(maps), unit="maps")
+        for name, grid in maps.items():
+            grid.to_movingai(out / f"{name}.map")
+            grid.to_image(out / f"{name}.png")
+            work.advance()
+        work.stage("overview figure")
+        config = {"maps": [{"name": n} for n in maps], "methods": [], "runs": 0,
+                  "side": "above", "collision": "segment", "family": "diagonal"}
+        fig = maps_figure(StudyResult(config, dict(maps), ()))
+        fig.savefig(out / "maps_overview.png", dpi=110)
     print(f"{len(maps)} maps (.map and .png) and maps_overview.png written to {out.resolve()}")
     return 0
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from contextlib import nullcontext
 from dataclasses import dataclass, field, replace
 from itertools import pairwise
 from typing import TYPE_CHECKING, Any
@@ -23,6 +24,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from catalan.checks import checked_seed
+from catalan.progress import Stages, active_stages, stage
 from planning._checks import brief_repr, check_count
 from planning.errors import InvalidBounds, PathOptionError, PathOptionTypeError, UnknownMethod
 from planning.lattice.exact import optimal_path
@@ -400,9 +402,15 @@ def plan(
         ``budget`` default 300), never ending worse than the backbone's path for that cost;
         :attr:`PlanResult.cost` holds the cost. Only with ``legs="any-angle"``. A keyword of
         ``**options``.
+    progress : bool or None, optional
+        Report the run's stages on stderr (:class:`catalan.progress.Stages`: the backbone or
+        the waypoints, the search's evaluations out of ``budget``, the exact optimum, the
+        references): ``None`` a bar on a terminal and otherwise a line every few seconds,
+        ``True`` a bar, ``False`` (default) nothing. Inside an active ``Stages`` (as in
+        ``catalan-plan solve``) the stages are reported there. A keyword of ``**options``.
     **options
         The path options above (``start``, ``goal``, ``side``, ...), ``popsize``, ``bounds``,
-        ``preset`` and ``origin``, and the options of the optimizer (its class's
+        ``preset``, ``origin`` and ``progress``, and the options of the optimizer (its class's
         ``all_defaults()``).
 
     Returns
@@ -442,6 +450,7 @@ def plan(
     cost = check_cost(options.pop("cost", "length"))
     origin = options.pop("origin", "bottom")
     waypoints = options.pop("waypoints", None)
+    progress = options.pop("progress", False)
     if method == "descent" and cost == "length":
         msg = "method='descent' is the waypoint search of a cost; give cost='clearance', ..."
         raise PathOptionError(msg)
@@ -503,16 +512,17 @@ def plan(
     spec = spec.replace(start=start, goal=goal)
     run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset, "box": box,
            "exact": exact, "references": wanted, "options": options}
-    if isinstance(legs, str) and legs == "any-angle":
-        search = None if cost == "length" else ("descent" if local else cls.name)
-        result = _plan_backbone(grid, spec, exact=exact, references=wanted, cost=cost,
-                                search=search, budget=budget, seq=seq)
-    elif not paper and type(legs) is int and legs <= MAX_FEW_LEGS:
-        result = _plan_few(grid, spec, legs, cls, {**run, "waypoints": waypoints})
-    elif not paper:
-        result = _plan_route(grid, spec, legs, cls, run)
-    else:
-        result = _plan_path(grid, spec, cls, run)
+    with Stages("plan", enabled=progress) if active_stages() is None else nullcontext():
+        if isinstance(legs, str) and legs == "any-angle":
+            search = None if cost == "length" else ("descent" if local else cls.name)
+            result = _plan_backbone(grid, spec, exact=exact, references=wanted, cost=cost,
+                                    search=search, budget=budget, seq=seq)
+        elif not paper and type(legs) is int and legs <= MAX_FEW_LEGS:
+            result = _plan_few(grid, spec, legs, cls, {**run, "waypoints": waypoints})
+        elif not paper:
+            result = _plan_route(grid, spec, legs, cls, run)
+        else:
+            result = _plan_path(grid, spec, cls, run)
     return replace(result, grid=grid, start=start, goal=goal)  # the result draws itself
 
 
@@ -522,6 +532,7 @@ def _plan_path(grid: GridMap, spec: PathSpec, cls: Any, run: Mapping[str, Any]) 
     ``run``: the call's budget, popsize, seed sequence, preset, alpha box, exact flag,
     references and optimizer options (``spec`` has the query's cells)."""
     seq = run["seq"]
+    stage("search", total=run["budget"], unit="evaluations")
     tuning = tune(grid, spec, [Tuner(cls, seq, (objective_seed(seq),), options=run["options"])],
                   box=run["box"], budget=run["budget"], popsize=run["popsize"],
                   preset=run["preset"])
@@ -530,6 +541,8 @@ def _plan_path(grid: GridMap, spec: PathSpec, cls: Any, run: Mapping[str, Any]) 
     if best is None:  # pragma: no cover - a run evaluates at least once
         msg = "no evaluation was made"
         raise RuntimeError(msg)
+    if run["exact"]:
+        stage("exact optimum")
     optimum = optimal_path(grid, spec) if run["exact"] else None
     refs = _references(grid, spec.start, spec.goal, run["references"])
     return PlanResult(best, float(objective.best_alpha[0]), float(res.fun), objective.penalty,
@@ -545,6 +558,8 @@ def _references(grid: GridMap, start: tuple[int, int], goal: tuple[int, int],
                 ) -> dict[str, float]:
     """The reference lengths named in ``wanted`` (``walk``: a shortest grid walk, if known)."""
     refs: dict[str, float] = {}
+    if wanted:
+        stage("references")
     if "grid" in wanted:
         refs["grid"] = (shortest_grid_path(grid, start=start, goal=goal).length if walk is None
                         else float(sum(math.dist(p, q) for p, q in pairwise(walk))))
@@ -567,12 +582,14 @@ def _plan_backbone(grid: GridMap, spec: PathSpec, *, exact: bool, references: Se
         msg = (f"legs='any-angle' plans under the 'segment' collision model; got collision="
                f"{collision!r} (use legs='auto' for a route of lattice legs under it)")
         raise PathOptionError(msg)
+    stage("backbone")
     found = anyangle_path(grid, start=start, goal=goal)
     refs = _references(grid, start, goal, references)
     reason = "ok" if found.feasible else f"no path: {found.reason}"
     points, length, nfev, method = found.points, found.length, 0, "backbone"
     value = path_cost(grid, points, cost) if found.feasible else math.inf
     if search is not None and found.feasible and len(points) > 1:
+        stage("search", total=budget, unit="evaluations")
         best, value, nfev = improve_path(grid, points, cost, method=search, budget=budget,
                                          rng=seq)
         points = tuple(map(tuple, best.tolist()))
@@ -581,6 +598,7 @@ def _plan_backbone(grid: GridMap, spec: PathSpec, *, exact: bool, references: Se
     path = PathResult((), points, length, found.feasible, reason, goal)
     optimum = None
     if exact:
+        stage("exact optimum")
         best = centre_optimum(grid, start=start, goal=goal)
         optimum = PathResult((), best.points, best.length, best.feasible,
                              "ok" if best.feasible else f"no path: {best.reason}", goal)
@@ -617,6 +635,7 @@ def _plan_route(grid: GridMap, spec: PathSpec, legs: Any, cls: Any,
     start, goal, collision = spec.start, spec.goal, spec.collision
     budget, popsize, seq, preset = run["budget"], run["popsize"], run["seq"], run["preset"]
     exact, references, options = run["exact"], run["references"], run["options"]
+    stage("waypoints")
     waypoints, walk, reason = route_waypoints(grid, start, goal, legs, collision)
     if waypoints is None:
         refs = {name: math.inf for name in references}
@@ -629,6 +648,7 @@ def _plan_route(grid: GridMap, spec: PathSpec, legs: Any, cls: Any,
         path = PathResult((), (start,), 0.0, True, "ok", goal)
         return PlanResult(path, math.nan, 0.0, 1.0, np.zeros(1), path if exact else None,
                           cls.name, 1, (leg,), refs)
+    stage("search", total=budget, unit="evaluations")
     objective = RouteObjective(grid, waypoints, PathSpec(collision=collision),
                                rng=objective_seed(seq))
     history = objective(objective.seed[None, :])
@@ -637,6 +657,8 @@ def _plan_route(grid: GridMap, spec: PathSpec, legs: Any, cls: Any,
                        popsize=popsize, rng=seq, vectorized=True, preset=preset, **options)
         history = np.minimum.accumulate(np.concatenate([history, res.history]))
     best = objective.best_legs
+    if exact:
+        stage("exact optimum")
     feasible = objective.best_value < objective.penalty
     value = objective.best_value
     why = "ok" if feasible else (f"collides: {int(value - objective.penalty)} colliding "
@@ -677,6 +699,8 @@ def _plan_few(grid: GridMap, spec: PathSpec, legs: int, cls: Any,
         return PlanResult(failed.path, math.nan, math.inf, penalty, route.history, None,
                           cls.name, int(route.history.size), route.legs, refs)
     path = PathResult((), route.nodes, route.length, True, "ok", goal)
+    if run["exact"]:
+        stage("exact optimum")
     optimum = _legs_optimum(grid, route.legs, collision, goal) if run["exact"] else None
     return PlanResult(path, math.nan, route.length, penalty, route.history, optimum, cls.name,
                       int(route.history.size), route.legs, refs)

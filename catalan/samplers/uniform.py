@@ -10,9 +10,11 @@ maps the word through its Dyck-word bijection, which keeps the distribution unif
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
 from catalan._checks import check_optional_size, check_size, checked_rng
+from catalan.errors import InvalidArgument
 from catalan.families import CatalanObject, family_class
 from catalan.limits import check_fits, check_object_size
 
@@ -20,7 +22,7 @@ if TYPE_CHECKING:  # numpy is imported where it is used: 'import catalan' stays 
     import numpy as np
     from numpy.typing import NDArray
 
-__all__ = ["sample", "sample_array"]
+__all__ = ["iter_sample", "sample", "sample_array"]
 
 _BATCH_MAX_SIZE = 1000  # sample(size=k) draws words of larger sizes one by one
 
@@ -157,7 +159,40 @@ def sample(family: str | type[CatalanObject], n: int, *, rng: Any = None,
     gen = checked_rng(rng)
     if count is None:
         return cls._from_dyck_word(tuple(_one_word(n, gen).tolist()))
+    return list(_objects(cls, n, count, gen))
+
+
+def iter_sample(family: str | type[CatalanObject], n: int, *, rng: Any = None,
+                size: int) -> Iterator[CatalanObject]:
+    """The objects of ``sample(family, n, rng=rng, size=size)``, one at a time.
+
+    The same objects in the same order (the same random numbers are drawn), built as they are
+    asked for: ``catalan sample`` prints each as it comes and reports its progress. The
+    arguments are checked at the call, before the first object is drawn.
+
+    Examples
+    --------
+    >>> it = iter_sample("dyck_path", 4, rng=7, size=3)
+    >>> list(it) == sample("dyck_path", 4, rng=7, size=3)
+    True
+    """
+    cls = family_class(family)
+    n = check_size(n, "n")
+    count = check_optional_size(size)
+    if count is None:
+        msg = "iter_sample needs size= (the number of objects)"
+        raise InvalidArgument(msg)
+    check_object_size(n, count)
+    return _objects(cls, n, count, checked_rng(rng))
+
+
+def _objects(cls: type[CatalanObject], n: int, count: int,
+             gen: np.random.Generator) -> Iterator[CatalanObject]:
+    """``count`` uniform objects of ``cls`` of size ``n`` drawn with ``gen`` (see :func:`sample`)."""
     make = cls._from_dyck_word
     if n > _BATCH_MAX_SIZE:  # large words one at a time: no (size, 2n) work arrays
-        return [make(tuple(_one_word(n, gen).tolist())) for _ in range(count)]
-    return [make(tuple(row)) for row in _words(n, count, gen).tolist()]
+        for _ in range(count):
+            yield make(tuple(_one_word(n, gen).tolist()))
+        return
+    for row in _words(n, count, gen).tolist():
+        yield make(tuple(row))

@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from catalan.progress import advance
 from catalan.samplers.biased import check_alpha, factor_table
 from planning.errors import PathOptionError
 from planning.lattice.frame import Frame
@@ -163,6 +164,7 @@ class ScoreBoard:
         every slot whose best improved, ``j`` the index of its new best score.
         """
         self.n_evaluations += sizes
+        advance(int(sizes.sum()))  # the evaluations of a reported stage (catalan.progress)
         widths = sizes * per
         live = np.flatnonzero(widths > 0)
         if live.size == 0:

@@ -60,6 +60,7 @@ from typing import Any
 import numba
 import numpy as np
 
+from catalan.progress import stage
 from planning.errors import PathOptionError
 from planning.lattice.collision import collision_model, swept_extents
 from planning.lattice.encodings import Encoding
@@ -797,9 +798,11 @@ def few_leg_route(grid: GridMap, start: Cell, goal: Cell, legs: int, *,
     empty = np.empty(0)
     if start == goal:
         return FewLegRoute((Leg(start, goal, (0,)),), 0.0, True, "ok", np.zeros(1), 1)
+    stage("backbone")
     backbone = anyangle_path(grid, start=start, goal=goal)
     if not backbone.feasible:
         return FewLegRoute((), math.inf, False, f"no path: {backbone.reason}", empty, 0)
+    stage("waypoints")
     chosen, fewest = few_leg_waypoints(grid, candidates(grid, backbone.points, legs + 1),
                                        legs, collision)
     if chosen is None:
@@ -810,6 +813,7 @@ def few_leg_route(grid: GridMap, start: Cell, goal: Cell, legs: int, *,
         return FewLegRoute((), math.inf, False, why, empty, fewest)
     objective = FewLegObjective(grid, chosen, collision, shift=shift)
     run = {"method": "sade", "budget": 50, "popsize": 10, "rng": None, **run}
+    stage("search", total=run["budget"], unit="evaluations")
     history = search_few_legs(objective, waypoints=waypoints, **run)
     best = objective.best_legs or ()
     starts = [leg.start for leg in best]
