@@ -5,8 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator, Sequence
 
 from catalan._checks import is_integer
-from catalan.families._base import CatalanObject
-from catalan.families._tokens import parse_integers
+from catalan.families._shapes import IntegerSequence
 from catalan.families.words import InvalidDyckPath, balanced_words
 
 __all__ = ["AreaSequence", "InvalidAreaSequence", "area_to_dyck_word", "check_area_sequence",
@@ -68,7 +67,7 @@ def check_area_sequence(values: tuple, name: str = "the area sequence") -> tuple
     return tuple(int(a) for a in values)
 
 
-class AreaSequence(CatalanObject):
+class AreaSequence(IntegerSequence):
     """An area sequence (Catalan word) ``(a_1, ..., a_n)``: ``a_1 = 0``, ``0 <= a_{i+1} <= a_i + 1``.
 
     ``a_i`` is the number of whole cells in row i between a Dyck path (north/east, above the
@@ -89,13 +88,15 @@ class AreaSequence(CatalanObject):
     -----
     Canonical order: the lexicographic order of :attr:`values`, the code; the Dyck word
     (:func:`area_to_dyck_word`) keeps it. Text form: the entries separated by commas, ``""``
-    for n = 0. Reference: Haglund, *The q,t-Catalan Numbers and the Space of Diagonal
+    for n = 0 (:meth:`parse` also takes spaces). Reference: Haglund, *The q,t-Catalan Numbers and the Space of Diagonal
     Harmonics*, AMS (2008), chapter 1; Baril, Kirgizov and Vajnovszki, "Descent distribution on
     Catalan words avoiding a pattern of length at most three", Discrete Math. 341 (2018)
     (Catalan words).
 
     Examples
     --------
+    >>> AreaSequence.parse("0 1 1")
+    AreaSequence((0, 1, 1))
     >>> [str(a) for a in AreaSequence.iterate(3)]
     ['0,0,0', '0,0,1', '0,1,0', '0,1,1', '0,1,2']
     >>> AreaSequence((0, 2))
@@ -106,6 +107,7 @@ class AreaSequence(CatalanObject):
 
     __slots__ = ("values",)
     _code_slot = "values"
+    _entry_kind = "non-negative"
     family = "area_sequence"
     Invalid = InvalidAreaSequence
     values: tuple[int, ...]
@@ -122,26 +124,6 @@ class AreaSequence(CatalanObject):
     @classmethod
     def _from_dyck_word(cls, steps: tuple[int, ...]) -> AreaSequence:
         return cls._from_trusted(dyck_word_to_area(steps))
-
-    @property
-    def size(self) -> int:
-        """n: the number of entries."""
-        return len(self.values)
-
-    def __str__(self) -> str:
-        return ",".join(map(str, self.values))
-
-    def __repr__(self) -> str:
-        return f"AreaSequence({self.values!r})"
-
-    @classmethod
-    def parse(cls, text: str) -> AreaSequence:
-        """Build from ``"0,1,1"`` (commas and/or spaces between entries; ``""`` is n = 0).
-
-        >>> AreaSequence.parse("0 1 1").values
-        (0, 1, 1)
-        """
-        return cls(parse_integers(cls._check_text(text), InvalidAreaSequence, "non-negative"))
 
     @classmethod
     def iterate(cls, n: int) -> Iterator[AreaSequence]:

@@ -16,13 +16,13 @@ from __future__ import annotations
 
 import re
 from collections import deque
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Sequence
 from typing import Any
 
 from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value
 from catalan.errors import InvalidArgument, InvalidObject
-from catalan.families._base import CatalanObject, trusted_factory
-from catalan.families.words import balanced_words
+from catalan.families._shapes import DyckCoded
+from catalan.families._tokens import parse_arcs
 
 __all__ = [
     "InvalidNoncrossingMatching",
@@ -41,7 +41,6 @@ __all__ = [
 ]
 
 _BLOCK = re.compile(r"\{([^{}]*)\}")
-_ARC = re.compile(r"([0-9]+)-([0-9]+)\Z")
 
 
 class InvalidNoncrossingPartition(InvalidObject):
@@ -247,28 +246,8 @@ def check_perfect_matching(arcs: Iterable[tuple[int, int]], error: type[ValueErr
     return tuple(sorted(pairs))
 
 
-def parse_arcs(text: str, error: type[ValueError]) -> list[tuple[int, int]]:
-    """The arcs of ``"1-4 2-3 5-6"`` (separated by spaces and/or commas), or ``error``.
-
-    >>> parse_arcs("1-2, 3-4", ValueError)
-    [(1, 2), (3, 4)]
-    """
-    arcs = []
-    for k, token in enumerate(text.replace(",", " ").split()):
-        match = _ARC.match(token)
-        if match is None:
-            msg = f"arc {k} of {text!r} is {token!r}; write arcs as i-j"
-            raise error(msg)
-        i, j = natural_token_value(match.group(1)), natural_token_value(match.group(2))
-        if i is None or j is None:
-            msg = f"arc {k} of {text!r} has an end of more than {MAX_TOKEN_DIGITS} digits"
-            raise error(msg)
-        arcs.append((i, j))
-    return arcs
-
-
 # -- noncrossing partitions -----------------------------------------------------------------------
-class NoncrossingPartition(CatalanObject):
+class NoncrossingPartition(DyckCoded):
     """A noncrossing partition of {1, ..., n}: no a < b < c < d with a, c in one block, b, d in another.
 
     Parameters
@@ -313,6 +292,8 @@ class NoncrossingPartition(CatalanObject):
     __slots__ = ("_word", "blocks")
     family = "noncrossing_partition"
     Invalid = InvalidNoncrossingPartition
+    _shape_slot = "blocks"
+    _shape_from_word = staticmethod(dyck_to_partition_blocks)
     blocks: tuple[tuple[int, ...], ...]
     _word: tuple[int, ...]
 
@@ -349,24 +330,6 @@ class NoncrossingPartition(CatalanObject):
         object.__setattr__(self, "blocks", canonical)
         object.__setattr__(self, "_word", partition_blocks_to_dyck(canonical))
 
-    def _code(self) -> tuple[int, ...]:
-        return self._word
-
-    def _dyck_word(self) -> tuple[int, ...]:
-        return self._word
-
-    @classmethod
-    def _from_dyck_word(cls, steps: tuple[int, ...]) -> NoncrossingPartition:
-        steps = tuple(steps)
-        return _partition(dyck_to_partition_blocks(steps), steps)
-
-    _from_trusted = _from_dyck_word  # the code is the Dyck word itself
-
-    @property
-    def size(self) -> int:
-        """n: the number of elements partitioned."""
-        return len(self._word) // 2
-
     @property
     def num_blocks(self) -> int:
         """The number of blocks (the statistic ``blocks``, Narayana-distributed).
@@ -396,18 +359,10 @@ class NoncrossingPartition(CatalanObject):
         text = cls._check_text(text)
         return cls(parse_blocks(text, InvalidNoncrossingPartition))
 
-    @classmethod
-    def iterate(cls, n: int) -> Iterator[NoncrossingPartition]:
-        """Yield every noncrossing partition of 1..n in canonical order (lexicographic Dyck words)."""
-        n = cls._check_n(n)
-        return map(cls._from_dyck_word, balanced_words(n, (0,), -1, (1,), ()))
-
-
-_partition = trusted_factory(NoncrossingPartition, "blocks", "_word")
 
 
 # -- perfect matchings: the shared base ----------------------------------------------------------
-class PerfectMatchingBase(CatalanObject):
+class PerfectMatchingBase(DyckCoded):
     """What the noncrossing and nonnesting matchings share: n arcs covering 1..2n, stored with
     ``i < j`` and sorted by ``i``, coded by the Dyck word with an up step at each left end and a
     down step at each right end (the code and the ``_dyck_word`` hook, ``_dyck_order = +1``), the
@@ -415,11 +370,12 @@ class PerfectMatchingBase(CatalanObject):
 
     A subclass says which arc each right end must close: the latest open one (``_lifo``: no two
     arcs cross) or the earliest (no two arcs nest); the message for an arc that does not
-    (:meth:`_conflict`); and how the arcs come back from the word (``_arcs_from_word``, and
-    ``_make``, the trusted factory of the two slots).
+    (:meth:`_conflict`); and how the arcs come back from the word (``_shape_from_word``). The
+    code, the trusted constructor, ``size`` and ``iterate`` come from :class:`DyckCoded`.
     """
 
     __slots__ = ("_word", "arcs")
+    _shape_slot = "arcs"
     arcs: tuple[tuple[int, int], ...]
     _word: tuple[int, ...]
     _lifo: bool
@@ -446,32 +402,6 @@ class PerfectMatchingBase(CatalanObject):
     def _conflict(arc: tuple[int, int], other: tuple[int, int]) -> str:  # pragma: no cover
         raise NotImplementedError
 
-    @staticmethod
-    def _arcs_from_word(steps: tuple[int, ...]) -> tuple[tuple[int, int], ...]:  # pragma: no cover
-        raise NotImplementedError
-
-    @staticmethod
-    def _make(arcs: tuple[tuple[int, int], ...], word: tuple[int, ...]) -> Any:  # pragma: no cover
-        raise NotImplementedError
-
-    def _code(self) -> tuple[int, ...]:
-        return self._word
-
-    def _dyck_word(self) -> tuple[int, ...]:
-        return self._word
-
-    @classmethod
-    def _from_dyck_word(cls, steps: tuple[int, ...]) -> Any:
-        steps = tuple(steps)
-        return cls._make(cls._arcs_from_word(steps), steps)
-
-    _from_trusted = _from_dyck_word  # the code is the Dyck word itself
-
-    @property
-    def size(self) -> int:
-        """n: the number of arcs (the points are 1..2n)."""
-        return len(self.arcs)
-
     def __str__(self) -> str:
         return " ".join(f"{i}-{j}" for i, j in self.arcs)
 
@@ -487,12 +417,6 @@ class PerfectMatchingBase(CatalanObject):
         """
         text = cls._check_text(text)
         return cls(parse_arcs(text, cls.Invalid))
-
-    @classmethod
-    def iterate(cls, n: int) -> Iterator[Any]:
-        """Yield every matching of 1..2n in canonical order (lexicographic Dyck words)."""
-        n = cls._check_n(n)
-        return map(cls._from_dyck_word, balanced_words(n, (0,), -1, (1,), ()))
 
 
 # -- noncrossing matchings ------------------------------------------------------------------------
@@ -536,7 +460,7 @@ class NoncrossingMatching(PerfectMatchingBase):
     family = "noncrossing_matching"
     Invalid = InvalidNoncrossingMatching
     _lifo = True
-    _arcs_from_word = staticmethod(dyck_to_matching_arcs)
+    _shape_from_word = staticmethod(dyck_to_matching_arcs)
 
     @staticmethod
     def _conflict(arc: tuple[int, int], other: tuple[int, int]) -> str:
@@ -558,7 +482,3 @@ class NoncrossingMatching(PerfectMatchingBase):
                 return i
         msg = f"point {point!r} is not in 1..{2 * self.size}"
         raise InvalidArgument(msg)
-
-
-_matching = trusted_factory(NoncrossingMatching, "arcs", "_word")
-NoncrossingMatching._make = staticmethod(_matching)

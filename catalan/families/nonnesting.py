@@ -20,10 +20,10 @@ from __future__ import annotations
 
 import itertools
 from collections import deque
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Sequence
 
 from catalan.errors import InvalidObject
-from catalan.families._base import CatalanObject, trusted_factory
+from catalan.families._shapes import DyckCoded
 from catalan.families.noncrossing import (
     PerfectMatchingBase,
     check_set_partition,
@@ -31,7 +31,6 @@ from catalan.families.noncrossing import (
     parse_blocks,
     partition_blocks_to_dyck,
 )
-from catalan.families.words import balanced_words
 
 __all__ = [
     "InvalidNonnestingMatching",
@@ -124,7 +123,7 @@ def _partition_from_word(steps: Sequence[int]) -> tuple[tuple[int, ...], ...]:
     return blocks_from_ends(left, right, nesting=False)
 
 
-class NonnestingPartition(CatalanObject):
+class NonnestingPartition(DyckCoded):
     """A nonnesting partition of {1, ..., n}: joining consecutive elements of each block by arcs,
     no arc lies strictly inside another.
 
@@ -163,6 +162,8 @@ class NonnestingPartition(CatalanObject):
     __slots__ = ("_word", "blocks")
     family = "nonnesting_partition"
     Invalid = InvalidNonnestingPartition
+    _shape_slot = "blocks"
+    _shape_from_word = staticmethod(_partition_from_word)
     blocks: tuple[tuple[int, ...], ...]
     _word: tuple[int, ...]
 
@@ -198,24 +199,6 @@ class NonnestingPartition(CatalanObject):
         object.__setattr__(self, "blocks", canonical)
         object.__setattr__(self, "_word", _partition_word(canonical, n))
 
-    def _code(self) -> tuple[int, ...]:
-        return self._word
-
-    def _dyck_word(self) -> tuple[int, ...]:
-        return self._word
-
-    @classmethod
-    def _from_dyck_word(cls, steps: tuple[int, ...]) -> NonnestingPartition:
-        steps = tuple(steps)
-        return _nn_partition(_partition_from_word(steps), steps)
-
-    _from_trusted = _from_dyck_word  # the code is the Dyck word itself
-
-    @property
-    def size(self) -> int:
-        """n: the number of elements partitioned."""
-        return len(self._word) // 2
-
     @property
     def num_blocks(self) -> int:
         """The number of blocks."""
@@ -241,14 +224,6 @@ class NonnestingPartition(CatalanObject):
         text = cls._check_text(text)
         return cls(parse_blocks(text, InvalidNonnestingPartition))
 
-    @classmethod
-    def iterate(cls, n: int) -> Iterator[NonnestingPartition]:
-        """Yield every nonnesting partition of 1..n in canonical order (lexicographic codes)."""
-        n = cls._check_n(n)
-        return map(cls._from_dyck_word, balanced_words(n, (0,), -1, (1,), ()))
-
-
-_nn_partition = trusted_factory(NonnestingPartition, "blocks", "_word")
 
 
 class NonnestingMatching(PerfectMatchingBase):
@@ -295,8 +270,4 @@ class NonnestingMatching(PerfectMatchingBase):
     def _conflict(arc: tuple[int, int], other: tuple[int, int]) -> str:
         return f"the arc {arc} lies inside the arc {other}"
 
-    _arcs_from_word = staticmethod(dyck_to_nonnesting_arcs)
-
-
-_nn_matching = trusted_factory(NonnestingMatching, "arcs", "_word")
-NonnestingMatching._make = staticmethod(_nn_matching)
+    _shape_from_word = staticmethod(dyck_to_nonnesting_arcs)

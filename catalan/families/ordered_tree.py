@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 from typing import TYPE_CHECKING
 
-from catalan._checks import MAX_TOKEN_DIGITS, natural_token_value, sequence_arg
+from catalan._checks import sequence_arg
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, batch_factory, trusted_factory
 from catalan.families._preorder import (
@@ -16,6 +16,7 @@ from catalan.families._preorder import (
     subtree_ends,
     tree_links,
 )
+from catalan.families._tokens import parse_integers
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -378,16 +379,7 @@ class LukasiewiczWord(CatalanObject):
         >>> LukasiewiczWord.parse("1 1 0")
         LukasiewiczWord((1, 1, 0))
         """
-        text = cls._check_text(text)
-        tokens = text.replace(",", " ").split()
-        values = []
-        for i, token in enumerate(tokens):
-            value = natural_token_value(token)
-            if value is None:
-                msg = f"entry {i} of {text!r} is {token!r}; entries are non-negative integers (ASCII digits, at most {MAX_TOKEN_DIGITS} of them)"
-                raise InvalidLukasiewiczWord(msg)
-            values.append(value)
-        return cls(values)
+        return cls(parse_integers(cls._check_text(text), InvalidLukasiewiczWord, "non-negative"))
 
     @classmethod
     def iterate(cls, n: int) -> Iterator[LukasiewiczWord]:

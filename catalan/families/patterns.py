@@ -38,8 +38,7 @@ from typing import ClassVar
 
 from catalan._checks import is_integer
 from catalan.errors import InvalidObject
-from catalan.families._base import CatalanObject
-from catalan.families._tokens import parse_integers
+from catalan.families._shapes import IntegerSequence
 from catalan.families.permutation import stack_word, stack_word_to_values
 from catalan.families.words import balanced_words
 
@@ -387,7 +386,7 @@ def peak_word_321_values(steps: Sequence[int]) -> tuple[int, ...]:
 
 
 # -- the classes -----------------------------------------------------------------------------------
-class PatternAvoidingPermutation(CatalanObject):
+class PatternAvoidingPermutation(IntegerSequence):
     """Base class of the permutations of 1..n in one-line notation that avoid one pattern of S_3.
 
     A subclass sets :attr:`pattern`, ``family``, ``Invalid`` and the two static methods
@@ -467,22 +466,6 @@ class PatternAvoidingPermutation(CatalanObject):
         object.__setattr__(obj, "values", values)
         object.__setattr__(obj, "_word", cls._values_to_word(values))
         return obj
-
-    @property
-    def size(self) -> int:
-        """n: the length of the permutation."""
-        return len(self.values)
-
-    def __str__(self) -> str:
-        return ",".join(map(str, self.values))
-
-    def __repr__(self) -> str:
-        return f"{type(self).__name__}({self.values!r})"
-
-    @classmethod
-    def parse(cls, text: str) -> PatternAvoidingPermutation:
-        """Build from ``"2,1,3"`` (commas and/or spaces between entries; ``""`` is n = 0)."""
-        return cls(parse_integers(cls._check_text(text), cls.Invalid, "positive"))
 
     @classmethod
     def iterate(cls, n: int) -> Iterator[PatternAvoidingPermutation]:

@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Sequence
 
 from catalan._checks import is_integer, sequence_arg
 from catalan.errors import InvalidObject
-from catalan.families._base import CatalanObject, trusted_factory
-from catalan.families._tokens import parse_integers
-from catalan.families.words import balanced_words
+from catalan.families._shapes import DyckCoded, IntegerSequence
 
 __all__ = [
     "AvoidingPermutation",
@@ -65,7 +63,7 @@ def stack_word_to_values(steps: Sequence[int]) -> tuple[int, ...]:
     return tuple(values)
 
 
-class AvoidingPermutation(CatalanObject):
+class AvoidingPermutation(DyckCoded, IntegerSequence):
     """A permutation of 1..n in one-line notation with no occurrence of the pattern 231.
 
     No positions i < j < k have ``values[k] < values[i] < values[j]``; equivalently one pass
@@ -90,13 +88,16 @@ class AvoidingPermutation(CatalanObject):
     ``4132`` comes before ``3214``): no standard Dyck-word bijection is monotone for that order.
     Validation is O(n): stack sorting fails exactly on a 231 pattern, which it names.
 
-    Text form: the values separated by commas, e.g. ``"2,1,3"``; n = 0 is ``""``.
+    Text form: the values separated by commas, e.g. ``"2,1,3"``; n = 0 is ``""``; :meth:`parse`
+    also takes spaces.
 
     Examples
     --------
     >>> p = AvoidingPermutation((2, 1, 3))
     >>> str(p), p.size
     ('2,1,3', 3)
+    >>> AvoidingPermutation.parse("3 1 2")
+    AvoidingPermutation((3, 1, 2))
     >>> [str(q) for q in AvoidingPermutation.iterate(3)]
     ['1,2,3', '1,3,2', '2,1,3', '3,1,2', '3,2,1']
     >>> AvoidingPermutation((2, 3, 1))
@@ -108,6 +109,8 @@ class AvoidingPermutation(CatalanObject):
     __slots__ = ("_word", "values")
     family = "avoiding_permutation"
     Invalid = InvalidAvoidingPermutation
+    _shape_slot = "values"
+    _shape_from_word = staticmethod(stack_word_to_values)
     #: The avoided pattern.
     pattern = (2, 3, 1)
     values: tuple[int, ...]
@@ -145,45 +148,3 @@ class AvoidingPermutation(CatalanObject):
             stack.append(x)
         object.__setattr__(self, "values", clean)
         object.__setattr__(self, "_word", stack_word(clean))
-
-    def _code(self) -> tuple[int, ...]:
-        return self._word
-
-    def _dyck_word(self) -> tuple[int, ...]:
-        return self._word
-
-    @classmethod
-    def _from_dyck_word(cls, steps: tuple[int, ...]) -> AvoidingPermutation:
-        steps = tuple(steps)
-        return _permutation(stack_word_to_values(steps), steps)
-
-    _from_trusted = _from_dyck_word  # the code is the Dyck word itself
-
-    @property
-    def size(self) -> int:
-        """n: the length of the permutation."""
-        return len(self.values)
-
-    def __str__(self) -> str:
-        return ",".join(map(str, self.values))
-
-    def __repr__(self) -> str:
-        return f"AvoidingPermutation({self.values!r})"
-
-    @classmethod
-    def parse(cls, text: str) -> AvoidingPermutation:
-        """Build from ``"2,1,3"`` (commas and/or spaces between entries; ``""`` is n = 0).
-
-        >>> AvoidingPermutation.parse("3 1 2").values
-        (3, 1, 2)
-        """
-        return cls(parse_integers(cls._check_text(text), InvalidAvoidingPermutation, "positive"))
-
-    @classmethod
-    def iterate(cls, n: int) -> Iterator[AvoidingPermutation]:
-        """Yield every 231-avoiding permutation of 1..n in canonical order (lexicographic stack words)."""
-        n = cls._check_n(n)
-        return map(cls._from_dyck_word, balanced_words(n, (0,), -1, (1,), ()))
-
-
-_permutation = trusted_factory(AvoidingPermutation, "values", "_word")

@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Sequence
 
 from catalan._checks import MAX_TOKEN_DIGITS, is_integer, natural_token_value
 from catalan.errors import InvalidObject
-from catalan.families._base import CatalanObject, trusted_factory
-from catalan.families.words import balanced_words
+from catalan.families._shapes import DyckCoded
 
 __all__ = ["InvalidParallelogramPolyomino", "ParallelogramPolyomino", "columns_to_dyck",
            "dyck_to_columns"]
@@ -64,7 +63,7 @@ def dyck_to_columns(steps: Sequence[int]) -> tuple[tuple[int, int], ...]:
     return tuple(columns)
 
 
-class ParallelogramPolyomino(CatalanObject):
+class ParallelogramPolyomino(DyckCoded):
     """A parallelogram polyomino: columns of cells, left to right, whose bottoms and tops weakly
     rise and where neighbouring columns share at least one row.
 
@@ -110,6 +109,8 @@ class ParallelogramPolyomino(CatalanObject):
     __slots__ = ("_word", "columns")
     family = "parallelogram_polyomino"
     Invalid = InvalidParallelogramPolyomino
+    _shape_slot = "columns"
+    _shape_from_word = staticmethod(dyck_to_columns)
     columns: tuple[tuple[int, int], ...]
     _word: tuple[int, ...]
 
@@ -146,24 +147,6 @@ class ParallelogramPolyomino(CatalanObject):
         canonical = tuple(cols)
         object.__setattr__(self, "columns", canonical)
         object.__setattr__(self, "_word", columns_to_dyck(canonical))
-
-    def _code(self) -> tuple[int, ...]:
-        return self._word
-
-    def _dyck_word(self) -> tuple[int, ...]:
-        return self._word
-
-    @classmethod
-    def _from_dyck_word(cls, steps: tuple[int, ...]) -> ParallelogramPolyomino:
-        steps = tuple(steps)
-        return _polyomino(dyck_to_columns(steps), steps)
-
-    _from_trusted = _from_dyck_word  # the code is the Dyck word itself
-
-    @property
-    def size(self) -> int:
-        """n = width + height - 1 (the semiperimeter less one); 0 for the empty polyomino."""
-        return len(self._word) // 2
 
     @property
     def width(self) -> int:
@@ -204,12 +187,3 @@ class ParallelogramPolyomino(CatalanObject):
                 raise InvalidParallelogramPolyomino(msg)
             cols.append(tuple(values))
         return cls(cols)
-
-    @classmethod
-    def iterate(cls, n: int) -> Iterator[ParallelogramPolyomino]:
-        """Yield every parallelogram polyomino of semiperimeter n + 1 in canonical order."""
-        n = cls._check_n(n)
-        return map(cls._from_dyck_word, balanced_words(n, (0,), -1, (1,), ()))
-
-
-_polyomino = trusted_factory(ParallelogramPolyomino, "columns", "_word")

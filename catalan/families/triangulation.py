@@ -11,13 +11,13 @@ from catalan._checks import MAX_TOKEN_DIGITS, check_size, is_integer, natural_to
 from catalan.errors import InvalidObject
 from catalan.families._base import CatalanObject, trusted_factory
 from catalan.families._preorder import binary_code_blocks, subtree_ends
+from catalan.families._tokens import parse_arcs
 from catalan.families.binary_tree import BinaryTree
 
 __all__ = ["InvalidTriangulation", "Triangulation"]
 
 _set = object.__setattr__
 _HEADER = re.compile(r"\s*([0-9]+)-gon\s*:(.*)\Z", re.DOTALL)
-_TOKEN = re.compile(r"([0-9]+)-([0-9]+)\Z")
 
 
 class InvalidTriangulation(InvalidObject):
@@ -223,18 +223,7 @@ class Triangulation(CatalanObject):
         if vertices < 2:
             msg = f"a polygon of a triangulation has at least 2 vertices, got {vertices} in {text!r}"
             raise InvalidTriangulation(msg)
-        pairs = []
-        for k, token in enumerate(match.group(2).replace(",", " ").split()):
-            m = _TOKEN.match(token)
-            if m is None:
-                msg = f"diagonal {k} of {text!r} is {token!r}; write diagonals as i-j"
-                raise InvalidTriangulation(msg)
-            i, j = natural_token_value(m.group(1)), natural_token_value(m.group(2))
-            if i is None or j is None:
-                msg = f"diagonal {k} of {text!r} has an end of more than {MAX_TOKEN_DIGITS} digits"
-                raise InvalidTriangulation(msg)
-            pairs.append((i, j))
-        return cls(vertices - 2, pairs)
+        return cls(vertices - 2, parse_arcs(match.group(2), InvalidTriangulation, "diagonal", text))
 
     @classmethod
     def iterate(cls, n: int) -> Iterator[Triangulation]:

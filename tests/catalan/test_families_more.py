@@ -1,7 +1,9 @@
 """The four issue-3 families: noncrossing partitions and matchings, 231-avoiding permutations,
 (n, n) Young tableaux. Exhaustive for n <= 8 against independent brute-force definitions."""
 
+import importlib.util
 from itertools import combinations, pairwise, permutations
+from pathlib import Path
 
 import pytest
 
@@ -18,19 +20,10 @@ MAX_N = 8
 
 
 # -- independent brute-force definitions ---------------------------------------------------------
-def _set_partitions(n):
-    """All set partitions of 1..n as tuples of sorted tuples (restricted growth strings)."""
-    out = []
-    stack = [(1, [])]
-    while stack:
-        x, blocks = stack.pop()
-        if x > n:
-            out.append(tuple(sorted(tuple(b) for b in blocks)))
-            continue
-        for k in range(len(blocks)):
-            stack.append((x + 1, [[*b, x] if j == k else b for j, b in enumerate(blocks)]))
-        stack.append((x + 1, [*blocks, [x]]))
-    return out
+_spec = importlib.util.spec_from_file_location("_brute", Path(__file__).with_name("_brute.py"))
+brute = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(brute)
+_set_partitions, _perfect_matchings = brute.set_partitions, brute.perfect_matchings
 
 
 def _cross(p, q):
@@ -39,21 +32,6 @@ def _cross(p, q):
 
 def _crossing(blocks):
     return any(_cross(p, q) or _cross(q, p) for p, q in combinations(blocks, 2))
-
-
-def _perfect_matchings(m):
-    """All perfect matchings of 1..m (pair the smallest free point with each other one)."""
-    out = []
-    stack = [((), tuple(range(1, m + 1)))]
-    while stack:
-        arcs, free = stack.pop()
-        if not free:
-            out.append(tuple(sorted(arcs)))
-            continue
-        first, rest = free[0], free[1:]
-        for k, other in enumerate(rest):
-            stack.append(((*arcs, (first, other)), rest[:k] + rest[k + 1:]))
-    return out
 
 
 def _brute_partitions(n):

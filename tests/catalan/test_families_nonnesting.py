@@ -2,8 +2,10 @@
 definitions (all set partitions and perfect matchings, every pair of arcs), the bijections
 verified for n <= 8, and round trips at size 10^4."""
 
+import importlib.util
 from functools import cache
 from itertools import combinations, pairwise
+from pathlib import Path
 
 import pytest
 from hypothesis import given, settings
@@ -19,34 +21,10 @@ from catalan import (
 
 MAX_N = 8
 
-
-def _set_partitions(n):
-    """All set partitions of 1..n as tuples of sorted tuples (iteratively)."""
-    out = []
-    stack = [(1, [])]
-    while stack:
-        x, blocks = stack.pop()
-        if x > n:
-            out.append(tuple(sorted(tuple(b) for b in blocks)))
-            continue
-        for k in range(len(blocks)):
-            stack.append((x + 1, [[*b, x] if j == k else b for j, b in enumerate(blocks)]))
-        stack.append((x + 1, [*blocks, [x]]))
-    return out
-
-
-def _perfect_matchings(m):
-    out = []
-    stack = [((), tuple(range(1, m + 1)))]
-    while stack:
-        arcs, free = stack.pop()
-        if not free:
-            out.append(tuple(sorted(arcs)))
-            continue
-        first, rest = free[0], free[1:]
-        for k, other in enumerate(rest):
-            stack.append(((*arcs, (first, other)), rest[:k] + rest[k + 1:]))
-    return out
+_spec = importlib.util.spec_from_file_location("_brute", Path(__file__).with_name("_brute.py"))
+brute = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(brute)
+_set_partitions, _perfect_matchings = brute.set_partitions, brute.perfect_matchings
 
 
 def _nests(arcs):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib
+import re
 import tracemalloc
 
 import pytest
@@ -78,40 +79,47 @@ def test_issue_23_ascii_art_of_a_deep_tree_is_refused_before_it_is_built() -> No
         catalan.ascii_art(catalan.DyckPath((1,) * 10**4 + (0,) * 10**4))
 
 
-def _old_blocks_art(blocks, m):
-    """The quadratic block picture before issue 23 (the oracle of the linear one)."""
-    if not m:
-        return "."
-    width = len(str(m)) + 1
-    col = [0] + [(k - 1) * width for k in range(1, m + 1)]
-    big = sorted((b for b in blocks if len(b) > 1), key=lambda b: b[-1] - b[0])
+def _brute_force_levels(blocks):
+    """Each block of two or more elements at one more than the highest block nested in its span."""
+    big = [b for b in blocks if len(b) > 1]
     level = {}
-    for b in big:
-        inner = [level[c] for c in level if b[0] < c[0] and c[-1] < b[-1]]
-        level[b] = 1 + max(inner, default=0)
-    top = max(level.values(), default=0)
-    rows = [[" "] * (col[m] + width) for _ in range(top + 1)]
-    for k in range(1, m + 1):
-        for i, ch in enumerate(str(k)):
-            rows[top][col[k] + i] = ch
-    for b, lv in level.items():
-        bar = rows[top - lv]
-        for c in range(col[b[0]], col[b[-1]] + 1):
-            bar[c] = "-"
-        for x in b:
-            bar[col[x]] = "+"
-            for r in range(top - lv + 1, top):
-                if rows[r][col[x]] == " ":
-                    rows[r][col[x]] = "|"
-    return "\n".join("".join(row).rstrip() for row in rows)
+    for b in sorted(big, key=lambda b: b[-1] - b[0]):  # a nested span is shorter
+        level[b] = 1 + max((level[c] for c in level if b[0] < c[0] and c[-1] < b[-1]), default=0)
+    return level
+
+
+def _read_blocks_art(art: str, m: int) -> dict:
+    """Read a block picture back: ``{block: level}`` from its bars (``+`` at each element, ``-``
+    between), after checking the label line and that every other mark is a stroke ``|`` in an
+    element's column that runs from its bar down to the labels."""
+    rows = art.split("\n")
+    width = len(str(m)) + 1
+    element_at = {(k - 1) * width: k for k in range(1, m + 1)}
+    assert rows[-1] == "".join(str(k).ljust(width) for k in range(1, m + 1)).rstrip()
+    top = len(rows) - 1
+    grid = [row.ljust(m * width) for row in rows]
+    found = {}
+    for r, row in enumerate(grid[:-1]):
+        for bar in re.finditer(r"\+[-+]*\+", row):
+            block = tuple(element_at[bar.start() + i] for i, ch in enumerate(bar.group()) if ch == "+")
+            found[block] = top - r
+            for x in block:  # the strokes below the bar reach the labels
+                assert all(grid[q][(x - 1) * width] in "|+-" for q in range(r + 1, top))
+        rest = re.sub(r"\+[-+]*\+", lambda bar: " " * len(bar.group()), row)
+        assert all(ch == " " or (ch == "|" and c in element_at) for c, ch in enumerate(rest))
+    return found
 
 
 @pytest.mark.parametrize("n", range(9))
-def test_the_linear_block_levels_draw_as_the_quadratic_ones(n: int) -> None:
-    for p in catalan.iterate("noncrossing_partition", n):
-        assert catalan.ascii_art(p) == _old_blocks_art(p.blocks, n)
-    for m in catalan.iterate("noncrossing_matching", min(n, 6)):
-        assert catalan.ascii_art(m) == _old_blocks_art(m.arcs, 2 * m.size)
+def test_the_linear_block_levels_draw_the_brute_force_levels(n: int) -> None:
+    for obj, blocks, m in [*((p, p.blocks, n) for p in catalan.iterate("noncrossing_partition", n)),
+                           *((a, a.arcs, 2 * a.size)
+                             for a in catalan.iterate("noncrossing_matching", min(n, 6)))]:
+        art = catalan.ascii_art(obj)
+        if m == 0:
+            assert art == "."
+        else:
+            assert _read_blocks_art(art, m) == _brute_force_levels(blocks)
 
 
 def test_issue_23_matching_statistics_are_linear_at_size_1e5() -> None:

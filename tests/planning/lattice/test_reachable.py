@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import importlib.util
 import itertools
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -68,6 +70,24 @@ def _random_map(rng: np.random.Generator) -> GridMap:
     return GridMap(blocked, start, goal)
 
 
+def _tiny_feasible_tables(rng: np.random.Generator, collision: str, count: int, *, max_a: int,
+                          max_b: int, min_a: int = 0) -> Iterator[tuple[GridMap, Frame, Any]]:
+    """``(map, frame, table)`` for the frames (both path classes) of random tiny maps with
+    ``min_a <= a <= max_a``, ``b <= max_b`` and a feasible table, until ``count`` are given (the
+    second frame of the last map may pass it)."""
+    given = 0
+    while given < count:
+        grid = _random_map(rng)
+        for path_class in CLASSES:
+            frame = Frame.of(grid, path_class=path_class)
+            if not (min_a <= frame.a <= max_a and frame.b <= max_b):
+                continue
+            table = reachable_table(frame, collision)
+            if table.feasible:
+                given += 1
+                yield grid, frame, table
+
+
 def _feasible_words(frame: Frame, collision: str) -> set[tuple[int, ...]]:
     return {c for c in _compositions(frame.b, frame.a + 1)
             if _suffix_free(frame, collision, 0, 0, c)}
@@ -103,22 +123,12 @@ def _all_rank_vectors(frame: Frame) -> np.ndarray:
 def test_every_vector_is_feasible_and_every_feasible_word_is_reached(collision):
     """Exhaustive on tiny maps: the restricted sampler's support is exactly the feasible words."""
     rng = np.random.default_rng(5)
-    tried = 0
-    while tried < 25:
-        grid = _random_map(rng)
-        for path_class in CLASSES:
-            frame = Frame.of(grid, path_class=path_class)
-            if frame.a > 3 or frame.b > 4:
-                continue
-            table = reachable_table(frame, collision)
-            if not table.feasible:
-                continue
-            tried += 1
-            climbs = table.climbs(_all_rank_vectors(frame))
-            first, _, count = check_climbs(frame, climbs, collision)
-            assert (first == -1).all() and (count == 0).all()
-            drawn = {tuple(int(v) for v in col) for col in climbs.T}
-            assert drawn == _feasible_words(frame, collision)
+    for _, frame, table in _tiny_feasible_tables(rng, collision, 25, max_a=3, max_b=4):
+        climbs = table.climbs(_all_rank_vectors(frame))
+        first, _, count = check_climbs(frame, climbs, collision)
+        assert (first == -1).all() and (count == 0).all()
+        drawn = {tuple(int(v) for v in col) for col in climbs.T}
+        assert drawn == _feasible_words(frame, collision)
 
 
 def _polyline(frame: Frame, climbs: np.ndarray) -> list[tuple[int, int]]:
@@ -206,24 +216,14 @@ def test_unknown_collision_model_is_refused():
 def test_follow_reaches_exactly_the_feasible_paths(collision):
     """Exhaustive on tiny maps: each feasible path follows its own heights; targets stay feasible."""
     rng = np.random.default_rng(8)
-    tried = 0
-    while tried < 20:
-        grid = _random_map(rng)
-        for path_class in CLASSES:
-            frame = Frame.of(grid, path_class=path_class)
-            if frame.a > 4 or frame.b > 5 or frame.a == 0:
-                continue
-            table = reachable_table(frame, collision)
-            if not table.feasible:
-                continue
-            tried += 1
-            words = sorted(_feasible_words(frame, collision))
-            heights = np.array([np.cumsum(w[:-1]) for w in words], dtype=float).T
-            climbs = table.follow(heights.reshape(frame.a, -1))
-            assert [tuple(int(v) for v in c) for c in climbs.T] == words
-            noisy = table.follow(rng.uniform(-2, frame.b + 2, size=(frame.a, 200)))
-            first, _, _ = check_climbs(frame, noisy, collision)
-            assert (first == -1).all()
+    for _, frame, table in _tiny_feasible_tables(rng, collision, 20, max_a=4, max_b=5, min_a=1):
+        words = sorted(_feasible_words(frame, collision))
+        heights = np.array([np.cumsum(w[:-1]) for w in words], dtype=float).T
+        climbs = table.follow(heights.reshape(frame.a, -1))
+        assert [tuple(int(v) for v in c) for c in climbs.T] == words
+        noisy = table.follow(rng.uniform(-2, frame.b + 2, size=(frame.a, 200)))
+        first, _, _ = check_climbs(frame, noisy, collision)
+        assert (first == -1).all()
 
 
 @settings(max_examples=40, deadline=None)
@@ -315,32 +315,22 @@ def _band_optimum(frame: Frame, collision: str, base: np.ndarray, width: int) ->
 def test_tighten_is_the_shortest_feasible_path_in_the_band(collision):
     """Exhaustive on tiny maps: tighten = brute-force band optimum; never longer; feasible."""
     rng = np.random.default_rng(12)
-    tried = 0
-    while tried < 15:
-        grid = _random_map(rng)
-        for path_class in CLASSES:
-            frame = Frame.of(grid, path_class=path_class)
-            if frame.a > 4 or frame.b > 5 or frame.a == 0:
-                continue
-            table = reachable_table(frame, collision)
-            if not table.feasible:
-                continue
-            tried += 1
-            given = table.follow(rng.uniform(-1, frame.b + 1, size=(frame.a, 12)))
-            _, before, _ = check_climbs(frame, given, collision)
-            assert (table.tighten(given, 0) == given).all()
-            for width in (1, 2, frame.b):
-                taut = table.tighten(given, width)
-                first, after, _ = check_climbs(frame, taut, collision)
-                assert (first == -1).all() and (after <= before + 1e-12).all()
-                for j in range(given.shape[1]):
-                    base = np.concatenate([[0], np.cumsum(given[:frame.a, j])])
-                    assert after[j] == pytest.approx(
-                        _band_optimum(frame, collision, base, width), abs=1e-9)
-                if width == frame.b:  # the whole frame: the exact optimum
-                    spec = {"collision": collision, "path_class": path_class}
-                    assert after.max() == pytest.approx(
-                        optimal_path(grid, **spec).length, abs=1e-9)
+    for grid, frame, table in _tiny_feasible_tables(rng, collision, 15, max_a=4, max_b=5, min_a=1):
+        given = table.follow(rng.uniform(-1, frame.b + 1, size=(frame.a, 12)))
+        _, before, _ = check_climbs(frame, given, collision)
+        assert (table.tighten(given, 0) == given).all()
+        for width in (1, 2, frame.b):
+            taut = table.tighten(given, width)
+            first, after, _ = check_climbs(frame, taut, collision)
+            assert (first == -1).all() and (after <= before + 1e-12).all()
+            for j in range(given.shape[1]):
+                base = np.concatenate([[0], np.cumsum(given[:frame.a, j])])
+                assert after[j] == pytest.approx(
+                    _band_optimum(frame, collision, base, width), abs=1e-9)
+            if width == frame.b:  # the whole frame: the exact optimum
+                spec = {"collision": collision, "path_class": frame.path_class}
+                assert after.max() == pytest.approx(
+                    optimal_path(grid, **spec).length, abs=1e-9)
 
 
 @pytest.mark.parametrize("collision", COLLISIONS)
