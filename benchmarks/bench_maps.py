@@ -1,7 +1,8 @@
 """Map reading and the A* reference path, on a 256 x 256 street map.
 
-Map: ``Berlin_1_256`` from ``../shared/data/movingai`` when present, else a generated 256 x 256
-map of city blocks (fixed seed). Figures are milliseconds per call, medians of repeats.
+Map: ``Berlin_1_256`` from ``$CATALAN_MOVINGAI_DIR`` (default ``../shared/data/movingai``) when
+present, else a generated 256 x 256 map of city blocks (fixed seed). Figures are milliseconds
+per call, medians of repeats.
 
 - Reading: :meth:`planning.GridMap.from_movingai` against a plain-Python parser of the same
   format (a list of lists of booleans, then one array), both from the file.
@@ -24,16 +25,15 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _data import MOVINGAI
 from _timing import median_time, report
 
 from planning import GridMap, shortest_grid_path
 from planning.search.grid_paths import GridGraph
 
-SHARED = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "movingai"
-
 
 def _map_file(folder: Path) -> Path:
-    path = SHARED / "Berlin_1_256.map"
+    path = MOVINGAI / "Berlin_1_256.map"
     if path.is_file():
         return path
     rng = np.random.default_rng(3)

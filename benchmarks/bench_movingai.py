@@ -41,7 +41,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import subprocess
 import sys
 import tempfile
@@ -52,6 +51,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _data import MOVINGAI
 from _timing import QUICK
 
 import planning
@@ -62,8 +62,7 @@ from planning.search.sight import SightMap
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _thetastar import ThetaStar
 
-SHARED = Path(os.environ.get(
-    "CATALAN_MOVINGAI_DIR", Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "movingai"))
+SHARED = MOVINGAI
 SCENARIO = "ost003d-random-1.scen"
 SEED = 2026
 CENTRE_MAX = 6000

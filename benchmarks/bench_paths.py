@@ -7,7 +7,8 @@
    seeded random 50 x 50 map. Paths per second, medians of repeats; ratio ours / baseline.
    Goal: >= 1,000,000 paths/s and >= 50x.
 2. :func:`planning.optimal_path` at ``N = 50`` (goal <= 10 ms) and at 256 x 256: the Moving AI
-   map ``Berlin_1_256`` from the shared data folder if present (read with
+   map ``Berlin_1_256`` from the shared data folder (``$CATALAN_MOVINGAI_DIR``, default
+   ``../shared/data/movingai``) if present (read with
    :meth:`planning.GridMap.from_movingai`, start and goal moved to the nearest free cells of the
    corners), else a seeded random 256 x 256 map; the report says which. There is no baseline
    implementation to compare with, so the figures are printed alone: milliseconds per call
@@ -24,13 +25,13 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _data import MOVINGAI
 from _timing import QUICK, median_time, report, sized
 
 from planning import GridMap, optimal_path, sample_paths
 
 N, BATCH, PLAIN = sized((50, 100_000, 2_000), (50, 200, 10))
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-BERLIN = SHARED / "data" / "movingai" / "Berlin_1_256.map"
+BERLIN = MOVINGAI / "Berlin_1_256.map"
 
 
 def map50() -> tuple[GridMap, str]:

@@ -4,10 +4,13 @@ SageMath (passagemath-combinat) computes a distribution the way its users do:
 ``Counter(w.stat() for w in DyckWords(n))``. We call ``catalan.distribution("dyck_path", stat, n)``,
 which uses a recurrence or dynamic program when one is known (every statistic below except
 ``pyramid_weight`` and ``tunnels``, which enumerate in both libraries). Before timing, the two
-distributions are compared and must be equal. Figures are milliseconds per distribution: ours
-the median of 5 runs, Sage's one run (at n = 14 it enumerates 2,674,440 paths, about a minute per
+distributions are compared and must be equal. Figures are milliseconds of CPU time
+(``time.process_time``) per distribution: ours the median of 5 runs, Sage's one run (at n = 14 it enumerates 2,674,440 paths, about a minute per
 statistic). The whole run takes tens of minutes; ``python benchmarks/bench_statistics.py 10 11``
-restricts the sizes and ``--stats area peaks`` the statistics.
+restricts the sizes, ``--max-n 12`` stops the table at n = 12 (Sage's 208,012 paths, a few
+seconds per statistic) and ``--stats area peaks`` restricts the statistics.
+``--with-goals`` runs the goal cases below (without ``--big``) after the table: ``make bench``
+runs ``--max-n 12 --with-goals`` (``benchmarks/run_all.py``'s ``SIZES``).
 
 ``python benchmarks/bench_statistics.py --goals`` times the exact polynomial arithmetic of issue 22
 instead: ``distribution("dyck_path", "area", n)`` and ``qt_catalan(n)`` against the previous
@@ -256,11 +259,24 @@ def main(argv: list[str] | None = None) -> None:
     if "--goals" in argv:
         goals("--big" in argv)
         return
+    with_goals = "--with-goals" in argv
+    argv = [a for a in argv if a != "--with-goals"]
     names = list(SAGE_DYCK)
     if "--stats" in argv:
         k = argv.index("--stats")
         names, argv = argv[k + 1:], argv[:k]
-    sizes = [int(a) for a in argv] or sized(list(range(10, 15)), [5])
+    top = 14
+    if "--max-n" in argv:
+        k = argv.index("--max-n")
+        top, argv = int(argv[k + 1]), argv[:k] + argv[k + 2:]
+    sizes = [int(a) for a in argv] or sized(list(range(10, top + 1)), [5])
+    _table(names, sizes)
+    if with_goals:
+        goals(big=False)
+
+
+def _table(names: list[str], sizes: list[int]) -> None:
+    """Our distribution of each statistic at each size against Sage's enumeration, checked equal."""
     sage = _sage()
     if sage is None:
         print("SageMath (passagemath-combinat) is not installed: timing ours only")
@@ -274,9 +290,9 @@ def main(argv: list[str] | None = None) -> None:
             if sage is not None:
                 words = sage[0]
                 f = SAGE_DYCK[name]
-                start = time.perf_counter()
+                start = time.process_time()
                 theirs = Counter(int(f(w)) for w in words(n))
-                baseline = (time.perf_counter() - start) * 1e3
+                baseline = (time.process_time() - start) * 1e3
                 assert dict(sorted(theirs.items())) == catalan.distribution("dyck_path", name, n), (name, n)
             report(f"n={n} {name} ({method})", ours_s * 1e3, baseline, unit="ms",
                    higher_is_better=False, baseline_name="Sage")

@@ -19,6 +19,7 @@ from __future__ import annotations
 import importlib.util
 import inspect
 import os
+import resource
 import sys
 import time
 from pathlib import Path
@@ -28,11 +29,21 @@ from pathlib import Path
 #: 100 queries on each other map, three timed runs each) took over 30 minutes on the shared two
 #: cores; every 20th problem and 30 queries per map is the sample of docs/maps.rst's table.
 #: bench_distributions_n16's 85 statistics at n = 16 take about 8 s of CPU each (over 25
-#: minutes of wall time at a load of 12): every 8th statistic is run.
+#: minutes of wall time at a load of 12): every 8th statistic is run. bench_statistics's Sage
+#: table costs about 45 s of Sage CPU per statistic at n = 14 (12 statistics) and a quarter of
+#: that at n = 13: ``make bench`` stops it at n = 12 and adds the goal cases of issue 22 (area to
+#: n = 200, qt_catalan to n = 30; ``--goals --big`` has the long ones).
 SIZES: dict[str, list[str]] = {
     "bench_movingai": ["--scen-every", "20", "--queries", "30"],
     "bench_distributions_n16": ["--every", "8"],  # 85 rows of about 8 s CPU each in full
+    "bench_statistics": ["--max-n", "12", "--with-goals"],  # n = 10..14 in full, no goals
 }
+
+
+def _cpu_seconds() -> float:
+    """CPU time of this process and of its finished child processes (user + system)."""
+    own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
 def main(argv: list[str]) -> int:
@@ -42,6 +53,7 @@ def main(argv: list[str]) -> int:
     if quick:
         os.environ["CATALAN_BENCH_QUICK"] = "1"  # read by _timing when the first module loads
     here = Path(__file__).resolve().parent
+    took: list[tuple[str, float, float]] = []
     for path in sorted(here.glob("bench_*.py")):
         if argv and not any(word in path.stem for word in argv):
             continue
@@ -50,7 +62,7 @@ def main(argv: list[str]) -> int:
         assert spec is not None and spec.loader is not None
         spec.loader.exec_module(module)
         print(f"\n=== {path.stem} ===", flush=True)
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), _cpu_seconds()
         if "argv" in inspect.signature(module.main).parameters:  # never run_all's own words
             args = [] if quick or full else SIZES.get(path.stem, [])
             if args:
@@ -58,7 +70,15 @@ def main(argv: list[str]) -> int:
             module.main(args)
         else:
             module.main()
-        print(f"--- {path.stem} took {time.perf_counter() - start:.1f} s (wall)", flush=True)
+        wall, cpu = time.perf_counter() - start, _cpu_seconds() - cpu
+        took.append((path.stem, wall, cpu))
+        print(f"--- {path.stem} took {wall:.1f} s wall, {cpu:.1f} s CPU (with its finished "
+              f"child processes)", flush=True)
+    if len(took) > 1:
+        print("\nbenchmark                     wall s     CPU s")
+        for stem, wall, cpu in took:
+            print(f"{stem:<28} {wall:>7.1f} {cpu:>9.1f}")
+        print(f"{'total':<28} {sum(t[1] for t in took):>7.1f} {sum(t[2] for t in took):>9.1f}")
     return 0
 
 
