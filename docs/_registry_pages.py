@@ -56,8 +56,9 @@ def _method(name: str, stat: str) -> str:
 def _list_table(header: tuple[str, ...], rows: list[tuple[str, ...]], widths: str) -> list[str]:
     lines = [".. list-table::", "   :header-rows: 1", f"   :widths: {widths}", ""]
     for row in [header, *rows]:
-        lines.append(f"   * - {row[0]}")
-        lines.extend(f"     - {cell}" for cell in row[1:])
+        lines.extend(f"   * - {row[0]}".split("\n"))  # a cell's later paragraphs indented
+        for cell in row[1:]:
+            lines.extend(f"     - {cell}".split("\n"))
     return [*lines, ""]
 
 
@@ -79,13 +80,14 @@ def family_section(name: str) -> list[str]:
     for b in family_bijections(name):
         other = b.target if b.source == name else b.source
         way = "to" if b.source == name else "from"
-        rows.append((f"``{b.name}``", f"{way} :ref:`{other} <family-{other}>`",
+        rows.append((f"``{b.name}``\n\n       {way} :ref:`{other} <family-{other}>`",
                      escape(b.convention), escape(b.reference)))
     for a in family_automorphisms(name):
-        rows.append((f"``{a.name}``", f"automorphism (order {a.order})", escape(a.convention),
-                     escape(a.reference)))
+        rows.append((f"``{a.name}``\n\n       automorphism (order {a.order})",
+                     escape(a.convention), escape(a.reference)))
     lines += ["**Bijections**", ""]
-    lines += _list_table(("name", "family", "convention", "reference"), rows, "14 18 38 30")
+    # three columns (the name above its other family), so that the table fits the page
+    lines += _list_table(("name and family", "convention", "reference"), rows, "32 38 30")
     stats = catalan.STATISTICS.get(name, {})
     lines += ["**Statistics** (the distribution at n = 16 by a recurrence, by the packed words of "
               ":mod:`catalan.statistics.vectorised`, or object by object)", ""]

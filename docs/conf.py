@@ -155,14 +155,20 @@ class FamilyTable(_RegistryTable):
 
 
 class BijectionTable(_RegistryTable):
-    """``.. bijection-table::``: every registered bijection (:data:`catalan.BIJECTIONS`)."""
+    """``.. bijection-table::``: every registered bijection (:data:`catalan.BIJECTIONS`).
 
-    header = ("name", "families (forward)", "convention", "reference", "default / cost")
-    widths = "12 22 34 26 6"
+    Three columns, so that the table fits the page (tests/test_docs_tables.py): the name above
+    its families and whether it is a default map, with its cost, in one cell; the convention;
+    the reference.
+    """
+
+    header = ("name, families (forward), default and cost", "convention", "reference")
+    widths = "34 36 30"
 
     def rows(self) -> list[tuple[str, ...]]:
-        return [(f"``{b.name}``", f"``{b.source}`` → ``{b.target}``", escape(b.convention),
-                 escape(b.reference), f"{'yes' if b.default else 'no'} / {b.cost:g}")
+        return [(f"``{b.name}``\n\n       ``{b.source}`` → ``{b.target}``\n\n       "
+                 f"{'default' if b.default else 'not default'}, cost {b.cost:g}",
+                 escape(b.convention), escape(b.reference))
                 for b in catalan.BIJECTIONS.values()]
 
 

@@ -3,7 +3,8 @@
 The goals are written the way a Sage, networkx or scipy user would first try them, each checked
 against an independent answer (brute force, the Catalan numbers, scipy). The friction points
 each have their own tests elsewhere; this file holds the goals and the docs' set-up (math
-offline, gallery thumbnails, tables that fit, extras named, suggested folders ignored by git).
+offline, gallery thumbnails, extras named, suggested folders ignored by git; the tables that fit
+the page are tests/test_docs_tables.py).
 """
 
 from __future__ import annotations
@@ -149,24 +150,3 @@ def test_the_folders_the_docs_suggest_are_ignored_by_git():
     out = subprocess.run(["git", "-C", str(ROOT), "check-ignore", *paths],
                          capture_output=True, text=True, check=False)
     assert sorted(out.stdout.split()) == paths
-
-
-def test_the_family_table_fits_the_page():
-    """The table that was clipped: now three columns (name above class in one cell), whose
-    widest unbreakable pieces (a literal, a class name, a word) sum to at most 70 characters,
-    about what the theme's article column holds in code type at 1024 px."""
-    import sys
-
-    pytest.importorskip("docutils", reason="docs/conf.py needs the docs extra (`make docs` runs this test)")
-    sys.path.insert(0, str(ROOT / "docs"))
-    try:
-        import conf
-    finally:
-        sys.path.pop(0)
-    table = conf.FamilyTable
-    assert len(table.header) == 3
-    longest_name = max(max(len(name), len(cls.__name__)) for name, cls in catalan.FAMILIES.items())
-    longest_word = max(len(w) for cls in catalan.FAMILIES.values()
-                       for w in re.split(r"[\s]", conf._first_sentence(cls.__doc__)))
-    longest_text = max(len(str(catalan.unrank(name, 3, 3))) for name in catalan.FAMILIES)
-    assert longest_name + longest_word + longest_text <= 70
