@@ -9,7 +9,8 @@ expression in the object ``x`` and exits with status 1 when no registered statis
 ``verify``, ``identify`` and an enumerated ``distribution`` report their progress on stderr: a
 bar on a terminal, otherwise a line every few seconds with the work done, the total and the
 time left (:mod:`catalan.progress`); so do ``list`` and ``sample`` when their output goes to a
-file or a pipe (printed on a terminal, the lines themselves show the progress). The other
+file (printed on a terminal, the lines themselves show the progress; piped to a program on a
+terminal, a pager say, no bar is drawn over its screen). The other
 commands (``count``, ``rank``, ``unrank``, ``convert``, ``draw``, ``families``,
 ``statistics``) do one computation each, bounded by the work limit
 (:func:`catalan.set_work_limit`).
@@ -31,6 +32,7 @@ import io
 import json
 import os
 import re
+import stat
 import sys
 from collections.abc import Iterator, Sequence
 from itertools import islice
@@ -38,6 +40,7 @@ from typing import Any, NoReturn
 
 import catalan
 from catalan.cli_args import integer as _int_arg
+from catalan.cli_args import silence_stdout
 from catalan.errors import ArgumentTypeError, InvalidArgument
 
 __all__ = ["main"]
@@ -95,17 +98,27 @@ def _list_total(cls: Any, n: int, limit: int | None) -> int:
 
 
 def _tracked(objects: Iterator[Any], total: int, desc: str) -> Iterator[Any]:
-    """``objects``, their progress reported on stderr when the output is not a terminal.
+    """``objects``, their progress reported on stderr when the output goes to a file.
 
     Printed to a terminal, the lines themselves show the progress (and a bar would break
-    them); written to a file or a pipe, a bar on a terminal stderr, or lines every few seconds
-    (:mod:`catalan.progress`), count the objects in blocks of :data:`_LIST_BLOCK`.
+    them); piped to another program on a terminal (``| less``, ``| head``), that program may
+    own the screen, so no bar is drawn over it. Written to a file, a bar on a terminal, and
+    with stderr redirected too (a script, CI) lines every few seconds (:mod:`catalan.progress`),
+    count the objects in blocks of :data:`_LIST_BLOCK`.
     """
     from catalan.progress import tracked
 
-    if sys.stdout.isatty():
+    if sys.stdout.isatty() or (sys.stderr.isatty() and not _to_a_file(sys.stdout)):
         return objects
     return tracked(objects, total, desc, "objects", enabled=None, step=_LIST_BLOCK)
+
+
+def _to_a_file(stream: Any) -> bool:
+    """Whether ``stream`` writes to a regular file (not a pipe, a terminal or a test's buffer)."""
+    try:
+        return stat.S_ISREG(os.fstat(stream.fileno()).st_mode)
+    except (AttributeError, OSError, ValueError):
+        return False
 
 
 def _stream(args: argparse.Namespace, head: dict[str, Any], objects: Iterator[Any]) -> None:
@@ -445,19 +458,6 @@ def _parser() -> _Parser:
     return parser
 
 
-def _silence_stdout() -> None:
-    """Point stdout at /dev/null after the reader closed the pipe, so that the interpreter's
-    final flush of the unwritten buffer raises nothing (the recipe of Python's ``signal`` docs)."""
-    try:
-        fd = sys.stdout.fileno()
-    except (AttributeError, OSError, ValueError):  # a replaced stream (tests): drop it
-        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - lives until exit
-        return
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(devnull, fd)
-    os.close(devnull)
-
-
 #: Exit status of an unexpected internal error (reported in one line, never a traceback).
 EXIT_INTERNAL = 4
 
@@ -502,7 +502,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args.func(args))
     except BrokenPipeError:  # e.g. ``catalan list dyck_path 20 | head``
-        _silence_stdout()
+        silence_stdout()
         return 0
     except (ValueError, TypeError, IndexError, OverflowError) as exc:
         text = " ".join(str(exc).split())

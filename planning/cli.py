@@ -644,6 +644,11 @@ def main(argv: list[str] | None = None) -> int:
     except _Fail as exc:
         print(f"catalan-plan: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # e.g. ``catalan-plan methods | head -3``
+        from catalan.cli_args import silence_stdout
+
+        silence_stdout()
+        return 0
     except (ValueError, TypeError, OSError, KeyError) as exc:
         text = _cli_words(" ".join(str(exc).split())) or type(exc).__name__
         print(f"catalan-plan: error: {text}", file=sys.stderr)

@@ -291,7 +291,17 @@ def identify(stat: Callable[[Any], int] | Mapping[Any, int] | Statistic | str | 
     Traceback (most recent call last):
     ...
     catalan.statistics.base.InvalidStatisticValue: the statistic returned 0.5 (float) on BinaryTree.parse('.'); it must return integers
+    >>> identify("binary_tree", lambda t: 0)  # distribution's order: family first
+    Traceback (most recent call last):
+    ...
+    catalan.errors.ArgumentTypeError: identify takes the statistic first and the family second: identify(stat, 'binary_tree'); got the family name first and a function as the family
     """
+    swapped = isinstance(family, Mapping) or (callable(family) and not isinstance(family, type))
+    if swapped and isinstance(stat, str) and _names_a_family(stat):
+        what = "a mapping" if isinstance(family, Mapping) else "a function"
+        msg = (f"identify takes the statistic first and the family second: identify(stat, "
+               f"{stat!r}); got the family name first and {what} as the family")
+        raise ArgumentTypeError(msg)
     fam = family_class(family).family
     max_n = check_size(max_n, "max_n")
     if max_n > IDENTIFY_MAX_N:
@@ -434,3 +444,12 @@ def _equidistributed(user_dist: dict[int, dict[Any, int]], sizes: tuple[int, ...
                         == user_dist[n] for n in compared):
                     out.append(qual)
     return out
+
+
+def _names_a_family(value: Any) -> bool:
+    """Whether ``value`` is the name of a registered family."""
+    try:
+        family_class(value)
+    except (ValueError, TypeError):
+        return False
+    return True

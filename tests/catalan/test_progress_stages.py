@@ -184,3 +184,16 @@ def test_iter_sample_is_sample_one_at_a_time():
         iter_sample("dyck_path", 3, rng=1, size=None)
     with pytest.raises(catalan.UnknownFamily):
         iter_sample("nope", 3, size=2)  # checked at the call, before the first object
+
+
+def test_piped_to_a_program_on_a_terminal_no_bar_to_a_file_a_bar(ticking, capsys, monkeypatch,
+                                                                  tmp_path):
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)  # a terminal: a pager may own it
+    assert main(["list", "binary_tree", "9"]) == 0  # stdout a pipe (here a buffer): no bar
+    assert capsys.readouterr().err == ""
+    with (tmp_path / "trees.txt").open("w") as handle:
+        monkeypatch.setattr(sys, "stdout", handle)  # ``catalan list ... > trees.txt``
+        assert main(["list", "binary_tree", "9"]) == 0
+    assert len((tmp_path / "trees.txt").read_text().splitlines()) == 4862
+    err = capsys.readouterr().err
+    assert "list binary_tree 9" in err and "4862/4862" in err and "\r" in err  # tqdm's bar

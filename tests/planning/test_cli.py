@@ -268,3 +268,21 @@ def test_the_docs_command_lines_on_ost003d(tmp_path, capsys):
     assert first.splitlines()[1] == again.splitlines()[1]  # the same path
     assert main(["solve", m, "--scen", scen, "--all"]) == 0
     assert "1000 of 1000 problems solved" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("package", ["catalan", "planning"])
+def test_python_m_runs_the_command_line_and_a_closed_pipe_is_quiet(package):
+    """``python -m catalan`` / ``python -m planning`` from a checkout, piped into ``head -1``."""
+    import subprocess
+    import sys
+
+    argv = ["list", "dyck_path", "12"] if package == "catalan" else ["methods"]
+    with subprocess.Popen([sys.executable, "-m", package, *argv], stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, cwd=Path(__file__).resolve().parents[2],
+                          env={**os.environ, "PYTHONUNBUFFERED": "1"}) as proc:  # line by line
+        assert proc.stdout is not None and proc.stdout.readline()
+        proc.stdout.close()  # the reader goes away, as ``head -1`` does
+        assert proc.stderr is not None
+        err = proc.stderr.read()
+        assert proc.wait(timeout=300) == 0
+    assert err == b""
