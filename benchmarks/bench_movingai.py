@@ -240,21 +240,46 @@ def large_map() -> GridMap:
     return GridMap.from_array(np.tile(base.blocked, (4, 4)), name="Berlin_1_256 x 4 x 4")
 
 
-def solve_end_to_end(grid: GridMap, start, goal) -> tuple[float, float, float]:
-    """Wall s, CPU s and peak RSS MB of ``catalan-plan solve`` of one query in a fresh process.
+def solve_command() -> list[str]:
+    """The user's command: the ``catalan-plan`` script beside this interpreter, else ``-m``."""
+    script = Path(sys.executable).with_name("catalan-plan")
+    return [str(script)] if script.is_file() else [sys.executable, "-m", "planning.cli"]
+
+
+def solve_end_to_end(grid: GridMap, start, goal, runs: int = 1) -> list[tuple[float, ...]]:
+    """``runs`` fresh ``catalan-plan solve`` processes of one query: wall s, CPU s, peak RSS MB.
 
     Measured by ``/usr/bin/time`` (a small process, so the child's peak memory does not include
-    a copy of this benchmark's own, as ``RUSAGE_CHILDREN`` of a fork from here would).
+    a copy of this benchmark's own, as ``RUSAGE_CHILDREN`` of a fork from here would). Each row
+    also holds the one-minute load average before the run: wall time on a shared machine is
+    CPU time stretched by the other processes. The children may write bytecode (as a user's
+    interpreter does), even when this process runs with ``PYTHONDONTWRITEBYTECODE``.
     """
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    rows = []
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "large.map"
         grid.to_movingai(path)
-        command = [sys.executable, "-m", "planning.cli", "solve", str(path), "--start",
-                   f"{start[0]},{start[1]}", "--goal", f"{goal[0]},{goal[1]}"]
-        done = subprocess.run(["/usr/bin/time", "-f", "%e %U %S %M", *command], check=True,
-                              capture_output=True, text=True)
-    wall, user, system, kbytes = (float(v) for v in done.stderr.split()[-4:])
-    return wall, user + system, kbytes / 1024
+        command = [*solve_command(), "solve", str(path), "--start", f"{start[0]},{start[1]}",
+                   "--goal", f"{goal[0]},{goal[1]}"]
+        for _ in range(runs):
+            load = os.getloadavg()[0]
+            done = subprocess.run(["/usr/bin/time", "-f", "%e %U %S %M", *command], check=True,
+                                  capture_output=True, text=True, env=env)
+            wall, user, system, kbytes = (float(v) for v in done.stderr.split()[-4:])
+            rows.append((wall, user + system, kbytes / 1024, load))
+    return rows
+
+
+def print_solve(grid: GridMap, rows: list[tuple[float, ...]]) -> None:
+    """Each run of :func:`solve_end_to_end`, then the medians."""
+    for k, (wall, cpu, rss, load) in enumerate(rows):
+        print(f"  run {k + 1}: {wall:.2f} s wall, {cpu:.2f} s CPU, peak RSS {rss:.0f} MB, "
+              f"load {load:.1f}")
+    wall, cpu, rss, load = (float(np.median(v)) for v in zip(*rows, strict=True))
+    print(f"catalan-plan solve, one query on {grid.name} (1024 x 1024), fresh process, median "
+          f"of {len(rows)}: {wall:.2f} s wall, {cpu:.2f} s CPU, peak RSS {rss:.0f} MB "
+          f"(load average {load:.1f} on {os.cpu_count()} cores)")
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -268,6 +293,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--large-queries", type=int, default=5, help="queries on the large map")
     parser.add_argument("--solve-only", action="store_true",
                         help="only the end-to-end solve on the large map")
+    parser.add_argument("--solve-runs", type=int, default=5,
+                        help="fresh solve processes timed (after one untimed warm-up)")
     parser.add_argument("--theta-repeats", action="store_true",
                         help="time Theta* --repeat times too (default once per query)")
     args = parser.parse_args([] if argv is None else argv)
@@ -278,9 +305,8 @@ def main(argv: list[str] | None = None) -> None:
     if args.solve_only:
         grid = large_map()
         (start, goal), = generated_queries(grid, 1, np.random.default_rng(SEED))
-        wall, cpu, rss = solve_end_to_end(grid, start, goal)
-        print(f"catalan-plan solve, one query on {grid.name} (1024 x 1024), fresh process: "
-              f"{wall:.2f} s wall, {cpu:.2f} s CPU, peak RSS {rss:.0f} MB")
+        solve_end_to_end(grid, start, goal)  # a warm numba cache, as a user's second solve
+        print_solve(grid, solve_end_to_end(grid, start, goal, args.solve_runs))
         return
     count = args.queries if args.queries is not None else (20 if args.quick else 100)
     if QUICK:  # run_all.py --quick: two scenarios and one query on one other map
@@ -315,9 +341,7 @@ def main(argv: list[str] | None = None) -> None:
           f"{args.repeat} runs per query, medians")
     print_table(lines)
     if args.large:
-        wall, cpu, rss = solve_end_to_end(grid, *queries[0])
-        print(f"catalan-plan solve, one query on {grid.name} (1024 x 1024), fresh process: "
-              f"{wall:.2f} s wall, {cpu:.2f} s CPU, peak RSS {rss:.0f} MB")
+        print_solve(grid, solve_end_to_end(grid, *queries[0], args.solve_runs))
     print(f"benchmark CPU time {time.process_time() - began:.0f} s")
 
 

@@ -24,10 +24,11 @@ import numpy as np
 
 from planning.lattice.objective import BatchObjective
 from planning.lattice.spec import PathSpec
-from planning.optimizers import Optimizer, OptimizeResult, run_lockstep
+from planning.optimizers import Optimizer, run_lockstep
 
 if TYPE_CHECKING:
     from planning.maps.grid import GridMap
+    from planning.optimizers import OptimizeResult
 
 __all__ = ["Tuner", "Tuning", "tune"]
 

@@ -13,16 +13,21 @@ step per column.
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from catalan.checks import check_size, checked_rng
 from catalan.limits import check_fits
+from planning._checks import brief_repr, check_choice
+from planning.errors import PathOptionError
+from planning.lattice.exact_costs import ADDITIVE_COSTS, cheapest_heights
 from planning.lattice.frame import Frame
 from planning.lattice.sampler import PathResult, cached_frame
 from planning.lattice.spec import PathSpec
 from planning.maps.grid import check_query
+from planning.search.costs import CLEARANCE_WEIGHT
 
 if TYPE_CHECKING:
     from planning.maps.grid import GridMap
@@ -66,8 +71,12 @@ def _result(frame: Frame, heights: list[int] | None, reason: str) -> PathResult:
     return PathResult.from_climbs(frame, np.diff(np.array([*heights, frame.b])))
 
 
-def optimal_path(grid: GridMap, spec: PathSpec | None = None, **options: Any) -> PathResult:
-    """The shortest collision-free path of the family (exact), or a "no feasible path" result.
+def optimal_path(grid: GridMap, spec: PathSpec | None = None, *, cost: str = "length",
+                 weight: float = CLEARANCE_WEIGHT, **options: Any) -> PathResult:
+    """The cheapest collision-free path of the family (exact), or a "no feasible path" result.
+
+    The shortest by default; ``cost="clearance"`` or ``"turns"`` minimise that cost of
+    :func:`planning.search.costs.path_cost` on the path's polyline instead (:mod:`planning.lattice.exact_costs`).
 
     Parameters
     ----------
@@ -81,6 +90,11 @@ def optimal_path(grid: GridMap, spec: PathSpec | None = None, **options: Any) ->
         The paths searched (:mod:`planning.lattice.path_class`); ``family`` is its old name.
     start, goal : tuple of int, optional
         Override the grid's cells (any quadrant, by reflection).
+    cost : {"length", "clearance", "turns"}, optional
+        What the path minimises (:mod:`planning.search.costs`); a user's callable is not
+        additive over segments and is refused.
+    weight : float, optional
+        The clearance weight ``w`` (as :func:`planning.search.costs.path_cost`'s ``weight``).
 
     Returns
     -------
@@ -92,13 +106,16 @@ def optimal_path(grid: GridMap, spec: PathSpec | None = None, **options: Any) ->
     Raises
     ------
     PathOptionError
-        For an unknown option or a start/goal that is not a pair of integers.
+        For an unknown option or a start/goal that is not a pair of integers, or a ``cost`` that
+        is not one of the three names.
 
     Notes
     -----
     Dynamic programming over (column, height): O(a b**2) time for a frame of ``a`` columns
     and height ``b`` (O(N**3) for N x N; a few milliseconds at N = 50), O(a b) memory for the
-    back-pointers. Ties are broken towards the lowest predecessor.
+    back-pointers. Ties are broken towards the lowest predecessor. The clearance programme
+    takes O(a b**3) and the turns programme O(a b**2) time with O(a b**2) memory
+    (:mod:`planning.lattice.exact_costs`).
 
     Examples
     --------
@@ -123,10 +140,25 @@ def optimal_path(grid: GridMap, spec: PathSpec | None = None, **options: Any) ->
     >>> blocked = GridMap.from_text("..\\n#.\\n..")
     >>> optimal_path(blocked, side="below").reason
     'no feasible path: no collision-free path of the diagonal family below the diagonal ...'
+    >>> from planning.search.costs import path_cost
+    >>> calm = optimal_path(grid, cost="clearance")  # keeps a little further from the block
+    >>> calm.nodes[:3], round(path_cost(grid, calm.polyline, "clearance"), 4)
+    (((0, 0), (1, 3), (2, 5)), 18.5455)
+    >>> round(path_cost(grid, best.polyline, "clearance"), 4)
+    18.8793
     """
     spec = PathSpec.for_call("optimal_path", spec, options, EXACT_OPTIONS)
+    if cost != "length":
+        cost = check_choice("cost", cost, ("length", *ADDITIVE_COSTS), PathOptionError)
     start, goal, _ = check_query(grid, spec.start, spec.goal)
     frame, collision, min_h = _setup(grid, spec, start, goal)
+    if cost != "length":
+        heights, column = cheapest_heights(
+            frame, cost, lambda x: _allowed(frame, x, collision, min_h),
+            _final_ok(frame, collision), grid, weight=_check_weight(weight))
+        if heights is None:
+            return _result(frame, None, _no_path(frame, collision, column))
+        return _result(frame, heights, "ok")
     a, b = frame.a, frame.b
     cost = np.full(b + 1, np.inf)
     cost[0] = 0.0
@@ -148,6 +180,17 @@ def optimal_path(grid: GridMap, spec: PathSpec | None = None, **options: Any) ->
         y = int(back[x, y])
         heights.append(y)
     return _result(frame, heights[::-1], "ok")
+
+
+def _check_weight(weight: Any) -> float:
+    """The clearance weight as a float, a finite real number >= 0 (else PathOptionError)."""
+    if isinstance(weight, (bool, np.bool_)) or not isinstance(weight, (int, float, np.number)):
+        msg = f"weight must be a real number >= 0; got {brief_repr(weight)}"
+        raise PathOptionError(msg)
+    if not (math.isfinite(float(weight)) and weight >= 0):
+        msg = f"weight must be a finite real number >= 0; got {weight!r}"
+        raise PathOptionError(msg)
+    return float(weight)
 
 
 def _no_path(frame: Frame, collision: str, column: int) -> str:

@@ -17,6 +17,8 @@ Examples
 300
 """
 
+from typing import Any
+
 from planning.errors import (
     AskTellError,
     InvalidBounds,
@@ -25,6 +27,7 @@ from planning.errors import (
     ProposalError,
     UnknownMethod,
 )
+from planning.optimizers import _result
 from planning.optimizers._base import LEGACY_HOOKS, Optimizer, run_lockstep, spawn_generators
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds, repair
 from planning.optimizers._minimize import minimize, minimize_many
@@ -36,7 +39,6 @@ from planning.optimizers._registry import (
     register_optimizer,
     unregister_optimizer,
 )
-from planning.optimizers._result import OptimizeResult
 from planning.optimizers.debest import DEBest
 from planning.optimizers.derand import DERand
 from planning.optimizers.desim import DESim
@@ -91,3 +93,12 @@ __all__ = [
 # not in planning/__init__, whose names are imported on first use: once this package is
 # whole, a plug-in's ``import planning`` finds everything it needs.
 OPTIMIZERS.enable_entry_points()
+
+
+def __getattr__(name: str) -> Any:
+    # OptimizeResult is built on first use, so that importing the optimizers does not import
+    # scipy.optimize (planning.optimizers._result)
+    if name == "OptimizeResult":
+        return _result.OptimizeResult
+    msg = f"module {__name__!r} has no attribute {name!r}"
+    raise AttributeError(msg)

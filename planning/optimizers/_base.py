@@ -49,10 +49,12 @@ from planning._checks import (
 )
 from planning.errors import AskTellError, InvalidBounds, InvalidOption, ProposalError
 from planning.optimizers._bounds import BOUND_HANDLING, parse_bounds
-from planning.optimizers._result import OptimizeResult
+from planning.optimizers._result import result_class
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
+
+    from planning.optimizers._result import OptimizeResult
 
 __all__ = ["LEGACY_HOOKS", "Optimizer", "run_lockstep", "spawn_generators"]
 
@@ -689,8 +691,9 @@ class Optimizer:
             raise AskTellError(msg)
         history = np.concatenate(self._history, axis=1)
         status, message = _status(self.stop(), self._nfev)
+        build = result_class()
         results = tuple(
-            OptimizeResult(
+            build(
                 x=self._best_x[r].copy(),
                 fun=float(self._best_f[r]),
                 nfev=self._nfev,

@@ -11,10 +11,11 @@ from planning._checks import brief_repr, check_count
 from planning.errors import InvalidBounds, InvalidOption, UnknownMethod
 from planning.optimizers._base import Optimizer
 from planning.optimizers._registry import get_optimizer
-from planning.optimizers._result import OptimizeResult
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
+
+    from planning.optimizers._result import OptimizeResult
 
 __all__ = ["DEFAULT_MAXITER", "minimize", "minimize_many"]
 

@@ -1,19 +1,32 @@
-"""The result object of every optimizer run: a :class:`scipy.optimize.OptimizeResult`."""
+"""The result object of every optimizer run: a :class:`scipy.optimize.OptimizeResult`.
+
+The class is built on first use (``OptimizeResult`` is a module attribute resolved by
+:func:`__getattr__`, PEP 562): importing :mod:`scipy.optimize` costs about 0.2-0.5 s, which a
+``catalan-plan solve`` that runs no optimizer (the any-angle backbone) should not pay. The
+built class is one object, cached, so pickling, ``isinstance`` and ``type(res) is ...`` work
+as for a class defined at import.
+"""
 
 from __future__ import annotations
 
+import functools
+import types
 from dataclasses import FrozenInstanceError
-from typing import Any, NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn
 
 import numpy as np
-import scipy.optimize
 
-__all__ = ["OptimizeResult"]
+if TYPE_CHECKING:
+    import scipy.optimize
+
+    OptimizeResult = scipy.optimize.OptimizeResult  # for type checkers; at run time: __getattr__
+
+__all__ = ["OptimizeResult", "result_class"]
 
 _FIELDS = ("x", "fun", "nfev", "nit", "success", "message", "history", "status")
 
 
-class OptimizeResult(scipy.optimize.OptimizeResult):
+class _Body:  # the namespace of OptimizeResult (not a base class: see result_class)
     """The outcome of one optimizer run, a read-only :class:`scipy.optimize.OptimizeResult`.
 
     It is scipy's result (a :class:`dict` with attribute access: ``res.fun`` or
@@ -51,6 +64,7 @@ class OptimizeResult(scipy.optimize.OptimizeResult):
     Examples
     --------
     >>> import numpy as np, scipy.optimize
+    >>> from planning.optimizers import OptimizeResult
     >>> res = OptimizeResult(x=np.array([0.0]), fun=0.0, nfev=2, nit=0, success=False,
     ...                      message="budget of 2 evaluations used", history=np.array([1.0, 0.0]),
     ...                      status=1)
@@ -103,10 +117,10 @@ class OptimizeResult(scipy.optimize.OptimizeResult):
     def __reduce__(self) -> tuple[Any, ...]:
         return (type(self), tuple(self[k] for k in _FIELDS))
 
-    def __copy__(self) -> OptimizeResult:
+    def __copy__(self) -> scipy.optimize.OptimizeResult:
         return self
 
-    def __deepcopy__(self, memo: dict[int, Any]) -> OptimizeResult:
+    def __deepcopy__(self, memo: dict[int, Any]) -> scipy.optimize.OptimizeResult:
         return type(self)(*(np.copy(v) if isinstance(v, np.ndarray) else v
                             for v in (self[k] for k in _FIELDS)))
 
@@ -116,9 +130,43 @@ class OptimizeResult(scipy.optimize.OptimizeResult):
         Examples
         --------
         >>> import numpy as np
+        >>> from planning.optimizers import OptimizeResult
         >>> res = OptimizeResult(np.array([0.0]), 0.0, 3, 0, True, "", np.array([5.0, 1.0, 0.0]))
         >>> res.evaluations_to(1.0), res.evaluations_to(-1.0)
         (2, None)
         """
         hits = np.flatnonzero(self["history"] <= target)
         return int(hits[0]) + 1 if hits.size else None
+
+
+@functools.cache
+def result_class() -> type[scipy.optimize.OptimizeResult]:
+    """Return the class :class:`OptimizeResult`, a subclass of scipy's, built on the first call.
+
+    Its namespace is ``_Body``'s (so the methods are its own, as for a class statement);
+    :mod:`scipy.optimize` is imported here and only here.
+
+    Examples
+    --------
+    >>> import scipy.optimize
+    >>> cls = result_class()
+    >>> issubclass(cls, scipy.optimize.OptimizeResult), cls is result_class(), cls.__qualname__
+    (True, True, 'OptimizeResult')
+    """
+    import scipy.optimize
+
+    namespace = {k: v for k, v in vars(_Body).items() if k not in ("__dict__", "__weakref__")}
+    namespace["__qualname__"] = "OptimizeResult"
+    for value in namespace.values():
+        if isinstance(value, types.FunctionType):
+            value.__qualname__ = f"OptimizeResult.{value.__name__}"
+    return type("OptimizeResult", (scipy.optimize.OptimizeResult,), namespace)
+
+
+def __getattr__(name: str) -> Any:
+    if name == "OptimizeResult":
+        cls = result_class()
+        globals()["OptimizeResult"] = cls
+        return cls
+    msg = f"module {__name__!r} has no attribute {name!r}"
+    raise AttributeError(msg)

@@ -8,7 +8,6 @@ numbers each run would consume alone, whatever the outcome of the draws.
 from __future__ import annotations
 
 import numpy as np
-from scipy.special import ndtr, ndtri
 
 __all__ = ["distinct_indices", "roulette", "truncated_normal", "weighted_distinct"]
 
@@ -123,6 +122,8 @@ def truncated_normal(
     >>> float(truncated_normal(np.array(0.5), 0.1, 0.0, 1.0, np.array(0.5)))
     0.5
     """
+    from scipy.special import ndtr, ndtri  # deferred: about 0.1 s, only SaDE's draws need it
+
     a = ndtr((low - mean) / sd)
     b = ndtr((high - mean) / sd)
     values = mean + sd * ndtri(a + u * (b - a))

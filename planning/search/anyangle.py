@@ -43,14 +43,16 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from itertools import pairwise
+from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.sparse import coo_matrix, csr_matrix
-from scipy.sparse.csgraph import dijkstra
 
 from planning.maps.grid import GridMap, cached_per_map, query_cells
 from planning.search.grid_paths import GridPathResult, grid_graph, walk_back
 from planning.search.sight import SightMap
+
+if TYPE_CHECKING:
+    from scipy.sparse import csr_matrix
 
 __all__ = [
     "AnyAngleResult",
@@ -166,6 +168,8 @@ class VisibilityGraph:
         return d[..., 0] * d[..., 1] * self._sign[k] <= 0
 
     def _corner_edges(self) -> csr_matrix:
+        from scipy.sparse import coo_matrix  # deferred, as in grid_paths
+
         n = len(self.corners)
         rows, cols = [], []
         for i in range(n - 1):  # pairs (i, j > i), tangency first, then sight in blocks
@@ -213,6 +217,9 @@ class VisibilityGraph:
         from_s, from_g = self._sight_from(s, candidates), self._sight_from(g, candidates)
         ws = np.hypot(*(self.corners[from_s] - s).T) / 2.0
         wg = np.hypot(*(self.corners[from_g] - g).T) / 2.0
+        from scipy.sparse import csr_matrix
+        from scipy.sparse.csgraph import dijkstra
+
         base = self.matrix.tocoo()
         rows = [base.row, np.full(from_s.size, n), from_s, np.full(from_g.size, n + 1), from_g]
         cols = [base.col, from_s, np.full(from_s.size, n), from_g, np.full(from_g.size, n + 1)]

@@ -23,12 +23,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import dijkstra
 
 from planning.maps.grid import GridMap, cached_per_map, check_grid, query_cells
+
+if TYPE_CHECKING:
+    from scipy.sparse import csr_matrix
 
 __all__ = ["GridGraph", "GridPathResult", "grid_graph", "octile_distance", "shortest_grid_path",
            "walk_back"]
@@ -127,6 +129,8 @@ class GridGraph:
             rows += [u, v]
             cols += [v, u]
             weights.append(np.full(2 * u.size, weight))
+        from scipy.sparse import csr_matrix  # deferred (0.2-0.4 s): the backbone needs none
+
         n = ys.size
         matrix = csr_matrix(
             (np.concatenate(weights), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)
@@ -152,6 +156,8 @@ class GridGraph:
         is larger, one unlimited Dijkstra run from the start settles it. Each costs at most
         O(n log n) for ``n`` free cells; on long queries it is one run of scipy's Dijkstra.
         """
+        from scipy.sparse.csgraph import dijkstra
+
         source = int(self.index[start[1], start[0]])
         target = int(self.index[goal[1], goal[0]])
         bound = 1.25 * octile_distance(start, goal) + 4.0
