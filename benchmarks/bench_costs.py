@@ -8,6 +8,12 @@ whose route has a strictly lower cost than the backbone's shortest path, the med
 route / backbone, and the median CPU time per query (``time.process_time``; a shared machine).
 Every returned path is re-checked for collisions.
 
+The exact lattice reference: for each query and cost, the cheapest path of the paper's lattice
+class (:func:`planning.optimal_path` with ``cost=``, the monotone class, segment model, the
+better of the two sides), where that class has a collision-free path at all (``applies``): the
+share of those queries where each search's route is cheaper than that exact lattice optimum,
+and the median ratio route / lattice optimum (over the queries where the optimum is positive).
+
 ``--optimum`` adds, on the maps of at most 1200 free cells, the exact cell-centre optimum of
 the clearance cost (Dijkstra on the visibility graph of all free cells, every edge weighed by
 its clearance cost: the cost adds up over segments, so this is exact over all polylines through
@@ -57,7 +63,9 @@ def main(argv: list[str] | None = None) -> None:
         print(f"skipped: the Moving AI data is not at {SHARED} (set CATALAN_MOVINGAI_DIR)")
         return
     paths = sorted(SHARED.glob("*.map"))[:1] if QUICK else sorted(SHARED.glob("*.map"))
-    stats = {(c, m): {"better": [], "ratio": [], "time": []} for c in COSTS for m in SEARCHES}
+    stats = {(c, m): {"better": [], "ratio": [], "time": [], "beats_lattice": [],
+                      "lattice_ratio": []} for c in COSTS for m in SEARCHES}
+    lattice = {c: {"applies": [], "backbone_beats": [], "time": []} for c in COSTS}
     for path, seed in zip(paths, np.random.SeedSequence([SEED, 1]).spawn(len(paths)),
                           strict=True):
         grid = GridMap.from_movingai(path)
@@ -69,6 +77,12 @@ def main(argv: list[str] | None = None) -> None:
                 continue
             for cost in COSTS:
                 reference = path_cost(grid, base.points, cost)
+                t0 = time.process_time()
+                exact = lattice_optimum(grid, start, goal, cost)
+                lattice[cost]["time"].append(time.process_time() - t0)
+                lattice[cost]["applies"].append(np.isfinite(exact))
+                if np.isfinite(exact):
+                    lattice[cost]["backbone_beats"].append(reference < exact - 1e-9)
                 for k, method in enumerate(SEARCHES):
                     t0 = time.process_time()
                     pts, value, _ = improve_path(grid, base.points, cost, method=method,
@@ -79,6 +93,10 @@ def main(argv: list[str] | None = None) -> None:
                     s["better"].append(value < reference - 1e-9)
                     s["ratio"].append(value / reference if reference > 0 else 1.0)
                     s["time"].append(elapsed)
+                    if np.isfinite(exact):
+                        s["beats_lattice"].append(value < exact - 1e-9)
+                        if exact > 0:
+                            s["lattice_ratio"].append(value / exact)
             done += 1
             if done == args.queries:
                 break
@@ -90,6 +108,33 @@ def main(argv: list[str] | None = None) -> None:
     for (cost, method), s in stats.items():
         print(f"{cost:<10} {method:<7} {100 * np.mean(s['better']):>19.1f}% "
               f"{np.median(s['ratio']):>13.4f} {1e3 * np.median(s['time']):>8.1f}")
+    print("against the exact lattice optimum (monotone class, segment model, better side), on "
+          "the queries where the class has a path:")
+    print(f"{'cost':<10} {'search':<9} {'applies':>9} {'cheaper than lattice':>21} "
+          f"{'median ratio':>13} {'DP ms med':>10}")
+    for cost in COSTS:
+        ref = lattice[cost]
+        n, k = len(ref["applies"]), int(np.sum(ref["applies"]))
+        dp_ms = 1e3 * np.median(ref["time"])
+        share = 100 * np.mean(ref["backbone_beats"]) if k else float("nan")
+        print(f"{cost:<10} {'backbone':<9} {f'{k}/{n}':>9} {share:>20.1f}% {'':>13} "
+              f"{dp_ms:>10.1f}")
+        for method in SEARCHES:
+            s = stats[(cost, method)]
+            share = 100 * np.mean(s["beats_lattice"]) if k else float("nan")
+            ratio = np.median(s["lattice_ratio"]) if s["lattice_ratio"] else float("nan")
+            print(f"{cost:<10} {method:<9} {f'{k}/{n}':>9} {share:>20.1f}% {ratio:>13.4f}")
+
+
+def lattice_optimum(grid: GridMap, start, goal, cost: str) -> float:
+    """The exact least ``cost`` over the monotone lattice paths (segment model, either side)."""
+    best = np.inf
+    for side in ("above", "below"):
+        found = planning.optimal_path(grid, start=start, goal=goal, path_class="monotone",
+                                      collision="segment", side=side, cost=cost)
+        if found.feasible:
+            best = min(best, path_cost(grid, found.polyline, cost))
+    return best
 
 
 def _clearance_graph(grid: GridMap) -> tuple:

@@ -123,7 +123,7 @@ def test_the_length_default_is_unchanged():
 
 def test_bad_costs_are_refused():
     grid = GridMap.from_text("...\n...\n...")
-    with pytest.raises(PathOptionError, match="cost.*'speed'.*clearance"):
+    with pytest.raises(PathOptionError, match=r"cost.*'speed'.*clearance"):
         optimal_path(grid, cost="speed")
     with pytest.raises(PathOptionError):
         optimal_path(grid, cost=len)
