@@ -20,7 +20,8 @@ its clearance cost: the cost adds up over segments, so this is exact over all po
 cell centres whose segments are free): the share of queries where any route at all is cheaper
 than the backbone's, and the share where the descent reaches the optimum.
 
-``python benchmarks/bench_costs.py [--queries N] [--budget B] [--optimum]``
+``python benchmarks/bench_costs.py [--queries N] [--budget B] [--searches descent,sade,pso]
+[--optimum]``
 """
 
 from __future__ import annotations
@@ -51,12 +52,17 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--queries", type=int, default=20)
     parser.add_argument("--budget", type=int, default=300)
+    parser.add_argument("--searches", default=",".join(SEARCHES),
+                        help=f"comma-separated, among {', '.join(SEARCHES)} (default all)")
     parser.add_argument("--optimum", action="store_true",
                         help="the exact clearance optimum on the small maps (slow)")
     args = parser.parse_args([] if argv is None else argv)
     if args.optimum:
         optimum_share(args.queries, args.budget)
         return
+    searches = tuple(v.strip() for v in args.searches.split(",") if v.strip())
+    if not searches or any(v not in SEARCHES for v in searches):
+        parser.error(f"--searches: choose among {', '.join(SEARCHES)}; got {args.searches!r}")
     if QUICK:  # run_all.py --quick: one query on one map, a tiny budget
         args.queries, args.budget = 1, 20
     if not SHARED.is_dir():
@@ -64,7 +70,7 @@ def main(argv: list[str] | None = None) -> None:
         return
     paths = sorted(SHARED.glob("*.map"))[:1] if QUICK else sorted(SHARED.glob("*.map"))
     stats = {(c, m): {"better": [], "ratio": [], "time": [], "beats_lattice": [],
-                      "lattice_ratio": []} for c in COSTS for m in SEARCHES}
+                      "lattice_ratio": []} for c in COSTS for m in searches}
     lattice = {c: {"applies": [], "backbone_beats": [], "time": []} for c in COSTS}
     for path, seed in zip(paths, np.random.SeedSequence([SEED, 1]).spawn(len(paths)),
                           strict=True):
@@ -83,7 +89,7 @@ def main(argv: list[str] | None = None) -> None:
                 lattice[cost]["applies"].append(np.isfinite(exact))
                 if np.isfinite(exact):
                     lattice[cost]["backbone_beats"].append(reference < exact - 1e-9)
-                for k, method in enumerate(SEARCHES):
+                for k, method in enumerate(searches):
                     t0 = time.process_time()
                     pts, value, _ = improve_path(grid, base.points, cost, method=method,
                                                  budget=args.budget, rng=k)
@@ -119,7 +125,7 @@ def main(argv: list[str] | None = None) -> None:
         share = 100 * np.mean(ref["backbone_beats"]) if k else float("nan")
         print(f"{cost:<10} {'backbone':<9} {f'{k}/{n}':>9} {share:>20.1f}% {'':>13} "
               f"{dp_ms:>10.1f}")
-        for method in SEARCHES:
+        for method in searches:
             s = stats[(cost, method)]
             share = 100 * np.mean(s["beats_lattice"]) if k else float("nan")
             ratio = np.median(s["lattice_ratio"]) if s["lattice_ratio"] else float("nan")
