@@ -99,11 +99,13 @@ def test_draw_bijection_graph():
 
 
 # -- exhaustive verification -------------------------------------------------------------------
-def test_verify_9_passes_for_every_bijection():
-    report = catalan.verify(9, raise_on_failure=True)
+def test_verify_8_passes_for_every_bijection():
+    """Every bijection and automorphism on all 2,056 objects of sizes 0..8 (n = 9 costs four
+    times as much, 20.9 s against 5.6 s of CPU; the round trips below reach n = 250 and 10^5)."""
+    report = catalan.verify(8, raise_on_failure=True)
     assert report.ok and not report.failures
     assert {c.name for c in report.checks} == set(BIJECTIONS) | set(catalan.AUTOMORPHISMS)
-    total = sum(catalan.catalan_number(n) for n in range(10))
+    total = sum(catalan.catalan_number(n) for n in range(9))
     assert all(c.objects == total for c in report.checks)
     assert "all passed" in str(report)
 

@@ -209,7 +209,7 @@ def _huge(family: str, n: int):
 
 @pytest.mark.parametrize("family", ["dyck_path", "binary_tree", "triangulation", "young_tableau",
                                     "noncrossing_partition"])
-def test_displays_of_huge_objects_are_refused_before_drawing(family: str) -> None:
+def test_displays_of_huge_objects_are_refused_before_drawing(family: str, work_limit) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -217,11 +217,13 @@ def test_displays_of_huge_objects_are_refused_before_drawing(family: str) -> Non
     for func in (catalan.draw, catalan.to_svg, catalan.to_png):
         with pytest.raises(catalan.TooMuchWork, match="drawing of an object of size 20,000"):
             func(obj)
-    if family == "dyck_path":
-        big = catalan.DyckPath((1,) * 2 * 10**6 + (0,) * 2 * 10**6)
-        with pytest.raises(catalan.TooMuchWork, match="TikZ picture of an object of size"):
-            catalan.to_latex(big)
     assert catalan.to_latex(obj).startswith("\\begin{tikzpicture}")  # 20,000 is fine as text
+    if family == "dyck_path":  # the TikZ text is refused too, once over the limit (by default
+        # from n = 600,000; a limit just under its estimate spares building so large a path)
+        work_limit(catalan.limits.display_work(20_000, "tikz") - 1)
+        with pytest.raises(catalan.TooMuchWork, match="TikZ picture of an object of size 20,000"):
+            catalan.to_latex(obj)
+        assert catalan.limits.display_work(600_000, "tikz") > catalan.limits.DEFAULT_WORK_LIMIT
 
 
 def test_the_work_limit_is_adjustable(work_limit) -> None:
@@ -232,8 +234,18 @@ def test_the_work_limit_is_adjustable(work_limit) -> None:
     with pytest.raises(catalan.TooMuchWork, match="drawing"):
         catalan.draw(catalan.DyckPath.parse("10"))
     assert catalan.count("dyck_path", 100) == catalan.catalan_number(100)  # under 10^6 units
+    # unrank reads the limit in force: admitted exactly at it, refused one size above
+    work_limit(catalan.limits.rank_work(2000))
+    assert catalan.unrank("dyck_path", 2000, 0).size == 2000
+    with pytest.raises(catalan.TooMuchWork, match="unranking at size 2,001"):
+        catalan.unrank("dyck_path", 2001, 0)
+    # a limit over the default admits what the default refuses: unranking at n = 200,000 (8 * 10^10
+    # units; its up-front check, without the minute of CPU the unranking itself would spend)
+    work_limit(None)
+    with pytest.raises(catalan.TooMuchWork, match="unranking at size 200,000"):
+        catalan.unrank("dyck_path", 200_000, 0)
     work_limit(10**12)
-    assert catalan.unrank("dyck_path", 200_000, 0).size == 200_000  # 8 * 10^10 units: admitted
+    catalan.limits.check_work(catalan.limits.rank_work(200_000), "unranking at size 200,000")
     assert work_limit(None) == 10**12
     assert catalan.get_work_limit() == 30 * 10**9
     with pytest.raises(TypeError):
