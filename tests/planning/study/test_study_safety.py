@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from planning.cli import main as cli_main
 from planning.errors import StoreError, StoreLocked, StoreWarning
 from planning.study import Study, load_study, store
 from planning.study.lock import folder_lock
@@ -96,23 +97,32 @@ def test_two_studies_started_at_once_into_one_folder(tmp_path):
 ], ids=["alpha+1", "alpha-nan", "nfev", "nfev-rechecksummed", "history", "seed-null",
         "feasible-str", "alpha-nan-rechecksummed", "foreign-run", "foreign-method",
         "foreign-seed", "no-checksum"])
-def test_a_damaged_cell_is_named_by_line_and_never_used(stored, tmp_path, change, rechecksum,
-                                                        reason):
+def test_a_damaged_cell_is_named_by_line_and_never_used(stored, tmp_path, capsys, change,
+                                                        rechecksum, reason):
     source, records = stored
     folder = _copy(source, tmp_path / "copy")
     _edit_line(folder, 2, change, rechecksum=rechecksum)
     with pytest.raises(StoreError, match=r"line 3: .*" + reason.replace("(", r"\(")):
         load_study(folder)
-    proc = subprocess.run([*CLI, "report", str(folder)], capture_output=True, text=True,
-                          timeout=120, check=False)
-    assert proc.returncode == 2 and "line 3" in proc.stderr
-    assert len(proc.stderr.strip().splitlines()) == 1 and "Traceback" not in proc.stderr
+    assert cli_main(["report", str(folder)]) == 2  # in process; a real process: the next test
+    err = capsys.readouterr().err
+    assert "line 3" in err and len(err.strip().splitlines()) == 1 and "Traceback" not in err
     with pytest.warns(StoreWarning, match="line 3: "):
         resumed = Study(**TINY).run(folder, resume=True)
     assert resumed.records() == records  # the cell was computed again, bit for bit
     assert load_study(folder).records() == records
     rejected = [json.loads(x) for x in (folder / "cells.rejected.jsonl").read_text().splitlines()]
     assert [r["line"] for r in rejected] == [3]
+
+
+def test_the_report_command_names_a_damaged_line_in_one_line_of_stderr(stored, tmp_path):
+    source, _ = stored
+    folder = _copy(source, tmp_path / "copy")
+    _edit_line(folder, 2, lambda r: r.update(nfev=7))
+    proc = subprocess.run([*CLI, "report", str(folder)], capture_output=True, text=True,
+                          timeout=120, check=False)
+    assert proc.returncode == 2 and "line 3: checksum mismatch" in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1 and "Traceback" not in proc.stderr
 
 
 def test_a_second_different_record_of_a_cell_is_refused(stored, tmp_path):
