@@ -46,10 +46,9 @@ def test_study_report_and_resume(tmp_path, capsys):
     assert "8 cells stored" in capsys.readouterr().out
     assert main(["report", "-o", str(out)]) == 0  # the output folder named as everywhere
     assert "report written to" in capsys.readouterr().out
-    assert main(["report", str(out)]) == 0  # the older spelling still works
     assert (out / "report.md").exists() and (out / "figures" / "gap.png").exists()
     assert not (out / "figures" / "gap.svg").exists()
-    assert main(["report", "--svg", "--workers", "1", str(out)]) == 0
+    assert main(["report", "--svg", "--workers", "1", str(out)]) == 0  # the older spelling too
     assert (out / "figures" / "gap.svg").exists()
     assert json.loads((out / "manifest.json").read_text())["config"]["runs"] == 2
 

@@ -40,7 +40,7 @@ def frame_blocked(grid, side):
 @pytest.mark.parametrize("seed", range(6))
 @pytest.mark.parametrize("family", ["diagonal", "monotone"])
 def test_optimum_and_count_match_brute_force(seed, family):
-    n = 4 + seed % 4  # 4..7
+    n = 4 + seed % 3  # 4..6 (at 7 the brute force took 5 s of CPU per class, the rest together 3 s)
     grid = random_grid(n, n, 0.15 + 0.03 * seed, seed)
     for side in ("above", "below"):
         blocked = frame_blocked(grid, side)
