@@ -46,10 +46,9 @@ def test_study_report_and_resume(tmp_path, capsys):
     assert "8 cells stored" in capsys.readouterr().out
     assert main(["report", "-o", str(out)]) == 0  # the output folder named as everywhere
     assert "report written to" in capsys.readouterr().out
-    assert main(["report", str(out)]) == 0  # the older spelling still works
     assert (out / "report.md").exists() and (out / "figures" / "gap.png").exists()
     assert not (out / "figures" / "gap.svg").exists()
-    assert main(["report", "--svg", "--workers", "1", str(out)]) == 0
+    assert main(["report", "--svg", "--workers", "1", str(out)]) == 0  # the older spelling too
     assert (out / "figures" / "gap.svg").exists()
     assert json.loads((out / "manifest.json").read_text())["config"]["runs"] == 2
 
@@ -226,6 +225,28 @@ def test_solve_prints_no_negative_zero_gap(capsys):
     assert "exact optimum" in out and "gap -0.00%" not in out
 
 
+def test_sampler_options_select_the_papers_path(capsys):
+    """``--offset``/``--penalty``/``--encoding`` without ``--legs``: the paper's path, not a route.
+
+    The default query of a paper map under a lattice collision model is a route of legs, to
+    which the sampler's options do not apply; giving one asks for the paper's path (it used to
+    exit 2, "offset=0 does not apply to a route of legs").
+    """
+    import planning
+
+    argv = ["solve", "map09", "--collision", "staircase", "--budget", "300"]
+    assert main([*argv, "--offset", "0"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("map map09 (50 x 50) from (0, 0) to (49, 49)") and "best alpha" in out
+    expected = planning.plan(planning.benchmark_maps()["map09"], rng=0, collision="staircase",
+                             budget=300, offset=0)
+    assert expected.legs == () and f"length {expected.length:.4f}" in out
+    assert main([*argv, "--penalty", "flat"]) == 0 and "best alpha" in capsys.readouterr().out
+    assert main(argv) == 0 and "best alpha" not in capsys.readouterr().out  # the route
+    assert main([*argv, "--legs", "auto", "--offset", "0"]) == 2  # asked for both: refused
+    assert "offset=0 does not apply to a route" in capsys.readouterr().err
+
+
 SHARED = Path(os.environ.get("CATALAN_MOVINGAI_DIR",
                              Path(__file__).resolve().parents[2] / ".." / "shared" / "data"
                              / "movingai"))
@@ -246,3 +267,21 @@ def test_the_docs_command_lines_on_ost003d(tmp_path, capsys):
     assert first.splitlines()[1] == again.splitlines()[1]  # the same path
     assert main(["solve", m, "--scen", scen, "--all"]) == 0
     assert "1000 of 1000 problems solved" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("package", ["catalan", "planning"])
+def test_python_m_runs_the_command_line_and_a_closed_pipe_is_quiet(package):
+    """``python -m catalan`` / ``python -m planning`` from a checkout, piped into ``head -1``."""
+    import subprocess
+    import sys
+
+    argv = ["list", "dyck_path", "12"] if package == "catalan" else ["methods"]
+    with subprocess.Popen([sys.executable, "-m", package, *argv], stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, cwd=Path(__file__).resolve().parents[2],
+                          env={**os.environ, "PYTHONUNBUFFERED": "1"}) as proc:  # line by line
+        assert proc.stdout is not None and proc.stdout.readline()
+        proc.stdout.close()  # the reader goes away, as ``head -1`` does
+        assert proc.stderr is not None
+        err = proc.stderr.read()
+        assert proc.wait(timeout=300) == 0
+    assert err == b""
