@@ -27,7 +27,8 @@ _EXPORTS: dict[str, tuple[str, ...]] = {
     # Errors (every one a PlanningError)
     "planning.errors": ("InvalidCell", "InvalidLeg", "MapError", "MapFormatError",
                         "OptionNotApplicable", "PathOptionError", "PathOptionTypeError",
-                        "PlanningError", "ScenarioError", "ScenarioTypeError"),
+                        "PlanTooMuchWork", "PlanningError", "ScenarioError",
+                        "ScenarioTypeError"),
     # Lattice paths: the specification, sampler, objective and exact baselines
     "planning.lattice.collision": ("COLLISIONS", "CollisionModel", "register_collision",
                                    "unregister_collision"),

@@ -404,7 +404,10 @@ def _reason(reason: str) -> str:
 # Library phrases that name Python arguments, in command-line words.
 _CLI_WORDS = (("pass resume=True (--resume) to continue it", "add --resume to continue it"),
               ("finish the study with resume=True (catalan-plan study --resume",
-               "finish it (catalan-plan study --resume"))
+               "finish it (catalan-plan study --resume"),
+              ("(exact=False skips it)", "(drop --exact)"),
+              ("; raise it with catalan.set_work_limit",
+               "; lower --budget, or raise it with catalan.set_work_limit from Python"))
 
 
 def _cli_words(text: str) -> str:

@@ -13,7 +13,7 @@ one root of the limits of both packages (a :class:`ValueError` and a :class:`Mem
 
 from __future__ import annotations
 
-from catalan.errors import TooLarge
+from catalan.errors import TooLarge, TooMuchWork
 
 __all__ = [
     "AskTellError",
@@ -31,6 +31,7 @@ __all__ = [
     "OptionNotApplicable",
     "PathOptionError",
     "PathOptionTypeError",
+    "PlanTooMuchWork",
     "PlanningError",
     "ProposalError",
     "ScenarioError",
@@ -107,6 +108,22 @@ class MapTooLarge(MapError, TooLarge):
     ... except catalan.TooLarge as exc:
     ...     print(type(exc).__name__, isinstance(exc, MemoryError), isinstance(exc, PlanningError))
     MapTooLarge True True
+    """
+
+
+class PlanTooMuchWork(PlanningError, TooMuchWork):
+    """A planning call whose estimated work is over :func:`catalan.get_work_limit`, refused first.
+
+    :func:`planning.plan` with ``legs=1`` and the exact solvers estimate their work from the
+    query (:mod:`planning.lattice.work`). A :class:`PlanningError` and a
+    :class:`catalan.TooMuchWork` (so a :class:`ValueError` too); the message names the
+    estimate, the limit and :func:`catalan.set_work_limit`.
+
+    Examples
+    --------
+    >>> import catalan
+    >>> issubclass(PlanTooMuchWork, catalan.TooMuchWork), issubclass(PlanTooMuchWork, ValueError)
+    (True, True)
     """
 
 

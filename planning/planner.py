@@ -30,6 +30,7 @@ from planning.errors import InvalidBounds, PathOptionError, PathOptionTypeError,
 from planning.lattice.exact import optimal_path
 from planning.lattice.sampler import PathResult
 from planning.lattice.spec import PathSpec
+from planning.lattice.work import check_planning_work, plan_work
 from planning.maps.grid import check_query
 from planning.optimizers import get_optimizer, minimize
 from planning.routes.few import (
@@ -427,13 +428,19 @@ def plan(
         For a bad objective option.
     OptionNotApplicable
         For a path option that the mode asked for does not use (a route's ``encoding``, ...).
+    PlanTooMuchWork
+        For ``legs=1``, when the estimated work is over :func:`catalan.get_work_limit`.
 
     Notes
     -----
     Each generation of ``popsize`` alphas is evaluated in one vectorised call, its uniforms
     drawn as one ``(a + 1, popsize)`` block (``vectorized=True``; drawing them point by point
     would give another stream). Cost: ``budget`` path samples, O(budget N) numpy work for an
-    ``N x N`` map, plus the optimizer's bookkeeping. Reference: V. Parque, "Learning
+    ``N x N`` map, plus the optimizer's bookkeeping, plus the exact optimum's O(N**3) when
+    ``exact``. With ``legs=1`` the work is estimated from the query before anything runs
+    (:func:`planning.lattice.work.plan_work`) and refused over :func:`catalan.get_work_limit`
+    with :class:`~planning.errors.PlanTooMuchWork`: corner to corner, the default limit admits
+    about N = 790 with the exact optimum, and 4096 x 4096 without it. Reference: V. Parque, "Learning
     Obstacle-Avoiding Lattice Paths using Swarm Heuristics: Exploring the Bijection to
     Ordered Trees" (the study's single run).
 
@@ -512,6 +519,12 @@ def plan(
     spec = spec.replace(start=start, goal=goal)
     run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset, "box": box,
            "exact": exact, "references": wanted, "options": options}
+    if paper:  # the paper's sampler: its work, and the exact optimum's, bounded before it starts
+        units = plan_work(grid.blocked.shape, start, goal, budget=budget * spec.n_samples,
+                          exact=exact, encoding=spec.encoding)
+        optimum = " and the exact optimum (exact=False skips it)" if exact else ""
+        check_planning_work(units, f"plan(legs=1) on a {grid.width:,} x {grid.height:,} map "
+                                   f"from {start} to {goal} with budget={budget:,}{optimum}")
     with Stages("plan", enabled=progress) if active_stages() is None else nullcontext():
         if isinstance(legs, str) and legs == "any-angle":
             search = None if cost == "length" else ("descent" if local else cls.name)

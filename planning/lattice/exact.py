@@ -26,6 +26,7 @@ from planning.lattice.exact_costs import ADDITIVE_COSTS, cheapest_heights
 from planning.lattice.frame import Frame
 from planning.lattice.sampler import PathResult, cached_frame
 from planning.lattice.spec import PathSpec
+from planning.lattice.work import check_planning_work, count_work, exact_work
 from planning.maps.grid import check_query
 from planning.search.costs import CLEARANCE_WEIGHT
 
@@ -152,6 +153,8 @@ def optimal_path(grid: GridMap, spec: PathSpec | None = None, *, cost: str = "le
         cost = check_choice("cost", cost, ("length", *ADDITIVE_COSTS), PathOptionError)
     start, goal, _ = check_query(grid, spec.start, spec.goal)
     frame, collision, min_h = _setup(grid, spec, start, goal)
+    check_planning_work(exact_work(frame.a, frame.b),
+                        f"the exact shortest path of a {frame.a:,} x {frame.b:,} frame")
     if cost != "length":
         heights, column = cheapest_heights(
             frame, cost, lambda x: _allowed(frame, x, collision, min_h),
@@ -242,6 +245,8 @@ def count_paths(grid: GridMap, spec: PathSpec | None = None, **options: Any) -> 
     """
     spec = PathSpec.for_call("count_paths", spec, options, EXACT_OPTIONS)
     frame, collision, min_h = _setup(grid, spec)
+    check_planning_work(count_work(frame.a, frame.b),
+                        f"counting the paths of a {frame.a:,} x {frame.b:,} frame")
     last = _forward_counts(frame, collision, min_h)[-1]
     final = _final_ok(frame, collision)
     return int(sum(int(c) for c, f in zip(last, final, strict=True) if f))
@@ -310,6 +315,11 @@ def sample_feasible(grid: GridMap, spec: PathSpec | None = None, *, size: int | 
     if k is not None:  # each path holds a + 1 nodes; refused before any is drawn (issue 23)
         check_fits(k * (120 * (frame.a + 2) + 400),
                    f"{k:,} sampled paths of {frame.a + 1:,} nodes each")
+    check_fits(frame.a * (frame.b + 1) ** 2, f"the transition matrices of a {frame.a:,} x "
+                                             f"{frame.b:,} frame")
+    check_planning_work(count_work(frame.a, frame.b, 1 if k is None else k),
+                        f"sampling {1 if k is None else k:,} paths of a {frame.a:,} x "
+                        f"{frame.b:,} frame exactly uniformly")
     gen = checked_rng(rng)
     table = _forward_counts(frame, collision, min_h)
     final = _final_ok(frame, collision)
