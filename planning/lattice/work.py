@@ -39,7 +39,6 @@ True
 from __future__ import annotations
 
 from catalan.limits import check_work
-
 from planning.errors import PlanTooMuchWork
 
 __all__ = [

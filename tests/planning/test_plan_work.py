@@ -15,7 +15,7 @@ import pytest
 
 import catalan
 import planning
-from planning import GridMap, PlanTooMuchWork, PlanningError
+from planning import GridMap, PlanningError, PlanTooMuchWork
 from planning.cli import main
 from planning.lattice.work import count_work, exact_work, plan_work, sampling_work
 
