@@ -1,6 +1,6 @@
-"""The work limit's estimates against the CPU time they bound (catalan.limits).
+"""The work limit's estimates against the CPU time they bound (catalan.limits, planning.lattice.work).
 
-For each function the work limit guards, at a few sizes: the median CPU time of the call, the
+For each function the work limit guards (catalan's and planning's), at a few sizes: the median CPU time of the call, the
 estimate (work units, about a nanosecond each) and their ratio. The estimates are meant as
 upper bounds on this machine: a ratio below 1.0x is printed as ``UNDER`` and means the model
 needs a larger constant. The baseline here is the measured time itself: what is compared is the
@@ -10,11 +10,15 @@ model, not two implementations. Run with ``python benchmarks/bench_work_limits.p
 from __future__ import annotations
 
 import matplotlib
+import numpy as np
 from _timing import median_time, sized
 
 import catalan
+import planning
+from catalan.bijections.verify import verify_work
 from catalan.limits import display_work, rank_work
 from catalan.numbers import binomial_work, catalan_number_work
+from planning.lattice.work import count_work, exact_work, plan_work
 
 matplotlib.use("Agg")
 
@@ -49,6 +53,43 @@ def _cases() -> list[tuple[str, object, int]]:
                           display_work(n)))
             cases.append((f"to_latex({family}, {n:,})", lambda o=obj: catalan.to_latex(o),
                           display_work(n, "tikz")))
+    n_verify = sized((7, 8), (4,))
+    for n in n_verify:
+        cases.append((f"verify({n}) (all {len(catalan.BIJECTIONS) + len(catalan.AUTOMORPHISMS)})",
+                      lambda n=n: catalan.verify(n),
+                      verify_work(n, len(catalan.BIJECTIONS) + len(catalan.AUTOMORPHISMS))))
+    return cases + _planning_cases()
+
+
+def _empty(n: int) -> planning.GridMap:
+    """An empty ``n x n`` map: no path collides, so every sampled path runs its whole length."""
+    return planning.GridMap(np.zeros((n, n), dtype=bool))
+
+
+def _planning_cases() -> list[tuple[str, object, int]]:
+    """plan(legs=1) with and without the exact optimum, and the exact solvers."""
+    cases: list[tuple[str, object, int]] = []
+    for n, budget in sized(((256, 1000), (1024, 1000), (4096, 200)), ((64, 50),)):
+        grid = _empty(n)
+        for pop in (10, 40):  # the plain loop of small batches and the vectorised one
+            cases.append((f"plan({n}^2, legs=1, budget={budget}, pop {pop})",
+                          lambda g=grid, b=budget, p=pop: planning.plan(
+                              g, legs=1, budget=b, popsize=p, exact=False, rng=0),
+                          plan_work((n, n), (0, 0), (n - 1, n - 1), budget=budget, exact=False)))
+    for n in sized((128, 512), (32,)):
+        grid = _empty(n)
+        cases.append((f"plan({n}^2, legs=1, exact, budget 100)",
+                      lambda g=grid: planning.plan(g, legs=1, budget=100, rng=0),
+                      plan_work((n, n), (0, 0), (n - 1, n - 1), budget=100, exact=True)))
+        cases.append((f"optimal_path({n}^2)", lambda g=grid: planning.optimal_path(g),
+                      exact_work(n - 1, n - 1)))
+    for n in sized((64, 256), (16,)):
+        grid = _empty(n)
+        cases.append((f"count_paths({n}^2)", lambda g=grid: planning.count_paths(g),
+                      count_work(n - 1, n - 1)))
+        cases.append((f"sample_feasible({n}^2, size=10)",
+                      lambda g=grid: planning.sample_feasible(g, size=10, rng=0),
+                      count_work(n - 1, n - 1, 10)))
     return cases
 
 

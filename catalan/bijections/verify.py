@@ -36,6 +36,8 @@ __all__ = ["BijectionCheck", "Counterexample", "VerificationError", "Verificatio
 #: together take 6.5 us an object and size unit on average (this is 1.2x that); the slowest
 #: single check (``kreweras_complement``) takes up to 16.6 us.
 VERIFY_UNIT_WORK = 8_000
+#: Work units of one check besides its objects (resolving the families, counting).
+VERIFY_CHECK_WORK = 10**6
 
 
 class VerificationError(CatalanError, AssertionError):
@@ -199,12 +201,13 @@ def _resolve(name: str) -> Bijection | Automorphism:
 def verify_work(max_n: int, checks: int = 1) -> int:
     r"""The work estimate of :func:`verify` for ``checks`` bijections or maps up to ``max_n``.
 
-    ``VERIFY_UNIT_WORK * checks * sum_{n <= max_n} (n + 1) C_n`` work units. Past n = 60
+    ``VERIFY_UNIT_WORK * checks * sum_{n <= max_n} (n + 1) C_n + VERIFY_CHECK_WORK * checks``
+    work units. Past n = 60
     (about ``10**36`` units already) the sum stops once it is over the work limit, so a huge
     ``max_n`` costs no time to estimate.
 
-    >>> verify_work(4)  # 1 + 2 + 2*3 + 5*4 + 14*5 = 99 object size units
-    792000
+    >>> verify_work(4)  # 1 + 2 + 2*3 + 5*4 + 14*5 = 99 object size units, one check
+    1792000
     """
     total, count, limit = 0, 1, get_work_limit()
     for n in range(max_n + 1):
@@ -212,7 +215,7 @@ def verify_work(max_n: int, checks: int = 1) -> int:
         if n >= 60 and VERIFY_UNIT_WORK * checks * total > limit:
             break
         count = count * 2 * (2 * n + 1) // (n + 2)  # C_{n+1}
-    return VERIFY_UNIT_WORK * checks * total
+    return VERIFY_UNIT_WORK * checks * total + VERIFY_CHECK_WORK * checks
 
 
 def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | None = None, *,

@@ -23,6 +23,9 @@ the reachable table (``reachable-*``)      :data:`REACH_WORK` an entry, plus
                                            :data:`NUMBA_WORK` (loading its kernels)
 the exact counts (big-integer DP)          ``200 + (a + b) / 2`` an entry (the counts
                                            have up to ``a + b`` bits)
+a call                                     :data:`CALL_WORK` (an exact solver),
+                                           :data:`PLAN_WORK` (``plan``: its first call
+                                           imports the optimizers)
 =========================================  ===============================================
 
 The exact programmes are O(a b**2): on an ``N x N`` map corner to corner about ``60 N**3``
@@ -31,7 +34,7 @@ units, so the default limit (about 30 s) admits ``optimal_path`` up to about N =
 the sampler alone is O(budget N) and runs on 4096 x 4096.
 
 >>> exact_work(49, 49)  # the paper's 50 x 50 maps: a few milliseconds
-7350000
+17350000
 >>> plan_work((4096, 4096), (0, 0), (4095, 4095), budget=1000, exact=True) > 10**12
 True
 """
@@ -42,10 +45,12 @@ from catalan.limits import check_work
 from planning.errors import PlanTooMuchWork
 
 __all__ = [
+    "CALL_WORK",
     "CELL_WORK",
     "ENTRY_WORK",
     "NUMBA_WORK",
     "PATH_WORK",
+    "PLAN_WORK",
     "REACH_WORK",
     "SEGMENT_WORK",
     "check_planning_work",
@@ -68,6 +73,11 @@ PATH_WORK = 100_000
 REACH_WORK = 150
 #: Units for loading the numba kernels of the reachable table once (about a second).
 NUMBA_WORK = 2 * 10**9
+#: Units of one call of an exact solver besides its programme (its checks, the frame's set-up).
+CALL_WORK = 10**7
+#: Units of one call of ``plan`` besides its paths: the first call imports the optimizers and
+#: loads numba's cached kernels (about a second; later calls take milliseconds).
+PLAN_WORK = 10**9
 #: The largest transition table a frame caches (:meth:`planning.lattice.frame.Frame.transition_matrix`).
 _CACHED_ENTRIES = 2**25
 
@@ -80,18 +90,19 @@ def exact_work(a: int, b: int) -> int:
     """Units of :func:`planning.optimal_path` on a frame of ``a`` columns and height ``b``.
 
     >>> exact_work(1, 1)
-    240
+    10000240
     """
-    return ENTRY_WORK * _entries(a, b)
+    return ENTRY_WORK * _entries(a, b) + CALL_WORK
 
 
 def count_work(a: int, b: int, paths: int = 0) -> int:
     """Units of :func:`planning.count_paths` (and, with ``paths`` drawn, ``sample_feasible``).
 
     >>> count_work(49, 49)
-    30502500
+    40502500
     """
-    return (200 + (a + b) // 2) * _entries(a, b) + paths * (SEGMENT_WORK * (a + 1) + PATH_WORK)
+    return ((200 + (a + b) // 2) * _entries(a, b) + paths * (SEGMENT_WORK * (a + 1) + PATH_WORK)
+            + CALL_WORK)
 
 
 def sampling_work(a: int, b: int, paths: int) -> int:
@@ -121,7 +132,7 @@ def plan_work(shape: tuple[int, int], start: tuple[int, int], goal: tuple[int, i
         if encoding != "paper":
             part += REACH_WORK * _entries(a, b) + NUMBA_WORK
         worst = max(worst, part)
-    return units + worst
+    return PLAN_WORK + units + worst
 
 
 def check_planning_work(units: int, what: str) -> None:
