@@ -12,8 +12,10 @@ time left (:mod:`catalan.progress`); so do ``list`` and ``sample`` when their ou
 file (printed on a terminal, the lines themselves show the progress; piped to a program on a
 terminal, a pager say, no bar is drawn over its screen). The other
 commands (``count``, ``rank``, ``unrank``, ``convert``, ``draw``, ``families``,
-``statistics``) do one computation each, bounded by the work limit
-(:func:`catalan.set_work_limit`).
+``statistics``) do one computation each, bounded by the work and memory limits: work estimated
+beyond them is refused up front, and ``--work-limit UNITS`` / ``--memory-limit BYTES`` (any
+command) raise them (:func:`catalan.set_work_limit`, :func:`catalan.set_memory_limit`).
+``python -m catalan`` runs this command line too.
 
 Examples
 --------
@@ -391,6 +393,12 @@ def _add_statistics_commands(sub: Any, common: _Parser) -> None:
 def _parser() -> _Parser:
     common = _Parser(add_help=False)
     common.add_argument("--json", action="store_true", help="print one JSON document")
+    common.add_argument("--work-limit", type=_limit_arg, metavar="UNITS", dest="work_limit",
+                        help="refuse work estimated above this many units (default 3e10, "
+                        "about 30 s of CPU)")
+    common.add_argument("--memory-limit", type=_limit_arg, metavar="BYTES", dest="memory_limit",
+                        help="refuse work estimated to need more memory (default 2147483648, "
+                        "2 GiB)")
     parser = _Parser(prog="catalan", description="Catalan families: count, enumerate, rank, "
                      "sample, convert, draw and verify (objects in their text forms).",
                      epilog="Start with: catalan families; catalan statistics FAMILY; "
@@ -458,6 +466,18 @@ def _parser() -> _Parser:
     return parser
 
 
+_LIMIT = re.compile(r"([0-9]+)(?:[eE]([0-9]+))?", re.ASCII)
+
+
+def _limit_arg(text: str) -> int:
+    """A limit: ASCII digits, optionally in powers of ten (``3e11``), at least 1."""
+    match = _LIMIT.fullmatch(text.strip())
+    if match is None or int(match.group(1)) == 0 or int(match.group(2) or 0) > 30:
+        msg = f"invalid limit {text!r} (a positive whole number such as 300000000000 or 3e11)"
+        raise argparse.ArgumentTypeError(msg)
+    return int(match.group(1)) * 10 ** int(match.group(2) or 0)
+
+
 #: Exit status of an unexpected internal error (reported in one line, never a traceback).
 EXIT_INTERNAL = 4
 
@@ -499,13 +519,21 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except SystemExit as exc:  # --help
         return int(exc.code or 0)
+    limits = (catalan.get_work_limit(), catalan.get_memory_limit())
     try:
+        if args.work_limit is not None:
+            catalan.set_work_limit(args.work_limit)
+        if args.memory_limit is not None:
+            catalan.set_memory_limit(args.memory_limit)
         return int(args.func(args))
     except BrokenPipeError:  # e.g. ``catalan list dyck_path 20 | head``
         silence_stdout()
         return 0
     except (ValueError, TypeError, IndexError, OverflowError) as exc:
         text = " ".join(str(exc).split())
+        for python, option in (("catalan.set_work_limit", "--work-limit UNITS"),
+                               ("catalan.set_memory_limit", "--memory-limit BYTES")):
+            text = text.replace(f"raise it with {python}", f"raise it with {option}")
         print(f"catalan {args.command}: error: {text}", file=sys.stderr)
         return 2
     except MemoryError:
@@ -521,6 +549,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"catalan {args.command}: internal error: {type(exc).__name__}: {text} (a bug: "
               f"please report it with the command line)", file=sys.stderr)
         return EXIT_INTERNAL
+    finally:  # main() may run in a longer process (tests, a notebook): the limits come back
+        catalan.set_work_limit(limits[0])
+        catalan.set_memory_limit(limits[1])
 
 
 if __name__ == "__main__":  # pragma: no cover

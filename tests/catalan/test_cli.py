@@ -212,3 +212,21 @@ def test_every_argument_has_help():
     for name, sub in subs.choices.items():
         for action in sub._actions:
             assert action.help, f"catalan {name}: {action.dest} has no help"
+
+
+def test_the_limits_are_options_named_in_the_messages(capsys):
+    """A refusal says which option raises the limit (not the Python function), and it works."""
+    import catalan
+
+    before = (catalan.get_work_limit(), catalan.get_memory_limit())
+    assert main(["unrank", "dyck_path", "1000", "5", "--work-limit", "1000"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.rstrip().endswith("raise it with --work-limit UNITS")
+    assert main(["unrank", "dyck_path", "1000", "5", "--work-limit", "1e7"]) == 0
+    capsys.readouterr()
+    assert main(["sample", "dyck_path", "1000", "--count", "100", "--memory-limit", "1000"]) == 2
+    assert capsys.readouterr().err.rstrip().endswith("raise it with --memory-limit BYTES")
+    assert (catalan.get_work_limit(), catalan.get_memory_limit()) == before  # restored
+    for bad in ("0", "-5", "1.5e3", "3e99", "١٠"):
+        assert main(["count", "dyck_path", "3", "--work-limit", bad]) == 2
+        assert "invalid limit" in capsys.readouterr().err
