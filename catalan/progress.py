@@ -276,13 +276,16 @@ class Stages:
     def _show_bar(self) -> None:
         from tqdm import tqdm
 
+        # a stage that counts nothing shows its name and the time elapsed, not "0 steps"
+        shape = "{desc}, {elapsed} elapsed" if self.total is None else None
         if self._bar is None:
             self._bar = tqdm(total=self.total, desc=f"{self.desc}: {self.name}", file=sys.stderr,
-                             unit=self.unit.rstrip("s") or self.unit)
+                             unit=self.unit.rstrip("s") or self.unit, bar_format=shape)
         else:
-            self._bar.reset(total=self.total)
+            self._bar.bar_format = shape
             self._bar.unit = self.unit.rstrip("s") or self.unit
-            self._bar.set_description(f"{self.desc}: {self.name}")
+            self._bar.set_description_str(f"{self.desc}: {self.name}", refresh=False)
+            self._bar.reset(total=self.total)
 
     def _tick(self) -> None:
         """The timer thread: a line (or a refreshed bar) when a stage counts nothing for long."""
