@@ -403,6 +403,10 @@ def _reason(reason: str) -> str:
 
 # Library phrases that name Python arguments, in command-line words.
 _CLI_WORDS = (("pass resume=True (--resume) to continue it", "add --resume to continue it"),
+              ("the map's default start: pass start=(x, y), a free cell",
+               "the map's default start: give --start X,Y, a free cell"),
+              ("the map's default goal: pass goal=(x, y), a free cell",
+               "the map's default goal: give --goal X,Y, a free cell"),
               ("finish the study with resume=True (catalan-plan study --resume",
                "finish it (catalan-plan study --resume"))
 

@@ -547,14 +547,18 @@ def check_query(grid: GridMap, start: Any, goal: Any, *, origin: str = "bottom"
     >>> check_query(grid, None, None)
     Traceback (most recent call last):
     ...
-    planning.errors.InvalidCell: start (0, 0) is a blocked cell
+    planning.errors.InvalidCell: start (0, 0) is a blocked cell (the map's default start: pass start=(x, y), a free cell)
     """
     check_grid(grid)
     origin = check_choice("origin", origin, ("bottom", "top"))
     cells = []
     for what, cell, default in (("start", start, grid.start), ("goal", goal, grid.goal)):
         if cell is None:
-            cells.append(check_free_cell(what, default, grid.blocked))
+            try:
+                cells.append(check_free_cell(what, default, grid.blocked))
+            except InvalidCell as exc:  # say where the cell came from, and the way out
+                msg = f"{exc} (the map's default {what}: pass {what}=(x, y), a free cell)"
+                raise InvalidCell(msg) from None
             continue
         x, y = parse_cell(what, cell)
         if origin == "top":

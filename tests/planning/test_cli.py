@@ -162,7 +162,8 @@ def test_solve_without_a_path_exits_1_and_draws(tmp_path, capsys):
 def test_solve_bad_cells_exit_2(tmp_path, capsys):
     GridMap.from_text("..#\n.#.\n#..").to_movingai(tmp_path / "m.map")  # blocked corners
     assert main(["solve", str(tmp_path / "m.map"), "--budget", "20"]) == 2
-    assert "start (0, 0) is a blocked cell" in capsys.readouterr().err
+    assert capsys.readouterr().err == ("catalan-plan: error: start (0, 0) is a blocked cell (the "
+                                       "map's default start: give --start X,Y, a free cell)\n")
     assert main(["solve", str(tmp_path / "m.map"), "--start", "1,0", "--goal", "9,9"]) == 2
     err = capsys.readouterr().err
     assert "goal (9, 9) is outside the map" in err and err.count("\n") == 1

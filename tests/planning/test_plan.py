@@ -111,7 +111,8 @@ def test_bad_alpha_bounds_raise_before_any_run(bounds, monkeypatch):
 
 def test_start_and_goal_are_query_arguments():
     grid = GridMap.from_text("....\n.##.\n#...")  # the default start (0, 0) is blocked
-    with pytest.raises(InvalidCell, match=r"^start \(0, 0\) is a blocked cell$"):
+    with pytest.raises(InvalidCell, match=r"^start \(0, 0\) is a blocked cell \(the map's "
+                       r"default start: pass start=\(x, y\), a free cell\)$"):
         plan(grid, budget=20, rng=0)
     res = plan(grid, start=(1, 0), goal=(3, 0), budget=20, rng=0, exact=True)
     assert res.feasible and res.nodes[0] == (1, 0) and res.nodes[-1] == (3, 0)

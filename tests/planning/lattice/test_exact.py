@@ -182,7 +182,7 @@ def test_unknown_options_raise():
 
 def test_bad_cells_are_bad_input_of_optimal_path():
     grid = GridMap.from_text("...\n.#.\n#..")  # the default start (0, 0) is blocked
-    with pytest.raises(InvalidCell, match=r"^start \(0, 0\) is a blocked cell$"):
+    with pytest.raises(InvalidCell, match=r"^start \(0, 0\) is a blocked cell \(the map's "):
         optimal_path(grid)
     with pytest.raises(InvalidCell, match=r"goal \(7, 0\) is outside the map"):
         optimal_path(grid, start=(1, 0), goal=(7, 0))
