@@ -7,6 +7,7 @@ count are Markdown and checked here against the registry too.
 
 import importlib.util
 import re
+from functools import cache
 from pathlib import Path
 
 import catalan
@@ -14,7 +15,10 @@ import catalan
 ROOT = Path(__file__).resolve().parent.parent
 
 
+@cache
 def _pages():
+    """docs/_registry_pages.py, loaded once (its pages are made from the registries, which the
+    tests of this module leave alone)."""
     spec = importlib.util.spec_from_file_location("_registry_pages", ROOT / "docs" / "_registry_pages.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

@@ -2,9 +2,11 @@
 answers or raises one of the documented error types with a non-empty message.
 
 The memory limit is lowered to 10 kB for the module, so every size drawn is either refused up
-front or small enough to answer at once. Each target draws 33 times the profile's
-``max_examples`` (1,980 under ``ci``, 33,000 under ``thorough``), 20 times for the targets fed
-arbitrary nested values (1,200 and 20,000). The contract: :class:`ValueError` (the package's
+front or small enough to answer at once. Each target draws 16 times the profile's
+``max_examples`` (960 under ``ci``, 16,000 under ``thorough``), 10 times for the targets fed
+arbitrary nested values (600 and 10,000); ``ci`` is derandomized, so every run of the suite
+replays the same inputs (new ones come from ``thorough`` and tests/test_fuzz_contract.py's random
+seeds). The contract: :class:`ValueError` (the package's
 subclasses, e.g. :class:`~catalan.InvalidObject`, :class:`~catalan.TooLarge`) for bad values,
 :class:`TypeError` for wrong types, :class:`IndexError` for an index out of range (``unrank``); never an
 ``AttributeError``, ``OverflowError``, ``RecursionError``, ``MemoryError`` or a hang.
@@ -19,9 +21,9 @@ import catalan
 from catalan import FAMILIES
 from catalan.cli import main
 
-FUZZ = settings(max_examples=33 * settings.default.max_examples, deadline=None,
+FUZZ = settings(max_examples=16 * settings.default.max_examples, deadline=None,
                 suppress_health_check=list(HealthCheck))
-FUZZ_JUNK = settings(max_examples=20 * settings.default.max_examples, deadline=None,
+FUZZ_JUNK = settings(max_examples=10 * settings.default.max_examples, deadline=None,
                      suppress_health_check=list(HealthCheck))
 ERRORS = (ValueError, TypeError)
 

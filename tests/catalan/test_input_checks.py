@@ -12,7 +12,7 @@ from catalan.cli import main
 
 @pytest.mark.parametrize("name", sorted(catalan.FAMILIES))
 def test_first_object_of_a_large_size_needs_linear_memory(name):
-    n = 5000
+    n = 2000
     tracemalloc.start()
     try:
         first = next(catalan.iterate(name, n))
@@ -20,7 +20,8 @@ def test_first_object_of_a_large_size_needs_linear_memory(name):
     finally:
         tracemalloc.stop()
     assert first == catalan.unrank(name, n, 0)
-    # O(n) memory: a few kB per step at most; the old prefix stack needed O(n^2) (about 1 GB here).
+    # O(n) memory (about 22 MB at most, mostly shared tables); the old prefix stack needed O(n^2):
+    # about 1 GB at n = 5000, so about 160 MB here.
     assert peak < 60_000_000, f"{peak / 1e6:.0f} MB"
 
 

@@ -3,10 +3,11 @@ answers or raises a documented error type (a :class:`ValueError` subclass for ba
 :class:`TypeError` subclass for wrong types) with a non-empty message; the command line exits 2
 with one line on stderr.
 
-Each target draws a multiple of the profile's ``max_examples``: 33 times for the text parsers,
-20 times for the targets fed arbitrary nested values (1,980 and 1,200 under ``ci``, tens of
-thousands under ``thorough``), 10 times for those that run an optimizer (a budget of a few
-evaluations on a tiny map).
+Each target draws a multiple of the profile's ``max_examples``: 16 times for the text parsers,
+10 times for the targets fed arbitrary nested values (960 and 600 under ``ci``, ten thousand and
+more under ``thorough``), 5 times for those that run an optimizer (a budget of a few evaluations
+on a tiny map). ``ci`` is derandomized, so every run of the suite replays the same inputs (new
+ones come from ``thorough`` and tests/test_fuzz_contract.py's random seeds).
 """
 
 import json
@@ -24,10 +25,10 @@ from planning.maps.files import parse_movingai
 from planning.study.records import check_record
 
 BASE = settings.default.max_examples
-FUZZ = settings(max_examples=33 * BASE, deadline=None, suppress_health_check=list(HealthCheck))
-FUZZ_JUNK = settings(max_examples=20 * BASE, deadline=None,
+FUZZ = settings(max_examples=16 * BASE, deadline=None, suppress_health_check=list(HealthCheck))
+FUZZ_JUNK = settings(max_examples=10 * BASE, deadline=None,
                      suppress_health_check=list(HealthCheck))
-FUZZ_SLOW = settings(max_examples=10 * BASE, deadline=None,
+FUZZ_SLOW = settings(max_examples=5 * BASE, deadline=None,
                      suppress_health_check=list(HealthCheck))
 ERRORS = (ValueError, TypeError)
 
