@@ -49,6 +49,10 @@ class Tuner:
         runs in lock step (a study's cells of one method on one map).
     options : mapping
         The optimizer's options (its class's ``all_defaults()``).
+    popsize : int or None
+        The optimizer's population size if not the tuning's (``None``): the study asks an
+        open-loop method (:attr:`planning.optimizers.RandomSearch.open_loop`) for its whole
+        budget at once.
     """
 
     method: type[Optimizer]
@@ -56,6 +60,7 @@ class Tuner:
     objective_seeds: Sequence[Any]
     runs: int | None = None
     options: Mapping[str, Any] = field(default_factory=dict)
+    popsize: int | None = None
 
     @property
     def n_runs(self) -> int:
@@ -118,8 +123,8 @@ def tune(grid: GridMap, spec: PathSpec, tuners: Sequence[Tuner], *, box: tuple[f
     True
     """
     bounds = spec.encoder.bounds(box)
-    optimizers = [t.method(bounds, popsize=popsize, budget=budget, rng=t.rng, runs=t.runs,
-                           preset=preset, **t.options) for t in tuners]
+    optimizers = [t.method(bounds, popsize=t.popsize or popsize, budget=budget, rng=t.rng,
+                           runs=t.runs, preset=preset, **t.options) for t in tuners]
     objective = BatchObjective(grid, [s for t in tuners for s in t.objective_seeds], spec)
     one = objective.encoding.dim == 1
     empty = np.empty(0)

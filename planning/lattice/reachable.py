@@ -106,7 +106,7 @@ if TYPE_CHECKING:
 
     from planning.maps.grid import GridMap
 
-__all__ = ["ReachableTable", "check_climbs", "reachable_table", "sample_reachable"]
+__all__ = ["ReachableTable", "check_climbs", "path_lengths", "reachable_table", "sample_reachable"]
 
 _BLOCK_PATHS = 16384
 #: Above this many allowed transitions over all columns, the compressed rows are rebuilt per
@@ -507,12 +507,25 @@ def check_climbs(frame: Frame, climbs: np.ndarray, collision: str
     bad[a] = ~frame.final_free(heights[a], collision)
     count = bad.sum(axis=0)
     first = np.where(count > 0, np.argmax(bad, axis=0) + 1, -1).astype(np.int64)
+    return first, path_lengths(climbs), count
+
+
+def path_lengths(climbs: np.ndarray) -> np.ndarray:
+    """The lengths of the paths of ``climbs`` ``(a + 1, m)``: the segments added in order, then
+    the final climb (the lengths :func:`check_climbs` gives).
+
+    Examples
+    --------
+    >>> path_lengths(np.array([[1, 0], [0, 1], [1, 1]])).tolist()
+    [3.414213562373095, 3.414213562373095]
+    """
+    a = climbs.shape[0] - 1
     steps = climbs[:a].astype(np.float64)
-    lengths = np.zeros(m)
-    for row in np.sqrt(1.0 + steps * steps):  # the segments added in order, then the climb
+    lengths = np.zeros(climbs.shape[1])
+    for row in np.sqrt(1.0 + steps * steps):
         lengths += row
     lengths += climbs[a]
-    return first, lengths, count
+    return lengths
 
 
 def sample_reachable(

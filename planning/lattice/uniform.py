@@ -17,23 +17,32 @@ purpose, not bit-exact. About 100x faster than :func:`planning.sample_feasible`;
 
 Random stream: one ``rng.random((a + 1, size))`` per call; row 0 picks the last height, row
 ``a + 1 - x`` the height of column ``x - 1``.
+
+Each choice is an inverse-transform look-up: the number of cdf entries at or below the
+uniform, found by binary search in the column's (nondecreasing) cdf, in one compiled pass
+over all paths (numba; O(size a log b)). :func:`uniform_climbs_many` draws the paths of
+several generators in that one pass, each exactly as :func:`uniform_climbs` would.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from functools import lru_cache
+from typing import Any
 
+import numba
 import numpy as np
 
 from planning.lattice.frame import Frame
 
-__all__ = ["uniform_climbs"]
+__all__ = ["uniform_climbs", "uniform_climbs_many"]
 
 
 @lru_cache(maxsize=16)
-def _tables(frame: Frame, collision: str) -> tuple[list[np.ndarray], np.ndarray, int]:
-    """Per column the cumulative conditional probabilities ``cdf[x][y0, y1]``, the last
-    heights' cdf, and the number of feasible paths."""
+def _tables(frame: Frame, collision: str) -> tuple[np.ndarray, np.ndarray, int]:
+    """Per column the cumulative conditional probabilities ``cdf[x, y1, y0]`` (of ``y0``
+    given ``y1``, contiguous in ``y0``; row 0 unused), the last heights' cdf, and the number of
+    feasible paths."""
     a, b = frame.a, frame.b
     ys = np.arange(b + 1)
     low = frame.min_heights()
@@ -50,13 +59,13 @@ def _tables(frame: Frame, collision: str) -> tuple[list[np.ndarray], np.ndarray,
     end = np.array([int(c) if f else 0 for c, f in zip(forward[a], final, strict=True)],
                    dtype=object)
     total = int(end.sum())
-    cdfs: list[np.ndarray] = [np.empty(0)]
+    cdfs = np.zeros((a + 1, b + 1, b + 1))
     for x in range(1, a + 1):
         weights = np.where(allowed[x], forward[x - 1][:, None], 0).astype(object)
         cum = np.cumsum(weights, axis=0)
         last = cum[-1]
         safe = np.where(last == 0, 1, last)
-        cdfs.append((cum / safe).astype(np.float64))
+        cdfs[x] = (cum / safe).astype(np.float64).T
     end_cdf = (np.cumsum(end) / max(total, 1)).astype(np.float64)
     return cdfs, end_cdf, total
 
@@ -68,7 +77,7 @@ def uniform_climbs(frame: Frame, collision: str, size: int,
     Returns ``(climbs, count)``: the climbs ``(a + 1, size)`` (entry-major) and the number of
     feasible paths; with ``count == 0`` there is no feasible path and ``climbs`` is empty
     ``(a + 1, 0)``. Runtime complexity: O(a b**2) big-integer operations once per frame and
-    collision model (cached), then O(size a b) vectorised.
+    collision model (cached), then O(size a log b) compiled.
 
     Examples
     --------
@@ -78,20 +87,67 @@ def uniform_climbs(frame: Frame, collision: str, size: int,
     >>> count, len({tuple(c) for c in climbs.T.tolist()})  # C_3 = 5 words, all drawn
     (5, 5)
     """
+    return uniform_climbs_many(frame, collision, size, [rng])
+
+
+def uniform_climbs_many(frame: Frame, collision: str, size: int,
+                        rngs: Sequence[Any]) -> tuple[np.ndarray, int]:
+    """:func:`uniform_climbs` of every generator of ``rngs`` in one pass: ``size`` paths each.
+
+    Returns the climbs ``(a + 1, len(rngs) * size)``, the ``size`` paths of ``rngs[k]`` in
+    columns ``k * size`` to ``(k + 1) * size - 1``, each block exactly
+    ``uniform_climbs(frame, collision, size, rngs[k])[0]``; and the number of feasible paths
+    (0: every block is empty).
+
+    Examples
+    --------
+    >>> from planning.maps.grid import GridMap
+    >>> frame = Frame.of(GridMap.from_array(np.zeros((4, 4), dtype=bool)))
+    >>> many, count = uniform_climbs_many(frame, "node", 3, [1, 2])
+    >>> bool(np.array_equal(many[:, 3:], uniform_climbs(frame, "node", 3, rng=2)[0])), count
+    (True, 5)
+    """
     cdfs, end_cdf, total = _tables(frame, collision)
-    a, b = frame.a, frame.b
-    gen = np.random.default_rng(rng)
+    a = frame.a
+    gens = [np.random.default_rng(r) for r in rngs]
     if total == 0:
         return np.empty((a + 1, 0), dtype=np.int64), 0
-    u = gen.random((a + 1, size))
-    heights = np.empty((a + 1, size), dtype=np.int64)
-    y = np.minimum(np.searchsorted(end_cdf, u[0], side="right"), b)
-    heights[a] = y
-    for x in range(a, 0, -1):
-        column = cdfs[x][:, y]  # (b + 1, size): the cdf over y0 for each path's current y1
-        y = np.minimum((column <= u[a + 1 - x][None, :]).sum(axis=0), b)
-        heights[x - 1] = y
-    climbs = np.empty((a + 1, size), dtype=np.int64)
-    climbs[:a] = np.diff(heights, axis=0)
-    climbs[a] = b - heights[a]
-    return climbs, total
+    u = np.empty((a + 1, len(gens) * size))
+    for k, gen in enumerate(gens):
+        u[:, k * size:(k + 1) * size] = gen.random((a + 1, size))
+    return _draw_kernel(cdfs, end_cdf, u, frame.b), total
+
+
+@numba.njit(cache=True, nogil=True)
+def _count_at_most(cdf: np.ndarray, u: float) -> int:  # pragma: no cover - compiled
+    """The number of entries of the nondecreasing ``cdf`` at or below ``u`` (binary search)."""
+    lo, hi = 0, cdf.shape[0]
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if cdf[mid] <= u:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo
+
+
+@numba.njit(cache=True, nogil=True)
+def _draw_kernel(cdfs: np.ndarray, end_cdf: np.ndarray, u: np.ndarray,
+                 b: int) -> np.ndarray:  # pragma: no cover - compiled
+    """The climbs of the paths of the uniforms ``u`` (module docstring), backwards from the goal."""
+    n, m = u.shape
+    a = n - 1
+    climbs = np.empty((n, m), dtype=np.int64)
+    ys = np.empty(m, dtype=np.int64)
+    for j in range(m):
+        ys[j] = min(_count_at_most(end_cdf, u[0, j]), b)
+        climbs[a, j] = b - ys[j]
+    for x in range(a, 0, -1):  # column by column: one column's table serves every path
+        table = cdfs[x]
+        row = u[a + 1 - x]
+        for j in range(m):
+            y = ys[j]
+            y0 = min(_count_at_most(table[y], row[j]), b)
+            climbs[x - 1, j] = y - y0
+            ys[j] = y0
+    return climbs

@@ -29,6 +29,11 @@ class RandomSearch(Optimizer):
     """
 
     name = "random"
+    #: Marks a method whose points never depend on the values told: the study asks a run's
+    #: whole budget in one generation (the same points, values and best, bit for bit, since
+    #: every point is one more uniform draw of the run's generator), so the baseline's paths
+    #: are sampled and scored in one batch instead of one generation at a time.
+    open_loop = True
 
     def init_state(self, x: np.ndarray, f: np.ndarray) -> None:
         self._x, self._f = x, f

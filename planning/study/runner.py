@@ -20,10 +20,10 @@ import numpy as np
 from planning.lattice.encodings import check_encoding
 from planning.lattice.exact import optimal_path
 from planning.lattice.objective import BatchObjective, penalty_of
-from planning.lattice.reachable import check_climbs
+from planning.lattice.reachable import path_lengths
 from planning.lattice.sampler import cached_frame
 from planning.lattice.spec import PathSpec
-from planning.lattice.uniform import uniform_climbs
+from planning.lattice.uniform import uniform_climbs_many
 from planning.maps.grid import GridMap
 from planning.optimizers import Optimizer, get_optimizer
 from planning.planner import objective_seed
@@ -116,10 +116,13 @@ def run_task(grid: GridMap, config: Mapping[str, Any],
     every = [get_optimizer(m) for m in methods]
     sampled = [cls for cls in every if getattr(cls, "samples_paths", False)]
     classes = [cls for cls in every if not getattr(cls, "samples_paths", False)]
+    budget = int(config["budget"])
     tuners = [Tuner(cls, pair_seed(seed, name, cls.name),
                     tuple(_objective_seed(config, name, cls.name, r) for r in range(runs)),
-                    runs=runs, options=options.get(cls.name, {})) for cls in classes]
-    tuning = tune(grid, spec, tuners, box=tuple(config["bounds"]), budget=int(config["budget"]),
+                    runs=runs, options=options.get(cls.name, {}),
+                    popsize=budget if getattr(cls, "open_loop", False) else None)
+              for cls in classes]
+    tuning = tune(grid, spec, tuners, box=tuple(config["bounds"]), budget=budget,
                   popsize=int(config["popsize"]), preset=config["preset"])
     objective = tuning.objective
     optimum = optimal_path(grid, spec)
@@ -193,13 +196,15 @@ def add_reliability(grid: GridMap, config: Mapping[str, Any], records: list[dict
                       else np.full(draws, x[0]))
         for rec, scores in zip(searched, objective.evaluate(xs), strict=True):
             rec["reliability"] = _reliability(scores, objective.penalty, draws)
-    frame = cached_frame(grid, config["side"], config["family"], None, None)
-    for rec in records:
-        if rec["alpha"] is None:
-            climbs, count = uniform_climbs(frame, config["collision"], draws, by_id[id(rec)])
-            lengths = (check_climbs(frame, climbs, config["collision"])[1] if count
-                       else np.full(draws, np.inf))
-            rec["reliability"] = _reliability(lengths, penalty_of(frame), draws)
+    sampled = [rec for rec in records if rec["alpha"] is None]
+    if sampled:  # all of the map's uniform cells in one pass
+        frame = cached_frame(grid, config["side"], config["family"], None, None)
+        climbs, count = uniform_climbs_many(frame, config["collision"], draws,
+                                            [by_id[id(rec)] for rec in sampled])
+        lengths = path_lengths(climbs) if count else np.full(draws * len(sampled), np.inf)
+        for i, rec in enumerate(sampled):
+            rec["reliability"] = _reliability(lengths[i * draws:(i + 1) * draws],
+                                              penalty_of(frame), draws)
 
 
 def _reliability(scores: np.ndarray, penalty: float, draws: int) -> dict[str, Any]:
@@ -219,15 +224,16 @@ def _sampled_records(grid: GridMap, config: Mapping[str, Any], method: str,
     name, runs, seed = grid.name, int(config["runs"]), int(config["seed"])
     budget, collision = int(config["budget"]), config["collision"]
     frame = cached_frame(grid, config["side"], config["family"], None, None)
+    climbs, count = uniform_climbs_many(  # every run in one pass, each from its own seed
+        frame, collision, budget, [_objective_seed(config, name, method, r) for r in range(runs)])
+    every = path_lengths(climbs) if count else None
     records = []
     for r in range(runs):
         seq = cell_seed(seed, name, method, r)
-        climbs, count = uniform_climbs(frame, collision, budget,
-                                       _objective_seed(config, name, method, r))
-        if count:
-            _, lengths, _ = check_climbs(frame, climbs, collision)
+        if every is not None:
+            lengths = every[r * budget:(r + 1) * budget]
             j = int(np.argmin(lengths))
-            value, best, first = float(lengths[j]), climbs[:, j], -1
+            value, best, first = float(lengths[j]), climbs[:, r * budget + j], -1
             history = np.minimum.accumulate(lengths)
         else:
             value = penalty_of(frame) + frame.a + 1

@@ -115,3 +115,56 @@ def test_uniform_is_refused_outside_a_study():
         plan(MAPS["map03"], method="uniform")
     with pytest.raises(UnknownMethod, match="study baseline"):
         minimize(lambda x: 0.0, [(0, 1)], method="uniform", budget=10)
+
+
+def test_random_cells_asked_at_once_equal_plan_generation_by_generation():
+    # the study asks the open-loop baseline for its whole budget in one generation; plan
+    # runs it generation by generation: the same points, values, best and history
+    assert RandomSearch.open_loop
+    study = Study(maps=["map05", "map11"], methods=["pso", "random"], runs=3, budget=95)
+    for cell in study.run().cells:
+        ref = plan(study.maps[cell.map], method=cell.method, budget=95, exact=False,
+                   rng=cell_seed(2026, cell.map, cell.method, cell.run))
+        assert (ref.value, ref.alpha, ref.nfev) == (cell.value, cell.alpha, cell.nfev)
+        assert np.array_equal(ref.history, cell.history)
+
+
+def _inverse_transform_by_scan(frame, collision, size, rng):
+    """The uniform draw written out: each choice counts the cdf entries at or below its
+    uniform by a full scan of the column (the compiled kernel binary-searches)."""
+    from planning.lattice.uniform import _tables
+
+    cdfs, end_cdf, _ = _tables(frame, collision)
+    a, b = frame.a, frame.b
+    u = np.random.default_rng(rng).random((a + 1, size))
+    y = np.minimum((end_cdf[:, None] <= u[0][None, :]).sum(axis=0), b)
+    heights = np.empty((a + 1, size), dtype=np.int64)
+    heights[a] = y
+    for x in range(a, 0, -1):
+        column = cdfs[x][y].T  # (b + 1, size): the cdf over y0 given each path's y1
+        y = np.minimum((column <= u[a + 1 - x][None, :]).sum(axis=0), b)
+        heights[x - 1] = y
+    return np.vstack([np.diff(heights, axis=0), b - heights[a][None, :]])
+
+
+@pytest.mark.parametrize("path_class", ["diagonal", "monotone"])
+def test_uniform_draw_equals_the_scanned_inverse_transform(path_class):
+    from planning.lattice.uniform import uniform_climbs_many
+
+    rng = np.random.default_rng(11)
+    for trial in range(6):
+        cells = rng.random((7, 7)) < 0.2
+        cells[0, 0] = cells[0, -1] = cells[-1, 0] = cells[-1, -1] = False  # free ends
+        grid = GridMap.from_array(cells)
+        frame = Frame.of(grid, path_class=path_class)
+        for collision in COLLISIONS:
+            climbs, total = uniform_climbs(frame, collision, 300, rng=trial)
+            if not total:
+                assert climbs.shape[1] == 0
+                continue
+            assert np.array_equal(climbs, _inverse_transform_by_scan(frame, collision, 300,
+                                                                     trial))
+            many, _ = uniform_climbs_many(frame, collision, 300, [trial, trial + 1])
+            assert np.array_equal(many[:, :300], climbs)
+            assert np.array_equal(many[:, 300:], uniform_climbs(frame, collision, 300,
+                                                                rng=trial + 1)[0])
