@@ -8,7 +8,12 @@ prints ``value count`` lines; ``identify FAMILY EXPR`` takes ``module:function``
 expression in the object ``x`` and exits with status 1 when no registered statistic matches.
 ``verify``, ``identify`` and an enumerated ``distribution`` report their progress on stderr: a
 bar on a terminal, otherwise a line every few seconds with the work done, the total and the
-time left (:mod:`catalan.progress`).
+time left (:mod:`catalan.progress`); so do ``list`` and ``sample`` when their output goes to a
+file (printed on a terminal, the lines themselves show the progress; piped to a program on a
+terminal, a pager say, no bar is drawn over its screen). The other
+commands (``count``, ``rank``, ``unrank``, ``convert``, ``draw``, ``families``,
+``statistics``) do one computation each, bounded by the work limit
+(:func:`catalan.set_work_limit`).
 
 Examples
 --------
@@ -27,6 +32,7 @@ import io
 import json
 import os
 import re
+import stat
 import sys
 from collections.abc import Iterator, Sequence
 from itertools import islice
@@ -34,6 +40,7 @@ from typing import Any, NoReturn
 
 import catalan
 from catalan.cli_args import integer as _int_arg
+from catalan.cli_args import silence_stdout
 from catalan.errors import ArgumentTypeError, InvalidArgument
 
 __all__ = ["main"]
@@ -75,22 +82,59 @@ def _cmd_list(args: argparse.Namespace) -> int:
         objects = catalan.iterate(cls, args.n, order=args.order)
         if args.limit is not None:  # zip with a range: islice stops at sys.maxsize
             objects = (obj for obj, _ in zip(objects, range(args.limit)))
-    _stream_list(args, cls.family, iter(objects))
+    head = {"family": cls.family, "n": args.n, "order": args.order}
+    total = _list_total(cls, args.n, args.limit)
+    _stream(args, head, _tracked(iter(objects), total, f"list {cls.family} {args.n}"))
     return 0
 
 
-def _stream_list(args: argparse.Namespace, family: str, objects: Iterator[Any]) -> None:
+def _list_total(cls: Any, n: int, limit: int | None) -> int:
+    """How many objects ``catalan list`` prints (``limit`` when the count is refused as too large)."""
+    try:
+        total = catalan.count(cls, n)
+    except (ValueError, TypeError):  # a size whose count is refused: the limit bounds the list
+        return limit or 0
+    return total if limit is None else min(total, limit)
+
+
+def _tracked(objects: Iterator[Any], total: int, desc: str) -> Iterator[Any]:
+    """``objects``, their progress reported on stderr when the output goes to a file.
+
+    Printed to a terminal, the lines themselves show the progress (and a bar would break
+    them); piped to another program on a terminal (``| less``, ``| head``), that program may
+    own the screen, so no bar is drawn over it. Written to a file, a bar on a terminal, and
+    with stderr redirected too (a script, CI) lines every few seconds (:mod:`catalan.progress`),
+    count the objects in blocks of :data:`_LIST_BLOCK`.
+    """
+    from catalan.progress import tracked
+
+    if sys.stdout.isatty() or (sys.stderr.isatty() and not _to_a_file(sys.stdout)):
+        return objects
+    return tracked(objects, total, desc, "objects", enabled=None, step=_LIST_BLOCK)
+
+
+def _to_a_file(stream: Any) -> bool:
+    """Whether ``stream`` writes to a regular file (not a pipe, a terminal or a test's buffer)."""
+    try:
+        return stat.S_ISREG(os.fstat(stream.fileno()).st_mode)
+    except (AttributeError, OSError, ValueError):
+        return False
+
+
+def _stream(args: argparse.Namespace, head: dict[str, Any], objects: Iterator[Any]) -> None:
     """Print the objects as they come: constant memory, the first line flushed at once.
 
-    The first object is built before anything is written, so an error raised by the enumeration
-    leaves no partial output. Later lines go out in blocks of :data:`_LIST_BLOCK` (one write per
-    block), which keeps the cost per line close to ``str(obj)``.
+    ``head``: the JSON document's other fields (with ``--json``; the objects go under
+    ``"objects"``). The first object is built before anything is written, so an error raised
+    by the enumeration leaves no partial output. Later lines go out in blocks of
+    :data:`_LIST_BLOCK` (one write per block), which keeps the cost per line close to
+    ``str(obj)``.
     """
     first = next(objects, None)
     out = sys.stdout
     if args.json:
-        head = json.dumps({"family": family, "n": args.n, "order": args.order})[:-1]
-        out.write(f'{head}, "objects": [')
+        start = json.dumps(head)[:-1]
+        out.write(f'{start}, "objects": [')
         if first is not None:
             out.write(json.dumps(str(first)))
             out.flush()
@@ -130,9 +174,11 @@ def _cmd_sample(args: argparse.Namespace) -> int:
     if args.count < 0:
         msg = f"--count must be non-negative, got {args.count}"
         raise InvalidArgument(msg)
-    objects = catalan.sample(cls, args.n, rng=args.seed, size=args.count)
-    texts = [str(obj) for obj in objects]  # type: ignore[union-attr]
-    _emit(args, {"family": cls.family, "n": args.n, "seed": args.seed, "objects": texts}, texts)
+    from catalan.samplers.uniform import iter_sample
+
+    objects = iter_sample(cls, args.n, rng=args.seed, size=args.count)
+    head = {"family": cls.family, "n": args.n, "seed": args.seed}
+    _stream(args, head, _tracked(objects, args.count, f"sample {cls.family} {args.n}"))
     return 0
 
 
@@ -412,19 +458,6 @@ def _parser() -> _Parser:
     return parser
 
 
-def _silence_stdout() -> None:
-    """Point stdout at /dev/null after the reader closed the pipe, so that the interpreter's
-    final flush of the unwritten buffer raises nothing (the recipe of Python's ``signal`` docs)."""
-    try:
-        fd = sys.stdout.fileno()
-    except (AttributeError, OSError, ValueError):  # a replaced stream (tests): drop it
-        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - lives until exit
-        return
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(devnull, fd)
-    os.close(devnull)
-
-
 #: Exit status of an unexpected internal error (reported in one line, never a traceback).
 EXIT_INTERNAL = 4
 
@@ -469,7 +502,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args.func(args))
     except BrokenPipeError:  # e.g. ``catalan list dyck_path 20 | head``
-        _silence_stdout()
+        silence_stdout()
         return 0
     except (ValueError, TypeError, IndexError, OverflowError) as exc:
         text = " ".join(str(exc).split())
