@@ -6,16 +6,17 @@ that does not parse, an index out of range, ...) prints one line to stderr and e
 a verification that finds a counterexample exits with status 1. ``distribution FAMILY STAT N``
 prints ``value count`` lines; ``identify FAMILY EXPR`` takes ``module:function`` or a Python
 expression in the object ``x`` and exits with status 1 when no registered statistic matches.
-``verify``, ``identify`` and an enumerated ``distribution`` report their progress on stderr: a
-bar on a terminal, otherwise a line every few seconds with the work done, the total and the
-time left (:mod:`catalan.progress`); so do ``list`` and ``sample`` when their output goes to a
-file (printed on a terminal, the lines themselves show the progress; piped to a program on a
-terminal, a pager say, no bar is drawn over its screen). The other
-commands (``count``, ``rank``, ``unrank``, ``convert``, ``draw``, ``families``,
-``statistics``) do one computation each, bounded by the work and memory limits: work estimated
-beyond them is refused up front, and ``--work-limit UNITS`` / ``--memory-limit BYTES`` (any
-command) raise them (:func:`catalan.set_work_limit`, :func:`catalan.set_memory_limit`).
-``python -m catalan`` runs this command line too.
+``verify``, ``identify`` and an enumerated ``distribution`` report their progress on stderr: a bar
+on a terminal, otherwise a line every few seconds with the work done, the total and the time left
+(:mod:`catalan.progress`); so do ``list`` and ``sample`` when their output goes to a file (printed
+on a terminal, the lines themselves show the progress; piped to a program on a terminal, a pager
+say, no bar is drawn over its screen). ``count``, ``rank``, ``unrank``, ``convert`` and ``draw`` do
+one computation each: on a terminal a bar naming it appears once it has run a second, otherwise a
+line says it still runs once it passes the line interval, and a last line says when it is done;
+``families`` and ``statistics`` answer at once. Work estimated beyond the work or memory limit is
+refused up front; ``--work-limit UNITS`` and ``--memory-limit BYTES`` (on every command) raise them
+(:func:`catalan.set_work_limit`, :func:`catalan.set_memory_limit`). ``python -m catalan`` runs this
+command line too.
 
 Examples
 --------
@@ -58,7 +59,23 @@ class _Parser(argparse.ArgumentParser):
         raise _UsageError(msg)
 
 
+def _end_progress() -> None:
+    """End the command's progress report (a bar is cleared) before its answer is printed."""
+    from catalan.progress import active_stages
+
+    work = active_stages()
+    if work is not None:
+        work.finish()
+
+
+#: The commands that do one computation each, reported as one stage (a line when it runs long;
+#: the others count their own work, or take no time).
+_ONE_STAGE = {"count": "counting", "rank": "ranking", "unrank": "unranking",
+              "convert": "converting", "draw": "drawing"}
+
+
 def _emit(args: argparse.Namespace, data: dict[str, Any], lines: Sequence[str]) -> None:
+    _end_progress()
     if args.json:
         print(json.dumps(data))
     else:
@@ -209,6 +226,7 @@ def _cmd_draw(args: argparse.Namespace) -> int:
         fig.savefig(buffer, format=fmt, bbox_inches="tight")
         data = buffer.getvalue()
     if args.output is None:
+        _end_progress()
         if isinstance(data, str):
             sys.stdout.write(data)
         else:
@@ -525,7 +543,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             catalan.set_work_limit(args.work_limit)
         if args.memory_limit is not None:
             catalan.set_memory_limit(args.memory_limit)
-        return int(args.func(args))
+        from catalan.progress import Stages
+
+        stage = _ONE_STAGE.get(args.command)
+        with Stages(f"catalan {args.command}", enabled=None if stage else False) as work:
+            work.stage(stage or args.command)
+            return int(args.func(args))
     except BrokenPipeError:  # e.g. ``catalan list dyck_path 20 | head``
         silence_stdout()
         return 0

@@ -37,11 +37,16 @@ import time
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any, TextIO, TypeVar
 
-__all__ = ["LINE_INTERVAL", "LineProgress", "Stages", "active_stages", "advance", "line_interval",
+__all__ = ["BAR_DELAY", "LINE_INTERVAL", "LineProgress", "Stages", "active_stages", "advance", "line_interval",
            "progress", "stage", "tracked"]
 
 #: Seconds between two progress lines when stderr is not a terminal (by default).
 LINE_INTERVAL = 5.0
+
+#: On a terminal, seconds before a :class:`Stages` bar appears (quicker work shows none), and
+#: between two refreshes of it.
+BAR_DELAY = 1.0
+BAR_REFRESH = 0.2
 
 #: The clock of every report (a test replaces it with a fake one).
 _clock: Callable[[], float] = time.monotonic
@@ -191,7 +196,8 @@ class Stages:
 
     Inside ``with Stages(desc):``, :func:`stage` starts the next stage (a name, and the number
     of steps it will count, if known) and :func:`advance` counts its steps. On a terminal it is
-    one tqdm bar whose description names the stage; otherwise a plain line at most every
+    one tqdm bar whose description names the stage, shown once the work has run
+    :data:`BAR_DELAY` seconds and cleared at the end; otherwise a plain line at most every
     :func:`line_interval` seconds, written on a step or, while nothing is counted, by a timer
     thread. Nothing is written when the work ends within the first interval; a last line says it
     is done when a line was written. ``enabled`` as in :func:`progress`; ``False``: nothing is
@@ -226,6 +232,8 @@ class Stages:
         self.start = self.stage_start = self.last = self.clock()
         self.printed = False
         self._bar: Any = None
+        self._serial = self._bar_serial = 0  # the stage under way, and the one on the bar
+        self._finished = False
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self._timer: threading.Thread | None = None
@@ -240,15 +248,27 @@ class Stages:
         return self
 
     def __exit__(self, *exc: object) -> None:
-        self._stop.set()
-        if self._timer is not None:
-            self._timer.join()
+        self.finish(ok=exc[0] is None)
         if self._token is not None:
             _ACTIVE.reset(self._token)
-        if self._bar is not None:
-            self._bar.close()
-        elif self.printed and exc[0] is None:
-            self._write(f"{self.desc}: done in {_duration(self.clock() - self.start)}")
+            self._token = None
+
+    def finish(self, *, ok: bool = True) -> None:
+        """End the report now (before the answer is printed): the bar is cleared, or the last
+        line says it is done (when a line was written and ``ok``). Later calls do nothing."""
+        self._stop.set()
+        if self._timer is not None and self._timer is not threading.current_thread():
+            self._timer.join()
+        with self._lock:
+            if self._finished:
+                return
+            self._finished = True
+            if self._bar is not None:
+                self._bar.close()
+                self._bar = None
+            elif self.printed and ok:
+                self._write(f"{self.desc}: done in {_duration(self.clock() - self.start)}")
+            self.enabled = False
 
     def stage(self, name: str, total: int | None = None, unit: str = "steps") -> None:
         """Start stage ``name``, which will count ``total`` ``unit`` (None: it counts nothing)."""
@@ -257,8 +277,9 @@ class Stages:
         with self._lock:
             self.name, self.total, self.unit, self.done = name, total, unit, 0
             self.stage_start = self.clock()
+            self._serial += 1
             if self.tty:
-                self._show_bar()
+                self._sync_bar()
             elif self.interval == 0 or self.printed:
                 self._line()
 
@@ -269,32 +290,47 @@ class Stages:
         with self._lock:
             self.done += n
             if self.tty:
-                self._bar.update(n)
+                if self.clock() - self.last >= BAR_REFRESH:
+                    self._sync_bar()
             elif self.clock() - self.last >= self.interval:
                 self._line()
 
-    def _show_bar(self) -> None:
+    def _sync_bar(self) -> None:
+        """Show the current stage on the bar (made once the work has run :data:`BAR_DELAY` s)."""
+        now = self.last = self.clock()
+        if self._bar is None and now - self.start < BAR_DELAY:
+            return
         from tqdm import tqdm
 
         # a stage that counts nothing shows its name and the time elapsed, not "0 steps"
         shape = "{desc}, {elapsed} elapsed" if self.total is None else None
-        if self._bar is None:
-            self._bar = tqdm(total=self.total, desc=f"{self.desc}: {self.name}", file=sys.stderr,
-                             unit=self.unit.rstrip("s") or self.unit, bar_format=shape)
+        unit = self.unit.rstrip("s") or self.unit
+        if self._bar is None or self._bar_serial != self._serial:
+            if self._bar is None:
+                self._bar = tqdm(total=self.total, desc=f"{self.desc}: {self.name}",
+                                 file=sys.stderr, unit=unit, bar_format=shape, leave=False)
+            else:  # a new stage
+                self._bar.bar_format = shape
+                self._bar.unit = unit
+                self._bar.set_description_str(f"{self.desc}: {self.name}", refresh=False)
+                self._bar.reset(total=self.total)
+            self._bar.start_t -= now - self.stage_start  # the stage's time, not the bar's
+            self._bar.n = self.done
+            self._bar.refresh()
         else:
-            self._bar.bar_format = shape
-            self._bar.unit = self.unit.rstrip("s") or self.unit
-            self._bar.set_description_str(f"{self.desc}: {self.name}", refresh=False)
-            self._bar.reset(total=self.total)
+            self._bar.n = self.done
+            self._bar.refresh()
+        self._bar_serial = self._serial
 
     def _tick(self) -> None:
         """The timer thread: a line (or a refreshed bar) when a stage counts nothing for long."""
-        wait = 1.0 if self.tty else self.interval
+        wait = BAR_REFRESH if self.tty else self.interval
         while not self._stop.wait(wait):
             with self._lock:
+                if not self.enabled:
+                    return
                 if self.tty:
-                    if self._bar is not None:
-                        self._bar.refresh()
+                    self._sync_bar()
                 elif self.clock() - self.last >= self.interval:
                     self._line()
 

@@ -113,13 +113,20 @@ def test_an_error_ends_the_stages_without_a_done_line():
     assert active_stages() is None
 
 
-def test_on_a_terminal_one_bar_names_each_stage(capsys):
-    with Stages("solve map05", enabled=True):
+def test_on_a_terminal_a_bar_once_the_work_runs_a_second(capsys):
+    clock = FakeClock()
+    with Stages("solve map05", enabled=True, clock=clock):
         stage("load")
+        assert capsys.readouterr().err == ""  # within BAR_DELAY: no bar yet
+        clock.now = 2.0
         stage("search", total=4, unit="evaluations")
+        clock.now = 3.0
         advance(4)
     err = capsys.readouterr().err
-    assert "solve map05: load" in err and "solve map05: search" in err and "4/4" in err
+    assert "solve map05: search" in err and "4/4" in err and "\r" in err
+    with Stages("catalan count", enabled=True, clock=FakeClock()):
+        stage("counting")  # quick work: nothing drawn
+    assert capsys.readouterr().err == ""
 
 
 @pytest.fixture
@@ -197,3 +204,31 @@ def test_piped_to_a_program_on_a_terminal_no_bar_to_a_file_a_bar(ticking, capsys
     assert len((tmp_path / "trees.txt").read_text().splitlines()) == 4862
     err = capsys.readouterr().err
     assert "list binary_tree 9" in err and "4862/4862" in err and "\r" in err  # tqdm's bar
+
+
+def test_a_long_single_computation_says_it_still_runs(monkeypatch, capsys):
+    """``catalan rank`` (and count, unrank, convert, draw): one stage, a line past the interval."""
+    clock = FakeClock()
+    monkeypatch.setattr(progress_module, "_clock", clock)
+    monkeypatch.setenv("CATALAN_PROGRESS_INTERVAL", "0.01")
+    real_rank = catalan.rank
+
+    seen = []
+
+    def slow_rank(obj):
+        clock.now = 61.0  # a minute of ranking, seen by the timer thread
+        deadline = time.monotonic() + 30
+        while not seen and time.monotonic() < deadline:
+            time.sleep(0.01)
+            seen.extend(capsys.readouterr().err.splitlines())
+        clock.now = 62.0
+        return real_rank(obj)
+
+    monkeypatch.setattr(catalan, "rank", slow_rank)
+    assert main(["rank", "dyck_path", "1100"]) == 0
+    captured = capsys.readouterr()
+    assert seen == ["catalan rank: ranking, 61 s elapsed"]
+    assert captured.out == "1\n" and captured.err == "catalan rank: done in 62 s\n"
+    monkeypatch.setattr(catalan, "rank", real_rank)
+    assert main(["count", "dyck_path", "5"]) == 0  # quick: nothing said
+    assert capsys.readouterr().err == ""
