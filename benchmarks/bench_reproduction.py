@@ -9,10 +9,15 @@
    run, then the lowest median gap over all runs), its maps solved in every run and its
    median gap to the exact optimum; the paper's one-alpha encoding is the baseline. Goal:
    some method solves every run of all 20 maps with a median gap <= 1 %.
+
+``python benchmarks/bench_reproduction.py [--runs R]``: ``--runs`` sets the runs per cell of
+part 3 (default 20, the paper's; ``make bench`` runs 5, a quarter of the six studies' CPU time;
+parts 1 and 2 always use the full study).
 """
 
 from __future__ import annotations
 
+import argparse
 import sys
 import tempfile
 import time
@@ -55,10 +60,13 @@ def command_time() -> None:
     print(f"catalan-plan study --workers 2 (compute and report): {wall:.1f} s (goal <= 30 s)")
 
 
-def encodings() -> None:
+def encodings(runs: int) -> None:
     rows = []
+    options = SMALL or {"runs": runs}
+    print(f"encodings: 20 maps x 10 methods x {options['runs']} runs x "
+          f"{options.get('budget', 1000)} evaluations each", flush=True)
     for name in ENCODINGS:
-        result = Study(encoding=name, **SMALL).run(workers=1 if QUICK else 2)
+        result = Study(encoding=name, **options).run(workers=1 if QUICK else 2)
         method, solved, median, worst = best_method(result)
         rows.append((name, method, solved, median, worst))
         print(f"encoding {name!r}: best method {method}, {solved}/20 maps solved in every run, "
@@ -73,11 +81,14 @@ def encodings() -> None:
           f"(all 20 maps, median gap <= 1 %): {'met' if goal else 'not met'}")
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--runs", type=int, default=20, help="runs per cell of the encodings part")
+    args = parser.parse_args([] if argv is None else argv)
     report_times()
     command_time()
-    encodings()
+    encodings(args.runs)
 
 
 if __name__ == "__main__":
-    main()
+    main(sys.argv[1:])

@@ -27,15 +27,25 @@ from pathlib import Path
 #: The arguments ``make bench`` gives the benchmarks whose default sizes take too long for one
 #: sitting (``--full``: none). bench_movingai's defaults (all 1000 problems of the .scen file and
 #: 100 queries on each other map, three timed runs each) took over 30 minutes on the shared two
-#: cores; every 20th problem and 30 queries per map is the sample of docs/maps.rst's table.
+#: cores.
 #: bench_distributions_n16's 85 statistics at n = 16 take about 8 s of CPU each (over 25
 #: minutes of wall time at a load of 12): every 8th statistic is run. bench_statistics's Sage
 #: table costs about 45 s of Sage CPU per statistic at n = 14 (12 statistics) and a quarter of
 #: that at n = 13: ``make bench`` stops it at n = 12 and adds the goal cases of issue 22 (area to
 #: n = 200, qt_catalan to n = 30; ``--goals --big`` has the long ones).
+#:
+#: On the shared two cores a niced ``make bench`` gets a tenth of a core or less, so the whole
+#: run is kept to about a quarter of an hour of CPU: bench_movingai on every 50th problem and 10
+#: queries per other map (docs/maps.rst's table is the larger sample ``--scen-every 20 --queries
+#: 30``); bench_costs on 5 queries per map and bench_few_legs on 10 (docs/maps.rst: 5 and 50;
+#: defaults 20 and 50); bench_reproduction's six encoding studies at 5 runs per cell (default
+#: 20, the paper's; its report and command figures use the full study).
 SIZES: dict[str, list[str]] = {
-    "bench_movingai": ["--scen-every", "20", "--queries", "30"],
+    "bench_costs": ["--queries", "5"],
     "bench_distributions_n16": ["--every", "8"],  # 85 rows of about 8 s CPU each in full
+    "bench_few_legs": ["--queries", "10"],
+    "bench_movingai": ["--scen-every", "50", "--queries", "10"],
+    "bench_reproduction": ["--runs", "5"],
     "bench_statistics": ["--max-n", "12", "--with-goals"],  # n = 10..14 in full, no goals
 }
 
