@@ -12,6 +12,12 @@ permutation (giving the very 312-avoider Sage returns), and the ratio is taken o
 
 Figures are microseconds per call, medians over repeats and over the paths. Sage's 312 map at
 n = 1000 takes seconds per call, so it is timed once on one path.
+
+Then every registered bijection (:data:`catalan.BIJECTIONS`), forward and inverse, on objects
+of size 10^5 (``--quick``: 200) of its source family: a uniform random one and the deepest one
+(the Dyck path of n up steps then n down steps, converted), CPU milliseconds per call, median of
+3; ours alone (Sage has most of these maps only as Python recursions or not at all). The
+summary gives the smallest, median and largest time and the slowest maps.
 """
 
 from __future__ import annotations
@@ -76,6 +82,27 @@ def _time_each(func, items, *, repeat: int, number: int) -> float:
                             for x in items])) * 1e6
 
 
+def _large(n: int) -> None:
+    """Every bijection both ways on a random and on the deepest object of size ``n``."""
+    rng = np.random.default_rng(1)
+    deepest = catalan.DyckPath([1] * n + [0] * n)
+    rows = []
+    for name, bijection in catalan.BIJECTIONS.items():
+        for direction, family, func in (("forward", bijection.source, bijection.forward),
+                                        ("inverse", bijection.target, bijection.inverse)):
+            for kind, obj in (("random", catalan.sample(family, n, rng=rng)),
+                              ("deepest", catalan.convert(deepest, family))):
+                rows.append((median_time(lambda f=func, o=obj: f(o), repeat=3) * 1e3,
+                             f"{name} {direction} ({kind})"))
+    rows.sort()
+    times = [t for t, _ in rows]
+    print(f"every bijection both ways at size {n:,} ({len(rows)} calls: random and deepest "
+          f"objects), CPU ms per call: smallest {times[0]:.1f}, median {float(np.median(times)):.1f}, "
+          f"largest {times[-1]:.1f}")
+    for t, label in rows[-5:]:
+        print(f"  {label:<46} {t:>9.1f} ms")
+
+
 def main() -> None:
     dyck_word = _sage()
     if dyck_word is None:
@@ -116,6 +143,7 @@ def main() -> None:
                 theirs = median_time(first.to_312_avoiding_permutation, repeat=1) * 1e6
         report(f"dyck -> 312-avoider (231 map + inverse) n={n}", ours_312, theirs, unit="us/call",
                higher_is_better=False, baseline_name="Sage to_312_avoiding_permutation")
+    _large(sized(10**5, 200))
 
 
 if __name__ == "__main__":
