@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _timing import QUICK
 from bench_movingai import SEED, SHARED, generated_queries
 
 from planning import GridMap, anyangle_path
@@ -76,8 +77,13 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--budget", type=int, default=50, help="evaluations per route")
     parser.add_argument("--maps", default=None, help="comma-separated map names (default all)")
     args = parser.parse_args(argv)
+    if not SHARED.is_dir():
+        print(f"skipped: the Moving AI data is not at {SHARED} (set CATALAN_MOVINGAI_DIR)")
+        return
     names = (args.maps.split(",") if args.maps
              else [p.stem for p in sorted(SHARED.glob("*.map"))])
+    if QUICK:  # run_all.py --quick: one query on the smallest map, a tiny budget
+        names, args.queries, args.budget = ["empty-32-32"], 1, 10
     seeds = np.random.SeedSequence(SEED).spawn(len(names))
     print(f"few-leg routes, {args.queries} queries per map, budget {args.budget}, SaDE, seed 0")
     print(f"{'map':18} {'solved<=4':>9} {'<=1':>5} {'<=2':>5} {'<=3':>5} "
