@@ -21,6 +21,7 @@ The paper's claims, stated as hypotheses each tested once (issue 19):
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -28,12 +29,12 @@ import numpy as np
 
 from planning.study import statistics
 from planning.study.inference import (
-    a12,
+    a12_rows,
     clopper_pearson,
     friedman,
     friedman_posthoc,
     paired_test,
-    unpaired_test,
+    unpaired_tests,
 )
 
 if TYPE_CHECKING:
@@ -120,23 +121,40 @@ def compare_to_control(result: StudyResult, control: str = "random") -> Comparis
     if control not in methods:
         msg = f"control {control!r} is not a method of the study; methods: {', '.join(methods)}"
         raise ValueError(msg)
+    store = _comparisons(result)
+    if control in store:  # once per result and control (the tables and the verdict share it)
+        return store[control]
     values = statistics.final_values(result)  # (methods, maps, runs)
     c = methods.index(control)
     others = [i for i in range(len(methods)) if i != c]
     paired = bool(result.config.get("paired", False))
-    test = paired_test if paired else unpaired_test
-    n_maps = values.shape[1]
-    p = np.ones((len(others), n_maps))
-    eff = np.full((len(others), n_maps), 0.5)
-    better = np.zeros((len(others), n_maps), dtype=bool)
-    for row, i in enumerate(others):
-        for k in range(n_maps):
-            x, y = values[i, k], values[c, k]
-            p[row, k] = test(x, y)
-            eff[row, k] = a12(y, x)
-            better[row, k] = np.median(x) < np.median(y)
-    return Comparison(control, tuple(methods[i] for i in others), tuple(result.map_names), p,
-                      eff, better, paired)
+    n_maps, runs = values.shape[1], values.shape[2]
+    x = values[others].reshape(-1, runs)  # (method, map) rows
+    y = np.broadcast_to(values[c][None], (len(others), n_maps, runs)).reshape(-1, runs)
+    shape = (len(others), n_maps)
+    if paired:
+        p = np.array([paired_test(a, b) for a, b in zip(x, y, strict=True)]).reshape(shape)
+    else:
+        p = unpaired_tests(x, y).reshape(shape)
+    eff = a12_rows(y, x).reshape(shape)
+    better = (np.median(x, axis=1) < np.median(y, axis=1)).reshape(shape)
+    for arr in (p, eff, better):
+        arr.flags.writeable = False  # shared by every caller of this result
+    out = Comparison(control, tuple(methods[i] for i in others), tuple(result.map_names), p,
+                     eff, better, paired)
+    store[control] = out
+    return out
+
+
+#: Each result's comparisons by control (a result's cells never change).
+_CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _comparisons(result: StudyResult) -> dict[str, Comparison]:
+    try:
+        return _CACHE.setdefault(result, {})
+    except TypeError:  # not weak-referenceable: no cache
+        return {}
 
 
 def _fmt_gap(gap: float) -> str:

@@ -36,8 +36,8 @@ from planning.study.statistics import holm
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
-__all__ = ["FriedmanResult", "a12", "clopper_pearson", "friedman", "friedman_posthoc",
-           "paired_test", "unpaired_test"]
+__all__ = ["FriedmanResult", "a12", "a12_rows", "clopper_pearson", "friedman",
+           "friedman_posthoc", "paired_test", "unpaired_test", "unpaired_tests"]
 
 
 def a12(x: ArrayLike, y: ArrayLike) -> float:
@@ -55,16 +55,32 @@ def a12(x: ArrayLike, y: ArrayLike) -> float:
     >>> a12([1, 1], [1, 1])
     0.5
     """
+    x, y = np.ravel(np.asarray(x, dtype=float)), np.ravel(np.asarray(y, dtype=float))
+    return float(a12_rows(x[None, :], y[None, :])[0])
+
+
+def a12_rows(x: ArrayLike, y: ArrayLike) -> np.ndarray:
+    """:func:`a12` of every row pair ``x[i]``, ``y[i]`` in one vectorised ranking.
+
+    ``x`` is ``(k, n)`` and ``y`` is ``(k, m)``; row ``i`` of the result is exactly
+    ``a12(x[i], y[i])``.
+
+    Examples
+    --------
+    >>> a12_rows([[3, 4, 5], [1, 1, 1]], [[1, 2, 3], [1, 1, 1]]).tolist()
+    [0.9444444444444444, 0.5]
+    """
     from scipy.stats import rankdata
 
-    x, y = np.ravel(np.asarray(x, dtype=float)), np.ravel(np.asarray(y, dtype=float))
-    n, m = x.size, y.size
-    if n == 0 or m == 0:
-        msg = f"a12 needs two non-empty samples; got sizes {n} and {m}"
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    n, m = x.shape[-1], y.shape[-1]
+    if x.ndim != 2 or y.ndim != 2 or x.shape[0] != y.shape[0] or n == 0 or m == 0:
+        msg = (f"a12 needs two non-empty samples (rows of equal count); got shapes {x.shape} "
+               f"and {y.shape}")
         raise ValueError(msg)
-    ranks = rankdata(np.concatenate([x, y]))
-    u = ranks[:n].sum() - n * (n + 1) / 2.0
-    return float(u / (n * m))
+    ranks = rankdata(np.concatenate([x, y], axis=1), axis=1)
+    u = ranks[:, :n].sum(axis=1) - n * (n + 1) / 2.0
+    return u / (n * m)
 
 
 def paired_test(x: ArrayLike, y: ArrayLike) -> float:
@@ -113,6 +129,37 @@ def unpaired_test(x: ArrayLike, y: ArrayLike) -> float:
     if np.ptp(np.concatenate([x, y])) == 0:
         return 1.0
     return float(mannwhitneyu(x, y, alternative="two-sided", method="auto").pvalue)
+
+
+def unpaired_tests(x: ArrayLike, y: ArrayLike) -> np.ndarray:
+    """:func:`unpaired_test` of every row pair ``x[i]``, ``y[i]`` (``(k, n)`` and ``(k, m)``).
+
+    Where scipy's ``method="auto"`` takes the normal approximation for every row (both
+    samples larger than 8) the rows are tested in one vectorised call, otherwise one by one;
+    row ``i`` is exactly ``unpaired_test(x[i], y[i])`` either way.
+
+    Examples
+    --------
+    >>> unpaired_tests([[1, 1, 1, 2, 2, 9], [2, 2, 2, 2, 2, 2]],
+    ...                [[3, 3, 4, 4, 5, 5], [2, 2, 2, 2, 2, 2]]).round(4).tolist()
+    [0.0618, 1.0]
+    """
+    from scipy.stats import mannwhitneyu
+
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    if x.ndim != 2 or y.ndim != 2 or x.shape[0] != y.shape[0]:
+        msg = f"need two 2-D arrays with the same number of rows; got {x.shape} and {y.shape}"
+        raise ValueError(msg)
+    out = np.ones(x.shape[0])
+    live = np.flatnonzero(np.ptp(np.concatenate([x, y], axis=1), axis=1) != 0)
+    if x.shape[1] > 8 and y.shape[1] > 8:
+        if live.size:
+            out[live] = mannwhitneyu(x[live], y[live], alternative="two-sided",
+                                     method="auto", axis=1).pvalue
+    else:
+        for i in live:
+            out[i] = unpaired_test(x[i], y[i])
+    return out
 
 
 def clopper_pearson(successes: int, trials: int, confidence: float = 0.95

@@ -10,11 +10,13 @@ from scipy import integrate, stats
 
 from planning.study.inference import (
     a12,
+    a12_rows,
     clopper_pearson,
     friedman,
     friedman_posthoc,
     paired_test,
     unpaired_test,
+    unpaired_tests,
 )
 
 
@@ -96,3 +98,25 @@ def test_nemenyi_against_the_range_distribution_and_control_with_holm():
     expected = {raw.index(lo): min(1, 2 * lo), raw.index(hi): max(min(1, 2 * lo), hi)}
     assert control[:2].tolist() == pytest.approx([expected[0], expected[1]])
     assert control[2] == 1.0
+
+
+@pytest.mark.parametrize(("n", "m"), [(20, 20), (9, 12), (6, 6), (20, 5)])
+def test_row_wise_tests_equal_the_pairwise_ones_bit_for_bit(n, m):
+    rng = np.random.default_rng(n * 100 + m)
+    x = rng.integers(0, 5, size=(30, n)).astype(float)  # many ties, as a study's scores
+    y = rng.integers(0, 5, size=(30, m)).astype(float)
+    x[0], y[0] = 2.0, 2.0  # all equal: p = 1
+    x[1] = rng.random(n)  # no ties in this row
+    y[1] = rng.random(m) + 0.5
+    p = unpaired_tests(x, y)
+    e = a12_rows(y, x)
+    for i in range(30):
+        assert p[i] == unpaired_test(x[i], y[i])
+        assert e[i] == a12(y[i], x[i])
+        assert e[i] == pytest.approx(np.mean([(b > a) + 0.5 * (b == a) for b in y[i]
+                                              for a in x[i]]))
+    assert p[0] == 1.0
+    with pytest.raises(ValueError, match="same number of rows"):
+        unpaired_tests(x, y[:3])
+    with pytest.raises(ValueError, match="non-empty"):
+        a12_rows(x, y[:, :0])
