@@ -46,10 +46,9 @@ def test_study_report_and_resume(tmp_path, capsys):
     assert "8 cells stored" in capsys.readouterr().out
     assert main(["report", "-o", str(out)]) == 0  # the output folder named as everywhere
     assert "report written to" in capsys.readouterr().out
-    assert main(["report", str(out)]) == 0  # the older spelling still works
     assert (out / "report.md").exists() and (out / "figures" / "gap.png").exists()
     assert not (out / "figures" / "gap.svg").exists()
-    assert main(["report", "--svg", "--workers", "1", str(out)]) == 0
+    assert main(["report", "--svg", "--workers", "1", str(out)]) == 0  # the older spelling too
     assert (out / "figures" / "gap.svg").exists()
     assert json.loads((out / "manifest.json").read_text())["config"]["runs"] == 2
 
@@ -163,7 +162,8 @@ def test_solve_without_a_path_exits_1_and_draws(tmp_path, capsys):
 def test_solve_bad_cells_exit_2(tmp_path, capsys):
     GridMap.from_text("..#\n.#.\n#..").to_movingai(tmp_path / "m.map")  # blocked corners
     assert main(["solve", str(tmp_path / "m.map"), "--budget", "20"]) == 2
-    assert "start (0, 0) is a blocked cell" in capsys.readouterr().err
+    assert capsys.readouterr().err == ("catalan-plan: error: start (0, 0) is a blocked cell (the "
+                                       "map's default start: give --start X,Y, a free cell)\n")
     assert main(["solve", str(tmp_path / "m.map"), "--start", "1,0", "--goal", "9,9"]) == 2
     err = capsys.readouterr().err
     assert "goal (9, 9) is outside the map" in err and err.count("\n") == 1
@@ -268,3 +268,21 @@ def test_the_docs_command_lines_on_ost003d(tmp_path, capsys):
     assert first.splitlines()[1] == again.splitlines()[1]  # the same path
     assert main(["solve", m, "--scen", scen, "--all"]) == 0
     assert "1000 of 1000 problems solved" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("package", ["catalan", "planning"])
+def test_python_m_runs_the_command_line_and_a_closed_pipe_is_quiet(package):
+    """``python -m catalan`` / ``python -m planning`` from a checkout, piped into ``head -1``."""
+    import subprocess
+    import sys
+
+    argv = ["list", "dyck_path", "12"] if package == "catalan" else ["methods"]
+    with subprocess.Popen([sys.executable, "-m", package, *argv], stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, cwd=Path(__file__).resolve().parents[2],
+                          env={**os.environ, "PYTHONUNBUFFERED": "1"}) as proc:  # line by line
+        assert proc.stdout is not None and proc.stdout.readline()
+        proc.stdout.close()  # the reader goes away, as ``head -1`` does
+        assert proc.stderr is not None
+        err = proc.stderr.read()
+        assert proc.wait(timeout=300) == 0
+    assert err == b""
