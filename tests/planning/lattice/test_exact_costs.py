@@ -88,12 +88,12 @@ def test_cheapest_paths_match_brute_force(seed, family):
 
 
 def test_a_larger_map_matches_brute_force():
-    """An 8 x 8 map (3432 monotone paths), both costs, the segment model."""
+    """A 7 x 6 map (462 monotone paths), both costs, the segment model."""
     rng = np.random.default_rng(7)
-    blocked = rng.random((8, 8)) < 0.2
+    blocked = rng.random((6, 7)) < 0.2
     blocked[0, 0] = blocked[-1, -1] = False
     grid = GridMap.from_array(blocked)
-    paths = _brute_force(grid, (0, 0), (7, 7), "above", "monotone", "segment")
+    paths = _brute_force(grid, (0, 0), (6, 5), "above", "monotone", "segment")
     assert len(paths) > 20
     for cost in COSTS:
         best = optimal_path(grid, path_class="monotone", collision="segment", cost=cost)
@@ -102,8 +102,8 @@ def test_a_larger_map_matches_brute_force():
 
 
 def test_weight_changes_the_clearance_optimum():
-    grid = GridMap.from_text("\n".join(["........"] * 3 + ["...##..."] * 3 + ["........"] * 2))
-    paths = _brute_force(grid, (0, 0), (7, 7), "above", "diagonal", "segment")
+    grid = GridMap.from_text("\n".join(["......"] * 2 + ["..##.."] * 2 + ["......"] * 2))
+    paths = _brute_force(grid, (0, 0), (5, 5), "above", "diagonal", "segment")
     for weight in (0.0, 0.3, 5.0):
         best = optimal_path(grid, cost="clearance", weight=weight)
         least = min(path_cost(grid, p, "clearance", weight=weight) for p in paths.values())

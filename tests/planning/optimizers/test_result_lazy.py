@@ -15,26 +15,20 @@ import planning
 from planning.optimizers import _result
 
 
-def _imports_after(code: str) -> set[str]:
-    """The scipy submodules in ``sys.modules`` after running ``code`` in a fresh interpreter."""
-    probe = (f"{code}\nimport sys\n"
-             "print(' '.join(sorted(m for m in sys.modules if m.startswith('scipy.'))))")
+def test_scipy_optimize_is_imported_by_the_first_result_only() -> None:
+    """In one fresh interpreter: the planner, the optimizers and SaDE's construction import
+    neither scipy.optimize nor scipy.special; the first result imports scipy.optimize."""
+    probe = """
+import sys
+import planning.planner, planning.optimizers, planning.tuning
+planning.optimizers.SaDE(bounds=[(0, 1)], rng=0)
+print(int("scipy.optimize" in sys.modules), int("scipy.special" in sys.modules))
+planning.minimize(lambda x: float(x[0]), [(0, 1)], budget=20, rng=0)
+print(int("scipy.optimize" in sys.modules))
+"""
     done = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True,
                           text=True)
-    return set(done.stdout.split())
-
-
-def test_importing_the_planner_and_optimizers_skips_scipy_optimize_and_special() -> None:
-    loaded = _imports_after("import planning.planner, planning.optimizers, planning.tuning\n"
-                            "planning.optimizers.SaDE(bounds=[(0, 1)], rng=0)")
-    assert "scipy.optimize" not in loaded
-    assert "scipy.special" not in loaded
-
-
-def test_the_first_result_imports_scipy_optimize() -> None:
-    loaded = _imports_after("from planning import minimize\n"
-                            "minimize(lambda x: float(x[0]), [(0, 1)], budget=20, rng=0)")
-    assert "scipy.optimize" in loaded
+    assert done.stdout.split() == ["0", "0", "1"]
 
 
 def test_one_class_subclassing_scipys() -> None:
