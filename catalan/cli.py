@@ -9,10 +9,13 @@ expression in the object ``x`` and exits with status 1 when no registered statis
 ``verify``, ``identify`` and an enumerated ``distribution`` report their progress on stderr: a
 bar on a terminal, otherwise a line every few seconds with the work done, the total and the
 time left (:mod:`catalan.progress`); so do ``list`` and ``sample`` when their output goes to a
-file or a pipe (printed on a terminal, the lines themselves show the progress). The other
+file (printed on a terminal, the lines themselves show the progress; piped to a program on a
+terminal, a pager say, no bar is drawn over its screen). The other
 commands (``count``, ``rank``, ``unrank``, ``convert``, ``draw``, ``families``,
-``statistics``) do one computation each, bounded by the work limit
-(:func:`catalan.set_work_limit`).
+``statistics``) do one computation each, bounded by the work and memory limits: work estimated
+beyond them is refused up front, and ``--work-limit UNITS`` / ``--memory-limit BYTES`` (any
+command) raise them (:func:`catalan.set_work_limit`, :func:`catalan.set_memory_limit`).
+``python -m catalan`` runs this command line too.
 
 Examples
 --------
@@ -31,6 +34,7 @@ import io
 import json
 import os
 import re
+import stat
 import sys
 from collections.abc import Iterator, Sequence
 from itertools import islice
@@ -38,6 +42,7 @@ from typing import Any, NoReturn
 
 import catalan
 from catalan.cli_args import integer as _int_arg
+from catalan.cli_args import silence_stdout
 from catalan.errors import ArgumentTypeError, InvalidArgument
 
 __all__ = ["main"]
@@ -95,17 +100,27 @@ def _list_total(cls: Any, n: int, limit: int | None) -> int:
 
 
 def _tracked(objects: Iterator[Any], total: int, desc: str) -> Iterator[Any]:
-    """``objects``, their progress reported on stderr when the output is not a terminal.
+    """``objects``, their progress reported on stderr when the output goes to a file.
 
     Printed to a terminal, the lines themselves show the progress (and a bar would break
-    them); written to a file or a pipe, a bar on a terminal stderr, or lines every few seconds
-    (:mod:`catalan.progress`), count the objects in blocks of :data:`_LIST_BLOCK`.
+    them); piped to another program on a terminal (``| less``, ``| head``), that program may
+    own the screen, so no bar is drawn over it. Written to a file, a bar on a terminal, and
+    with stderr redirected too (a script, CI) lines every few seconds (:mod:`catalan.progress`),
+    count the objects in blocks of :data:`_LIST_BLOCK`.
     """
     from catalan.progress import tracked
 
-    if sys.stdout.isatty():
+    if sys.stdout.isatty() or (sys.stderr.isatty() and not _to_a_file(sys.stdout)):
         return objects
     return tracked(objects, total, desc, "objects", enabled=None, step=_LIST_BLOCK)
+
+
+def _to_a_file(stream: Any) -> bool:
+    """Whether ``stream`` writes to a regular file (not a pipe, a terminal or a test's buffer)."""
+    try:
+        return stat.S_ISREG(os.fstat(stream.fileno()).st_mode)
+    except (AttributeError, OSError, ValueError):
+        return False
 
 
 def _stream(args: argparse.Namespace, head: dict[str, Any], objects: Iterator[Any]) -> None:
@@ -378,6 +393,12 @@ def _add_statistics_commands(sub: Any, common: _Parser) -> None:
 def _parser() -> _Parser:
     common = _Parser(add_help=False)
     common.add_argument("--json", action="store_true", help="print one JSON document")
+    common.add_argument("--work-limit", type=_limit_arg, metavar="UNITS", dest="work_limit",
+                        help="refuse work estimated above this many units (default 3e10, "
+                        "about 30 s of CPU)")
+    common.add_argument("--memory-limit", type=_limit_arg, metavar="BYTES", dest="memory_limit",
+                        help="refuse work estimated to need more memory (default 2147483648, "
+                        "2 GiB)")
     parser = _Parser(prog="catalan", description="Catalan families: count, enumerate, rank, "
                      "sample, convert, draw and verify (objects in their text forms).",
                      epilog="Start with: catalan families; catalan statistics FAMILY; "
@@ -445,17 +466,16 @@ def _parser() -> _Parser:
     return parser
 
 
-def _silence_stdout() -> None:
-    """Point stdout at /dev/null after the reader closed the pipe, so that the interpreter's
-    final flush of the unwritten buffer raises nothing (the recipe of Python's ``signal`` docs)."""
-    try:
-        fd = sys.stdout.fileno()
-    except (AttributeError, OSError, ValueError):  # a replaced stream (tests): drop it
-        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - lives until exit
-        return
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(devnull, fd)
-    os.close(devnull)
+_LIMIT = re.compile(r"([0-9]+)(?:[eE]([0-9]+))?", re.ASCII)
+
+
+def _limit_arg(text: str) -> int:
+    """A limit: ASCII digits, optionally in powers of ten (``3e11``), at least 1."""
+    match = _LIMIT.fullmatch(text.strip())
+    if match is None or int(match.group(1)) == 0 or int(match.group(2) or 0) > 30:
+        msg = f"invalid limit {text!r} (a positive whole number such as 300000000000 or 3e11)"
+        raise argparse.ArgumentTypeError(msg)
+    return int(match.group(1)) * 10 ** int(match.group(2) or 0)
 
 
 #: Exit status of an unexpected internal error (reported in one line, never a traceback).
@@ -499,13 +519,21 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except SystemExit as exc:  # --help
         return int(exc.code or 0)
+    limits = (catalan.get_work_limit(), catalan.get_memory_limit())
     try:
+        if args.work_limit is not None:
+            catalan.set_work_limit(args.work_limit)
+        if args.memory_limit is not None:
+            catalan.set_memory_limit(args.memory_limit)
         return int(args.func(args))
     except BrokenPipeError:  # e.g. ``catalan list dyck_path 20 | head``
-        _silence_stdout()
+        silence_stdout()
         return 0
     except (ValueError, TypeError, IndexError, OverflowError) as exc:
         text = " ".join(str(exc).split())
+        for python, option in (("catalan.set_work_limit", "--work-limit UNITS"),
+                               ("catalan.set_memory_limit", "--memory-limit BYTES")):
+            text = text.replace(f"raise it with {python}", f"raise it with {option}")
         print(f"catalan {args.command}: error: {text}", file=sys.stderr)
         return 2
     except MemoryError:
@@ -521,6 +549,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"catalan {args.command}: internal error: {type(exc).__name__}: {text} (a bug: "
               f"please report it with the command line)", file=sys.stderr)
         return EXIT_INTERNAL
+    finally:  # main() may run in a longer process (tests, a notebook): the limits come back
+        catalan.set_work_limit(limits[0])
+        catalan.set_memory_limit(limits[1])
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -403,6 +403,10 @@ def _reason(reason: str) -> str:
 
 # Library phrases that name Python arguments, in command-line words.
 _CLI_WORDS = (("pass resume=True (--resume) to continue it", "add --resume to continue it"),
+              ("the map's default start: pass start=(x, y), a free cell",
+               "the map's default start: give --start X,Y, a free cell"),
+              ("the map's default goal: pass goal=(x, y), a free cell",
+               "the map's default goal: give --goal X,Y, a free cell"),
               ("finish the study with resume=True (catalan-plan study --resume",
                "finish it (catalan-plan study --resume"))
 
@@ -644,6 +648,11 @@ def main(argv: list[str] | None = None) -> int:
     except _Fail as exc:
         print(f"catalan-plan: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # e.g. ``catalan-plan methods | head -3``
+        from catalan.cli_args import silence_stdout
+
+        silence_stdout()
+        return 0
     except (ValueError, TypeError, OSError, KeyError) as exc:
         text = _cli_words(" ".join(str(exc).split())) or type(exc).__name__
         print(f"catalan-plan: error: {text}", file=sys.stderr)
