@@ -145,15 +145,17 @@ class _Silent:
 def progress(total: int, desc: str, unit: str, enabled: bool | None = None) -> Any:
     """A progress reporter with ``update(n)``, ``set_postfix_str(text)`` and ``close()``.
 
-    ``enabled``: ``None`` (default) for a tqdm bar when stderr is a terminal and
-    :class:`LineProgress` lines otherwise; ``True`` for a tqdm bar; ``False`` for nothing.
+    ``enabled``: ``None`` (default) for a tqdm bar when stderr is a terminal (shown once the
+    work has run :data:`BAR_DELAY` seconds) and :class:`LineProgress` lines otherwise;
+    ``True`` for a tqdm bar at once; ``False`` for nothing.
     """
     if enabled is False:
         return _Silent()
     if enabled or sys.stderr.isatty():
         from tqdm import tqdm
 
-        return tqdm(total=total, unit=unit.rstrip("s") or unit, desc=desc, file=sys.stderr)
+        return tqdm(total=total, unit=unit.rstrip("s") or unit, desc=desc, file=sys.stderr,
+                    delay=0 if enabled else BAR_DELAY)  # unasked, quicker work draws no bar
     return LineProgress(total, desc, unit)
 
 
@@ -197,7 +199,7 @@ class Stages:
     Inside ``with Stages(desc):``, :func:`stage` starts the next stage (a name, and the number
     of steps it will count, if known) and :func:`advance` counts its steps. On a terminal it is
     one tqdm bar whose description names the stage, shown once the work has run
-    :data:`BAR_DELAY` seconds and cleared at the end; otherwise a plain line at most every
+    :data:`BAR_DELAY` seconds (at once with ``enabled=True``) and cleared at the end; otherwise a plain line at most every
     :func:`line_interval` seconds, written on a step or, while nothing is counted, by a timer
     thread. Nothing is written when the work ends within the first interval; a last line says it
     is done when a line was written. ``enabled`` as in :func:`progress`; ``False``: nothing is
@@ -223,6 +225,7 @@ class Stages:
         self.enabled = enabled is not False
         self.file = file
         self.tty = enabled is True or (self.enabled and file is None and sys.stderr.isatty())
+        self.delay = 0.0 if enabled is True else BAR_DELAY  # asked for: the bar at once
         self.interval = line_interval() if interval is None else interval
         self.clock = clock if clock is not None else _clock
         self.name = ""
@@ -298,7 +301,7 @@ class Stages:
     def _sync_bar(self) -> None:
         """Show the current stage on the bar (made once the work has run :data:`BAR_DELAY` s)."""
         now = self.last = self.clock()
-        if self._bar is None and now - self.start < BAR_DELAY:
+        if self._bar is None and now - self.start < self.delay:
             return
         from tqdm import tqdm
 

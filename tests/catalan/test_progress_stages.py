@@ -113,9 +113,10 @@ def test_an_error_ends_the_stages_without_a_done_line():
     assert active_stages() is None
 
 
-def test_on_a_terminal_a_bar_once_the_work_runs_a_second(capsys):
+def test_on_a_terminal_a_bar_once_the_work_runs_a_second(capsys, monkeypatch):
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
     clock = FakeClock()
-    with Stages("solve map05", enabled=True, clock=clock):
+    with Stages("solve map05", clock=clock):
         stage("load")
         assert capsys.readouterr().err == ""  # within BAR_DELAY: no bar yet
         clock.now = 2.0
@@ -124,9 +125,12 @@ def test_on_a_terminal_a_bar_once_the_work_runs_a_second(capsys):
         advance(4)
     err = capsys.readouterr().err
     assert "solve map05: search" in err and "4/4" in err and "\r" in err
-    with Stages("catalan count", enabled=True, clock=FakeClock()):
+    with Stages("catalan count", clock=FakeClock()):
         stage("counting")  # quick work: nothing drawn
     assert capsys.readouterr().err == ""
+    with Stages("asked for", enabled=True, clock=FakeClock()):
+        stage("counting")  # enabled=True: the bar at once
+    assert "asked for: counting" in capsys.readouterr().err
 
 
 @pytest.fixture
@@ -196,6 +200,7 @@ def test_iter_sample_is_sample_one_at_a_time():
 def test_piped_to_a_program_on_a_terminal_no_bar_to_a_file_a_bar(ticking, capsys, monkeypatch,
                                                                   tmp_path):
     monkeypatch.setattr(sys.stderr, "isatty", lambda: True)  # a terminal: a pager may own it
+    monkeypatch.setattr(progress_module, "BAR_DELAY", 0)  # the bar at once, however quick
     assert main(["list", "binary_tree", "9"]) == 0  # stdout a pipe (here a buffer): no bar
     assert capsys.readouterr().err == ""
     with (tmp_path / "trees.txt").open("w") as handle:
@@ -231,4 +236,12 @@ def test_a_long_single_computation_says_it_still_runs(monkeypatch, capsys):
     assert captured.out == "1\n" and captured.err == "catalan rank: done in 62 s\n"
     monkeypatch.setattr(catalan, "rank", real_rank)
     assert main(["count", "dyck_path", "5"]) == 0  # quick: nothing said
+    assert capsys.readouterr().err == ""
+
+
+def test_a_quick_bar_is_not_drawn(capsys, monkeypatch):
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
+    bar = progress_module.progress(10, "list", "objects")  # a tqdm bar, after BAR_DELAY
+    bar.update(10)
+    bar.close()
     assert capsys.readouterr().err == ""
