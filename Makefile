@@ -43,7 +43,8 @@ test: $(VENV)/.stamp-test
 
 docs: $(VENV)/.stamp-docs
 	MPLBACKEND=Agg $(BIN)/python -m pytest -q -p no:cacheprovider docs
-	MPLBACKEND=Agg $(BIN)/python -m pytest -q -p no:cacheprovider tests/test_new_user.py -k "math_renders_offline" tests/test_docs_tables.py
+	MPLBACKEND=Agg $(BIN)/python -m pytest -q -p no:cacheprovider tests/test_new_user.py -k "math_renders_offline"
+	MPLBACKEND=Agg $(BIN)/python -m pytest -q -p no:cacheprovider tests/test_docs_tables.py
 	MPLBACKEND=Agg $(BIN)/python -m sphinx -W --keep-going -b html docs docs/_build/html
 	@echo "docs written to docs/_build/html/index.html"
 
