@@ -506,6 +506,7 @@ def _draw_solve(args: argparse.Namespace, grid: Any, res: Any,
 
 def _study(args: argparse.Namespace) -> int:
     from planning.study import Study, success_table, write_report
+    from planning.study.store import MANIFEST
 
     maps_arg = _names(args.maps)
     maps = None if maps_arg is None else [Path(m) if m.endswith(".scen") else _load_map(m)
@@ -522,6 +523,9 @@ def _study(args: argparse.Namespace) -> int:
             raise _Fail(msg) from None
         client = Client(args.scheduler)
         executor = client.get_executor()
+    if args.resume and not (Path(args.output) / MANIFEST).exists():  # a mistyped folder?
+        print(f"catalan-plan: note: {args.output} holds no study yet; starting one",
+              file=sys.stderr)
     try:
         result = study.run(args.output, resume=args.resume, workers=args.workers,
                            executor=executor)

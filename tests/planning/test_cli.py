@@ -286,3 +286,14 @@ def test_python_m_runs_the_command_line_and_a_closed_pipe_is_quiet(package):
         err = proc.stderr.read()
         assert proc.wait(timeout=300) == 0
     assert err == b""
+
+
+def test_resume_says_when_there_is_nothing_to_resume(tmp_path, capsys):
+    """``--resume`` into a folder without a study (a typo?) starts one, and says so."""
+    argv = ["study", "--maps", "map01", "--methods", "pso", "--runs", "1", "--budget", "10",
+            "--no-report", "--resume", "-o", str(tmp_path / "s")]
+    assert main(argv) == 0
+    err = capsys.readouterr().err
+    assert f"catalan-plan: note: {tmp_path / 's'} holds no study yet; starting one" in err
+    assert main(argv) == 0  # now there is one: resumed without a note
+    assert "note:" not in capsys.readouterr().err
