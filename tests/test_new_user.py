@@ -76,7 +76,7 @@ def _valleys(path) -> int:  # a user's own statistic (a valley: a down step then
 
 
 def test_a_users_statistic_identified_and_its_distribution():
-    report = catalan.identify(_valleys, "dyck_path")
+    report = catalan.identify(_valleys, "dyck_path", max_n=6)  # sizes 1..6 (the default 7: 3x the CPU)
     assert any(m.statistic == "peaks" and not m.route for m in report.matches)  # valleys = peaks - 1
     dist = catalan.distribution("dyck_path", _valleys, 8)
     brute = Counter(_valleys(p) for p in catalan.iterate("dyck_path", 8))

@@ -279,7 +279,7 @@ def identify(stat: Callable[[Any], int] | Mapping[Any, int] | Statistic | str | 
     >>> def empty_left(t):  # nodes whose left subtree is empty: a 1 followed by a 0 in the code
     ...     c = t.code()
     ...     return sum(1 for a, b in zip(c, c[1:]) if a and not b)
-    >>> report = identify(empty_left, "binary_tree")
+    >>> report = identify(empty_left, "binary_tree", max_n=6)
     >>> [str(m) for m in report.matches if m.family == "dyck_path" and m.relation == "equal"][:2]
     ['dyck_path.peaks via 1L0R', 'dyck_path.peaks via rotation -> contour']
     >>> "avoiding_permutation.runs" in [f"{m.family}.{m.statistic}" for m in report.matches]

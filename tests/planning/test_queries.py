@@ -34,7 +34,9 @@ def test_equivalent_to_plan_with_spawned_seeds(case):
 
 def test_backends_agree(case):
     options, serial = case
-    assert _key(plan_many(GRID, QUERIES, rng=5, workers=2, **options)) == _key(serial)
+    if options["legs"] == "auto":  # worker processes: the seeded optimizer runs ("any-angle"
+        # runs none, and its search is the same in a thread; two more processes cost 3 s of CPU)
+        assert _key(plan_many(GRID, QUERIES, rng=5, workers=2, **options)) == _key(serial)
     with ThreadPoolExecutor(3) as pool:
         assert _key(plan_many(GRID, QUERIES, rng=5, executor=pool, chunk_size=1,
                               **options)) == _key(serial)

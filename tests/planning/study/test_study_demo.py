@@ -2,6 +2,7 @@
 
 import functools
 
+import catalan.tour
 import planning.study
 from planning.demo import DEMO_CONFIG, main
 
@@ -19,5 +20,20 @@ def test_demo_writes_everything_and_reuses_cells(tmp_path, capsys, monkeypatch):
     report = (tmp_path / "study" / "report.md").read_text()
     assert "figures/convergence_lower.png" in report
     assert len(list((tmp_path / "study" / "figures").glob("*.png"))) == 8
+
+    # The rerun: the tour and the report were drawn above; here they only record their calls
+    # (the point is the reuse of the stored cells); drawing them again cost 4 s of CPU.
+    calls = []
+    monkeypatch.setattr(catalan.tour, "main", lambda argv: calls.append(("tour", argv)))
+
+    def report_of(result, **options):
+        calls.append(("report", len(result.cells), options))
+        return tmp_path / "study" / "report.md"
+
+    monkeypatch.setattr(planning.study, "write_report", report_of)
     assert main(["--output", str(tmp_path), "--workers", "1"]) == 0
-    assert "(20 stored cells reused)" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "20 cells, 800 path evaluations" in out and "(20 stored cells reused)" in out
+    assert "| method | 07 | 12 | mean |" in out
+    assert calls == [("tour", ["--output", str(tmp_path / "catalan")]),
+                     ("report", 20, {"workers": 1})]
