@@ -121,29 +121,33 @@ def tamari_right_sizes(tree: BinaryTree) -> tuple[int, ...]:
     >>> tamari_right_sizes(BinaryTree.parse("[[.,.],[.,.]]"))
     (0, 1, 0)
     """
-    left, right = _inorder_children(tree)
-    m = len(left)
-    size = [1] * m
-    order: list[int] = []  # parents before children; read backwards, children come first
-    root = _inorder_root(left, right)
-    stack = [root] if m else []
-    while stack:
-        v = stack.pop()
-        order.append(v)
-        stack.extend(c for c in (left[v], right[v]) if c >= 0)
-    for v in reversed(order):
-        for c in (left[v], right[v]):
-            if c >= 0:
-                size[v] += size[c]
-    return tuple(size[right[v]] if right[v] >= 0 else 0 for v in range(m))
-
-
-def _inorder_root(left: list[int], right: list[int]) -> int:
-    is_child = [False] * len(left)
-    for c in (*left, *right):
-        if c >= 0:
-            is_child[c] = True
-    return next((v for v, flag in enumerate(is_child) if not flag), -1)
+    code = tree.code()  # preorder: 1 for a node, then its left and its right subtree; 0 empty
+    left_size: list[int] = []  # of each node, in preorder
+    right_size: list[int] = []
+    sizes: list[int] = []  # read backwards, a node's left subtree is on top of its right one
+    for c in reversed(code):
+        if c:
+            lsize = sizes.pop()
+            rsize = sizes.pop()
+            left_size.append(lsize)
+            right_size.append(rsize)
+            sizes.append(lsize + rsize + 1)
+        else:
+            sizes.append(0)
+    left_size.reverse()
+    right_size.reverse()
+    out = [0] * len(left_size)
+    starts = [0]  # the in-order number of the first node of each subtree still to be read
+    k = 0  # the preorder number of the next node
+    for c in code:
+        start = starts.pop()
+        if c:
+            here = start + left_size[k]  # this node's in-order number
+            out[here] = right_size[k]
+            starts.append(here + 1)  # its right subtree, read after
+            starts.append(start)  # its left subtree, read next
+            k += 1
+    return tuple(out)
 
 
 def _tree_from_right_sizes(sizes: tuple[int, ...] | list[int]) -> BinaryTree:

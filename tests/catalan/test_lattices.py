@@ -81,6 +81,23 @@ def test_tamari_is_rotation_order_and_extremes():
         assert sum(u != v for u, v in zip(a, b)) == 1
 
 
+def _right_sizes_by_recursion(code, i=0):
+    """``(sizes in in-order, subtree size, end)`` of the subtree whose code starts at ``i``."""
+    if not code[i]:
+        return [], 0, i + 1
+    left, lsize, j = _right_sizes_by_recursion(code, i + 1)
+    right, rsize, k = _right_sizes_by_recursion(code, j)
+    return [*left, rsize, *right], lsize + rsize + 1, k
+
+
+def test_tamari_right_sizes_match_the_recursive_definition():
+    for n in range(8):
+        for tree in catalan.BinaryTrees(n):
+            assert L.tamari_right_sizes(tree) == tuple(_right_sizes_by_recursion(tree.code())[0])
+    tree = catalan.BinaryTrees(300).random(rng=1)
+    assert L.tamari_right_sizes(tree) == tuple(_right_sizes_by_recursion(tree.code())[0])
+
+
 @pytest.mark.parametrize("n", range(1, 8))
 def test_tamari_counts(n):
     graph = catalan.tamari_lattice(n)
