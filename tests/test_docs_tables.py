@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import importlib.util
 import inspect
+import os
 import re
 import sys
 from pathlib import Path
@@ -64,7 +65,15 @@ def _conf() -> Any:
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
     sys.modules["docs_conf_tables"] = module
-    spec.loader.exec_module(module)
+    before = os.environ.get("CATALAN_DOCS_OFFLINE")
+    os.environ["CATALAN_DOCS_OFFLINE"] = "1"  # no network probe for intersphinx
+    try:
+        spec.loader.exec_module(module)
+    finally:
+        if before is None:
+            del os.environ["CATALAN_DOCS_OFFLINE"]
+        else:
+            os.environ["CATALAN_DOCS_OFFLINE"] = before
     return module
 
 
