@@ -65,9 +65,10 @@ def test_qt_catalan_poly_built_densely_is_a_plain_sympy_poly():
     for n in range(13):
         poly = catalan.qt_catalan(n)
         want = sympy.Poly.from_dict(R.qt_catalan_counts(n), q, t, domain="ZZ")
-        assert poly == want and poly.as_expr() == want.as_expr()
+        assert poly == want and poly.gens == (q, t)  # the same dense representation
         assert poly.eval({q: 1, t: 1}) == catalan.catalan_number(n)
-        assert (poly * poly - want**2).is_zero and poly.gens == (q, t)
+        if n <= 9:  # arithmetic and expressions (at n = 10..12 they cost 3.5 s of CPU)
+            assert poly.as_expr() == want.as_expr() and (poly * poly - want**2).is_zero
 
 
 @pytest.mark.parametrize("key", sorted(k for k in DIGESTS if not k.startswith("qt.")))

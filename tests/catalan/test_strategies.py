@@ -20,15 +20,16 @@ def test_strategies_build_valid_objects_in_range(name):
 
 
 def test_named_strategies_exist_for_the_first_families():
-    from hypothesis import find
+    from hypothesis import Phase, find, settings
 
+    first = settings(phases=[Phase.generate])  # no shrinking (the next test shrinks): 6 s -> 0.1 s
     for func, cls in [(cs.dyck_paths, catalan.DyckPath), (cs.parentheses, catalan.Parentheses),
                       (cs.lattice_paths, catalan.LatticePath),
                       (cs.ordered_trees, catalan.OrderedTree),
                       (cs.binary_trees, catalan.BinaryTree),
                       (cs.triangulations, catalan.Triangulation),
                       (cs.lukasiewicz_words, catalan.LukasiewiczWord)]:
-        assert type(find(func(max_size=5), lambda _: True)) is cls
+        assert type(find(func(max_size=5), lambda _: True, settings=first)) is cls
 
 
 def test_strategies_shrink_to_the_smallest_object():
