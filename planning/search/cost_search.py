@@ -8,9 +8,11 @@ searches integer offsets of every inner point within ``radius`` cells. A candida
 cost when every vertex is a free cell and every segment is free under the ``segment`` model,
 else a penalty above every feasible score plus the number of bad segments. The start path is
 scored first and the best candidate is kept, so the result is never worse than the start. For
-``"clearance"`` the search runs twice, from the given path (half the budget) and from
-:func:`clearance_walk` (the cheapest 8-connected walk for that cost, pulled taut; the rest of
-the budget), and the cheaper result is returned.
+``"clearance"`` the search also runs from :func:`clearance_walk` (the cheapest 8-connected walk
+for that cost, pulled taut), and for ``"clearance"`` and ``"turns"`` from :func:`lattice_start`
+(the exact cheapest monotone lattice path for the cost, when the query's box is small enough);
+the given path gets half the budget, each further start half of what is left (the last all of
+it), and the cheapest result is returned: never worse than any of the starts.
 
 Two searches share that objective: ``method="descent"``, a first-improvement descent that moves
 a run of one to three consecutive points by one cell (the 8 moves of every run in turn, until
@@ -31,7 +33,11 @@ from planning.maps.grid import GridMap
 from planning.search.backbone import path_free
 from planning.search.costs import path_cost
 
-__all__ = ["CostObjective", "improve_path"]
+__all__ = ["LATTICE_START_CELLS", "CostObjective", "improve_path", "lattice_start"]
+
+#: The largest ``a (b + 1)**2`` of a query's box for which :func:`lattice_start` runs the exact
+#: programmes (the clearance one takes O(a b**3) work): about a 100 x 100 box.
+LATTICE_START_CELLS = 2**20
 
 _MOVES = ((1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1))
 
@@ -262,10 +268,14 @@ def improve_path(grid: GridMap, points: Any, cost: str | Callable, *, method: st
 
     start = np.asarray(points, dtype=np.int64).reshape(-1, 2)
     starts = [start]
+    weight = neighbourhood.get("weight", 1.0)
     if isinstance(cost, str) and cost == "clearance" and len(start) >= 2:
-        other = clearance_walk(grid, tuple(start[0]), tuple(start[-1]),
-                               weight=neighbourhood.get("weight", 1.0))
+        other = clearance_walk(grid, tuple(start[0]), tuple(start[-1]), weight=weight)
         if other is not None and not np.array_equal(other, start):
+            starts.append(other)
+    if isinstance(cost, str) and cost in ("clearance", "turns") and len(start) >= 2:
+        other = lattice_start(grid, tuple(start[0]), tuple(start[-1]), cost, weight=weight)
+        if other is not None and not any(np.array_equal(other, s) for s in starts):
             starts.append(other)
     found: list[tuple[float, np.ndarray]] = []
     used = 0
@@ -284,3 +294,51 @@ def improve_path(grid: GridMap, points: Any, cost: str | Callable, *, method: st
         found.append((float(objective.best_value), objective.best_points))
     value, best = min(found, key=lambda item: item[0])
     return best, value, used
+
+
+def _merge_collinear(points: np.ndarray) -> np.ndarray:
+    """``points`` without the vertices where the polyline goes straight on (nor repeats)."""
+    keep = [points[0]]
+    for k in range(1, len(points) - 1):
+        a, b = points[k] - keep[-1], points[k + 1] - points[k]
+        if (a == 0).all() or (a[0] * b[1] - a[1] * b[0] == 0 and a @ b > 0):
+            continue
+        keep.append(points[k])
+    if len(points) > 1 and not (points[-1] == keep[-1]).all():
+        keep.append(points[-1])
+    return np.asarray(keep, dtype=np.int64)
+
+
+def lattice_start(grid: GridMap, start: Any, goal: Any, cost: str, *, weight: float = 1.0
+                  ) -> np.ndarray | None:
+    """The exact cheapest monotone lattice path for ``cost``, as a start for the search, or None.
+
+    :func:`planning.optimal_path` with ``cost=`` (the monotone class, the ``segment`` model,
+    the cheaper of the two sides), its straight runs merged; None when neither side has a
+    path, the path is not free under the search's sight model, or the query's box is over
+    :data:`LATTICE_START_CELLS`.
+
+    Examples
+    --------
+    >>> grid = GridMap.from_text("\\n".join(["............."] * 5))
+    >>> lattice_start(grid, (0, 0), (12, 4), "clearance").tolist()
+    [[0, 0], [2, 1], [7, 2], [11, 3], [12, 4]]
+    """
+    from planning.lattice.exact import optimal_path
+
+    a, b = abs(goal[0] - start[0]), abs(goal[1] - start[1])
+    if max(a, b) * (min(a, b) + 1) ** 2 > LATTICE_START_CELLS:
+        return None
+    best, value = None, math.inf
+    for side in ("above", "below"):
+        found = optimal_path(grid, start=start, goal=goal, path_class="monotone",
+                             collision="segment", side=side, cost=cost, weight=weight)
+        if not found.feasible:
+            continue
+        pts = _merge_collinear(np.asarray(found.polyline, dtype=np.int64))
+        if len(pts) < 2 or not path_free(grid, pts):
+            continue
+        v = path_cost(grid, pts, cost, weight=weight)
+        if v < value:
+            best, value = pts, v
+    return best

@@ -94,3 +94,49 @@ def test_the_clearance_walk_is_free_and_pulled_without_raising_the_cost(seed):
         assert path_free(grid, walk)
         pts, value, _ = improve_path(grid, walk, "clearance", budget=40)
         assert path_free(grid, pts) and value <= path_cost(grid, walk, "clearance") + 1e-9
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_route_is_never_worse_than_the_exact_lattice_optimum(seed):
+    """The lattice start: free, straight runs merged without changing the turns, and the
+    search's result never dearer than it (nor than the backbone)."""
+    from planning import optimal_path
+    from planning.search.cost_search import lattice_start
+
+    rng = np.random.default_rng(10 + seed)
+    grid = GridMap.from_array(rng.random((12, 15)) < 0.15)
+    free = [tuple(int(v) for v in c) for c in np.argwhere(~grid.blocked)[:, ::-1]]
+    for i, j in rng.integers(0, len(free), (5, 2)):
+        start, goal = free[i], free[j]
+        base = anyangle_path(grid, start=start, goal=goal)
+        if not base.feasible or len(base.points) < 2:
+            continue
+        for cost in ("clearance", "turns"):
+            lattice = lattice_start(grid, start, goal, cost)
+            exact = [optimal_path(grid, start=start, goal=goal, path_class="monotone",
+                                  collision="segment", side=side, cost=cost)
+                     for side in ("above", "below")]
+            if lattice is None:
+                continue
+            assert tuple(lattice[0]) == start and tuple(lattice[-1]) == goal
+            oracle.check_path(grid.blocked, lattice.tolist(), start, goal)
+            if cost == "turns":  # merging straight runs keeps every turn
+                assert path_cost(grid, lattice, cost) == pytest.approx(
+                    min(path_cost(grid, e.polyline, cost) for e in exact if e.feasible))
+            _, value, n = improve_path(grid, base.points, cost, budget=60)
+            assert n <= 60
+            assert value <= path_cost(grid, lattice, cost) + 1e-9
+            assert value <= path_cost(grid, base.points, cost) + 1e-9
+
+
+def test_the_lattice_start_skips_large_boxes():
+    from planning.search import cost_search
+
+    grid = GridMap.from_array(np.zeros((40, 40), dtype=bool))
+    assert cost_search.lattice_start(grid, (0, 0), (39, 39), "turns") is not None
+    old = cost_search.LATTICE_START_CELLS
+    try:
+        cost_search.LATTICE_START_CELLS = 39 * 40**2 - 1
+        assert cost_search.lattice_start(grid, (0, 0), (39, 39), "turns") is None
+    finally:
+        cost_search.LATTICE_START_CELLS = old
