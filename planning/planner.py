@@ -504,7 +504,7 @@ def plan(
     if method == "descent" and options:
         msg = f"method='descent' takes no method options; got {sorted(options)[0]!r}"
         raise PathOptionError(msg)
-    cls([box], popsize=popsize, rng=0, preset=preset, **options)
+    _check_method_options(cls, box, popsize, preset, options)
     if exact is None:
         exact = paper
     wanted = _check_references(references)
@@ -512,7 +512,8 @@ def plan(
     spec = spec.replace(start=start, goal=goal)
     run = {"budget": budget, "popsize": popsize, "seq": seq, "preset": preset, "box": box,
            "exact": exact, "references": wanted, "options": options}
-    with Stages("plan", enabled=progress) if active_stages() is None else nullcontext():
+    own = progress is not False and active_stages() is None  # False: no stages (no cost)
+    with Stages("plan", enabled=progress) if own else nullcontext():
         if isinstance(legs, str) and legs == "any-angle":
             search = None if cost == "length" else ("descent" if local else cls.name)
             result = _plan_backbone(grid, spec, exact=exact, references=wanted, cost=cost,
@@ -524,6 +525,29 @@ def plan(
         else:
             result = _plan_path(grid, spec, cls, run)
     return replace(result, grid=grid, start=start, goal=goal)  # the result draws itself
+
+
+#: The (class, box, popsize, preset) whose construction without options has succeeded: a
+#: cheap query need not build the optimizer again (about a fifth of a small map's plan).
+_CHECKED_METHODS: set[tuple[Any, ...]] = set()
+
+
+def _check_method_options(cls: Any, box: tuple[float, float], popsize: int, preset: Any,
+                          options: Mapping[str, Any]) -> None:
+    """Build ``cls`` once on the alpha box: its options and preset raise here if bad."""
+    key: tuple[Any, ...] | None = None
+    if not options:
+        key = (cls, box, popsize, preset)
+        try:
+            if key in _CHECKED_METHODS:
+                return
+        except TypeError:  # an unhashable preset: checked every time
+            key = None
+    cls([box], popsize=popsize, rng=0, preset=preset, **options)
+    if key is not None:
+        if len(_CHECKED_METHODS) >= 64:
+            _CHECKED_METHODS.clear()
+        _CHECKED_METHODS.add(key)
 
 
 def _plan_path(grid: GridMap, spec: PathSpec, cls: Any, run: Mapping[str, Any]) -> PlanResult:
