@@ -100,18 +100,16 @@ def test_the_command_line_lists_and_runs_an_installed_optimizer(tmp_path) -> Non
     done = run("methods")
     assert done.returncode == 0, done.stderr
     assert done.stdout.splitlines()[-1].split()[:2] == ["local", "Each"]
-    done = run("solve", "--help")
-    # the option's help lists the choices (the usage line says METHOD)
-    assert done.returncode == 0 and "local" in done.stdout.split("--method METHOD")[-1][:400]
     done = run("solve", "map01", "--legs", "1", "--method", "local", "--budget", "30")
     assert done.returncode in (0, 1), done.stderr  # ran (1: no feasible path in 30 evaluations)
     assert "local" in done.stdout
     done = run("solve", "map01", "--legs", "1", "--method", "nope")
     assert done.returncode == 2 and "local" in done.stderr  # the choices name the plug-in
     _install_models(tmp_path)
-    done = run("solve", "--help")
+    done = run("solve", "--help")  # one process for the three groups' choices
     assert done.returncode == 0, done.stderr
     # each option's help lists the choices (the usage line names a metavar)
+    assert "local" in done.stdout.split("--method METHOD")[-1][:400]
     assert "wide" in done.stdout.split("--collision MODEL")[-1][:400]
     assert "alpha2" in done.stdout.split("--encoding ENCODING")[-1][:400]
 
