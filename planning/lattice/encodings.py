@@ -110,6 +110,13 @@ class Encoding:
     width: int = 0
 
     @property
+    def uses_uniforms(self) -> bool:
+        """Whether a candidate's path depends on the objective's uniforms: not for the
+        deterministic reachable knots encodings (``reachable-knots``, ``reachable-taut``),
+        whose objectives therefore draw none."""
+        return not (self.reachable and self.kind == "knots")
+
+    @property
     def sets_uniforms(self) -> bool:
         """Whether :meth:`lambdas` returns the numbers ``r`` themselves (they replace the
         objective's uniforms in the stream), as ``"knots"`` does."""
@@ -199,7 +206,21 @@ class Encoding:
         >>> ENCODINGS["reachable-knots"].targets(np.linspace(0, 1, 10)[None, :], 4).ravel()
         array([0.        , 0.33333333, 0.66666667, 1.        ])
         """
-        return _knot_weights(n, self.dim) @ x.T
+        x = np.asarray(x, dtype=np.float64)
+        if self.dim == 1 or n == 1:
+            return np.repeat(x[:, :1].T, n, axis=0)
+        left, frac = _knot_positions(n, self.dim)
+        # two rounded products and a rounded sum per entry: the same bits for any batch size
+        # and any BLAS (a matrix product may fuse them, differently per size and thread count)
+        return (1.0 - frac)[:, None] * x.T[left] + frac[:, None] * x.T[left + 1]
+
+
+def _knot_positions(n: int, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """Per entry ``i`` the knot to its left and the fraction of the way to the next one,
+    knots placed at ``linspace(0, n - 1, k)`` (``n, k >= 2``)."""
+    pos = np.arange(n) * (k - 1) / (n - 1)
+    left = np.minimum(np.floor(pos).astype(np.int64), k - 2)
+    return left, pos - left
 
 
 def _knot_weights(n: int, k: int) -> np.ndarray:
@@ -212,9 +233,7 @@ def _knot_weights(n: int, k: int) -> np.ndarray:
     if k == 1 or n == 1:
         out[:, 0] = 1.0
         return out
-    pos = np.arange(n) * (k - 1) / (n - 1)
-    left = np.minimum(np.floor(pos).astype(np.int64), k - 2)
-    frac = pos - left
+    left, frac = _knot_positions(n, k)
     rows = np.arange(n)
     out[rows, left] = 1.0 - frac
     out[rows, left + 1] = frac

@@ -35,6 +35,7 @@ import numpy as np
 from catalan.progress import advance
 from catalan.samplers.biased import check_alpha, factor_table
 from planning.errors import PathOptionError
+from planning.lattice.encodings import Encoding
 from planning.lattice.frame import Frame
 from planning.lattice.reachable import check_climbs, lambdas_of, reachable_table
 from planning.lattice.sampler import PathResult, cached_frame, sample_and_check
@@ -327,11 +328,19 @@ class BatchObjective:
     def _evaluate_vectors(self, xs: Sequence[ArrayLike]) -> list[np.ndarray]:
         """:meth:`evaluate` for an encoding of dimension ``D > 1``: ``xs[k]`` is ``(m_k, D)``."""
         d = self.encoding.dim
+        arrs = [np.asarray(x, dtype=np.float64) for x in xs]
+        arrs = [arr.reshape(0, d) if arr.size == 0 else arr for arr in arrs]
+        if (len(arrs) == self.size and type(self.encoding).check is Encoding.check
+                and all(arr.ndim == 2 and arr.shape[1] == d for arr in arrs)):
+            joined = np.concatenate(arrs) if arrs else np.empty((0, d))
+            try:  # every slot's vectors checked in one call (the built-in check is row-wise)
+                joined = self.encoding.check(joined)
+            except PathOptionError:
+                pass  # the loop below names the slot
+            else:
+                return self._evaluate_checked(arrs, joined)
         parts = []
-        for k, x in enumerate(xs):
-            arr = np.asarray(x, dtype=np.float64)
-            if arr.size == 0:
-                arr = arr.reshape(0, d)
+        for k, arr in enumerate(arrs):
             try:
                 parts.append(self.encoding.check(arr))
             except PathOptionError as exc:
@@ -355,7 +364,7 @@ class BatchObjective:
         r = np.empty((self.rows, total * ns))
         col = 0
         for k, m in enumerate(sizes):
-            if m == 0:
+            if m == 0 or not self.encoding.uses_uniforms:  # a deterministic decoder reads none
                 continue
             width = int(m) * ns
             if self.common is not None:
