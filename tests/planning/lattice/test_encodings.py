@@ -101,3 +101,15 @@ def test_bounds_and_checks():
         ENCODINGS["segments"].check(np.full((1, 5), -1.0))
     with pytest.raises(PathOptionError, match="choose one of knots, paper, reachable, reachable-knots, reachable-taut, segments"):
         check_encoding("nope")
+
+
+def test_knot_targets_do_not_depend_on_the_batch():
+    # a BLAS matrix product gave other bits for other batch sizes and thread counts
+    enc = ENCODINGS["reachable-knots"]
+    x = np.random.default_rng(4).random((600, enc.dim))
+    t = enc.targets(x, 49)
+    for j in (0, 1, 599):
+        assert np.array_equal(t[:, j], enc.targets(x[j:j + 1], 49)[:, 0])
+    assert np.array_equal(t[:, :513], enc.targets(x[:513], 49))
+    assert t == pytest.approx(_knot_weights(49, enc.dim) @ x.T, abs=1e-15)
+    assert np.array_equal(t[0], x[:, 0]) and np.array_equal(t[-1], x[:, -1])  # the end knots
