@@ -39,8 +39,10 @@ def test_bad_input_is_one_line_and_status_2(capsys, argv, message):
 
 
 def test_identify_expression_and_module(capsys):
-    assert main(["identify", "dyck_path", "sum(1 for a, b in zip(x.steps, x.steps[1:]) if a and not b)"]) == 0
+    assert main(["identify", "dyck_path", "sum(1 for a, b in zip(x.steps, x.steps[1:]) if a and not b)",
+                 "--max-n", "6"]) == 0  # the default 7 takes 3x the CPU
     out = capsys.readouterr().out
+    assert "compared for n = 0..6" in out
     assert "dyck_path.peaks via itself" in out and "noncrossing_partition.blocks via biane" in out
     assert main(["identify", "ordered_tree", "catalan.statistics.trees:tree_height", "--json",
                  "--max-n", "5"]) == 0

@@ -16,8 +16,9 @@ MAX_N = 8
 
 @cache
 def _brute_area(n):
-    """Every sequence in 0..n-1 of length n with a_1 = 0 and a_{i+1} <= a_i + 1."""
-    return {v for v in product(range(n), repeat=n)
+    """Every sequence of length n with a_1 = 0 and a_{i+1} <= a_i + 1, filtered from all the
+    sequences with 0 <= a_i <= i - 1 (which holds for each: n! candidates, not n^n)."""
+    return {v for v in product(*(range(i + 1) for i in range(n)))
             if (not v or v[0] == 0) and all(b <= a + 1 for a, b in pairwise(v))}
 
 
