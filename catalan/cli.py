@@ -6,14 +6,17 @@ that does not parse, an index out of range, ...) prints one line to stderr and e
 a verification that finds a counterexample exits with status 1. ``distribution FAMILY STAT N``
 prints ``value count`` lines; ``identify FAMILY EXPR`` takes ``module:function`` or a Python
 expression in the object ``x`` and exits with status 1 when no registered statistic matches.
-``verify``, ``identify`` and an enumerated ``distribution`` report their progress on stderr: a
-bar on a terminal, otherwise a line every few seconds with the work done, the total and the
-time left (:mod:`catalan.progress`); so do ``list`` and ``sample`` when their output goes to a
-file (printed on a terminal, the lines themselves show the progress; piped to a program on a
-terminal, a pager say, no bar is drawn over its screen). The other
-commands (``count``, ``rank``, ``unrank``, ``convert``, ``draw``, ``families``,
-``statistics``) do one computation each, bounded by the work limit
-(:func:`catalan.set_work_limit`).
+``verify``, ``identify`` and an enumerated ``distribution`` report their progress on stderr: a bar
+on a terminal, otherwise a line every few seconds with the work done, the total and the time left
+(:mod:`catalan.progress`); so do ``list`` and ``sample`` when their output goes to a file (printed
+on a terminal, the lines themselves show the progress; piped to a program on a terminal, a pager
+say, no bar is drawn over its screen). ``count``, ``rank``, ``unrank``, ``convert`` and ``draw`` do
+one computation each: on a terminal a bar naming it appears once it has run a second, otherwise a
+line says it still runs once it passes the line interval, and a last line says when it is done;
+``families`` and ``statistics`` answer at once. Work estimated beyond the work or memory limit is
+refused up front; ``--work-limit UNITS`` and ``--memory-limit BYTES`` (on every command) raise them
+(:func:`catalan.set_work_limit`, :func:`catalan.set_memory_limit`). ``python -m catalan`` runs this
+command line too.
 
 Examples
 --------
@@ -56,7 +59,23 @@ class _Parser(argparse.ArgumentParser):
         raise _UsageError(msg)
 
 
+def _end_progress() -> None:
+    """End the command's progress report (a bar is cleared) before its answer is printed."""
+    from catalan.progress import active_stages
+
+    work = active_stages()
+    if work is not None:
+        work.finish()
+
+
+#: The commands that do one computation each, reported as one stage (a line when it runs long;
+#: the others count their own work, or take no time).
+_ONE_STAGE = {"count": "counting", "rank": "ranking", "unrank": "unranking",
+              "convert": "converting", "draw": "drawing"}
+
+
 def _emit(args: argparse.Namespace, data: dict[str, Any], lines: Sequence[str]) -> None:
+    _end_progress()
     if args.json:
         print(json.dumps(data))
     else:
@@ -207,6 +226,7 @@ def _cmd_draw(args: argparse.Namespace) -> int:
         fig.savefig(buffer, format=fmt, bbox_inches="tight")
         data = buffer.getvalue()
     if args.output is None:
+        _end_progress()
         if isinstance(data, str):
             sys.stdout.write(data)
         else:
@@ -391,6 +411,12 @@ def _add_statistics_commands(sub: Any, common: _Parser) -> None:
 def _parser() -> _Parser:
     common = _Parser(add_help=False)
     common.add_argument("--json", action="store_true", help="print one JSON document")
+    common.add_argument("--work-limit", type=_limit_arg, metavar="UNITS", dest="work_limit",
+                        help="refuse work estimated above this many units (default 3e10, "
+                        "about 30 s of CPU)")
+    common.add_argument("--memory-limit", type=_limit_arg, metavar="BYTES", dest="memory_limit",
+                        help="refuse work estimated to need more memory (default 2147483648, "
+                        "2 GiB)")
     parser = _Parser(prog="catalan", description="Catalan families: count, enumerate, rank, "
                      "sample, convert, draw and verify (objects in their text forms).",
                      epilog="Start with: catalan families; catalan statistics FAMILY; "
@@ -458,6 +484,18 @@ def _parser() -> _Parser:
     return parser
 
 
+_LIMIT = re.compile(r"([0-9]+)(?:[eE]([0-9]+))?", re.ASCII)
+
+
+def _limit_arg(text: str) -> int:
+    """A limit: ASCII digits, optionally in powers of ten (``3e11``), at least 1."""
+    match = _LIMIT.fullmatch(text.strip())
+    if match is None or int(match.group(1)) == 0 or int(match.group(2) or 0) > 30:
+        msg = f"invalid limit {text!r} (a positive whole number such as 300000000000 or 3e11)"
+        raise argparse.ArgumentTypeError(msg)
+    return int(match.group(1)) * 10 ** int(match.group(2) or 0)
+
+
 #: Exit status of an unexpected internal error (reported in one line, never a traceback).
 EXIT_INTERNAL = 4
 
@@ -499,13 +537,26 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except SystemExit as exc:  # --help
         return int(exc.code or 0)
+    limits = (catalan.get_work_limit(), catalan.get_memory_limit())
     try:
-        return int(args.func(args))
+        if args.work_limit is not None:
+            catalan.set_work_limit(args.work_limit)
+        if args.memory_limit is not None:
+            catalan.set_memory_limit(args.memory_limit)
+        from catalan.progress import Stages
+
+        stage = _ONE_STAGE.get(args.command)
+        with Stages(f"catalan {args.command}", enabled=None if stage else False) as work:
+            work.stage(stage or args.command)
+            return int(args.func(args))
     except BrokenPipeError:  # e.g. ``catalan list dyck_path 20 | head``
         silence_stdout()
         return 0
     except (ValueError, TypeError, IndexError, OverflowError) as exc:
         text = " ".join(str(exc).split())
+        for python, option in (("catalan.set_work_limit", "--work-limit UNITS"),
+                               ("catalan.set_memory_limit", "--memory-limit BYTES")):
+            text = text.replace(f"raise it with {python}", f"raise it with {option}")
         print(f"catalan {args.command}: error: {text}", file=sys.stderr)
         return 2
     except MemoryError:
@@ -521,6 +572,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"catalan {args.command}: internal error: {type(exc).__name__}: {text} (a bug: "
               f"please report it with the command line)", file=sys.stderr)
         return EXIT_INTERNAL
+    finally:  # main() may run in a longer process (tests, a notebook): the limits come back
+        catalan.set_work_limit(limits[0])
+        catalan.set_memory_limit(limits[1])
 
 
 if __name__ == "__main__":  # pragma: no cover

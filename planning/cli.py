@@ -403,6 +403,10 @@ def _reason(reason: str) -> str:
 
 # Library phrases that name Python arguments, in command-line words.
 _CLI_WORDS = (("pass resume=True (--resume) to continue it", "add --resume to continue it"),
+              ("the map's default start: pass start=(x, y), a free cell",
+               "the map's default start: give --start X,Y, a free cell"),
+              ("the map's default goal: pass goal=(x, y), a free cell",
+               "the map's default goal: give --goal X,Y, a free cell"),
               ("finish the study with resume=True (catalan-plan study --resume",
                "finish it (catalan-plan study --resume"),
               ("(exact=False skips it)", "(drop --exact)"),
@@ -505,6 +509,7 @@ def _draw_solve(args: argparse.Namespace, grid: Any, res: Any,
 
 def _study(args: argparse.Namespace) -> int:
     from planning.study import Study, success_table, write_report
+    from planning.study.store import MANIFEST
 
     maps_arg = _names(args.maps)
     maps = None if maps_arg is None else [Path(m) if m.endswith(".scen") else _load_map(m)
@@ -521,6 +526,9 @@ def _study(args: argparse.Namespace) -> int:
             raise _Fail(msg) from None
         client = Client(args.scheduler)
         executor = client.get_executor()
+    if args.resume and not (Path(args.output) / MANIFEST).exists():  # a mistyped folder?
+        print(f"catalan-plan: note: {args.output} holds no study yet; starting one",
+              file=sys.stderr)
     try:
         result = study.run(args.output, resume=args.resume, workers=args.workers,
                            executor=executor)

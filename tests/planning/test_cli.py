@@ -162,7 +162,8 @@ def test_solve_without_a_path_exits_1_and_draws(tmp_path, capsys):
 def test_solve_bad_cells_exit_2(tmp_path, capsys):
     GridMap.from_text("..#\n.#.\n#..").to_movingai(tmp_path / "m.map")  # blocked corners
     assert main(["solve", str(tmp_path / "m.map"), "--budget", "20"]) == 2
-    assert "start (0, 0) is a blocked cell" in capsys.readouterr().err
+    assert capsys.readouterr().err == ("catalan-plan: error: start (0, 0) is a blocked cell (the "
+                                       "map's default start: give --start X,Y, a free cell)\n")
     assert main(["solve", str(tmp_path / "m.map"), "--start", "1,0", "--goal", "9,9"]) == 2
     err = capsys.readouterr().err
     assert "goal (9, 9) is outside the map" in err and err.count("\n") == 1
@@ -285,3 +286,14 @@ def test_python_m_runs_the_command_line_and_a_closed_pipe_is_quiet(package):
         err = proc.stderr.read()
         assert proc.wait(timeout=300) == 0
     assert err == b""
+
+
+def test_resume_says_when_there_is_nothing_to_resume(tmp_path, capsys):
+    """``--resume`` into a folder without a study (a typo?) starts one, and says so."""
+    argv = ["study", "--maps", "map01", "--methods", "pso", "--runs", "1", "--budget", "10",
+            "--no-report", "--resume", "-o", str(tmp_path / "s")]
+    assert main(argv) == 0
+    err = capsys.readouterr().err
+    assert f"catalan-plan: note: {tmp_path / 's'} holds no study yet; starting one" in err
+    assert main(argv) == 0  # now there is one: resumed without a note
+    assert "note:" not in capsys.readouterr().err
