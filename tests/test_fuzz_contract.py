@@ -6,7 +6,7 @@ innermost frame of its traceback in one of the two packages) with a non-empty me
 foreign exception (an ``AttributeError``, a ``TypeError`` or ``IndexError`` raised inside numpy,
 sympy, networkx or CPython, a ``ZeroDivisionError``, ``OverflowError``, ``RuntimeError``, a
 dependency's error) fails, and so does an example that runs past :data:`TIME_LIMIT` seconds
-(checked with ``SIGALRM``). The parsers are also held to what they accept: an accepted input
+(CPU time, checked with ``SIGPROF``). The parsers are also held to what they accept: an accepted input
 must mean what was generated (a header's ``+2`` or a scenario length ``nan`` is not a value).
 
 Profiles (``FUZZ_PROFILE``):
@@ -79,7 +79,10 @@ class Stalled(AssertionError):
 
 @contextmanager
 def time_bound(what: str, limit: float | None = None):
-    """Raise :class:`Stalled` in the block once it runs past ``limit`` (default TIME_LIMIT) s.
+    """Raise :class:`Stalled` in the block once it runs past ``limit`` (default TIME_LIMIT) s of CPU.
+
+    CPU time of the process (``ITIMER_PROF``), not the wall clock: on a shared machine at load
+    11 a 40-minute slow run saw a command-line example pass 20 s of wall time and not fail again.
 
     The alarm repeats every 0.5 s after the first, and the block fails on exit if it fired:
     code under test that catches every ``Exception`` (``verify`` reports any failure of a map as
@@ -92,13 +95,13 @@ def time_bound(what: str, limit: float | None = None):
     def alarm(*_: Any) -> None:
         fired.append(True)
         raise Stalled(msg)
-    old = signal.signal(signal.SIGALRM, alarm)
-    signal.setitimer(signal.ITIMER_REAL, limit, 0.5)
+    old = signal.signal(signal.SIGPROF, alarm)
+    signal.setitimer(signal.ITIMER_PROF, limit, 0.5)  # CPU time: a loaded machine is no stall
     try:
         yield
     finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
+        signal.setitimer(signal.ITIMER_PROF, 0)
+        signal.signal(signal.SIGPROF, old)
     if fired:
         caught = f"{msg}; the interruption was caught inside"
         raise Stalled(caught)

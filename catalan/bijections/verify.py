@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from catalan._checks import check_size
 from catalan.bijections._graph import BIJECTIONS, Bijection, UnknownBijection
 from catalan.bijections.automorphism_registry import AUTOMORPHISMS, Automorphism
-from catalan.errors import CatalanError
+from catalan.errors import ArgumentTypeError, CatalanError
 from catalan.families import family_class
 from catalan.limits import check_object_size, check_work, get_work_limit
 from catalan.numbers import catalan_number
@@ -189,7 +189,11 @@ def _fail(b: Bijection | Automorphism, max_n: int, mapped: int, n: int, check: s
                           Counterexample(b.name, n, check, obj, detail))
 
 
-def _resolve(name: str) -> Bijection | Automorphism:
+def _resolve(name: object) -> Bijection | Automorphism:
+    if not isinstance(name, str):
+        msg = (f"a bijection is a name, a Bijection or an Automorphism; got {name!r:.60} of type "
+               f"{type(name).__name__}")
+        raise ArgumentTypeError(msg)
     found = BIJECTIONS.get(name) or AUTOMORPHISMS.get(name)
     if found is None:
         msg = (f"unknown bijection {name!r}; choose one of "
@@ -277,6 +281,11 @@ def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | No
     broken at n = 2: injective fails on DyckPath((1, 1, 0, 0)): DyckPath((1, 0, 1, 0)) and DyckPath((1, 1, 0, 0)) both map to Parentheses('()()')
     """
     max_n = check_size(max_n, "max_n")
+    if bijections is not None and (isinstance(bijections, (str, Bijection, Automorphism))
+                                   or not isinstance(bijections, Iterable)):
+        msg = (f"bijections must be a list of names, Bijection or Automorphism objects; got "
+               f"{bijections!r:.60} of type {type(bijections).__name__}")
+        raise ArgumentTypeError(msg)
     chosen = [*BIJECTIONS.values(), *AUTOMORPHISMS.values()] if bijections is None else [
         b if isinstance(b, (Bijection, Automorphism)) else _resolve(b) for b in bijections
     ]

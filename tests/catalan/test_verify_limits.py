@@ -79,3 +79,10 @@ def test_the_peak_memory_of_a_verification_stays_under_its_estimate(name: str) -
     finally:
         tracemalloc.stop()
     assert peak <= 2 * catalan.catalan_number(n) * object_bytes(n) + TABLE_BYTES
+
+
+@pytest.mark.parametrize("bijections", [False, 0, "rotation", [0], [None]])
+def test_bijections_of_the_wrong_type_are_a_type_error(bijections: object) -> None:
+    # verify(0, False) was a foreign "'bool' object is not iterable" (slow fuzz, seed 506020850)
+    with pytest.raises(catalan.ArgumentTypeError, match="bijection"):
+        catalan.verify(0, bijections)
