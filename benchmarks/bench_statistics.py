@@ -225,6 +225,7 @@ def goals(big: bool) -> None:
         base_need = prev_area_bytes(n) if kind == "area" else prev_qt_bytes(n)
         raised = 12 * 2**30 if (kind, n) == ("area", 500) else None
         old = catalan.set_memory_limit(raised) if raised else None
+        old_work = catalan.set_work_limit(10**15)  # times are measured here, past the work limit
         ours_t, base_t, note = [], [], ""
         in_force = catalan.get_memory_limit()
         try:
@@ -236,6 +237,7 @@ def goals(big: bool) -> None:
             print(f"{label:<30} ours refused: {exc}")
             continue
         finally:
+            catalan.set_work_limit(old_work)
             if old is not None:
                 catalan.set_memory_limit(old)
         if raised:

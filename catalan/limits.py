@@ -58,7 +58,8 @@ operation                                     work estimate (units, an upper bou
 
 An enumeration (``iterate``) is lazy: it yields ``catalan_number(n)`` objects one by one, and
 stops when the caller does, so it is not refused for its length. The statistics' recurrences and
-enumerations have their own limits (:mod:`catalan.statistics.distributions`).
+enumerations have their own limits (:mod:`catalan.statistics.distributions`; the q- and
+q,t-recurrences' work estimates are in :mod:`catalan.statistics.recurrences`).
 
 >>> from catalan import TooLarge, unrank
 >>> unrank("dyck_path", 10**9, 0)

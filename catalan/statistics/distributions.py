@@ -21,7 +21,7 @@ from catalan._lazy import lazy_module
 from catalan.bijections import BIJECTIONS
 from catalan.errors import ArgumentTypeError, InvalidArgument, TooLarge
 from catalan.families import CatalanObject, family_class
-from catalan.limits import check_fits
+from catalan.limits import check_fits, check_work
 from catalan.numbers import catalan_number
 from catalan.progress import tracked
 from catalan.statistics.base import (
@@ -35,17 +35,21 @@ from catalan.statistics.carried import Relation, carried_from
 from catalan.statistics.recurrences import (
     LOCAL,
     RECURRENCE_BYTES,
+    RECURRENCE_WORK,
     RECURRENCES,
     dyck_local_counts,
     local_counts_bytes,
     macmahon_bytes,
     macmahon_coefficients,
+    macmahon_work,
     narayana_row,
     q_catalan_bytes,
     q_catalan_coefficients,
+    q_catalan_work,
     qt_catalan_bytes,
     qt_catalan_counts,
     qt_catalan_mpoly,
+    qt_catalan_work,
 )
 from catalan.statistics.vectorised import (
     VECTORISED,
@@ -275,6 +279,8 @@ def joint_distribution(family: str | type[CatalanObject],
     if method is not None:
         func, need = method
         check_fits(need(n), f"the {desc} at n = {n}")
+        if need in RECURRENCE_WORK:
+            check_work(RECURRENCE_WORK[need](n), f"the {desc} at n = {n:,}")
         counts: Counter[tuple[int, ...]] = Counter()
         for values, c in func(n).items():
             counts[tuple(r(v, n) for r, v in zip(relations, values, strict=True))] += c
@@ -461,9 +467,11 @@ def q_catalan(n: int, kind: str = "carlitz") -> sympy.Poly:
         raise UnknownStatistic(msg)
     if kind == "carlitz":
         check_fits(q_catalan_bytes(n), f"the q-Catalan (area) program at n = {n}")
+        check_work(q_catalan_work(n), f"the q-Catalan (area) program at n = {n:,}")
         coeffs = q_catalan_coefficients(n)
     else:
         check_fits(macmahon_bytes(n), f"MacMahon's q-Catalan at n = {n}")
+        check_work(macmahon_work(n), f"MacMahon's q-Catalan at n = {n:,}")
         coeffs = macmahon_coefficients(n)
     return sympy.Poly.from_dict({(i,): int(c) for i, c in enumerate(coeffs) if c},
                                 sympy.Symbol("q"), domain="ZZ")
@@ -488,6 +496,7 @@ def qt_catalan(n: int) -> sympy.Poly:
     """
     n = check_size(n)
     check_fits(qt_catalan_bytes(n), f"Haglund's recurrence at n = {n}")
+    check_work(qt_catalan_work(n), f"Haglund's recurrence at n = {n:,}")
     return _mpoly_to_poly(qt_catalan_mpoly(n), sympy.symbols("q t"))
 
 

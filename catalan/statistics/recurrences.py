@@ -78,14 +78,17 @@ __all__ = [
     "local_counts_bytes",
     "macmahon_bytes",
     "macmahon_coefficients",
+    "macmahon_work",
     "narayana_row",
     "q_binomial",
     "q_catalan_bytes",
     "q_catalan_coefficients",
+    "q_catalan_work",
     "qt_catalan_bytes",
     "qt_catalan_coefficients",
     "qt_catalan_counts",
     "qt_catalan_mpoly",
+    "qt_catalan_work",
 ]
 
 _INT64_SAFE = 2**62
@@ -201,6 +204,49 @@ def macmahon_coefficients(n: int) -> np.ndarray:
     size = n * (n - 1) + 1 if n else 1
     coeffs += [0] * (size - len(coeffs))
     return np.array(coeffs, dtype=_dtype(n) if n < 34 else object)
+
+
+def _power_work(n: int, power: float, divisor: int, fixed: int = 10**7) -> int:
+    """``n ** power / divisor + fixed`` work units, exact enough for any size (no float overflow)."""
+    n = min(n, 10**9)  # far past any limit: 10**9 ** 4.5 units is about 10**32 years
+    return int(n**power) // divisor + fixed
+
+
+def q_catalan_work(n: int) -> int:
+    """Work units of :func:`q_catalan_coefficients` (the area program): ``n**5 / 100 + 10**7``.
+
+    About ``n**4`` additions of ``2n``-bit numbers; measured 0.043 s at n = 100, 1.7 s at
+    n = 200, 12.3 s at n = 300 and 201 s at n = 500 (CPU, a shared machine): the estimate is
+    1.5-2.3 times that, so the default work limit admits n up to 312.
+
+    >>> q_catalan_work(100)
+    110000000
+    """
+    return _power_work(n, 5, 100)
+
+
+def qt_catalan_work(n: int) -> int:
+    """Work units of :func:`qt_catalan_mpoly` (Haglund's recurrence): ``n**6.5 / 4 + 10**7``.
+
+    Measured 0.44 s at n = 30, 2.6 s at n = 40 and 18.4 s at n = 50 (CPU, a shared machine):
+    the estimate is 1.5-2.5 times that; the default work limit admits n up to 50.
+
+    >>> qt_catalan_work(50) < 3 * 10**10 < qt_catalan_work(51)
+    True
+    """
+    return _power_work(n, 6.5, 4)
+
+
+def macmahon_work(n: int) -> int:
+    """Work units of :func:`macmahon_coefficients`: ``n**4.5 / 5 + 10**7``.
+
+    Measured 0.16 s at n = 100 and 16.5 s at n = 300 (CPU, a shared machine); the default
+    work limit admits n up to 304.
+
+    >>> macmahon_work(100)
+    210000000
+    """
+    return _power_work(n, 4.5, 5)
 
 
 def macmahon_bytes(n: int) -> int:
@@ -598,6 +644,11 @@ RECURRENCES: dict[tuple[str, str], Callable[[int], np.ndarray]] = {
     ("binary_tree", "full_nodes"): binary_full_node_counts,
 }
 
+#: Work estimates of the recurrences that grow fastest, keyed by their memory estimate (the
+#: ``bytes(n)`` a method of :data:`RECURRENCES` or a q,t pair carries): the area, bounce and
+#: dinv program, MacMahon's q-binomials and Haglund's q,t recurrence.
+RECURRENCE_WORK: dict[Callable[[int], int], Callable[[int], int]] = {}
+
 #: Peak-memory estimates of the methods of :data:`RECURRENCES`: (family, name) -> (n -> bytes).
 RECURRENCE_BYTES: dict[tuple[str, str], Callable[[int], int]] = {
     **{key: (lambda n: 2 * 8 * (n + 1) ** 2) for key in RECURRENCES},
@@ -613,3 +664,6 @@ RECURRENCE_BYTES: dict[tuple[str, str], Callable[[int], int]] = {
        for name in ("peaks", "valleys", "double_rises", "double_falls", "returns",
                     "initial_rises", "final_falls")},
 }
+
+RECURRENCE_WORK.update({q_catalan_bytes: q_catalan_work, macmahon_bytes: macmahon_work,
+                        qt_catalan_bytes: qt_catalan_work})
