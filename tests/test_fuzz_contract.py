@@ -6,7 +6,7 @@ innermost frame of its traceback in one of the two packages) with a non-empty me
 foreign exception (an ``AttributeError``, a ``TypeError`` or ``IndexError`` raised inside numpy,
 sympy, networkx or CPython, a ``ZeroDivisionError``, ``OverflowError``, ``RuntimeError``, a
 dependency's error) fails, and so does an example that runs past :data:`TIME_LIMIT` seconds
-(CPU time, checked with ``SIGPROF``). The parsers are also held to what they accept: an accepted input
+(CPU time, ``SIGPROF``, with a wall-clock backstop). The parsers are also held to what they accept: an accepted input
 must mean what was generated (a header's ``+2`` or a scenario length ``nan`` is not a value).
 
 Profiles (``FUZZ_PROFILE``):
@@ -56,6 +56,8 @@ if PROFILE not in ("default", "fixed", "slow"):  # pragma: no cover - a typo in 
     raise ValueError(msg)
 SEED = int(os.environ.get("FUZZ_SEED", random.SystemRandom().randrange(2**32)))
 TIME_LIMIT = float(os.environ.get("FUZZ_TIME_LIMIT", "20"))
+#: The wall-clock bound of an example, in multiples of its CPU-time bound.
+WALL_FACTOR = 1.5
 SCALE = {"default": 1, "fixed": 1, "slow": 50}[PROFILE]
 PACKAGES = tuple(str(Path(m.__file__).parent) for m in (catalan, planning))
 COUNT = {"inputs": 0}
@@ -81,8 +83,9 @@ class Stalled(AssertionError):
 def time_bound(what: str, limit: float | None = None):
     """Raise :class:`Stalled` in the block once it runs past ``limit`` (default TIME_LIMIT) s of CPU.
 
-    CPU time of the process (``ITIMER_PROF``), not the wall clock: on a shared machine at load
-    11 a 40-minute slow run saw a command-line example pass 20 s of wall time and not fail again.
+    CPU time of the process (``ITIMER_PROF``): on a shared machine at load 11 a 40-minute slow
+    run saw a command-line example pass 20 s of wall time and not fail again. A wall-clock
+    bound of :data:`WALL_FACTOR` times the limit catches what spends no CPU (a sleep, a wait).
 
     The alarm repeats every 0.5 s after the first, and the block fails on exit if it fired:
     code under test that catches every ``Exception`` (``verify`` reports any failure of a map as
@@ -95,13 +98,16 @@ def time_bound(what: str, limit: float | None = None):
     def alarm(*_: Any) -> None:
         fired.append(True)
         raise Stalled(msg)
-    old = signal.signal(signal.SIGPROF, alarm)
+    old = signal.signal(signal.SIGPROF, alarm), signal.signal(signal.SIGALRM, alarm)
     signal.setitimer(signal.ITIMER_PROF, limit, 0.5)  # CPU time: a loaded machine is no stall
+    signal.setitimer(signal.ITIMER_REAL, WALL_FACTOR * limit, 0.5)  # a sleep or a wait
     try:
         yield
     finally:
         signal.setitimer(signal.ITIMER_PROF, 0)
-        signal.signal(signal.SIGPROF, old)
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGPROF, old[0])
+        signal.signal(signal.SIGALRM, old[1])
     if fired:
         caught = f"{msg}; the interruption was caught inside"
         raise Stalled(caught)
@@ -176,7 +182,7 @@ def test_a_stall_is_not_swallowed_by_the_code_under_test() -> None:
             except Exception:
                 caught += 1
         return caught
-    with pytest.raises(Stalled, match="caught inside"), time_bound("swallowing", 0.2):
+    with pytest.raises(Stalled, match="swallowing ran past 0.2 s"), time_bound("swallowing", 0.2):
         swallowing()
 
 
