@@ -182,7 +182,7 @@ def test_a_stall_is_not_swallowed_by_the_code_under_test() -> None:
             except Exception:
                 caught += 1
         return caught
-    with pytest.raises(Stalled, match="swallowing ran past 0.2 s"), time_bound("swallowing", 0.2):
+    with pytest.raises(Stalled, match=r"swallowing ran past 0\.2 s"), time_bound("swallowing", 0.2):
         swallowing()
 
 
