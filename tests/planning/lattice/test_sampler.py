@@ -193,29 +193,35 @@ def test_bad_input():
         sample_paths(grid, 1.0, size=2, start=(9, 0))
 
 
+def _small_cases(seed, trials, density, family, stop):
+    """Small random maps x both sides x every collision model, with six alphas each: the
+    ``(grid, alphas, sample_paths keywords)`` the batch-equivalence tests compare on."""
+    rng = np.random.default_rng(seed)
+    for trial in range(trials):
+        width, height = (int(v) for v in rng.integers(1, 14, 2))
+        grid = random_grid(width, height, density, trial)
+        for side in ("above", "below"):
+            for collision in MODELS:
+                alphas = rng.random(6) * 3
+                yield grid, alphas, dict(size=6, rng=trial, side=side, collision=collision,
+                                         path_class=family, stop_at_collision=stop)
+
+
 @pytest.mark.parametrize("family", ["diagonal", "monotone"])
 @pytest.mark.parametrize("stop", [True, False])
 def test_small_batches_plain_loop_equals_vectorised(monkeypatch, family, stop):
     import planning.lattice.sampler as paths_module
 
-    rng = np.random.default_rng(17)
-    for trial in range(12):
-        width, height = (int(v) for v in rng.integers(1, 14, 2))
-        grid = random_grid(width, height, 0.1, trial)
-        for side in ("above", "below"):
-            for collision in MODELS:
-                alphas = rng.random(6) * 3
-                kw = dict(size=6, rng=trial, side=side, collision=collision, path_class=family,
-                          stop_at_collision=stop)
-                monkeypatch.setattr(paths_module, "_SMALL_BATCH", 0)
-                vec = sample_paths(grid, alphas, **kw)
-                monkeypatch.setattr(paths_module, "_SMALL_BATCH", 100)
-                plain = sample_paths(grid, alphas, **kw)
-                assert np.array_equal(vec.climbs, plain.climbs)
-                assert np.array_equal(vec.first_collision, plain.first_collision)
-                assert np.array_equal(vec.lengths, plain.lengths)
-                if not stop:
-                    assert np.array_equal(vec.collisions, plain.collisions)
+    for grid, alphas, kw in _small_cases(17, 12, 0.1, family, stop):
+        monkeypatch.setattr(paths_module, "_SMALL_BATCH", 0)
+        vec = sample_paths(grid, alphas, **kw)
+        monkeypatch.setattr(paths_module, "_SMALL_BATCH", 100)
+        plain = sample_paths(grid, alphas, **kw)
+        assert np.array_equal(vec.climbs, plain.climbs)
+        assert np.array_equal(vec.first_collision, plain.first_collision)
+        assert np.array_equal(vec.lengths, plain.lengths)
+        if not stop:
+            assert np.array_equal(vec.collisions, plain.collisions)
 
 
 @pytest.mark.parametrize("family", ["diagonal", "monotone"])
@@ -229,22 +235,14 @@ def test_an_uncached_transition_table_checks_segments_one_by_one(monkeypatch, fa
     import planning.lattice.frame as frame_module
     import planning.lattice.sampler as paths_module
 
-    rng = np.random.default_rng(23)
     monkeypatch.setattr(paths_module, "_SMALL_BATCH", small)
-    for trial in range(8):
-        width, height = (int(v) for v in rng.integers(1, 14, 2))
-        grid = random_grid(width, height, 0.12, trial)
-        for side in ("above", "below"):
-            for collision in MODELS:
-                alphas = rng.random(6) * 3
-                kw = dict(size=6, rng=trial, side=side, collision=collision, path_class=family,
-                          stop_at_collision=stop)
-                cached = sample_paths(grid, alphas, **kw)
-                with monkeypatch.context() as m:
-                    m.setattr(frame_module.Frame, "_table", lambda self, collision: None)
-                    m.setattr(frame_module.Frame, "_matrix", None)  # never an O(b**2) column
-                    alone = sample_paths(GridMap(grid.blocked.copy()), alphas, **kw)
-                assert np.array_equal(cached.climbs, alone.climbs)
-                assert np.array_equal(cached.first_collision, alone.first_collision)
-                assert np.array_equal(cached.lengths, alone.lengths)
-                assert np.array_equal(cached.collisions, alone.collisions)
+    for grid, alphas, kw in _small_cases(23, 8, 0.12, family, stop):
+        cached = sample_paths(grid, alphas, **kw)
+        with monkeypatch.context() as m:
+            m.setattr(frame_module.Frame, "_table", lambda self, collision: None)
+            m.setattr(frame_module.Frame, "_matrix", None)  # never an O(b**2) column
+            alone = sample_paths(GridMap(grid.blocked.copy()), alphas, **kw)
+        assert np.array_equal(cached.climbs, alone.climbs)
+        assert np.array_equal(cached.first_collision, alone.first_collision)
+        assert np.array_equal(cached.lengths, alone.lengths)
+        assert np.array_equal(cached.collisions, alone.collisions)
