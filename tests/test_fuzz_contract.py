@@ -6,7 +6,8 @@ innermost frame of its traceback in one of the two packages) with a non-empty me
 foreign exception (an ``AttributeError``, a ``TypeError`` or ``IndexError`` raised inside numpy,
 sympy, networkx or CPython, a ``ZeroDivisionError``, ``OverflowError``, ``RuntimeError``, a
 dependency's error) fails, and so does an example that runs past :data:`TIME_LIMIT` seconds
-(CPU time, ``SIGPROF``, with a wall-clock backstop). The parsers are also held to what they accept: an accepted input
+(CPU time, ``SIGPROF``, with a wall-clock backstop): a stall ends its target at once, reported
+with its input and seed, unshrunk. The parsers are also held to what they accept: an accepted input
 must mean what was generated (a header's ``+2`` or a scenario length ``nan`` is not a value).
 
 Profiles (``FUZZ_PROFILE``):
@@ -33,6 +34,7 @@ import re
 import signal
 import string
 import sys
+import time
 import traceback
 from collections.abc import Callable
 from contextlib import contextmanager, redirect_stderr, redirect_stdout
@@ -75,8 +77,26 @@ def fuzz(examples: int) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     return decorate
 
 
-class Stalled(AssertionError):
-    """An example that ran past the time bound."""
+class Stalled(BaseException):
+    """An example that ran past the time bound.
+
+    A :class:`BaseException`, for two reasons. Code under test that catches every
+    ``Exception`` (``verify`` reports any failure of a map as a counterexample) does not
+    swallow it. And hypothesis does not shrink it: it treats only ``Exception`` as a failure,
+    so a stall ends the target at once with its input and seed in the message, instead of
+    spending the time bound again on every shrinking step (a 40 s stall shrank for over
+    200 s without a report).
+    """
+
+
+def _in_hook(frame: Any) -> bool:
+    """Whether ``frame`` or a caller runs the unraisable hook :func:`time_bound` installs
+    (through which pytest's, or any other in force, is called)."""
+    while frame is not None:
+        if frame.f_code.co_name == "fuzz_unraisable_hook":
+            return True
+        frame = frame.f_back
+    return False
 
 
 @contextmanager
@@ -88,17 +108,33 @@ def time_bound(what: str, limit: float | None = None):
     bound of :data:`WALL_FACTOR` times the limit catches what spends no CPU (a sleep, a wait).
 
     The alarm repeats every 0.5 s after the first, and the block fails on exit if it fired:
-    code under test that catches every ``Exception`` (``verify`` reports any failure of a map as
-    a counterexample) cannot swallow the interruption and run on unbounded.
+    code under test that catches even a ``BaseException`` (a bare ``except:``) cannot swallow
+    the interruption and run on unbounded.
+
+    A finaliser (a ``__del__``, a weakref callback) is the one place the interruption cannot
+    propagate: CPython hands an exception raised there to ``sys.unraisablehook``. Inside the
+    block that hook drops a :class:`Stalled` (the block fails on exit all the same), and the
+    alarm never raises inside an unraisable hook: a repeat that fired while pytest's hook
+    formatted the first one broke the hook ("Failed to process unraisable exception"). The
+    next repeat, 0.5 s later, raises outside it. Nor does it raise in this function's own
+    frame, so the timers are always switched off and the handlers restored.
     """
     limit = TIME_LIMIT if limit is None else limit
     msg = f"{what} ran past {limit} s (FUZZ_SEED={SEED} replays it)"
     fired = []
+    here = sys._getframe().f_code
+    previous_hook = sys.unraisablehook
 
-    def alarm(*_: Any) -> None:
+    def alarm(_: int, frame: Any) -> None:
         fired.append(True)
-        raise Stalled(msg)
+        if frame is None or (frame.f_code is not here and not _in_hook(frame)):
+            raise Stalled(msg)
+
+    def fuzz_unraisable_hook(unraisable: Any) -> None:
+        if not isinstance(unraisable.exc_value, Stalled):  # a stall is reported by the block
+            previous_hook(unraisable)
     old = signal.signal(signal.SIGPROF, alarm), signal.signal(signal.SIGALRM, alarm)
+    sys.unraisablehook = fuzz_unraisable_hook
     signal.setitimer(signal.ITIMER_PROF, limit, 0.5)  # CPU time: a loaded machine is no stall
     signal.setitimer(signal.ITIMER_REAL, WALL_FACTOR * limit, 0.5)  # a sleep or a wait
     try:
@@ -108,6 +144,7 @@ def time_bound(what: str, limit: float | None = None):
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGPROF, old[0])
         signal.signal(signal.SIGALRM, old[1])
+        sys.unraisablehook = previous_hook
     if fired:
         caught = f"{msg}; the interruption was caught inside"
         raise Stalled(caught)
@@ -173,17 +210,85 @@ def small_limits():
     catalan.set_work_limit(old_work)
 
 
-def test_a_stall_is_not_swallowed_by_the_code_under_test() -> None:
+@pytest.mark.parametrize("catch_all", [Exception, BaseException])
+def test_a_stall_is_not_swallowed_by_the_code_under_test(catch_all: type) -> None:
+    caught = []
+
     def swallowing() -> int:  # a loop that reports every failure and goes on
-        caught = 0
-        while caught < 5:
+        while len(caught) < 3:
             try:
                 sum(range(10**7))
-            except Exception:
-                caught += 1
-        return caught
+            except catch_all as error:  # a bare ``except:`` is the BaseException case
+                caught.append(error)
+        return len(caught)
     with pytest.raises(Stalled, match=r"swallowing ran past 0\.2 s"), time_bound("swallowing", 0.2):
         swallowing()
+    # ``except Exception`` never sees it; a catch-all that does is interrupted again 0.5 s on
+    assert (len(caught) == 0) == (catch_all is Exception)
+
+
+def _spin(seconds: float) -> None:
+    """Run Python bytecode (where a signal handler can run) for ``seconds`` of CPU."""
+    end = time.process_time() + seconds
+    while time.process_time() < end:
+        pass
+
+
+@contextmanager
+def _unraisable_hook(hook: Callable[[Any], None]):
+    previous, sys.unraisablehook = sys.unraisablehook, hook
+    try:
+        yield
+    finally:
+        sys.unraisablehook = previous
+
+
+def test_a_stall_in_a_finaliser_fails_the_block_not_the_unraisable_hook() -> None:
+    class Slow:
+        def __del__(self) -> None:
+            _spin(60)  # a stall where no exception can propagate
+
+    seen: list[Any] = []
+    with _unraisable_hook(seen.append), pytest.raises(Stalled, match="caught inside"), \
+            time_bound("a finaliser", 0.2):
+        Slow()
+    assert seen == []  # not a stray "exception ignored in" warning: the block reports it
+
+
+def test_the_repeating_alarm_never_breaks_an_unraisable_hook() -> None:
+    class Failing:
+        def __del__(self) -> None:
+            msg = "in a finaliser"
+            raise ValueError(msg)
+
+    done: list[Any] = []
+
+    def slow_hook(unraisable: Any) -> None:  # pytest's formats a traceback: a slow moment
+        _spin(0.8)  # past the bound and a repeat of the alarm
+        done.append(unraisable.exc_value)
+    with _unraisable_hook(slow_hook), pytest.raises(Stalled, match="caught inside"), \
+            time_bound("a slow hook", 0.1):
+        Failing()
+    assert [type(e) for e in done] == [ValueError]  # the hook ran to its end, uninterrupted
+
+
+def test_a_stall_is_reported_at_once_without_shrinking() -> None:
+    runs: list[int] = []
+
+    def spin(x: int) -> int:
+        while x > 10:
+            x += 1
+        return x
+
+    @fuzz(20)
+    @given(x=st.integers(0, 10**6))
+    def target(x: int) -> None:
+        runs.append(x)
+        with time_bound(f"spin({x})", 0.1):
+            spin(x)
+    with pytest.raises(Stalled, match=r"spin\([0-9]+\) ran past 0\.1 s \(FUZZ_SEED="):
+        target()
+    assert runs[-1] > 10 and sum(x > 10 for x in runs) == 1  # the first stall ends the target
 
 
 def test_print_the_seed(capsys: pytest.CaptureFixture) -> None:
