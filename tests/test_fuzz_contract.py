@@ -25,6 +25,7 @@ the slowest honest example takes well under a second).
 from __future__ import annotations
 
 import dataclasses
+import dis
 import inspect
 import io
 import math
@@ -63,6 +64,7 @@ WALL_FACTOR = 1.5
 SCALE = {"default": 1, "fixed": 1, "slow": 50}[PROFILE]
 PACKAGES = tuple(str(Path(m.__file__).parent) for m in (catalan, planning))
 COUNT = {"inputs": 0}
+_RAISE = dis.opmap["RAISE_VARARGS"]
 
 
 def fuzz(examples: int) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
@@ -154,8 +156,10 @@ def ours(error: BaseException) -> bool:
     """Whether ``error`` keeps the contract: our class, or a ValueError/TypeError we raised.
 
     "We raised" means a ``raise`` statement in one of our modules: the innermost frame is
-    ours and its line is a ``raise``. A ``TypeError`` from ``len(None)`` in our code, or one
-    raised inside numpy's C code (which adds no frame), is foreign.
+    ours and the instruction it stopped at is a ``raise`` (read from the code object that ran,
+    not from the source file on disk, which may have changed since it was imported). A
+    ``TypeError`` from ``len(None)`` in our code, or one raised inside numpy's C code (which
+    adds no frame), is foreign.
     """
     module = type(error).__module__.split(".")[0]
     if module in ("catalan", "planning"):
@@ -164,9 +168,13 @@ def ours(error: BaseException) -> bool:
         return True
     if type(error) not in (ValueError, TypeError, KeyError, IndexError):
         return False
-    frames = traceback.extract_tb(error.__traceback__)
-    return (bool(frames) and frames[-1].filename.startswith(PACKAGES)
-            and (frames[-1].line or "").lstrip().startswith("raise"))
+    tb = error.__traceback__
+    if tb is None:
+        return False
+    while tb.tb_next is not None:
+        tb = tb.tb_next
+    code = tb.tb_frame.f_code
+    return code.co_filename.startswith(PACKAGES) and code.co_code[tb.tb_lasti] == _RAISE
 
 
 def call(what: str, func: Callable[..., Any], *args: Any, **kwargs: Any) -> tuple[bool, Any]:
@@ -289,6 +297,20 @@ def test_a_stall_is_reported_at_once_without_shrinking() -> None:
     with pytest.raises(Stalled, match=r"spin\([0-9]+\) ran past 0\.1 s \(FUZZ_SEED="):
         target()
     assert runs[-1] > 10 and sum(x > 10 for x in runs) == 1  # the first stall ends the target
+
+
+@pytest.mark.parametrize(("where", "body", "expected"), [
+    (PACKAGES[0], "raise ValueError('ours')", True),
+    (PACKAGES[1], "raise TypeError('ours')", True),
+    (PACKAGES[0], "return len(None)", False),  # a TypeError in our code, not raised by us
+    ("/elsewhere", "raise ValueError('theirs')", False)])
+def test_ours_reads_the_instruction_that_ran_not_the_file_on_disk(where: str, body: str,
+                                                                  expected: bool) -> None:
+    namespace: dict[str, Any] = {}  # no such file: the source line cannot be read back
+    exec(compile(f"def probe():\n    {body}\n", f"{where}/_not_on_disk.py", "exec"), namespace)
+    with pytest.raises((ValueError, TypeError)) as info:
+        namespace["probe"]()
+    assert ours(info.value) is expected
 
 
 def test_print_the_seed(capsys: pytest.CaptureFixture) -> None:
