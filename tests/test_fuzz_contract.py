@@ -122,15 +122,16 @@ def time_bound(what: str, limit: float | None = None):
     frame, so the timers are always switched off and the handlers restored.
     """
     limit = TIME_LIMIT if limit is None else limit
-    msg = f"{what} ran past {limit} s (FUZZ_SEED={SEED} replays it)"
-    fired = []
+    clocks = {signal.SIGPROF: f"{limit} s of CPU time",
+              signal.SIGALRM: f"{WALL_FACTOR * limit:g} s of wall time (a sleep or a wait)"}
+    fired: list[str] = []
     here = sys._getframe().f_code
     previous_hook = sys.unraisablehook
 
-    def alarm(_: int, frame: Any) -> None:
-        fired.append(True)
+    def alarm(signum: int, frame: Any) -> None:
+        fired.append(f"{what} ran past {clocks[signum]} (FUZZ_SEED={SEED} replays it)")
         if frame is None or (frame.f_code is not here and not _in_hook(frame)):
-            raise Stalled(msg)
+            raise Stalled(fired[-1])
 
     def fuzz_unraisable_hook(unraisable: Any) -> None:
         if not isinstance(unraisable.exc_value, Stalled):  # a stall is reported by the block
@@ -148,7 +149,7 @@ def time_bound(what: str, limit: float | None = None):
         signal.signal(signal.SIGALRM, old[1])
         sys.unraisablehook = previous_hook
     if fired:
-        caught = f"{msg}; the interruption was caught inside"
+        caught = f"{fired[0]}; the interruption was caught inside"
         raise Stalled(caught)
 
 
@@ -168,13 +169,19 @@ def ours(error: BaseException) -> bool:
         return True
     if type(error) not in (ValueError, TypeError, KeyError, IndexError):
         return False
-    tb = error.__traceback__
+    tb = _innermost(error)
     if tb is None:
         return False
-    while tb.tb_next is not None:
-        tb = tb.tb_next
     code = tb.tb_frame.f_code
     return code.co_filename.startswith(PACKAGES) and code.co_code[tb.tb_lasti] == _RAISE
+
+
+def _innermost(error: BaseException) -> Any:
+    """The innermost entry of ``error``'s traceback (where it was raised), or None."""
+    tb = error.__traceback__
+    while tb is not None and tb.tb_next is not None:
+        tb = tb.tb_next
+    return tb
 
 
 def call(what: str, func: Callable[..., Any], *args: Any, **kwargs: Any) -> tuple[bool, Any]:
@@ -193,15 +200,18 @@ def call(what: str, func: Callable[..., Any], *args: Any, **kwargs: Any) -> tupl
     try:
         with time_bound(what):
             return True, func(*args, **kwargs)
-    except Stalled:
-        raise
+    except Stalled as error:  # not shrunk (each step would take the bound): say the input here
+        stalled = f"{error}\n  with args={args!r:.500} kwargs={kwargs!r:.500}"
+        raise Stalled(stalled) from None
     except Exception as error:
-        frames = traceback.extract_tb(error.__traceback__)
-        if isinstance(error, TypeError) and frames and frames[-1].filename == __file__:
+        inner = _innermost(error)
+        if isinstance(error, TypeError) and inner and inner.tb_frame.f_code.co_filename == __file__:
             assume(False)  # raised by the call itself (a wrapper's narrower signature)
-        where = "".join(traceback.format_exception(error)[-3:])
-        assert ours(error), (f"{what}: foreign {type(error).__name__}: {error}\n{where}"
-                             f"(FUZZ_SEED={SEED} replays it)")
+        if not ours(error):  # the traceback is formatted only then: it reads the source files
+            where = "".join(traceback.format_exception(error)[-3:])
+            msg = (f"{what}: foreign {type(error).__name__}: {error}\n{where}"
+                   f"(FUZZ_SEED={SEED} replays it)")
+            raise AssertionError(msg) from None
         assert str(error).strip(), f"{what}: {type(error).__name__} without a message"
         return False, error
 
@@ -280,7 +290,8 @@ def test_the_repeating_alarm_never_breaks_an_unraisable_hook() -> None:
     assert [type(e) for e in done] == [ValueError]  # the hook ran to its end, uninterrupted
 
 
-def test_a_stall_is_reported_at_once_without_shrinking() -> None:
+def test_a_stall_is_reported_at_once_without_shrinking(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(globals(), "TIME_LIMIT", 0.1)
     runs: list[int] = []
 
     def spin(x: int) -> int:
@@ -292,11 +303,19 @@ def test_a_stall_is_reported_at_once_without_shrinking() -> None:
     @given(x=st.integers(0, 10**6))
     def target(x: int) -> None:
         runs.append(x)
-        with time_bound(f"spin({x})", 0.1):
-            spin(x)
-    with pytest.raises(Stalled, match=r"spin\([0-9]+\) ran past 0\.1 s \(FUZZ_SEED="):
+        call("spin", spin, x)
+    with pytest.raises(Stalled) as info:
         target()
     assert runs[-1] > 10 and sum(x > 10 for x in runs) == 1  # the first stall ends the target
+    clock = r"(0\.1 s of CPU time|0\.15 s of wall time \(a sleep or a wait\))"  # a loaded machine
+    assert re.fullmatch(rf"spin ran past {clock} \(FUZZ_SEED={SEED} replays it\)\n"
+                        rf"  with args=\({runs[-1]},\) kwargs=\{{\}}", str(info.value))
+
+
+def test_a_sleep_is_a_stall_of_wall_time() -> None:
+    with pytest.raises(Stalled, match=r"a sleep ran past 0\.15 s of wall time"), \
+            time_bound("a sleep", 0.1):
+        time.sleep(5)
 
 
 @pytest.mark.parametrize(("where", "body", "expected"), [
@@ -448,18 +467,30 @@ def test_minimize_evaluates_only_finite_points_inside_the_bounds(method: str, lo
 ASCII_BLANKS = " \t"
 ODD_BLANKS = ["\u00a0", "\u3000", "\x0b", "\x0c", "\u2028", "\x85", "\u2009"]
 ODD_DIGITS = ["\u0663", "\u00b2", "\uff13", "+", "_", "-", ".0", "e0", "0x"]
+#: Spellings of a number that are not a non-negative decimal in ASCII (or not finite).
+BAD_NUMBERS = ["nan", "NaN", "inf", "Infinity", "-0", "-1", "+1", "1e400", "1_0", "0x1", "1,5",
+               "\u0663", "\uff11"]
 
 
-def _mutate(text: str, data: st.DataObject) -> str:
+def _mutate(text: str, data: st.DataObject, odd: str | None = None) -> str:
     """``text`` with one odd character inserted (a non-ASCII blank or digit, a sign...).
 
-    Half the time next to a digit, where a lax number parser would take it.
+    Half the time next to a digit, where a lax number parser would take it. ``odd`` is the
+    character to insert; drawn if not given.
     """
     digits = [i for i, c in enumerate(text) if c.isdigit()]
     near = st.sampled_from(digits).flatmap(lambda i: st.sampled_from([i, i + 1]))
     where = data.draw(near | st.integers(0, len(text)) if digits else st.integers(0, len(text)))
-    odd = data.draw(st.sampled_from([ODD_BLANKS, ODD_DIGITS[:3], ODD_DIGITS[3:]]).flatmap(
-        st.sampled_from))  # a blank, a digit or a sign-like character, each a third of the time
+    if odd is None:
+        odd = data.draw(st.sampled_from([ODD_BLANKS, ODD_DIGITS[:3], ODD_DIGITS[3:]]).flatmap(
+            st.sampled_from))  # a blank, a digit or a sign-like character, each a third of the time
+    return text[:where] + odd + text[where:]
+
+
+def _next_to_a_digit(text: str, data: st.DataObject, odd: str) -> str:
+    """``text`` with ``odd`` inserted just before or after one of its digits."""
+    digits = [i for i, c in enumerate(text) if c.isdigit()]
+    where = data.draw(st.sampled_from(digits)) + data.draw(st.sampled_from([0, 1]))
     return text[:where] + odd + text[where:]
 
 
@@ -473,7 +504,7 @@ grids = st.tuples(st.integers(1, 6), st.integers(1, 6), st.integers(0, 2**36)).m
     lambda t: np.random.default_rng(t[2]).random((t[0], t[1])) < 0.3)
 
 
-@fuzz(150)
+@fuzz(100)
 @given(blocked=grids, sep=st.text(alphabet=ASCII_BLANKS, min_size=1, max_size=3),
        data=st.data())
 def test_movingai_accepts_exactly_what_it_means(blocked: np.ndarray, sep: str,
@@ -482,11 +513,16 @@ def test_movingai_accepts_exactly_what_it_means(blocked: np.ndarray, sep: str,
     ok, parsed = call("parse_movingai", parse_movingai, text)
     assert ok and np.array_equal(parsed, blocked), "a valid map was refused or misread"
     header, body = text.split("map\n", 1)
-    odd = _mutate(header, data) + "map\n" + body
-    ok, parsed = call("parse_movingai", parse_movingai, odd)
-    if ok:  # an odd character may only land where it changes nothing: it must not
-        msg = f"accepted a header with an odd character: {odd!r}"
-        raise AssertionError(msg)
+    # one drawn insertion, and every odd character next to a drawn digit: hypothesis draws the
+    # first choices of a list far more often, so a drawn character alone may miss one for a run
+    headers = [_mutate(header, data)] + [_next_to_a_digit(header, data, odd)
+                                         for odd in ODD_BLANKS + ODD_DIGITS]
+    for mutated in headers:
+        odd = mutated + "map\n" + body
+        ok, parsed = call("parse_movingai", parse_movingai, odd)
+        if ok:  # an odd character may only land where it changes nothing: it must not
+            msg = f"accepted a header with an odd character: {odd!r}"
+            raise AssertionError(msg)
 
 
 def _scen_line(h: int, w: int, cells: tuple[int, int, int, int], length: str) -> list[str]:
@@ -494,7 +530,7 @@ def _scen_line(h: int, w: int, cells: tuple[int, int, int, int], length: str) ->
     return ["0", "m.map", str(w), str(h), str(sx), str(sy), str(gx), str(gy), length]
 
 
-@fuzz(150)
+@fuzz(100)
 @given(h=st.integers(1, 30), w=st.integers(1, 30), data=st.data(),
        length=st.floats(0, 1e6) | st.integers(0, 10**6))
 def test_scenarios_accept_exactly_what_they_mean(h: int, w: int, data: st.DataObject,
@@ -510,17 +546,19 @@ def test_scenarios_accept_exactly_what_they_mean(h: int, w: int, data: st.DataOb
     [s] = parsed
     assert (s.width, s.height, s.optimal_length) == (w, h, float(length))
     assert (s.start_x, s.goal_x) == (cells[0], cells[2])
-    k = data.draw(st.sampled_from([2, 3, 4, 5, 6, 7, 8, 8, 8]))  # the length most often
-    fields[k] = data.draw(st.sampled_from([_mutate(fields[k], data), "nan", "inf", "-0",
-                                           "1e400", "+1", fields[k] + "\u00a0"]))
-    path.write_text("version 1\n" + "\t".join(fields) + "\n", encoding="utf-8")
-    ok, parsed = call("read_scenarios", read_scenarios, path)
-    if ok:
-        value = dataclasses.astuple(parsed[0])[k]
-        decimal = r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"  # "3", "3.", ".5", "1e3"
-        assert k == 8 and re.fullmatch(decimal, fields[k]), (
-            f"accepted field {k} as {value!r} from {fields[k]!r}")
-        assert math.isfinite(value)
+    # a drawn field, then the length, each with a drawn odd character and every odd spelling:
+    # hypothesis draws the first choices of a list far more often, so a spelling drawn alone
+    # may not come up in a run (a length accepting "nan" passed 150 examples once)
+    for k in (data.draw(st.integers(2, 7)), 8):
+        for bad in [_mutate(fields[k], data), *BAD_NUMBERS, fields[k] + "\u00a0"]:
+            odd = [*fields[:k], bad, *fields[k + 1:]]
+            path.write_text("version 1\n" + "\t".join(odd) + "\n", encoding="utf-8")
+            ok, parsed = call("read_scenarios", read_scenarios, path)
+            if ok:
+                value = dataclasses.astuple(parsed[0])[k]
+                decimal = r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"  # 3, 3., .5, 1e3
+                assert k == 8 and re.fullmatch(decimal, bad) and math.isfinite(value), (
+                    f"accepted field {k} as {value!r} from {bad!r}")
 
 
 # -- the command lines: one line, the documented codes, never a traceback (item 5) -------------
