@@ -59,8 +59,11 @@ if PROFILE not in ("default", "fixed", "slow"):  # pragma: no cover - a typo in 
     raise ValueError(msg)
 SEED = int(os.environ.get("FUZZ_SEED", random.SystemRandom().randrange(2**32)))
 TIME_LIMIT = float(os.environ.get("FUZZ_TIME_LIMIT", "20"))
-#: The wall-clock bound of an example, in multiples of its CPU-time bound.
+#: The wall-clock bound of an example, in multiples of its CPU-time bound: wall time not spent
+#: waiting for a core (a sleep, a wait for a lock or a child).
 WALL_FACTOR = 1.5
+#: The bound on all wall time, waits for a core included, in multiples of the CPU-time bound.
+WALL_CAP = 10
 SCALE = {"default": 1, "fixed": 1, "slow": 50}[PROFILE]
 PACKAGES = tuple(str(Path(m.__file__).parent) for m in (catalan, planning))
 COUNT = {"inputs": 0}
@@ -107,19 +110,25 @@ def time_bound(what: str, limit: float | None = None):
 
     CPU time of the process (``ITIMER_PROF``): on a shared machine at load 11 a 40-minute slow
     run saw a command-line example pass 20 s of wall time and not fail again. A wall-clock
-    bound of :data:`WALL_FACTOR` times the limit catches what spends no CPU (a sleep, a wait).
+    bound of :data:`WALL_FACTOR` times the limit catches what spends no CPU (a sleep, a wait);
+    the time the main thread spent waiting for a core (its run-queue delay, from
+    ``/proc/self/schedstat`` where there is one) does not count: at load 10 on two cores the
+    first call of a numba kernel took 7 s of CPU and 40 s of wall time. All wall time is still
+    bounded, at :data:`WALL_CAP` times the limit.
 
-    The alarm repeats every 0.5 s after the first, and the block fails on exit if it fired:
-    code under test that catches even a ``BaseException`` (a bare ``except:``) cannot swallow
-    the interruption and run on unbounded.
+    The alarm repeats every 0.5 s after the first, and the block fails if it fired, on exit
+    or with whatever error the interruption turned into: code under test that catches even a
+    ``BaseException`` (a bare ``except:``) cannot swallow the interruption and run on unbounded.
 
-    A finaliser (a ``__del__``, a weakref callback) is the one place the interruption cannot
-    propagate: CPython hands an exception raised there to ``sys.unraisablehook``. Inside the
-    block that hook drops a :class:`Stalled` (the block fails on exit all the same), and the
-    alarm never raises inside an unraisable hook: a repeat that fired while pytest's hook
-    formatted the first one broke the hook ("Failed to process unraisable exception"). The
-    next repeat, 0.5 s later, raises outside it. Nor does it raise in this function's own
-    frame, so the timers are always switched off and the handlers restored.
+    A finaliser (a ``__del__``, a weakref callback, a C library's callback into Python) is the
+    one place the interruption cannot propagate: CPython hands an exception raised there to
+    ``sys.unraisablehook``. Inside the block that hook drops a :class:`Stalled` (the block
+    fails all the same; an interrupted numba compile callback surfaced later as numba's
+    ``RuntimeError: no compiled object yet``), and the alarm never raises inside an unraisable
+    hook: a repeat that fired while pytest's hook formatted the first one broke the hook
+    ("Failed to process unraisable exception"). The next repeat, 0.5 s later, raises outside
+    it. Nor does it raise in this function's own frame, so the timers are always switched off
+    and the handlers restored.
     """
     limit = TIME_LIMIT if limit is None else limit
     clocks = {signal.SIGPROF: f"{limit} s of CPU time",
@@ -127,8 +136,16 @@ def time_bound(what: str, limit: float | None = None):
     fired: list[str] = []
     here = sys._getframe().f_code
     previous_hook = sys.unraisablehook
+    start, queued = time.monotonic(), _queued()
 
     def alarm(signum: int, frame: Any) -> None:
+        if signum == signal.SIGALRM and not fired:
+            wall = time.monotonic() - start
+            if wall >= WALL_CAP * limit:
+                clocks[signum] = f"{WALL_CAP * limit:g} s of wall time (the machine too loaded)"
+            elif (spent := wall - (_queued() - queued)) < WALL_FACTOR * limit:  # load: wait on
+                signal.setitimer(signal.ITIMER_REAL, max(WALL_FACTOR * limit - spent, 0.01), 0.5)
+                return
         fired.append(f"{what} ran past {clocks[signum]} (FUZZ_SEED={SEED} replays it)")
         if frame is None or (frame.f_code is not here and not _in_hook(frame)):
             raise Stalled(fired[-1])
@@ -142,6 +159,11 @@ def time_bound(what: str, limit: float | None = None):
     signal.setitimer(signal.ITIMER_REAL, WALL_FACTOR * limit, 0.5)  # a sleep or a wait
     try:
         yield
+    except Exception as error:
+        if fired:  # what the interruption turned into: the stall is the cause
+            became = f"{fired[0]}; the interruption became {type(error).__name__}: {error}"
+            raise Stalled(became) from error
+        raise
     finally:
         signal.setitimer(signal.ITIMER_PROF, 0)
         signal.setitimer(signal.ITIMER_REAL, 0)
@@ -151,6 +173,15 @@ def time_bound(what: str, limit: float | None = None):
     if fired:
         caught = f"{fired[0]}; the interruption was caught inside"
         raise Stalled(caught)
+
+
+def _queued() -> float:
+    """Seconds the main thread has waited for a core (Linux), or 0 where that is not known."""
+    try:
+        with open("/proc/self/schedstat", "rb") as stats:
+            return int(stats.read().split()[1]) / 1e9
+    except (OSError, IndexError, ValueError):
+        return 0.0
 
 
 def ours(error: BaseException) -> bool:
@@ -316,6 +347,26 @@ def test_a_sleep_is_a_stall_of_wall_time() -> None:
     with pytest.raises(Stalled, match=r"a sleep ran past 0\.15 s of wall time"), \
             time_bound("a sleep", 0.1):
         time.sleep(5)
+
+
+def test_waiting_for_a_core_is_not_a_stall_but_all_wall_time_is_bounded(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(globals(), "_queued", time.monotonic)  # as if every second were a wait
+    with time_bound("a loaded machine", 0.1):  # 0.15 s of wall time would be a stall
+        time.sleep(0.5)
+    with pytest.raises(Stalled, match=r"ran past 1 s of wall time \(the machine too loaded\)"), \
+            time_bound("a loaded machine", 0.1):
+        time.sleep(5)
+
+
+def test_an_interruption_turned_into_another_error_is_a_stall() -> None:
+    with pytest.raises(Stalled, match=r"spun ran past .*; the interruption became "
+                                      r"ValueError: a counterexample"), time_bound("spun", 0.1):
+        try:
+            _spin(5)
+        except Stalled:  # as a catch-all that reports and goes on, or a broken library state
+            msg = "a counterexample"
+            raise ValueError(msg) from None
 
 
 @pytest.mark.parametrize(("where", "body", "expected"), [
@@ -563,9 +614,20 @@ def test_scenarios_accept_exactly_what_they_mean(h: int, w: int, data: st.DataOb
 
 # -- the command lines: one line, the documented codes, never a traceback (item 5) -------------
 def _run_cli(main: Callable[[list[str]], int], argv: list[str]) -> tuple[int, str, str]:
+    """Exit code, stdout and stderr of one command, with no progress lines on stderr (a
+    ``verify`` that passed its line interval on a loaded machine wrote two, which are not an
+    error's lines; the progress reports are tested in their own files)."""
     out, err = io.StringIO(), io.StringIO()
-    with redirect_stdout(out), redirect_stderr(err):
-        code = main(argv)
+    interval = os.environ.get("CATALAN_PROGRESS_INTERVAL")
+    os.environ["CATALAN_PROGRESS_INTERVAL"] = "1e9"
+    try:
+        with redirect_stdout(out), redirect_stderr(err):
+            code = main(argv)
+    finally:
+        if interval is None:
+            del os.environ["CATALAN_PROGRESS_INTERVAL"]
+        else:
+            os.environ["CATALAN_PROGRESS_INTERVAL"] = interval
     return code, out.getvalue(), err.getvalue()
 
 
