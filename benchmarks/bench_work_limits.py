@@ -17,7 +17,7 @@ import catalan
 import planning
 from catalan.bijections.verify import verify_work
 from catalan.limits import display_work, rank_work
-from catalan.numbers import binomial_work, catalan_number_work
+from catalan.numbers import ballot_number_work, catalan_number_work, narayana_number_work
 from planning.lattice.work import count_work, exact_work, plan_work
 
 matplotlib.use("Agg")
@@ -40,10 +40,10 @@ def _cases() -> list[tuple[str, object, int]]:
     for n in n_binom:
         cases.append((f"ballot_number({n:,}, {n // 2:,})",
                       lambda n=n: catalan.ballot_number(n, n // 2),
-                      binomial_work(n + n // 2, n // 2)))
+                      ballot_number_work(n, n // 2)))
         cases.append((f"narayana_number({n:,}, {n // 2:,})",
                       lambda n=n: catalan.narayana_number(n, n // 2),
-                      2 * binomial_work(n, n // 2)))
+                      narayana_number_work(n, n // 2)))
     for n in n_draw:
         for family in ("young_tableau", "triangulation", "noncrossing_partition", "dyck_path"):
             obj = catalan.sample(family, n, rng=1)

@@ -24,8 +24,8 @@ operation                                     memory estimate (bytes, an upper b
 ``count``, :func:`~catalan.catalan_number`    :func:`~catalan.numbers.catalan_number_bytes`: the
                                               prime sieve and the product tree of Legendre's
                                               formula (measured peak/estimate 0.55)
-:func:`~catalan.ballot_number`,               :func:`~catalan.numbers.binomial_bytes`: the
-:func:`~catalan.narayana_number`              binomials and their product
+:func:`~catalan.ballot_number`,               :func:`~catalan.numbers.ballot_number_bytes`,
+:func:`~catalan.narayana_number`              :func:`~catalan.numbers.narayana_number_bytes`
 one object of size ``n`` (``unrank``,         :func:`object_bytes`: ``400 n + 1024`` bytes (the
 ``iterate`` in any order, ``sample``,         worst family measured, triangulations, peaks at
 ``iter_dyck_gray``, ...)                      310 bytes a size unit at n = 20,000), plus
@@ -44,8 +44,8 @@ operation                                     work estimate (units, an upper bou
 ``count``, :func:`~catalan.catalan_number`    :func:`~catalan.numbers.catalan_number_work`:
                                               ``n ** 1.6 / 4`` (Karatsuba products of the
                                               ``2n``-bit result)
-:func:`~catalan.ballot_number`,               :func:`~catalan.numbers.binomial_work`: ``4 b **
-:func:`~catalan.narayana_number`              1.7`` for a binomial of ``b`` bits
+:func:`~catalan.ballot_number`,               :func:`~catalan.numbers.ballot_number_work`,
+:func:`~catalan.narayana_number`              :func:`~catalan.numbers.narayana_number_work`
 ``unrank``, ``rank``, ``iterate(start=...)``  :func:`rank_work`: ``2 n ** 2 + 10**6`` (O(n) operations
                                               on ``2n``-bit integers)
 :func:`~catalan.draw`, :func:`~catalan.to_svg`, :func:`display_work`: ``5 * 10**6`` units a

@@ -93,13 +93,21 @@ def catalan_number_work(n: int) -> int:
 
 
 def _central_binomial(n: int) -> int:
-    """``binomial(2n, n)`` as the product of p ** e_p over the primes p <= 2n (Legendre).
+    """``binomial(2n, n)`` by Legendre's formula (:func:`_binomial_product`)."""
+    return _binomial_product(2 * n, (n,))
 
-    e_p = sum over k of floor(2n / p^k) - 2 floor(n / p^k); the prime powers are multiplied in
-    a balanced tree so that the big multiplications are between numbers of similar size.
+
+def _binomial_product(m: int, ks: tuple[int, ...]) -> int:
+    """The product of ``binomial(m, k)`` over ``k`` in ``ks``, as the product of p ** e_p over the
+    primes p <= m (Legendre's formula).
+
+    e_p = the sum over ``k`` and over the powers q = p^j <= m of
+    floor(m / q) - floor(k / q) - floor((m - k) / q); the prime powers are multiplied in a
+    balanced tree so that the big multiplications are between numbers of similar size. One tree
+    for the whole product: ``narayana_number`` multiplies its two binomials' exponents, not the
+    binomials.
     """
     import numpy as np
-    m = 2 * n
     sieve = np.ones(m + 1, dtype=bool)
     sieve[:2] = False
     for p in range(2, int(m**0.5) + 1):
@@ -110,14 +118,45 @@ def _central_binomial(n: int) -> int:
     power = primes.copy()
     live = np.ones(primes.size, dtype=bool)
     while live.any():
-        exponents[live] += m // power[live] - 2 * (n // power[live])
-        power[live] *= primes[live]  # stays below (2n)^2: no overflow for n < 10^9
-        live &= power <= m
+        q = power[live]
+        for k in ks:
+            exponents[live] += m // q - k // q - (m - k) // q
+        live &= power <= m // primes  # the next power is at most m: no overflow
+        power[live] *= primes[live]
     factors = [p**e for p, e in zip(primes.tolist(), exponents.tolist()) if e]
     while len(factors) > 1:
         pairs = [a * b for a, b in zip(factors[::2], factors[1::2])]
         factors = [*pairs, factors[-1]] if len(factors) % 2 else pairs
     return factors[0] if factors else 1
+
+
+def _legendre_pays(m: int, bits: int) -> bool:
+    """Whether :func:`_binomial_product` beats :func:`math.comb` for binomials of ``m`` whose
+    product has ``bits`` bits: when ``bits ** 2 >= 12,500 m``.
+
+    CPython's ``comb`` divides big numbers, which costs more than the sieve of the ``m + 1``
+    candidates and the product tree once the result has some 10^4 bits, unless ``m`` is much
+    longer than the result (a small ``k``). Measured on CPython 3.11 (CPU time, shared machine):
+    at ``m = 10**6`` the sieve wins 6.5x at ``k = m / 16`` (337,292 bits), breaks even at
+    ``k = m / 64`` (116,117 bits, the rule's boundary) and loses 8x at ``k = m / 256``; at
+    ``m = 2 * 10**4`` it wins 8.7x at ``k = m / 2`` and loses at ``k = m / 8``.
+    """
+    return m >= 2 and bits * bits >= 12_500 * m
+
+
+def _legendre_bytes(m: int, bits: int) -> int:
+    """An upper bound on the peak memory of :func:`_binomial_product` for a product of ``bits``
+    bits, with a product and a quotient by small numbers after it: the sieve (a byte a
+    candidate), 160 bytes a prime (as :func:`catalan_number_bytes`) and six results' bytes."""
+    primes = math.ceil(1.25506 * m / math.log(m)) if m.bit_length() <= 60 else m
+    return m + 160 * primes + 6 * ((bits + 7) // 8) + 4096
+
+
+def _legendre_work(m: int, bits: int) -> int:
+    """An upper bound on the work units of :func:`_binomial_product`: ``100 m`` for the sieve
+    (measured 20-40 ns a candidate) and :func:`catalan_number_work`'s ``(bits / 2) ** 1.6 / 4``
+    for the product tree of a ``bits``-bit result."""
+    return 100 * m + int(min(bits // 2, 10**150) ** 1.6 / 4) + 10**6
 
 
 def ballot_number(n: int, k: int) -> int:
@@ -155,8 +194,10 @@ def ballot_number(n: int, k: int) -> int:
     if k > n:
         return 0
     what = f"the ballot number ({n:,}, {k:,})"
-    check_fits(binomial_bytes(n + k, k), what)
-    check_work(binomial_work(n + k, k), what)
+    check_fits(ballot_number_bytes(n, k), what)
+    check_work(ballot_number_work(n, k), what)
+    if _legendre_pays(n + k, binomial_bits(n + k, k)):
+        return (n - k + 1) * _binomial_product(n + k, (k,)) // (n + 1)
     return (n - k + 1) * comb(n + k, k) // (n + 1)
 
 
@@ -181,9 +222,65 @@ def narayana_number(n: int, k: int) -> int:
     if not 1 <= k <= n:
         return 0
     what = f"the Narayana number ({n:,}, {k:,})"
-    check_fits(2 * binomial_bytes(n, k), what)
-    check_work(2 * binomial_work(n, k), what)
+    check_fits(narayana_number_bytes(n, k), what)
+    check_work(narayana_number_work(n, k), what)
+    if _legendre_pays(n, binomial_bits(n, k) + binomial_bits(n, k - 1)):
+        return _binomial_product(n, (k, k - 1)) // n
     return comb(n, k) * comb(n, k - 1) // n
+
+
+def ballot_number_bytes(n: int, k: int) -> int:
+    """An upper bound on the peak memory, in bytes, of :func:`ballot_number` ``(n, k)``, ``k <= n``.
+
+    ``binomial(n + k, k)`` by Legendre's formula where it pays (:func:`_legendre_bytes`), else by
+    :func:`math.comb` (:func:`binomial_bytes`).
+
+    >>> ballot_number_bytes(10**6, 10**3) == binomial_bytes(10**6 + 10**3, 10**3)  # by math.comb
+    True
+    """
+    bits = binomial_bits(n + k, k)
+    if _legendre_pays(n + k, bits):
+        return _legendre_bytes(n + k, bits)
+    return binomial_bytes(n + k, k)
+
+
+def ballot_number_work(n: int, k: int) -> int:
+    """An upper bound on the work units of :func:`ballot_number` ``(n, k)``, ``k <= n``: as
+    :func:`ballot_number_bytes`, :func:`_legendre_work` or :func:`binomial_work`.
+
+    >>> ballot_number_work(10**5, 10**5) < binomial_work(2 * 10**5, 10**5) // 50
+    True
+    """
+    bits = binomial_bits(n + k, k)
+    if _legendre_pays(n + k, bits):
+        return _legendre_work(n + k, bits)
+    return binomial_work(n + k, k)
+
+
+def narayana_number_bytes(n: int, k: int) -> int:
+    """An upper bound on the peak memory, in bytes, of :func:`narayana_number` ``(n, k)``,
+    ``1 <= k <= n``: one Legendre product of both binomials where it pays, else two
+    :func:`math.comb` (:func:`binomial_bytes`).
+
+    >>> narayana_number_bytes(10**6, 3) == 2 * binomial_bytes(10**6, 3)  # by math.comb
+    True
+    """
+    bits = binomial_bits(n, k) + binomial_bits(n, k - 1)
+    if _legendre_pays(n, bits):
+        return _legendre_bytes(n, bits)
+    return 2 * binomial_bytes(n, k)
+
+
+def narayana_number_work(n: int, k: int) -> int:
+    """An upper bound on the work units of :func:`narayana_number` ``(n, k)``, ``1 <= k <= n``.
+
+    >>> narayana_number_work(10**5, 5 * 10**4) < binomial_work(10**5, 5 * 10**4)
+    True
+    """
+    bits = binomial_bits(n, k) + binomial_bits(n, k - 1)
+    if _legendre_pays(n, bits):
+        return _legendre_work(n, bits)
+    return 2 * binomial_work(n, k)
 
 
 def binomial_bits(m: int, k: int) -> int:
@@ -217,9 +314,11 @@ def binomial_work(m: int, k: int) -> int:
     """An upper bound on the work units of :func:`math.comb` ``(m, k)``: ``4 b ** 1.7 + 10**5`` for
     a result of ``b`` bits (:func:`binomial_bits`).
 
-    Measured: ``ballot_number(10**6, 5 * 10**5)`` (1.38 * 10^6 bits) 10.8 s of CPU (estimate
-    109 s), ``narayana_number(10**6, 5 * 10**5)`` 22 s (estimate 127 s); at 10^5, 0.23 and
-    0.45 s (estimates 2.2 and 2.5 s).
+    Measured, when :func:`ballot_number` and :func:`narayana_number` still used ``comb`` at
+    every size (session 3): ``ballot_number(10**6, 5 * 10**5)`` (1.38 * 10^6 bits) 10.8 s of
+    CPU (estimate 109 s), ``narayana_number(10**6, 5 * 10**5)`` 22 s (estimate 127 s); at 10^5,
+    0.23 and 0.45 s (estimates 2.2 and 2.5 s). They now use ``comb`` only where it is the faster
+    (:func:`_legendre_pays`).
 
     >>> binomial_work(2 * 10**5, 10**5) > 0.45e9
     True

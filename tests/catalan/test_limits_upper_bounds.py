@@ -160,9 +160,9 @@ def test_object_estimate_bounds_the_peak_of_a_sample(family: str) -> None:
     (catalan.ballot_number, 3000, 3000),
 ])
 def test_binomial_estimate_bounds_the_peak(limit, func, n: int, k: int) -> None:
-    from catalan.numbers import binomial_bytes
+    from catalan.numbers import ballot_number_bytes, narayana_number_bytes
 
-    need = binomial_bytes(n + k, k) if func is catalan.ballot_number else 2 * binomial_bytes(n, k)
+    need = (ballot_number_bytes if func is catalan.ballot_number else narayana_number_bytes)(n, k)
     limit(need)  # the call is admitted at a limit of exactly its estimate
     assert _peak(func, n, k) <= need
     limit(need - 1)
@@ -187,8 +187,8 @@ def work_limit():
     (lambda: next(catalan.iterate("dyck_path", 10**6, start=3)), "unranking at size 1,000,000"),
     (lambda: catalan.rank(catalan.DyckPath((1,) * 200_000 + (0,) * 200_000)),
      "ranking at size 200,000"),
-    (lambda: catalan.ballot_number(10**7, 10**6), "the ballot number"),
-    (lambda: catalan.narayana_number(10**7, 5 * 10**6), "the Narayana number"),
+    (lambda: catalan.ballot_number(10**8, 10**7), "the ballot number"),
+    (lambda: catalan.narayana_number(10**8, 5 * 10**7), "the Narayana number"),
 ])
 def test_long_work_is_refused_up_front_with_the_estimate(call, fragment: str) -> None:
     import time

@@ -66,3 +66,64 @@ def test_prime_factorisation_path_agrees_with_math_comb(n):
     from math import comb
 
     assert catalan_number(n) == comb(2 * n, n) // (n + 1)
+
+
+# -- ballot and Narayana numbers by Legendre's formula (session 4) ------------------------------
+# Sizes on both sides of the rule that picks the product tree over math.comb (bits^2 >= 12,500 m),
+# odd and even, k near 0, near n and in between; sympy's binomial is the oracle.
+_BALLOT_CASES = [(n, k) for n in (9999, 20_000, 25_013) for k in
+                 (0, 1, 2, 7, 512, 3001, n // 3, n // 2 + 1, n - 5, n - 1, n, n + 1)]
+_NARAYANA_CASES = [(n, k) for n in (19_999, 40_000, 50_021) for k in
+                   (1, 2, 5, 700, 2001, n // 3, n // 2, n // 2 + 1, n - 3, n - 1, n, n + 1)]
+
+
+@pytest.mark.parametrize(("n", "k"), _BALLOT_CASES)
+def test_ballot_agrees_with_sympy_on_both_sides_of_the_switch(n, k):
+    expected = 0 if k > n else int(sympy.binomial(n + k, k) * (n - k + 1) / (n + 1))
+    assert ballot_number(n, k) == expected
+
+
+@pytest.mark.parametrize(("n", "k"), _NARAYANA_CASES)
+def test_narayana_agrees_with_sympy_on_both_sides_of_the_switch(n, k):
+    expected = 0 if k > n else int(sympy.binomial(n, k) * sympy.binomial(n, k - 1) / n)
+    assert narayana_number(n, k) == expected
+
+
+def test_both_sides_of_the_switch_are_exercised():
+    from catalan.numbers import _legendre_pays, binomial_bits
+
+    ballot = {_legendre_pays(n + k, binomial_bits(n + k, k)) for n, k in _BALLOT_CASES if k <= n}
+    narayana = {_legendre_pays(n, binomial_bits(n, k) + binomial_bits(n, k - 1))
+                for n, k in _NARAYANA_CASES if k <= n}
+    assert ballot == narayana == {True, False}
+
+
+def test_big_ballot_and_narayana_numbers_do_not_go_through_math_comb(monkeypatch):
+    # math.comb divides big numbers and was about 20x slower than catalan_number's product tree
+    # (about 30x at n = 10^5): the big entries are built by Legendre's formula, never by comb
+    import catalan.numbers
+
+    n = 30_000
+    expected_ballot = catalan_number(n)  # ballot_number(n, n), by the product tree
+    expected_narayana = int(sympy.binomial(n, n // 2) * sympy.binomial(n, n // 2 - 1) / n)
+
+    def no_comb(*args):
+        msg = f"math.comb{args} called"
+        raise AssertionError(msg)
+
+    monkeypatch.setattr(catalan.numbers, "comb", no_comb)
+    assert ballot_number(n, n) == expected_ballot
+    assert narayana_number(n, n // 2) == expected_narayana
+    assert ballot_number(n, n - 1) == expected_ballot  # B(n, n - 1) = B(n, n) = C_n
+
+
+def test_ballot_and_narayana_identities_at_size_10_5():
+    # independent identities at a size only the product tree reaches quickly: the row sums of
+    # Catalan's triangle (sum_k B(n, k) = B(n + 1, n + 1)) are too slow; these are local ones
+    from math import comb
+
+    n = 100_000
+    assert narayana_number(n, n // 2) * n == comb(n, n // 2) * comb(n, n // 2 - 1)
+    # B(n, k) = B(n, k - 1) + B(n - 1, k), the triangle's recurrence
+    k = n // 3
+    assert ballot_number(n, k) == ballot_number(n, k - 1) + ballot_number(n - 1, k)
