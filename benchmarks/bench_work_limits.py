@@ -53,11 +53,14 @@ def _cases() -> list[tuple[str, object, int]]:
                           display_work(n)))
             cases.append((f"to_latex({family}, {n:,})", lambda o=obj: catalan.to_latex(o),
                           display_work(n, "tikz")))
-    n_verify = sized((7, 8), (4,))
-    for n in n_verify:
-        cases.append((f"verify({n}) (all {len(catalan.BIJECTIONS) + len(catalan.AUTOMORPHISMS)})",
-                      lambda n=n: catalan.verify(n),
-                      verify_work(n, len(catalan.BIJECTIONS) + len(catalan.AUTOMORPHISMS))))
+    checks = [*catalan.BIJECTIONS, *catalan.AUTOMORPHISMS]
+    for n in sized((7, 8), (4,)):
+        cases.append((f"verify({n}) (all {len(checks)})", lambda n=n: catalan.verify(n),
+                      verify_work(n, checks)))
+    n = sized(8, 4)  # each check alone: its own estimate must bound it too
+    for name in checks:
+        cases.append((f"verify({n}, [{name}])", lambda n=n, c=name: catalan.verify(n, [c]),
+                      verify_work(n, [name])))
     return cases + _planning_cases()
 
 

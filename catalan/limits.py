@@ -52,8 +52,9 @@ operation                                     work estimate (units, an upper bou
 :func:`~catalan.to_png`                       size unit (matplotlib's artists)
 :func:`~catalan.to_latex`                     ``5 * 10**4`` units a size unit (TikZ text)
 :func:`~catalan.verify`                       :func:`~catalan.bijections.verify.verify_work`:
-                                              ``8000`` units an object and size unit, per
-                                              check (memory: ``2 C_n`` objects)
+                                              each check's own calibrated units an object and
+                                              size unit (2,500 to 21,500), summed over the
+                                              checks (memory: ``2 C_n`` objects)
 ============================================  ==================================================
 
 An enumeration (``iterate``) is lazy: it yields ``catalan_number(n)`` objects one by one, and

@@ -27,15 +27,38 @@ from catalan.limits import check_object_size, check_work, get_work_limit
 from catalan.numbers import catalan_number
 from catalan.progress import tracked
 
-__all__ = ["BijectionCheck", "Counterexample", "VerificationError", "VerificationReport", "verify",
-           "verify_work"]
+__all__ = ["BijectionCheck", "Counterexample", "VerificationError", "VerificationReport",
+           "check_unit_work", "verify", "verify_work"]
 
-#: Work units one check spends on one object of size n, per size unit (n + 1): the map, the
-#: validating text round trip, the hash and the inverse. Calibrated with
-#: ``benchmarks/bench_work_limits.py`` at n = 9 on a shared machine: the 46 registered checks
-#: together take 6.5 us an object and size unit on average (this is 1.2x that); the slowest
-#: single check (``kreweras_complement``) takes up to 16.6 us.
-VERIFY_UNIT_WORK = 8_000
+#: Work units each registered check spends on one object of size n, per size unit (n + 1): the
+#: map, the validating text round trip, the hash and the inverse (and, for a map of order k, its
+#: k - 1 further applications). Calibrated per check from ``verify(m, [name])`` in two runs on a
+#: shared machine (CPU time, medians of 3 runs at m = 7 and 8 and one at m = 9, at load 1; then
+#: at m = 8 and 9 in the reverse order, at load 4-7): each is 1.6x the largest of its five
+#: per-unit costs, rounded up to 500; they range from 1.2 us (``parentheses``) to 13.2 us
+#: (``kreweras_complement``) measured. So the estimate bounds each check on its own, and their
+#: sum, ``verify(9)`` of all 46 checks (about 28 s), stays under the default work limit.
+#: ``benchmarks/bench_work_limits.py`` prints each check's estimate against its CPU time.
+VERIFY_UNIT_WORK: dict[str, int] = {
+    "area_rows": 5_000, "products": 4_500, "arcs": 11_000, "rows": 8_000, "biane": 17_000,
+    "stack_sorting": 6_500, "contour": 8_000, "preorder_degrees": 13_000, "rotation": 8_000,
+    "1L0R": 6_500, "1R0L": 8_000, "dual_tree": 17_000, "add_root": 6_500,
+    "natural_correspondence": 8_000, "queue_arcs": 7_000, "same_ends_matching": 15_000,
+    "same_ends_partition": 16_500, "krattenthaler_123": 7_000, "krattenthaler_132": 8_500,
+    "decreasing_stack_sorting": 6_500, "stack_pushes": 11_500, "billey_jockusch_stanley": 8_000,
+    "simion_schmidt": 14_000, "reverse_231_132": 9_000, "complement_231_213": 9_000,
+    "inverse_231_312": 8_500, "reverse_213_312": 7_500, "complement_132_312": 10_000,
+    "reverse_123_321": 7_000, "complement_123_321": 7_500, "column_heights": 6_500,
+    "parentheses": 2_500, "north_east": 2_500, "parque_heights": 3_000, "inverse_123": 8_000,
+    "inverse_132": 13_000, "inverse_213": 10_000, "inverse_321": 9_000,
+    "reverse_complement_123": 8_500, "reverse_complement_321": 9_500, "zeta": 11_000,
+    "dyck_reverse": 6_500, "lalanne_kreweras": 8_500, "binary_tree_mirror": 9_000,
+    "ordered_tree_mirror": 13_000, "kreweras_complement": 21_500,
+}
+#: The per-unit work of a check that is not registered (a user's :class:`Bijection` or
+#: :class:`~catalan.Automorphism` object): the slowest registered one's. A user's map may be slower
+#: still; the estimate cannot know, so raise the work limit for a slow one.
+VERIFY_DEFAULT_UNIT_WORK = max(VERIFY_UNIT_WORK.values())
 #: Work units of one check besides its objects (resolving the families, counting).
 VERIFY_CHECK_WORK = 10**6
 
@@ -202,24 +225,48 @@ def _resolve(name: object) -> Bijection | Automorphism:
     return found
 
 
-def verify_work(max_n: int, checks: int = 1) -> int:
-    r"""The work estimate of :func:`verify` for ``checks`` bijections or maps up to ``max_n``.
+def check_unit_work(check: Bijection | Automorphism) -> int:
+    """Work units ``check`` spends on an object of size n, per size unit, in :func:`verify`.
 
-    ``VERIFY_UNIT_WORK * checks * sum_{n <= max_n} (n + 1) C_n + VERIFY_CHECK_WORK * checks``
-    work units. Past n = 60
-    (about ``10**36`` units already) the sum stops once it is over the work limit, so a huge
-    ``max_n`` costs no time to estimate.
+    A registered bijection or map has its own calibrated figure (:data:`VERIFY_UNIT_WORK`);
+    any other object, the slowest registered one's (:data:`VERIFY_DEFAULT_UNIT_WORK`).
 
-    >>> verify_work(4)  # 1 + 2 + 2*3 + 5*4 + 14*5 = 99 object size units, one check
-    1792000
+    >>> check_unit_work(BIJECTIONS["parentheses"]), check_unit_work(AUTOMORPHISMS["kreweras_complement"])
+    (2500, 21500)
     """
+    registered = BIJECTIONS.get(check.name) or AUTOMORPHISMS.get(check.name)
+    if registered is check and check.name in VERIFY_UNIT_WORK:
+        return VERIFY_UNIT_WORK[check.name]
+    return VERIFY_DEFAULT_UNIT_WORK
+
+
+def verify_work(max_n: int, checks: int | Iterable[str | Bijection | Automorphism] = 1) -> int:
+    r"""The work estimate of :func:`verify` up to ``max_n`` for ``checks``: a list of bijections
+    and maps (names or objects), or a number of checks each as slow as the slowest registered one.
+
+    ``sum_c (VERIFY_UNIT_WORK[c] * sum_{n <= max_n} (n + 1) C_n + VERIFY_CHECK_WORK)`` work
+    units: each check's term is its own upper bound (:func:`check_unit_work`), so the estimate
+    bounds every check alone as well as all of them together. Past n = 60 (about ``10**36``
+    units already) the sum stops once it is over the work limit, so a huge ``max_n`` costs no
+    time to estimate.
+
+    >>> verify_work(4, ["parentheses"])  # 1 + 2 + 2*3 + 5*4 + 14*5 = 99 object size units
+    1247500
+    >>> verify_work(4, 2) == 2 * verify_work(4, ["kreweras_complement"])
+    True
+    """
+    if isinstance(checks, int):
+        units, count_checks = VERIFY_DEFAULT_UNIT_WORK * checks, checks
+    else:
+        chosen = [c if isinstance(c, (Bijection, Automorphism)) else _resolve(c) for c in checks]
+        units, count_checks = sum(check_unit_work(c) for c in chosen), len(chosen)
     total, count, limit = 0, 1, get_work_limit()
     for n in range(max_n + 1):
         total += (n + 1) * count
-        if n >= 60 and VERIFY_UNIT_WORK * checks * total > limit:
+        if n >= 60 and units * total > limit:
             break
         count = count * 2 * (2 * n + 1) // (n + 2)  # C_{n+1}
-    return VERIFY_UNIT_WORK * checks * total + VERIFY_CHECK_WORK * checks
+    return units * total + VERIFY_CHECK_WORK * count_checks
 
 
 def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | None = None, *,
@@ -262,8 +309,9 @@ def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | No
     O(C_{max_n} max_n) per bijection or map; the images of one size are held in a hash set
     (``2 C_{max_n}`` objects). Both are checked before any work starts: the work against
     :func:`catalan.get_work_limit` (:func:`verify_work`) and the set against
-    :func:`catalan.get_memory_limit`; ``verify(9)`` of all 46 checks is admitted (about
-    16 s), ``verify(10)`` is refused.
+    :func:`catalan.get_memory_limit`. The work estimate is the sum of each check's own upper
+    bound (:data:`VERIFY_UNIT_WORK`, calibrated per check); ``verify(9)`` of all 46 checks is
+    admitted (estimated at about 28 s of CPU; it took 15-16 s), ``verify(10)`` is refused.
 
     Examples
     --------
@@ -289,7 +337,7 @@ def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | No
     chosen = [*BIJECTIONS.values(), *AUTOMORPHISMS.values()] if bijections is None else [
         b if isinstance(b, (Bijection, Automorphism)) else _resolve(b) for b in bijections
     ]
-    check_work(verify_work(max_n, len(chosen)),
+    check_work(verify_work(max_n, chosen),
                f"verifying {len(chosen)} bijection(s) and map(s) for n <= {max_n:,}")
     if chosen:
         check_object_size(max_n, count=2 * catalan_number(max_n))

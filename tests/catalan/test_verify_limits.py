@@ -16,7 +16,12 @@ from contextlib import contextmanager
 import pytest
 
 import catalan
-from catalan.bijections.verify import verify_work
+from catalan.bijections.verify import (
+    VERIFY_DEFAULT_UNIT_WORK,
+    VERIFY_UNIT_WORK,
+    check_unit_work,
+    verify_work,
+)
 from catalan.limits import TABLE_BYTES, object_bytes
 
 
@@ -56,15 +61,49 @@ def test_under_a_raised_work_limit_the_images_set_is_held_to_the_memory_limit() 
         catalan.set_work_limit(old)
 
 
-def test_the_work_estimate_admits_the_documented_verify_9_and_is_additive() -> None:
-    assert verify_work(9, 46) <= catalan.get_work_limit()
-    assert verify_work(9, 2) == 2 * verify_work(9, 1)
-    assert verify_work(0) > 0
-    old = catalan.set_work_limit(verify_work(6, 1))
+ALL_CHECKS = [*catalan.BIJECTIONS, *catalan.AUTOMORPHISMS]
+
+
+def test_the_work_estimate_admits_the_documented_verify_8_and_9() -> None:
+    assert verify_work(9, ALL_CHECKS) <= catalan.get_work_limit() < verify_work(10, ALL_CHECKS)
+    assert verify_work(8, ALL_CHECKS) <= catalan.get_work_limit()
+    assert verify_work(0, ["rotation"]) > 0
+
+
+def test_every_registered_check_has_its_own_calibrated_unit_work() -> None:
+    # a new bijection or map must be calibrated (benchmarks/bench_work_limits.py, its own row)
+    assert set(VERIFY_UNIT_WORK) == set(ALL_CHECKS)
+    assert max(VERIFY_UNIT_WORK.values()) == VERIFY_DEFAULT_UNIT_WORK
+    for name in ALL_CHECKS:
+        b = catalan.BIJECTIONS.get(name) or catalan.AUTOMORPHISMS[name]
+        assert check_unit_work(b) == VERIFY_UNIT_WORK[name] > 0
+
+
+def test_the_estimate_is_the_sum_of_each_checks_own() -> None:
+    for n in (0, 5, 9):
+        assert verify_work(n, ALL_CHECKS) == sum(verify_work(n, [name]) for name in ALL_CHECKS)
+    assert verify_work(7, ["parentheses"]) < verify_work(7, ["kreweras_complement"])
+    # a number of checks: each as slow as the slowest registered one
+    assert verify_work(7, 3) == 3 * verify_work(7, [max(VERIFY_UNIT_WORK, key=VERIFY_UNIT_WORK.get)])
+
+
+def test_an_unregistered_check_is_estimated_as_the_slowest_registered_one() -> None:
+    rotation = catalan.BIJECTIONS["rotation"]
+    own = catalan.Bijection("my_rotation", rotation.source, rotation.target, rotation.forward,
+                            rotation.inverse)
+    assert check_unit_work(own) == VERIFY_DEFAULT_UNIT_WORK
+    assert verify_work(6, [own]) == verify_work(6, 1) > verify_work(6, [rotation])
+
+
+def test_verify_is_refused_one_unit_under_its_estimate_and_admitted_at_it() -> None:
+    old = catalan.set_work_limit(verify_work(6, ["rotation"]))
     try:
         catalan.verify(6, ["rotation"])  # exactly at its estimate: admitted
         with pytest.raises(catalan.TooMuchWork, match="verifying 2 "):
-            catalan.verify(6, ["rotation", "rotation"])
+            catalan.verify(6, ["rotation", "parentheses"])
+        catalan.set_work_limit(verify_work(6, ["rotation"]) - 1)
+        with pytest.raises(catalan.TooMuchWork, match="verifying 1 "):
+            catalan.verify(6, ["rotation"])
     finally:
         catalan.set_work_limit(old)
 
