@@ -17,7 +17,7 @@ import catalan
 import planning
 from catalan.bijections.verify import verify_work
 from catalan.limits import display_work, rank_work
-from catalan.numbers import binomial_work, catalan_number_work
+from catalan.numbers import ballot_number_work, catalan_number_work, narayana_number_work
 from planning.lattice.work import count_work, exact_work, plan_work
 
 matplotlib.use("Agg")
@@ -40,10 +40,10 @@ def _cases() -> list[tuple[str, object, int]]:
     for n in n_binom:
         cases.append((f"ballot_number({n:,}, {n // 2:,})",
                       lambda n=n: catalan.ballot_number(n, n // 2),
-                      binomial_work(n + n // 2, n // 2)))
+                      ballot_number_work(n, n // 2)))
         cases.append((f"narayana_number({n:,}, {n // 2:,})",
                       lambda n=n: catalan.narayana_number(n, n // 2),
-                      2 * binomial_work(n, n // 2)))
+                      narayana_number_work(n, n // 2)))
     for n in n_draw:
         for family in ("young_tableau", "triangulation", "noncrossing_partition", "dyck_path"):
             obj = catalan.sample(family, n, rng=1)
@@ -53,11 +53,14 @@ def _cases() -> list[tuple[str, object, int]]:
                           display_work(n)))
             cases.append((f"to_latex({family}, {n:,})", lambda o=obj: catalan.to_latex(o),
                           display_work(n, "tikz")))
-    n_verify = sized((7, 8), (4,))
-    for n in n_verify:
-        cases.append((f"verify({n}) (all {len(catalan.BIJECTIONS) + len(catalan.AUTOMORPHISMS)})",
-                      lambda n=n: catalan.verify(n),
-                      verify_work(n, len(catalan.BIJECTIONS) + len(catalan.AUTOMORPHISMS))))
+    checks = [*catalan.BIJECTIONS, *catalan.AUTOMORPHISMS]
+    for n in sized((7, 8), (4,)):
+        cases.append((f"verify({n}) (all {len(checks)})", lambda n=n: catalan.verify(n),
+                      verify_work(n, checks)))
+    n = sized(8, 4)  # each check alone: its own estimate must bound it too
+    for name in checks:
+        cases.append((f"verify({n}, [{name}])", lambda n=n, c=name: catalan.verify(n, [c]),
+                      verify_work(n, [name])))
     return cases + _planning_cases()
 
 
