@@ -397,8 +397,10 @@ junk = st.recursive(scalars, lambda inner: st.lists(inner, max_size=4)
                     | st.tuples(inner, inner) | st.dictionaries(st.text(max_size=2), inner,
                                                                max_size=2)
                     | st.frozensets(st.integers(-3, 3), max_size=3), max_leaves=8)
+#: The largest size of the objects drawn.
+SMALL = 5
 objects = st.builds(lambda fam, n, k: catalan.unrank(fam, n, k % catalan.count(fam, n)),
-                    st.sampled_from(sorted(catalan.FAMILIES)), st.integers(0, 5),
+                    st.sampled_from(sorted(catalan.FAMILIES)), st.integers(0, SMALL),
                     st.integers(0, 10**6))
 arguments = junk | objects | st.sampled_from(sorted(catalan.FAMILIES))
 #: Public functions whose whole purpose is to run long or change global state.
@@ -485,12 +487,20 @@ def test_lattices(name: Any, n: Any, a: Any, b: Any) -> None:
 
 @fuzz(60)
 @given(obj=objects | junk, dpi=st.sampled_from([None] * 6 + [1, 9, 50, 1e6, True, "x", -3,
-                                                             math.nan]))
-def test_display(obj: Any, dpi: Any) -> None:
+                                                             math.nan]),
+       family=st.sampled_from(sorted(catalan.FAMILIES)), rank=st.integers(0, 10**6))
+def test_display(obj: Any, dpi: Any, family: str, rank: int) -> None:
     call("ascii_art", catalan.ascii_art, obj)
     call("to_latex", catalan.to_latex, obj)
     if dpi is not None:  # a rendering costs a tenth of a second: one example in four
         call("to_png", catalan.to_png, obj, dpi=dpi)
+    # and one object of each small size of a drawn family: a drawn size alone misses one size
+    # for a whole run now and then (a stall injected at size 5 once passed 60 examples)
+    for n in range(SMALL + 1):
+        small = catalan.unrank(family, n, rank % catalan.count(family, n))
+        for func in (catalan.ascii_art, catalan.to_latex):
+            ok, _ = call(f"{func.__name__}({small!r})", func, small)
+            assert ok, f"{func.__name__} refused a size-{n} {family}"
 
 
 # -- minimize's driver never evaluates a bad point (item 1) ------------------------------------
