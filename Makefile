@@ -38,8 +38,11 @@ demo: $(VENV)/.stamp-base
 lint: $(VENV)/.stamp-test
 	$(BIN)/python -m ruff check .
 
+# Two pytest-xdist workers (the machines have two cores); tests marked with one xdist_group run in
+# one worker, one after the other (tests/conftest.py). TEST_WORKERS=0 runs the suite in one process.
+TEST_WORKERS ?= 2
 test: $(VENV)/.stamp-test
-	MPLBACKEND=Agg $(BIN)/python -m pytest
+	MPLBACKEND=Agg $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadgroup
 
 docs: $(VENV)/.stamp-docs
 	MPLBACKEND=Agg $(BIN)/python -m pytest -q -p no:cacheprovider docs

@@ -61,6 +61,10 @@ WALL_FACTOR = 1.5
 SCALE = {"default": 1, "fixed": 1, "slow": 50}[PROFILE]
 PACKAGES = tuple(str(Path(m.__file__).parent) for m in (catalan, planning))
 COUNT = {"inputs": 0}
+#: One pytest-xdist worker runs the whole module, in order (make test): the count of inputs
+#: (test_zz_the_number_of_inputs, last) is that of every target. The seed is drawn once for all
+#: workers in tests/conftest.py.
+pytestmark = pytest.mark.xdist_group("fuzz_contract")
 
 
 def fuzz(examples: int) -> Callable[[Callable[..., Any]], Callable[..., Any]]:

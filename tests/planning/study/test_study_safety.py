@@ -18,6 +18,8 @@ from planning.study.records import check_record
 
 TINY = {"maps": ["map03"], "methods": ["pso", "derand"], "runs": 2, "budget": 20}
 CLI = [sys.executable, "-m", "planning.cli"]
+#: The kill and race tests run one after the other in one pytest-xdist worker (make test).
+PROCESSES = pytest.mark.xdist_group("processes")
 
 
 @pytest.fixture(scope="module")
@@ -60,6 +62,7 @@ def test_a_second_writer_is_refused_while_the_first_holds_the_folder(tmp_path):
     assert len(load_study(folder).cells) == 4
 
 
+@PROCESSES
 def test_two_studies_started_at_once_into_one_folder(tmp_path):
     folder = tmp_path / "race"
     common = ["study", "--maps", "map03", "map11", "--methods", "pso", "sade", "--runs", "3",
@@ -197,6 +200,7 @@ def _alive(pid: int) -> bool:
     return state != "Z"  # a zombie has ended; only its exit status is left
 
 
+@PROCESSES
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc (Linux)")
 def test_killing_a_two_worker_study_leaves_no_process_behind(tmp_path):
     folder = tmp_path / "killed"
@@ -239,6 +243,7 @@ def _wait_for_workers(proc: subprocess.Popen, ready: callable, count: int = 2) -
     return workers
 
 
+@PROCESSES
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc (Linux)")
 def test_killing_the_report_leaves_no_drawing_worker_behind(stored, tmp_path):
     """Issue 23, item 6: the report's forked drawing pool dies with its parent (kill -9)."""
@@ -260,6 +265,7 @@ def test_killing_the_report_leaves_no_drawing_worker_behind(stored, tmp_path):
     assert not left, f"drawing workers outlived the killed report: {left}"
 
 
+@PROCESSES
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc (Linux)")
 def test_a_killed_worker_ends_the_study_in_one_line_with_the_interrupted_code(tmp_path):
     """Issue 23, item 5: kill -9 of one worker gives one line and exit 3, never a traceback."""

@@ -110,6 +110,7 @@ CHILD = textwrap.dedent("""
 """)
 
 
+@pytest.mark.xdist_group("processes")  # the kill tests, one after the other (make test)
 def test_sigkill_mid_run_then_resume_matches_uninterrupted(tmp_path):
     config = {"maps": ["map11", "map03", "map12"], "methods": ["sade", "pso", "derand"],
               "runs": 2, "budget": 60}
