@@ -10,7 +10,8 @@ polyline's segments (the segments ``P_{x-1} -> P_x``, then the final climb):
   :math:`1/D` that :func:`planning.search.costs.path_cost` takes along it, computed in map coordinates with
   the same formula (so the sum is the same numbers, up to the order of additions). The state is
   the node ``(x, y)``, as for the length: O(a b**2) segments, each summed over ``4 |P_x -
-  P_{x-1}|`` points, O(a b**3) work in all (compiled with numba).
+  P_{x-1}|`` points, O(a b**3) work in all (compiled with numba on first use,
+  :mod:`planning._jit`).
 - **turns.** The turn at ``P_x`` is :math:`|\theta_{x+1} - \theta_x|`, :math:`\theta = \arctan s`
   for a climb ``s`` (the final climb is vertical, :math:`\pi/2`; reflections and the swap of
   ``side="below"`` keep the absolute turns), so the state is the node and the last climb
@@ -30,10 +31,10 @@ import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-import numba
 import numpy as np
 
 from catalan.limits import check_fits
+from planning._jit import njit
 from planning.search.costs import clearance_map
 
 if TYPE_CHECKING:
@@ -48,7 +49,7 @@ ADDITIVE_COSTS = ("clearance", "turns")
 _STEP = 0.25  # planning.search.costs' midpoint step
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _segment_clearance(px, py, qx, qy, dist, weight):  # pragma: no cover - compiled
     """Length + weight * midpoint sum of 1/D from map point p to q (planning.path_cost's rule)."""
     dx = qx - px
@@ -67,14 +68,14 @@ def _segment_clearance(px, py, qx, qy, dist, weight):  # pragma: no cover - comp
     return n + weight * ((n / k) * total)
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _to_map(x, y, place):  # pragma: no cover - compiled
     """Frame (x, y) to map (x, y): ``place`` = (swap, sx, sy, fx, fy) as in Frame.to_map."""
     u, v = (y, x) if place[0] else (x, y)
     return float(place[1] + place[3] * u), float(place[2] + place[4] * v)
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _clearance_column(x, prev, ok, place, dist, weight, out, back):  # pragma: no cover
     """One column of the clearance programme: ``out[y1]``, ``back[y1]`` from ``prev[y0]``."""
     b1 = prev.size
@@ -94,7 +95,7 @@ def _clearance_column(x, prev, ok, place, dist, weight, out, back):  # pragma: n
                 back[y1] = y0
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _turns_column(prev, ok, theta, out, back):  # pragma: no cover - compiled
     """One column of the turns programme over states (y, last climb s) (module docstring).
 

@@ -90,12 +90,12 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
-import numba
 import numpy as np
 
 from catalan.checks import check_size
 from catalan.samplers.biased import check_alpha, factor_table
 from planning._checks import check_choice
+from planning._jit import njit
 from planning.lattice.collision import COLLISIONS
 from planning.lattice.frame import Frame
 from planning.lattice.sampler import SAMPLER_OPTIONS, PathBatch, cached_frame
@@ -365,7 +365,7 @@ class ReachableTable:
 # vectorised column-by-column code kept above for tables too large to stack) -------------
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _follow_kernel(below: np.ndarray, above: np.ndarray, targets: np.ndarray,
                    b: int) -> np.ndarray:  # pragma: no cover - compiled
     """:meth:`ReachableTable.follow` on the stacked nearest-height tables (``targets`` clipped)."""
@@ -384,7 +384,7 @@ def _follow_kernel(below: np.ndarray, above: np.ndarray, targets: np.ndarray,
     return out
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _tighten_kernel(base: np.ndarray, ok: np.ndarray, low: np.ndarray, final: np.ndarray,
                     w: int) -> np.ndarray:  # pragma: no cover - compiled
     """:meth:`ReachableTable.tighten` on the stacked allowed matrices ``ok[x - 1, y0, y1]``.

@@ -30,9 +30,9 @@ from collections.abc import Sequence
 from functools import lru_cache
 from typing import Any
 
-import numba
 import numpy as np
 
+from planning._jit import njit
 from planning.lattice.frame import Frame
 
 __all__ = ["uniform_climbs", "uniform_climbs_many"]
@@ -118,7 +118,7 @@ def uniform_climbs_many(frame: Frame, collision: str, size: int,
     return _draw_kernel(cdfs, end_cdf, u, frame.b), total
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _count_at_most(cdf: np.ndarray, u: float) -> int:  # pragma: no cover - compiled
     """The number of entries of the nondecreasing ``cdf`` at or below ``u`` (binary search)."""
     lo, hi = 0, cdf.shape[0]
@@ -131,7 +131,7 @@ def _count_at_most(cdf: np.ndarray, u: float) -> int:  # pragma: no cover - comp
     return lo
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _draw_kernel(cdfs: np.ndarray, end_cdf: np.ndarray, u: np.ndarray,
                  b: int) -> np.ndarray:  # pragma: no cover - compiled
     """The climbs of the paths of the uniforms ``u`` (module docstring), backwards from the goal."""

@@ -57,10 +57,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
-import numba
 import numpy as np
 
 from catalan.progress import stage
+from planning._jit import njit
 from planning.errors import PathOptionError
 from planning.lattice.collision import collision_model, swept_extents
 from planning.lattice.encodings import Encoding
@@ -116,7 +116,7 @@ def leg_frame(grid: GridMap, start: Cell, goal: Cell) -> Frame:
     return Frame.of(grid, side=side, path_class="monotone", start=start, goal=goal)
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _forward_reach(up, down, e0, e1, final):  # pragma: no cover - compiled
     """Whether a monotone path of the frame reaches its goal (module docstring, step 1)."""
     cols, rows = up.shape
@@ -178,7 +178,7 @@ def leg_feasible(grid: GridMap, start: Cell, goal: Cell, collision: str = "segme
                                np.ascontiguousarray(frame.down_free), e0, e1, final))
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _ends_kernel(up, e0, e1, final_climb, strict):  # pragma: no cover - compiled
     """``ok[x, y]``: frame cell ``(x, y)`` is the end of a free leg from ``(0, 0)``.
 
@@ -263,7 +263,7 @@ def one_leg_reach(grid: GridMap, start: Cell, collision: str = "segment") -> np.
     return reach
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _sources_kernel(up, e0, e1, final_climb, strict):  # pragma: no cover - compiled
     """``ok[x, y]``: a free leg goes from frame cell ``(x, y)`` to the frame's top-right cell.
 
