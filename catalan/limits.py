@@ -18,44 +18,59 @@ bounds**: for the memory limit each has a test holding the peak (tracemalloc) un
 work limit they are upper bounds of the CPU time measured where they were calibrated (another
 machine may be faster or slower by a constant factor: raise or lower the limit).
 
-============================================  ==================================================
-operation                                     memory estimate (bytes, an upper bound)
-============================================  ==================================================
-``count``, :func:`~catalan.catalan_number`    :func:`~catalan.numbers.catalan_number_bytes`: the
-                                              prime sieve and the product tree of Legendre's
-                                              formula (measured peak/estimate 0.55)
-:func:`~catalan.ballot_number`,               :func:`~catalan.numbers.ballot_number_bytes`,
-:func:`~catalan.narayana_number`              :func:`~catalan.numbers.narayana_number_bytes`
-one object of size ``n`` (``unrank``,         :func:`object_bytes`: ``400 n + 1024`` bytes (the
-``iterate`` in any order, ``sample``,         worst family measured, triangulations, peaks at
-``iter_dyck_gray``, ...)                      310 bytes a size unit at n = 20,000), plus
-                                              :data:`TABLE_BYTES` once (cached tables)
-``sample(..., size=k)``                       ``k`` objects
-``sample_array(n, size=k)``                   ``(2n + 1) k`` bytes (``uint8`` rows)
-the array functions (:mod:`catalan.orders.arrays`)   the array (``8`` bytes a word packed, ``2n + 8``
-                                              as bits)
-:func:`~catalan.ascii_art`                    ``12`` bytes a character cell of the picture
-:func:`~catalan.to_png`                       ``4`` bytes a pixel
-============================================  ==================================================
+.. list-table:: The memory estimates (bytes, upper bounds)
+   :header-rows: 1
+   :widths: 40 60
 
-============================================  ==================================================
-operation                                     work estimate (units, an upper bound)
-============================================  ==================================================
-``count``, :func:`~catalan.catalan_number`    :func:`~catalan.numbers.catalan_number_work`:
-                                              ``n ** 1.6 / 4`` (Karatsuba products of the
-                                              ``2n``-bit result)
-:func:`~catalan.ballot_number`,               :func:`~catalan.numbers.ballot_number_work`,
-:func:`~catalan.narayana_number`              :func:`~catalan.numbers.narayana_number_work`
-``unrank``, ``rank``, ``iterate(start=...)``  :func:`rank_work`: ``2 n ** 2 + 10**6`` (O(n) operations
-                                              on ``2n``-bit integers)
-:func:`~catalan.draw`, :func:`~catalan.to_svg`, :func:`display_work`: ``5 * 10**6`` units a
-:func:`~catalan.to_png`                       size unit (matplotlib's artists)
-:func:`~catalan.to_latex`                     ``5 * 10**4`` units a size unit (TikZ text)
-:func:`~catalan.verify`                       :func:`~catalan.bijections.verify.verify_work`:
-                                              each check's own calibrated units an object and
-                                              size unit (2,500 to 21,500), summed over the
-                                              checks (memory: ``2 C_n`` objects)
-============================================  ==================================================
+   * - operation
+     - memory estimate
+   * - ``count``, :func:`~catalan.catalan_number`
+     - :func:`~catalan.numbers.catalan_number_bytes`: the prime sieve and the product tree of
+       Legendre's formula (measured peak/estimate 0.55)
+   * - :func:`~catalan.ballot_number`, :func:`~catalan.narayana_number`
+     - :func:`~catalan.numbers.ballot_number_bytes`,
+       :func:`~catalan.numbers.narayana_number_bytes`: the same sieve and tree where they beat
+       :func:`math.comb`, else :func:`~catalan.numbers.binomial_bytes` (``math.comb``'s peak)
+   * - one object of size ``n`` (``unrank``, ``iterate`` in any order, ``sample``,
+       ``iter_dyck_gray``, ...)
+     - :func:`object_bytes`: ``400 n + 1024`` bytes (the worst family measured,
+       triangulations, peaks at 310 bytes a size unit at n = 20,000), plus :data:`TABLE_BYTES`
+       once (cached tables)
+   * - ``sample(..., size=k)``
+     - ``k`` objects
+   * - ``sample_array(n, size=k)``
+     - ``(2n + 1) k`` bytes (``uint8`` rows)
+   * - the array functions (:mod:`catalan.orders.arrays`)
+     - the array (``8`` bytes a word packed, ``2n + 8`` as bits)
+   * - :func:`~catalan.ascii_art`
+     - ``12`` bytes a character cell of the picture
+   * - :func:`~catalan.to_png`
+     - ``4`` bytes a pixel
+
+.. list-table:: The work estimates (work units, upper bounds)
+   :header-rows: 1
+   :widths: 40 60
+
+   * - operation
+     - work estimate
+   * - ``count``, :func:`~catalan.catalan_number`
+     - :func:`~catalan.numbers.catalan_number_work`: ``n ** 1.6 / 4`` (Karatsuba products of
+       the ``2n``-bit result)
+   * - :func:`~catalan.ballot_number`, :func:`~catalan.narayana_number`
+     - :func:`~catalan.numbers.ballot_number_work`,
+       :func:`~catalan.numbers.narayana_number_work`: ``100 m`` for the sieve of ``m`` plus the
+       product tree's ``(b / 2) ** 1.6 / 4`` for a ``b``-bit result, or
+       :func:`~catalan.numbers.binomial_work`'s ``4 b ** 1.7`` by :func:`math.comb`
+   * - ``unrank``, ``rank``, ``iterate(start=...)``
+     - :func:`rank_work`: ``2 n ** 2 + 10**6`` (O(n) operations on ``2n``-bit integers)
+   * - :func:`~catalan.draw`, :func:`~catalan.to_svg`, :func:`~catalan.to_png`
+     - :func:`display_work`: ``5 * 10**6`` units a size unit (matplotlib's artists)
+   * - :func:`~catalan.to_latex`
+     - ``5 * 10**4`` units a size unit (TikZ text)
+   * - :func:`~catalan.verify`
+     - :func:`~catalan.bijections.verify.verify_work`: each check's own calibrated units an
+       object and size unit (2,500 to 21,500), summed over the checks (memory: ``2 C_n``
+       objects)
 
 An enumeration (``iterate``) is lazy: it yields ``catalan_number(n)`` objects one by one, and
 stops when the caller does, so it is not refused for its length. The statistics' recurrences and

@@ -25,7 +25,7 @@ def test_every_public_name_is_in_the_reference(package, page):
 
 @pytest.mark.parametrize("package, page", [(catalan, "catalan.rst"), (planning, "planning.rst")])
 def test_the_reference_lists_only_public_names(package, page):
-    extra = sorted(_listed(page) - set(package.__all__) - {"strategies"})
+    extra = sorted(_listed(page) - set(package.__all__) - {"strategies", "limits"})  # modules
     assert not extra, f"not public in {package.__name__}: {', '.join(extra)}"
 
 

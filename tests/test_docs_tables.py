@@ -288,6 +288,34 @@ def test_every_docs_table_fits_the_page():
     assert not too_wide, "\n".join(too_wide)
 
 
+def test_no_docs_table_is_malformed():
+    # a malformed table renders as an error box, or not at all: catalan.limits' two tables did
+    # (a cell ran into the column margin) until session 4
+    bad = []
+    docstrings = [(label, doc) for label, doc in _docstrings() if _TABLE_SYNTAX.search(doc)]
+    for source, text in [*_pages(), *docstrings]:
+        bad += [f"{source}: {msg.astext()[:200]}" for msg in _parse(text, source).findall(
+                nodes.system_message) if "table" in msg.astext().split("\n")[0].lower()
+                and "directive path" not in msg.astext()]  # csv-table files: read by Sphinx
+    assert not bad, "\n".join(bad)
+
+
+def test_the_limits_tables_are_rendered_whole():
+    import catalan.limits
+
+    assert "limits" in _listed_names("catalan.rst")  # the reference renders the module's page
+    tree = _parse(inspect.getdoc(catalan.limits), "catalan.limits")
+    assert [m.astext() for m in tree.findall(nodes.system_message) if m["level"] >= 2] == []
+    tables = list(tree.findall(nodes.table))
+    assert [len(list(t.findall(nodes.row))) for t in tables] == [9, 7]  # header + operations
+    assert all(len(list(row.findall(nodes.entry))) == 2 for t in tables for row in t.findall(nodes.row))
+
+
+def _listed_names(page: str) -> list[str]:
+    text = (DOCS / "reference" / page).read_text()
+    return re.findall(r"^   ([A-Za-z_][A-Za-z0-9_]*)\s*$", text, flags=re.MULTILINE)
+
+
 def _one_table(rst: str) -> nodes.table:
     return next(_parse(rst, "test").findall(nodes.table))
 
