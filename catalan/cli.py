@@ -95,7 +95,7 @@ def _cmd_list(args: argparse.Namespace) -> int:
     if args.limit is not None and args.limit < 0:
         msg = f"--limit must be non-negative, got {args.limit}"
         raise InvalidArgument(msg)
-    if args.order == "lex" and args.limit is not None:
+    if args.order == "lex":  # from rank 0: the first object comes at once at any size
         objects = catalan.iterate(cls, args.n, start=0, stop=args.limit)
     else:
         objects = catalan.iterate(cls, args.n, order=args.order)
@@ -109,6 +109,8 @@ def _cmd_list(args: argparse.Namespace) -> int:
 
 def _list_total(cls: Any, n: int, limit: int | None) -> int:
     """How many objects ``catalan list`` prints (``limit`` when the count is refused as too large)."""
+    if limit is not None and n >= 5 and limit.bit_length() <= n:
+        return limit  # C_n >= 2^n > limit for n >= 5 (C_5 = 42, C_(n+1) / C_n >= 2): no count
     try:
         total = catalan.count(cls, n)
     except (ValueError, TypeError):  # a size whose count is refused: the limit bounds the list

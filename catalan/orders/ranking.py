@@ -272,13 +272,22 @@ def _up_first(height: int, _remaining: int) -> tuple:
     return ((1,), height + 1), ((0,), height - 1)
 
 
+#: From this size on, :func:`dyck_words_from` steps from word to word by :func:`_lex_successors`
+#: instead of the prefix walk of :func:`~catalan.orders._lexwords.lex_words`, whose restart at a
+#: given word costs about 7 us a letter in Python (1.4 s at n = 10^5). Per word the two cost
+#: the same at n = 100 (7.5-7.8 us, CPU, shared machine); the walk is 1.7-2.5x faster at n = 13-30,
+#: the successor 1.3x at n = 1000.
+SUCCESSOR_MIN_SIZE = 100
+
+
 def dyck_words_from(n: int, index: int, *, reverse: bool = False) -> Iterator[tuple[int, ...]]:
     """Yield the Dyck words of size ``n`` in lexicographic order starting at rank ``index``.
 
     With ``reverse=True`` the order is reversed (the words of rank ``index``, ``index - 1``, ...).
-    Nothing before the starting word is generated: it is unranked (O(n) big-integer work), then
-    :func:`catalan.orders._lexwords.lex_words` resumes from it (the walk over the viable prefixes is
-    rebuilt along the word), so that most of the work is one tuple concatenation per word.
+    Nothing before the starting word is generated: it is unranked (O(n) big-integer work; the
+    first and the last word are written down directly, so ``index = 0`` costs O(n) whatever
+    ``n``), then the words follow one another: by :func:`catalan.orders._lexwords.lex_words`,
+    resumed from it, below :data:`SUCCESSOR_MIN_SIZE`, and by :func:`_lex_successors` from it on.
 
     >>> ["".join(map(str, w)) for w in dyck_words_from(3, 2)]
     ['110010', '110100', '111000']
@@ -287,15 +296,74 @@ def dyck_words_from(n: int, index: int, *, reverse: bool = False) -> Iterator[tu
     """
     n = check_object_size(n)
     index = check_index_arg(index, "index")
-    check_work(rank_work(n), f"unranking at size {n:,}")
-    total = catalan_number(n)
-    if not 0 <= index < total:
-        msg = f"index {index} is out of range for Dyck words of size {n}: valid indices are 0 to {total - 1}"
-        raise IndexOutOfRange(msg)
-    # The lexicographic engine of the families, restarted at the unranked word; the reversed
+    if index == 0:  # the least word, (10)^n: no count and no unranking
+        first: tuple[int, ...] = (1, 0) * n
+    else:
+        total = catalan_number(n)
+        if not 0 <= index < total:
+            msg = (f"index {index} is out of range for Dyck words of size {n}: valid indices are "
+                   f"0 to {total - 1}")
+            raise IndexOutOfRange(msg)
+        if index == total - 1:  # the greatest word, 1^n 0^n
+            first = (1,) * n + (0,) * n
+        else:
+            check_work(rank_work(n), f"unranking at size {n:,}")
+            first = _unrank_word(n, index)
+    return _words_after(first, reverse=reverse)
+
+
+def _words_after(first: tuple[int, ...], *, reverse: bool) -> Iterator[tuple[int, ...]]:
+    """``first`` and the Dyck words after it (before it with ``reverse``), by the faster engine."""
+    if len(first) >= 2 * SUCCESSOR_MIN_SIZE:
+        return _lex_successors(first, reverse=reverse)
+    # The lexicographic engine of the families, restarted at the first word; the reversed
     # order is the lexicographic order of the reversed alphabet (up before down).
     moves = _up_first if reverse else _down_first
-    return lex_words(2 * n, 0, moves, viable_height, first=_unrank_word(n, index))
+    return lex_words(len(first), 0, moves, viable_height, first=first)
+
+
+def _lex_successors(first: tuple[int, ...], *, reverse: bool = False) -> Iterator[tuple[int, ...]]:
+    """Yield ``first`` and the Dyck words after it in lexicographic order (``0 < 1``; with
+    ``reverse``, the words before it, in decreasing order).
+
+    The next word keeps the longest prefix it can: scanning from the end, with ``h`` the height
+    after the letter, the last down step that can become an up step (``h + 2`` does not exceed
+    the ``r`` letters left) turns up and is followed by the least suffix, ``0^(h + 2)`` then
+    ``(10)^((r - h - 2) / 2)``. Reversed: the last up step that can become a down step
+    (``h >= 2``) turns down, followed by the greatest suffix, ``1^u 0^(u + h - 2)``. Each step
+    rewrites only the suffix it scanned; the new tuple is one C-level copy of ``2n`` letters.
+    Iterative; O(n) memory.
+
+    >>> ["".join(map(str, w)) for w in _lex_successors((1, 0, 1, 1, 0, 0))]
+    ['101100', '110010', '110100', '111000']
+    >>> ["".join(map(str, w)) for w in _lex_successors((1, 1, 0, 0, 1, 0), reverse=True)]
+    ['110010', '101100', '101010']
+    """
+    word = first
+    length = len(word)
+    while True:
+        yield word
+        h = 0  # the height after position j
+        for j in range(length - 1, -1, -1):
+            if reverse:
+                if word[j]:
+                    if h >= 2:
+                        u = (length - 1 - j - h + 2) // 2
+                        word = word[:j] + (0,) + (1,) * u + (0,) * (u + h - 2)
+                        break
+                    h -= 1
+                else:
+                    h += 1
+            elif word[j]:
+                h -= 1
+            else:
+                r = length - 1 - j
+                if h + 2 <= r:
+                    word = word[:j] + (1,) + (0,) * (h + 2) + (1, 0) * ((r - h - 2) // 2)
+                    break
+                h += 1
+        else:
+            return
 
 
 def iterate_range(family: str | type[CatalanObject], n: int, start: int | None = None,
@@ -315,14 +383,23 @@ def iterate_range(family: str | type[CatalanObject], n: int, start: int | None =
     for name, value in (("start", start), ("stop", stop)):
         if value is not None:
             check_index_arg(value, name)
+    reverse = cls._dyck_order == -1
+    if not start and (stop is None or stop >= 0):  # from the first object: no count needed
+        if stop == 0:
+            return iter(())
+        # the first object is the least Dyck word, or the greatest for a reversed family
+        first = (1,) * n + (0,) * n if reverse else (1, 0) * n
+        words = _words_after(first, reverse=reverse)
+        if stop is not None:  # the words end by themselves if there are fewer
+            words = _take(words, stop)
+        return map(cls._from_dyck_word, words)
+    if start not in (None, 0, -1):  # an unranking follows: its work is checked before the count
+        check_work(rank_work(n), f"unranking at size {n:,}")
     total = catalan_number(n)
     lo, hi, _ = slice(start, stop).indices(total)
     if hi <= lo:
         return iter(())
-    if cls._dyck_order == -1:
-        words = dyck_words_from(n, total - 1 - lo, reverse=True)
-    else:
-        words = dyck_words_from(n, lo)
+    words = dyck_words_from(n, total - 1 - lo, reverse=True) if reverse else dyck_words_from(n, lo)
     if hi < total:  # else the words end by themselves (hi - lo may be beyond sys.maxsize)
         words = _take(words, hi - lo)
     return map(cls._from_dyck_word, words)

@@ -155,3 +155,91 @@ def test_start_stop_type_checks():
         list(catalan.iterate("dyck_path", 3, start=1.5))
     with pytest.raises(TypeError, match="stop must be an integer"):
         list(catalan.iterate("dyck_path", 3, stop="2"))
+
+
+# -- the first objects without counting or unranking (session 4) --------------------------------
+def _walk(n: int, reverse: bool, first=None):
+    from catalan.families.words import viable_height
+    from catalan.orders._lexwords import lex_words
+    from catalan.orders.ranking import _down_first, _up_first
+
+    return lex_words(2 * n, 0, _up_first if reverse else _down_first, viable_height, first=first)
+
+
+@pytest.mark.parametrize("reverse", [False, True])
+def test_the_successor_engine_lists_the_lexicographic_order(reverse):
+    from catalan.orders.ranking import _lex_successors
+
+    for n in range(10):
+        words = list(_walk(n, reverse))
+        assert list(_lex_successors(words[0], reverse=reverse)) == words
+        assert len(words) == catalan.catalan_number(n)
+
+
+@pytest.mark.parametrize("n", [99, 100, 101, 150])
+@pytest.mark.parametrize("reverse", [False, True])
+def test_resuming_on_both_sides_of_the_engine_switch_agrees_with_the_walk(n, reverse):
+    from catalan.orders.ranking import _unrank_word
+
+    total = catalan.catalan_number(n)
+    for index in (0, 1, 7, 12_345, total // 3, total - 3, total - 1):
+        got = list(itertools.islice(dyck_words_from(n, index, reverse=reverse), 200))
+        assert got == list(itertools.islice(_walk(n, reverse, _unrank_word(n, index)), 200))
+
+
+def _no(name):
+    def refuse(*_args, **_kwargs):
+        msg = f"{name} called"
+        raise AssertionError(msg)
+    return refuse
+
+
+@pytest.mark.parametrize("family", ["dyck_path", "parentheses", "binary_tree", "young_tableau"])
+def test_the_first_objects_at_size_10_5_need_no_count_and_no_unranking(family, monkeypatch):
+    # `catalan list dyck_path 100000 --limit 1` took about 10 s: iterate(start=0) unranked rank
+    # 0 (O(n^2) bit operations), then replayed the prefix walk (7 us a letter)
+    import catalan.orders.ranking as ranking
+
+    n = 2000  # the same objects as the plain enumeration, an engine of its own
+    assert (list(catalan.iterate(family, n, start=0, stop=3))
+            == list(itertools.islice(catalan.iterate(family, n), 3)))
+    monkeypatch.setattr(ranking, "catalan_number", _no("catalan_number"))
+    monkeypatch.setattr(ranking, "_unrank_word", _no("_unrank_word"))
+    n = 100_000
+    cls = catalan.family_class(family)
+    first, second = catalan.iterate(family, n, stop=2)
+    greatest = (1,) * n + (0,) * n
+    assert first._dyck_word() == (greatest if cls._dyck_order == -1 else (1, 0) * n)
+    assert first < second
+    assert list(catalan.iterate(family, n, start=0, stop=0)) == []
+
+
+def test_cli_list_at_size_10_5_prints_its_first_object_without_counting(monkeypatch, capsys):
+    import catalan.orders.ranking as ranking
+    from catalan.cli import main
+
+    monkeypatch.setattr(ranking, "catalan_number", _no("catalan_number"))
+    monkeypatch.setattr(ranking, "_unrank_word", _no("_unrank_word"))
+    monkeypatch.setattr(catalan, "count", _no("count"))
+    assert main(["list", "dyck_path", "100000", "--limit", "2"]) == 0
+    out = capsys.readouterr().out.split()
+    assert out[0] == "10" * 100_000
+    assert out[1] == "10" * 99_998 + "1100"
+
+
+def test_what_cannot_be_done_is_still_refused_up_front(capsys):
+    import time
+
+    from catalan.cli import main
+
+    begin = time.process_time()
+    with pytest.raises(catalan.TooMuchWork, match="unranking at size 3,000,000"):
+        catalan.iterate("dyck_path", 3 * 10**6, start=5)
+    with pytest.raises(catalan.TooLarge, match="over the memory limit"):
+        catalan.iterate("dyck_path", 10**7, start=0, stop=1)
+    assert main(["list", "dyck_path", "10000000", "--limit", "1"]) == 2
+    assert main(["list", "dyck_path", "10000000"]) == 2
+    assert time.process_time() - begin < 1
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert len(captured.err.strip().splitlines()) == 2
