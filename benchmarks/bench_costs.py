@@ -14,6 +14,14 @@ better of the two sides), where that class has a collision-free path at all (``a
 share of those queries where each search's route is cheaper than that exact lattice optimum,
 and the median ratio route / lattice optimum (over the queries where the optimum is positive).
 
+Head to head: for each swarm and cost, on how many queries its route is strictly cheaper than
+the descent's and on how many the descent's is. The searches of one query run in an order that
+rotates from query to query (each search is seeded by its position in ``--searches``, so the
+order changes only the timings). A last table gives, per map, the share of queries on which each
+search's route beats the backbone's and the lattice optimum, and the head-to-head counts.
+``--rows FILE`` writes one tab-separated line per query, cost and search (the costs of the
+route, the backbone and the lattice optimum, and the CPU time).
+
 ``--optimum`` adds, on the maps of at most 1200 free cells, the exact cell-centre optimum of
 the clearance cost (Dijkstra on the visibility graph of all free cells, every edge weighed by
 its clearance cost: the cost adds up over segments, so this is exact over all polylines through
@@ -21,7 +29,7 @@ cell centres whose segments are free): the share of queries where any route at a
 than the backbone's, and the share where the descent reaches the optimum.
 
 ``python benchmarks/bench_costs.py [--queries N] [--budget B] [--searches descent,sade,pso]
-[--optimum]``
+[--rows FILE] [--optimum]``
 """
 
 from __future__ import annotations
@@ -54,6 +62,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--budget", type=int, default=300)
     parser.add_argument("--searches", default=",".join(SEARCHES),
                         help=f"comma-separated, among {', '.join(SEARCHES)} (default all)")
+    parser.add_argument("--rows", type=Path, default=None,
+                        help="write one tab-separated line per query, cost and search")
     parser.add_argument("--optimum", action="store_true",
                         help="the exact clearance optimum on the small maps (slow)")
     args = parser.parse_args([] if argv is None else argv)
@@ -72,6 +82,8 @@ def main(argv: list[str] | None = None) -> None:
     stats = {(c, m): {"better": [], "ratio": [], "time": [], "beats_lattice": [],
                       "lattice_ratio": []} for c in COSTS for m in searches}
     lattice = {c: {"applies": [], "backbone_beats": [], "time": []} for c in COSTS}
+    rows: list[tuple] = []
+    query = 0
     for path, seed in zip(paths, np.random.SeedSequence([SEED, 1]).spawn(len(paths)),
                           strict=True):
         grid = GridMap.from_movingai(path)
@@ -89,7 +101,9 @@ def main(argv: list[str] | None = None) -> None:
                 lattice[cost]["applies"].append(np.isfinite(exact))
                 if np.isfinite(exact):
                     lattice[cost]["backbone_beats"].append(reference < exact - 1e-9)
-                for k, method in enumerate(searches):
+                turn = query % len(searches)
+                for k in (*range(turn, len(searches)), *range(turn)):
+                    method = searches[k]
                     t0 = time.process_time()
                     pts, value, _ = improve_path(grid, base.points, cost, method=method,
                                                  budget=args.budget, rng=k)
@@ -103,6 +117,9 @@ def main(argv: list[str] | None = None) -> None:
                         s["beats_lattice"].append(value < exact - 1e-9)
                         if exact > 0:
                             s["lattice_ratio"].append(value / exact)
+                    rows.append((grid.name, done, start, goal, cost, method, value, reference,
+                                 exact, elapsed))
+            query += 1
             done += 1
             if done == args.queries:
                 break
@@ -130,6 +147,74 @@ def main(argv: list[str] | None = None) -> None:
             share = 100 * np.mean(s["beats_lattice"]) if k else float("nan")
             ratio = np.median(s["lattice_ratio"]) if s["lattice_ratio"] else float("nan")
             print(f"{cost:<10} {method:<9} {f'{k}/{n}':>9} {share:>20.1f}% {ratio:>13.4f}")
+    head_to_head(rows, searches)
+    per_map(rows, searches)
+    if args.rows is not None:
+        with open(args.rows, "w", encoding="utf-8") as out:
+            out.write("map\tquery\tstart\tgoal\tcost\tsearch\troute\tbackbone\tlattice"
+                      "\tcpu_s\n")
+            for name, q, start, goal, cost, method, value, ref, exact, cpu in rows:
+                out.write(f"{name}\t{q}\t{start[0]},{start[1]}\t{goal[0]},{goal[1]}\t{cost}"
+                          f"\t{method}\t{value!r}\t{ref!r}\t{exact!r}\t{cpu:.6f}\n")
+
+
+def _table(rows: list[tuple]) -> dict:
+    """``{(map, query, cost): {search: (route, backbone, lattice)}}`` from the per-query rows."""
+    table: dict = {}
+    for name, q, _, _, cost, method, value, ref, exact, _ in rows:
+        table.setdefault((name, q, cost), {})[method] = (value, ref, exact)
+    return table
+
+
+def head_to_head(rows: list[tuple], searches: tuple[str, ...]) -> None:
+    """Each swarm against the descent: on how many queries each route is strictly cheaper."""
+    if "descent" not in searches or len(searches) < 2:
+        return
+    table = _table(rows)
+    print("head to head with the descent (queries where each route is strictly cheaper):")
+    print(f"{'cost':<10} {'search':<7} {'queries':>8} {'search cheaper':>15} "
+          f"{'descent cheaper':>16} {'equal':>6}")
+    for cost in COSTS:
+        for method in searches:
+            if method == "descent":
+                continue
+            pairs = [(v[method][0], v["descent"][0]) for key, v in table.items()
+                     if key[2] == cost]
+            won = sum(a < b - 1e-9 for a, b in pairs)
+            lost = sum(b < a - 1e-9 for a, b in pairs)
+            print(f"{cost:<10} {method:<7} {len(pairs):>8} {won:>15} {lost:>16} "
+                  f"{len(pairs) - won - lost:>6}")
+
+
+def per_map(rows: list[tuple], searches: tuple[str, ...]) -> None:
+    """Per map and cost: each search's shares against the backbone and the lattice optimum."""
+    table = _table(rows)
+    names = sorted({key[0] for key in table})
+    swarms = [m for m in searches if m != "descent"] if "descent" in searches else []
+    print("per map: % of queries cheaper than the backbone / than the lattice optimum (of the "
+          "queries where it applies)" + ("; swarm vs descent: queries each is cheaper" if swarms
+                                        else ""))
+    header = f"{'map':<16} {'cost':<10} {'applies':>8}"
+    for method in searches:
+        header += f" {method + ' bb/lat':>17}"
+    for method in swarms:
+        header += f" {method + ' vs d':>11}"
+    print(header)
+    for name in names:
+        for cost in COSTS:
+            entries = [v for key, v in table.items() if key[0] == name and key[2] == cost]
+            applies = [v for v in entries if np.isfinite(next(iter(v.values()))[2])]
+            line = f"{name:<16} {cost:<10} {f'{len(applies)}/{len(entries)}':>8}"
+            for method in searches:
+                bb = 100 * np.mean([v[method][0] < v[method][1] - 1e-9 for v in entries])
+                lat = (f"{100 * np.mean([v[method][0] < v[method][2] - 1e-9 for v in applies]):.0f}"
+                       if applies else "-")
+                line += f" {f'{bb:.0f} / {lat}':>17}"
+            for method in swarms:
+                won = sum(v[method][0] < v["descent"][0] - 1e-9 for v in entries)
+                lost = sum(v["descent"][0] < v[method][0] - 1e-9 for v in entries)
+                line += f" {f'{won} / {lost}':>11}"
+            print(line)
 
 
 def lattice_optimum(grid: GridMap, start, goal, cost: str) -> float:
