@@ -20,7 +20,10 @@ rotates from query to query (each search is seeded by its position in ``--search
 order changes only the timings). A last table gives, per map, the share of queries on which each
 search's route beats the backbone's and the lattice optimum, and the head-to-head counts.
 ``--rows FILE`` writes one tab-separated line per query, cost and search (the costs of the
-route, the backbone and the lattice optimum, and the CPU time).
+route, the backbone and the lattice optimum, the CPU time and the backbone's length). For the
+clearance, a table compares the queries each search improves with those it does not: the
+backbone's median length and its median wall share (the clearance cost over the length, minus
+one).
 
 ``--optimum`` adds, on the maps of at most 1200 free cells, the exact cell-centre optimum of
 the clearance cost (Dijkstra on the visibility graph of all free cells, every edge weighed by
@@ -118,7 +121,7 @@ def main(argv: list[str] | None = None) -> None:
                         if exact > 0:
                             s["lattice_ratio"].append(value / exact)
                     rows.append((grid.name, done, start, goal, cost, method, value, reference,
-                                 exact, elapsed))
+                                 exact, elapsed, base.length))
             query += 1
             done += 1
             if done == args.queries:
@@ -148,20 +151,22 @@ def main(argv: list[str] | None = None) -> None:
             ratio = np.median(s["lattice_ratio"]) if s["lattice_ratio"] else float("nan")
             print(f"{cost:<10} {method:<9} {f'{k}/{n}':>9} {share:>20.1f}% {ratio:>13.4f}")
     head_to_head(rows, searches)
+    unimproved(rows, searches)
     per_map(rows, searches)
     if args.rows is not None:
         with open(args.rows, "w", encoding="utf-8") as out:
             out.write("map\tquery\tstart\tgoal\tcost\tsearch\troute\tbackbone\tlattice"
-                      "\tcpu_s\n")
-            for name, q, start, goal, cost, method, value, ref, exact, cpu in rows:
+                      "\tcpu_s\tbackbone_length\n")
+            for name, q, start, goal, cost, method, value, ref, exact, cpu, length in rows:
                 out.write(f"{name}\t{q}\t{start[0]},{start[1]}\t{goal[0]},{goal[1]}\t{cost}"
-                          f"\t{method}\t{value!r}\t{ref!r}\t{exact!r}\t{cpu:.6f}\n")
+                          f"\t{method}\t{value!r}\t{ref!r}\t{exact!r}\t{cpu:.6f}"
+                          f"\t{length!r}\n")
 
 
 def _table(rows: list[tuple]) -> dict:
     """``{(map, query, cost): {search: (route, backbone, lattice)}}`` from the per-query rows."""
     table: dict = {}
-    for name, q, _, _, cost, method, value, ref, exact, _ in rows:
+    for name, q, _, _, cost, method, value, ref, exact, _, _ in rows:
         table.setdefault((name, q, cost), {})[method] = (value, ref, exact)
     return table
 
@@ -184,6 +189,30 @@ def head_to_head(rows: list[tuple], searches: tuple[str, ...]) -> None:
             lost = sum(b < a - 1e-9 for a, b in pairs)
             print(f"{cost:<10} {method:<7} {len(pairs):>8} {won:>15} {lost:>16} "
                   f"{len(pairs) - won - lost:>6}")
+
+
+def unimproved(rows: list[tuple], searches: tuple[str, ...]) -> None:
+    """The clearance queries each search improves and those it does not: how long, how near walls.
+
+    The wall share is the backbone path's clearance cost over its length, minus one: the part
+    of its cost that the integral of inverse distance to the walls adds.
+    """
+    print("clearance: the backbone's length (median, cells) and wall share (cost / length - 1, "
+          "median) on the queries each search improves and on those it does not:")
+    print(f"{'search':<8} {'improved':>9} {'length':>7} {'wall':>6} {'not':>5} {'length':>7} "
+          f"{'wall':>6} {'not, length <= 10':>18}")
+    for method in searches:
+        picked = [(v < ref - 1e-9, length, ref / length - 1 if length > 0 else 0.0)
+                  for _, _, _, _, cost, m, v, ref, _, _, length in rows
+                  if cost == "clearance" and m == method]
+        line = f"{method:<8}"
+        for better in (True, False):
+            part = [(length, wall) for b, length, wall in picked if b == better]
+            length = np.median([p[0] for p in part]) if part else float("nan")
+            wall = np.median([p[1] for p in part]) if part else float("nan")
+            line += f" {len(part):>{9 if better else 5}} {length:>7.1f} {wall:>6.2f}"
+        short = sum(1 for b, length, _ in picked if not b and length <= 10)
+        print(f"{line} {short:>18}")
 
 
 def per_map(rows: list[tuple], searches: tuple[str, ...]) -> None:
