@@ -25,11 +25,12 @@ clearance, a table compares the queries each search improves with those it does 
 backbone's median length and its median wall share (the clearance cost over the length, minus
 one).
 
-``--optimum`` adds, on the maps of at most 1200 free cells, the exact cell-centre optimum of
-the clearance cost (Dijkstra on the visibility graph of all free cells, every edge weighed by
-its clearance cost: the cost adds up over segments, so this is exact over all polylines through
-cell centres whose segments are free): the share of queries where any route at all is cheaper
-than the backbone's, and the share where the descent reaches the optimum.
+``--optimum`` runs instead: on the maps of at most 1200 free cells, the exact cell-centre
+optimum of the clearance cost (Dijkstra on the visibility graph of all free cells, every edge
+weighed by its clearance cost: the cost adds up over segments, so this is exact over all
+polylines through cell centres whose segments are free); the share of queries where any route
+at all is cheaper than the backbone's, and for each search of ``--searches`` the share where
+its route is cheaper than the backbone's and the share where it reaches the optimum.
 
 ``python benchmarks/bench_costs.py [--queries N] [--budget B] [--searches descent,sade,pso]
 [--rows FILE] [--optimum]``
@@ -70,12 +71,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--optimum", action="store_true",
                         help="the exact clearance optimum on the small maps (slow)")
     args = parser.parse_args([] if argv is None else argv)
-    if args.optimum:
-        optimum_share(args.queries, args.budget)
-        return
     searches = tuple(v.strip() for v in args.searches.split(",") if v.strip())
     if not searches or any(v not in SEARCHES for v in searches):
         parser.error(f"--searches: choose among {', '.join(SEARCHES)}; got {args.searches!r}")
+    if args.optimum:
+        optimum_share(args.queries, args.budget, searches)
+        return
     if QUICK:  # run_all.py --quick: one query on one map, a tiny budget
         args.queries, args.budget = 1, 20
     if not SHARED.is_dir():
@@ -278,12 +279,14 @@ def _clearance_graph(grid: GridMap) -> tuple:
     return {c: k for k, c in enumerate(cells)}, graph
 
 
-def optimum_share(queries: int, budget: int) -> None:
+def optimum_share(queries: int, budget: int, searches: tuple[str, ...]) -> None:
     """The ``--optimum`` table (module docstring)."""
     from scipy.sparse.csgraph import dijkstra
 
     paths = sorted(SHARED.glob("*.map"))
-    improvable = reached = better = total = 0
+    total = improvable = 0
+    better = dict.fromkeys(searches, 0)
+    reached = dict.fromkeys(searches, 0)
     for path, seed in zip(paths, np.random.SeedSequence([SEED, 1]).spawn(len(paths)),
                           strict=True):
         grid = GridMap.from_movingai(path)
@@ -297,20 +300,24 @@ def optimum_share(queries: int, budget: int) -> None:
             if len(base.points) < 2:
                 continue
             reference = path_cost(grid, base.points, "clearance")
-            _, value, _ = improve_path(grid, base.points, "clearance", budget=budget)
             best = dijkstra(graph, directed=False, indices=index[start])[index[goal]]
             total += 1
             improvable += best < reference - 1e-9
-            better += value < reference - 1e-9
-            reached += value <= best + 1e-9
+            for k, method in enumerate(searches):
+                _, value, _ = improve_path(grid, base.points, "clearance", method=method,
+                                           budget=budget, rng=k)
+                better[method] += value < reference - 1e-9
+                reached[method] += value <= best + 1e-9
             done += 1
             if done == queries:
                 break
         print(f"done {grid.name}", file=sys.stderr)
     print(f"{total} queries on the maps of at most 1200 free cells, budget {budget}: any route "
-          f"cheaper than the backbone's on {improvable} ({100 * improvable / total:.1f}%), the "
-          f"descent's cheaper on {better} ({100 * better / total:.1f}%), the descent at the "
-          f"exact optimum on {reached} ({100 * reached / total:.1f}%)")
+          f"cheaper than the backbone's on {improvable} ({100 * improvable / total:.1f}%)")
+    for method in searches:
+        print(f"{method:<8} cheaper than the backbone on {better[method]} "
+              f"({100 * better[method] / total:.1f}%), at the exact optimum on "
+              f"{reached[method]} ({100 * reached[method] / total:.1f}%)")
 
 
 if __name__ == "__main__":
