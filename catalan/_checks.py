@@ -146,7 +146,9 @@ def is_integer(value: object) -> bool:
     >>> is_integer(3), is_integer(np.int64(3)), is_integer(True), is_integer(3.0)
     (True, True, False, False)
     """
-    return isinstance(value, numbers.Integral) and not isinstance(value, bool)
+    # a plain int first: most values are, and the ABC check costs several times as much
+    return type(value) is int or (isinstance(value, numbers.Integral)
+                                  and not isinstance(value, bool))
 
 
 def is_natural_token(token: str) -> bool:

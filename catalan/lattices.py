@@ -36,6 +36,7 @@ from catalan.display.layout import binary_tree_layout
 from catalan.errors import ArgumentTypeError, CatalanError, InvalidArgument, TooLarge
 from catalan.families import BinaryTree, CatalanObject, DyckPath, NoncrossingPartition, family_class
 from catalan.families._preorder import tree_links
+from catalan.families.noncrossing import partition_blocks_to_dyck
 from catalan.limits import check_fits
 from catalan.plugins import Registry
 
@@ -335,7 +336,10 @@ def kreweras_meet(a: NoncrossingPartition, b: NoncrossingPartition) -> Noncrossi
     parts: dict[tuple[int, int], list[int]] = {}
     for x in range(1, a.size + 1):
         parts.setdefault((owner_a[x], owner_b[x]), []).append(x)
-    return NoncrossingPartition(parts.values())
+    # No validation: the intersections of two noncrossing partitions are noncrossing (two
+    # crossing intersections would make the blocks containing them cross), and each part is
+    # increasing, in the order of its least element.
+    return NoncrossingPartition._from_trusted(partition_blocks_to_dyck(list(parts.values())))
 
 
 @expects(NoncrossingPartition, NoncrossingPartition)

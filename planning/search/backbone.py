@@ -55,9 +55,9 @@ from dataclasses import dataclass
 from itertools import pairwise
 from typing import Any
 
-import numba
 import numpy as np
 
+from planning._jit import njit
 from planning.maps.grid import GridMap, cached_per_map, check_grid, query_cells
 
 __all__ = ["AnyAnglePath", "anyangle_path", "centre_optimum", "path_free", "taut_pass"]
@@ -104,7 +104,7 @@ class AnyAnglePath:
 # -- compiled kernels -----------------------------------------------------------------------
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _sight(pad: np.ndarray, x0: int, y0: int, x1: int, y1: int) -> bool:
     """Whether the segment between the cell centres is free (``pad[y + 1, x + 1]``, framed).
 
@@ -140,7 +140,7 @@ def _sight(pad: np.ndarray, x0: int, y0: int, x1: int, y1: int) -> bool:
     return True
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _step_ok(pad: np.ndarray, x: int, y: int, dx: int, dy: int) -> bool:
     """Whether the grid move from free cell ``(x, y)`` by ``(dx, dy)`` is legal (no corner cut)."""
     if pad[y + dy + 1, x + dx + 1]:
@@ -150,7 +150,7 @@ def _step_ok(pad: np.ndarray, x: int, y: int, dx: int, dy: int) -> bool:
     return True
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _lazy_theta(pad, g, parent, seen, closed, gen, s, t):
     """Lazy Theta* from cell ``s`` to cell ``t`` (flat indices ``y W + x``); returns (found, expanded).
 
@@ -212,7 +212,7 @@ def _lazy_theta(pad, g, parent, seen, closed, gen, s, t):
     return False, expanded
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _taut(pad, chain, radius, skip):
     """One pass of the layered dynamic programme (module docstring, step 2).
 
@@ -286,7 +286,7 @@ def _taut(pad, chain, radius, skip):
     return res, dist[m - 1, 0]
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _chain_free(pad, chain):
     for i in range(chain.shape[0] - 1):
         if not _sight(pad, chain[i, 0], chain[i, 1], chain[i + 1, 0], chain[i + 1, 1]):
@@ -294,7 +294,7 @@ def _chain_free(pad, chain):
     return True
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _all_pairs_sight(pad, xs, ys):
     """Sight between every pair of the given cells: the edges ``(i, j, length)``, ``i < j``."""
     n = xs.shape[0]
@@ -310,7 +310,7 @@ def _all_pairs_sight(pad, xs, ys):
     return np.array(rows, dtype=np.int64), np.array(cols, dtype=np.int64), np.array(lens)
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _walk_back_kernel(parent, source, target, limit):
     """The nodes from ``source`` to ``target`` along ``parent`` links; empty if over ``limit``."""
     out = [target]

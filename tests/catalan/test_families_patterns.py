@@ -115,13 +115,16 @@ def test_bad_input_names_the_value(make, pattern):
         make()
 
 
-def test_every_bijection_and_symmetry_verified_for_n_le_8():
+def test_every_bijection_and_symmetry_of_the_pattern_families_verified():
     names = [b.name for b in catalan.BIJECTIONS.values()
              if {b.source, b.target} & {*NAMES, "avoiding_permutation"}]
     names += [a.name for a in catalan.AUTOMORPHISMS.values() if a.family in NAMES]
     assert len(names) == 20
-    report = catalan.verify(MAX_N, names)
+    # n <= 5 here: tests/catalan/test_bijections.py::test_verify_8_passes_for_every_bijection
+    # checks these 20 (with every other bijection and map) for all sizes n <= 8
+    report = catalan.verify(5, names)
     assert report.ok, str(report)
+    assert {c.name for c in report.checks} == set(names)
 
 
 def test_orders_are_the_lexicographic_orders_the_docs_state():

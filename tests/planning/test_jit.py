@@ -93,7 +93,14 @@ def _imports_numba(code: str) -> bool:
 
 def test_importing_the_modules_with_kernels_does_not_import_numba() -> None:
     assert not _imports_numba("import planning.lattice.exact_costs, planning.lattice.reachable, "
-                              "planning.lattice.uniform, planning.routes.few")
+                              "planning.lattice.uniform, planning.routes.few, "
+                              "planning.search.backbone")
+
+
+def test_a_study_imports_and_runs_without_numba() -> None:
+    # its workers (spawned processes) import planning.study and run cells: no kernel is needed
+    assert not _imports_numba("from planning import Study\n"
+                              "Study(maps=['map03'], methods=['pso'], runs=1, budget=20).run()")
 
 
 def test_the_first_exact_turns_programme_imports_numba() -> None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+
 import numpy as np
 import pytest
 from scipy.optimize import differential_evolution
@@ -30,8 +32,13 @@ def ackley(X: np.ndarray) -> np.ndarray:
     )
 
 
+class _Reached(Exception):
+    """Raised by the objective once a run has reached TARGET: the rest would not change its count."""
+
+
 def scipy_runs(func, bounds, strategy, F, budget):
-    """Evaluations to TARGET (None: never) and final best of scipy's DE over SEEDS seeds."""
+    """Evaluations to TARGET (None: never) and best of scipy's DE over SEEDS seeds: the final
+    best, or the first value at or below TARGET for a run stopped there."""
     hits, finals = [], []
     for seed in range(SEEDS):
         trace: list[np.ndarray] = []
@@ -39,13 +46,16 @@ def scipy_runs(func, bounds, strategy, F, budget):
         def f(x: np.ndarray, trace: list = trace) -> np.ndarray:  # x: (D, S), scipy's layout
             values = func(x.T)
             trace.append(values)
+            if values.min() <= TARGET:
+                raise _Reached
             return values
 
-        differential_evolution(
-            f, bounds, strategy=strategy, popsize=NP // len(bounds), mutation=F,
-            recombination=0.9, init="random", updating="deferred", polish=False, tol=0,
-            atol=0, maxiter=budget // NP - 1, rng=seed, vectorized=True,
-        )
+        with contextlib.suppress(_Reached):
+            differential_evolution(
+                f, bounds, strategy=strategy, popsize=NP // len(bounds), mutation=F,
+                recombination=0.9, init="random", updating="deferred", polish=False, tol=0,
+                atol=0, maxiter=budget // NP - 1, rng=seed, vectorized=True,
+            )
         best = np.minimum.accumulate(np.concatenate(trace))
         reached = np.flatnonzero(best <= TARGET)
         hits.append(int(reached[0]) + 1 if reached.size else None)
