@@ -16,11 +16,29 @@ from _timing import median_time, sized
 import catalan
 import planning
 from catalan.bijections.verify import verify_work
+from catalan.display.drawing import figure_size, render
+from catalan.display.drawing_work import drawing_work, new_axes_box
 from catalan.limits import display_work, rank_work
 from catalan.numbers import binomial_work, catalan_number_work
 from planning.lattice.work import count_work, exact_work, plan_work
 
 matplotlib.use("Agg")
+for _module in ("pyplot", "backends.backend_svg", "backends.backend_agg", "backends.backend_pdf"):
+    __import__(f"matplotlib.{_module}")  # before any estimate: their first-call terms are 0
+
+
+#: One family per drawer (the others are pictured as one of these).
+DRAWN = ("dyck_path", "parentheses", "lattice_path", "ordered_tree", "binary_tree", "triangulation",
+         "noncrossing_partition", "noncrossing_matching", "avoiding_permutation", "young_tableau",
+         "parallelogram_polyomino")
+
+
+def _shapes(family: str, n: int) -> list[tuple[str, object]]:
+    """A random object of size ``n`` and the images of the tallest and flattest Dyck paths."""
+    cls = catalan.family_class(family)
+    tall = catalan.convert(catalan.DyckPath((1,) * n + (0,) * n), cls)
+    flat = catalan.convert(catalan.DyckPath((1, 0) * n), cls)
+    return [("random", catalan.sample(family, n, rng=1)), ("tall", tall), ("flat", flat)]
 
 
 def _cases() -> list[tuple[str, object, int]]:
@@ -28,7 +46,7 @@ def _cases() -> list[tuple[str, object, int]]:
     n_count = sized((10**5, 10**6, 3 * 10**6), (3000,))
     n_rank = sized((3 * 10**3, 3 * 10**4, 10**5), (100,))
     n_binom = sized((10**4, 10**5, 3 * 10**5), (100,))
-    n_draw = sized((100, 1000), (5,))
+    n_draw = sized((30, 1000), (5,))
     cases: list[tuple[str, object, int]] = []
     for n in n_count:
         cases.append((f"catalan_number({n:,})", lambda n=n: catalan.catalan_number(n),
@@ -45,14 +63,20 @@ def _cases() -> list[tuple[str, object, int]]:
                       lambda n=n: catalan.narayana_number(n, n // 2),
                       2 * binomial_work(n, n // 2)))
     for n in n_draw:
-        for family in ("young_tableau", "triangulation", "noncrossing_partition", "dyck_path"):
-            obj = catalan.sample(family, n, rng=1)
-            cases.append((f"to_svg({family}, {n:,})", lambda o=obj: catalan.to_svg(o),
-                          display_work(n)))
-            cases.append((f"to_png({family}, {n:,})", lambda o=obj: catalan.to_png(o),
-                          display_work(n)))
-            cases.append((f"to_latex({family}, {n:,})", lambda o=obj: catalan.to_latex(o),
-                          display_work(n, "tikz")))
+        for family in DRAWN:
+            for kind, obj in _shapes(family, n):
+                box = new_axes_box(figure_size(obj))
+                for fmt in ("svg", "png", "pdf"):
+                    cases.append((f"{fmt}({family}, {n:,}, {kind})",
+                                  lambda o=obj, f=fmt: render(o, f), drawing_work(obj, box, fmt)))
+        obj = catalan.sample("young_tableau", n, rng=1)
+        cases.append((f"to_latex(young_tableau, {n:,})", lambda o=obj: catalan.to_latex(o),
+                      display_work(n, "tikz")))
+    tree = catalan.sample("binary_tree", sized(25_000, 50), rng=1)
+    box = new_axes_box(figure_size(tree))
+    for fmt in ("svg", "png"):  # catalan draw's case: the CLI refused it before the census
+        cases.append((f"{fmt}(binary_tree, {tree.size:,}, random)",
+                      lambda f=fmt: render(tree, f), drawing_work(tree, box, fmt)))
     checks = [*catalan.BIJECTIONS, *catalan.AUTOMORPHISMS]
     for n in sized((7, 8), (4,)):
         cases.append((f"verify({n}) (all {len(checks)})", lambda n=n: catalan.verify(n),

@@ -31,7 +31,6 @@ Examples
 from __future__ import annotations
 
 import argparse
-import io
 import json
 import os
 import re
@@ -218,13 +217,9 @@ def _cmd_draw(args: argparse.Namespace) -> int:
     elif fmt == "ascii":
         data = obj.ascii_art() + "\n"
     else:
-        from matplotlib.figure import Figure
+        from catalan.display.drawing import render
 
-        fig = Figure(figsize=catalan.display.drawing.figure_size(obj))
-        catalan.draw(obj, ax=fig.add_subplot(), title=True)
-        buffer = io.BytesIO()
-        fig.savefig(buffer, format=fmt, bbox_inches="tight")
-        data = buffer.getvalue()
+        data = render(obj, fmt)  # its work checked for this format before it is drawn
     if args.output is None:
         _end_progress()
         if isinstance(data, str):

@@ -48,8 +48,11 @@ operation                                     work estimate (units, an upper bou
 :func:`~catalan.narayana_number`              1.7`` for a binomial of ``b`` bits
 ``unrank``, ``rank``, ``iterate(start=...)``  :func:`rank_work`: ``2 n ** 2 + 10**6`` (O(n) operations
                                               on ``2n``-bit integers)
-:func:`~catalan.draw`, :func:`~catalan.to_svg`, :func:`display_work`: ``5 * 10**6`` units a
-:func:`~catalan.to_png`                       size unit (matplotlib's artists)
+:func:`~catalan.draw`, :func:`~catalan.to_svg`, :func:`~catalan.display.drawing_work.drawing_work`:
+:func:`~catalan.to_png`                       the drawer's lines, patches, texts and markers,
+                                              counted from the object, weighed per format
+                                              (0.02-5 ms each); a user's drawer
+                                              :func:`display_work`, ``5 * 10**6`` a size unit
 :func:`~catalan.to_latex`                     ``5 * 10**4`` units a size unit (TikZ text)
 :func:`~catalan.verify`                       :func:`~catalan.bijections.verify.verify_work`:
                                               each check's own calibrated units an object and
@@ -288,9 +291,11 @@ def display_work(n: int, kind: str = "matplotlib") -> int:
     """Work units of drawing an object of size ``n``: ``5 * 10**6 n + 10**9`` through matplotlib,
     ``5 * 10**4 n + 10**7`` as TikZ text (``kind="tikz"``).
 
-    matplotlib builds and renders O(n) artists; the slowest family measured, Young tableaux
-    (a box and a number per cell), took 3.2 s of CPU for :func:`~catalan.to_svg` at n = 1000,
-    triangulations 1.2 s for :func:`~catalan.to_png`. The TikZ text took 0.01 s at n = 1000.
+    The matplotlib figure is the estimate of a drawer registered by a user, whose elements the
+    package cannot count (its own drawers are counted element by element:
+    :func:`catalan.display.drawing_work.drawing_work`); Young tableaux, a box and a number per
+    cell, took 3.2 s of CPU for :func:`~catalan.to_svg` at n = 1000. The TikZ text took 0.01 s
+    at n = 1000.
 
     >>> display_work(10), display_work(10, "tikz")
     (1050000000, 10500000)

@@ -16,6 +16,7 @@ import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
+from catalan.display.drawing_work import census, drawing_work, new_axes_box
 from catalan.display.layout import (
     HASSE_PICTURES_UPTO,
     PictureTable,
@@ -45,15 +46,15 @@ from catalan.families import (
     YoungTableau,
 )
 from catalan.families._base import set_renderer
-from catalan.limits import check_display, check_fits
+from catalan.limits import check_display, check_fits, check_work
 
 if TYPE_CHECKING:
     from matplotlib.artist import Artist
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["Style", "draw", "draw_hasse", "figure_size", "fit_cell_width", "is_hasse_diagram",
-           "register_drawer", "summary_png", "to_png", "to_svg"]
+__all__ = ["Style", "check_drawing", "draw", "draw_hasse", "figure_size", "fit_cell_width",
+           "is_hasse_diagram", "register_drawer", "render", "summary_png", "to_png", "to_svg"]
 
 _DRAWERS = PictureTable()
 _COLOR = "#1f5f99"
@@ -192,10 +193,11 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
     TypeError
         If ``obj`` is not a family object, or an artist lacks a property in ``kwargs``.
     catalan.TooMuchWork
-        If the drawing's work (:func:`catalan.limits.display_work`, ``5 * 10**6`` units a size
-        unit) is over the work limit: above size 5,800 or so by default
-        (:func:`catalan.set_work_limit`). Checked before any artist is made; :func:`to_svg` and
-        :func:`to_png` draw through here.
+        If the drawing's work (:func:`check_drawing`: the lines, patches, texts and markers the
+        family's drawer makes, counted from the object and weighed for the dearest format) is
+        over the work limit (:func:`catalan.set_work_limit`): by default a tree of 25,000 nodes
+        is drawn, a Dyck path as tall as 12,000 is not. Checked before any artist is made;
+        :func:`to_svg`, :func:`to_png` and :func:`render` check it for their own format.
 
     Notes
     -----
@@ -212,12 +214,8 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
     """
     if is_hasse_diagram(obj):
         return draw_hasse(obj, ax, color=color, title=title, **kwargs)
-    if not isinstance(obj, CatalanObject):
-        msg = (f"draw expects a family object or a lattice's Hasse diagram, got "
-               f"{type(obj).__name__}: {_short(obj)}")
-        raise ArgumentTypeError(msg)
-    _check_properties(kwargs)
-    check_display(obj.size, "drawing")  # before any artist (catalan.set_work_limit)
+    _check_object(obj, kwargs)
+    check_drawing(obj, ax)  # before any artist (catalan.set_work_limit)
     func = _DRAWERS.get(type(obj)) or _draw_fallback
     if ax is None:
         import matplotlib.pyplot as plt
@@ -230,20 +228,92 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
             raise
     else:
         func(obj, ax, Style(color, markersize, linewidth, kwargs))
+    _set_title(obj, ax, title)
+    return ax
+
+
+def _check_object(obj: object, kwargs: dict[str, Any]) -> None:
+    if not isinstance(obj, CatalanObject):
+        msg = (f"draw expects a family object or a lattice's Hasse diagram, got "
+               f"{type(obj).__name__}: {_short(obj)}")
+        raise ArgumentTypeError(msg)
+    _check_properties(kwargs)
+
+
+def _set_title(obj: CatalanObject, ax: Axes, title: bool | str) -> None:
     if title is True:
         text = str(obj) or f"empty {type(obj).__name__}"
         ax.set_title(text if len(text) <= 40 else text[:37] + "...")
     elif title:
         ax.set_title(str(title))
-    return ax
 
 
-def _figure(obj: CatalanObject, **style: Any) -> Figure:
+def check_drawing(obj: CatalanObject, ax: Axes | None = None, fmt: str | None = None,
+                  dpi: float = 100) -> None:
+    """Refuse, before any artist is made, a drawing of ``obj`` over the work limit.
+
+    The estimate (:func:`catalan.display.drawing_work.drawing_work`) counts the elements the
+    family's drawer makes on ``ax`` (a new figure's axes when ``None``) and weighs them for the
+    format ``fmt`` it is rendered to (``"svg"``, ``"png"`` at ``dpi``, ``"pdf"``; ``None``: the
+    dearest, as for :func:`draw`, whose figure may be rendered in any). A drawer registered by
+    a user is estimated per size unit (:func:`catalan.limits.display_work`).
+
+    >>> import catalan
+    >>> check_drawing(catalan.DyckPath((1,) * 20_000 + (0,) * 20_000))
+    Traceback (most recent call last):
+    ...
+    catalan.errors.TooMuchWork: drawing an object of size 20,000 (20,002 line(s), 0 patch(es), 1 text(s), 0 marker(s) and segment(s)) would take an estimated ... work units (about 5... s of CPU), over the work limit of 30,000,000,000 units (about 30.0 s); raise it with catalan.set_work_limit
+    """
+    func = _DRAWERS.get(type(obj)) or _draw_fallback
+    if func not in _BUILTIN_DRAWERS:
+        check_display(obj.size, "drawing")
+        return
+    if ax is None:
+        size = figure_size(obj)
+        box = new_axes_box(size)
+    else:
+        pos = ax.get_position()
+        width, height = ax.figure.get_size_inches()
+        size, box = (width, height), (pos.width * width, pos.height * height)
+    c = census(obj, box)
+    check_work(drawing_work(obj, box, fmt, dpi, size),
+               f"drawing an object of size {obj.size:,} ({c.artists:,} line(s), {c.patches:,} "
+               f"patch(es), {c.texts:,} text(s), {c.marks:,} marker(s) and segment(s))")
+
+
+def _figure(obj: CatalanObject, fmt: str, dpi: float = 100, **style: Any) -> Figure:
     from matplotlib.figure import Figure
 
+    if is_hasse_diagram(obj):
+        fig = Figure(figsize=figure_size(obj))
+        draw_hasse(obj, fig.add_subplot(), **style)
+        return fig
+    _check_object(obj, {k: v for k, v in style.items()
+                        if k not in ("color", "title", "markersize", "linewidth")})
+    check_drawing(obj, None, fmt, dpi)  # before the figure is made
     fig = Figure(figsize=figure_size(obj))
-    draw(obj, fig.add_subplot(), **style)
+    ax = fig.add_subplot()
+    color = style.pop("color", _COLOR)
+    title = style.pop("title", True)
+    markersize = style.pop("markersize", None)
+    linewidth = style.pop("linewidth", None)
+    func = _DRAWERS.get(type(obj)) or _draw_fallback
+    func(obj, ax, Style(color, markersize, linewidth, style))
+    _set_title(obj, ax, title)
     return fig
+
+
+def render(obj: CatalanObject, fmt: str, **style: Any) -> bytes:
+    """The drawing of ``obj`` (:func:`draw`, with ``style``) as a ``fmt`` file's bytes (``"svg"``,
+    ``"png"`` at 100 dpi or ``"pdf"``), its work checked for that format before it is drawn.
+
+    >>> import catalan
+    >>> render(catalan.DyckPath.parse("1100"), "pdf")[:5]
+    b'%PDF-'
+    """
+    buffer = io.BytesIO()
+    _figure(obj, fmt, **style).savefig(buffer, format=fmt, bbox_inches="tight")
+    return buffer.getvalue()
 
 
 def to_svg(obj: CatalanObject, **style: Any) -> str:
@@ -256,7 +326,7 @@ def to_svg(obj: CatalanObject, **style: Any) -> str:
     True
     """
     buffer = io.StringIO()
-    _figure(obj, **style).savefig(buffer, format="svg", bbox_inches="tight")
+    _figure(obj, "svg", **style).savefig(buffer, format="svg", bbox_inches="tight")
     return buffer.getvalue()
 
 
@@ -293,7 +363,7 @@ def to_png(obj: CatalanObject, *, dpi: float = 100, **style: Any) -> bytes:
     width, height = figure_size(obj)  # the image checked before anything is drawn
     check_fits(int(4 * math.ceil(width * dpi + 2) * math.ceil(height * dpi + 2)),
                f"a PNG of {width:.1f} x {height:.1f} inches at {dpi} dpi")
-    fig = _figure(obj, **style)
+    fig = _figure(obj, "png", dpi, **style)
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
     return buffer.getvalue()
@@ -731,3 +801,8 @@ def _draw_polyomino(obj: ParallelogramPolyomino, ax: Axes, style: Style) -> None
                                     edgecolor=style.color, lw=lw))
              for i, (b, t) in enumerate(obj.columns) for y in range(b, t + 1)]
     style.apply(*cells)
+
+
+#: The package's own drawers, whose elements :func:`check_drawing` counts (a user's is estimated
+#: per size unit).
+_BUILTIN_DRAWERS = _DRAWERS.functions() | {_draw_fallback}

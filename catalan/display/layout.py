@@ -61,6 +61,10 @@ class PictureTable:
 
         return decorate
 
+    def functions(self) -> frozenset[Callable[..., Any]]:
+        """The pictures registered so far."""
+        return frozenset(self._by_class.values())
+
     def get(self, cls: type) -> Callable[..., Any] | None:
         func = self._by_class.get(cls)
         if func is None and cls in PICTURED_AS:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib
 import re
+import time
 import tracemalloc
 
 import pytest
@@ -213,10 +214,21 @@ def test_displays_of_huge_objects_are_refused_before_drawing(family: str, work_l
     import matplotlib
 
     matplotlib.use("Agg")
+    from catalan.display.drawing import figure_size
+    from catalan.display.drawing_work import drawing_work, new_axes_box
+
     obj = _huge(family, 20_000)
-    for func in (catalan.draw, catalan.to_svg, catalan.to_png):
-        with pytest.raises(catalan.TooMuchWork, match="drawing of an object of size 20,000"):
+    box = new_axes_box(figure_size(obj))
+    for func, fmt in ((catalan.draw, None), (catalan.to_svg, "svg"), (catalan.to_png, "png")):
+        # the estimate counts what the drawer makes: a tree or a one-block partition of 20,000
+        # is drawn within the default limit, and is refused under a limit just below its estimate
+        units = drawing_work(obj, box, fmt)
+        work_limit(min(catalan.limits.DEFAULT_WORK_LIMIT, units - 1))
+        begin = time.process_time()
+        with pytest.raises(catalan.TooMuchWork, match="drawing an object of size 20,000"):
             func(obj)
+        assert time.process_time() - begin < 1  # refused before any artist is made
+    work_limit(None)
     assert catalan.to_latex(obj).startswith("\\begin{tikzpicture}")  # 20,000 is fine as text
     if family == "dyck_path":  # the TikZ text is refused too, once over the limit (by default
         # from n = 600,000; a limit just under its estimate spares building so large a path)
