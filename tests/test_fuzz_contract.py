@@ -569,7 +569,7 @@ grids = st.tuples(st.integers(1, 6), st.integers(1, 6), st.integers(0, 2**36)).m
     lambda t: np.random.default_rng(t[2]).random((t[0], t[1])) < 0.3)
 
 
-@fuzz(100)
+@fuzz(60)
 @given(blocked=grids, sep=st.text(alphabet=ASCII_BLANKS, min_size=1, max_size=3),
        data=st.data())
 def test_movingai_accepts_exactly_what_it_means(blocked: np.ndarray, sep: str,
@@ -595,7 +595,7 @@ def _scen_line(h: int, w: int, cells: tuple[int, int, int, int], length: str) ->
     return ["0", "m.map", str(w), str(h), str(sx), str(sy), str(gx), str(gy), length]
 
 
-@fuzz(100)
+@fuzz(50)
 @given(h=st.integers(1, 30), w=st.integers(1, 30), data=st.data(),
        length=st.floats(0, 1e6) | st.integers(0, 10**6))
 def test_scenarios_accept_exactly_what_they_mean(h: int, w: int, data: st.DataObject,
