@@ -60,6 +60,7 @@ _EXPORTS: dict[str, tuple[str, ...]] = {
     "planning.search.anyangle": ("AnyAngleResult", "CoarseRoute", "anyangle_reference",
                                  "coarse_route"),
     "planning.search.backbone": ("AnyAnglePath", "anyangle_path", "centre_optimum"),
+    "planning.search.centre": ("CentreOptimum", "centre_shortest"),
     "planning.search.grid_paths": ("GridPathResult", "shortest_grid_path"),
     "planning.study": ("Study", "StudyResult", "load_study"),
 }

@@ -6,7 +6,8 @@ cells) and every segment is *free* under the ``segment`` collision model of
 map count as blocked. So a diagonal step needs both side cells free (no corner cutting) and a
 segment may not even touch a blocked corner. These are exactly the paths a robot whose
 position is a cell centre can follow on the grid; the *cell-centre any-angle optimum* is the
-shortest of them (:func:`centre_optimum` computes it by brute force on small maps).
+shortest of them (:func:`centre_optimum` computes it by brute force on small maps,
+:func:`planning.search.centre.centre_shortest` exactly on large ones).
 
 **How it is found** (:func:`anyangle_path`):
 
@@ -60,7 +61,8 @@ import numpy as np
 
 from planning.maps.grid import GridMap, cached_per_map, check_grid, query_cells
 
-__all__ = ["AnyAnglePath", "anyangle_path", "centre_optimum", "path_free", "taut_pass"]
+__all__ = ["AnyAnglePath", "anyangle_path", "centre_optimum", "padded_map", "path_free",
+           "sight_kernel", "taut_pass"]
 
 Cell = tuple[int, int]
 _DX = np.array([1, 0, -1, 0, 1, -1, -1, 1], dtype=np.int64)
@@ -384,6 +386,21 @@ class _Workspace:
 
 _workspace = cached_per_map(_Workspace)
 
+#: The compiled sight test between two cells (``sight_kernel(pad, x0, y0, x1, y1)``, on the
+#: map framed by :func:`padded_map`), for the other compiled searches of this package.
+sight_kernel = _sight
+
+
+def padded_map(blocked: np.ndarray) -> np.ndarray:
+    """The map framed by blocked cells, ``pad[y + 1, x + 1]`` (cached per map, read-only use).
+
+    Examples
+    --------
+    >>> padded_map(np.zeros((1, 2), dtype=bool)).astype(int).tolist()
+    [[1, 1, 1, 1], [1, 0, 0, 1], [1, 1, 1, 1]]
+    """
+    return _workspace(blocked).pad
+
 
 def _length(points: Any) -> float:
     return float(sum(math.dist(p, q) for p, q in pairwise(points)))
@@ -532,7 +549,8 @@ def centre_optimum(grid: GridMap, *, start: Cell | None = None, goal: Cell | Non
     segments are free under the ``segment`` model (module docstring). The graph joins every
     pair of free cells that see each other, so the answer is exact; building it costs O(n^2)
     sight tests for ``n`` free cells (once per map, cached for the last two maps), hence
-    ``max_cells``: a reference for tests and benchmarks on small maps, not a planner.
+    ``max_cells``: a reference for tests on small maps, not a planner.
+    :func:`planning.search.centre.centre_shortest` finds the same optimum on large maps.
 
     Raises
     ------
