@@ -32,7 +32,7 @@ from planning.lattice.sampler import PathResult
 from planning.lattice.spec import PathSpec
 from planning.lattice.work import check_planning_work, plan_work
 from planning.maps.grid import check_query
-from planning.optimizers import get_optimizer, minimize
+from planning.optimizers import Optimizer, get_optimizer, minimize
 from planning.routes.few import (
     MAX_FEW_LEGS,
     WAYPOINT_SEARCHES,
@@ -540,27 +540,16 @@ def plan(
     return replace(result, grid=grid, start=start, goal=goal)  # the result draws itself
 
 
-#: The (class, box, popsize, preset) whose construction without options has succeeded: a
-#: cheap query need not build the optimizer again (about a fifth of a small map's plan).
-_CHECKED_METHODS: set[tuple[Any, ...]] = set()
-
-
 def _check_method_options(cls: Any, box: tuple[float, float], popsize: int, preset: Any,
                           options: Mapping[str, Any]) -> None:
-    """Build ``cls`` once on the alpha box: its options and preset raise here if bad."""
-    key: tuple[Any, ...] | None = None
-    if not options:
-        key = (cls, box, popsize, preset)
-        try:
-            if key in _CHECKED_METHODS:
-                return
-        except TypeError:  # an unhashable preset: checked every time
-            key = None
-    cls([box], popsize=popsize, rng=0, preset=preset, **options)
-    if key is not None:
-        if len(_CHECKED_METHODS) >= 64:
-            _CHECKED_METHODS.clear()
-        _CHECKED_METHODS.add(key)
+    """Check ``cls``'s options and preset at class level (:meth:`~planning.Optimizer.check_options`:
+    no optimizer is built, no generator drawn), so a bad one raises even when the query ends
+    before any search. A subclass with a constructor of its own is built once on the alpha box
+    instead: its constructor may check more."""
+    if cls.__init__ is Optimizer.__init__:
+        cls.check_options(popsize=popsize, preset=preset, **options)
+    else:
+        cls([box], popsize=popsize, rng=0, preset=preset, **options)
 
 
 def _plan_path(grid: GridMap, spec: PathSpec, cls: Any, run: Mapping[str, Any]) -> PlanResult:

@@ -14,7 +14,9 @@ A subclass implements four hooks (public methods, overridden by the subclass):
 - ``memory() -> ((R, S, D), (R, S))``: the current points and values;
 
 and optionally ``initial_positions() -> (R, S, D)`` (uniform in the box by default),
-``configure()`` (check the options, derive constants) and ``end_generation()`` (bookkeeping
+``configure()`` (check the options, derive constants; it also runs in
+:meth:`Optimizer.check_options`, on an instance without state), ``allocate_state()`` (the arrays
+kept from the start) and ``end_generation()`` (bookkeeping
 once per generation). It reads the box through :attr:`Optimizer.low`, :attr:`Optimizer.high`,
 :attr:`Optimizer.width` and :attr:`Optimizer.bounds`, and draws its random numbers with
 :meth:`Optimizer.random`, :meth:`Optimizer.normal` and :meth:`Optimizer.integers`.
@@ -32,6 +34,7 @@ advanced together, as the study does) and :meth:`Optimizer.optimize` (one optimi
 
 from __future__ import annotations
 
+import math
 import warnings
 from collections.abc import Callable, Mapping, Sequence
 from types import MappingProxyType
@@ -59,6 +62,11 @@ if TYPE_CHECKING:
 __all__ = ["LEGACY_HOOKS", "Optimizer", "run_lockstep", "spawn_generators"]
 
 ACCEPTANCE = ("<=", "<")
+
+
+_UNIT_BOX = (np.zeros(1), np.ones(1), np.ones(1))  # check_options' box (low, high, width)
+for _bound in _UNIT_BOX:
+    _bound.flags.writeable = False
 
 
 def spawn_generators(rng: Any, runs: int | None) -> list[np.random.Generator]:
@@ -168,9 +176,7 @@ class Optimizer:
         tol: float | None = None,
         **options: Any,
     ) -> None:
-        self._low, self._high = parse_bounds(bounds)
-        self._width = self._high - self._low
-        self._dim = self._low.size
+        self._set_box(*parse_bounds(bounds))
         self._popsize = check_count("popsize", popsize, self.min_popsize, InvalidOption)
         self._budget = None if budget is None else check_count("budget", budget, 1, InvalidOption)
         self._batched = runs is not None
@@ -182,6 +188,7 @@ class Optimizer:
         self._halted: dict[str, Any] = {}
         self._options = self._resolve_options(preset, options)
         self.configure()
+        self.allocate_state()
         self._pending: tuple[np.ndarray, np.ndarray] | None = None
         self._started = False
         self._cursor = 0
@@ -190,6 +197,49 @@ class Optimizer:
         self._best_f = np.full(self._runs, np.inf)
         self._best_x = np.full((self._runs, self._dim), np.nan)
         self._history: list[np.ndarray] = []
+
+    def _set_box(self, low: np.ndarray, high: np.ndarray, width: np.ndarray | None = None) -> None:
+        self._low, self._high = low, high
+        self._width = high - low if width is None else width
+        self._dim = low.size
+
+    @classmethod
+    def check_options(cls, bounds: ArrayLike | None = None, *, popsize: int = 10,
+                      preset: str | None = None, **options: Any) -> dict[str, Any]:
+        """Check ``popsize``, ``preset`` and ``options`` as the constructor does, without building
+        an optimizer; return the options in force.
+
+        No random generator, population or history is made: the class's :meth:`configure` runs
+        on a bare instance holding only the box, the shape (one run) and the merged options, so
+        a bad option or preset raises here what ``cls(bounds, popsize=popsize, preset=preset,
+        **options)`` would raise. With ``bounds=None`` they are checked on the unit box (the box
+        changes constants derived from the options, never whether an option is valid). A
+        subclass with a constructor of its own may check more there.
+
+        Raises
+        ------
+        InvalidOption
+            For an unknown option, a bad value, a bad preset or a too small ``popsize``.
+        InvalidBounds
+            For bad ``bounds``.
+
+        Examples
+        --------
+        >>> from planning.optimizers import PSO
+        >>> PSO.check_options(omega=0.5)["omega"]
+        0.5
+        >>> PSO.check_options(omega="fast")
+        Traceback (most recent call last):
+        ...
+        planning.errors.InvalidOption: omega must be a number in [-1.0, 2.0], got 'fast'
+        """
+        probe = cls.__new__(cls)
+        probe._set_box(*(_UNIT_BOX if bounds is None else parse_bounds(bounds)))
+        probe._popsize = check_count("popsize", popsize, cls.min_popsize, InvalidOption)
+        probe._batched, probe._runs = False, 1
+        probe._options = probe._resolve_options(preset, options)
+        probe.configure()
+        return probe._options
 
     def _check_x0(self, x0: ArrayLike) -> np.ndarray:
         """``x0`` as an array ``(R, D)`` inside the bounds."""
@@ -268,7 +318,7 @@ class Optimizer:
                 value = float(value)
             except OverflowError:  # an int beyond the float range
                 value = np.inf if value > 0 else -np.inf
-            ok = (np.isfinite(value) or (allow_inf and value == np.inf)) and (
+            ok = (math.isfinite(value) or (allow_inf and value == math.inf)) and (
                 value > low if open_low else value >= low
             )
             ok = ok and value <= high
@@ -283,6 +333,13 @@ class Optimizer:
 
         Called once by the constructor, after the options are merged (:attr:`options`); read
         them with :meth:`option_number`, :meth:`option_flag` and :meth:`option_choice`.
+        """
+
+    def allocate_state(self) -> None:
+        """Hook: allocate the arrays the algorithm keeps from the start (subclasses extend).
+
+        Called once by the constructor, after :meth:`configure`; not by :meth:`check_options`,
+        so that checking options builds no state.
         """
 
     @property

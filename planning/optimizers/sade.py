@@ -109,6 +109,9 @@ class SaDE(DEBase):
         self._cr_init = self._number(opts, "cr_init", 0.0, 1.0)
         self._cr_sd = self._number(opts, "cr_sd", 0.0, np.inf, open_low=True)
         self._eps = self._number(opts, "epsilon", 0.0, np.inf, open_low=True)
+
+    def allocate_state(self) -> None:
+        super().allocate_state()
         runs, size, lp = self._runs, self._popsize, self._lp
         self._probs = np.full((runs, 4), 0.25)
         self._crm = np.full((runs, 4), self._cr_init)

@@ -148,8 +148,8 @@ class UMSSaDE(SaDE):
     #: As SaDE: the paper's preset leaves the reference's defaults.
     presets = MappingProxyType({"paper": MappingProxyType({})})
 
-    def configure(self) -> None:
-        super().configure()
+    def allocate_state(self) -> None:
+        super().allocate_state()
         self._arch_x = np.empty((self._runs, 8 * self._popsize, self._dim))
         self._arch_f = np.empty((self._runs, 8 * self._popsize))
         self._arch_n = 0
