@@ -63,8 +63,12 @@ machine may be faster or slower by a constant factor: raise or lower the limit).
        :func:`~catalan.numbers.binomial_work`'s ``4 b ** 1.7`` by :func:`math.comb`
    * - ``unrank``, ``rank``, ``iterate(start=...)``
      - :func:`rank_work`: ``2 n ** 2 + 10**6`` (O(n) operations on ``2n``-bit integers)
-   * - :func:`~catalan.draw`, :func:`~catalan.to_svg`, :func:`~catalan.to_png`
-     - :func:`display_work`: ``5 * 10**6`` units a size unit (matplotlib's artists)
+   * - :func:`~catalan.draw`, :func:`~catalan.to_svg`, :func:`~catalan.to_png`,
+       :func:`~catalan.display.drawing.render`
+     - :func:`~catalan.display.drawing_work.drawing_work`: the lines, patches, texts and
+       markers the family's drawer makes, counted from the object, each weighed for the format
+       (0.02 to 7 ms of CPU); a drawer registered by a user, :func:`display_work`'s
+       ``5 * 10**6`` units a size unit
    * - :func:`~catalan.to_latex`
      - ``5 * 10**4`` units a size unit (TikZ text)
    * - :func:`~catalan.verify`
@@ -303,9 +307,11 @@ def display_work(n: int, kind: str = "matplotlib") -> int:
     """Work units of drawing an object of size ``n``: ``5 * 10**6 n + 10**9`` through matplotlib,
     ``5 * 10**4 n + 10**7`` as TikZ text (``kind="tikz"``).
 
-    matplotlib builds and renders O(n) artists; the slowest family measured, Young tableaux
-    (a box and a number per cell), took 3.2 s of CPU for :func:`~catalan.to_svg` at n = 1000,
-    triangulations 1.2 s for :func:`~catalan.to_png`. The TikZ text took 0.01 s at n = 1000.
+    The matplotlib figure is the estimate of a drawer registered by a user, whose elements the
+    package cannot count (its own drawers are counted element by element:
+    :func:`catalan.display.drawing_work.drawing_work`); Young tableaux, a box and a number per
+    cell, took 3.2 s of CPU for :func:`~catalan.to_svg` at n = 1000. The TikZ text took 0.01 s
+    at n = 1000.
 
     >>> display_work(10), display_work(10, "tikz")
     (1050000000, 10500000)
