@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib
 import re
+import time
 import tracemalloc
 
 import pytest
@@ -160,9 +161,9 @@ def test_object_estimate_bounds_the_peak_of_a_sample(family: str) -> None:
     (catalan.ballot_number, 3000, 3000),
 ])
 def test_binomial_estimate_bounds_the_peak(limit, func, n: int, k: int) -> None:
-    from catalan.numbers import binomial_bytes
+    from catalan.numbers import ballot_number_bytes, narayana_number_bytes
 
-    need = binomial_bytes(n + k, k) if func is catalan.ballot_number else 2 * binomial_bytes(n, k)
+    need = (ballot_number_bytes if func is catalan.ballot_number else narayana_number_bytes)(n, k)
     limit(need)  # the call is admitted at a limit of exactly its estimate
     assert _peak(func, n, k) <= need
     limit(need - 1)
@@ -187,8 +188,8 @@ def work_limit():
     (lambda: next(catalan.iterate("dyck_path", 10**6, start=3)), "unranking at size 1,000,000"),
     (lambda: catalan.rank(catalan.DyckPath((1,) * 200_000 + (0,) * 200_000)),
      "ranking at size 200,000"),
-    (lambda: catalan.ballot_number(10**7, 10**6), "the ballot number"),
-    (lambda: catalan.narayana_number(10**7, 5 * 10**6), "the Narayana number"),
+    (lambda: catalan.ballot_number(10**8, 10**7), "the ballot number"),
+    (lambda: catalan.narayana_number(10**8, 5 * 10**7), "the Narayana number"),
 ])
 def test_long_work_is_refused_up_front_with_the_estimate(call, fragment: str) -> None:
     import time
@@ -213,10 +214,21 @@ def test_displays_of_huge_objects_are_refused_before_drawing(family: str, work_l
     import matplotlib
 
     matplotlib.use("Agg")
+    from catalan.display.drawing import figure_size
+    from catalan.display.drawing_work import drawing_work, new_axes_box
+
     obj = _huge(family, 20_000)
-    for func in (catalan.draw, catalan.to_svg, catalan.to_png):
-        with pytest.raises(catalan.TooMuchWork, match="drawing of an object of size 20,000"):
+    box = new_axes_box(figure_size(obj))
+    for func, fmt in ((catalan.draw, None), (catalan.to_svg, "svg"), (catalan.to_png, "png")):
+        # the estimate counts what the drawer makes: a tree or a one-block partition of 20,000
+        # is drawn within the default limit, and is refused under a limit just below its estimate
+        units = drawing_work(obj, box, fmt)
+        work_limit(min(catalan.limits.DEFAULT_WORK_LIMIT, units - 1))
+        begin = time.process_time()
+        with pytest.raises(catalan.TooMuchWork, match="drawing an object of size 20,000"):
             func(obj)
+        assert time.process_time() - begin < 1  # refused before any artist is made
+    work_limit(None)
     assert catalan.to_latex(obj).startswith("\\begin{tikzpicture}")  # 20,000 is fine as text
     if family == "dyck_path":  # the TikZ text is refused too, once over the limit (by default
         # from n = 600,000; a limit just under its estimate spares building so large a path)
