@@ -107,8 +107,11 @@ class AnyAnglePath:
 
 
 @njit(cache=True, nogil=True)
-def _sight(pad: np.ndarray, x0: int, y0: int, x1: int, y1: int) -> bool:
+def sight_kernel(pad: np.ndarray, x0: int, y0: int, x1: int, y1: int) -> bool:
     """Whether the segment between the cell centres is free (``pad[y + 1, x + 1]``, framed).
+
+    The compiled sight test of the searches of this package, on the map framed by
+    :func:`padded_map`.
 
     Exact integer arithmetic in doubled coordinates: in column ``c`` the segment spans the
     x-range ``[max(x0, c - 1/2), min(x1, c + 1/2)]``; the rows whose closed square meets its
@@ -179,7 +182,7 @@ def _lazy_theta(pad, g, parent, seen, closed, gen, s, t):
         ux = u % width
         uy = u // width
         p = parent[u]
-        if p != u and not _sight(pad, p % width, p // width, ux, uy):
+        if p != u and not sight_kernel(pad, p % width, p // width, ux, uy):
             best = np.inf  # set-vertex: the best expanded neighbour becomes the parent
             for k in range(8):
                 if _step_ok(pad, ux, uy, dxs[k], dys[k]):
@@ -266,7 +269,7 @@ def _taut(pad, chain, radius, skip):
                     x1 = cx[j, b]
                     y1 = cy[j, b]
                     d = d0 + math.hypot(x1 - x0, y1 - y0)
-                    if d < dist[j, b] - 1e-12 and _sight(pad, x0, y0, x1, y1):
+                    if d < dist[j, b] - 1e-12 and sight_kernel(pad, x0, y0, x1, y1):
                         dist[j, b] = d
                         back_layer[j, b] = i
                         back_cand[j, b] = a
@@ -291,7 +294,7 @@ def _taut(pad, chain, radius, skip):
 @njit(cache=True, nogil=True)
 def _chain_free(pad, chain):
     for i in range(chain.shape[0] - 1):
-        if not _sight(pad, chain[i, 0], chain[i, 1], chain[i + 1, 0], chain[i + 1, 1]):
+        if not sight_kernel(pad, chain[i, 0], chain[i, 1], chain[i + 1, 0], chain[i + 1, 1]):
             return False
     return True
 
@@ -305,7 +308,7 @@ def _all_pairs_sight(pad, xs, ys):
     lens = []
     for i in range(n):
         for j in range(i + 1, n):
-            if _sight(pad, xs[i], ys[i], xs[j], ys[j]):
+            if sight_kernel(pad, xs[i], ys[i], xs[j], ys[j]):
                 rows.append(i)
                 cols.append(j)
                 lens.append(math.hypot(xs[j] - xs[i], ys[j] - ys[i]))
@@ -385,10 +388,6 @@ class _Workspace:
 
 
 _workspace = cached_per_map(_Workspace)
-
-#: The compiled sight test between two cells (``sight_kernel(pad, x0, y0, x1, y1)``, on the
-#: map framed by :func:`padded_map`), for the other compiled searches of this package.
-sight_kernel = _sight
 
 
 def padded_map(blocked: np.ndarray) -> np.ndarray:

@@ -68,9 +68,9 @@ import math
 from dataclasses import dataclass
 from itertools import pairwise
 
-import numba
 import numpy as np
 
+from planning._jit import njit
 from planning.maps.grid import GridMap, check_grid, query_cells
 from planning.search.backbone import anyangle_path, padded_map, sight_kernel
 
@@ -124,7 +124,7 @@ class CentreOptimum:
     sight_tests: int
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _row_span(fx, fy, gx, gy, major, y):
     """A range ``(lo, hi)`` of x covering the row ``y`` of the ellipse ``|P F| + |P G| <= major``.
 
@@ -159,7 +159,7 @@ def _row_span(fx, fy, gx, gy, major, y):
     return math.floor(lo) - 1, math.ceil(hi) + 1
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _grid_distances(pad, index, cx, cy, x_lo, y_lo, source):
     """8-connected distances from ``source`` over the region's cells, corner cutting allowed.
 
@@ -197,7 +197,7 @@ def _grid_distances(pad, index, cx, cy, x_lo, y_lo, source):
     return dist
 
 
-@numba.njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True)
 def _ellipse_astar(pad, sx, sy, tx, ty, upper):
     """A* from ``(sx, sy)`` to ``(tx, ty)`` over the pruned free cells (module docstring).
 

@@ -21,7 +21,7 @@ from planning import (
     shortest_grid_path,
 )
 from planning.errors import MapTooLarge
-from planning.search.backbone import _sight, _workspace, path_free, taut_pass
+from planning.search.backbone import _workspace, path_free, sight_kernel, taut_pass
 from planning.search.sight import SightMap
 
 _spec = importlib.util.spec_from_file_location(
@@ -68,7 +68,7 @@ def test_compiled_sight_matches_the_sight_map(seed):
     p = free[rng.integers(len(free), size=40)]
     q = free[rng.integers(len(free), size=40)]
     pad = _workspace(blocked).pad
-    got = [bool(_sight(pad, *a, *b)) for a, b in zip(p, q)]
+    got = [bool(sight_kernel(pad, *a, *b)) for a, b in zip(p, q)]
     assert got == SightMap(blocked).free(p, q).tolist()
 
 
