@@ -238,10 +238,7 @@ def ballot_number_bytes(n: int, k: int) -> int:
     >>> ballot_number_bytes(10**6, 10**3) == binomial_bytes(10**6 + 10**3, 10**3)  # by math.comb
     True
     """
-    bits = binomial_bits(n + k, k)
-    if _legendre_pays(n + k, bits):
-        return _legendre_bytes(n + k, bits)
-    return binomial_bytes(n + k, k)
+    return _binomials_estimate(n + k, (k,), memory=True)
 
 
 def ballot_number_work(n: int, k: int) -> int:
@@ -251,10 +248,7 @@ def ballot_number_work(n: int, k: int) -> int:
     >>> ballot_number_work(10**5, 10**5) < binomial_work(2 * 10**5, 10**5) // 50
     True
     """
-    bits = binomial_bits(n + k, k)
-    if _legendre_pays(n + k, bits):
-        return _legendre_work(n + k, bits)
-    return binomial_work(n + k, k)
+    return _binomials_estimate(n + k, (k,), memory=False)
 
 
 def narayana_number_bytes(n: int, k: int) -> int:
@@ -265,10 +259,7 @@ def narayana_number_bytes(n: int, k: int) -> int:
     >>> narayana_number_bytes(10**6, 3) == 2 * binomial_bytes(10**6, 3)  # by math.comb
     True
     """
-    bits = binomial_bits(n, k) + binomial_bits(n, k - 1)
-    if _legendre_pays(n, bits):
-        return _legendre_bytes(n, bits)
-    return 2 * binomial_bytes(n, k)
+    return _binomials_estimate(n, (k, k - 1), memory=True)
 
 
 def narayana_number_work(n: int, k: int) -> int:
@@ -277,10 +268,17 @@ def narayana_number_work(n: int, k: int) -> int:
     >>> narayana_number_work(10**5, 5 * 10**4) < binomial_work(10**5, 5 * 10**4)
     True
     """
-    bits = binomial_bits(n, k) + binomial_bits(n, k - 1)
-    if _legendre_pays(n, bits):
-        return _legendre_work(n, bits)
-    return 2 * binomial_work(n, k)
+    return _binomials_estimate(n, (k, k - 1), memory=False)
+
+
+def _binomials_estimate(m: int, ks: tuple[int, ...], *, memory: bool) -> int:
+    """The memory (bytes) or work (units) bound of the product of ``binomial(m, k)`` over ``ks``:
+    Legendre's product where :func:`_legendre_pays`, else ``len(ks)`` times the bound of
+    :func:`math.comb` ``(m, ks[0])``."""
+    bits = sum(binomial_bits(m, k) for k in ks)
+    if _legendre_pays(m, bits):
+        return (_legendre_bytes if memory else _legendre_work)(m, bits)
+    return len(ks) * (binomial_bytes if memory else binomial_work)(m, ks[0])
 
 
 def binomial_bits(m: int, k: int) -> int:
