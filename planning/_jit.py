@@ -4,9 +4,10 @@
 decorated function stays a plain function behind a small stand-in until the first call of any
 kernel of its module; that call imports numba and puts ``numba.njit(**options)(function)`` in
 place of every stand-in of the module, so kernels calling each other find compiled functions,
-and the module's own code calls the compiled ones directly from then on. The compiled code and
-numba's on-disk cache (keyed by the function's file, name and line) are the same as with the
-decorator applied on import.
+and the module's own code calls the compiled ones directly from then on. A kernel imported from
+another module (``from planning.search.backbone import sight_kernel``) is a stand-in of the
+importing module too, and compiled there. The compiled code and numba's on-disk cache (keyed by
+the function's file, name and line) are the same as with the decorator applied on import.
 
 Why: importing numba costs about 0.3 s of CPU per process (more on a loaded machine), and most
 processes that import :mod:`planning` (a study's spawned workers, ``catalan-plan study`` and

@@ -62,6 +62,16 @@ def test_a_stand_in_kept_elsewhere_still_calls_the_compiled_kernel() -> None:
     assert kept.__wrapped__.__name__ == "inner" and kept.options == {"cache": False}
 
 
+def test_a_kernel_imported_from_another_module_is_compiled_where_it_is_called() -> None:
+    home = _module()
+    user: dict = {"__name__": "user_of_kernels", "inner": home["inner"], "njit": njit}
+    exec(compile("@njit(cache=False)\ndef triple(x):\n    return inner(x) + x\n", "<user>",
+                 "exec"), user)
+    assert user["triple"](5) == 15 and not isinstance(user["inner"], LazyKernel)
+    assert isinstance(home["inner"], LazyKernel)  # its own module is compiled on its first call
+    assert home["python_caller"](np.arange(2)) == 2
+
+
 def test_threads_calling_first_compile_once() -> None:
     ns = _module()
     out: list[int] = []
