@@ -20,18 +20,21 @@ Methods, all on the same queries in the same process:
 
 Every returned path is re-checked (start, goal, every segment free under the ``segment`` model
 by :class:`planning.search.sight.SightMap`). Lengths are divided by the *cell-centre any-angle
-optimum* (:func:`planning.centre_optimum`, exact, on maps of at most 6000 free cells; its
-visibility graph is built once per map outside the timing) and by Theta*'s length on the same
-query. Times are CPU times (``time.process_time``) per query: each query is run ``--repeat``
+optimum* (:func:`planning.centre_shortest`, exact, on every map, outside the timing; on the maps
+of at most 6000 free cells it is checked against the brute force
+:func:`planning.centre_optimum`, and the largest difference is printed) and by Theta*'s length
+on the same query. A second table gives the optimum's own cost per query: its CPU time and the
+cells, expansions and sight tests of :class:`planning.CentreOptimum` (medians and maxima). Times are CPU times (``time.process_time``) per query: each query is run ``--repeat``
 times (default 3) with the methods in an order that alternates between repeats and rotates
 between queries, and the median of the repeats is kept (Theta*, the slow length peer, runs once
 per query unless ``--theta-repeats``); the table shows the median over the
 map's queries and the median over queries of pathfinding's time over the method's (above 1:
 faster than pathfinding).
 
-``--large`` adds Berlin_1_256 tiled 4 x 4 (1024 x 1024; ``--large-queries``, default 5,
-``plan`` and pathfinding only, one run each) and one end-to-end ``catalan-plan solve`` of a query on it in a fresh process (wall and
-CPU time, peak resident memory).
+``--large`` adds Berlin_1_256 tiled 4 x 4 (1024 x 1024; ``--large-queries``, default 50, every
+method, timed as on the other maps) and one end-to-end ``catalan-plan solve`` of a query on it
+in a fresh process (wall and CPU time, peak resident memory). Each map's rows are also printed
+to stderr as soon as the map is done.
 
 ``python benchmarks/bench_movingai.py [--quick] [--queries N] [--repeat R] [--scen-every K]
 [--large]``
@@ -147,17 +150,35 @@ def path_ok(sight: SightMap, points, start, goal) -> bool:
     return bool(sight.free(cells[:-1], cells[1:]).all())
 
 
+def centre_reference(grid: GridMap, start, goal, brute: bool) -> tuple[float, tuple, float]:
+    """The cell-centre optimum's length, its counters and CPU time, and (``brute``) the brute
+    force's difference from it (nan without)."""
+    t0 = time.process_time()
+    best = planning.centre_shortest(grid, start=start, goal=goal)
+    cpu = time.process_time() - t0
+    counters = (cpu, best.region, best.candidates, best.expanded, best.sight_tests)
+    diff = math.nan
+    if brute:
+        diff = abs(planning.centre_optimum(grid, start=start, goal=goal).length - best.length)
+    return best.length, counters, diff
+
+
 def run_map(grid: GridMap, queries, names, repeat: int, theta_repeats: bool = False) -> dict:
-    """Per method: ok flags, lengths over the centre optimum and over Theta*, times, ratios."""
+    """Per method: ok flags, lengths over the centre optimum and over Theta*, times, ratios.
+
+    The key ``None`` holds the optimum's counters per query and its largest difference from
+    the brute force.
+    """
     methods = methods_for(grid, names)
     live = [n for n in names if methods.get(n) is not None]
     sight = SightMap(grid.blocked)
     free = int(grid.blocked.size - np.count_nonzero(grid.blocked))
-    with_centre = free <= CENTRE_MAX
+    brute = free <= CENTRE_MAX
     planning.plan(grid, start=queries[0][0], goal=queries[0][1])  # caches, compilation
-    if with_centre:
-        planning.centre_optimum(grid, start=queries[0][0], goal=queries[0][1])
+    centre_reference(grid, *queries[0], brute)
     rows = {n: {"ok": [], "centre": [], "theta": [], "time": [], "vs_pf": []} for n in live}
+    costs: list[tuple] = []
+    diffs: list[float] = []
     for k, (start, goal) in enumerate(queries):
         times = {n: [] for n in live}
         paths = {}
@@ -170,8 +191,9 @@ def run_map(grid: GridMap, queries, names, repeat: int, theta_repeats: bool = Fa
                 points = methods[name](start, goal)
                 times[name].append(time.process_time() - t0)
                 paths[name] = points
-        centre = (planning.centre_optimum(grid, start=start, goal=goal).length if with_centre
-                  else math.nan)
+        centre, counters, diff = centre_reference(grid, start, goal, brute)
+        costs.append(counters)
+        diffs.append(diff)
         lengths = {}
         for name in live:
             ok = path_ok(sight, paths[name], start, goal)
@@ -188,6 +210,7 @@ def run_map(grid: GridMap, queries, names, repeat: int, theta_repeats: bool = Fa
                                            / max(float(np.median(times[name])), 1e-9))
     for name in names:
         rows.setdefault(name, None)
+    rows[None] = {"costs": costs, "diff": max(diffs) if brute else math.nan}
     return rows
 
 
@@ -222,16 +245,34 @@ def table_rows(label: str, size: str, rows: dict, names) -> list[tuple[str, ...]
     return out
 
 
-def print_table(lines: list[tuple[str, ...]]) -> None:
+COST_COLUMNS = ("map", "size", "free cells", "ms med", "ms max", "region med", "cells med",
+                "expanded med", "tests med", "tests max", "vs brute")
+
+
+def cost_row(label: str, size: str, grid: GridMap, rows: dict) -> tuple[str, ...]:
+    """The optimum's cost on one map: CPU time, cells, expansions, sight tests."""
+    costs = np.asarray(rows[None]["costs"], dtype=float).reshape(-1, 5)
+    diff = rows[None]["diff"]
+    free = int(grid.blocked.size - np.count_nonzero(grid.blocked))
+    med = np.median(costs, axis=0)
+    return (label, size, str(free), f"{1e3 * med[0]:.1f}", f"{1e3 * costs[:, 0].max():.1f}",
+            f"{med[1]:.0f}", f"{med[2]:.0f}", f"{med[3]:.0f}", f"{med[4]:.0f}",
+            f"{costs[:, 4].max():.0f}", "-" if math.isnan(diff) else f"{diff:.1e}")
+
+
+def print_table(lines: list[tuple[str, ...]], columns: tuple[str, ...] = COLUMNS,
+                file=None) -> None:
     """An aligned table that is also a reStructuredText simple table."""
-    widths = [max(len(row[k]) for row in [COLUMNS, *lines]) for k in range(len(COLUMNS))]
+    widths = [max(len(row[k]) for row in [columns, *lines]) for k in range(len(columns))]
     rule = "  ".join("=" * w for w in widths)
-    print(rule)
-    print("  ".join(c.ljust(w) for c, w in zip(COLUMNS, widths, strict=True)).rstrip())
-    print(rule)
+    print(rule, file=file)
+    print("  ".join(c.ljust(w) for c, w in zip(columns, widths, strict=True)).rstrip(), file=file)
+    print(rule, file=file)
     for row in lines:
-        print("  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip())
-    print(rule)
+        print("  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip(), file=file)
+    print(rule, file=file)
+    if file is not None:
+        file.flush()
 
 
 def large_map() -> GridMap:
@@ -290,7 +331,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--scen-every", type=int, default=None, metavar="K",
                         help="every K-th scenario of the .scen file (default 1, --quick 10)")
     parser.add_argument("--large", action="store_true", help="add the 1024 x 1024 map and solve")
-    parser.add_argument("--large-queries", type=int, default=5, help="queries on the large map")
+    parser.add_argument("--large-queries", type=int, default=50, help="queries on the large map")
     parser.add_argument("--solve-only", action="store_true",
                         help="only the end-to-end solve on the large map")
     parser.add_argument("--solve-runs", type=int, default=5,
@@ -325,23 +366,29 @@ def main(argv: list[str] | None = None) -> None:
     for path, seed in zip(others, np.random.SeedSequence(SEED).spawn(len(others)), strict=True):
         grid = GridMap.from_movingai(path)
         jobs.append((grid, generated_queries(grid, count, np.random.default_rng(seed)), ""))
-    lines = []
+    if args.large:
+        grid = large_map()
+        jobs.append((grid, generated_queries(grid, args.large_queries,
+                                             np.random.default_rng(SEED)), ""))
+    lines, cost_lines = [], []
     for grid, queries, note in jobs:
         rows = run_map(grid, queries, names, 1 if QUICK else args.repeat, args.theta_repeats)
         label = grid.name + (f" ({note})" if note else "")
-        lines += table_rows(label, f"{grid.width}x{grid.height}", rows, names)
-        print(f"done {label}", file=sys.stderr)
-    if args.large:
-        grid = large_map()
-        queries = generated_queries(grid, args.large_queries, np.random.default_rng(SEED))
-        rows = run_map(grid, queries, ("pathfinding A*", "plan"), 1)
-        lines += table_rows(grid.name, f"{grid.width}x{grid.height}", rows,
-                            ("pathfinding A*", "plan"))
+        size = f"{grid.width}x{grid.height}"
+        lines += table_rows(label, size, rows, names)
+        cost_lines.append(cost_row(label, size, grid, rows))
+        print(f"done {label} (load {os.getloadavg()[0]:.1f})", file=sys.stderr)
+        print_table(lines[-len(names):], file=sys.stderr)
+        print_table(cost_lines[-1:], COST_COLUMNS, file=sys.stderr)
     print(f"maps from {SHARED}; CPU times (process_time) on a shared machine; "
           f"{args.repeat} runs per query, medians")
     print_table(lines)
+    print("the cell-centre optimum (planning.centre_shortest) per query: CPU time, cells of the "
+          "grid-distance region and candidates, expansions, sight tests; vs brute: the largest "
+          "length difference from planning.centre_optimum where it runs")
+    print_table(cost_lines, COST_COLUMNS)
     if args.large:
-        print_solve(grid, solve_end_to_end(grid, *queries[0], args.solve_runs))
+        print_solve(grid, solve_end_to_end(grid, *jobs[-1][1][0], args.solve_runs))
     print(f"benchmark CPU time {time.process_time() - began:.0f} s")
 
 

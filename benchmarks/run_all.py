@@ -36,8 +36,8 @@ from pathlib import Path
 #:
 #: On the shared two cores a niced ``make bench`` gets a tenth of a core or less, so the whole
 #: run is kept to about a quarter of an hour of CPU: bench_movingai on every 50th problem and 10
-#: queries per other map (docs/maps.rst's table is the larger sample ``--scen-every 20 --queries
-#: 30``); bench_costs on 5 queries per map and bench_few_legs on 10 (docs/maps.rst: 5 and 50;
+#: queries per other map (docs/maps.rst's table is the issue's sample ``--scen-every 20 --queries
+#: 50 --large --large-queries 50``); bench_costs on 5 queries per map and bench_few_legs on 10 (docs/maps.rst: 5 and 50;
 #: defaults 20 and 50); bench_reproduction's six encoding studies at 5 runs per cell (default
 #: 20, the paper's; its report and command figures use the full study).
 SIZES: dict[str, list[str]] = {
