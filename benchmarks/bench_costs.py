@@ -30,7 +30,8 @@ optimum of the clearance cost (Dijkstra on the visibility graph of all free cell
 weighed by its clearance cost: the cost adds up over segments, so this is exact over all
 polylines through cell centres whose segments are free); the share of queries where any route
 at all is cheaper than the backbone's, and for each search of ``--searches`` the share where
-its route is cheaper than the backbone's and the share where it reaches the optimum.
+its route is cheaper than the backbone's and, on the queries where some route is, how often it
+reaches the optimum and its median cost over the optimum's.
 
 ``python benchmarks/bench_costs.py [--queries N] [--budget B] [--searches descent,sade,pso]
 [--rows FILE] [--optimum]``
@@ -287,6 +288,7 @@ def optimum_share(queries: int, budget: int, searches: tuple[str, ...]) -> None:
     total = improvable = 0
     better = dict.fromkeys(searches, 0)
     reached = dict.fromkeys(searches, 0)
+    gap: dict[str, list[float]] = {m: [] for m in searches}
     for path, seed in zip(paths, np.random.SeedSequence([SEED, 1]).spawn(len(paths)),
                           strict=True):
         grid = GridMap.from_movingai(path)
@@ -307,17 +309,21 @@ def optimum_share(queries: int, budget: int, searches: tuple[str, ...]) -> None:
                 _, value, _ = improve_path(grid, base.points, "clearance", method=method,
                                            budget=budget, rng=k)
                 better[method] += value < reference - 1e-9
-                reached[method] += value <= best + 1e-9
+                if best < reference - 1e-9:
+                    reached[method] += value <= best + 1e-9
+                    gap[method].append(value / best)
             done += 1
             if done == queries:
                 break
         print(f"done {grid.name}", file=sys.stderr)
     print(f"{total} queries on the maps of at most 1200 free cells, budget {budget}: any route "
-          f"cheaper than the backbone's on {improvable} ({100 * improvable / total:.1f}%)")
+          f"cheaper than the backbone's on {improvable} ({100 * improvable / total:.1f}%); "
+          f"on the others the backbone's path is the optimum")
     for method in searches:
-        print(f"{method:<8} cheaper than the backbone on {better[method]} "
-              f"({100 * better[method] / total:.1f}%), at the exact optimum on "
-              f"{reached[method]} ({100 * reached[method] / total:.1f}%)")
+        ratio = np.median(gap[method]) if gap[method] else float("nan")
+        print(f"{method:<8} cheaper than the backbone on {better[method]} of {total} "
+              f"({100 * better[method] / total:.1f}%); of the {improvable} improvable: at the "
+              f"exact optimum on {reached[method]}, median cost / optimum {ratio:.4f}")
 
 
 if __name__ == "__main__":
