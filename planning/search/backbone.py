@@ -6,7 +6,8 @@ cells) and every segment is *free* under the ``segment`` collision model of
 map count as blocked. So a diagonal step needs both side cells free (no corner cutting) and a
 segment may not even touch a blocked corner. These are exactly the paths a robot whose
 position is a cell centre can follow on the grid; the *cell-centre any-angle optimum* is the
-shortest of them (:func:`centre_optimum` computes it by brute force on small maps).
+shortest of them (:func:`centre_optimum` computes it by brute force on small maps,
+:func:`planning.search.centre.centre_shortest` exactly on large ones).
 
 **How it is found** (:func:`anyangle_path`):
 
@@ -60,7 +61,8 @@ import numpy as np
 from planning._jit import njit
 from planning.maps.grid import GridMap, cached_per_map, check_grid, query_cells
 
-__all__ = ["AnyAnglePath", "anyangle_path", "centre_optimum", "path_free", "taut_pass"]
+__all__ = ["AnyAnglePath", "anyangle_path", "centre_optimum", "padded_map", "path_free",
+           "sight_kernel", "taut_pass"]
 
 Cell = tuple[int, int]
 _DX = np.array([1, 0, -1, 0, 1, -1, -1, 1], dtype=np.int64)
@@ -105,8 +107,11 @@ class AnyAnglePath:
 
 
 @njit(cache=True, nogil=True)
-def _sight(pad: np.ndarray, x0: int, y0: int, x1: int, y1: int) -> bool:
+def sight_kernel(pad: np.ndarray, x0: int, y0: int, x1: int, y1: int) -> bool:
     """Whether the segment between the cell centres is free (``pad[y + 1, x + 1]``, framed).
+
+    The compiled sight test of the searches of this package, on the map framed by
+    :func:`padded_map`.
 
     Exact integer arithmetic in doubled coordinates: in column ``c`` the segment spans the
     x-range ``[max(x0, c - 1/2), min(x1, c + 1/2)]``; the rows whose closed square meets its
@@ -177,7 +182,7 @@ def _lazy_theta(pad, g, parent, seen, closed, gen, s, t):
         ux = u % width
         uy = u // width
         p = parent[u]
-        if p != u and not _sight(pad, p % width, p // width, ux, uy):
+        if p != u and not sight_kernel(pad, p % width, p // width, ux, uy):
             best = np.inf  # set-vertex: the best expanded neighbour becomes the parent
             for k in range(8):
                 if _step_ok(pad, ux, uy, dxs[k], dys[k]):
@@ -264,7 +269,7 @@ def _taut(pad, chain, radius, skip):
                     x1 = cx[j, b]
                     y1 = cy[j, b]
                     d = d0 + math.hypot(x1 - x0, y1 - y0)
-                    if d < dist[j, b] - 1e-12 and _sight(pad, x0, y0, x1, y1):
+                    if d < dist[j, b] - 1e-12 and sight_kernel(pad, x0, y0, x1, y1):
                         dist[j, b] = d
                         back_layer[j, b] = i
                         back_cand[j, b] = a
@@ -289,7 +294,7 @@ def _taut(pad, chain, radius, skip):
 @njit(cache=True, nogil=True)
 def _chain_free(pad, chain):
     for i in range(chain.shape[0] - 1):
-        if not _sight(pad, chain[i, 0], chain[i, 1], chain[i + 1, 0], chain[i + 1, 1]):
+        if not sight_kernel(pad, chain[i, 0], chain[i, 1], chain[i + 1, 0], chain[i + 1, 1]):
             return False
     return True
 
@@ -303,7 +308,7 @@ def _all_pairs_sight(pad, xs, ys):
     lens = []
     for i in range(n):
         for j in range(i + 1, n):
-            if _sight(pad, xs[i], ys[i], xs[j], ys[j]):
+            if sight_kernel(pad, xs[i], ys[i], xs[j], ys[j]):
                 rows.append(i)
                 cols.append(j)
                 lens.append(math.hypot(xs[j] - xs[i], ys[j] - ys[i]))
@@ -383,6 +388,17 @@ class _Workspace:
 
 
 _workspace = cached_per_map(_Workspace)
+
+
+def padded_map(blocked: np.ndarray) -> np.ndarray:
+    """The map framed by blocked cells, ``pad[y + 1, x + 1]`` (cached per map, read-only use).
+
+    Examples
+    --------
+    >>> padded_map(np.zeros((1, 2), dtype=bool)).astype(int).tolist()
+    [[1, 1, 1, 1], [1, 0, 0, 1], [1, 1, 1, 1]]
+    """
+    return _workspace(blocked).pad
 
 
 def _length(points: Any) -> float:
@@ -532,7 +548,8 @@ def centre_optimum(grid: GridMap, *, start: Cell | None = None, goal: Cell | Non
     segments are free under the ``segment`` model (module docstring). The graph joins every
     pair of free cells that see each other, so the answer is exact; building it costs O(n^2)
     sight tests for ``n`` free cells (once per map, cached for the last two maps), hence
-    ``max_cells``: a reference for tests and benchmarks on small maps, not a planner.
+    ``max_cells``: a reference for tests on small maps, not a planner.
+    :func:`planning.search.centre.centre_shortest` finds the same optimum on large maps.
 
     Raises
     ------
