@@ -60,12 +60,15 @@ def check_count(what: str, value: Any, minimum: int = 1,
     ...
     ValueError: runs must be an integer >= 1; got 2.0
     """
-    msg = f"{what} must be an integer >= {minimum}; got {brief_repr(value)}"
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
-        raise (type_error or error)(msg)
+        raise (type_error or error)(_count_message(what, value, minimum))
     if value < minimum:
-        raise error(msg)
+        raise error(_count_message(what, value, minimum))
     return int(value)
+
+
+def _count_message(what: str, value: Any, minimum: int) -> str:
+    return f"{what} must be an integer >= {minimum}; got {brief_repr(value)}"  # built on failure only
 
 
 def parse_cell(what: str, cell: Any, error: type[Exception] = InvalidCell) -> tuple[int, int]:
