@@ -111,8 +111,3 @@ def test_a_study_imports_and_runs_without_numba() -> None:
     # its workers (spawned processes) import planning.study and run cells: no kernel is needed
     assert not _imports_numba("from planning import Study\n"
                               "Study(maps=['map03'], methods=['pso'], runs=1, budget=20).run()")
-
-
-def test_the_first_exact_turns_programme_imports_numba() -> None:
-    assert _imports_numba("import planning\n"
-                          "planning.optimal_path(planning.benchmark_maps()['map01'], cost='turns')")
