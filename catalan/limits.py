@@ -78,8 +78,10 @@ machine may be faster or slower by a constant factor: raise or lower the limit).
 
 An enumeration (``iterate``) is lazy: it yields ``catalan_number(n)`` objects one by one, and
 stops when the caller does, so it is not refused for its length. The statistics' recurrences and
-enumerations have their own limits (:mod:`catalan.statistics.distributions`; the q- and
-q,t-recurrences' work estimates are in :mod:`catalan.statistics.recurrences`).
+enumerations have their own limits (:mod:`catalan.statistics.distributions`): every recurrence
+of :data:`~catalan.statistics.recurrences.RECURRENCES` (areas, heights, local counts, first
+returns, leaves, the Narayana and ballot rows) and Haglund's q,t recurrence has a work
+estimate (:data:`~catalan.statistics.recurrences.RECURRENCE_WORK`) checked before it starts.
 
 >>> from catalan import TooLarge, unrank
 >>> unrank("dyck_path", 10**9, 0)

@@ -39,6 +39,7 @@ from catalan.statistics.recurrences import (
     RECURRENCES,
     dyck_local_counts,
     local_counts_bytes,
+    local_counts_work,
     macmahon_bytes,
     macmahon_coefficients,
     macmahon_work,
@@ -105,26 +106,28 @@ def _array_to_counts(arr: np.ndarray) -> dict[tuple[int, ...], int]:
 
 
 def _direct_method(family: str, names: tuple[str, ...]):
-    """``(evaluator n -> {values: count}, bytes(n))`` of a polynomial-time method, or None.
+    """``(evaluator n -> {values: count}, bytes(n), work(n))`` of a polynomial-time method, or None.
 
     ``bytes(n)`` estimates the peak memory of the method's work at size n from the true sizes
-    of its coefficients (:data:`~catalan.statistics.recurrences.RECURRENCE_BYTES`).
+    of its coefficients (:data:`~catalan.statistics.recurrences.RECURRENCE_BYTES`), ``work(n)``
+    its work units (:data:`~catalan.statistics.recurrences.RECURRENCE_WORK`).
     """
     if len(names) == 1 and (family, names[0]) in RECURRENCES:
         func = RECURRENCES[family, names[0]]
-        return (lambda n: _array_to_counts(func(n))), RECURRENCE_BYTES[family, names[0]]
+        return ((lambda n: _array_to_counts(func(n))), RECURRENCE_BYTES[family, names[0]],
+                RECURRENCE_WORK[family, names[0]])
     if family != "dyck_path":
         return None
     if all(name in LOCAL for name in names):
         return ((lambda n: _array_to_counts(dyck_local_counts(list(names), n))),
-                lambda n: local_counts_bytes(names, n))
+                lambda n: local_counts_bytes(names, n), lambda n: local_counts_work(names, n))
     if names in _QT_PAIRS:
         transpose = _QT_PAIRS[names]
 
         def evaluate(n: int) -> dict[tuple[int, ...], int]:
             counts = qt_catalan_counts(n)
             return {(b, a) if transpose else (a, b): c for (a, b), c in counts.items()}
-        return evaluate, qt_catalan_bytes
+        return evaluate, qt_catalan_bytes, qt_catalan_work
     return None
 
 
@@ -277,10 +280,9 @@ def joint_distribution(family: str | type[CatalanObject],
     fam, stats = _resolve(family, statistics)
     desc, method, relations = _registered_plan(fam, stats, n)
     if method is not None:
-        func, need = method
+        func, need, work = method
         check_fits(need(n), f"the {desc} at n = {n}")
-        if need in RECURRENCE_WORK:
-            check_work(RECURRENCE_WORK[need](n), f"the {desc} at n = {n:,}")
+        check_work(work(n), f"the {desc} at n = {n:,}")
         counts: Counter[tuple[int, ...]] = Counter()
         for values, c in func(n).items():
             counts[tuple(r(v, n) for r, v in zip(relations, values, strict=True))] += c

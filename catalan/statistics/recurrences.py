@@ -64,18 +64,24 @@ __all__ = [
     "QT_ROW_FILL",
     "RECURRENCES",
     "RECURRENCE_BYTES",
+    "RECURRENCE_WORK",
     "ballot_row",
     "binary_full_node_counts",
     "binary_height_counts",
+    "binary_height_work",
     "binary_leaf_counts",
     "dyck_double_rise_counts",
     "dyck_first_return_counts",
     "dyck_height_counts",
+    "dyck_height_work",
     "dyck_local_counts",
     "dyck_peak_counts",
     "dyck_return_counts",
     "dyck_valley_counts",
+    "first_return_work",
+    "leaf_counts_work",
     "local_counts_bytes",
+    "local_counts_work",
     "macmahon_bytes",
     "macmahon_coefficients",
     "macmahon_work",
@@ -89,6 +95,7 @@ __all__ = [
     "qt_catalan_counts",
     "qt_catalan_mpoly",
     "qt_catalan_work",
+    "row_work",
 ]
 
 _INT64_SAFE = 2**62
@@ -247,6 +254,100 @@ def macmahon_work(n: int) -> int:
     210000000
     """
     return _power_work(n, 4.5, 5)
+
+
+def _words(bits: int) -> int:
+    return bits // 64 + 1
+
+
+def local_counts_work(names: Sequence[str], n: int) -> int:
+    """Work units of :func:`dyck_local_counts`: ``2n`` steps of at most ``3(n + 1)`` cells, each
+    cell's two moves a call of every statistic's rule (500 units a name) and a shift and an
+    addition of its packed integer (0.7 units a 64-bit word), plus ``10**8`` (a first call).
+
+    Measured (CPU, a shared machine at load 10): hills 0.38 s at n = 200 and 3.5 s at 400,
+    peak heights 0.62 s at 100 and 13.5 s at 200, peaks and returns together 1.7 s at 100 and
+    36.6 s at 200; the estimate is 2.1-7.1 times that (most for peak heights, whose packed
+    integers stay far shorter than their bound of ``n**2`` slots).
+
+    >>> local_counts_work(["hills"], 100) < local_counts_work(["hills", "peaks"], 100)
+    True
+    """
+    n = min(n, 10**9)
+    words = _words(8 * packed_bytes(_local_shape(names, n), count_bits(n)))
+    return 2 * n * 3 * (n + 1) * 2 * (500 * len(names) + 7 * words // 10) + 10**8
+
+
+def dyck_height_work(n: int) -> int:
+    """Work units of :func:`dyck_height_counts`: for each bound h, ``2n`` moves of a packed
+    integer of ``h + 1`` slots (200 units and 14 a 64-bit word each), plus ``10**8`` (a first
+    call measured 0.09 s at n = 25).
+
+    Measured 0.34 s at n = 200 and 5.5 s at n = 400 (CPU, a shared machine at load 10): the
+    estimate is 2.2-2.7 times that.
+
+    >>> dyck_height_work(100) < dyck_height_work(200)
+    True
+    """
+    n = min(n, 10**9)
+    slot = count_bits(n) // 64
+    return 2 * n * ((n + 1) * 200 + 14 * slot * (n + 1) * (n + 2) // 2) + 10**8
+
+
+def binary_height_work(n: int) -> int:
+    """Work units of :func:`binary_height_counts`: n squarings of an integer of ``(n + 1)`` slots
+    (Karatsuba, 60 units a ``words ** 1.585``), plus ``10**8`` (a first call).
+
+    Measured 0.026 s at n = 100, 0.46 s at 200 and 7.1 s at 400 (CPU, a shared machine at
+    load 10): the estimate is 2.6-2.8 times that at 200 and 400.
+
+    >>> binary_height_work(100) < binary_height_work(200)
+    True
+    """
+    n = min(n, 10**9)
+    words = _words((n + 1) * count_bits(n))
+    return 60 * n * int(words**1.585) + 10**8
+
+
+def first_return_work(n: int) -> int:
+    """Work units of :func:`dyck_first_return_counts`: ``15 n ** 2.5 + 10**7`` (n products of two
+    Catalan numbers of up to ``2n`` bits).
+
+    Measured 0.10 s at n = 800, 0.76 s at 1600 and 2.7 s at 3200 (CPU, a shared machine at
+    load 10): the estimate is 2.0-3.2 times that.
+
+    >>> first_return_work(100)
+    11500000
+    """
+    return 15 * int(min(n, 10**9) ** 2.5) + 10**7
+
+
+def leaf_counts_work(n: int) -> int:
+    """Work units of :func:`binary_leaf_counts` (and the full nodes): ``1.2 n ** 2.65 + 10**7``
+    (n/2 binomials and Catalan numbers of up to ``2n`` bits).
+
+    Measured 0.022 s at n = 800, 0.14 s at 1600 and 0.84 s at 3200 (CPU, a shared machine at
+    load 10): the estimate is 2.8-3.6 times that (the full nodes' too).
+
+    >>> leaf_counts_work(100) > 10**7
+    True
+    """
+    return 6 * int(min(n, 10**9) ** 2.65) // 5 + 10**7
+
+
+def row_work(n: int) -> int:
+    """Work units of the Narayana and ballot rows (peaks, valleys, returns and the like):
+    ``4 n ** 2 + 10**7`` (O(n) products and exact divisions of ``2n``-bit integers).
+
+    Measured through :func:`~catalan.distribution` (the counts made Python integers included):
+    0.73 s at n = 20,000 and 3.7 s at 53,503, the largest the memory limit admits (CPU, a
+    shared machine at load 10); the estimate is 2.2-3.1 times that.
+
+    >>> row_work(1000)
+    14000000
+    """
+    n = min(n, 10**9)
+    return 4 * n * n + 10**7
 
 
 def macmahon_bytes(n: int) -> int:
@@ -644,10 +745,24 @@ RECURRENCES: dict[tuple[str, str], Callable[[int], np.ndarray]] = {
     ("binary_tree", "full_nodes"): binary_full_node_counts,
 }
 
-#: Work estimates of the recurrences that grow fastest, keyed by their memory estimate (the
-#: ``bytes(n)`` a method of :data:`RECURRENCES` or a q,t pair carries): the area, bounce and
-#: dinv program, MacMahon's q-binomials and Haglund's q,t recurrence.
-RECURRENCE_WORK: dict[Callable[[int], int], Callable[[int], int]] = {}
+#: Work estimates of the methods of :data:`RECURRENCES`: (family, name) -> (n -> work units),
+#: checked before any work starts (:func:`catalan.distribution` and the functions built on it).
+RECURRENCE_WORK: dict[tuple[str, str], Callable[[int], int]] = {
+    ("dyck_path", "area"): q_catalan_work,
+    ("dyck_path", "bounce"): q_catalan_work,
+    ("dyck_path", "dinv"): q_catalan_work,
+    ("dyck_path", "major_index"): macmahon_work,
+    ("dyck_path", "height"): dyck_height_work,
+    ("dyck_path", "first_return"): first_return_work,
+    **{("dyck_path", name): (lambda n, name=name: local_counts_work([name], n)) for name in LOCAL
+       if name not in ("area", "major_index")},
+    **{("dyck_path", name): row_work
+       for name in ("peaks", "valleys", "double_rises", "double_falls", "returns",
+                    "initial_rises", "final_falls")},
+    ("binary_tree", "leaves"): leaf_counts_work,
+    ("binary_tree", "full_nodes"): leaf_counts_work,
+    ("binary_tree", "height"): binary_height_work,
+}
 
 #: Peak-memory estimates of the methods of :data:`RECURRENCES`: (family, name) -> (n -> bytes).
 RECURRENCE_BYTES: dict[tuple[str, str], Callable[[int], int]] = {
@@ -665,5 +780,3 @@ RECURRENCE_BYTES: dict[tuple[str, str], Callable[[int], int]] = {
                     "initial_rises", "final_falls")},
 }
 
-RECURRENCE_WORK.update({q_catalan_bytes: q_catalan_work, macmahon_bytes: macmahon_work,
-                        qt_catalan_bytes: qt_catalan_work})
