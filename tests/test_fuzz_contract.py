@@ -645,6 +645,13 @@ def _run_cli(main: Callable[[list[str]], int], argv: list[str]) -> tuple[int, st
     return code, out.getvalue(), err.getvalue()
 
 
+def test_the_command_lines_run_without_progress_lines(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("CATALAN_PROGRESS_INTERVAL", "0")  # a line on every update
+    code, out, err = _run_cli(catalan_main, ["verify", "--max-n", "2"])
+    assert (code, err) == (0, "") and out
+    assert os.environ["CATALAN_PROGRESS_INTERVAL"] == "0"  # restored
+
+
 words = st.text(alphabet=string.ascii_letters + string.digits + "-_,.:()[]{} " + "".join(
     ODD_BLANKS + ODD_DIGITS), max_size=12)
 CATALAN_COMMANDS = ["count", "list", "rank", "unrank", "sample", "convert", "verify",
