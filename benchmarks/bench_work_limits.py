@@ -20,6 +20,7 @@ from catalan.display.drawing import figure_size, render
 from catalan.display.drawing_work import drawing_work, new_axes_box
 from catalan.limits import display_work, rank_work
 from catalan.numbers import ballot_number_work, catalan_number_work, narayana_number_work
+from catalan.statistics.recurrences import RECURRENCE_WORK, local_counts_work
 from planning.lattice.work import count_work, exact_work, plan_work
 
 matplotlib.use("Agg")
@@ -85,7 +86,27 @@ def _cases() -> list[tuple[str, object, int]]:
     for name in checks:
         cases.append((f"verify({n}, [{name}])", lambda n=n, c=name: catalan.verify(n, [c]),
                       verify_work(n, [name])))
-    return cases + _planning_cases()
+    return cases + _recurrence_cases() + _planning_cases()
+
+
+def _recurrence_cases() -> list[tuple[str, object, int]]:
+    """The statistics' recurrences through distribution(), as a user calls them."""
+    rows = [("dyck_path", "height", (200, 400)), ("binary_tree", "height", (200, 400)),
+            ("dyck_path", "hills", (200, 400)), ("dyck_path", "peak_heights", (100, 150)),
+            ("dyck_path", "first_return", (1600, 3200)), ("binary_tree", "leaves", (1600, 3200)),
+            ("dyck_path", "peaks", (20_000, 50_000)), ("dyck_path", "area", (100, 200))]
+    cases: list[tuple[str, object, int]] = []
+    for family, name, sizes in rows:
+        for n in sized(sizes, (10,)):
+            cases.append((f"distribution({family}, {name}, {n:,})",
+                          lambda f=family, s=name, n=n: catalan.distribution(f, s, n),
+                          RECURRENCE_WORK[family, name](n)))
+    for n in sized((50, 100), (6,)):
+        cases.append((f"joint_distribution(peaks, returns, {n})",
+                      lambda n=n: catalan.statistics.joint_distribution(
+                          "dyck_path", ["peaks", "returns"], n),
+                      local_counts_work(["peaks", "returns"], n)))
+    return cases
 
 
 def _empty(n: int) -> planning.GridMap:
@@ -122,6 +143,7 @@ def _planning_cases() -> list[tuple[str, object, int]]:
 
 def main() -> None:
     old = catalan.set_work_limit(10**15)  # measure past the default limit too
+    old_memory = catalan.set_memory_limit(2**36)  # the work estimates, not the memory ones
     try:
         print(f"{'call':<44} {'CPU s':>9} {'estimate s':>11} {'estimate/CPU':>13}")
         worst = float("inf")
@@ -134,6 +156,7 @@ def main() -> None:
         print(f"smallest estimate/CPU: {worst:.2f}x (>= 1.0x: every estimate an upper bound here)")
     finally:
         catalan.set_work_limit(old)
+        catalan.set_memory_limit(old_memory)
 
 
 if __name__ == "__main__":

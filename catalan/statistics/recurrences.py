@@ -213,27 +213,32 @@ def macmahon_coefficients(n: int) -> np.ndarray:
     return np.array(coeffs, dtype=_dtype(n) if n < 34 else object)
 
 
-def _power_work(n: int, power: float, divisor: int, fixed: int = 10**7) -> int:
+#: The fixed work of a first call of the flint programs: importing python-flint and building the
+#: first contexts took 0.22 s of CPU at n = 10 (a later call 1 ms).
+FLINT_CALL_WORK = 3 * 10**8
+
+
+def _power_work(n: int, power: float, divisor: int, fixed: int = FLINT_CALL_WORK) -> int:
     """``n ** power / divisor + fixed`` work units, exact enough for any size (no float overflow)."""
     n = min(n, 10**9)  # far past any limit: 10**9 ** 4.5 units is about 10**32 years
     return int(n**power) // divisor + fixed
 
 
 def q_catalan_work(n: int) -> int:
-    """Work units of :func:`q_catalan_coefficients` (the area program): ``n**5 / 100 + 10**7``.
+    """Work units of :func:`q_catalan_coefficients` (the area program): ``n**5 / 100 + 3 * 10**8``.
 
     About ``n**4`` additions of ``2n``-bit numbers; measured 0.043 s at n = 100, 1.7 s at
     n = 200, 12.3 s at n = 300 and 201 s at n = 500 (CPU, a shared machine): the estimate is
     1.5-2.3 times that, so the default work limit admits n up to 312.
 
     >>> q_catalan_work(100)
-    110000000
+    400000000
     """
     return _power_work(n, 5, 100)
 
 
 def qt_catalan_work(n: int) -> int:
-    """Work units of :func:`qt_catalan_mpoly` (Haglund's recurrence): ``n**6.5 / 4 + 10**7``.
+    """Work units of :func:`qt_catalan_mpoly` (Haglund's recurrence): ``n**6.5 / 4 + 3 * 10**8``.
 
     Measured 0.44 s at n = 30, 2.6 s at n = 40 and 18.4 s at n = 50 (CPU, a shared machine):
     the estimate is 1.5-2.5 times that; the default work limit admits n up to 50.
@@ -245,13 +250,13 @@ def qt_catalan_work(n: int) -> int:
 
 
 def macmahon_work(n: int) -> int:
-    """Work units of :func:`macmahon_coefficients`: ``n**4.5 / 5 + 10**7``.
+    """Work units of :func:`macmahon_coefficients`: ``n**4.5 / 5 + 3 * 10**8``.
 
     Measured 0.16 s at n = 100 and 16.5 s at n = 300 (CPU, a shared machine); the default
-    work limit admits n up to 304.
+    work limit admits n up to 303.
 
     >>> macmahon_work(100)
-    210000000
+    500000000
     """
     return _power_work(n, 4.5, 5)
 

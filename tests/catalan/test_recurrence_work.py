@@ -64,7 +64,7 @@ def test_the_estimates_grow_and_stay_finite_for_huge_sizes() -> None:
     limit = catalan.get_work_limit()
     assert q_catalan_work(312) <= limit < q_catalan_work(313)
     assert qt_catalan_work(50) <= limit < qt_catalan_work(51)
-    assert macmahon_work(304) <= limit < macmahon_work(305)
+    assert macmahon_work(303) <= limit < macmahon_work(304)
 
 
 # -- the other recurrences (local counts, heights, first returns, leaves, the rows) ------------
