@@ -32,7 +32,7 @@ map's queries and the median over queries of pathfinding's time over the method'
 faster than pathfinding).
 
 ``--large`` adds Berlin_1_256 tiled 4 x 4 (1024 x 1024; ``--large-queries``, default 50, every
-method, timed as on the other maps) and one end-to-end ``catalan-plan solve`` of a query on it
+method but Theta* unless ``--large-theta``, timed as on the other maps) and one end-to-end ``catalan-plan solve`` of a query on it
 in a fresh process (wall and CPU time, peak resident memory). Each map's rows are also printed
 to stderr as soon as the map is done.
 
@@ -70,6 +70,7 @@ SHARED = MOVINGAI
 SCENARIO = "ost003d-random-1.scen"
 SEED = 2026
 CENTRE_MAX = 6000
+MAX_TESTS = 0  # --centre-max-tests: 0, no limit
 
 
 def generated_queries(grid: GridMap, count: int, rng: np.random.Generator) -> list:
@@ -154,9 +155,12 @@ def centre_reference(grid: GridMap, start, goal, brute: bool) -> tuple[float, tu
     """The cell-centre optimum's length, its counters and CPU time, and (``brute``) the brute
     force's difference from it (nan without)."""
     t0 = time.process_time()
-    best = planning.centre_shortest(grid, start=start, goal=goal)
+    best = planning.centre_shortest(grid, start=start, goal=goal, max_tests=MAX_TESTS)
     cpu = time.process_time() - t0
-    counters = (cpu, best.region, best.candidates, best.expanded, best.sight_tests)
+    counters = (cpu, best.region, best.candidates, best.expanded, best.sight_tests,
+                not best.exact)
+    if not best.exact:  # stopped: its proven lower bound (so the ratio is an upper bound)
+        return best.lower, counters, math.nan
     diff = math.nan
     if brute:
         diff = abs(planning.centre_optimum(grid, start=start, goal=goal).length - best.length)
@@ -246,18 +250,19 @@ def table_rows(label: str, size: str, rows: dict, names) -> list[tuple[str, ...]
 
 
 COST_COLUMNS = ("map", "size", "free cells", "ms med", "ms max", "region med", "cells med",
-                "expanded med", "tests med", "tests max", "vs brute")
+                "expanded med", "tests med", "tests max", "stopped", "vs brute")
 
 
 def cost_row(label: str, size: str, grid: GridMap, rows: dict) -> tuple[str, ...]:
     """The optimum's cost on one map: CPU time, cells, expansions, sight tests."""
-    costs = np.asarray(rows[None]["costs"], dtype=float).reshape(-1, 5)
+    costs = np.asarray(rows[None]["costs"], dtype=float).reshape(-1, 6)
     diff = rows[None]["diff"]
     free = int(grid.blocked.size - np.count_nonzero(grid.blocked))
     med = np.median(costs, axis=0)
     return (label, size, str(free), f"{1e3 * med[0]:.1f}", f"{1e3 * costs[:, 0].max():.1f}",
             f"{med[1]:.0f}", f"{med[2]:.0f}", f"{med[3]:.0f}", f"{med[4]:.0f}",
-            f"{costs[:, 4].max():.0f}", "-" if math.isnan(diff) else f"{diff:.1e}")
+            f"{costs[:, 4].max():.0f}", f"{int(costs[:, 5].sum())}",
+            "-" if math.isnan(diff) else f"{diff:.1e}")
 
 
 def print_table(lines: list[tuple[str, ...]], columns: tuple[str, ...] = COLUMNS,
@@ -336,6 +341,14 @@ def main(argv: list[str] | None = None) -> None:
                         help="only the end-to-end solve on the large map")
     parser.add_argument("--solve-runs", type=int, default=5,
                         help="fresh solve processes timed (after one untimed warm-up)")
+    parser.add_argument("--centre-max-tests", type=int, default=0, metavar="N",
+                        help="stop the optimum's search after N sight tests and use its proven "
+                             "lower bound (default 0: no limit)")
+    parser.add_argument("--only-large", action="store_true",
+                        help="only the 1024 x 1024 map (with --large)")
+    parser.add_argument("--no-solve", action="store_true", help="skip the end-to-end solve")
+    parser.add_argument("--large-theta", action="store_true",
+                        help="run Theta* on the 1024 x 1024 map too (about 20 s per query)")
     parser.add_argument("--theta-repeats", action="store_true",
                         help="time Theta* --repeat times too (default once per query)")
     args = parser.parse_args([] if argv is None else argv)
@@ -343,6 +356,8 @@ def main(argv: list[str] | None = None) -> None:
         print(f"skipped: the Moving AI data is not at {SHARED} (set CATALAN_MOVINGAI_DIR)")
         return
     began = time.process_time()
+    global MAX_TESTS  # a benchmark option, read by centre_reference
+    MAX_TESTS = args.centre_max_tests
     if args.solve_only:
         grid = large_map()
         (start, goal), = generated_queries(grid, 1, np.random.default_rng(SEED))
@@ -366,19 +381,23 @@ def main(argv: list[str] | None = None) -> None:
     for path, seed in zip(others, np.random.SeedSequence(SEED).spawn(len(others)), strict=True):
         grid = GridMap.from_movingai(path)
         jobs.append((grid, generated_queries(grid, count, np.random.default_rng(seed)), ""))
+    if args.only_large:
+        jobs = []
     if args.large:
         grid = large_map()
         jobs.append((grid, generated_queries(grid, args.large_queries,
                                              np.random.default_rng(SEED)), ""))
     lines, cost_lines = [], []
     for grid, queries, note in jobs:
-        rows = run_map(grid, queries, names, 1 if QUICK else args.repeat, args.theta_repeats)
+        large = grid.width * grid.height >= 1 << 20
+        here = tuple(n for n in names if n != "Theta*" or not large or args.large_theta)
+        rows = run_map(grid, queries, here, 1 if QUICK else args.repeat, args.theta_repeats)
         label = grid.name + (f" ({note})" if note else "")
         size = f"{grid.width}x{grid.height}"
-        lines += table_rows(label, size, rows, names)
+        lines += table_rows(label, size, rows, here)
         cost_lines.append(cost_row(label, size, grid, rows))
         print(f"done {label} (load {os.getloadavg()[0]:.1f})", file=sys.stderr)
-        print_table(lines[-len(names):], file=sys.stderr)
+        print_table(lines[-len(here):], file=sys.stderr)
         print_table(cost_lines[-1:], COST_COLUMNS, file=sys.stderr)
     print(f"maps from {SHARED}; CPU times (process_time) on a shared machine; "
           f"{args.repeat} runs per query, medians")
@@ -387,7 +406,7 @@ def main(argv: list[str] | None = None) -> None:
           "grid-distance region and candidates, expansions, sight tests; vs brute: the largest "
           "length difference from planning.centre_optimum where it runs")
     print_table(cost_lines, COST_COLUMNS)
-    if args.large:
+    if args.large and not args.no_solve:
         print_solve(grid, solve_end_to_end(grid, *jobs[-1][1][0], args.solve_runs))
     print(f"benchmark CPU time {time.process_time() - began:.0f} s")
 

@@ -106,6 +106,11 @@ class CentreOptimum:
         The cells A* expanded.
     sight_tests : int
         The segments tested for sight.
+    exact : bool
+        False when the search was stopped by ``max_tests`` (then ``feasible`` is False too).
+    lower : float
+        A proven lower bound on the optimum's length: the length itself when found, the
+        bound reached when stopped (``inf`` when unreachable).
 
     Examples
     --------
@@ -122,6 +127,8 @@ class CentreOptimum:
     candidates: int
     expanded: int
     sight_tests: int
+    exact: bool = True
+    lower: float = math.inf
 
 
 @njit(cache=True, nogil=True)
@@ -198,11 +205,14 @@ def _grid_distances(pad, index, cx, cy, x_lo, y_lo, source):
 
 
 @njit(cache=True, nogil=True)
-def _ellipse_astar(pad, sx, sy, tx, ty, upper):
+def _ellipse_astar(pad, sx, sy, tx, ty, upper, max_tests):
     """A* from ``(sx, sy)`` to ``(tx, ty)`` over the pruned free cells (module docstring).
 
-    Returns ``(xs, ys, found, region, candidates, expanded, sight_tests)``: the path's cells
-    (empty when not found within ``upper``) and the counters.
+    Returns ``(xs, ys, found, region, candidates, expanded, sight_tests, lower)``: the path's
+    cells (empty when not found within ``upper``), the counters, and the key of the last
+    expanded cell, a lower bound on the optimum's length (keys are expanded in increasing
+    order and the goal's is the optimum's length). With ``max_tests > 0`` the search stops
+    after that many sight tests, unfinished (``found`` False, ``lower`` the bound so far).
     """
     height = pad.shape[0] - 2
     width = pad.shape[1] - 2
@@ -235,7 +245,7 @@ def _ellipse_astar(pad, sx, sy, tx, ty, upper):
     t = index[ty - y_lo, tx - x_lo]
     empty = np.empty(0, dtype=np.int64)
     if s < 0 or t < 0:  # the bound is below the straight distance: nothing fits
-        return empty, empty, False, n, 0, 0, 0
+        return empty, empty, False, n, 0, 0, 0, upper
     # lower bounds on the distances from the start and to the goal (step 2)
     from_s = _grid_distances(pad, index, cx, cy, x_lo, y_lo, s)
     to_t = _grid_distances(pad, index, cx, cy, x_lo, y_lo, t)
@@ -250,7 +260,7 @@ def _ellipse_astar(pad, sx, sy, tx, ty, upper):
         else:
             index[cy[k] - y_lo, cx[k] - x_lo] = -1  # no path of length <= upper uses it
     if index[sy - y_lo, sx - x_lo] < 0 or index[ty - y_lo, tx - x_lo] < 0:
-        return empty, empty, False, n, candidates, 0, 0
+        return empty, empty, False, n, candidates, 0, 0, upper
     g = np.full(n, np.inf)
     parent = np.full(n, -1, dtype=np.int64)
     closed = np.zeros(n, dtype=np.bool_)
@@ -260,10 +270,14 @@ def _ellipse_astar(pad, sx, sy, tx, ty, upper):
     parent[s] = s
     heap = [(low_t[s], s)]
     found = False
+    lower = 0.0
     while len(heap) > 0:
-        _, u = heapq.heappop(heap)
+        key, u = heapq.heappop(heap)
         if closed[u]:
             continue
+        if max_tests > 0 and tests > max_tests:
+            return empty, empty, False, n, candidates, expanded, tests, lower
+        lower = key
         closed[u] = True
         expanded += 1
         if u == t:
@@ -294,7 +308,7 @@ def _ellipse_astar(pad, sx, sy, tx, ty, upper):
                 parent[v] = u
                 heapq.heappush(heap, (f, v))
     if not found:
-        return empty, empty, False, n, candidates, expanded, tests
+        return empty, empty, False, n, candidates, expanded, tests, upper
     m = 1
     v = t
     while v != s:
@@ -307,11 +321,11 @@ def _ellipse_astar(pad, sx, sy, tx, ty, upper):
         xs[k] = cx[v]
         ys[k] = cy[v]
         v = parent[v]
-    return xs, ys, True, n, candidates, expanded, tests
+    return xs, ys, True, n, candidates, expanded, tests, g[t]
 
 
 def centre_shortest(grid: GridMap, *, start: Cell | None = None, goal: Cell | None = None,
-                    upper: float | None = None) -> CentreOptimum:
+                    upper: float | None = None, max_tests: int | None = None) -> CentreOptimum:
     """The exact cell-centre any-angle optimum by A* inside the ellipse of a known path.
 
     Equivalent to :func:`~planning.search.backbone.centre_optimum` (the shortest polyline of
@@ -327,6 +341,10 @@ def centre_shortest(grid: GridMap, *, start: Cell | None = None, goal: Cell | No
         The length of a known feasible path between them (at least the optimum); default the
         backbone's (:func:`~planning.search.backbone.anyangle_path`). A smaller value than
         the optimum makes the search find nothing, reported as ``feasible=False``.
+    max_tests : int, optional
+        Stop after this many sight tests (default: no limit). A search stopped so returns
+        ``exact=False``, no points, and in ``lower`` a proven lower bound on the optimum's
+        length (for benchmarks that must bound their time).
 
     Returns
     -------
@@ -355,14 +373,18 @@ def centre_shortest(grid: GridMap, *, start: Cell | None = None, goal: Cell | No
             return CentreOptimum((), math.inf, False, known.reason, math.inf, 0, 0, 0, 0)
         upper = known.length
     bound = float(upper) * (1.0 + _SLACK) + _SLACK
-    xs, ys, found, region, n, expanded, tests = _ellipse_astar(
-        padded_map(grid.blocked), sx, sy, tx, ty, bound)
+    xs, ys, found, region, n, expanded, tests, lower = _ellipse_astar(
+        padded_map(grid.blocked), sx, sy, tx, ty, bound, int(max_tests or 0))
+    if not found and max_tests and tests > max_tests:
+        reason = f"stopped after {int(tests)} sight tests (max_tests={int(max_tests)})"
+        return CentreOptimum((), math.inf, False, reason, float(upper), int(region), int(n),
+                             int(expanded), int(tests), exact=False, lower=float(lower))
     if not found:
         reason = (f"no path from {(sx, sy)} to {(tx, ty)} of length at most {float(upper):g} "
                   f"(the bound)")
         return CentreOptimum((), math.inf, False, reason, float(upper), int(region), int(n),
-                             int(expanded), int(tests))
+                             int(expanded), int(tests), lower=float(upper))
     points = tuple(zip(xs.tolist(), ys.tolist(), strict=True))
     length = float(sum(math.dist(a, b) for a, b in pairwise(points)))
     return CentreOptimum(points, length, True, "ok", float(upper), int(region), int(n),
-                         int(expanded), int(tests))
+                         int(expanded), int(tests), lower=length)

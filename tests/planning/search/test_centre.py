@@ -124,3 +124,18 @@ def test_bound_the_contract_and_unreachable():
                             ((2, 0), r"start \(2, 0\) is a blocked cell")]:
         with pytest.raises(InvalidCell, match=fragment):
             centre_shortest(walled, start=start, goal=(0, 0))
+
+
+def test_a_stopped_search_gives_a_proven_lower_bound():
+    rng = np.random.default_rng(77)
+    grid = _walls(rng, 40)
+    free = np.argwhere(~grid.blocked)[:, ::-1]
+    s, t = tuple(int(v) for v in free[0]), tuple(int(v) for v in free[-1])
+    full = centre_shortest(grid, start=s, goal=t)
+    assert full.exact and full.lower == full.length
+    for cap in (1, 10, 100, full.sight_tests // 2):
+        part = centre_shortest(grid, start=s, goal=t, max_tests=cap)
+        assert not part.exact and not part.feasible and part.points == ()
+        assert part.sight_tests > cap and "max_tests" in part.reason
+        assert 0 <= part.lower <= full.length + 1e-9
+    assert centre_shortest(grid, start=s, goal=t, max_tests=full.sight_tests).exact
