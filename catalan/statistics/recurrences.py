@@ -750,6 +750,10 @@ RECURRENCES: dict[tuple[str, str], Callable[[int], np.ndarray]] = {
     ("binary_tree", "full_nodes"): binary_full_node_counts,
 }
 
+#: The statistics computed from a Narayana or ballot row (:func:`narayana_row`, :func:`ballot_row`).
+_ROW_STATISTICS = ("peaks", "valleys", "double_rises", "double_falls", "returns", "initial_rises",
+                   "final_falls")
+
 #: Work estimates of the methods of :data:`RECURRENCES`: (family, name) -> (n -> work units),
 #: checked before any work starts (:func:`catalan.distribution` and the functions built on it).
 RECURRENCE_WORK: dict[tuple[str, str], Callable[[int], int]] = {
@@ -761,9 +765,7 @@ RECURRENCE_WORK: dict[tuple[str, str], Callable[[int], int]] = {
     ("dyck_path", "first_return"): first_return_work,
     **{("dyck_path", name): (lambda n, name=name: local_counts_work([name], n)) for name in LOCAL
        if name not in ("area", "major_index")},
-    **{("dyck_path", name): row_work
-       for name in ("peaks", "valleys", "double_rises", "double_falls", "returns",
-                    "initial_rises", "final_falls")},
+    **dict.fromkeys((("dyck_path", name) for name in _ROW_STATISTICS), row_work),
     ("binary_tree", "leaves"): leaf_counts_work,
     ("binary_tree", "full_nodes"): leaf_counts_work,
     ("binary_tree", "height"): binary_height_work,
@@ -781,7 +783,6 @@ RECURRENCE_BYTES: dict[tuple[str, str], Callable[[int], int]] = {
     **{("dyck_path", name): (lambda n, name=name: local_counts_bytes([name], n))
        for name in LOCAL if name not in ("area", "major_index")},
     **{("dyck_path", name): (lambda n: 3 * (n + 1) * count_bits(n) // 8)
-       for name in ("peaks", "valleys", "double_rises", "double_falls", "returns",
-                    "initial_rises", "final_falls")},
+       for name in _ROW_STATISTICS},
 }
 

@@ -25,10 +25,14 @@ from catalan.statistics.recurrences import macmahon_work, q_catalan_work, qt_cat
     lambda: catalan.statistics.joint_distribution("dyck_path", ["area", "bounce"], 60),
 ])
 def test_past_the_default_limit_they_are_refused_at_once(call) -> None:
-    old = catalan.set_memory_limit(2**40)  # the work limit is what refuses them here
+    _refused_at_once(call, r"at n = \d+ would take .*set_work_limit")
+
+
+def _refused_at_once(call, pattern: str) -> None:
+    old = catalan.set_memory_limit(2**44)  # the work limit is what refuses them here
     try:
         start = time.process_time()
-        with pytest.raises(catalan.TooMuchWork, match=r"at n = \d+ would take .*set_work_limit"):
+        with pytest.raises(catalan.TooMuchWork, match=pattern):
             call()
         assert time.process_time() - start < 1.0
     finally:
@@ -46,7 +50,10 @@ def test_past_the_default_limit_they_are_refused_at_once(call) -> None:
     (qt_catalan_work, lambda n: catalan.statistics.joint_distribution("dyck_path", ["dinv", "area"], n)),
 ])
 def test_each_is_admitted_at_its_estimate_and_refused_one_size_up(work, call) -> None:
-    n = 12
+    _admitted_at_its_estimate(work, call)
+
+
+def _admitted_at_its_estimate(work, call, n: int = 12) -> None:
     old = catalan.set_work_limit(work(n))
     try:
         assert call(n)
@@ -97,14 +104,7 @@ def test_every_recurrence_has_a_work_estimate() -> None:
     lambda: catalan.distribution("ordered_tree", "height", 600),  # carried to the Dyck height
 ])
 def test_the_other_recurrences_past_the_default_limit_are_refused_at_once(call) -> None:
-    old = catalan.set_memory_limit(2**44)  # the work limit is what refuses them here
-    try:
-        start = time.process_time()
-        with pytest.raises(catalan.TooMuchWork, match=r"recurrence for .* at n = [\d,]+ would take .*set_work_limit"):
-            call()
-        assert time.process_time() - start < 1.0
-    finally:
-        catalan.set_memory_limit(old)
+    _refused_at_once(call, r"recurrence for .* at n = [\d,]+ would take .*set_work_limit")
 
 
 @pytest.mark.parametrize(("work", "call"), [
@@ -122,14 +122,7 @@ def test_the_other_recurrences_past_the_default_limit_are_refused_at_once(call) 
      lambda n: catalan.statistics.joint_distribution("dyck_path", ["peaks", "hills"], n)),
 ])
 def test_the_other_recurrences_are_admitted_at_their_estimate_and_refused_one_size_up(work, call) -> None:
-    n = 12
-    old = catalan.set_work_limit(work(n))
-    try:
-        assert call(n)
-        with pytest.raises(catalan.TooMuchWork):
-            call(n + 1)
-    finally:
-        catalan.set_work_limit(old)
+    _admitted_at_its_estimate(work, call)
 
 
 def test_the_other_estimates_grow_and_stay_finite_for_huge_sizes() -> None:
