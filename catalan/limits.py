@@ -9,8 +9,10 @@ numbers themselves:
 - the **work limit**, :func:`get_work_limit` work units (``3 * 10**10`` by default, changed
   with :func:`set_work_limit`), bounds how long it runs. A work unit is about a nanosecond of
   CPU (each model below was calibrated on a 2-core x86-64 machine of 2026 so that the measured
-  CPU time, in ns, stayed under the estimate, by factors of 1.2 to 4), so the default is about
-  30 s. Over it, :class:`~catalan.TooMuchWork` (a :class:`~catalan.TooLarge`).
+  CPU time, in ns, stayed under the estimate, mostly by factors of 1.1 to 5:
+  ``benchmarks/bench_work_limits.py``), so the default is about 30 s. On a crowded machine CPU
+  time itself grows: at load 12, :func:`~catalan.verify`'s checks took up to 1.5x their
+  estimates (``docs/ranking.rst``). Over it, :class:`~catalan.TooMuchWork` (a :class:`~catalan.TooLarge`).
 
 The messages give the estimate, the limit and how to raise it. The estimates are **upper
 bounds**: for the memory limit each has a test holding the peak (tracemalloc) under it
