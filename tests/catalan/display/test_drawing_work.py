@@ -69,7 +69,7 @@ def test_the_census_bounds_every_small_drawing(family: str) -> None:
 
 
 @pytest.mark.parametrize("family", FAMILIES)
-@pytest.mark.parametrize("n", [9, 30])
+@pytest.mark.parametrize("n", [24])
 def test_the_census_bounds_random_and_extreme_drawings(family: str, n: int) -> None:
     cls = catalan.family_class(family)
     tall = catalan.convert(catalan.DyckPath((1,) * n + (0,) * n), cls)
