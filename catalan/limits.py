@@ -11,8 +11,8 @@ numbers themselves:
   CPU (each model below was calibrated on a 2-core x86-64 machine of 2026 so that the measured
   CPU time, in ns, stayed under the estimate, mostly by factors of 1.1 to 5:
   ``benchmarks/bench_work_limits.py``), so the default is about 30 s. On a crowded machine CPU
-  time itself grows: at load 12, :func:`~catalan.verify`'s checks took up to 1.5x their
-  estimates (``docs/ranking.rst``). Over it, :class:`~catalan.TooMuchWork` (a :class:`~catalan.TooLarge`).
+  time itself grows (:func:`~catalan.verify`'s checks took up to twice as long at load 12 as
+  at load 1; ``docs/ranking.rst``). Over it, :class:`~catalan.TooMuchWork` (a :class:`~catalan.TooLarge`).
 
 The messages give the estimate, the limit and how to raise it. The estimates are **upper
 bounds**: for the memory limit each has a test holding the peak (tracemalloc) under it
@@ -75,7 +75,7 @@ machine may be faster or slower by a constant factor: raise or lower the limit).
      - ``5 * 10**4`` units a size unit (TikZ text)
    * - :func:`~catalan.verify`
      - :func:`~catalan.bijections.verify.verify_work`: each check's own calibrated units an
-       object and size unit (2,500 to 21,500), summed over the checks (memory: ``2 C_n``
+       object and size unit (3,500 to 26,500), summed over the checks (memory: ``2 C_n``
        objects)
 
 An enumeration (``iterate``) is lazy: it yields ``catalan_number(n)`` objects one by one, and

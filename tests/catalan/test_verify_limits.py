@@ -42,7 +42,7 @@ def _at_most(seconds: float):
         signal.signal(signal.SIGALRM, old)
 
 
-@pytest.mark.parametrize("max_n", [10, 14, 40, 10**9])
+@pytest.mark.parametrize("max_n", [9, 10, 14, 40, 10**9])
 def test_a_verification_that_cannot_finish_soon_is_refused_at_once(max_n: int) -> None:
     # the old code ran verify(14) for hours, its memory growing: here the alarm fails the test
     start = time.process_time()
@@ -64,9 +64,8 @@ def test_under_a_raised_work_limit_the_images_set_is_held_to_the_memory_limit() 
 ALL_CHECKS = [*catalan.BIJECTIONS, *catalan.AUTOMORPHISMS]
 
 
-def test_the_work_estimate_admits_the_documented_verify_8_and_9() -> None:
-    assert verify_work(9, ALL_CHECKS) <= catalan.get_work_limit() < verify_work(10, ALL_CHECKS)
-    assert verify_work(8, ALL_CHECKS) <= catalan.get_work_limit()
+def test_the_work_estimate_admits_the_documented_verify_8_not_9() -> None:
+    assert verify_work(8, ALL_CHECKS) <= catalan.get_work_limit() < verify_work(9, ALL_CHECKS)
     assert verify_work(0, ["rotation"]) > 0
 
 
