@@ -75,7 +75,7 @@ machine may be faster or slower by a constant factor: raise or lower the limit).
      - ``5 * 10**4`` units a size unit (TikZ text)
    * - :func:`~catalan.verify`
      - :func:`~catalan.bijections.verify.verify_work`: each check's own calibrated units an
-       object and size unit (3,500 to 26,500), summed over the checks (memory: ``2 C_n``
+       object and size unit (3,500 to 33,500), summed over the checks (memory: ``2 C_n``
        objects)
 
 An enumeration (``iterate``) is lazy: it yields ``catalan_number(n)`` objects one by one, and

@@ -32,29 +32,29 @@ __all__ = ["BijectionCheck", "Counterexample", "VerificationError", "Verificatio
 
 #: Work units each registered check spends on one object of size n, per size unit (n + 1): the
 #: map, the validating text round trip, the hash and the inverse (and, for a map of order k, its
-#: k - 1 further applications). Calibrated per check from ``verify(m, [name])`` in three runs on
+#: k - 1 further applications). Calibrated per check from ``verify(m, [name])`` in four runs on
 #: a shared machine (CPU time, medians of 3 runs at m = 7 and 8 and one at m = 9, at load 1;
-#: at m = 8 and 9 at load 4-7; at m = 8 at load 9-13, where the same checks took up to twice
-#: as long): each is 1.25x the largest of its six per-unit costs, rounded up to 500. So the
-#: estimate bounds each check on its own, and their sum bounds ``verify`` of all of them:
-#: ``verify(8)`` of the 46 checks (about 10 s) is admitted under the default work limit,
-#: ``verify(9)`` (about 38 s) is not.
+#: at m = 8 and 9 at load 4-7; at m = 8 at load 9-13 and again at load 3, where single checks
+#: took up to twice as long as at first): each is 1.6x the largest of its seven per-unit costs,
+#: rounded up to 500. So the estimate bounds each check on its own, and their sum bounds
+#: ``verify`` of all of them: ``verify(8)`` of the 46 checks (about 13 s) is admitted under the
+#: default work limit, ``verify(9)`` (about 49 s) is not.
 #: ``benchmarks/bench_work_limits.py`` prints each check's estimate against its CPU time.
 VERIFY_UNIT_WORK: dict[str, int] = {
-    "area_rows": 8_000, "products": 6_000, "arcs": 19_500, "rows": 15_500, "biane": 16_500,
-    "stack_sorting": 9_000, "contour": 12_500, "preorder_degrees": 10_000, "rotation": 10_500,
-    "1L0R": 9_500, "1R0L": 12_000, "dual_tree": 26_500, "add_root": 9_000,
-    "natural_correspondence": 11_500, "queue_arcs": 9_500, "same_ends_matching": 16_000,
-    "same_ends_partition": 26_000, "krattenthaler_123": 12_000, "krattenthaler_132": 13_500,
-    "decreasing_stack_sorting": 12_000, "stack_pushes": 11_000, "billey_jockusch_stanley": 13_000,
-    "simion_schmidt": 19_500, "reverse_231_132": 13_500, "complement_231_213": 13_500,
-    "inverse_231_312": 12_000, "reverse_213_312": 13_000, "complement_132_312": 16_000,
-    "reverse_123_321": 12_500, "complement_123_321": 13_000, "column_heights": 10_500,
-    "parentheses": 3_500, "north_east": 2_500, "parque_heights": 4_000, "inverse_123": 11_000,
-    "inverse_132": 19_500, "inverse_213": 14_000, "inverse_321": 14_000,
-    "reverse_complement_123": 8_000, "reverse_complement_321": 8_500, "zeta": 12_000,
-    "dyck_reverse": 8_000, "lalanne_kreweras": 7_000, "binary_tree_mirror": 7_500,
-    "ordered_tree_mirror": 21_500, "kreweras_complement": 19_500,
+    "area_rows": 10_500, "products": 8_500, "arcs": 24_500, "rows": 19_500, "biane": 21_500,
+    "stack_sorting": 11_500, "contour": 16_000, "preorder_degrees": 13_000, "rotation": 13_500,
+    "1L0R": 12_500, "1R0L": 15_500, "dual_tree": 33_500, "add_root": 11_500,
+    "natural_correspondence": 14_500, "queue_arcs": 12_000, "same_ends_matching": 20_500,
+    "same_ends_partition": 33_500, "krattenthaler_123": 15_000, "krattenthaler_132": 17_000,
+    "decreasing_stack_sorting": 15_500, "stack_pushes": 14_000, "billey_jockusch_stanley": 17_000,
+    "simion_schmidt": 25_000, "reverse_231_132": 17_000, "complement_231_213": 17_000,
+    "inverse_231_312": 15_500, "reverse_213_312": 16_500, "complement_132_312": 20_500,
+    "reverse_123_321": 15_500, "complement_123_321": 17_000, "column_heights": 13_500,
+    "parentheses": 4_000, "north_east": 3_500, "parque_heights": 5_500, "inverse_123": 13_500,
+    "inverse_132": 25_000, "inverse_213": 18_000, "inverse_321": 17_500,
+    "reverse_complement_123": 13_500, "reverse_complement_321": 12_500, "zeta": 15_000,
+    "dyck_reverse": 10_000, "lalanne_kreweras": 11_500, "binary_tree_mirror": 16_000,
+    "ordered_tree_mirror": 27_000, "kreweras_complement": 25_000,
 }
 #: The per-unit work of a check that is not registered (a user's :class:`Bijection` or
 #: :class:`~catalan.Automorphism` object): the slowest registered one's. A user's map may be slower
@@ -233,7 +233,7 @@ def check_unit_work(check: Bijection | Automorphism) -> int:
     any other object, the slowest registered one's (:data:`VERIFY_DEFAULT_UNIT_WORK`).
 
     >>> check_unit_work(BIJECTIONS["parentheses"]), check_unit_work(AUTOMORPHISMS["kreweras_complement"])
-    (3500, 19500)
+    (4000, 25000)
     """
     registered = BIJECTIONS.get(check.name) or AUTOMORPHISMS.get(check.name)
     if registered is check and check.name in VERIFY_UNIT_WORK:
@@ -252,7 +252,7 @@ def verify_work(max_n: int, checks: int | Iterable[str | Bijection | Automorphis
     time to estimate.
 
     >>> verify_work(4, ["parentheses"])  # 1 + 2 + 2*3 + 5*4 + 14*5 = 99 object size units
-    1346500
+    1396000
     >>> verify_work(4, 2) == 2 * (VERIFY_DEFAULT_UNIT_WORK * 99 + VERIFY_CHECK_WORK)
     True
     """
@@ -312,8 +312,8 @@ def verify(max_n: int, bijections: Iterable[str | Bijection | Automorphism] | No
     :func:`catalan.get_work_limit` (:func:`verify_work`) and the set against
     :func:`catalan.get_memory_limit`. The work estimate is the sum of each check's own upper
     bound (:data:`VERIFY_UNIT_WORK`, calibrated per check); ``verify(8)`` of all 46 checks is
-    admitted (estimated at about 10 s of CPU; it took 3.8 s at load 1 and 8.2 s at load 12),
-    ``verify(9)`` is refused (about 38 s; it took 15-16 s at load 1-7): raise the work limit
+    admitted (estimated at about 13 s of CPU; it took 3.8 s at load 1 and 8.2 s at load 12),
+    ``verify(9)`` is refused (about 49 s; it took 15-16 s at load 1-7): raise the work limit
     for it.
 
     Examples
