@@ -11,8 +11,8 @@ numbers themselves:
   CPU (each model below was calibrated on a 2-core x86-64 machine of 2026 so that the measured
   CPU time, in ns, stayed under the estimate, mostly by factors of 1.1 to 5:
   ``benchmarks/bench_work_limits.py``), so the default is about 30 s. On a crowded machine CPU
-  time itself grows (:func:`~catalan.verify`'s checks took up to twice as long at load 12 as
-  at load 1; ``docs/ranking.rst``). Over it, :class:`~catalan.TooMuchWork` (a :class:`~catalan.TooLarge`).
+  time itself grows (single :func:`~catalan.verify` checks ran up to twice as long from one
+  run to another; ``docs/ranking.rst``). Over it, :class:`~catalan.TooMuchWork` (a :class:`~catalan.TooLarge`).
 
 The messages give the estimate, the limit and how to raise it. The estimates are **upper
 bounds**: for the memory limit each has a test holding the peak (tracemalloc) under it
