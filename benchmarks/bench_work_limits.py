@@ -131,6 +131,12 @@ def _planning_cases() -> list[tuple[str, object, int]]:
                       plan_work((n, n), (0, 0), (n - 1, n - 1), budget=100, exact=True)))
         cases.append((f"optimal_path({n}^2)", lambda g=grid: planning.optimal_path(g),
                       exact_work(n - 1, n - 1)))
+    for n in sized((128, 256), (32,)):
+        grid = _empty(n)
+        for cost in ("clearance", "turns"):
+            cases.append((f"optimal_path({n}^2, cost={cost})",
+                          lambda g=grid, c=cost: planning.optimal_path(g, cost=c),
+                          exact_work(n - 1, n - 1, cost)))
     for n in sized((64, 256), (16,)):
         grid = _empty(n)
         cases.append((f"count_paths({n}^2)", lambda g=grid: planning.count_paths(g),

@@ -153,8 +153,9 @@ def optimal_path(grid: GridMap, spec: PathSpec | None = None, *, cost: str = "le
         cost = check_choice("cost", cost, ("length", *ADDITIVE_COSTS), PathOptionError)
     start, goal, _ = check_query(grid, spec.start, spec.goal)
     frame, collision, min_h = _setup(grid, spec, start, goal)
-    check_planning_work(exact_work(frame.a, frame.b),
-                        f"the exact shortest path of a {frame.a:,} x {frame.b:,} frame")
+    check_planning_work(exact_work(frame.a, frame.b, cost),
+                        f"the exact {'shortest' if cost == 'length' else 'cheapest'} path of a "
+                        f"{frame.a:,} x {frame.b:,} frame")
     if cost != "length":
         heights, column = cheapest_heights(
             frame, cost, lambda x: _allowed(frame, x, collision, min_h),

@@ -19,6 +19,10 @@ the cached transition table                :data:`ENTRY_WORK` an entry ``a (b + 
 one sampled path (draw and check)          :data:`SEGMENT_WORK` a segment ``a + 1``, plus
                                            :data:`PATH_WORK`
 the exact shortest path (float DP)         :data:`ENTRY_WORK` an entry ``a (b + 1)**2``
+the exact cheapest path for ``cost=``      the same, plus :data:`NUMBA_WORK` (its compiled
+                                           kernels) and, for ``"clearance"``,
+                                           :data:`CLEARANCE_WORK` a point ``a (b + 1)**3``
+                                           (each segment sums its own points)
 the reachable table (``reachable-*``)      :data:`REACH_WORK` an entry, plus
                                            :data:`NUMBA_WORK` (loading its kernels)
 the exact counts (big-integer DP)          ``200 + (a + b) / 2`` an entry (the counts
@@ -31,7 +35,8 @@ a call                                     :data:`CALL_WORK` (an exact solver),
 The exact programmes are O(a b**2): on an ``N x N`` map corner to corner about ``60 N**3``
 units, so the default limit (about 30 s) admits ``optimal_path`` up to about N = 790 and
 ``plan(legs=1)`` (which computes the exact optimum for its gap) likewise; with ``exact=False``
-the sampler alone is O(budget N) and runs on 4096 x 4096.
+the sampler alone is O(budget N) and runs on 4096 x 4096. The clearance programme is
+O(a b**3), so ``optimal_path(cost="clearance")`` is admitted up to about N = 285.
 
 >>> exact_work(49, 49)  # the paper's 50 x 50 maps: a few milliseconds
 17350000
@@ -47,6 +52,7 @@ from planning.errors import PlanTooMuchWork
 __all__ = [
     "CALL_WORK",
     "CELL_WORK",
+    "CLEARANCE_WORK",
     "ENTRY_WORK",
     "NUMBA_WORK",
     "PATH_WORK",
@@ -64,6 +70,9 @@ __all__ = [
 CELL_WORK = 100
 #: Units an entry ``(x, y0, y1)`` of a transition table or of the exact DP (measured: 17-43 ns).
 ENTRY_WORK = 60
+#: Units a point ``(x, y0, y1, k)`` of the clearance programme, ``a (b + 1)**3`` in all
+#: (measured: 1.2-1.3 ns on 100 x 100 and 140 x 140 empty maps, corner to corner).
+CLEARANCE_WORK = 4
 #: Units a segment of one sampled path, drawn and checked (measured: 1.1-1.7 us in the plain
 #: loop of small batches, less in the vectorised one).
 SEGMENT_WORK = 2_500
@@ -86,13 +95,23 @@ def _entries(a: int, b: int) -> int:
     return a * (b + 1) ** 2
 
 
-def exact_work(a: int, b: int) -> int:
+def exact_work(a: int, b: int, cost: str = "length") -> int:
     """Units of :func:`planning.optimal_path` on a frame of ``a`` columns and height ``b``.
+
+    ``cost`` is the call's cost (``"length"``, ``"clearance"`` or ``"turns"``): the other two
+    run compiled kernels, and the clearance programme sums every segment's points.
 
     >>> exact_work(1, 1)
     10000240
+    >>> exact_work(139, 139, "clearance") > 4 * 139 * 140**3
+    True
     """
-    return ENTRY_WORK * _entries(a, b) + CALL_WORK
+    units = ENTRY_WORK * _entries(a, b) + CALL_WORK
+    if cost != "length":
+        units += NUMBA_WORK
+    if cost == "clearance":
+        units += CLEARANCE_WORK * a * (b + 1) ** 3
+    return units
 
 
 def count_work(a: int, b: int, paths: int = 0) -> int:

@@ -68,6 +68,32 @@ def test_the_limit_is_checked_at_exactly_its_estimate() -> None:
         catalan.set_work_limit(old)
 
 
+def test_the_cheapest_path_for_a_cost_is_priced_as_its_own_programme() -> None:
+    # The clearance programme sums each segment's points: O(a b**3), not the length DP's
+    # O(a b**2); a limit that admits the length DP refuses it before it starts.
+    grid = GridMap(np.zeros((30, 20), dtype=bool))
+    length, clearance = exact_work(19, 29), exact_work(19, 29, "clearance")
+    assert clearance - exact_work(19, 29, "turns") == 4 * 19 * 30**3
+    old = catalan.set_work_limit(length)
+    try:
+        assert planning.optimal_path(grid).feasible
+        for cost in ("clearance", "turns"):
+            with pytest.raises(PlanTooMuchWork, match="exact cheapest path"):
+                planning.optimal_path(grid, cost=cost)
+        catalan.set_work_limit(clearance)
+        assert planning.optimal_path(grid, cost="clearance").feasible
+        catalan.set_work_limit(clearance - 1)
+        with pytest.raises(PlanTooMuchWork):
+            planning.optimal_path(grid, cost="clearance")
+    finally:
+        catalan.set_work_limit(old)
+    # The default limit refuses the clearance programme on 400 x 400 up front (about 30 s of
+    # CPU measured at that size by extrapolation from 140 x 140), and admits the length DP.
+    big = GridMap(np.zeros((400, 400), dtype=bool))
+    with pytest.raises(PlanTooMuchWork, match="cheapest"):
+        planning.optimal_path(big, cost="clearance")
+
+
 def test_the_estimate_grows_with_every_part_of_the_cost() -> None:
     base = plan_work((100, 100), (0, 0), (99, 99), budget=100, exact=False)
     assert plan_work((100, 100), (0, 0), (99, 99), budget=200, exact=False) > base
