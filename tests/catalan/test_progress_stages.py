@@ -233,7 +233,10 @@ def test_a_long_single_computation_says_it_still_runs(monkeypatch, capsys):
     assert main(["rank", "dyck_path", "1100"]) == 0
     captured = capsys.readouterr()
     assert seen == ["catalan rank: ranking, 61 s elapsed"]
-    assert captured.out == "1\n" and captured.err == "catalan rank: done in 62 s\n"
+    # the timer thread may say once more that it still runs (at 62 s) before the rank returns
+    *still, done = captured.err.splitlines()
+    assert captured.out == "1\n" and done == "catalan rank: done in 62 s"
+    assert set(still) <= {"catalan rank: ranking, 62 s elapsed"}
     monkeypatch.setattr(catalan, "rank", real_rank)
     assert main(["count", "dyck_path", "5"]) == 0  # quick: nothing said
     assert capsys.readouterr().err == ""

@@ -42,12 +42,13 @@ def test_backends_agree(case):
                               **options)) == _key(serial)
 
 
+@pytest.mark.xdist_group("dask")  # one LocalCluster at a time (make test's two workers)
 def test_dask_local_cluster(case):
     distributed = pytest.importorskip(
         "distributed", reason="dask.distributed is not installed (extra 'dask')")
     options, serial = case
     with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
-                                  dashboard_address=None) as cluster, \
+                                  dashboard_address=":0") as cluster, \
             distributed.Client(cluster) as client:
         assert _key(plan_many(GRID, QUERIES, rng=5, executor=client, **options)) == _key(serial)
 

@@ -29,11 +29,12 @@ def test_any_executor(reference):
         as_executor(object())
 
 
+@pytest.mark.xdist_group("dask")  # one LocalCluster at a time (make test's two workers)
 def test_dask_local_cluster(reference, tmp_path):
     distributed = pytest.importorskip(
         "distributed", reason="dask.distributed is not installed (extra 'dask')")
     with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
-                                  dashboard_address=None) as cluster, \
+                                  dashboard_address=":0") as cluster, \
             distributed.Client(cluster) as client:
         via_client = Study(**TINY).run(tmp_path / "client", executor=client)
         via_executor = Study(**TINY).run(executor=client.get_executor(), methods_per_task=1)
