@@ -65,12 +65,15 @@ from __future__ import annotations
 
 import heapq
 import math
+import numbers
 from dataclasses import dataclass
 from itertools import pairwise
 
 import numpy as np
 
+from planning._checks import brief_repr, check_count
 from planning._jit import njit
+from planning.errors import PathOptionError, PathOptionTypeError
 from planning.maps.grid import GridMap, check_grid, query_cells
 from planning.search.backbone import anyangle_path, padded_map, sight_kernel
 
@@ -110,7 +113,8 @@ class CentreOptimum:
         False when the search was stopped by ``max_tests`` (then ``feasible`` is False too).
     lower : float
         A proven lower bound on the optimum's length: the length itself when found, the
-        bound reached when stopped (``inf`` when unreachable).
+        bound reached when stopped, ``upper`` when no path is within it (``inf`` when the
+        goal is unreachable).
 
     Examples
     --------
@@ -167,7 +171,7 @@ def _row_span(fx, fy, gx, gy, major, y):
 
 
 @njit(cache=True, nogil=True)
-def _grid_distances(pad, index, cx, cy, x_lo, y_lo, source):
+def _grid_distances(index, cx, cy, x_lo, y_lo, source):
     """8-connected distances from ``source`` over the region's cells, corner cutting allowed.
 
     ``index[y - y_lo, x - x_lo]`` is a region cell's number (``-1`` outside the region);
@@ -208,11 +212,13 @@ def _grid_distances(pad, index, cx, cy, x_lo, y_lo, source):
 def _ellipse_astar(pad, sx, sy, tx, ty, upper, max_tests):
     """A* from ``(sx, sy)`` to ``(tx, ty)`` over the pruned free cells (module docstring).
 
-    Returns ``(xs, ys, found, region, candidates, expanded, sight_tests, lower)``: the path's
-    cells (empty when not found within ``upper``), the counters, and the key of the last
-    expanded cell, a lower bound on the optimum's length (keys are expanded in increasing
-    order and the goal's is the optimum's length). With ``max_tests > 0`` the search stops
-    after that many sight tests, unfinished (``found`` False, ``lower`` the bound so far).
+    Returns ``(xs, ys, found, stopped, region, candidates, expanded, sight_tests, lower)``: the
+    path's cells (empty when not found within ``upper``), whether ``max_tests`` stopped the
+    search, the counters, and the key of the last expanded cell, a lower bound on the optimum's
+    length (keys are expanded in increasing order and the goal's is the optimum's length).
+    With ``max_tests > 0`` the search stops, unfinished, before the first expansion once more
+    than ``max_tests`` sight tests were made (``found`` False, ``stopped`` True, ``lower`` the
+    bound so far).
     """
     height = pad.shape[0] - 2
     width = pad.shape[1] - 2
@@ -245,10 +251,10 @@ def _ellipse_astar(pad, sx, sy, tx, ty, upper, max_tests):
     t = index[ty - y_lo, tx - x_lo]
     empty = np.empty(0, dtype=np.int64)
     if s < 0 or t < 0:  # the bound is below the straight distance: nothing fits
-        return empty, empty, False, n, 0, 0, 0, upper
+        return empty, empty, False, False, n, 0, 0, 0, upper
     # lower bounds on the distances from the start and to the goal (step 2)
-    from_s = _grid_distances(pad, index, cx, cy, x_lo, y_lo, s)
-    to_t = _grid_distances(pad, index, cx, cy, x_lo, y_lo, t)
+    from_s = _grid_distances(index, cx, cy, x_lo, y_lo, s)
+    to_t = _grid_distances(index, cx, cy, x_lo, y_lo, t)
     low_s = np.empty(n)
     low_t = np.empty(n)
     candidates = 0
@@ -260,7 +266,7 @@ def _ellipse_astar(pad, sx, sy, tx, ty, upper, max_tests):
         else:
             index[cy[k] - y_lo, cx[k] - x_lo] = -1  # no path of length <= upper uses it
     if index[sy - y_lo, sx - x_lo] < 0 or index[ty - y_lo, tx - x_lo] < 0:
-        return empty, empty, False, n, candidates, 0, 0, upper
+        return empty, empty, False, False, n, candidates, 0, 0, upper
     g = np.full(n, np.inf)
     parent = np.full(n, -1, dtype=np.int64)
     closed = np.zeros(n, dtype=np.bool_)
@@ -276,7 +282,7 @@ def _ellipse_astar(pad, sx, sy, tx, ty, upper, max_tests):
         if closed[u]:
             continue
         if max_tests > 0 and tests > max_tests:
-            return empty, empty, False, n, candidates, expanded, tests, lower
+            return empty, empty, False, True, n, candidates, expanded, tests, lower
         lower = key
         closed[u] = True
         expanded += 1
@@ -308,7 +314,7 @@ def _ellipse_astar(pad, sx, sy, tx, ty, upper, max_tests):
                 parent[v] = u
                 heapq.heappush(heap, (f, v))
     if not found:
-        return empty, empty, False, n, candidates, expanded, tests, upper
+        return empty, empty, False, False, n, candidates, expanded, tests, upper
     m = 1
     v = t
     while v != s:
@@ -321,7 +327,7 @@ def _ellipse_astar(pad, sx, sy, tx, ty, upper, max_tests):
         xs[k] = cx[v]
         ys[k] = cy[v]
         v = parent[v]
-    return xs, ys, True, n, candidates, expanded, tests, g[t]
+    return xs, ys, True, False, n, candidates, expanded, tests, g[t]
 
 
 def centre_shortest(grid: GridMap, *, start: Cell | None = None, goal: Cell | None = None,
@@ -342,7 +348,9 @@ def centre_shortest(grid: GridMap, *, start: Cell | None = None, goal: Cell | No
         backbone's (:func:`~planning.search.backbone.anyangle_path`). A smaller value than
         the optimum makes the search find nothing, reported as ``feasible=False``.
     max_tests : int, optional
-        Stop after this many sight tests (default: no limit). A search stopped so returns
+        Stop once more than this many sight tests were made (checked before each expansion, so
+        the count may pass it by one expansion's tests; default: no limit). A search stopped so
+        returns
         ``exact=False``, no points, and in ``lower`` a proven lower bound on the optimum's
         length (for benchmarks that must bound their time).
 
@@ -355,6 +363,10 @@ def centre_shortest(grid: GridMap, *, start: Cell | None = None, goal: Cell | No
     ------
     InvalidCell
         If the start or goal is outside the map or blocked.
+    PathOptionError
+        If ``upper`` is not a finite length >= 0 or ``max_tests`` not an integer >= 1
+        (:class:`~planning.errors.PathOptionTypeError`, also a :class:`TypeError`, for a
+        wrong type).
 
     Examples
     --------
@@ -367,15 +379,25 @@ def centre_shortest(grid: GridMap, *, start: Cell | None = None, goal: Cell | No
     """
     check_grid(grid)
     (sx, sy), (tx, ty) = query_cells(grid, start, goal)
+    if max_tests is not None:
+        max_tests = check_count("max_tests", max_tests, 1, PathOptionError, PathOptionTypeError)
+    if upper is not None:
+        if isinstance(upper, (bool, np.bool_)) or not isinstance(upper, numbers.Real):
+            msg = f"upper must be a real number; got {brief_repr(upper)}"
+            raise PathOptionTypeError(msg)
+        if not (math.isfinite(upper) and upper >= 0):
+            msg = f"upper must be a finite length >= 0; got {brief_repr(upper)}"
+            raise PathOptionError(msg)
+        upper = float(upper)
     if upper is None:
         known = anyangle_path(grid, start=(sx, sy), goal=(tx, ty))
         if not known.feasible:
             return CentreOptimum((), math.inf, False, known.reason, math.inf, 0, 0, 0, 0)
         upper = known.length
     bound = float(upper) * (1.0 + _SLACK) + _SLACK
-    xs, ys, found, region, n, expanded, tests, lower = _ellipse_astar(
-        padded_map(grid.blocked), sx, sy, tx, ty, bound, int(max_tests or 0))
-    if not found and max_tests and tests > max_tests:
+    xs, ys, found, stopped, region, n, expanded, tests, lower = _ellipse_astar(
+        padded_map(grid.blocked), sx, sy, tx, ty, bound, max_tests or 0)
+    if stopped:
         reason = f"stopped after {int(tests)} sight tests (max_tests={int(max_tests)})"
         return CentreOptimum((), math.inf, False, reason, float(upper), int(region), int(n),
                              int(expanded), int(tests), exact=False, lower=float(lower))

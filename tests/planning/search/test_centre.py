@@ -8,6 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from planning import GridMap, InvalidCell, anyangle_path, centre_optimum
+from planning.errors import PathOptionError, PathOptionTypeError
 from planning.search.centre import _OCTILE, _grid_distances, centre_shortest
 from planning.search.sight import SightMap
 
@@ -98,8 +99,7 @@ def test_grid_distance_bound_is_below_the_centre_distance(seed):
     ys, xs = np.nonzero(~blocked)
     index = np.full(blocked.shape, -1, dtype=np.int64)
     index[ys, xs] = np.arange(xs.size)
-    pad = np.pad(blocked, 1, constant_values=True)
-    d8 = _grid_distances(pad, index, xs.astype(np.int64), ys.astype(np.int64), 0, 0,
+    d8 = _grid_distances(index, xs.astype(np.int64), ys.astype(np.int64), 0, 0,
                          int(index[s[1], s[0]]))
     for k in range(xs.size):
         best = centre_optimum(grid, start=s, goal=(int(xs[k]), int(ys[k])))
@@ -124,6 +124,22 @@ def test_bound_the_contract_and_unreachable():
                             ((2, 0), r"start \(2, 0\) is a blocked cell")]:
         with pytest.raises(InvalidCell, match=fragment):
             centre_shortest(walled, start=start, goal=(0, 0))
+
+
+def test_bad_bounds_and_test_limits_are_refused():
+    grid = GridMap.from_text("....\n.##.\n....")
+    for upper in (math.nan, math.inf, -1.0):
+        with pytest.raises(PathOptionError, match="upper must be a finite length"):
+            centre_shortest(grid, start=(0, 0), goal=(3, 2), upper=upper)
+    for upper in (True, "5", [5]):
+        with pytest.raises(PathOptionTypeError, match="upper must be a real number"):
+            centre_shortest(grid, start=(0, 0), goal=(3, 2), upper=upper)
+    for cap in (0, -5):
+        with pytest.raises(PathOptionError, match="max_tests must be an integer >= 1"):
+            centre_shortest(grid, start=(0, 0), goal=(3, 2), max_tests=cap)
+    for cap in (0.5, True):
+        with pytest.raises(PathOptionTypeError, match="max_tests must be an integer >= 1"):
+            centre_shortest(grid, start=(0, 0), goal=(3, 2), max_tests=cap)
 
 
 def test_a_stopped_search_gives_a_proven_lower_bound():
