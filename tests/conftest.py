@@ -4,8 +4,11 @@ fuzz seed per run.
 ``make test`` runs the suite on two pytest-xdist workers (``-n 2 --dist loadgroup``). Tests that
 must not run beside each other carry one ``pytest.mark.xdist_group`` name and run one after the
 other in one worker: ``"processes"``, the kill and race tests of the study
-(tests/planning/study/test_study_safety.py, test_study_store.py), and ``"fuzz_contract"``, the
-whole of tests/test_fuzz_contract.py (its count of inputs is the module's).
+(tests/planning/study/test_study_safety.py, test_study_store.py), ``"dask"``, the two Dask
+LocalCluster tests (tests/planning/test_queries.py, study/test_study_backends.py), and
+``"fuzz_contract"``, the whole of tests/test_fuzz_contract.py (its count of inputs is the
+module's). pytest-xdist 3.6 or later: its workers run tests in the main thread, where the fuzz
+time bound can set signal handlers.
 """
 
 import os

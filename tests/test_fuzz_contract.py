@@ -169,6 +169,10 @@ def time_bound(what: str, limit: float | None = None):
             raise Stalled(became) from error
         raise
     finally:
+        # ignore first: a handler already due could otherwise re-arm the wall timer after it
+        # was switched off, and the default action restored below would end the process
+        signal.signal(signal.SIGPROF, signal.SIG_IGN)
+        signal.signal(signal.SIGALRM, signal.SIG_IGN)
         signal.setitimer(signal.ITIMER_PROF, 0)
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGPROF, old[0])
@@ -537,18 +541,16 @@ BAD_NUMBERS = ["nan", "NaN", "inf", "Infinity", "-0", "-1", "+1", "1e400", "1_0"
                "\u0663", "\uff11"]
 
 
-def _mutate(text: str, data: st.DataObject, odd: str | None = None) -> str:
+def _mutate(text: str, data: st.DataObject) -> str:
     """``text`` with one odd character inserted (a non-ASCII blank or digit, a sign...).
 
-    Half the time next to a digit, where a lax number parser would take it. ``odd`` is the
-    character to insert; drawn if not given.
+    Half the time next to a digit, where a lax number parser would take it.
     """
     digits = [i for i, c in enumerate(text) if c.isdigit()]
     near = st.sampled_from(digits).flatmap(lambda i: st.sampled_from([i, i + 1]))
     where = data.draw(near | st.integers(0, len(text)) if digits else st.integers(0, len(text)))
-    if odd is None:
-        odd = data.draw(st.sampled_from([ODD_BLANKS, ODD_DIGITS[:3], ODD_DIGITS[3:]]).flatmap(
-            st.sampled_from))  # a blank, a digit or a sign-like character, each a third of the time
+    odd = data.draw(st.sampled_from([ODD_BLANKS, ODD_DIGITS[:3], ODD_DIGITS[3:]]).flatmap(
+        st.sampled_from))  # a blank, a digit or a sign-like character, each a third of the time
     return text[:where] + odd + text[where:]
 
 
