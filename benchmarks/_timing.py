@@ -15,7 +15,7 @@ import time
 from collections.abc import Callable
 from typing import TypeVar
 
-__all__ = ["QUICK", "median_time", "median_wall_time", "report", "sized"]
+__all__ = ["QUICK", "median_time", "median_wall_time", "paired_median_times", "report", "sized"]
 
 T = TypeVar("T")
 
@@ -60,6 +60,18 @@ def median_wall_time(func: Callable[[], object], *, repeat: int = 5, number: int
     process); the benchmark must print them as wall times.
     """
     return _median(time.perf_counter, func, repeat, number)
+
+
+def paired_median_times(ours: Callable[[], object], theirs: Callable[[], object], *,
+                        repeat: int = 5) -> tuple[float, float]:
+    """Median CPU seconds of ``ours()`` and ``theirs()`` over ``repeat`` trials in alternating
+    order (ours first in even trials, theirs first in odd ones); one trial in quick mode."""
+    times: tuple[list[float], list[float]] = ([], [])
+    funcs = (ours, theirs)
+    for trial in range(1 if QUICK else repeat):
+        for which in ((0, 1) if trial % 2 == 0 else (1, 0)):
+            times[which].append(median_time(funcs[which], repeat=1))
+    return statistics.median(times[0]), statistics.median(times[1])
 
 
 def report(label: str, ours: float, baseline: float | None, *, unit: str, higher_is_better: bool,

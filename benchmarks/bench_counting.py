@@ -15,56 +15,39 @@ alternating order (ours, the baseline, the baseline, ours, ...), in one process 
 
 from __future__ import annotations
 
-import statistics
 import sys
-import time
 from math import comb
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from _timing import QUICK, report, sized
+from _timing import paired_median_times, report, sized
 
 import catalan
-
-
-def _paired(ours, theirs, repeat: int) -> tuple[float, float]:
-    """Median CPU seconds of ``ours()`` and ``theirs()``, timed in alternating order."""
-    if QUICK:
-        repeat = 1
-    times: dict[int, list[float]] = {0: [], 1: []}
-    for trial in range(repeat):
-        order = (0, 1) if trial % 2 == 0 else (1, 0)
-        for which in order:
-            func = ours if which == 0 else theirs
-            start = time.process_time()
-            func()
-            times[which].append(time.process_time() - start)
-    return statistics.median(times[0]), statistics.median(times[1])
 
 
 def _against_comb(n: int, repeat: int) -> None:
     k = n // 2
     assert catalan.ballot_number(n, k) == (n - k + 1) * comb(n + k, k) // (n + 1)
     assert catalan.narayana_number(n, k) == comb(n, k) * comb(n, k - 1) // n
-    ours, theirs = _paired(lambda: catalan.ballot_number(n, k),
-                           lambda: (n - k + 1) * comb(n + k, k) // (n + 1), repeat)
+    ours, theirs = paired_median_times(lambda: catalan.ballot_number(n, k),
+                                       lambda: (n - k + 1) * comb(n + k, k) // (n + 1), repeat=repeat)
     report(f"ballot_number({n:,}, {k:,})", ours * 1e3, theirs * 1e3, unit="ms",
            higher_is_better=False, baseline_name="math.comb")
-    ours, theirs = _paired(lambda: catalan.narayana_number(n, k),
-                           lambda: comb(n, k) * comb(n, k - 1) // n, repeat)
+    ours, theirs = paired_median_times(lambda: catalan.narayana_number(n, k),
+                                       lambda: comb(n, k) * comb(n, k - 1) // n, repeat=repeat)
     report(f"narayana_number({n:,}, {k:,})", ours * 1e3, theirs * 1e3, unit="ms",
            higher_is_better=False, baseline_name="math.comb")
 
 
 def _against_catalan_number(n: int, repeat: int) -> None:
     k = n // 2
-    ours, theirs = _paired(lambda: catalan.ballot_number(n, n),
-                           lambda: catalan.catalan_number(n), repeat)
+    ours, theirs = paired_median_times(lambda: catalan.ballot_number(n, n),
+                                       lambda: catalan.catalan_number(n), repeat=repeat)
     report(f"ballot_number({n:,}, {n:,})", ours * 1e3, theirs * 1e3, unit="ms",
            higher_is_better=False, baseline_name="catalan_number")
-    ours, theirs = _paired(lambda: catalan.narayana_number(n, k),
-                           lambda: catalan.catalan_number(n), repeat)
+    ours, theirs = paired_median_times(lambda: catalan.narayana_number(n, k),
+                                       lambda: catalan.catalan_number(n), repeat=repeat)
     report(f"narayana_number({n:,}, {k:,})", ours * 1e3, theirs * 1e3, unit="ms",
            higher_is_better=False, baseline_name="catalan_number")
 

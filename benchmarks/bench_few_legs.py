@@ -52,8 +52,8 @@ def run_map(grid: GridMap, queries: list, budget: int) -> dict:
                 found = n
                 break
         fewest.append(found)
-        if found == MAX_FEW_LEGS:
-            direct.append(True)
+        if found in (0, MAX_FEW_LEGS):  # the loop's own legs=4 call, the same call as plan's
+            direct.append(found == MAX_FEW_LEGS)
         else:
             route = few_leg_route(grid, s, t, MAX_FEW_LEGS, budget=budget, rng=0)
             if route.feasible and not path_free(grid, route.nodes):

@@ -70,7 +70,6 @@ SHARED = MOVINGAI
 SCENARIO = "ost003d-random-1.scen"
 SEED = 2026
 CENTRE_MAX = 6000
-MAX_TESTS = 0  # --centre-max-tests: 0, no limit
 
 
 def generated_queries(grid: GridMap, count: int, rng: np.random.Generator) -> list:
@@ -151,11 +150,12 @@ def path_ok(sight: SightMap, points, start, goal) -> bool:
     return bool(sight.free(cells[:-1], cells[1:]).all())
 
 
-def centre_reference(grid: GridMap, start, goal, brute: bool) -> tuple[float, tuple, float]:
+def centre_reference(grid: GridMap, start, goal, brute: bool, max_tests: int | None = None
+                     ) -> tuple[float, tuple, float]:
     """The cell-centre optimum's length, its counters and CPU time, and (``brute``) the brute
-    force's difference from it (nan without)."""
+    force's difference from it (nan without); ``max_tests`` as in ``centre_shortest``."""
     t0 = time.process_time()
-    best = planning.centre_shortest(grid, start=start, goal=goal, max_tests=MAX_TESTS)
+    best = planning.centre_shortest(grid, start=start, goal=goal, max_tests=max_tests)
     cpu = time.process_time() - t0
     counters = (cpu, best.region, best.candidates, best.expanded, best.sight_tests,
                 not best.exact)
@@ -167,7 +167,8 @@ def centre_reference(grid: GridMap, start, goal, brute: bool) -> tuple[float, tu
     return best.length, counters, diff
 
 
-def run_map(grid: GridMap, queries, names, repeat: int, theta_repeats: bool = False) -> dict:
+def run_map(grid: GridMap, queries, names, repeat: int, theta_repeats: bool = False,
+            max_tests: int | None = None) -> dict:
     """Per method: ok flags, lengths over the centre optimum and over Theta*, times, ratios.
 
     The key ``None`` holds the optimum's counters per query and its largest difference from
@@ -179,7 +180,8 @@ def run_map(grid: GridMap, queries, names, repeat: int, theta_repeats: bool = Fa
     free = int(grid.blocked.size - np.count_nonzero(grid.blocked))
     brute = free <= CENTRE_MAX
     planning.plan(grid, start=queries[0][0], goal=queries[0][1])  # caches, compilation
-    centre_reference(grid, *queries[0], brute)
+    s0 = queries[0][0]
+    centre_reference(grid, s0, s0, brute)  # compiles the kernels, builds the brute's cache
     rows = {n: {"ok": [], "centre": [], "theta": [], "time": [], "vs_pf": []} for n in live}
     costs: list[tuple] = []
     diffs: list[float] = []
@@ -195,7 +197,7 @@ def run_map(grid: GridMap, queries, names, repeat: int, theta_repeats: bool = Fa
                 points = methods[name](start, goal)
                 times[name].append(time.process_time() - t0)
                 paths[name] = points
-        centre, counters, diff = centre_reference(grid, start, goal, brute)
+        centre, counters, diff = centre_reference(grid, start, goal, brute, max_tests)
         costs.append(counters)
         diffs.append(diff)
         lengths = {}
@@ -214,7 +216,8 @@ def run_map(grid: GridMap, queries, names, repeat: int, theta_repeats: bool = Fa
                                            / max(float(np.median(times[name])), 1e-9))
     for name in names:
         rows.setdefault(name, None)
-    rows[None] = {"costs": costs, "diff": max(diffs) if brute else math.nan}
+    exact = [d for d in diffs if math.isfinite(d)]  # stopped searches have none
+    rows[None] = {"costs": costs, "diff": max(exact) if brute and exact else math.nan}
     return rows
 
 
@@ -356,8 +359,6 @@ def main(argv: list[str] | None = None) -> None:
         print(f"skipped: the Moving AI data is not at {SHARED} (set CATALAN_MOVINGAI_DIR)")
         return
     began = time.process_time()
-    global MAX_TESTS  # a benchmark option, read by centre_reference
-    MAX_TESTS = args.centre_max_tests
     if args.solve_only:
         grid = large_map()
         (start, goal), = generated_queries(grid, 1, np.random.default_rng(SEED))
@@ -391,7 +392,8 @@ def main(argv: list[str] | None = None) -> None:
     for grid, queries, note in jobs:
         large = grid.width * grid.height >= 1 << 20
         here = tuple(n for n in names if n != "Theta*" or not large or args.large_theta)
-        rows = run_map(grid, queries, here, 1 if QUICK else args.repeat, args.theta_repeats)
+        rows = run_map(grid, queries, here, 1 if QUICK else args.repeat, args.theta_repeats,
+                       args.centre_max_tests or None)
         label = grid.name + (f" ({note})" if note else "")
         size = f"{grid.width}x{grid.height}"
         lines += table_rows(label, size, rows, here)

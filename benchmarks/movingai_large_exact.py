@@ -32,15 +32,21 @@ import planning
 from planning.search.sight import SightMap
 
 CENTRE_METHODS = ("pathfinding A*", "pyastar2d", "plan")
+#: bench_movingai's default ``--large-queries``.
+QUERIES = 50
 
 
-def _queries():
+def _setup(names):
+    """The map, its 50 queries, the methods (built once, ``plan`` warmed up) and the sight map."""
     grid = bm.large_map()
-    return grid, bm.generated_queries(grid, 50, np.random.default_rng(bm.SEED))
-
-
-def _lengths(grid, names, start, goal, sight) -> list[str]:
+    queries = bm.generated_queries(grid, QUERIES, np.random.default_rng(bm.SEED))
     methods = bm.methods_for(grid, names)
+    planning.plan(grid, start=queries[0][0], goal=queries[0][1])  # caches, compilation
+    return grid, queries, methods, SightMap(grid.blocked)
+
+
+def _lengths(methods, names, start, goal, sight) -> list[tuple[float, float]]:
+    """Each method's path length (nan when it fails the check) and CPU seconds."""
     out = []
     for name in names:
         t0 = time.process_time()
@@ -52,24 +58,21 @@ def _lengths(grid, names, start, goal, sight) -> list[str]:
 
 
 def centre(shard: int, shards: int) -> None:
-    grid, queries = _queries()
-    sight = SightMap(grid.blocked)
+    grid, queries, methods, sight = _setup(CENTRE_METHODS)
     for i, (start, goal) in enumerate(queries):
         if i % shards != shard:
             continue
-        lengths = _lengths(grid, CENTRE_METHODS, start, goal, sight)
-        t0 = time.process_time()
-        best = planning.centre_shortest(grid, start=start, goal=goal)
-        cpu = time.process_time() - t0
-        print(i, start, goal, *(f"{v:.6f}" for v, _ in lengths), f"{best.length:.6f}", best.exact,
-              f"{cpu:.2f}", best.sight_tests, flush=True)
+        lengths = _lengths(methods, CENTRE_METHODS, start, goal, sight)
+        optimum, (cpu, _, _, _, tests, stopped), _ = bm.centre_reference(grid, start, goal, False)
+        print(i, start, goal, *(f"{v:.6f}" for v, _ in lengths), f"{optimum:.6f}", not stopped,
+              f"{cpu:.2f}", tests, flush=True)
 
 
 def theta() -> None:
-    grid, queries = _queries()
-    sight = SightMap(grid.blocked)
+    names = ("Theta*", "plan")
+    _, queries, methods, sight = _setup(names)
     for i, (start, goal) in enumerate(queries):
-        (t, tc), (p, pc) = _lengths(grid, ("Theta*", "plan"), start, goal, sight)
+        (t, tc), (p, pc) = _lengths(methods, names, start, goal, sight)
         print(i, start, goal, f"{t:.6f}", f"{tc:.2f}", f"{p:.6f}", f"{pc:.2f}", flush=True)
 
 
