@@ -19,7 +19,7 @@ from catalan.families import (
     unregister_family,
 )
 from catalan.orders.gray import check_order, iterate_gray
-from catalan.orders.ranking import iterate_range
+from catalan.orders.ranking import SUCCESSOR_MIN_SIZE, iterate_range
 
 __all__ = ["FAMILIES", "count", "family_class", "iterate", "parse", "register_family",
            "unregister_family"]
@@ -82,8 +82,11 @@ def iterate(family: str | type[CatalanObject], n: int, *, order: str = "lex",
                    f"with order={order!r} (got start={start!r}, stop={stop!r})")
             raise InvalidArgument(msg)
         return iterate_gray(cls, n)
-    if start is None and stop is None:
+    if start is None and stop is None and not (
+            isinstance(n, int) and not isinstance(n, bool) and n >= SUCCESSOR_MIN_SIZE):
         return cls.iterate(n)
+    # from SUCCESSOR_MIN_SIZE on, the rank engine starts at once and steps by successors, where
+    # the families' own enumerations spend seconds before their first object at 10^5
     return iterate_range(cls, n, start, stop)
 
 

@@ -243,3 +243,18 @@ def test_what_cannot_be_done_is_still_refused_up_front(capsys):
     captured = capsys.readouterr()
     assert captured.out == ""
     assert len(captured.err.strip().splitlines()) == 2
+
+
+def test_a_large_plain_iterate_starts_from_the_rank_engine(monkeypatch):
+    # catalan.iterate(family, n) without start/stop takes iterate_range's first word and its
+    # successors from SUCCESSOR_MIN_SIZE on (the same objects in the same order as the family's
+    # own enumeration, which is not used there)
+    from catalan.orders.ranking import SUCCESSOR_MIN_SIZE
+
+    n = SUCCESSOR_MIN_SIZE
+    for family in ("dyck_path", "binary_tree", "parentheses"):
+        cls = catalan.family_class(family)
+        expected = [str(p) for p in itertools.islice(cls.iterate(n), 5)]
+        monkeypatch.setattr(cls, "iterate", classmethod(lambda cls, n: iter(())))
+        assert [str(p) for p in itertools.islice(catalan.iterate(family, n), 5)] == expected
+        assert list(catalan.iterate(family, n - 1)) == []  # below it, the family's own
