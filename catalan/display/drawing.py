@@ -216,20 +216,25 @@ def draw(obj: CatalanObject, ax: Axes | None = None, *, color: Any = _COLOR,
         return draw_hasse(obj, ax, color=color, title=title, **kwargs)
     _check_object(obj, kwargs)
     check_drawing(obj, ax)  # before any artist (catalan.set_work_limit)
-    func = _DRAWERS.get(type(obj)) or _draw_fallback
+    style = Style(color, markersize, linewidth, kwargs)
     if ax is None:
         import matplotlib.pyplot as plt
 
         fig, ax = plt.subplots(figsize=figure_size(obj))
         try:
-            func(obj, ax, Style(color, markersize, linewidth, kwargs))
+            _draw_on(obj, ax, style, title)
         except BaseException:
             plt.close(fig)
             raise
     else:
-        func(obj, ax, Style(color, markersize, linewidth, kwargs))
-    _set_title(obj, ax, title)
+        _draw_on(obj, ax, style, title)
     return ax
+
+
+def _draw_on(obj: CatalanObject, ax: Axes, style: Style, title: bool | str) -> None:
+    """The family's drawer (or the fallback) on ``ax``, then the title: checks done."""
+    (_DRAWERS.get(type(obj)) or _draw_fallback)(obj, ax, style)
+    _set_title(obj, ax, title)
 
 
 def _check_object(obj: object, kwargs: dict[str, Any]) -> None:
@@ -276,30 +281,25 @@ def check_drawing(obj: CatalanObject, ax: Axes | None = None, fmt: str | None = 
         width, height = ax.figure.get_size_inches()
         size, box = (width, height), (pos.width * width, pos.height * height)
     c = census(obj, box)
-    check_work(drawing_work(obj, box, fmt, dpi, size),
+    check_work(drawing_work(obj, box, fmt, dpi, size, counted=c),
                f"drawing an object of size {obj.size:,} ({c.artists:,} line(s), {c.patches:,} "
                f"patch(es), {c.texts:,} text(s), {c.marks:,} marker(s) and segment(s))")
 
 
-def _figure(obj: CatalanObject, fmt: str, dpi: float = 100, **style: Any) -> Figure:
+def _figure(obj: CatalanObject, fmt: str, dpi: float = 100, *, color: Any = _COLOR,
+            title: bool | str = True, markersize: float | None = None,
+            linewidth: float | None = None, **kwargs: Any) -> Figure:
+    """:func:`draw` on a new pyplot-free figure, its work checked for ``fmt`` at ``dpi``."""
     from matplotlib.figure import Figure
 
     if is_hasse_diagram(obj):
         fig = Figure(figsize=figure_size(obj))
-        draw_hasse(obj, fig.add_subplot(), **style)
+        draw_hasse(obj, fig.add_subplot(), color=color, title=title, **kwargs)
         return fig
-    _check_object(obj, {k: v for k, v in style.items()
-                        if k not in ("color", "title", "markersize", "linewidth")})
+    _check_object(obj, kwargs)
     check_drawing(obj, None, fmt, dpi)  # before the figure is made
     fig = Figure(figsize=figure_size(obj))
-    ax = fig.add_subplot()
-    color = style.pop("color", _COLOR)
-    title = style.pop("title", True)
-    markersize = style.pop("markersize", None)
-    linewidth = style.pop("linewidth", None)
-    func = _DRAWERS.get(type(obj)) or _draw_fallback
-    func(obj, ax, Style(color, markersize, linewidth, style))
-    _set_title(obj, ax, title)
+    _draw_on(obj, fig.add_subplot(), Style(color, markersize, linewidth, kwargs), title)
     return fig
 
 

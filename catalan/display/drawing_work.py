@@ -219,10 +219,12 @@ def element_work(fmt: str | None = None, dpi: float = 100) -> dict[str, float]:
 
 
 def drawing_work(obj: fam.CatalanObject, box: tuple[float, float], fmt: str | None = None,
-                 dpi: float = 100, figure: tuple[float, float] | None = None) -> int:
+                 dpi: float = 100, figure: tuple[float, float] | None = None, *,
+                 counted: Census | None = None) -> int:
     """Work units of drawing ``obj`` with the package's drawer on axes of ``box`` inches, in a
     figure of ``figure`` inches (``None``: the new figure whose subplot these axes are), and
-    rendering it once as ``fmt`` (``None``: the dearest format).
+    rendering it once as ``fmt`` (``None``: the dearest format). ``counted`` is
+    ``census(obj, box)`` when the caller has it already.
 
     :func:`census` weighed by :func:`element_work`, plus :data:`PIXEL_WORK` a pixel of a PNG
     (at ``dpi``; 100 for ``None``), :data:`IMPORT_WORK` while matplotlib is not imported and
@@ -233,7 +235,7 @@ def drawing_work(obj: fam.CatalanObject, box: tuple[float, float], fmt: str | No
     >>> round(drawing_work(tree, (18.6, 9.24), "png") / 1e9, 1)  # seconds of CPU, about
     3.3
     """
-    c = census(obj, box)
+    c = census(obj, box) if counted is None else counted
     w = element_work(fmt, dpi)
     work = (w["figure"] + w["line"] * c.artists + w["patch"] * c.patches + w["text"] * c.texts
             + w["mark"] * c.marks + w["point"] * c.points)
