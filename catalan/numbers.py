@@ -256,7 +256,7 @@ def narayana_number_bytes(n: int, k: int) -> int:
     ``1 <= k <= n``: one Legendre product of both binomials where it pays, else two
     :func:`math.comb` (:func:`binomial_bytes`).
 
-    >>> narayana_number_bytes(10**6, 3) == 2 * binomial_bytes(10**6, 3)  # by math.comb
+    >>> narayana_number_bytes(10**6, 3) == binomial_bytes(10**6, 3) + binomial_bytes(10**6, 2)
     True
     """
     return _binomials_estimate(n, (k, k - 1), memory=True)
@@ -273,12 +273,13 @@ def narayana_number_work(n: int, k: int) -> int:
 
 def _binomials_estimate(m: int, ks: tuple[int, ...], *, memory: bool) -> int:
     """The memory (bytes) or work (units) bound of the product of ``binomial(m, k)`` over ``ks``:
-    Legendre's product where :func:`_legendre_pays`, else ``len(ks)`` times the bound of
-    :func:`math.comb` ``(m, ks[0])``."""
+    Legendre's product where :func:`_legendre_pays`, else the sum of the bounds of
+    :func:`math.comb` ``(m, k)`` over ``ks``."""
     bits = sum(binomial_bits(m, k) for k in ks)
     if _legendre_pays(m, bits):
         return (_legendre_bytes if memory else _legendre_work)(m, bits)
-    return len(ks) * (binomial_bytes if memory else binomial_work)(m, ks[0])
+    bound = binomial_bytes if memory else binomial_work
+    return sum(bound(m, k) for k in ks)
 
 
 def binomial_bits(m: int, k: int) -> int:

@@ -728,6 +728,13 @@ def binary_height_counts(n: int) -> np.ndarray:
     return out
 
 
+#: The statistics computed from a Narayana or ballot row (:func:`narayana_row`, :func:`ballot_row`).
+_ROW_STATISTICS = ("peaks", "valleys", "double_rises", "double_falls", "returns", "initial_rises",
+                   "final_falls")
+#: The statistics of :data:`LOCAL` computed by the local-counts programme: the others have a
+#: programme of their own (area, major index) or a closed row.
+_LOCAL_ONLY = tuple(name for name in LOCAL if name not in ("area", "major_index", *_ROW_STATISTICS))
+
 #: Statistics with a polynomial-time distribution: (family, name) -> (n -> coefficient array).
 RECURRENCES: dict[tuple[str, str], Callable[[int], np.ndarray]] = {
     ("dyck_path", "area"): q_catalan_coefficients,
@@ -735,8 +742,8 @@ RECURRENCES: dict[tuple[str, str], Callable[[int], np.ndarray]] = {
     ("dyck_path", "dinv"): q_catalan_coefficients,
     ("dyck_path", "height"): dyck_height_counts,
     ("dyck_path", "first_return"): dyck_first_return_counts,
-    **{("dyck_path", name): (lambda n, name=name: dyck_local_counts([name], n)) for name in LOCAL
-       if name not in ("area", "major_index")},
+    **{("dyck_path", name): (lambda n, name=name: dyck_local_counts([name], n))
+       for name in _LOCAL_ONLY},
     ("dyck_path", "peaks"): dyck_peak_counts,
     ("dyck_path", "valleys"): dyck_valley_counts,
     ("dyck_path", "double_rises"): dyck_double_rise_counts,
@@ -750,9 +757,6 @@ RECURRENCES: dict[tuple[str, str], Callable[[int], np.ndarray]] = {
     ("binary_tree", "full_nodes"): binary_full_node_counts,
 }
 
-#: The statistics computed from a Narayana or ballot row (:func:`narayana_row`, :func:`ballot_row`).
-_ROW_STATISTICS = ("peaks", "valleys", "double_rises", "double_falls", "returns", "initial_rises",
-                   "final_falls")
 
 #: Work estimates of the methods of :data:`RECURRENCES`: (family, name) -> (n -> work units),
 #: checked before any work starts (:func:`catalan.distribution` and the functions built on it).
@@ -763,8 +767,8 @@ RECURRENCE_WORK: dict[tuple[str, str], Callable[[int], int]] = {
     ("dyck_path", "major_index"): macmahon_work,
     ("dyck_path", "height"): dyck_height_work,
     ("dyck_path", "first_return"): first_return_work,
-    **{("dyck_path", name): (lambda n, name=name: local_counts_work([name], n)) for name in LOCAL
-       if name not in ("area", "major_index")},
+    **{("dyck_path", name): (lambda n, name=name: local_counts_work([name], n))
+       for name in _LOCAL_ONLY},
     **dict.fromkeys((("dyck_path", name) for name in _ROW_STATISTICS), row_work),
     ("binary_tree", "leaves"): leaf_counts_work,
     ("binary_tree", "full_nodes"): leaf_counts_work,
@@ -781,7 +785,7 @@ RECURRENCE_BYTES: dict[tuple[str, str], Callable[[int], int]] = {
     ("dyck_path", "height"): lambda n: 4 * (n + 1) * count_bits(n) // 8 + 8 * (n + 1) ** 2,
     ("binary_tree", "height"): lambda n: 4 * (n + 1) ** 2 * (count_bits(n) // 8 + 40),
     **{("dyck_path", name): (lambda n, name=name: local_counts_bytes([name], n))
-       for name in LOCAL if name not in ("area", "major_index")},
+       for name in _LOCAL_ONLY},
     **{("dyck_path", name): (lambda n: 3 * (n + 1) * count_bits(n) // 8)
        for name in _ROW_STATISTICS},
 }
