@@ -41,4 +41,5 @@ def pytest_configure(config: pytest.Config) -> None:
 def pytest_report_header() -> str:
     """The seed that replays the run's fuzz inputs (printed before any test runs)."""
     return (f"fuzz: FUZZ_SEED={os.environ['FUZZ_SEED']} "
-            f"FUZZ_PROFILE={os.environ.get('FUZZ_PROFILE', 'default')}")
+            f"FUZZ_PROFILE={os.environ.get('FUZZ_PROFILE', 'default')} "
+            f"FUZZ_TIME_LIMIT={os.environ.get('FUZZ_TIME_LIMIT', '20')} s per example")

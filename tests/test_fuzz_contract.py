@@ -391,11 +391,6 @@ def test_ours_reads_the_instruction_that_ran_not_the_file_on_disk(where: str, bo
     assert ours(info.value) is expected
 
 
-def test_print_the_seed(capsys: pytest.CaptureFixture) -> None:
-    with capsys.disabled():
-        print(f"\nfuzz profile {PROFILE}, FUZZ_SEED={SEED}, time bound {TIME_LIMIT} s per example")
-
-
 # -- values of every kind ----------------------------------------------------------------------
 scalars = (st.none() | st.booleans() | st.integers(-5, 40) | st.integers(-(2**70), 2**70)
            | st.floats() | st.text(max_size=6) | st.binary(max_size=3)
